@@ -1,0 +1,63 @@
+"""The ``predinfo`` command line."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def _add_check(sub):
+    p = sub.add_parser("check", help="run the paper checks and write the report",
+                       description="Run the paper checks (fast ones by default), print a "
+                       "table and write report.md, results.json and figures/.")
+    p.add_argument("--full", action="store_true", help="also run the paper-sized checks")
+    p.add_argument("--only", default="", help="comma-separated ids or prefixes, e.g. eq10,A.3")
+    p.add_argument("--out", default="build/paper_checks", help="output directory")
+    p.add_argument("--no-cache", action="store_true", help="recompute every check")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--seed", type=int, default=20080329, help="root seed of every check")
+    p.set_defaults(func=_cmd_check)
+
+
+def _cmd_check(args) -> int:
+    from .report import render_table
+    from .runner import run_checks
+
+    only = [s for s in args.only.split(",") if s.strip()] or None
+    try:
+        rows = run_checks(full=args.full, only=only, out_dir=Path(args.out),
+                          progress=not args.no_progress, use_cache=not args.no_cache,
+                          seed=args.seed)
+    except ValueError as exc:
+        print(f"predinfo check: error: {exc}", file=sys.stderr)
+        return 2
+    print(render_table(rows))
+    print(f"\nreport: {Path(args.out) / 'report.md'}")
+    return 1 if any(r.status.value == "failed" for r in rows) else 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="predinfo",
+        description="Verified mathematics of Ay et al. (2008), predictive information "
+        "and explorative behavior of autonomous robots.")
+    sub = parser.add_subparsers(dest="command", required=True)
+    _add_check(sub)
+    for extra in _EXTRA_COMMANDS:
+        extra(sub)
+    return parser
+
+
+#: functions ``register(subparsers)`` adding further sub-commands (figure, sweep, ...)
+_EXTRA_COMMANDS: list = []
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,115 @@
+"""Every item of the paper that gets a row in the report.
+
+``ITEMS`` maps a paper id to what the item states.  ``EXPECTED`` lists the sub-checks
+that later work adds to an item, with the reason they are not there yet: when no check
+with that id is registered, the runner reports a ``not-yet-implemented`` row, so the
+report always shows the whole paper and what is still missing.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+
+@dataclasses.dataclass(frozen=True)
+class Item:
+    id: str
+    paper_ref: str
+    kind: str
+    what: str
+
+
+def _eq(n: int, what: str, sec: str) -> Item:
+    return Item(f"eq{n}", f"Eq. ({n}), {sec}", "equation", what)
+
+
+ITEMS: dict[str, Item] = {
+    it.id: it
+    for it in [
+        _eq(1, "reactive controller y = K(x)", "Sec. 2.1"),
+        _eq(2, "y_i = g(C_i1 x_1 + C_i2 x_2), g = tanh, antisymmetric and monotonic", "Sec. 2.1"),
+        _eq(3, "C = diag(c, c): one parameter", "Sec. 2.1"),
+        _eq(4, "model x_{t+1} = F(x_t, y_t) + xi_{t+1}", "Sec. 2.2"),
+        _eq(5, "x_{t+1} = y_t + xi_{t+1} (A = 1)", "Sec. 2.2"),
+        _eq(6, "x_{t+1} = psi(x_t) + xi_{t+1}", "Sec. 2.2"),
+        _eq(7, "psi(x) = G(Cx)", "Sec. 2.2"),
+        _eq(8, "x_{t+1} = G(C x_t) + xi_{t+1}", "Sec. 2.2"),
+        _eq(9, "fixed points x = tanh(cx); x*=0 stable for 0<c<1, +-u stable for c>1", "Sec. 2.3"),
+        _eq(10, "small-u fixed point x* = +-sqrt(3 (c-1)/c^3)", "Sec. 2.3"),
+        _eq(11, "(lost) linear channel x_{t+1} = c x_t + xi_{t+1}", "Sec. 3.1"),
+        _eq(12, "(lost) noise xi ~ N(0, sigma^2), white", "Sec. 3.1"),
+        _eq(13, "(lost) stationary density N(0, sigma^2/(1-c^2))", "Sec. 3.1"),
+        _eq(14, "(lost) transition density N(c x_t, sigma^2)", "Sec. 3.1"),
+        _eq(15, "stationary joint density p(x_{t+1}, x_t)", "Sec. 3.1"),
+        _eq(16, "I(X_{t+1}; X_t) as expectation and double integral", "Sec. 3.2"),
+        _eq(17, "(lost) I = -1/2 log2(1 - c^2)", "Sec. 3.2"),
+        _eq(18, "(lost) entropy of the Gaussian channel: H(X)", "Sec. 3.2 / App. A"),
+        _eq(19, "(lost) conditional entropy H(X_{t+1} | X_t)", "Sec. 3.2 / App. A"),
+        _eq(20, "(lost) joint entropy H(X_{t+1}, X_t)", "Sec. 3.2 / App. A"),
+        _eq(21, "(lost) I = H(X_{t+1}) - H(X_{t+1} | X_t)", "Sec. 3.2 / App. A"),
+        _eq(22, "(lost) general expression I = 2H(X) - H(X_{t+1}, X_t)", "Sec. 3.2 / App. A"),
+        _eq(23, "(lost) linearisation around a fixed point x*", "Sec. 3.3"),
+        _eq(24, "(lost) delta x_{t+1} = L delta x_t + xi, L = c g'(c x*)", "Sec. 3.3"),
+        _eq(25, "unimodal MI -1/2 log2(1 - L^2), L = c below the BP", "Sec. 3.3"),
+        _eq(26, "bimodal MI 1 - 1/2 log2(1 - L^2)", "Sec. 3.3"),
+        _eq(27, "mean field x_{t+1} = c_eff x_t + xi, c_eff = <gamma(cx)> c", "Sec. 3.3"),
+        _eq(28, "I ~ -1/2 log2(1 - c_eff^2)", "Sec. 3.3"),
+        _eq(29, "learning rule Delta c = eps0 dI/dc", "Sec. 5"),
+        _eq(30, "Delta c = eps - 2 eps c x_t y_t; stationary point c = 1.191", "Sec. 5"),
+        _eq(31, "(lost) App. A.1: predictive information of a Markov chain", "App. A.1"),
+        _eq(32, "(lost) entropy of a Gaussian", "App. A.1-A.2"),
+        _eq(33, "near the BP (c = 1+delta): I = -ln(delta)/(2 ln 2) + O(delta)", "App. A.3"),
+        _eq(34, "effective learning rate eps = eps0 e^{2 ln2 I~} (1-g^2)^2 c", "App. A.4"),
+        _eq(35, "Delta c = eps - 2 eps c x g(cx)", "App. A.4"),
+        Item("A.1", "App. A.1", "equation",
+             "Markov chain: full predictive information = one-step MI"),
+        Item("A.2", "App. A.2", "equation", "H(X), H(X,S) and I = 2H(X) - H(X,S)"),
+        Item("A.3", "App. A.3", "equation",
+             "bimodal regime: extra bit, near-BP and large-c asymptotics"),
+        Item("A.4", "App. A.4", "equation", "derivative of I and the learning rule"),
+        Item("sec4.2", "Sec. 4.2", "claim",
+             "MI estimation: 30 bins (10, 20, 50 the same), convergence after 1e5-1e6 steps"),
+        Item("sec5", "Sec. 5", "claim",
+             "the rule drives c near the MI maximum; not correct for small noise"),
+        Item("fig2", "Fig. 2", "figure", "the arena at start"),
+        Item("fig3", "Fig. 3", "figure", "MI, entropies and spatial entropy against c"),
+        Item("fig4", "Fig. 4", "figure", "trajectories for c = 0.8, 1.0, 1.075, 1.15"),
+    ]
+}
+
+_NUMERICS = "needs the simulator, estimators and exact numerics (issue: numerical routes)"
+_ARENA = "needs the 2-D arena robot (issue: embodied experiment)"
+_LEARN = "needs learning in the loop (issue: learning)"
+
+#: sub-check id -> reason it is pending until a check with that id is registered
+EXPECTED: dict[str, str] = {
+    "eq13.simulation": _NUMERICS,
+    "eq17.simulation": _NUMERICS,
+    "eq25.exact": _NUMERICS,
+    "eq26.extra_bit": _NUMERICS,
+    "eq28.meanfield_error": _NUMERICS,
+    "eq33.exact": _NUMERICS,
+    "A.1.simulation": _NUMERICS,
+    "sec4.2.bins": _NUMERICS,
+    "sec4.2.convergence": _NUMERICS,
+    "fig3.model": _NUMERICS,
+    "fig2.arena": _ARENA,
+    "fig3.experiment": _ARENA,
+    "fig3.argmax": _ARENA,
+    "fig4.trajectories": _ARENA,
+    "eq30.running_rule": _LEARN,
+    "sec5.vicinity": _LEARN,
+    "sec5.small_noise": _LEARN,
+    "sec5.eps_speed": _LEARN,
+    "sec5.arena": _LEARN,
+}
+
+
+def item_of(check_id: str) -> str | None:
+    """The paper item a check id belongs to: the longest item id that prefixes it."""
+    best = None
+    for item in ITEMS:
+        if check_id == item or check_id.startswith(item + "."):
+            if best is None or len(item) > len(best):
+                best = item
+    return best

@@ -1,0 +1,89 @@
+"""Format check results as a table for the terminal and as ``report.md``.
+
+Nothing here computes: every number shown comes from exactly one CheckResult, and every
+row names its source file.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+
+from .registry import CheckResult, Status
+
+ORDER = [s.value for s in Status]
+
+
+def summary(rows: list[CheckResult]) -> dict[str, int]:
+    c = Counter(r.status.value for r in rows)
+    return {s: c[s] for s in ORDER if c[s]}
+
+
+def _cell(text: str, width: int | None = None) -> str:
+    t = " ".join(str(text).split()).replace("|", "\\|")
+    if width and len(t) > width:
+        t = t[: width - 1] + "…"
+    return t
+
+
+def render_table(rows: list[CheckResult], width: int = 60) -> str:
+    """A plain-text table for the terminal."""
+    w_id = max([len(r.id) for r in rows] + [2])
+    w_st = max([len(r.status.value) for r in rows] + [6])
+    lines = [f"{'id':<{w_id}}  {'status':<{w_st}}  observed", "-" * (w_id + w_st + 14)]
+    for r in rows:
+        obs = r.observed or r.message
+        lines.append(f"{r.id:<{w_id}}  {r.status.value:<{w_st}}  {_cell(obs, width)}")
+    s = summary(rows)
+    lines.append("")
+    lines.append("summary: " + ", ".join(f"{k} {v}" for k, v in s.items()))
+    return "\n".join(lines)
+
+
+def render_markdown(rows: list[CheckResult], *, full: bool, partial: bool = False,
+                    skipped: list[str] | None = None) -> str:
+    """The report for people: summary, one table row per check, then details."""
+    out = ["# Paper checks: Ay et al. (2008), Eur. Phys. J. B 63, 329", ""]
+    if partial:
+        out += ["> **Partial report**: the run is still going or was interrupted.", ""]
+    out.append(f"Mode: **{'full' if full else 'fast'}**. "
+               + ", ".join(f"{k}: **{v}**" for k, v in summary(rows).items()) + ".")
+    if skipped:
+        out += ["", f"Checks run only with `--full`: {', '.join(skipped)}."]
+    out += ["", "| id | paper | kind | status | claim (as printed) | derived / measured | "
+            "tolerance | source |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append("| " + " | ".join([
+            f"`{r.id}`", _cell(r.paper_ref), r.kind, f"**{r.status.value}**",
+            _cell(r.claim, 160), _cell(r.observed, 200), _cell(r.tolerance, 80),
+            f"`{r.source}`"]) + " |")
+    out += ["", "## Details", ""]
+    for r in rows:
+        if r.status is Status.NOT_YET_IMPLEMENTED:
+            continue
+        out.append(f"### `{r.id}` — {r.status.value}")
+        out.append("")
+        out.append(f"*{r.paper_ref}* · {r.kind} · {r.cost} · `{r.source}` · {r.seconds:.2f} s")
+        out.append("")
+        if r.claim:
+            out.append(f"- **Printed:** {_cell(r.claim)}")
+        if r.observed:
+            out.append(f"- **Derived / measured:** {_cell(r.observed)}")
+        if r.tolerance:
+            out.append(f"- **Tolerance / validity:** {_cell(r.tolerance)}")
+        if r.message:
+            if r.status is Status.FAILED:
+                out += ["", "```", r.message.rstrip(), "```"]
+            else:
+                out.append(f"- {r.message.strip()}")
+        for a in r.artefacts:
+            if a.endswith(".png"):
+                out += ["", f"![{r.id}]({a})"]
+            else:
+                out.append(f"- artefact: `{a}`")
+        out.append("")
+    pend = [r for r in rows if r.status is Status.NOT_YET_IMPLEMENTED]
+    if pend:
+        out += ["## Not yet implemented", ""]
+        out += [f"- `{r.id}` ({r.paper_ref}): {r.message}" for r in pend]
+        out.append("")
+    return "\n".join(out)

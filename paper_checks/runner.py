@@ -1,0 +1,186 @@
+"""Run the registered paper checks and write ``report.md`` and ``results.json``.
+
+The runner computes nothing about the paper itself: it runs checks, catches their
+failures, adds ``not-yet-implemented`` rows for paper items no check covers yet, and hands
+the rows to :mod:`paper_checks.report`.  Each finished check is persisted at once (its
+row is cached under a key of its id, the mode and the source hash, and the report files
+are rewritten atomically), so an interrupted run loses nothing and a rerun resumes.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import pkgutil
+import time
+import traceback
+from collections.abc import Iterable
+from pathlib import Path
+
+from . import checks as _checks_pkg
+from .cache import atomic_write_bytes, source_hash
+from .items import EXPECTED, ITEMS, item_of
+from .registry import REGISTRY, CheckContext, CheckResult, CheckSpec, Outcome, Status
+
+DEFAULT_OUT = Path("build/paper_checks")
+
+
+def load_checks() -> list[CheckSpec]:
+    """Import every module of :mod:`paper_checks.checks` and return the registered specs."""
+    for mod in pkgutil.iter_modules(_checks_pkg.__path__):
+        if not mod.name.startswith("_"):
+            importlib.import_module(f"{_checks_pkg.__name__}.{mod.name}")
+    for spec in REGISTRY:
+        if item_of(spec.id) is None:
+            raise ValueError(f"check id {spec.id!r} ({spec.source}) names no paper item")
+    return sorted(REGISTRY, key=lambda s: sort_key(s.id))
+
+
+def sort_key(check_id: str):
+    """Paper order: eq1..eq35, A.1..A.4, sec*, fig*; sub-checks after their item."""
+    item = item_of(check_id) or check_id
+    order = list(ITEMS)
+    pos = order.index(item) if item in order else len(order)
+    return (pos, check_id)
+
+
+def _matches(check_id: str, only: Iterable[str] | None) -> bool:
+    if not only:
+        return True
+    return any(check_id == o or check_id.startswith(o + ".") or item_of(check_id) == o
+               for o in only)
+
+
+def _pending_rows(specs: list[CheckSpec], only) -> list[CheckResult]:
+    registered = {s.id for s in REGISTRY}
+    covered = {item_of(i) for i in registered}
+    rows = []
+    for item in ITEMS.values():
+        if item.id not in covered and _matches(item.id, only):
+            rows.append(_nyi(item.id, item.paper_ref, item.kind, item.what,
+                             "no check covers this item yet"))
+    for sub, reason in EXPECTED.items():
+        if sub not in registered and _matches(sub, only):
+            it = ITEMS[item_of(sub)]
+            rows.append(_nyi(sub, it.paper_ref, it.kind, it.what, reason))
+    return rows
+
+
+def _nyi(cid, ref, kind, what, reason) -> CheckResult:
+    return CheckResult(id=cid, paper_ref=ref, kind=kind, cost="fast",
+                       status=Status.NOT_YET_IMPLEMENTED, claim=what, observed="",
+                       tolerance="", message=reason, artefacts=(),
+                       source="paper_checks/items.py")
+
+
+def run_one(spec: CheckSpec, ctx: CheckContext) -> CheckResult:
+    """Run one check; an exception becomes a ``failed`` row carrying the traceback."""
+    t0 = time.perf_counter()
+    try:
+        out = spec.fn(ctx)
+        if not isinstance(out, Outcome):
+            raise TypeError(f"check {spec.id} returned {type(out).__name__}, not Outcome")
+    except KeyboardInterrupt:
+        raise
+    except Exception as exc:  # a broken check is a failed row, not a crashed report
+        tb = traceback.format_exc(limit=6)
+        out = Outcome(Status.FAILED, claim="", observed=f"{type(exc).__name__}: {exc}",
+                      message=tb)
+    return CheckResult(id=spec.id, paper_ref=spec.paper_ref, kind=spec.kind, cost=spec.cost,
+                       status=out.status, claim=out.claim, observed=out.observed,
+                       tolerance=out.tolerance, message=out.message,
+                       artefacts=out.artefacts, source=spec.source,
+                       values=_jsonable(out.values),
+                       seconds=round(time.perf_counter() - t0, 3))
+
+
+def _jsonable(values: dict) -> dict:
+    return json.loads(json.dumps(values, default=lambda v: getattr(v, "tolist", repr)()))
+
+
+def _row_cache(ctx: CheckContext, spec: CheckSpec) -> Path:
+    safe = spec.id.replace("/", "_")
+    mode = "full" if ctx.full else "fast"
+    return ctx.cache_dir / "rows" / f"{safe}-{mode}-{ctx.seed}-{source_hash()}.json"
+
+
+def run_checks(*, full: bool = False, only: Iterable[str] | None = None,
+               out_dir: Path | str = DEFAULT_OUT, progress: bool = True,
+               use_cache: bool = True, seed: int = 20080329,
+               write: bool = True) -> list[CheckResult]:
+    """Run the selected checks and (with ``write``) write the report files.
+
+    Parameters
+    ----------
+    full : bool
+        Also run ``cost="full"`` checks (paper-sized runs).
+    only : iterable of str, optional
+        Ids or prefixes (``"eq10"`` selects ``eq10`` and ``eq10.*``).
+    out_dir : path
+        Where ``report.md``, ``results.json``, ``figures/`` and ``cache/`` go.
+    use_cache : bool
+        Reuse rows and arrays of checks whose inputs and source are unchanged.
+
+    Returns
+    -------
+    list of CheckResult, in paper order, including not-yet-implemented rows.
+    """
+    only = [o.strip() for o in only if o.strip()] if only else None
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    ctx = CheckContext(out_dir=out_dir, full=full, seed=seed, progress=progress,
+                       use_cache=use_cache)
+    specs = [s for s in load_checks() if _matches(s.id, only) and (full or s.cost == "fast")]
+    if only:
+        known = {s.id for s in REGISTRY} | set(ITEMS) | set(EXPECTED)
+        unknown = [o for o in only if not any(_matches(k, [o]) for k in known)]
+        if unknown:
+            raise ValueError(f"only names no check or paper item: {unknown}")
+    skipped = [s for s in load_checks() if _matches(s.id, only) and not full
+               and s.cost == "full"]
+    pending = _pending_rows(specs, only)
+    results: list[CheckResult] = []
+
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=len(specs), unit="check", desc="paper checks", leave=False)
+    try:
+        for spec in specs:
+            if bar is not None:
+                bar.set_postfix_str(spec.id)
+            cache_file = _row_cache(ctx, spec)
+            if use_cache and cache_file.exists():
+                row = CheckResult.from_json(json.loads(cache_file.read_text()))
+            else:
+                row = run_one(spec, ctx)
+                if row.status is not Status.FAILED:
+                    atomic_write_bytes(cache_file, json.dumps(row.to_json()).encode())
+            results.append(row)
+            if write:
+                _write(out_dir, results, pending, skipped, full, partial=True)
+            if bar is not None:
+                bar.update(1)
+    finally:
+        if bar is not None:
+            bar.close()
+    if write:
+        _write(out_dir, results, pending, skipped, full, partial=False)
+    return sorted(results + pending, key=lambda r: sort_key(r.id))
+
+
+def _write(out_dir, results, pending, skipped, full, *, partial):
+    from .report import render_markdown
+
+    rows = sorted(results + pending, key=lambda r: sort_key(r.id))
+    doc = {
+        "paper": "Ay, Bertschinger, Der, Guettler, Olbrich, Eur. Phys. J. B 63, 329 (2008)",
+        "mode": "full" if full else "fast",
+        "complete": not partial,
+        "skipped_full_checks": [s.id for s in skipped],
+        "checks": [r.to_json() for r in rows],
+    }
+    atomic_write_bytes(out_dir / "results.json", json.dumps(doc, indent=1).encode())
+    md = render_markdown(rows, full=full, partial=partial, skipped=[s.id for s in skipped])
+    atomic_write_bytes(out_dir / "report.md", md.encode())
