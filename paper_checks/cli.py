@@ -44,13 +44,21 @@ def build_parser() -> argparse.ArgumentParser:
         "and explorative behavior of autonomous robots.")
     sub = parser.add_subparsers(dest="command", required=True)
     _add_check(sub)
-    for extra in _EXTRA_COMMANDS:
-        extra(sub)
+    for register in _extra_commands():
+        register(sub)
     return parser
 
 
-#: functions ``register(subparsers)`` adding further sub-commands (figure, sweep, ...)
-_EXTRA_COMMANDS: list = []
+def _extra_commands():
+    """``register(subparsers)`` of every module in :mod:`paper_checks.commands`."""
+    import importlib
+    import pkgutil
+
+    from . import commands
+
+    for mod in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
+        if not mod.name.startswith("_"):
+            yield importlib.import_module(f"{commands.__name__}.{mod.name}").register
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,0 +1,1 @@
+"""Further ``predinfo`` sub-commands: each module has ``register(subparsers)``."""

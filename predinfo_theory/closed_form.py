@@ -1,0 +1,157 @@
+"""Numpy twins of the sympy derivations: the package's only ``lambdify`` site.
+
+Each entry of :data:`SOURCES` names a derivation-module function that returns a sympy
+expression, and the symbols that become the numeric function's positional arguments, in
+that documented order.  :func:`numeric` lambdifies an entry once (``modules="numpy"``,
+``cse=True``) and caches it; the public functions below validate their inputs and call it.
+The tests evaluate every entry against an independent numpy route on drawn inputs.
+"""
+
+from __future__ import annotations
+
+import importlib
+from functools import lru_cache
+
+import numpy as np
+
+from ._validation import as_finite_array, to_base
+
+__all__ = ["SOURCES", "numeric", "mi_gaussian", "mi_unimodal", "mi_bimodal"]
+
+#: name -> (derivation module, function returning the expression, argument symbol names)
+#: All information-valued expressions are in bits.
+SOURCES: dict[str, tuple[str, str, tuple[str, ...]]] = {
+    # eq. 17 (from the double integral of eq. 16): I(c) of the Gaussian channel, bits
+    "eq17": ("gaussian", "mi_expr", ("c",)),
+    # eq. 25: unimodal MI as a function of the linear gain L, bits
+    "eq25": ("bimodal", "mi_unimodal_expr", ("L",)),
+    # eq. 26: bimodal MI as a function of L, bits
+    "eq26": ("bimodal", "mi_bimodal_expr", ("L",)),
+    # -- further entries are added below this line, one per derived expression --
+}
+
+
+@lru_cache(maxsize=None)
+def numeric(name: str):
+    """The lambdified numpy function of ``SOURCES[name]`` (positional args in order)."""
+    import sympy as sp
+
+    from . import symbols
+
+    if name not in SOURCES:
+        raise ValueError(f"name must be one of {sorted(SOURCES)}, got {name!r}")
+    module, func, argnames = SOURCES[name]
+    mod = importlib.import_module(f".derivations.{module}", __package__)
+    expr = getattr(mod, func)()
+    args = [getattr(symbols, a) for a in argnames]
+    free = {str(s) for s in expr.free_symbols}
+    if not free <= set(argnames):
+        raise ValueError(f"{name}: expression has free symbols {free - set(argnames)}")
+    return sp.lambdify(args, expr, modules="numpy", cse=True)
+
+
+def _gain(name: str, value) -> np.ndarray:
+    arr = as_finite_array(name, value)
+    if np.any(np.abs(arr) >= 1):
+        bad = arr[np.abs(arr) >= 1].ravel()[0]
+        raise ValueError(f"{name} must satisfy |{name}| < 1, got {bad!r}")
+    return arr
+
+
+def _out(arr):
+    return arr.item() if np.ndim(arr) == 0 else arr
+
+
+def mi_gaussian(c, *, base=2):
+    """One-step MI of the linear Gaussian channel x' = c x + N(0, sigma^2), eq. (17).
+
+    Parameters
+    ----------
+    c : float or array_like
+        Gain, ``|c| < 1`` (the channel has no stationary state otherwise).
+    base : float, default 2
+        Logarithm base of the result (2: bits, e: nats).
+
+    Returns
+    -------
+    float or ndarray
+        ``I(X_{t+1}; X_t) = -1/2 log(1 - c^2)``, independent of sigma.
+
+    Raises
+    ------
+    ValueError
+        If ``c`` is not finite or ``|c| >= 1``.
+
+    References
+    ----------
+    Ay et al. (2008), eqs. (16)-(17) and App. A.2.
+
+    Examples
+    --------
+    >>> round(mi_gaussian(0.5), 12) == round(-0.5 * np.log2(0.75), 12)
+    True
+    """
+    cc = _gain("c", c)
+    return _out(to_base(np.asarray(numeric("eq17")(cc), dtype=float), base))
+
+
+def mi_unimodal(L, *, base=2):
+    """Unimodal MI ``-1/2 log(1 - L^2)`` of the linearised channel, eq. (25).
+
+    Parameters
+    ----------
+    L : float or array_like
+        Linear gain ``L = c g'(c x*)`` at the stable fixed point, ``|L| < 1``.
+    base : float, default 2
+
+    Returns
+    -------
+    float or ndarray (bits unless ``base`` says otherwise)
+
+    Raises
+    ------
+    ValueError
+        If ``L`` is not finite or ``|L| >= 1``.
+
+    References
+    ----------
+    Ay et al. (2008), eq. (25).
+
+    Examples
+    --------
+    >>> abs(mi_unimodal(0.5) - (-0.5 * np.log2(1 - 0.25))) < 1e-12
+    True
+    """
+    LL = _gain("L", L)
+    return _out(to_base(np.asarray(numeric("eq25")(LL), dtype=float), base))
+
+
+def mi_bimodal(L, *, base=2):
+    """Bimodal MI ``1 - 1/2 log2(1 - L^2)`` (two equal, well-separated modes), eq. (26).
+
+    Parameters
+    ----------
+    L : float or array_like
+        Linear gain at either of the two stable fixed points, ``|L| < 1``.
+    base : float, default 2
+
+    Returns
+    -------
+    float or ndarray (bits unless ``base`` says otherwise); the extra bit is one bit.
+
+    Raises
+    ------
+    ValueError
+        If ``L`` is not finite or ``|L| >= 1``.
+
+    References
+    ----------
+    Ay et al. (2008), eq. (26) and App. A.3.
+
+    Examples
+    --------
+    >>> abs(mi_bimodal(0.0) - 1.0) < 1e-12
+    True
+    """
+    LL = _gain("L", L)
+    return _out(to_base(np.asarray(numeric("eq26")(LL), dtype=float), base))

@@ -1,0 +1,83 @@
+"""Sympy derivations of the paper's statements, keyed by paper id.
+
+Each submodule holds the derivations of one part of the paper and exposes a dict
+``STATEMENTS`` mapping paper ids (``"eq10"``, ``"eq10.intermediate"``, ``"A.3"``, ...)
+to functions that take no argument and return a :class:`Derivation`.  A derivation
+*derives* its result with sympy (``integrate``, ``series``, ``diff``, ``solve``) and
+compares it with the statement as printed; restating a formula is not a derivation.
+
+Submodules: :mod:`.loop` (eqs 1-10), :mod:`.gaussian` (eqs 11-22, A.1, A.2),
+:mod:`.bimodal` (eqs 23-28, 33, A.3), :mod:`.learning_rule` (eqs 29-30, 34-35, A.4).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import importlib
+from collections.abc import Callable
+
+import sympy as sp
+
+__all__ = ["Derivation", "statements", "derive", "SUBMODULES"]
+
+SUBMODULES = ("loop", "gaussian", "bimodal", "learning_rule")
+
+
+@dataclasses.dataclass(frozen=True)
+class Derivation:
+    """The outcome of deriving one paper statement.
+
+    Attributes
+    ----------
+    id : str
+        Paper id, e.g. ``"eq10.intermediate"``.
+    printed : sympy expression, relation or str
+        The statement as printed in the paper (transcribed, not corrected).
+    derived : sympy expression or relation
+        What the derivation produced.
+    agrees : bool
+        Whether ``printed`` and ``derived`` are equal (exactly, or to the stated order
+        for an expansion).
+    steps : dict
+        Named intermediate results, in order, so a reader (or a notebook) can follow.
+    corrected : sympy expression, optional
+        For a printed form shown wrong: the verified correct form.
+    note : str
+        How the comparison was made and what it means.
+    """
+
+    id: str
+    printed: object
+    derived: object
+    agrees: bool
+    steps: dict = dataclasses.field(default_factory=dict)
+    corrected: object = None
+    note: str = ""
+
+    def latex(self) -> str:
+        return sp.latex(self.derived)
+
+
+def statements() -> dict[str, Callable[[], Derivation]]:
+    """All derivations of all submodules present, keyed by paper id."""
+    out: dict[str, Callable[[], Derivation]] = {}
+    for name in SUBMODULES:
+        try:
+            mod = importlib.import_module(f"{__name__}.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name == f"{__name__}.{name}":
+                continue
+            raise
+        for key, fn in mod.STATEMENTS.items():
+            if key in out:
+                raise ValueError(f"derivation id {key!r} defined twice")
+            out[key] = fn
+    return out
+
+
+def derive(paper_id: str) -> Derivation:
+    """Run the derivation of ``paper_id`` (e.g. ``derive("eq17")``)."""
+    table = statements()
+    if paper_id not in table:
+        raise ValueError(f"paper_id must be one of {sorted(table)}, got {paper_id!r}")
+    return table[paper_id]()
