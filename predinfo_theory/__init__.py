@@ -48,6 +48,7 @@ _API: dict[str, str] = {
     # simulation of the noisy tanh map (eqs 6-8)
     "simulate_map": "simulate",
     "simulate_loop": "simulate",
+    "stream_map": "simulate",
     # information measures: definitions and estimators
     "MutualInformation": "information",
     "PredictiveInformation": "information",
@@ -58,6 +59,8 @@ _API: dict[str, str] = {
     "mutual_information": "information",
     "predictive_information": "information",
     "permutation_test": "information",
+    "mi_from_counts": "information",
+    "entropy_from_counts": "information",
     # exact numerics of the stationary process
     "exact_mutual_information": "transfer",
     "stationary_density": "transfer",
@@ -65,9 +68,11 @@ _API: dict[str, str] = {
     "exact_conditional_entropy": "transfer",
     "mixing_time": "transfer",
     "mi_maximum": "transfer",
+    "bimodal_onset": "transfer",
     # mean field (eqs 27-28)
     "effective_gain": "meanfield",
     "mi_meanfield": "meanfield",
+    "meanfield_solutions": "meanfield",
     # parameter sweeps
     "sweep": "sweep",
 }
