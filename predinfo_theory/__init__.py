@@ -61,6 +61,7 @@ _API: dict[str, str] = {
     "permutation_test": "information",
     "mi_from_counts": "information",
     "entropy_from_counts": "information",
+    "ShortSeriesWarning": "information",
     # exact numerics of the stationary process
     "exact_mutual_information": "transfer",
     "stationary_density": "transfer",
@@ -75,6 +76,7 @@ _API: dict[str, str] = {
     "meanfield_solutions": "meanfield",
     # parameter sweeps
     "sweep": "sweep",
+    "SweepResult": "sweep",
 }
 
 __all__ = sorted([*_API, "__version__", "__bibtex__", "arena"])

@@ -7,7 +7,8 @@ to functions that take no argument and return a :class:`Derivation`.  A derivati
 compares it with the statement as printed; restating a formula is not a derivation.
 
 Submodules: :mod:`.loop` (eqs 1-10), :mod:`.gaussian` (eqs 11-22, A.1, A.2),
-:mod:`.bimodal` (eqs 23-28, 33, A.3), :mod:`.learning_rule` (eqs 29-30, 34-35, A.4).
+:mod:`.bimodal` (eqs 23-28, A.3), :mod:`.asymptotics` (eq 33, large c),
+:mod:`.learning_rule` (eqs 29-30, 34-35, A.4).
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ import sympy as sp
 
 __all__ = ["Derivation", "statements", "derive", "SUBMODULES"]
 
-SUBMODULES = ("loop", "gaussian", "bimodal", "learning_rule")
+SUBMODULES = ("loop", "gaussian", "bimodal", "asymptotics", "learning_rule")
 
 
 @dataclasses.dataclass(frozen=True)

@@ -1,0 +1,192 @@
+"""Shared machinery of the MI estimators: input validation, the estimator protocol, units.
+
+Every estimator (:class:`~predinfo_theory.information.Binned`,
+:class:`~predinfo_theory.information.Gaussian`, :class:`~predinfo_theory.information.KSG`)
+subclasses :class:`Estimator` and implements ``_mi_nats(x, y)`` and ``_local_nats(x, y)`` on
+validated 2-D sample arrays of shape (n, d).  The public methods convert to the requested
+base and warn with :class:`ShortSeriesWarning` when there are too few samples to trust.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import warnings
+
+import numpy as np
+
+from .._validation import check_base, to_base
+
+__all__ = ["Estimator", "ShortSeriesWarning", "as_samples", "as_pair", "unit_name", "delay_embed"]
+
+LN2 = math.log(2)
+
+
+class ShortSeriesWarning(UserWarning):
+    """Too few samples to trust an information estimate; the estimate is still returned.
+
+    Attributes
+    ----------
+    estimate : float
+        The estimate that was returned (in the requested base).
+    n_samples, min_samples : int
+        Number of samples used and the number the estimator asks for.
+    """
+
+    def __init__(self, message: str, estimate: float, n_samples: int, min_samples: int):
+        super().__init__(message)
+        self.estimate = estimate
+        self.n_samples = n_samples
+        self.min_samples = min_samples
+
+
+def unit_name(base) -> str:
+    """'bits' for base 2, 'nats' for base e, 'dits' for base 10, else 'log base b units'."""
+    b = check_base(base)
+    if b == 2:
+        return "bits"
+    if math.isclose(b, math.e, rel_tol=0, abs_tol=1e-15):
+        return "nats"
+    if b == 10:
+        return "dits"
+    return f"log base {b:g} units"
+
+
+def _finite_check(name: str, arr: np.ndarray) -> None:
+    # min/max propagate NaN and +-inf, so one reduction pair checks finiteness cheaply
+    if arr.size and not (math.isfinite(arr.min()) and math.isfinite(arr.max())):
+        bad = arr[~np.isfinite(arr)].ravel()[0]
+        raise ValueError(f"{name} must be finite, got an array containing {bad}")
+
+
+def as_samples(name: str, value) -> np.ndarray:
+    """Validate samples: shape (n,) or (n, d) of finite numbers -> float array (n, d)."""
+    if isinstance(value, (str, bytes)) or value is None:
+        raise ValueError(f"{name} must be a numeric array of shape (n,) or (n, d), got {value!r}")
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be numeric, got {type(value).__name__}") from None
+    if arr.ndim == 1:
+        arr = arr[:, None]
+    elif arr.ndim != 2:
+        raise ValueError(f"{name} must have shape (n,) or (n, d), got shape {arr.shape}")
+    if arr.shape[1] == 0:
+        raise ValueError(f"{name} must have at least one dimension, got shape {arr.shape}")
+    _finite_check(name, arr)
+    if arr.shape[0] < 2:
+        raise ValueError(f"{name} must have at least 2 samples, got n = {arr.shape[0]}")
+    return arr
+
+
+def as_pair(x, y) -> tuple[np.ndarray, np.ndarray]:
+    """Validate a pair of sample arrays with the same number of samples."""
+    xa = as_samples("x", x)
+    ya = as_samples("y", y)
+    if xa.shape[0] != ya.shape[0]:
+        raise ValueError("x and y must have the same number of samples, got "
+                         f"{xa.shape[0]} and {ya.shape[0]}")
+    return xa, ya
+
+
+def delay_embed(series: np.ndarray, past: int, future: int) -> tuple[np.ndarray, np.ndarray]:
+    """Past and future blocks of a (n, d) series.
+
+    Row t (t = 0..n-past-future) of ``past_block`` is (x_t, ..., x_{t+past-1}) and of
+    ``future_block`` is (x_{t+past}, ..., x_{t+past+future-1}), each flattened to
+    (past*d,) and (future*d,): the pair (X_{s-k+1..s}, X_{s+1..s+l}) with s = t+past-1.
+    """
+    n, d = series.shape
+    m = n - past - future + 1
+    pb = np.empty((m, past * d), dtype=series.dtype)
+    fb = np.empty((m, future * d), dtype=series.dtype)
+    for j in range(past):
+        pb[:, j * d:(j + 1) * d] = series[j:j + m]
+    for j in range(future):
+        fb[:, j * d:(j + 1) * d] = series[past + j:past + j + m]
+    return pb, fb
+
+
+_HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def _user_stacklevel() -> int:
+    """stacklevel pointing at the first frame outside this package (for warnings.warn)."""
+    level, frame = 1, sys._getframe(1)
+    while frame is not None and os.path.dirname(os.path.abspath(frame.f_code.co_filename)) \
+            == _HERE:
+        level += 1
+        frame = frame.f_back
+    return level
+
+
+class Estimator:
+    """Base class of the MI estimators (how information is estimated).
+
+    Subclasses implement ``_mi_nats(x, y)``, ``_local_nats(x, y)`` and
+    ``_min_samples(dx, dy)`` on validated arrays of shape (n, dx), (n, dy).
+    """
+
+    name = "estimator"
+
+    # -- to implement ---------------------------------------------------------------
+    def _mi_nats(self, x: np.ndarray, y: np.ndarray) -> float:  # pragma: no cover
+        raise NotImplementedError
+
+    def _local_nats(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:  # pragma: no cover
+        raise NotImplementedError
+
+    def _min_samples(self, dx: int, dy: int) -> int:  # pragma: no cover
+        raise NotImplementedError
+
+    def _check_n(self, n: int) -> None:
+        """Raise ValueError if the estimator cannot work with n samples at all."""
+
+    def _pi_nats(self, series: np.ndarray, past: int, future: int) -> tuple[float, int, int, int]:
+        """Predictive information of a validated (n, d) series: (nats, n_used, dx, dy)."""
+        pb, fb = delay_embed(series, past, future)
+        self._check_n(pb.shape[0])
+        return self._mi_nats(pb, fb), pb.shape[0], pb.shape[1], fb.shape[1]
+
+    # -- public -----------------------------------------------------------------------
+    def _convert(self, nats, base):
+        return to_base(nats / LN2, base)
+
+    def _warn_if_short(self, value: float, n: int, dx: int, dy: int, what: str) -> None:
+        need = self._min_samples(dx, dy)
+        if n < need:
+            warnings.warn(ShortSeriesWarning(
+                f"{what}: {n} samples are too few for {self!r} (wants >= {need}); "
+                f"the estimate {value:.4g} is not to be trusted", value, n, need),
+                stacklevel=_user_stacklevel())
+
+    def estimate(self, x, y, *, base=2) -> float:
+        """Estimate I(X; Y) from paired samples x (n,) or (n, dx) and y (n,) or (n, dy).
+
+        Returns a float in units of ``base`` (bits by default); warns with
+        ShortSeriesWarning (carrying the estimate) when n is too small to trust.
+        """
+        check_base(base)
+        xa, ya = as_pair(x, y)
+        self._check_n(xa.shape[0])
+        value = float(self._convert(self._mi_nats(xa, ya), base))
+        self._warn_if_short(value, xa.shape[0], xa.shape[1], ya.shape[1], "mutual information")
+        return value
+
+    def local(self, x, y, *, base=2) -> np.ndarray:
+        """Local (pointwise) MI i(x_t; y_t), shape (n,), in units of base; mean = estimate."""
+        check_base(base)
+        xa, ya = as_pair(x, y)
+        self._check_n(xa.shape[0])
+        return np.asarray(self._convert(self._local_nats(xa, ya), base))
+
+    def __repr__(self) -> str:
+        params = ", ".join(f"{k}={v!r}" for k, v in vars(self).items() if not k.startswith("_"))
+        return f"{type(self).__name__}({params})"
+
+    def __eq__(self, other) -> bool:
+        return type(self) is type(other) and vars(self) == vars(other)
+
+    def __hash__(self) -> int:
+        return hash((type(self).__name__, tuple(sorted(map(repr, vars(self).items())))))

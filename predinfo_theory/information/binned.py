@@ -1,0 +1,222 @@
+"""Binned (plug-in) MI estimator: equal bins per dimension, joint index, histogram counts.
+
+The paper's estimate (Sec. 3, Fig. 3): 30 bins on [−1, 1], out-of-range values clamped to
+the edge bins, plug-in entropies; :class:`Binned` with ``range=(-1, 1)`` reproduces it.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .._validation import as_rng, check_int, to_base
+from ._core import Estimator, as_pair, delay_embed
+from .counts import _mi_bits
+from .streaming import _check_range
+
+__all__ = ["Binned"]
+
+_DENSE_MIN = 1 << 16  # a dense joint histogram of up to this many cells is always fine
+
+
+def _as_bool(name, value) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be a bool, got {value!r}")
+    return bool(value)
+
+
+def _compact(labels: np.ndarray) -> tuple[np.ndarray, int]:
+    """Relabel to 0..m-1 (m distinct values)."""
+    uniq, inv = np.unique(labels, return_inverse=True)
+    return inv.reshape(-1).astype(np.int64), int(uniq.size)
+
+
+class Binned(Estimator):
+    """Plug-in estimate of I(X; Y) from a histogram with equal bins per dimension.
+
+    Parameters
+    ----------
+    bins : int, default 30
+        Bins per dimension (>= 2).  A d-dimensional variable gets bins**d joint cells,
+        indexed by its digits (mixed radix), so multi-dimensional blocks (delay
+        embeddings for predictive information) are supported.
+    range : (float, float) or None, default None
+        Binning interval for every dimension; None takes each dimension's data range
+        [min, max] (for a time series: the range of the whole series).
+    clamp : bool, default True
+        With a fixed ``range``, put values outside it into the edge bins (the paper's
+        convention); when False an out-of-range value raises ValueError.
+    miller_madow : bool, default False
+        Add the Miller-Madow bias correction (m_x + m_y − m_xy − 1)/(2N) nats,
+        m the occupied cells.
+
+    Notes
+    -----
+    I = Σ_ij p_ij log(p_ij / (p_i p_j)) with p the relative counts (paper eq. 16 with
+    the integral replaced by a sum over bins).  The local value of sample t is
+    log(p_{i(t) j(t)} / (p_{i(t)} p_{j(t)})); their mean is the estimate.  Its bias is
+    about (m_x − 1)(m_y − 1)/(2N) nats for independent variables: see
+    :meth:`shuffle_bias` and ``miller_madow``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.repeat([0.0, 1.0], 50)
+    >>> Binned(bins=2).estimate(x, x)                 # one fair bit shared
+    1.0
+    >>> round(Binned(bins=2).estimate(x, x, base=np.e), 12)   # ln 2 nats
+    0.69314718056
+    """
+
+    name = "binned"
+
+    def __init__(self, bins=30, range=None, clamp=True, miller_madow=False):
+        self.bins = check_int("bins", bins, minimum=2)
+        self.range = None if range is None else _check_range(range)
+        self.clamp = _as_bool("clamp", clamp)
+        self.miller_madow = _as_bool("miller_madow", miller_madow)
+
+    # ------------------------------------------------------------------ binning
+    def digits(self, a: np.ndarray, name: str = "x") -> np.ndarray:
+        """Bin numbers (n, d) in 0..bins-1 of validated samples (n, d)."""
+        b = self.bins
+        if self.range is None and a.shape[1] == 1:  # fast path: scalar range of one column
+            col = a[:, 0]
+            lo = col.min()
+            with np.errstate(over="ignore"):
+                width = col.max() - lo
+            if not math.isfinite(width):
+                raise ValueError(f"{name} must have a finite range max - min, got {width} "
+                                 "(values too large to bin)")
+            t = col - lo
+            t *= b / width if width > 0 else 0.0
+            np.minimum(t, b - 1, out=t)  # t >= 0 here; the maximum goes to the last bin
+            return t.astype(np.int64)[:, None]
+        if self.range is None:
+            lo = a.min(axis=0)
+            with np.errstate(over="ignore"):
+                width = a.max(axis=0) - lo
+            if not np.all(np.isfinite(width)):
+                raise ValueError(f"{name} must have a finite range max - min, got "
+                                 f"{width.tolist()} (values too large to bin)")
+            scale = np.where(width > 0, b / np.where(width > 0, width, 1.0), 0.0)
+        else:
+            lo, hi = self.range
+            if not self.clamp:
+                out = (a < lo) | (a > hi)
+                if np.any(out):
+                    raise ValueError(f"{name} must lie in range [{lo}, {hi}] when clamp=False, "
+                                     f"got a value {a[out].ravel()[0]}")
+            scale = b / (hi - lo)
+        t = a - lo
+        t *= scale
+        np.clip(t, 0, b - 1, out=t)  # clamp to the edge bins; value == hi -> last bin
+        return t.astype(np.int64)
+
+    def codes(self, digits: np.ndarray) -> tuple[np.ndarray, int]:
+        """One label per sample from its digits: (labels (n,), number of labels)."""
+        n, d = digits.shape
+        b = self.bins
+        if d == 1:
+            return digits[:, 0], b
+        if b**d <= max(4 * n, _DENSE_MIN):
+            lab = digits[:, 0].copy()
+            for j in range(1, d):
+                lab *= b
+                lab += digits[:, j]
+            return lab, b**d
+        lab, m = _compact(digits[:, 0])
+        for j in range(1, d):  # relabel after every digit: no int64 overflow for any d
+            lab, m = _compact(lab * b + digits[:, j])
+        return lab, m
+
+    # ------------------------------------------------------------------ counting
+    @staticmethod
+    def _mi_labels(lx, nx, ly, ny, miller_madow) -> float:
+        n = lx.shape[0]
+        if nx * ny > max(4 * n, _DENSE_MIN):
+            lx, nx = _compact(lx)
+            ly, ny = _compact(ly)
+        if nx * ny <= max(4 * n, _DENSE_MIN):
+            joint = np.bincount(lx * ny + ly, minlength=nx * ny).reshape(nx, ny)
+            return float(_mi_bits(joint, n, miller_madow)) * math.log(2)
+        # sparse: only occupied cells
+        _, inv, cnt = np.unique(lx * ny + ly, return_inverse=True, return_counts=True)
+        first = np.zeros(cnt.size, dtype=np.int64)
+        first[inv.reshape(-1)] = np.arange(n)
+        cx = np.bincount(lx, minlength=nx)
+        cy = np.bincount(ly, minlength=ny)
+        nxy = cnt.astype(float)
+        mi = float(np.sum(nxy * np.log(nxy * n / (cx[lx[first]] * cy[ly[first]])))) / n
+        mi = max(mi, 0.0)
+        if miller_madow:
+            mx, my = np.count_nonzero(cx), np.count_nonzero(cy)
+            mi += (mx + my - cnt.size - 1) / (2.0 * n)
+        return mi
+
+    @staticmethod
+    def _local_labels(lx, ly, miller_madow) -> np.ndarray:
+        lx, nx = _compact(lx)
+        ly, ny = _compact(ly)
+        n = lx.shape[0]
+        _, inv, cnt = np.unique(lx * ny + ly, return_inverse=True, return_counts=True)
+        cx = np.bincount(lx, minlength=nx)
+        cy = np.bincount(ly, minlength=ny)
+        loc = np.log(cnt[inv.reshape(-1)] * float(n) / (cx[lx] * cy[ly].astype(float)))
+        if miller_madow:
+            loc += (np.count_nonzero(cx) + np.count_nonzero(cy) - cnt.size - 1) / (2.0 * n)
+        return loc
+
+    def _labels(self, x, y):
+        lx, nx = self.codes(self.digits(x, "x"))
+        ly, ny = self.codes(self.digits(y, "y"))
+        return lx, nx, ly, ny
+
+    # ------------------------------------------------------------------ protocol
+    def _mi_nats(self, x, y) -> float:
+        lx, nx, ly, ny = self._labels(x, y)
+        return self._mi_labels(lx, nx, ly, ny, self.miller_madow)
+
+    def _local_nats(self, x, y) -> np.ndarray:
+        lx, _, ly, _ = self._labels(x, y)
+        return self._local_labels(lx, ly, self.miller_madow)
+
+    def _min_samples(self, dx, dy) -> int:
+        return 5 * self.bins ** (dx + dy)
+
+    def _pi_nats(self, series, past, future):
+        # bin the whole series once (range of the whole series), then embed the bin numbers
+        dig = self.digits(series, "series")
+        pb, fb = delay_embed(dig, past, future)
+        lx, nx = self.codes(pb)
+        ly, ny = self.codes(fb)
+        return (self._mi_labels(lx, nx, ly, ny, self.miller_madow), pb.shape[0],
+                pb.shape[1], fb.shape[1])
+
+    def _null_nats(self, x, y, perms) -> np.ndarray:
+        lx, nx, ly, ny = self._labels(x, y)
+        return np.array([self._mi_labels(lx, nx, ly[p], ny, self.miller_madow) for p in perms])
+
+    def shuffle_bias(self, x, y, n_shuffles=20, rng=None, *, base=2) -> float:
+        """Mean estimate over ``n_shuffles`` random permutations of y (surrogate bias).
+
+        Shuffling destroys the dependence but keeps both marginal histograms, so the mean
+        surrogate estimate is the bias of the plug-in estimate at zero MI; subtract it
+        for a bias-corrected value.  Deterministic for a seed ``rng``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> rng = np.random.default_rng(0)
+        >>> x, y = rng.standard_normal((2, 2000))
+        >>> bias = Binned(bins=10).shuffle_bias(x, y, 20, rng=1)
+        >>> expected = 81 / (2 * 2000 * np.log(2))   # (m_x - 1)(m_y - 1) / (2N) in bits
+        >>> bool(0.7 * expected < bias < 1.3 * expected)
+        True
+        """
+        n_shuffles = check_int("n_shuffles", n_shuffles, minimum=1)
+        gen = as_rng(rng)
+        xa, ya = as_pair(x, y)
+        perms = [gen.permutation(xa.shape[0]) for _ in range(n_shuffles)]
+        return float(to_base(np.mean(self._null_nats(xa, ya, perms)) / math.log(2), base))

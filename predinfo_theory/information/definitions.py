@@ -1,0 +1,224 @@
+"""What is measured: mutual information and predictive information (value objects).
+
+A definition says *what* quantity is meant (and its unit); an estimator (:class:`Binned`,
+:class:`Gaussian`, :class:`KSG`) says *how* it is estimated from samples.
+
+The paper's central quantity is the predictive information of the sensor process,
+I(X_past; X_future) (Sec. 2); for a stationary Markov chain it equals the one-step MI
+I(X_{t+1}; X_t) (Appendix A.1, lost in the text; see NOTES.md), which the paper computes
+(eqs 16–17, 25–26) and measures (Fig. 3).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validation import check_base, check_int
+from ._core import Estimator, as_samples, delay_embed, unit_name
+from .binned import Binned
+from .gaussian import Gaussian
+from .ksg import KSG
+
+__all__ = [
+    "MutualInformation",
+    "PredictiveInformation",
+    "mutual_information",
+    "predictive_information",
+    "resolve_estimator",
+]
+
+_NAMES = {"binned": Binned, "gaussian": Gaussian, "ksg": KSG}
+
+
+def resolve_estimator(estimator) -> Estimator:
+    """An Estimator from an instance or one of "binned" (30 bins), "gaussian", "ksg" (k=4)."""
+    if isinstance(estimator, Estimator):
+        return estimator
+    if isinstance(estimator, str) and estimator.lower() in _NAMES:
+        return _NAMES[estimator.lower()]()
+    raise ValueError(f"estimator must be an Estimator or one of {sorted(_NAMES)}, "
+                     f"got {estimator!r}")
+
+
+@dataclass(frozen=True)
+class MutualInformation:
+    """Mutual information I(X; Y) between paired samples, in units of ``base`` (bits).
+
+    Parameters
+    ----------
+    base : float, default 2
+        Logarithm base of the value (2: bits, e: nats).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.repeat([0.0, 1.0], 50)
+    >>> mi = MutualInformation()
+    >>> mi.unit, mi.estimate(x, x, Binned(bins=2))
+    ('bits', 1.0)
+    """
+
+    base: float = 2
+
+    def __post_init__(self):
+        check_base(self.base)
+
+    @property
+    def unit(self) -> str:
+        return unit_name(self.base)
+
+    def estimate(self, x, y, estimator="binned") -> float:
+        """Estimate I(X; Y) from x (n,) or (n, dx) and y (n,) or (n, dy)."""
+        return resolve_estimator(estimator).estimate(x, y, base=self.base)
+
+    def local(self, x, y, estimator="binned") -> np.ndarray:
+        """Local (pointwise) values i(x_t; y_t), shape (n,); their mean is the estimate."""
+        return resolve_estimator(estimator).local(x, y, base=self.base)
+
+
+@dataclass(frozen=True)
+class PredictiveInformation:
+    """Predictive information I(X_{t-k+1..t}; X_{t+1..t+l}) of a stationary series.
+
+    Parameters
+    ----------
+    past : int, default 1
+        k, the length of the past block (>= 1).
+    future : int, default 1
+        l, the length of the future block (>= 1).
+    base : float, default 2
+        Logarithm base of the value.
+
+    Notes
+    -----
+    The blocks are built by delay embedding (time-first series of shape (n,) or (n, d),
+    e.g. the two wheel channels): n − k − l + 1 pairs (past block, future block), each
+    block flattened to k·d and l·d dimensions.  past = future = 1 gives the one-step MI
+    I(X_{t+1}; X_t) of the paper's eq. (16); for a Markov chain every (k, l) gives the same
+    value (data-processing / Markov property), e.g. −½ log₂(1 − c²) for the linear
+    channel x_{t+1} = c x_t + ξ (eq. 17).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> PredictiveInformation(past=2, future=1).embed(np.arange(5.0))[0].tolist()
+    [[0.0, 1.0], [1.0, 2.0], [2.0, 3.0]]
+    """
+
+    past: int = 1
+    future: int = 1
+    base: float = 2
+
+    def __post_init__(self):
+        check_int("past", self.past, minimum=1)
+        check_int("future", self.future, minimum=1)
+        check_base(self.base)
+
+    @property
+    def unit(self) -> str:
+        return unit_name(self.base)
+
+    def _series(self, series) -> np.ndarray:
+        s = as_samples("series", series)
+        m = s.shape[0] - self.past - self.future + 1
+        if m < 2:
+            raise ValueError(f"series must have at least past + future + 1 = "
+                             f"{self.past + self.future + 1} samples, got {s.shape[0]}")
+        return s
+
+    def embed(self, series) -> tuple[np.ndarray, np.ndarray]:
+        """(past block (m, k*d), future block (m, l*d)) with m = n - k - l + 1."""
+        return delay_embed(self._series(series), self.past, self.future)
+
+    def estimate(self, series, estimator="binned") -> float:
+        """Estimate the predictive information of a time-first series (n,) or (n, d)."""
+        est = resolve_estimator(estimator)
+        s = self._series(series)
+        nats, m, dx, dy = est._pi_nats(s, self.past, self.future)
+        value = float(est._convert(nats, self.base))
+        est._warn_if_short(value, m, dx, dy, "predictive information")
+        return value
+
+    def local(self, series, estimator="binned") -> np.ndarray:
+        """Local values of the embedded pairs, shape (n - k - l + 1,)."""
+        pb, fb = self.embed(series)
+        return resolve_estimator(estimator).local(pb, fb, base=self.base)
+
+
+def mutual_information(x, y, estimator="binned", *, base=2) -> float:
+    """Estimate the mutual information I(X; Y) of paired samples.
+
+    Parameters
+    ----------
+    x, y : array_like of shape (n,) or (n, d)
+        Paired samples (row t of x goes with row t of y); finite, n >= 2.
+    estimator : Estimator or {"binned", "gaussian", "ksg"}, default "binned"
+        How to estimate: "binned" is ``Binned()`` (30 bins over the data range),
+        "gaussian" is ``Gaussian()``, "ksg" is ``KSG(k=4)``.
+    base : float, default 2
+        Logarithm base (2: bits).
+
+    Returns
+    -------
+    float
+        The estimate in units of ``base``.
+
+    Raises
+    ------
+    ValueError
+        Non-finite values, mismatched lengths, n < 2, k >= n for KSG, unknown estimator.
+
+    Warns
+    -----
+    ShortSeriesWarning
+        Too few samples to trust the estimate (e.g. n < 5 × joint bins for Binned); the
+        warning's ``.estimate`` is the returned value.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> rng = np.random.default_rng(0)
+    >>> x = rng.standard_normal(20000)
+    >>> y = 0.6 * x + 0.8 * rng.standard_normal(20000)     # correlation 0.6
+    >>> exact = -0.5 * np.log2(1 - 0.6**2)                 # 0.3219 bits
+    >>> bool(abs(mutual_information(x, y, "gaussian") - exact) < 0.01)
+    True
+    """
+    return MutualInformation(base).estimate(x, y, estimator)
+
+
+def predictive_information(series, past=1, future=1, estimator="binned", *, base=2) -> float:
+    """Estimate the predictive information I(X_{t-k+1..t}; X_{t+1..t+l}) of a series.
+
+    Parameters
+    ----------
+    series : array_like of shape (n,) or (n, d)
+        Time-first samples of a stationary process.
+    past, future : int, default 1
+        Block lengths k and l (>= 1); n >= k + l + 1.
+    estimator : Estimator or {"binned", "gaussian", "ksg"}, default "binned"
+        As in :func:`mutual_information`; Binned bins the whole series once (its range
+        when ``range`` is None) and then embeds the bin numbers.
+    base : float, default 2
+
+    Returns
+    -------
+    float
+        The estimate in units of ``base``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> rng = np.random.default_rng(1)
+    >>> c, n = 0.8, 20000                     # AR(1): x_{t+1} = c x_t + xi
+    >>> x = np.zeros(n)
+    >>> for t in range(1, n):
+    ...     x[t] = c * x[t - 1] + rng.standard_normal()
+    >>> exact = -0.5 * np.log2(1 - c**2)      # paper eq. (17): 0.737 bits
+    >>> bool(abs(predictive_information(x, 2, 2, "gaussian") - exact) < 0.03)
+    True
+    """
+    return PredictiveInformation(past, future, base).estimate(series, estimator)
+
