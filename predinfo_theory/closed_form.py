@@ -10,7 +10,7 @@ The tests evaluate every entry against an independent numpy route on drawn input
 from __future__ import annotations
 
 import importlib
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -28,10 +28,32 @@ SOURCES: dict[str, tuple[str, str, tuple[str, ...]]] = {
     # eq. 26: bimodal MI as a function of L, bits
     "eq26": ("bimodal", "mi_bimodal_expr", ("L",)),
     # -- further entries are added below this line, one per derived expression --
+    # eq. 30: online rule Delta c = eps - 2 eps c x_t y_t (args eps, c, x_t, y_t)
+    "eq30": ("learning_rule", "online_rule_expr", ("eps", "c", "x", "y")),
+    # eq. 35: Delta c = eps - 2 eps c x g(cx) (x the fixed point, held fixed)
+    "eq35": ("learning_rule", "rule_expr", ("eps", "c", "x")),
+    # eq. 34: effective rate eps = eps0 e^{2 ln2 I~} (1 - g^2(cx))^2 c (printed form)
+    "eq34": ("learning_rule", "eps_expr", ("eps0", "c", "x")),
+    # App. A.4: dI/dc at fixed x, bits per unit c
+    "A.4.dI_dc": ("learning_rule", "dI_dc_expr", ("c", "x")),
+    # App. A.4: total dL/dc (including dx*/dc) on the stable branch, as a function of z = c x*
+    "A.4.total_dL_dc": ("learning_rule", "total_dL_dc_expr", ("z",)),
+    # eq. 25 written with log1p(-L^2): full precision for tiny L (excess I - 1 of eq. 26), bits
+    "eq25_log1p": ("bimodal", "mi_unimodal_log1p_expr", ("L",)),
+    # eq. 33 (series of eq. 26 near the BP, c = 1 + delta): I ~ -ln(delta)/(2 ln 2), bits
+    "eq33": ("asymptotics", "near_bp_mi_expr", ("delta",)),
+    # App. A.3 near the BP: L ~ 1 - 2 delta (fixed-point series)
+    "eq33_gain": ("asymptotics", "near_bp_gain_expr", ("delta",)),
+    # App. A.3 large c: L ~ 4 c e^{-2c} and I ~ 1 + 8 c^2 e^{-4c} / ln 2 (bits)
+    "large_c_gain": ("asymptotics", "large_c_gain_expr", ("c",)),
+    "large_c_mi": ("asymptotics", "large_c_mi_expr", ("c",)),
+    "large_c_mi_excess": ("asymptotics", "large_c_excess_expr", ("c",)),  # I - 1 of the above
+    # eq. 10 (series of eq. 9 to third order): small-u fixed point sqrt(3(c-1)/c^3)
+    "eq10": ("loop", "eq10_expr", ("c",)),
 }
 
 
-@lru_cache(maxsize=None)
+@cache
 def numeric(name: str):
     """The lambdified numpy function of ``SOURCES[name]`` (positional args in order)."""
     import sympy as sp
@@ -44,9 +66,9 @@ def numeric(name: str):
     mod = importlib.import_module(f".derivations.{module}", __package__)
     expr = getattr(mod, func)()
     args = [getattr(symbols, a) for a in argnames]
-    free = {str(s) for s in expr.free_symbols}
-    if not free <= set(argnames):
-        raise ValueError(f"{name}: expression has free symbols {free - set(argnames)}")
+    extra = expr.free_symbols - set(args)
+    if extra:
+        raise ValueError(f"{name}: expression has free symbols {sorted(map(str, extra))}")
     return sp.lambdify(args, expr, modules="numpy", cse=True)
 
 
@@ -88,7 +110,7 @@ def mi_gaussian(c, *, base=2):
 
     Examples
     --------
-    >>> round(mi_gaussian(0.5), 12) == round(-0.5 * np.log2(0.75), 12)
+    >>> bool(abs(mi_gaussian(0.5) - (-0.5 * np.log2(0.75))) < 1e-12)
     True
     """
     cc = _gain("c", c)
@@ -119,7 +141,7 @@ def mi_unimodal(L, *, base=2):
 
     Examples
     --------
-    >>> abs(mi_unimodal(0.5) - (-0.5 * np.log2(1 - 0.25))) < 1e-12
+    >>> bool(abs(mi_unimodal(0.5) - (-0.5 * np.log2(1 - 0.25))) < 1e-12)
     True
     """
     LL = _gain("L", L)
@@ -150,7 +172,7 @@ def mi_bimodal(L, *, base=2):
 
     Examples
     --------
-    >>> abs(mi_bimodal(0.0) - 1.0) < 1e-12
+    >>> bool(abs(mi_bimodal(0.0) - 1.0) < 1e-12)
     True
     """
     LL = _gain("L", L)

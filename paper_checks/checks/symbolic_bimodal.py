@@ -1,0 +1,442 @@
+"""Checks of eqs (23)-(28), (33) and App. A.3: sympy derivations plus numeric routes.
+
+Every row runs a derivation of :mod:`predinfo_theory.derivations.bimodal` (or its
+:mod:`.asymptotics`) and, where the paper states an approximation, measures its error:
+mixture entropies by quadrature (trapezoid grids, exponentially accurate for these smooth
+rapidly decaying integrands), the asymptotic lines against eq. 26 evaluated at the exact
+linear gain :func:`predinfo_theory.dynamics.linear_gain`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from paper_checks import Outcome, Status, check
+
+EXACT = "exact (sympy simplify)"
+LN2 = math.log(2.0)
+
+
+def _derive(pid):
+    from predinfo_theory.derivations import asymptotics, bimodal
+
+    return {**bimodal.STATEMENTS, **asymptotics.STATEMENTS}[pid]()
+
+
+def _numeric(name):
+    from predinfo_theory.closed_form import numeric
+
+    return numeric(name)
+
+
+def _symbolic_row(pid, claim, *, extra_ok=True, observed=None, message="", values=None):
+    d = _derive(pid)
+    status = Status.VERIFIED if d.agrees and extra_ok else Status.FAILED
+    return Outcome(status, claim=claim, observed=observed or str(d.derived), tolerance=EXACT,
+                   message=(message + " " + d.note).strip(), values=values or {})
+
+
+# ------------------------------------------------------------------ numeric routes
+def _phi(y):
+    return np.exp(-0.5 * y * y) / math.sqrt(2 * math.pi)
+
+
+def gap_lemma(a):
+    """Delta(a) = E_{Y~N(a,1)} ln(1 + e^{-2aY}) (nats), trapezoid on a 20-sd grid."""
+    y = np.linspace(a - 20.0, a + 20.0, 8001)
+    return float(np.trapezoid(_phi(y - a) * np.logaddexp(0.0, -2.0 * a * y), y))
+
+
+def gap_bound(a):
+    """B(a) >= Delta(a), the closed form of derivations.bimodal.mixture_gap_bound."""
+    from scipy.special import erfc
+
+    e = erfc(a / math.sqrt(2))
+    return float(-a * a * e + math.sqrt(2 / math.pi) * a * math.exp(-a * a / 2)
+                 + (LN2 + 1) * e / 2)
+
+
+def gap_direct(a):
+    """ln 2 + H(N(0,1)) - H((N(a,1) + N(-a,1))/2) (nats), direct quadrature of -p ln p."""
+    y = np.linspace(-a - 20.0, a + 20.0, 16001)
+    logp = np.logaddexp(-0.5 * (y - a) ** 2, -0.5 * (y + a) ** 2) - math.log(
+        2 * math.sqrt(2 * math.pi))
+    h = -np.trapezoid(np.exp(logp) * logp, y)
+    return LN2 + 0.5 * math.log(2 * math.pi * math.e) - float(h)
+
+
+def joint_gap_direct(u, gain, n=801):
+    """ln 2 + H(q+) - H((q+ + q-)/2) of the persisting-mode joint (sigma = 1), 2-D grid."""
+    v = 1.0 / (1.0 - gain * gain)
+    half = u + 12.0 * math.sqrt(v)
+    g = np.linspace(-half, half, n)
+    xx, ss = np.meshgrid(g, g, indexing="ij")
+
+    def logq(m):
+        return (-0.5 * (ss - m) ** 2 / v - 0.5 * (xx - m - gain * (ss - m)) ** 2
+                - math.log(2 * math.pi * math.sqrt(v)))
+
+    logmix = np.logaddexp(logq(u), logq(-u)) - LN2
+    h = -np.trapezoid(np.trapezoid(np.exp(logmix) * logmix, g, axis=1), g)
+    hq = math.log(2 * math.pi * math.e) + 0.5 * math.log(v)
+    return LN2 + hq - float(h)
+
+
+def _largest_below(grid, err, tol):
+    """Largest grid value g such that |err| < tol on all grid values <= g (None if none)."""
+    ok = np.abs(err) < tol
+    if not ok[0]:
+        return None
+    bad = np.flatnonzero(~ok)
+    return float(grid[-1] if bad.size == 0 else grid[bad[0] - 1])
+
+
+def _smallest_above(grid, err, tol):
+    """Smallest grid value g such that |err| < tol on all grid values >= g (None if none)."""
+    ok = np.abs(err) < tol
+    if not ok[-1]:
+        return None
+    bad = np.flatnonzero(~ok)
+    return float(grid[0] if bad.size == 0 else grid[bad[-1] + 1])
+
+
+# ------------------------------------------------------------------ eqs 23-25
+@check("eq23", paper_ref="Eq. (23), Sec. 3.3")
+def eq23(ctx):
+    return _symbolic_row("eq23", "(lost) linearisation of x' = tanh(cx) + xi about a fixed "
+                                 "point x*: dx' = L dx + xi")
+
+
+@check("eq24", paper_ref="Eq. (24), Sec. 3.3")
+def eq24(ctx):
+    from predinfo_theory.dynamics import linear_gain, stable_fixed_point
+
+    cs = np.linspace(0.05, 6.0, 120)
+    xs = np.asarray(stable_fixed_point(cs))
+    err = float(np.max(np.abs(np.asarray(linear_gain(cs)) - cs * (1 - xs**2))))
+    return _symbolic_row(
+        "eq24", "(lost) L = c g'(c x*)", extra_ok=err < 1e-12,
+        observed=f"L = c(1 - tanh^2(c x*)) = c(1 - x*^2) at a fixed point; L = c at x* = 0; "
+                 f"dynamics.linear_gain equals c(1 - x*^2) to {err:.1e} on c in [0.05, 6]",
+        values={"max_abs_diff_linear_gain": err})
+
+
+@check("eq25", paper_ref="Eq. (25), Sec. 3.3")
+def eq25(ctx):
+    return _symbolic_row("eq25", "I = -1/2 log2(1 - L^2), L = c below the BP (x* = 0)")
+
+
+# ------------------------------------------------------------------ App. A.3
+@check("A.3.density", paper_ref="App. A.3")
+def a3_density(ctx):
+    return _symbolic_row(
+        "A.3.density", "p(x) = (p+ + p-)/2, p+-(x) = sqrt((1-L^2)/(2 pi sigma^2)) "
+                       "exp(-(x +- |x*|)^2 (1-L^2)/(2 sigma^2)), normalised",
+        observed="int p+- = 1, mean -+|x*|, variance sigma^2/(1-L^2) (= solved stationary "
+                 "variance of dx' = L dx + xi)")
+
+
+@check("A.3.mixture_entropy", paper_ref="App. A.3")
+def a3_mixture_entropy(ctx):
+    d = _derive("A.3.mixture_entropy")
+    seps = np.array([0.5, 1, 2, 3, 4, 5, 6, 8, 10, 12], dtype=float)   # 2a = separation / sd
+    direct = np.array([gap_direct(r / 2) for r in seps]) / LN2
+    lemma = np.array([gap_lemma(r / 2) for r in seps]) / LN2
+    bound = np.array([gap_bound(r / 2) for r in seps]) / LN2
+    lemma_ok = float(np.max(np.abs(direct - lemma))) < 1e-9
+    bound_ok = bool(np.all(lemma <= bound + 1e-15)) and bool(np.all(lemma >= 0))
+    fine = np.linspace(0.2, 12, 237)
+    gfine = np.array([gap_lemma(r / 2) for r in fine]) / LN2
+    r01, r001 = _smallest_above(fine, gfine, 0.01), _smallest_above(fine, gfine, 0.001)
+    decreasing = bool(np.all(np.diff(lemma) < 0))
+    ok = d.agrees and lemma_ok and bound_ok and decreasing and lemma[-1] < 1e-6
+    return Outcome(
+        Status.APPROXIMATION if ok else Status.FAILED,
+        claim="H(X) = -int p log2 p = -2 int (p+/2) log2(p+/2) (negligible overlap)",
+        observed=f"exact H(X) = 1 + H(p+) - Delta(a)/ln 2, a = |x*| sqrt(1-L^2)/sigma; "
+                 f"0 <= Delta <= B(a) -> 0 (sympy limit {d.steps['bound_limit']}). Gap in "
+                 f"bits at separation/sd = 2a = {seps.tolist()}: "
+                 + ", ".join(f"{g:.2e}" for g in lemma),
+        tolerance=f"gap < 0.01 bit for 2a >= {r01:.2f}, < 0.001 bit for 2a >= {r001:.2f}",
+        message="Direct quadrature of the mixture entropy and the 1-D lemma integral agree "
+                f"(max diff {np.max(np.abs(direct - lemma)):.1e} bit). " + d.note,
+        values={"separation_over_sd": seps, "gap_bits": lemma, "gap_direct_bits": direct,
+                "bound_bits": bound, "sep_gap_below_0.01": r01, "sep_gap_below_0.001": r001})
+
+
+def _line_numbers(gain=0.5, sigma=0.06):
+    """Quadrature of the three sides of A.3's lines 1-3 at one (L, sigma)."""
+    v = sigma**2 / (1 - gain**2)
+    x = np.linspace(-20 * math.sqrt(v), 20 * math.sqrt(v), 8001)
+    p = np.exp(-0.5 * x * x / v) / math.sqrt(2 * math.pi * v)        # p+ (shift-invariant)
+    ip = float(np.trapezoid(p * np.log2(p, where=p > 0, out=np.zeros_like(p)), x))
+    lhs = float(-2 * np.trapezoid(p / 2 * np.log2(p / 2, where=p > 0,
+                                                   out=np.full_like(p, -1.0)), x))
+    return v, ip, lhs
+
+
+@check("A.3.line2", paper_ref="App. A.3")
+def a3_line2(ctx):
+    d = _derive("A.3.line2")
+    v, ip, lhs = _line_numbers()
+    num_ok = abs(lhs - (1 - ip)) < 1e-9 and abs(lhs - (1 + ip)) > 0.1
+    if d.agrees:
+        status = Status.VERIFIED
+    elif d.corrected is not None and num_ok:
+        status = Status.ERRATUM
+    else:
+        status = Status.FAILED
+    return Outcome(
+        status, claim="-2 int (p+/2) log2(p+/2) = 1 + int p+ log2 p+",
+        observed=f"= 1 - int p+ log2 p+ (sympy: printed - derived = "
+                 f"{d.steps['printed_minus_derived']} = 2 int p+ log2 p+ != 0); quadrature "
+                 f"at L = 0.5, sigma = 0.06: lhs = {lhs:.6f}, 1 - int = {1 - ip:.6f}, "
+                 f"printed 1 + int = {1 + ip:.6f}",
+        tolerance=EXACT + "; quadrature 1e-9", message=d.note,
+        values={"lhs": lhs, "one_minus_int": 1 - ip, "printed": 1 + ip})
+
+
+@check("A.3.line3", paper_ref="App. A.3")
+def a3_line3(ctx):
+    d = _derive("A.3.line3")
+    gain, sigma = 0.5, 0.06
+    v, ip, lhs = _line_numbers(gain, sigma)
+    printed = float(1.5 + 0.5 * math.log2(2 * math.pi * v))
+    corrected = float(1 + 0.5 * math.log2(2 * math.pi * math.e * v))
+    num_ok = abs(lhs - corrected) < 1e-9 and abs(lhs - printed) > 0.1
+    i_ok = _zero_str(d.steps["I_with_printed_constants"], "1 - log(1 - L**2)/(2*log(2))")
+    if d.agrees:
+        status = Status.VERIFIED
+    elif d.corrected is not None and num_ok:
+        status = Status.ERRATUM
+    else:
+        status = Status.FAILED
+    return Outcome(
+        status, claim="H(X) = 1 + 1/2 + 1/2 log2(2 pi sigma^2/(1 - L^2))",
+        observed=f"H(X) = 1 + 1/2 log2(2 pi e sigma^2/(1 - L^2)) = 1 + log2(e)/2 + ... "
+                 f"(offset {d.steps['offset_bits']:.4f} bit); quadrature at L = 0.5, "
+                 f"sigma = 0.06: {lhs:.6f} vs corrected {corrected:.6f}, printed {printed:.6f}."
+                 f" With the printed constants in A.2's H(X,S) as well, 2H(X) - H(X,S) = "
+                 f"{d.steps['I_with_printed_constants']} (cancels: {i_ok})",
+        tolerance=EXACT + "; quadrature 1e-9", message=d.note,
+        values={"quadrature": lhs, "corrected": corrected, "printed": printed,
+                "offset_bits": d.steps["offset_bits"]})
+
+
+def _zero_str(expr, target):
+    import sympy as sp
+
+    from predinfo_theory.symbols import L
+
+    return sp.simplify(expr - sp.sympify(target, locals={"L": L})) == 0
+
+
+@check("A.3.joint", paper_ref="App. A.3")
+def a3_joint(ctx):
+    d = _derive("A.3.joint")
+    gain = 0.5
+    us = np.array([0.5, 1.0, 1.5, 2.0, 3.0, 4.0])                   # |x*|/sigma
+    direct = np.array([joint_gap_direct(u, gain) for u in us]) / LN2
+    dd = np.sqrt(2 * us**2 * (1 - gain))
+    lemma = np.array([gap_lemma(x) for x in dd]) / LN2
+    diff = float(np.max(np.abs(direct - lemma)))
+    ok = d.agrees and diff < 1e-7 and bool(np.all(np.diff(lemma) < 0)) and lemma[-1] < 1e-3
+    return Outcome(
+        Status.APPROXIMATION if ok else Status.FAILED,
+        claim="(not printed; 'altogether') H(X_{t+1}, X_t) = 1 + H(q+) for persisting modes",
+        observed=f"H = 1 + H(q+) - Delta(d)/ln 2, H(q+) = {d.steps['H(q+)']}, d^2 = "
+                 f"{d.steps['d2']} (= 2a^2/(1+L) >= a^2). Gap at L = 0.5, |x*|/sigma = "
+                 f"{us.tolist()}: " + ", ".join(f"{g:.2e}" for g in lemma) + " bit",
+        tolerance=f"2-D quadrature vs lemma max diff {diff:.1e} bit (< 1e-7)",
+        message=d.note, values={"u_over_sigma": us, "gap_bits": lemma,
+                                "gap_direct_bits": direct})
+
+
+@check("eq26", paper_ref="Eq. (26), Sec. 3.3 and App. A.3")
+def eq26(ctx):
+    from predinfo_theory.closed_form import mi_bimodal
+    from predinfo_theory.dynamics import linear_gain, stable_fixed_point
+
+    d = _derive("eq26")
+    # finite-overlap correction of the two-Gaussian model at the paper's sigma = 0.06
+    sigma = 0.06
+    cs = np.linspace(1.0025, 1.4, 160)
+    us, ls = np.asarray(stable_fixed_point(cs)), np.asarray(linear_gain(cs))
+    a = us * np.sqrt(1 - ls**2) / sigma
+    dj = np.sqrt(2 * a**2 / (1 + ls))
+    corr = np.array([(2 * gap_lemma(x) - gap_lemma(y)) / LN2 for x, y in zip(a, dj, strict=True)])
+    c001 = _smallest_above(cs, corr, 0.01)
+    model = np.asarray(mi_bimodal(ls)) - corr
+    return _symbolic_row(
+        "eq26", "I = 1 - 1/2 log2(1 - L^2) (two equal Gaussians, negligible overlap)",
+        observed=f"{d.derived}; minus eq. 25 = {d.steps['minus_eq25']}",
+        message=(f"Two-Gaussian model at sigma = 0.06 with exact x*, L: I_model = eq26 - "
+                 f"(2 Delta(a) - Delta(d))/ln 2 is within 0.01 bit of eq. 26 for c >= {c001:.4g}"
+                 " (model only; the real dynamics' mode switching is checked by "
+                 "eq26.extra_bit)."),
+        values={"c": cs, "overlap_correction_bits": corr, "I_model": model,
+                "c_correction_below_0.01": c001})
+
+
+@check("A.3.monotone", paper_ref="Sec. 3.3 and App. A.3", kind="claim")
+def a3_monotone(ctx):
+    from predinfo_theory.closed_form import mi_bimodal, mi_unimodal
+    from predinfo_theory.dynamics import linear_gain, stable_fixed_point
+
+    d = _derive("A.3.monotone")
+    below = np.linspace(0.01, 0.999, 500)
+    inc = bool(np.all(np.diff(mi_unimodal(below)) > 0))
+    above = np.linspace(1.0 + 1e-4, 10.0, 2000)
+    ls = np.asarray(linear_gain(above))
+    dec_l = bool(np.all(np.diff(ls) < 0))
+    # I - 1 of eq. 26 (log1p form): mi_bimodal itself rounds to 1.0 once I - 1 < 1e-16
+    excess = _numeric("eq25_log1p")(ls)
+    dec_i = bool(np.all(np.diff(excess) < 0)) and bool(np.all(np.diff(mi_bimodal(ls)) <= 0))
+    # symbolic dL/dc against central differences of dynamics.linear_gain
+
+    cs = np.array([1.05, 1.2, 1.5, 2.0, 3.0])
+    h = 1e-6
+    fd = (np.asarray(linear_gain(cs + h)) - np.asarray(linear_gain(cs - h))) / (2 * h)
+    u = np.asarray(stable_fixed_point(cs))
+    sym = (1 - u**2) * (1 - cs - cs * u**2) / (1 - cs * (1 - u**2))
+    rel = float(np.max(np.abs(fd / sym - 1)))
+    ok = d.agrees and inc and dec_l and dec_i and rel < 1e-5 and bool(np.all(ls < 1))
+    return Outcome(
+        Status.VERIFIED if ok else Status.FAILED,
+        claim="the MI increases when approaching the BP from below and from above",
+        observed=f"dI/dc = {d.steps['dI25/dc (L = c)']} > 0 on (0,1); dL/dc = "
+                 f"{d.steps['dL/dc']} < 0 on the branch; numerically I25 increasing on "
+                 f"[0.01, 0.999]: {inc}, L(c) decreasing on (1, 10]: {dec_l}, eq. 26 at L(c) "
+                 f"(its excess I - 1) decreasing: {dec_i}; symbolic dL/dc vs finite "
+                 f"differences rel. err {rel:.1e}",
+        tolerance=EXACT + "; strict monotonicity on grids of 500 / 2000 points",
+        message=d.note, values={"dLdc_fd_rel_err": rel})
+
+
+# ------------------------------------------------------------------ eq 33
+@check("eq33", paper_ref="Eq. (33), App. A.3")
+def eq33(ctx):
+    return _symbolic_row("eq33", "c = 1 + delta: I = -ln(delta)/(2 ln 2) + O(delta)")
+
+
+@check("eq33.gain", paper_ref="App. A.3")
+def eq33_gain(ctx):
+    from predinfo_theory.dynamics import linear_gain
+
+    ds = np.array([1e-4, 3e-4, 1e-3, 3e-3])
+    ls = np.asarray(linear_gain(1 + ds))
+    c2 = (ls - _numeric("eq33_gain")(ds)) / ds**2          # -> 12/5 - 432/175 delta
+    pred = 12 / 5 - 432 / 175 * ds
+    err = float(np.max(np.abs(c2 - pred) / ds**2))           # O(delta^2) remainder / delta^2
+    return _symbolic_row(
+        "eq33.gain", "g'(z*) = 1 - 3 delta + O(delta^2), L = 1 - 2 delta + O(delta^2)",
+        extra_ok=bool(np.all(np.abs(c2 - pred) < 50 * ds**2)),
+        observed=f"{_derive('eq33.gain').derived}; (L_exact - (1 - 2 delta))/delta^2 at "
+                 f"delta = {ds.tolist()}: " + ", ".join(f"{v:.5f}" for v in c2)
+                 + " (series 12/5 - 432/175 delta)",
+        values={"delta": ds, "second_coefficient_measured": c2, "remainder_scale": err})
+
+
+@check("eq33.error", paper_ref="Eq. (33), App. A.3")
+def eq33_error(ctx):
+    from predinfo_theory.closed_form import mi_bimodal
+    from predinfo_theory.dynamics import linear_gain
+
+    ds = np.logspace(-6, math.log10(0.5), 300)
+    exact = np.asarray(mi_bimodal(np.asarray(linear_gain(1 + ds))))
+    approx = _numeric("eq33")(ds)
+    err = exact - approx
+    pred = 11 * ds / (10 * LN2)
+    small = ds < 1e-3
+    slope_ok = bool(np.all(np.abs(err[small] / pred[small] - 1) < 0.01))
+    d01, d001 = _largest_below(ds, err, 0.1), _largest_below(ds, err, 0.01)
+    ok = _derive("eq33").agrees and slope_ok and d001 is not None
+    return Outcome(
+        Status.APPROXIMATION if ok else Status.FAILED,
+        claim="I = -ln(delta)/(2 ln 2) + O(delta) (against eq. 26 at the exact L)",
+        observed=f"error eq26(L_exact) - eq33 = {err[0]:.2e} at delta = 1e-6, "
+                 f"{np.interp(0.01, ds, err):.4f} at 0.01, {np.interp(0.1, ds, err):.4f} at 0.1,"
+                 f" {err[-1]:.4f} at 0.5 bit; follows 11 delta/(10 ln 2) within 1% for "
+                 f"delta < 1e-3: {slope_ok}",
+        tolerance=f"|error| < 0.01 bit for delta <= {d001:.3g}; < 0.1 bit for delta <= "
+                  f"{d01:.3g}",
+        message="Eq. 33 drops the O(delta) term 11 delta/(10 ln 2) = 1.587 delta bit; the "
+                "comparison is within eq. 26 (the exact-dynamics comparison is eq33.exact).",
+        values={"delta_err_below_0.01": d001, "delta_err_below_0.1": d01,
+                "err_at_0.5": float(err[-1])})
+
+
+# ------------------------------------------------------------------ large c
+def _large_c_errors():
+    from predinfo_theory.dynamics import linear_gain
+
+    cs = np.linspace(1.5, 10.0, 341)
+    ls = np.asarray(linear_gain(cs))
+    rel_l = _numeric("large_c_gain")(cs) / ls - 1
+    excess = _numeric("eq25_log1p")(ls)                 # I - 1 of eq. 26, full precision
+    rel_i = _numeric("large_c_mi_excess")(cs) / excess - 1
+    return cs, ls, rel_l, rel_i
+
+
+@check("A.3.large_c_gain", paper_ref="App. A.3")
+def a3_large_c_gain(ctx):
+    d = _derive("A.3.large_c_gain")
+    cs, _, rel, _ = _large_c_errors()
+    pred = -(4 * cs - 2) * np.exp(-2 * cs)             # printed/exact - 1 ~ -(4c-2) e^{-2c}
+    tail = cs >= 6
+    follows = bool(np.all(np.abs(rel[tail] / pred[tail] - 1) < 0.05))
+    c1, c10 = _smallest_above(cs, rel, 0.01), _smallest_above(cs, rel, 0.1)
+    ok = d.agrees and follows and c1 is not None
+    return Outcome(
+        Status.APPROXIMATION if ok else Status.FAILED,
+        claim="g'(z) = 4 e^{-2|z|}, z* ~ c, L = 4 c e^{-2c}",
+        observed=f"L = {d.derived.rhs} + O(c^3 e^{{-6c}}); x* = {d.steps['x*']} (q = e^{{-2c}})."
+                 f" Relative error of 4c e^{{-2c}} vs exact L: {rel[0]:+.3f} at c = 1.5, "
+                 f"{np.interp(3.0, cs, rel):+.2e} at 3, {rel[-1]:+.1e} at 10; follows "
+                 f"-(4c-2)e^{{-2c}} within 5% for c >= 6: {follows}",
+        tolerance=f"|rel. error| < 1% for c >= {c1:.3g}, < 10% for c >= {c10:.3g}",
+        message=d.note, values={"c_rel_below_0.01": c1, "c_rel_below_0.1": c10,
+                                "rel_err_at_1.5": float(rel[0])})
+
+
+@check("A.3.large_c_mi", paper_ref="App. A.3")
+def a3_large_c_mi(ctx):
+    d = _derive("A.3.large_c_mi")
+    cs, _, _, rel = _large_c_errors()
+    pred = -(8 * cs - 4) * np.exp(-2 * cs)
+    tail = cs >= 6
+    follows = bool(np.all(np.abs(rel[tail] / pred[tail] - 1) < 0.05))
+    c1, c10 = _smallest_above(cs, rel, 0.01), _smallest_above(cs, rel, 0.1)
+    ok = d.agrees and follows and c1 is not None
+    return Outcome(
+        Status.APPROXIMATION if ok else Status.FAILED,
+        claim="I = 1 - 1/2 log2(1 - L^2) ~ 1 + L^2/(2 ln 2) ~ 1 + 8 c^2 e^{-4c} / ln 2",
+        observed=f"I = {d.derived.rhs} + O(c^4 e^{{-8c}}); the algebra L^2/(2 ln 2) -> "
+                 f"8c^2 e^{{-4c}}/ln 2 is right. Relative error of the excess I - 1 vs eq. 26 "
+                 f"at the exact L: {rel[0]:+.3f} at c = 1.5, {np.interp(3.0, cs, rel):+.2e} "
+                 f"at 3, {rel[-1]:+.1e} at 10; follows -(8c-4)e^{{-2c}} within 5% for c >= 6:"
+                 f" {follows}",
+        tolerance=f"|rel. error of I - 1| < 1% for c >= {c1:.3g}, < 10% for c >= {c10:.3g}",
+        message=d.note + " Excess evaluated as -log1p(-L^2)/(2 ln 2) (closed_form eq25_log1p).",
+        values={"c_rel_below_0.01": c1, "c_rel_below_0.1": c10,
+                "rel_err_at_1.5": float(rel[0])})
+
+
+# ------------------------------------------------------------------ eqs 27-28
+@check("eq27", paper_ref="Eq. (27), Sec. 3.3")
+def eq27(ctx):
+    z = np.concatenate([-np.logspace(-6, 2, 200), np.logspace(-6, 2, 200)])
+    gam = np.tanh(z) / z
+    ok = bool(np.all((gam > 0) & (gam < 1)))
+    return _symbolic_row(
+        "eq27", "x_{t+1} = gamma(cx) c x + xi, gamma(z) = tanh(z)/z positive, even, < 1; "
+                "c_eff = <gamma> c < c", extra_ok=ok,
+        observed=f"0 < gamma(z) < 1 for z != 0, gamma(0) = 1 (limit), even; grid check "
+                 f"on 1e-6 <= |z| <= 100: {ok}")
+
+
+@check("eq28", paper_ref="Eq. (28), Sec. 3.3")
+def eq28(ctx):
+    return _symbolic_row("eq28", "I ~ -1/2 log2(1 - c_eff^2) (eq. 17 with c -> c_eff)")

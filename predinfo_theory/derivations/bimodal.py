@@ -1,0 +1,432 @@
+"""Derivations of eqs (23)-(28) and App. A.3: linearisation, unimodal and bimodal MI.
+
+Every function of :data:`STATEMENTS` derives its result with sympy (``series``,
+``integrate``, ``limit``, ``solve``) and compares it with the statement as printed
+(transcribed, not corrected; eqs 23-24 are lost in the text and are compared with their
+reconstruction from the surrounding text).  The near-bifurcation and large-``c``
+asymptotics and the monotonicity claim live in :mod:`.asymptotics` (its own
+``STATEMENTS``).
+
+Expression functions (numeric twins in :mod:`predinfo_theory.closed_form`):
+:func:`mi_unimodal_expr` (``eq25``), :func:`mi_bimodal_expr` (``eq26``),
+:func:`mi_unimodal_log1p_expr` (``eq25_log1p``, the same for tiny ``L``).
+
+Conventions: ``u = |x*|``; integrals that need ``1 - L^2 > 0`` are done in the positive
+symbol ``omega = 1 - L^2`` and mapped back (all densities depend on ``L`` only via
+``L^2``); entropies in bits.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import sympy as sp
+
+from ..symbols import L, c, c_eff, s, sigma, u, var, x, xi, z
+from . import Derivation
+
+__all__ = [
+    "STATEMENTS",
+    "mi_unimodal_expr",
+    "mi_bimodal_expr",
+    "mi_unimodal_log1p_expr",
+    "gaussian_entropy_expr",
+    "mode_variance_expr",
+    "mixture_gap_integral",
+    "mixture_gap_bound",
+    "joint_separation_expr",
+]
+
+LN2 = sp.log(2)
+#: deviations from the fixed point, delta x_t and delta x_{t+1} (eq. 23)
+dx = sp.Symbol("delta_x", real=True)
+dx1 = sp.Symbol("delta_x1", real=True)
+#: a fixed point x* of eq. (9), any real value
+xstar = sp.Symbol("x_star", real=True)
+#: omega = 1 - L^2 > 0 (|L| < 1)
+omega = sp.Symbol("omega", positive=True)
+#: half-separation of the two modes over their width, a = |x*| / sd (> 0)
+a = sp.Symbol("a", positive=True)
+_y = sp.Symbol("y", real=True)
+_r = sp.Symbol("r", real=True)
+_w = sp.Symbol("w", real=True)
+_t = sp.Symbol("t", nonnegative=True)
+
+
+def _normal(arg, mean, variance):
+    return sp.exp(-(arg - mean) ** 2 / (2 * variance)) / sp.sqrt(2 * sp.pi * variance)
+
+
+def _ln(expr):
+    return sp.expand(sp.expand_log(sp.log(expr), force=True))
+
+
+def _expect(expr, mean, variance, arg=x):
+    """``int N(arg; mean, variance) expr darg`` after the substitution
+    ``arg = mean + sqrt(variance) y`` (unit-normal ``y``; sympy integrates that fast)."""
+    g = sp.expand(expr.subs(arg, mean + sp.sqrt(variance) * _y))
+    return sp.integrate(sp.expand(_normal(_y, 0, 1) * g), (_y, -sp.oo, sp.oo))
+
+
+def _as_log(expr):
+    """Rewrite ``log1p(t)`` (numerically stable forms from other modules) as ``log(1 + t)``."""
+    from sympy.codegen.cfunctions import log1p
+
+    return expr.replace(lambda e: isinstance(e, log1p), lambda e: sp.log(1 + e.args[0]))
+
+
+def _zero(expr) -> bool:
+    e = sp.simplify(sp.expand_log(_as_log(expr), force=True))
+    return e == 0 or sp.simplify(sp.expand(e.rewrite(sp.exp))) == 0
+
+
+def _to_L(expr):
+    """Map an expression in omega = 1 - L^2 back to L."""
+    return sp.expand_log(expr.subs(omega, 1 - L**2), force=True)
+
+
+# ------------------------------------------------------------------ building blocks
+@cache
+def gaussian_entropy_expr():
+    """``H(N(u, v))`` in bits by integration, ``-int p log2 p dx`` (in ``symbols.var``)."""
+    p = _normal(x, u, var)
+    return sp.simplify(-_expect(_ln(p), u, var) / LN2)
+
+
+@cache
+def mode_variance_expr():
+    """Stationary variance of the linearised channel, solved from ``v = L^2 v + sigma^2``."""
+    (sol,) = sp.solve(sp.Eq(var, L**2 * var + sigma**2), var)
+    return sol
+
+
+def _mode_var_omega():
+    return mode_variance_expr().subs(L, sp.sqrt(1 - omega))
+
+
+def mixture_gap_integral(sep=a):
+    """``Delta(a) = E_{Y~N(a,1)}[ln(1 + e^{-2aY})]`` (nats), unevaluated.
+
+    The exact entropy of ``(N(u, v) + N(-u, v))/2`` is ``1 + H(N(0, v)) - Delta(a)/ln 2``
+    bits with ``a = u / sqrt(v)`` (see :func:`mixture_entropy`).
+    """
+    return sp.Integral(sp.log(1 + sp.exp(-2 * sep * _y)) * _normal(_y, sep, 1),
+                       (_y, -sp.oo, sp.oo))
+
+
+@cache
+def mixture_gap_bound():
+    """Closed-form upper bound ``B(a) >= Delta(a)`` from ``ln(1+t) <= t`` (t = e^{-2ay} for
+    y > 0; ``ln(1 + e^{-2ay}) <= ln 2 - 2ay`` for y < 0)."""
+    phi = _normal(_y, a, 1)
+    b_pos = sp.integrate(sp.exp(-2 * a * _y) * phi, (_y, 0, sp.oo))
+    b_neg = sp.integrate((LN2 - 2 * a * _y) * phi, (_y, -sp.oo, 0))
+    return sp.simplify(b_pos + b_neg)
+
+
+def _printed_p(sign):
+    """p+- of App. A.3 as printed (sign=+1: p+, with (x + |x*|))."""
+    return (sp.sqrt((1 - L**2) / (2 * sp.pi * sigma**2))
+            * sp.exp(-((x + sign * u) ** 2 / (2 * sigma**2) * (1 - L**2))))
+
+
+def _q_plus(mean_sign=1):
+    """Joint density of (x_{t+1}, x_t) = (x, s) in one persisting mode centred at +-u.
+
+    The variance of x_t is written ``sigma^2/omega``; ``omega = 1 - L^2`` is imposed where
+    needed (the regression coefficient ``L`` enters with its sign).
+    """
+    m = mean_sign * u
+    v = _mode_var_omega()
+    return _normal(s, m, v) * _normal(x, m + L * (s - m), sigma**2)
+
+
+@cache
+def _joint_mode_entropy():
+    """H(q+) in bits, integrated in (r, w) = (s - u, x - u - L (s - u)) (unit Jacobian)."""
+    v = _mode_var_omega()
+    dens = _normal(_r, 0, v) * _normal(_w, 0, sigma**2)
+    inner = _expect(_ln(dens), 0, sigma**2, _w)
+    return sp.simplify(-_expect(inner, 0, v, _r) / LN2)
+
+
+@cache
+def joint_separation_expr():
+    """``d^2``: the joint's log-ratio is ``ln(q-/q+) = -2 d (d + Z)``, Z ~ N(0, 1) under q+.
+
+    Returns ``d^2`` in terms of ``u, sigma, L``.
+
+    Examples
+    --------
+    >>> sp.simplify(joint_separation_expr() - 2 * u**2 * (1 - L) / sigma**2)
+    0
+    """
+    lr = sp.expand(_ln(_q_plus(-1)) - _ln(_q_plus(1)))
+    lin = sp.expand(lr.subs({s: u + _r, x: u + L * _r + _w}).subs(omega, 1 - L**2))
+    mean = lin.subs({_r: 0, _w: 0}).subs(omega, 1 - L**2)
+    varl = (lin.coeff(_r) ** 2 * _mode_var_omega()
+            + lin.coeff(_w) ** 2 * sigma**2).subs(omega, 1 - L**2)
+    if not _zero(varl + 2 * mean) or not _zero(lin - mean - _r * lin.coeff(_r)
+                                               - _w * lin.coeff(_w)):
+        raise ArithmeticError("joint log-ratio is not of the form -2d(d+Z)")
+    return sp.factor(sp.simplify(_to_L(-mean / 2)))
+
+
+# ------------------------------------------------------------------ expressions
+def mi_unimodal_expr():
+    """Eq. (25): the Gaussian-channel MI (eq. 17, from :mod:`.gaussian`) at gain ``L``, bits.
+
+    Examples
+    --------
+    >>> _zero(mi_unimodal_expr() + sp.log(1 - L**2, 2) / 2)
+    True
+    """
+    from .gaussian import mi_expr
+
+    return mi_expr().subs(c, L)
+
+
+def mi_unimodal_log1p_expr():
+    """Eq. (25) with ``log(1 - L^2)`` written ``log1p(-L^2)``: full precision for tiny ``L``
+    (the excess ``I - 1`` of eq. 26 at large ``c``)."""
+    from sympy.codegen.cfunctions import log1p
+
+    return _as_log(mi_unimodal_expr()).replace(
+        lambda e: isinstance(e, sp.log) and e.has(L), lambda e: log1p(sp.expand(e.args[0] - 1)))
+
+
+@cache
+def _bimodal_parts():
+    hp = gaussian_entropy_expr().subs(var, _mode_var_omega())
+    hq = _joint_mode_entropy()
+    h_x = 1 + hp            # mixture limit, A.3.mixture_entropy
+    h_xs = 1 + hq           # joint limit, A.3.joint
+    return hp, hq, h_x, h_xs
+
+
+def mi_bimodal_expr():
+    """Eq. (26): ``2 H(X) - H(X_{t+1}, X_t)`` of the two-mode mixture in the limit of
+    negligible overlap, ``H(X) = 1 + H(p+)``, ``H(X_{t+1}, X_t) = 1 + H(q+)``; bits.
+
+    Examples
+    --------
+    >>> sp.simplify(mi_bimodal_expr() - _as_log(mi_unimodal_expr()))
+    1
+    """
+    _, _, h_x, h_xs = _bimodal_parts()
+    return sp.expand(sp.simplify(_to_L(2 * h_x - h_xs)))
+
+
+# ------------------------------------------------------------------ eqs 23-25
+def eq23():
+    rhs = sp.tanh(c * (xstar + dx)) + xi
+    ser = sp.series(rhs, dx, 0, 3).removeO()
+    const = ser.coeff(dx, 0).subs(sp.tanh(c * xstar), xstar)   # fixed point tanh(cx*) = x*
+    lin = sp.expand(const - xstar + ser.coeff(dx, 1) * dx)       # delta x_{t+1}
+    gain = c * sp.diff(sp.tanh(z), z).subs(z, c * xstar)
+    printed = sp.Eq(dx1, L * dx + xi)
+    derived = sp.Eq(dx1, lin)
+    return Derivation(
+        "eq23", printed, derived, _zero(lin - (gain * dx + xi)),
+        steps={"series": ser, "fixed_point": sp.Eq(sp.tanh(c * xstar), xstar),
+               "neglected_second_order": sp.simplify(ser.coeff(dx, 2)) * dx**2},
+        note="Lost in the text; reconstruction dx' = L dx + xi (L as in eq. 24) compared with "
+             "the first-order series of tanh(c(x*+dx)) + xi about the fixed point.")
+
+
+def eq24():
+    d = eq23()
+    gain = sp.expand(d.derived.rhs - xi).coeff(dx)
+    printed = sp.Eq(L, c * sp.Subs(sp.diff(sp.tanh(z), z), z, c * xstar))
+    at_fp = sp.simplify(gain.subs(sp.tanh(c * xstar), xstar))
+    ok = (_zero(gain - c * (1 - sp.tanh(c * xstar) ** 2)) and gain.subs(xstar, 0) == c
+          and _zero(gain.subs(xstar, -xstar) - gain))
+    return Derivation(
+        "eq24", printed, sp.Eq(L, gain), ok,
+        steps={"at_fixed_point": sp.Eq(L, at_fp), "x_star_0": sp.Eq(L, gain.subs(xstar, 0)),
+               "even_in_x_star": True},
+        note="Lost; L = c g'(c x*) is the dx coefficient of eq. 23; with tanh(cx*) = x* it is "
+             "L = c(1 - x*^2), equal at +-x*, and L = c at x* = 0.")
+
+
+def eq25():
+    derived = mi_unimodal_expr()
+    printed = -sp.log(1 - L**2, 2) / 2
+    gain0 = eq24().derived.rhs.subs(xstar, 0)
+    return Derivation(
+        "eq25", printed, derived, _zero(derived - printed) and gain0 == c,
+        steps={"gaussian_mi": derived.subs(L, c), "L_below_bp": sp.Eq(L, gain0)},
+        note="MI is invariant under the shift x -> x - x*, so the linearised channel "
+             "dx' = L dx + xi has the Gaussian-channel MI (eq. 17) with c -> L; at x* = 0 "
+             "L = c g'(0) = c.")
+
+
+# ------------------------------------------------------------------ App. A.3 and eq 26
+def a3_density():
+    v = _mode_var_omega()
+    out, ok = {}, True
+    for name, sign in (("p+", 1), ("p-", -1)):
+        p = _printed_p(sign).subs(L, sp.sqrt(1 - omega))
+        norm = sp.simplify(sp.integrate(p, (x, -sp.oo, sp.oo)))
+        mean = sp.simplify(sp.integrate(x * p, (x, -sp.oo, sp.oo)))
+        var_ = sp.simplify(sp.integrate((x - mean) ** 2 * p, (x, -sp.oo, sp.oo)))
+        same = _zero(p - _normal(x, -sign * u, v))
+        ok = ok and norm == 1 and _zero(mean + sign * u) and _zero(var_ - v) and same
+        out[name] = {"norm": norm, "mean": mean, "variance": _to_L(var_)}
+    return Derivation(
+        "A.3.density", _printed_p(1), _normal(x, -u, mode_variance_expr()), ok, steps=out,
+        note="Printed p+- are normalised Gaussians with variance sigma^2/(1-L^2) (the solved "
+             "stationary variance of the linearised channel); p+ is centred at -|x*| (it has "
+             "(x + |x*|)), a harmless labelling.")
+
+
+def mixture_entropy():
+    v = _mode_var_omega()
+    p_r, p_l = _normal(x, u, v), _normal(x, -u, v)
+    p = (p_r + p_l) / 2
+    ratio = sp.exp(-2 * u * x / v)
+    identity = _zero(p_l / p_r - ratio) and _zero(p.subs(x, -x) - p)
+    split = _zero(_ln(p) - (_ln(p_r) - LN2 + sp.log(1 + ratio)))
+    a_of = u / sp.sqrt(v)
+    # X = u + sqrt(v) Y0 with Y0 ~ N(0, 1): 2uX/v = 2a(a + Y0), i.e. 2aY with Y ~ N(a, 1)
+    standard = _zero(2 * u * (u + sp.sqrt(v) * _y) / v - 2 * a_of * (a_of + _y))
+    ln_bound = sp.simplify(sp.diff(_t - sp.log(1 + _t), _t))           # t/(1+t) >= 0
+    bound = mixture_gap_bound()
+    lim = sp.limit(bound, a, sp.oo)
+    rate = sp.limit(bound * a * sp.exp(a**2 / 2), a, sp.oo)
+    hp = gaussian_entropy_expr().subs(var, v)
+    line1 = sp.simplify(-2 * _expect(_ln(p_r / 2) / 2, u, v) / LN2)
+    ok = identity and split and standard and lim == 0 and _zero(line1 - (1 + hp))
+    hx = sp.Symbol("H_X")
+    return Derivation(
+        "A.3.mixture_entropy",
+        sp.Eq(hx, -2 * sp.Integral(p_l / 2 * sp.log(p_l / 2, 2), (x, -sp.oo, sp.oo))),
+        sp.Eq(hx, _to_L(1 + hp) - mixture_gap_integral(a) / LN2), ok,
+        steps={"ratio_p-_over_p+": ratio, "symmetric": True,
+               "ln_p": "ln p_+ - ln 2 + ln(1 + e^{-2ux/v})", "a": _to_L(a_of),
+               "gap_nonnegative": True, "ln(1+t)<=t via derivative": ln_bound,
+               "gap_bound": bound, "bound_limit": lim, "bound_rate_times_a_exp": rate,
+               "line1_value": _to_L(line1)},
+        note="Exact: H(X) = 1 + H(p+) - Delta(a)/ln 2 bits with a = |x*|/sd; 0 <= Delta(a) <= "
+             "B(a) -> 0 (B ~ rate * e^{-a^2/2}/a), so the printed equality holds in the "
+             "limit of negligible overlap.")
+
+
+def a3_line2():
+    p = _printed_p(1).subs(L, sp.sqrt(1 - omega))
+    v = _mode_var_omega()
+    if not _zero(p - _normal(x, -u, v)):                     # A.3.density
+        raise ArithmeticError("printed p+ is not N(-|x*|, sigma^2/(1-L^2))")
+    ip = _expect(_ln(p), -u, v) / LN2                           # int p+ log2 p+
+    lhs = sp.simplify(-2 * _expect(_ln(p / 2) / 2, -u, v) / LN2)
+    printed = 1 + ip
+    corrected = 1 - ip
+    return Derivation(
+        "A.3.line2", _to_L(printed), _to_L(lhs), _zero(lhs - printed),
+        steps={"int_p_log2_p": _to_L(sp.simplify(ip)),
+               "printed_minus_derived": _to_L(sp.simplify(printed - lhs))},
+        corrected=_to_L(sp.simplify(corrected)) if _zero(lhs - corrected) else None,
+        note="-2 int (p+/2) log2(p+/2) = 1 - int p+ log2 p+: the printed '1 + int p+ log2 p+' "
+             "has the sign of the integral wrong (the next line uses the right sign).")
+
+
+def a3_line3():
+    hp = gaussian_entropy_expr().subs(var, _mode_var_omega())
+    derived = sp.expand(_to_L(1 + hp))
+    printed = 1 + sp.Rational(1, 2) + sp.log(2 * sp.pi * sigma**2 / (1 - L**2), 2) / 2
+    corrected = 1 + sp.log(2 * sp.pi * sp.E * sigma**2 / (1 - L**2), 2) / 2
+    # A.2 as printed: H(X,S) = log2(2 pi sigma^2) - 1/2 log2(1 - c^2) + 1 (same slip)
+    a2_joint = 1 + sp.log(2 * sp.pi * sigma**2, 2) - sp.log(1 - L**2, 2) / 2 + 1
+    i_printed_consts = sp.expand(sp.expand_log(2 * printed - a2_joint, force=True))
+    return Derivation(
+        "A.3.line3", printed, derived, _zero(derived - printed),
+        corrected=corrected if _zero(derived - corrected) else None,
+        steps={"printed_minus_derived": sp.simplify(sp.expand_log(printed - derived,
+                                                                  force=True)),
+               "offset_bits": float(sp.expand_log(derived - printed, force=True)),
+               "I_with_printed_constants": i_printed_consts},
+        note="In bits the Gaussian entropy is 1/2 log2(2 pi e v): the printed '1/2' should be "
+             "1/(2 ln 2) = log2(e)/2 (0.221 bits more).  The same slip in A.2's H(X,S) "
+             "('+1' for log2 e) cancels in 2H(X) - H(X,S), so eq. 26 is unaffected.")
+
+
+def a3_joint():
+    hq = _joint_mode_entropy()
+    v = _mode_var_omega()
+    qp = _q_plus(1)
+    # x-marginal of the persisting mode: mean u, variance L^2 v + sigma^2 = v (stationarity)
+    marg_var = sp.simplify((L**2 * v + sigma**2 - v).subs(omega, 1 - L**2))
+    sym = _zero(_q_plus(-1) - qp.subs({x: -x, s: -s}))
+    d2 = joint_separation_expr()
+    a2 = _to_L(u**2 / v)
+    ok = marg_var == 0 and sym and _zero(d2 - 2 * u**2 * (1 - L) / sigma**2)
+    hxs = sp.Symbol("H_XS")
+    return Derivation(
+        "A.3.joint", "(not printed) H(X_{t+1}, X_t) = 1 + H(q+) for persisting modes",
+        sp.Eq(hxs, 1 + _to_L(hq) - mixture_gap_integral(sp.sqrt(d2)) / LN2), ok,
+        steps={"q+": qp, "H(q+)": _to_L(hq), "marginal_variance_residual": marg_var,
+               "q-(x,s)=q+(-x,-s)": sym, "d2": d2, "a2": sp.simplify(a2),
+               "d2_over_a2": sp.simplify(d2 / a2)},
+        note="Joint of one mode: x_t ~ N(+-u, v), x_{t+1} | x_t ~ N(+-u + L(x_t -+ u), sigma^2) "
+             "(no switching in one step).  The same lemma as for H(X) gives H = 1 + H(q+) - "
+             "Delta(d)/ln 2 with d^2 = 2u^2(1-L)/sigma^2 >= a^2; Delta(d) -> 0.")
+
+
+def eq26():
+    hp, hq, h_x, h_xs = _bimodal_parts()
+    derived = mi_bimodal_expr()
+    printed = 1 - sp.log(1 - L**2, 2) / 2
+    extra = None
+    try:
+        extra = sp.simplify(sp.expand_log(derived - _as_log(mi_unimodal_expr()), force=True))
+    except ImportError:  # eq. 17's module not available: skip the comparison step
+        pass
+    return Derivation(
+        "eq26", printed, derived, _zero(derived - printed) and extra in (None, 1),
+        steps={"H(X)": _to_L(h_x), "H(X_{t+1},X_t)": _to_L(h_xs), "minus_eq25": extra,
+               "finite_overlap": "I_model = eq26 - (2 Delta(a) - Delta(d)) / ln 2"},
+        note="I = 2H(X) - H(X_{t+1},X_t) with both entropies in the negligible-overlap limit; "
+             "the extra bit over eq. 25 is the branch (mode) identity.")
+
+
+# ------------------------------------------------------------------ eqs 27-28
+def eq27():
+    gam = sp.tanh(z) / z
+    zp = sp.Symbol("z_pos", positive=True)
+    identity = _zero(gam.subs(z, c * x) * c * x - sp.tanh(c * x))
+    even = _zero(gam.subs(z, -z) - gam)
+    lim0 = sp.limit(gam, z, 0)
+    ser = sp.series(gam, z, 0, 6)
+    deriv = sp.simplify(sp.diff(z - sp.tanh(z), z) - sp.tanh(z) ** 2)
+    zeros = sp.solveset(sp.tanh(z) ** 2, z, sp.S.Reals)
+    positive = sp.tanh(zp).is_positive and (z - sp.tanh(z)).subs(z, 0) == 0
+    ok = (identity and even and lim0 == 1 and deriv == 0 and zeros == sp.FiniteSet(0)
+          and bool(positive))
+    return Derivation(
+        "eq27", "gamma(z) = tanh(z)/z is positive, even, < 1; c_eff = <gamma(cx)> c < c",
+        sp.And(sp.Lt(gam.subs(z, zp), 1), sp.Gt(gam.subs(z, zp), 0)), ok,
+        steps={"tanh(cx) = gamma(cx) c x": identity, "even": even, "gamma(0)": lim0,
+               "series": ser, "d/dz(z - tanh z) - tanh^2 z": deriv, "zeros_of_tanh^2": zeros},
+        note="f(z) = z - tanh z has f(0) = 0 and f' = tanh^2 z > 0 for z != 0, so tanh z < z "
+             "for z > 0; with tanh z > 0 and evenness, 0 < gamma(z) < 1 for z != 0.  Hence "
+             "c_eff = c <gamma(cx)> < c for any density not concentrated at 0 (printed "
+             "'c_eff = gamma(x) c': the average brackets and the argument cx are lost).")
+
+
+def eq28():
+    from .gaussian import mi_expr
+
+    derived = sp.simplify(mi_expr().subs(c, c_eff))
+    printed = -sp.log(1 - c_eff**2, 2) / 2
+    return Derivation(
+        "eq28", printed, derived, _zero(derived - printed),
+        steps={"eq17": mi_expr()},
+        note="Eq. 17 with c -> c_eff (real only for c_eff < 1); its error against the exact "
+             "MI is measured elsewhere (eq28.meanfield_error).")
+
+
+STATEMENTS = {
+    "eq23": eq23, "eq24": eq24, "eq25": eq25, "eq26": eq26, "eq27": eq27, "eq28": eq28,
+    "A.3.density": a3_density, "A.3.mixture_entropy": mixture_entropy,
+    "A.3.line2": a3_line2, "A.3.line3": a3_line3, "A.3.joint": a3_joint,
+}
