@@ -70,6 +70,8 @@ _API: dict[str, str] = {
     "mixing_time": "transfer",
     "mi_maximum": "transfer",
     "bimodal_onset": "transfer",
+    "binned_quantities": "transfer",
+    "log_mixing_time": "transfer",
     # mean field (eqs 27-28)
     "effective_gain": "meanfield",
     "mi_meanfield": "meanfield",
