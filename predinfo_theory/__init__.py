@@ -49,6 +49,8 @@ _API: dict[str, str] = {
     "simulate_map": "simulate",
     "simulate_loop": "simulate",
     "stream_map": "simulate",
+    "simulate_linear": "simulate",
+    "map_statistics": "simulate",
     # information measures: definitions and estimators
     "MutualInformation": "information",
     "PredictiveInformation": "information",

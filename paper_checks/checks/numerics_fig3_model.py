@@ -1,0 +1,261 @@
+"""Figure 3's model curves (sigma = 0.06) and the extra bit with random restarts, eq. (26).
+
+The "theory" curves of Fig. 3 are binned (30 bins on [-1, 1]) estimates of the MI of the
+noisy tanh map from 600 000-step runs, with and without random restarts.  Here they are
+simulated by :func:`predinfo_theory.simulate.map_statistics` and set against the exact
+numerics of :mod:`predinfo_theory.transfer`: the differential MI and entropies, their
+exact 30-bin limits, and the mode-switching time that explains the drop near c = 1.2.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from paper_checks import Outcome, Status, check
+
+SIGMA = 0.06
+RUN = 600_000  # steps per run (Fig. 3 caption)
+RESTART = 5_000  # steps between random restarts: 120 restarts per run
+
+
+BASE_TOL = 0.02  # bit: plug-in sampling noise and bias at 6e5 pairs (~0.005) with room
+
+
+def loss99(n_eff):
+    """99th percentile of the binned-MI loss from an unequal visit of the two modes.
+
+    With n_eff independent mode samples the fraction of time in one mode is 1/2 + d with
+    E[d^2] = 1/(4 n_eff); the loss is H_2(1/2) - H_2(1/2 + d) ~ (2/ln 2) d^2, a scaled
+    chi^2_1 whose 99th percentile is 6.63 (2/ln 2)/(4 n_eff).  n_eff = number of restarts,
+    or run/(2 tau) for mode switching with relaxation time tau (two-state chain).
+    """
+    return 6.63 / (2 * math.log(2) * np.asarray(n_eff, dtype=float))
+
+
+def _seed(ctx, cid):
+    return np.random.SeedSequence(ctx.rng(cid).integers(2**63, size=4))
+
+
+_MEMO: dict = {}
+
+
+def _fig3_runs(ctx):
+    """Fig. 3 grid and runs, shared by fig3.model and eq26.restarts (computed once)."""
+    gains = np.round(np.linspace(0.5, 1.5, 101 if ctx.full else 41), 6)
+    n_chains = 4 if ctx.full else 1
+    key = (ctx.full, ctx.seed, str(ctx.out_dir))
+    if key not in _MEMO:
+        _MEMO.clear()
+        _MEMO[key] = _runs(ctx, "fig3.model", gains, n_chains, _seed(ctx, "fig3.model"))
+    return gains, n_chains, _MEMO[key]
+
+
+def _runs(ctx, key, gains, n_chains, seed):
+    """Per-chain binned MI, H(X), H(X'|X) of runs without and with restarts (cached)."""
+    from predinfo_theory.simulate import map_statistics
+
+    def compute():
+        out = {}
+        for tag, rs, child in (("plain", None, 0), ("restart", RESTART, 1)):
+            s = map_statistics(gains, SIGMA, RUN, n_chains=n_chains, restart_every=rs,
+                               track_every=None, rng=seed.spawn(2)[child],
+                               progress=ctx.progress)
+            out[f"mi_{tag}"] = s.mi_chains
+            out[f"h_{tag}"] = s.entropy_chains
+            out[f"hc_{tag}"] = s.conditional_entropy_chains
+        return out
+
+    return ctx.cached(key, compute, gains=[float(g) for g in gains], n_chains=n_chains,
+                      run=RUN, restart=RESTART, seed=int(seed.generate_state(1)[0]))
+
+
+def _exact(gains):
+    from predinfo_theory import (
+        exact_conditional_entropy,
+        exact_entropy,
+        exact_mutual_information,
+        mixing_time,
+    )
+    from predinfo_theory.transfer import binned_quantities
+
+    b = [binned_quantities(c, SIGMA, bins=30, range=(-1.0, 1.0)) for c in gains]
+    return {
+        "mi": np.array([exact_mutual_information(c, SIGMA) for c in gains]),
+        "h": np.array([exact_entropy(c, SIGMA) for c in gains]),
+        "hc": np.array([exact_conditional_entropy(c, SIGMA) for c in gains]),
+        "mi_bin": np.array([q.mi for q in b]),
+        "h_bin": np.array([q.entropy for q in b]),
+        "hc_bin": np.array([q.conditional_entropy for q in b]),
+        "tau": np.array([mixing_time(c, SIGMA) for c in gains]),
+    }
+
+
+def _argmax_refined(x, y):
+    i = int(np.argmax(y))
+    if i in (0, len(y) - 1):
+        return float(x[i])
+    y0, y1, y2 = y[i - 1], y[i], y[i + 1]
+    den = y0 - 2 * y1 + y2
+    return float(x[i] + (0.0 if den == 0 else 0.5 * (y0 - y2) / den) * (x[i + 1] - x[i]))
+
+
+def _crossing(gains, tau, level):
+    """c where log(tau) crosses log(level) (linear interpolation on the grid; nan if none)."""
+    lt = np.log(np.minimum(tau, 1e300))
+    above = np.nonzero(lt > math.log(level))[0]
+    if above.size == 0 or above[0] == 0:
+        return math.nan
+    i = above[0]
+    f = (math.log(level) - lt[i - 1]) / (lt[i] - lt[i - 1])
+    return float(gains[i - 1] + f * (gains[i] - gains[i - 1]))
+
+
+def _plot(path, gains, sim, ex, c_mix):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(3, 1, figsize=(7, 9.5), sharex=True,
+                             gridspec_kw={"height_ratios": [3, 2, 1.3]})
+    ax = axes[0]
+    ax.plot(gains, sim["mi_plain"].mean(-1), "o-", ms=3, label="MI - theory (simulation, "
+            "30 bins)")
+    ax.plot(gains, sim["mi_restart"].mean(-1), "s-", ms=3,
+            label=f"MI - theory with random restarts (every {RESTART})")
+    ax.plot(gains, ex["mi_bin"], "k--", lw=1, label="exact 30-bin limit (transfer operator)")
+    ax.plot(gains, ex["mi"], "k:", lw=1.2, label="exact differential MI")
+    ax.set_ylabel("I(X_{t+1}; X_t) [bit]")
+    ax.legend(fontsize=8)
+    ax.set_title(f"Fig. 3 model curves: tanh map, sigma = {SIGMA}, runs of {RUN} steps")
+    ax = axes[1]
+    ax.plot(gains, sim["h_plain"].mean(-1), "o-", ms=3, label="H(X) simulation")
+    ax.plot(gains, sim["h_restart"].mean(-1), "s-", ms=3, label="H(X) with restarts")
+    ax.plot(gains, ex["h_bin"], "k--", lw=1, label="exact 30-bin limits")
+    ax.plot(gains, sim["hc_plain"].mean(-1), "o-", ms=3, label="H(X_{t+1}|X_t) simulation")
+    ax.plot(gains, sim["hc_restart"].mean(-1), "s-", ms=3, label="H(X_{t+1}|X_t) restarts")
+    ax.plot(gains, ex["hc_bin"], "k--", lw=1)
+    ax.set_ylabel("binned entropy [bit]")
+    ax.legend(fontsize=7, ncol=2)
+    ax = axes[2]
+    ax.semilogy(gains, np.minimum(ex["tau"], 1e30), "k-")
+    ax.axhline(RUN, color="r", lw=0.8)
+    ax.set_ylabel("mixing time [steps]")
+    ax.set_xlabel("c")
+    for a in axes:
+        if math.isfinite(c_mix):
+            a.axvline(c_mix, color="r", lw=0.8, ls=":")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+@check("fig3.model", paper_ref="Fig. 3, Sec. 4.3", kind="figure")
+def fig3_model(ctx):
+    from predinfo_theory import mi_maximum
+
+    gains, n_chains, sim = _fig3_runs(ctx)
+    ex = _exact(gains)
+    step = float(gains[1] - gains[0])
+    mi_plain, mi_rs = sim["mi_plain"].mean(-1), sim["mi_restart"].mean(-1)
+    am_sim = _argmax_refined(gains, mi_plain)
+    am_bin = _argmax_refined(gains, ex["mi_bin"])
+    am_exact = mi_maximum(SIGMA).c
+    c_mix = _crossing(gains, ex["tau"], RUN)  # relaxation time = run length
+    c_res = _crossing(gains, ex["tau"], RUN / 2)  # mean residence time 2 tau = run length
+    dropped = np.nonzero((mi_plain < mi_rs - 0.5) & (gains > 1.0))[0]
+    c_drop = float(gains[dropped[0]]) if dropped.size else math.nan
+    fast = ex["tau"] < RUN / 100  # >= 50 mode samples per run
+    tol_plain = BASE_TOL + loss99(RUN / (2 * ex["tau"][fast]))
+    tol_rs = BASE_TOL + float(loss99(RUN / RESTART))
+    d_plain = np.abs(mi_plain[fast] - ex["mi_bin"][fast])
+    dev_plain = float(np.max(d_plain))
+    dev_rs = float(np.max(np.abs(mi_rs - ex["mi_bin"])))
+    dev_h = float(np.max(np.abs(sim["h_restart"].mean(-1) - ex["h_bin"])))
+    dev_hc = float(np.max(np.abs(sim["hc_restart"].mean(-1) - ex["hc_bin"])))
+    path, rel = ctx.figure_path("fig3_model.png")
+    _plot(path, gains, sim, ex, c_mix)
+    tol_c = 0.05  # in c: a factor ~50 in the mixing time near c = 1.2
+    ok = (abs(am_sim - am_bin) <= step and bool(np.all(d_plain <= tol_plain))
+          and dev_rs <= tol_rs
+          and math.isfinite(c_drop) and abs(c_drop - c_mix) <= tol_c)
+    size = (f"{len(gains)} gains x {n_chains} run(s) of {RUN} steps"
+            + ("" if ctx.full else " (paper run length; --full: 101 gains x 4 runs)"))
+    return Outcome(
+        Status.REPRODUCED if ok else Status.FAILED,
+        claim="model MI from 600 000-step runs (sigma = 0.06, 30 bins) has its maximum near "
+              "the effective bifurcation point and drops off at c ~ 1.2 because a finite run "
+              "no longer switches between the modes; random restarts restore the extra bit",
+        observed=(f"MI maximum at c = {am_sim:.3f} (simulation), {am_bin:.3f} (exact 30-bin "
+                  f"limit), {am_exact:.3f} (exact differential MI; paper's experiment: 1.07); "
+                  f"max MI {mi_plain.max():.3f} bit simulated, {ex['mi'].max():.3f} exact. "
+                  f"Drop (plain < restarts - 0.5 bit) first at c = {c_drop:.3f}; mixing time "
+                  f"exceeds the run length at c = {c_mix:.3f} (mean residence time 2 tau "
+                  f"exceeds it at c = {c_res:.3f}). |sim - exact 30-bin| <= {dev_plain:.3f} "
+                  f"bit without restarts where tau < run/100, <= {dev_rs:.3f} bit with "
+                  f"restarts everywhere; binned H(X), H(X'|X) with restarts within "
+                  f"{dev_h:.3f}, {dev_hc:.3f} bit of their exact limits"),
+        tolerance=f"argmax within one grid step ({step:.3f}); curves within {BASE_TOL} bit "
+                  "+ the 99th percentile of the mode-imbalance loss (6.63/(2 ln2 n_eff); "
+                  f"n_eff = run/(2 tau) without restarts, judged where tau < run/100: tol <= "
+                  f"{np.max(tol_plain):.3f}; n_eff = {RUN // RESTART} restarts: tol "
+                  f"{tol_rs:.3f}) of the exact 30-bin limit; drop within {tol_c} of the "
+                  "mixing-time crossing",
+        message=(f"{size}; restarts every {RESTART} steps from uniform[-1, 1].  The exact "
+                 "differential MI lies above every 30-bin estimate (binning loses the "
+                 "information finer than a bin, 0.07 wide vs sigma = 0.06)."),
+        artefacts=(rel,),
+        values={"argmax_sim": am_sim, "argmax_exact_binned": am_bin,
+                "argmax_exact": am_exact, "c_drop": c_drop, "c_mixing_eq_run": c_mix,
+                "c_residence_eq_run": c_res, "max_dev_plain": dev_plain,
+                "max_dev_restart": dev_rs, "gains": gains.tolist(),
+                "mi_plain": mi_plain.tolist(), "mi_restart": mi_rs.tolist(),
+                "mi_exact": ex["mi"].tolist(), "mi_exact_binned": ex["mi_bin"].tolist()})
+
+
+@check("eq26.restarts", paper_ref="Eq. (26), Sec. 4.3", kind="equation")
+def eq26_restarts(ctx):
+    from predinfo_theory import linear_gain, mi_bimodal, mi_unimodal
+
+    all_gains, n_chains, runs = _fig3_runs(ctx)  # the runs of fig3.model, c >= 1.2
+    sel = all_gains >= 1.2 - 1e-9
+    gains = all_gains[sel]
+    sim = {k: v[sel] for k, v in runs.items()}
+    ex = _exact(gains)
+    mi_plain, mi_rs = sim["mi_plain"].mean(-1), sim["mi_restart"].mean(-1)
+    extra = mi_rs - mi_plain
+    L = np.asarray(linear_gain(gains))
+    eq26 = np.asarray(mi_bimodal(L))
+    eq25 = np.asarray(mi_unimodal(L))
+    judged = ex["tau"] > 10 * RUN  # no switch expected within a run
+    tol_extra = tol_dev = BASE_TOL + float(loss99(RUN / RESTART))
+    dev = float(np.max(np.abs(mi_rs - ex["mi_bin"])))
+    err_extra = np.abs(extra[judged] - 1.0)
+    ok = bool(judged.any() and np.all(err_extra <= tol_extra) and dev <= tol_dev)
+    rows = [f"c={c:.3f}: plain {p:.3f}, restarts {r:.3f}, extra {e:+.3f} bit; exact 30-bin "
+            f"{b:.3f}; exact MI {m:.3f} vs eq. 26 {q:.3f} (eq. 25 {u:.3f}); tau {t:.2g}"
+            for c, p, r, e, b, m, q, u, t in zip(gains, mi_plain, mi_rs, extra, ex["mi_bin"],
+                                                  ex["mi"], eq26, eq25, ex["tau"],
+                                                  strict=True)]
+    return Outcome(
+        Status.VERIFIED if ok else Status.FAILED,
+        claim="random restarts introduce the additional bit of eq. (26): I = 1 - 1/2 "
+              "log2(1 - L^2) instead of the unimodal -1/2 log2(1 - L^2) seen by a run "
+              "that stays in one mode",
+        observed="; ".join(rows),
+        tolerance=f"(restarts - plain) within {tol_extra:.3f} bit of 1 bit at every c whose "
+                  f"mixing time exceeds 10x the run, and the restart curve within "
+                  f"{tol_dev:.3f} bit of the exact 30-bin limit: {BASE_TOL} bit plug-in noise + "
+                  f"the 99th percentile of the loss from unequal mode visits with "
+                  f"{RUN // RESTART} restarts, 6.63/(2 ln2 n)",
+        message=(f"sigma = {SIGMA}, {n_chains} run(s) of {RUN} steps per c (those of "
+                 f"fig3.model), restarts every {RESTART} steps from uniform[-1, 1].  The "
+                 "exact differential MI follows eq. 26 only roughly at sigma = 0.06 (eq. 26 "
+                 "neglects the mode overlap and the non-Gaussian mode shape); the binned "
+                 "estimates lie below it."),
+        values={"gains": gains.tolist(), "extra_bit": extra.tolist(),
+                "max_abs_extra_minus_1": float(err_extra.max()) if err_extra.size else None,
+                "max_dev_restart_vs_binned_limit": dev,
+                "exact_minus_eq26": (ex["mi"] - eq26).tolist()})
