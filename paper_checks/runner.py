@@ -85,7 +85,7 @@ def run_one(spec: CheckSpec, ctx: CheckContext) -> CheckResult:
     except Exception as exc:  # a broken check is a failed row, not a crashed report
         tb = traceback.format_exc(limit=6)
         out = Outcome(Status.FAILED, claim="", observed=f"{type(exc).__name__}: {exc}",
-                      message=tb)
+                      message=tb, values={"raised": type(exc).__name__})
     return CheckResult(id=spec.id, paper_ref=spec.paper_ref, kind=spec.kind, cost=spec.cost,
                        status=out.status, claim=out.claim, observed=out.observed,
                        tolerance=out.tolerance, message=out.message,

@@ -69,3 +69,14 @@ def test_cli_exit_code_zero_without_failures(tmp_path):
 
     assert main(["check", "--only", "eq1", "--out", str(tmp_path), "--no-progress"]) == 0
     assert (tmp_path / "report.md").exists()
+
+
+def test_exception_is_marked_as_raised(tmp_path):
+    from paper_checks.registry import CheckContext, CheckSpec
+
+    def boom(ctx):
+        raise ZeroDivisionError("x")
+
+    row = runner.run_one(CheckSpec("eq1.boom", "Eq. (1)", "equation", "fast", boom, "t"),
+                         CheckContext(out_dir=tmp_path))
+    assert row.values["raised"] == "ZeroDivisionError"

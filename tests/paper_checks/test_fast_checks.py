@@ -1,0 +1,61 @@
+"""The whole fast paper-check run, as ``predinfo check`` does it.
+
+This is the integration test of the report: every registered fast check runs without
+raising (a raised exception is a defect of the check, whereas an honest ``failed`` status
+is a finding about the paper), every paper item has a row, and the report files are
+complete and consistent.
+"""
+
+import json
+
+import pytest
+
+from paper_checks import runner
+from paper_checks.items import ITEMS, item_of
+from paper_checks.registry import Status
+
+
+@pytest.fixture(scope="module")
+def fast_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("paper_checks")
+    rows = runner.run_checks(full=False, out_dir=out, progress=False, use_cache=False)
+    return out, rows
+
+
+@pytest.mark.slow
+def test_no_check_raises(fast_run):
+    _, rows = fast_run
+    raised = {r.id: r.observed for r in rows if r.values.get("raised")}
+    assert not raised, raised
+
+
+@pytest.mark.slow
+def test_every_item_is_covered_by_a_check(fast_run):
+    _, rows = fast_run
+    covered = {item_of(r.id) for r in rows if r.status is not Status.NOT_YET_IMPLEMENTED}
+    assert set(ITEMS) <= covered, sorted(set(ITEMS) - covered)
+    pending = [r.id for r in rows if r.status is Status.NOT_YET_IMPLEMENTED]
+    assert not pending, pending
+
+
+@pytest.mark.slow
+def test_report_files_agree(fast_run):
+    out, rows = fast_run
+    doc = json.loads((out / "results.json").read_text())
+    assert doc["complete"] and doc["mode"] == "fast"
+    assert [r["id"] for r in doc["checks"]] == [r.id for r in rows]
+    md = (out / "report.md").read_text()
+    for r in rows:
+        assert f"`{r.id}`" in md
+        for a in r.artefacts:
+            assert (out / a).is_file(), a
+
+
+@pytest.mark.slow
+def test_errata_show_printed_and_corrected_forms(fast_run):
+    _, rows = fast_run
+    for r in rows:
+        if r.status is Status.ERRATUM:
+            assert r.claim and r.observed and r.claim != r.observed, r.id
+        if r.status is Status.APPROXIMATION:
+            assert r.tolerance or r.values, f"{r.id}: approximation without measured error"
