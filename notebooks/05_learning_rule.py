@@ -1,0 +1,289 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # 5. The learning rule (eqs 29-30, 34-35, A.4) and the exact gradient
+#
+# Ay et al. (2008), Section 5 and Appendix A.4.
+#
+# **Terminology.**
+#
+# - **Gradient ascent** (eq. 29): change the controller gain in the direction that
+#   increases the MI, $\Delta c = \varepsilon_0\,\partial I(X_{t+1}; X_t)/\partial c$, with
+#   a **learning rate** $\varepsilon_0 > 0$.
+# - **Explicit rule** (eqs 30, 35): using the closed forms (25)-(26) with the fixed point
+#   held fixed, the gradient becomes $\Delta c = \varepsilon(1 - 2c\,x\,g(cx))$, and online,
+#   with the current sensor value $x_t$ and motor value $y_t = \tanh(c x_t)$,
+#   $\Delta c = \varepsilon - 2\varepsilon\,c\,x_t y_t$.  All dependence on the MI itself is
+#   absorbed into the **effective learning rate** $\varepsilon$ (eq. 34), which changes the
+#   speed, not the direction.
+# - **Anti-Hebbian**: the term $-2\varepsilon c\,x_t y_t$ weakens the connection when input
+#   $x_t$ and output $y_t$ are correlated (a Hebbian rule would strengthen it).
+# - **Stationary point**: where the rule stops on average.  With $x$ at its fixed point,
+#   $1 = 2cx^2$ and $x = \tanh(cx)$, printed as $c = 1.191$.
+# - **Exact gradient**: eq. (29) with the *true* MI of the noisy loop (transfer operator,
+#   notebook 3) instead of the closed forms: it climbs to the real MI maximum.
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+import sympy as sp
+from IPython.display import display
+
+from predinfo_theory import (
+    exact_gradient_ascent,
+    exact_mutual_information,
+    fixed_points,
+    learn_arena,
+    learn_map,
+    learning_rule_fixed_point,
+    mi_maximum,
+    stationary_density,
+)
+from predinfo_theory.derivations import derive
+
+sp.init_printing(use_latex="mathjax")  # LaTeX rendered by the browser
+
+
+def show(d):
+    """Print a Derivation: printed form, derived form, verdict and its named steps."""
+    print(f"[{d.id}]  agrees with the printed form: {d.agrees}")
+    print("printed:")
+    display(d.printed)
+    print("derived:")
+    display(d.derived)
+    for name, value in d.steps.items():
+        print(f"  step: {name}")
+        display(value)
+    if d.corrected is not None:
+        print("corrected form:")
+        display(d.corrected)
+    print("note:", d.note)
+
+
+# %% [markdown]
+# ## Size of the run
+#
+# Learning is cheap on the one-channel map ($10^5$ steps for 12 chains in well under a
+# second) and costly in the arena (physics per step), so the arena run is short.  The
+# paper shows no learning curves; the values below are the notebook's own.  Longer runs
+# (`N_LEARN = 10**6`, `N_ARENA = 200_000`) only tighten the averages.
+
+# %%
+EPS = 0.005  # effective learning rate of eq. (30)
+N_LEARN = 100_000  # steps of the online rule on the map
+SIGMAS = np.array([0.01, 0.03, 0.06, 0.1, 0.2])  # noise levels compared
+C_STARTS = np.array([0.5, 0.8, 1.5, 2.5])  # initial gains of the traces
+N_ARENA = 8_000  # learning steps of the robot
+SEED = 5
+
+# %% [markdown]
+# ## The derivation (App. A.4)
+#
+# Chain rule: $\partial I/\partial c = (\partial I/\partial L)(\partial L/\partial c)$ with
+# $\partial I/\partial L = L/((1-L^2)\ln 2)$ and, at fixed $x$,
+# $\partial L/\partial c = (1 - 2z\,g(z))\,g'(z)$, $z = cx$.  The extra bit $\theta$ of
+# eq. (26) is a constant and drops out of the gradient.
+
+# %%
+d_parts = {k: derive(k) for k in ("eq29", "A.4.dI_dL", "A.4.dL_dc", "A.4.dI_dc")}
+for d in d_parts.values():
+    show(d)
+
+# %% [markdown]
+# Absorbing the positive factor into $\varepsilon$ (eq. 34) gives rule (35), and replacing
+# the fixed point by the current values gives rule (30).
+
+# %%
+d_rules = {k: derive(k) for k in ("eq34", "eq35", "eq30", "eq30.anti_hebbian")}
+for d in d_rules.values():
+    show(d)
+
+# %% [markdown]
+# **The stationary point.**  Learning stops where $1 = 2cxy = 2cx^2$ with $x = \tanh(cx)$.
+# Substituting $c = 1/(2x^2)$ leaves one equation, $x = \tanh(1/(2x))$, with one root.
+
+# %%
+d_stat = derive("eq30.stationary")
+show(d_stat)
+c_star, x_star = learning_rule_fixed_point()
+print(f"c* = {c_star:.12f}, x* = {x_star:.12f}   (printed: c = 1.191)")
+
+# %%
+c_line = np.linspace(1.0001, 2.5, 300)
+fig, ax = plt.subplots(figsize=(5.5, 4))
+ax.plot(c_line, [fixed_points(c)[-1] for c in c_line], label="fixed point $x = \\tanh(cx)$")
+ax.plot(c_line, 1 / np.sqrt(2 * c_line), label="rule stops: $1 = 2cx^2$")
+ax.plot(c_star, x_star, "ko", mfc="none")
+ax.annotate(f"c = {c_star:.4f}", (c_star, x_star), (1.5, 0.35),
+            arrowprops={"arrowstyle": "->"})
+ax.set(xlabel="c", ylabel="x", title="stationary point of rule (30)")
+ax.legend()
+plt.tight_layout()
+
+# %% [markdown]
+# **Including the dependence of the fixed point on $c$** (the paper's remark at the end of
+# A.4): the total derivative $dL/dc$ is negative for every $c > 1$, so the *exact* gradient
+# of the closed form (26) drives $c$ to the bifurcation point $c = 1$ from both sides, not
+# to 1.191.
+
+# %%
+d_total = derive("A.4.total_derivative")
+show(d_total)
+
+# %% [markdown]
+# ## The rule online: $c(t)$ traces
+#
+# `learn_map` runs rule (30) on the noisy map $x_{t+1} = \tanh(c_t x_t) + \sigma\xi$, many
+# chains at once.  Without noise every start converges to $c^* = 1.191$; with the paper's
+# noise ($\sigma = 0.06$) $c$ fluctuates around a slightly larger value.  (A start below
+# the BP overshoots: while $x_t \approx 0$ the rule only adds $\varepsilon$ per step, and
+# $x_t$ needs time to grow once $c > 1$.)
+
+# %%
+det = learn_map(C_STARTS, 0.0, N_LEARN, eps=EPS, decimate=10, rng=SEED)
+noisy = learn_map(C_STARTS, 0.06, N_LEARN, eps=EPS, decimate=10, rng=SEED)
+fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+for ax_, res, title in ((ax, det, "$\\sigma$ = 0"), (ax2, noisy, "$\\sigma$ = 0.06")):
+    ax_.semilogx(np.maximum(res.t, 1), res.c_trace, lw=0.8)
+    ax_.axhline(c_star, color="k", ls=":", label=f"c* = {c_star:.3f}")
+    ax_.set(xlabel="step t", title=f"rule (30), $\\varepsilon$ = {EPS}, {title}")
+    ax_.legend()
+ax.set_ylabel("c(t)")
+plt.tight_layout()
+
+# %% [markdown]
+# ## Where the rule ends up vs the exact MI maximum
+#
+# For each noise level: the time average of $c$ over the second half of a run of rule (30)
+# (chains started below and above), the maximiser of the exact MI (`mi_maximum`), and
+# the end point of gradient ascent on the exact MI (`exact_gradient_ascent`, eq. 29 with
+# the true $I$).  The rule's end point is also predicted without simulation: the zero of
+# its mean drift $\langle 1 - 2c\,x\tanh(cx)\rangle$ under the exact stationary density
+# (the rule is slow, so $x$ sees a nearly constant $c$).
+
+# %%
+runs = learn_map(np.repeat([0.8, 1.6], len(SIGMAS)), np.tile(SIGMAS, 2), N_LEARN,
+                 eps=EPS, rng=SEED + 1)
+c_rule = runs.c_mean.reshape(2, -1).mean(axis=0)  # average of the two starts per sigma
+peaks = [mi_maximum(s) for s in SIGMAS]
+ascents = [exact_gradient_ascent(1.3, s) for s in SIGMAS]
+c_peak = np.array([p.c for p in peaks])
+
+c_drift = np.linspace(1.0, 1.4, 161)
+
+
+def mean_drift(c, s):
+    """<1 - 2 c x tanh(c x)> over the exact stationary density (quadrature glue)."""
+    dens = stationary_density(c, s, refine=False)
+    x = dens.nodes
+    return 1.0 - 2.0 * c * np.sum(dens.weights * dens.values * x * np.tanh(c * x))
+
+
+c_zero = []
+for s in SIGMAS:
+    dr = np.array([mean_drift(c, s) for c in c_drift])
+    k = int(np.flatnonzero(np.diff(np.sign(dr)))[0])
+    c_zero.append(np.interp(0.0, dr[[k + 1, k]], c_drift[[k + 1, k]]))
+c_zero = np.array(c_zero)
+
+fig, (ax, ax2) = plt.subplots(1, 2, figsize=(12, 4.2))
+ax.plot(SIGMAS, c_rule, "o-", label="rule (30), time average")
+ax.plot(SIGMAS, c_zero, "x", ms=9, label="zero of the mean drift")
+ax.plot(SIGMAS, c_peak, "s-", label="exact MI maximum")
+ax.plot(SIGMAS, [a.c_final for a in ascents], "k+", ms=12, label="exact gradient ascent")
+ax.axhline(c_star, color="k", ls=":", lw=0.8, label="c* = 1.191")
+ax.axhline(1.0, color="0.6", lw=0.8)
+ax.set(xlabel="$\\sigma$", ylabel="c", title="end points")
+ax.legend(fontsize=8)
+
+c_mi = np.linspace(0.8, 1.6, 161)
+for s, cr, p in zip(SIGMAS, c_rule, peaks, strict=True):
+    line, = ax2.plot(c_mi, [exact_mutual_information(c, s) for c in c_mi], lw=1,
+                     label=f"$\\sigma$ = {s}")
+    ax2.plot(cr, exact_mutual_information(cr, s), "o", color=line.get_color())
+    ax2.plot(p.c, p.mi, "s", color=line.get_color(), mfc="none")
+ax2.set(xlabel="c", ylabel="exact MI [bit]",
+        title="exact MI; o: where the rule ends, square: maximum")
+ax2.legend(fontsize=8)
+plt.tight_layout()
+
+print(" sigma   rule    drift0  max     I(rule)  I(max)")
+for k, s in enumerate(SIGMAS):
+    print(f"{s:5.2f}  {c_rule[k]:.4f}  {c_zero[k]:.4f}  {c_peak[k]:.4f}  "
+          f"{exact_mutual_information(c_rule[k], s):.3f}    {peaks[k].mi:.3f}")
+
+# %% [markdown]
+# The rule lands near $c^* = 1.191$ whatever the noise, while the MI maximum moves from
+# just above $c = 1$ (small noise) to larger $c$ (large noise).  So the rule is close to
+# the MI maximum only for fairly strong noise ($\sigma \approx 0.2$); for the paper's
+# $\sigma = 0.06$ it overshoots into the bimodal regime and reaches about two thirds of the
+# maximal MI, as the paper anticipates ("not correct if the noise is small", Sec. 5).
+# Gradient ascent on the exact MI finds the maximum at every noise level.
+#
+# ## The rule in the arena
+#
+# `learn_arena` runs the same rule in the robot (both wheels share one gain, the rule
+# averaged over the wheels).  The gain settles near $c^*$ within a few thousand steps.
+
+# %%
+robot = learn_arena(0.8, N_ARENA, eps=0.002, rng=SEED, entropy_steps=0)
+fig, ax = plt.subplots(figsize=(6, 3.5))
+ax.plot(robot.t, robot.c_trace[:, 0])
+ax.axhline(c_star, color="k", ls=":", label="c* = 1.191")
+ax.set(xlabel="step", ylabel="c(t)", title="rule (30) in the arena robot")
+ax.legend()
+plt.tight_layout()
+print(f"robot: c over the second half = {robot.c_mean[0]:.4f} +- {robot.c_std[0]:.4f}")
+
+# %% [markdown]
+# ## Checks against analytic truth
+#
+# - Every step of A.4 and rules (29), (30), (34), (35) agree with their derivations; the
+#   stationary point is $c^* = 1.19104893894542$ (printed 1.191), and $(c^*, x^*)$ satisfy
+#   both equations to $10^{-15}$.
+# - Noiseless rule: every start converges to $c^*$ to $10^{-6}$ (the relaxation time is
+#   of order $1/\varepsilon = 200$ steps, and the run is $N\varepsilon = 500$ times longer).
+# - Noisy rule: the time average of $c$ agrees with the zero of the mean drift to 0.01
+#   (fluctuations of $c$ have standard deviation $\le 0.05$ and correlation time
+#   $\sim 1/\varepsilon = 200$ steps, so over $5\times10^4$ steps the standard error is
+#   $\lesssim 0.004$; the adiabatic approximation adds $O(\varepsilon)$), and tends to
+#   $c^*$ for $\sigma \to 0$ (within 0.002 at $\sigma = 0.01$).
+# - Exact gradient ascent converges to the maximiser of `mi_maximum` to $10^{-5}$, the
+#   maximiser tends to the bifurcation point ($< 1.02$ at $\sigma = 0.01$) and grows with
+#   $\sigma$.
+# - The rule overshoots the maximum for $\sigma \le 0.1$; at $\sigma = 0.06$ the exact MI
+#   where it lands is below 75 % of the maximum.
+# - In the arena the learned gain ends within 0.05 of $c^*$.
+
+# %%
+for d in (*d_parts.values(), *d_rules.values(), d_stat, d_total):
+    assert d.agrees, d.id
+assert round(c_star, 3) == 1.191 and abs(c_star - 1.19104893894542) < 1e-12
+assert abs(2 * c_star * x_star**2 - 1) < 1e-15 and abs(np.tanh(c_star * x_star) - x_star) < 1e-15
+
+assert np.all(np.abs(det.c_final - c_star) < 1e-6), det.c_final
+assert np.all(np.abs(c_rule - c_zero) < 0.01), c_rule - c_zero
+assert abs(c_rule[0] - c_star) < 0.002
+
+for a, p in zip(ascents, peaks, strict=True):
+    assert a.converged and abs(a.c_final - p.c) < 1e-5, (a.c_final, p.c)
+assert c_peak[0] < 1.02 and np.all(np.diff(c_peak) > 0)
+
+over = SIGMAS <= 0.1
+assert np.all(c_rule[over] > c_peak[over])
+k06 = list(SIGMAS).index(0.06)
+assert exact_mutual_information(c_rule[k06], 0.06) < 0.75 * peaks[k06].mi
+
+assert abs(robot.c_mean[0] - c_star) < 0.05
+print("all checks passed")
