@@ -45,12 +45,13 @@ _API: dict[str, str] = {
     "learn_loop": "learning",
     "exact_gradient_ascent": "learning",
     "learn_arena": "learning",
+    "rule_adiabatic_point": "learning",
     # simulation of the noisy tanh map (eqs 6-8)
     "simulate_map": "simulate",
     "simulate_loop": "simulate",
     "stream_map": "simulate",
     "simulate_linear": "simulate",
-    "map_statistics": "simulate",
+    "map_statistics": "simulate_stats",
     # information measures: definitions and estimators
     "MutualInformation": "information",
     "PredictiveInformation": "information",
@@ -69,18 +70,18 @@ _API: dict[str, str] = {
     "stationary_density": "transfer",
     "exact_entropy": "transfer",
     "exact_conditional_entropy": "transfer",
-    "mixing_time": "transfer",
-    "mi_maximum": "transfer",
-    "bimodal_onset": "transfer",
-    "binned_quantities": "transfer",
-    "log_mixing_time": "transfer",
+    "mixing_time": "transfer_spectral",
+    "mi_maximum": "transfer_landmarks",
+    "bimodal_onset": "transfer_landmarks",
+    "binned_quantities": "transfer_binned",
+    "log_mixing_time": "transfer_spectral",
     # mean field (eqs 27-28)
     "effective_gain": "meanfield",
     "mi_meanfield": "meanfield",
     "meanfield_solutions": "meanfield",
     # parameter sweeps
     "sweep": "sweep",
-    "SweepResult": "sweep",
+    "SweepResult": "_sweep_result",
 }
 
 __all__ = sorted([*_API, "__version__", "__bibtex__", "arena"])

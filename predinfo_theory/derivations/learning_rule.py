@@ -1,0 +1,458 @@
+"""Derivations of the learning rule: eqs (29)-(30), (34)-(35) and Appendix A.4.
+
+Every function of :data:`STATEMENTS` *derives* its result with sympy (``diff``, implicit
+differentiation, ``solve`` of the Lyapunov equation, ``nsolve``) and compares it with the
+formula as printed.  The ``*_expr`` functions return the expressions that
+:mod:`predinfo_theory.closed_form` lambdifies (entries ``eq30``, ``eq35``,
+``A.4.total_dL_dc``).
+
+Conventions: ``z = c x`` with ``x`` the fixed point (held fixed, as the paper does, except
+in :func:`total_derivative`), ``g = tanh``, ``g' = 1 - g^2``, ``L = c g'(z)`` (eq. 24),
+``I = theta + I~`` with ``I~ = -1/2 log2(1 - L^2)`` (eqs 25-26; theta = 0 below, 1 above
+the bifurcation point).
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+from ..symbols import L, c, eps, eps0, x, y, z
+from . import Derivation
+
+__all__ = [
+    "STATEMENTS",
+    "mi_tilde_expr",
+    "dI_dL_expr",
+    "dL_dc_expr",
+    "dI_dc_expr",
+    "eps_expr",
+    "rule_expr",
+    "online_rule_expr",
+    "total_dL_dc_expr",
+    "rule_stationary_point",
+    "lyapunov_gradient",
+    "channel_gradient_at_diagonal",
+]
+
+LN2 = sp.log(2)
+_theta = sp.Symbol("theta", real=True)
+_t = sp.Symbol("t", positive=True)  # t = tanh(z) on the stable branch, z > 0
+
+
+def _g(arg):
+    return sp.tanh(arg)
+
+
+def _gp(arg):
+    return 1 - sp.tanh(arg) ** 2
+
+
+def _zero(expr) -> bool:
+    """Exact zero test.
+
+    First every ``tanh(.)`` atom is replaced by an independent symbol and the result is
+    cancelled as a rational function (zero there implies zero for the tanh values too);
+    only if that fails, ``simplify`` (also after rewriting tanh as exp) decides.
+    """
+    expr = sp.sympify(expr)
+    atoms = sorted(expr.atoms(sp.tanh), key=sp.default_sort_key)
+    repl = {a: sp.Symbol(f"_t{i}") for i, a in enumerate(atoms)}
+    if sp.cancel(sp.together(expr.xreplace(repl))) == 0:
+        return True
+    e = sp.simplify(expr)
+    if e == 0:
+        return True
+    return sp.simplify(sp.expand(e.rewrite(sp.exp))) == 0
+
+
+def _rsimp(expr):
+    """Cheap simplification: tanh atoms as symbols, cancel and factor, tanh put back."""
+    expr = sp.sympify(expr)
+    atoms = sorted(expr.atoms(sp.tanh), key=sp.default_sort_key)
+    repl = {a: sp.Symbol(f"_t{i}") for i, a in enumerate(atoms)}
+    back = {v: k for k, v in repl.items()}
+    return sp.factor(sp.cancel(sp.together(expr.xreplace(repl)))).xreplace(back)
+
+
+# --------------------------------------------------------------- expressions (numeric twins)
+def mi_tilde_expr():
+    """``I~(L) = -1/2 log2(1 - L^2)`` (eq. 25; eq. 26 without the extra bit), bits."""
+    return -sp.log(1 - L**2) / (2 * LN2)
+
+
+def _L_of_cx():
+    return c * _gp(c * x)
+
+
+def dI_dL_expr():
+    """``dI/dL`` derived by ``diff`` of ``theta + I~(L)`` (App. A.4), in terms of ``L``."""
+    return sp.simplify(sp.diff(_theta + mi_tilde_expr(), L))
+
+
+def dL_dc_expr():
+    """``dL/dc`` at fixed ``x`` for ``L = c g'(c x)``, derived (App. A.4)."""
+    return sp.diff(_L_of_cx(), c)
+
+
+def dI_dc_expr():
+    """``dI/dc = dI/dL * dL/dc`` at fixed ``x`` as a function of ``(c, x)``, derived."""
+    return dI_dL_expr().subs(L, _L_of_cx()) * dL_dc_expr()
+
+
+def eps_expr():
+    """Effective learning rate of eq. (34) as printed: ``eps0 e^{2 ln2 I~} (1 - g^2)^2 c``."""
+    itilde = mi_tilde_expr().subs(L, _L_of_cx())
+    return eps0 * sp.exp(2 * LN2 * itilde) * (1 - _g(c * x) ** 2) ** 2 * c
+
+
+def rule_expr():
+    """Rule (35) as printed: ``Delta c = eps - 2 eps c x g(c x)``."""
+    return eps - 2 * eps * c * x * _g(c * x)
+
+
+def online_rule_expr():
+    """Rule (30) as printed: ``Delta c = eps - 2 eps c x_t y_t`` (``x`` is x_t, ``y`` is y_t)."""
+    return eps - 2 * eps * c * x * y
+
+
+def _stable_branch():
+    """The stable fixed point for c > 1 parametrised by ``z = c x* > 0``: x* = tanh z."""
+    xs = sp.tanh(z)
+    cs = z / sp.tanh(z)
+    return cs, xs
+
+
+def _total_dL_dc_general():
+    """``dL/dc`` including ``dx*/dc`` by implicit differentiation of ``x = tanh(c x)``."""
+    F = x - _g(c * x)
+    dxdc = -sp.diff(F, c) / sp.diff(F, x)  # implicit function theorem
+    Lcx = _L_of_cx()
+    total = sp.diff(Lcx, c) + sp.diff(Lcx, x) * dxdc
+    return total, dxdc
+
+
+def total_dL_dc_expr():
+    """Total ``dL/dc`` on the stable branch (c > 1) as a function of ``z = c x* > 0``.
+
+    Derived by implicit differentiation and reduced to
+    ``g'(z) (t - z (1 + t^2)) / (t (1 - L))`` with ``t = tanh z``, ``L = z (1 - t^2)/t``.
+    """
+    total, _ = _total_dL_dc_general()
+    cs, xs = _stable_branch()
+    # on the branch tanh(c x*) = tanh(z): write it as t, cancel, and put tanh(z) back
+    expr = total.subs({c: cs, x: xs}).subs(sp.tanh(z), _t)
+    return sp.factor(sp.cancel(sp.together(expr))).subs(_t, sp.tanh(z))
+
+
+def rule_stationary_point(prec: int = 30):
+    """Stationary point of rule (30) at the fixed point: ``1 = 2 c x^2``, ``x = tanh(c x)``.
+
+    Solved by ``sympy.nsolve`` at ``prec`` decimal digits; returns ``(c, x)`` as sympy
+    Floats.  The positive root is unique: with ``c = 1/(2 x^2)`` the remaining equation
+    ``x = tanh(1/(2x))`` has an increasing left and a decreasing right side on ``x > 0``.
+    """
+    eqs = [1 - 2 * c * x**2, x - sp.tanh(c * x)]
+    sol = sp.nsolve(eqs, [c, x], [sp.Float("1.2"), sp.Float("0.65")], prec=prec)
+    return sol[0], sol[1]
+
+
+# ------------------------------------------------------------------- multichannel helpers
+@lru_cache(maxsize=1)
+def _symbolic_lyapunov():
+    """2-D AR(1) ``x' = J x + xi``, ``xi ~ N(0, sigma^2 1)``: ``S = Sigma/sigma^2`` solves
+    ``S = J S J^T + 1``; ``I = 1/2 log2 det S``.  Returns ``(J, S, I, symbols)``."""
+    a, b, d, e = sp.symbols("J11 J12 J21 J22", real=True)
+    J = sp.Matrix([[a, b], [d, e]])
+    s11, s12, s22 = sp.symbols("s11 s12 s22")
+    S = sp.Matrix([[s11, s12], [s12, s22]])
+    R = S - J * S * J.T - sp.eye(2)
+    sol = sp.solve([R[0, 0], R[0, 1], R[1, 1]], [s11, s12, s22], dict=True)[0]
+    S = S.subs(sol)
+    mi = sp.log(S.det()) / (2 * LN2)
+    return J, S, mi, (a, b, d, e)
+
+
+def lyapunov_gradient():
+    """Derive ``dI/dJ`` of the 2-D Gaussian AR(1) and the adjoint form ``M J S / ln 2``.
+
+    Returns ``(K_direct, K_adjoint, J)``: the entrywise ``diff`` of ``1/2 log2 det S(J)``
+    and ``M J S / ln 2`` with ``M`` solving the adjoint Lyapunov equation
+    ``M = J^T M J + S^{-1}``.
+    """
+    J, S, mi, _ = _symbolic_lyapunov()
+    K = sp.Matrix(2, 2, lambda i, j: sp.diff(mi, J[i, j]))
+    m11, m12, m22 = sp.symbols("m11 m12 m22")
+    M = sp.Matrix([[m11, m12], [m12, m22]])
+    R = M - J.T * M * J - S.inv()
+    sol = sp.solve([R[0, 0], R[0, 1], R[1, 1]], [m11, m12, m22], dict=True)[0]
+    return K, M.subs(sol) * J * S / LN2, J
+
+
+def channel_gradient_at_diagonal():
+    """``dI/dC`` for ``J = diag(g'(C x)) C`` (x held fixed), at ``C = diag(c1, c2)``.
+
+    Returns ``(grad, expected, syms)``: the chain-rule gradient through the exact
+    Lyapunov solution, and the closed form
+    ``g'(z_k) kappa_k (delta_kl - 2 c_k g(z_k) x_l)``,
+    ``kappa_k = L_k / ((1 - L_k^2) ln 2)``, ``L_k = c_k g'(z_k)``, ``z_k = c_k x_k``.
+    """
+    J, S, mi, jsyms = _symbolic_lyapunov()
+    c1, c2 = sp.symbols("c1 c2", positive=True)
+    x1, x2 = sp.symbols("x1 x2", real=True)
+    C = sp.Matrix(2, 2, sp.symbols("C11 C12 C21 C22", real=True))
+    xv = sp.Matrix([x1, x2])
+    zv = C * xv
+    Jc = sp.diag(*[_gp(zv[i]) for i in range(2)]) * C
+    at = {C[0, 0]: c1, C[0, 1]: 0, C[1, 0]: 0, C[1, 1]: c2}
+    # dI/dJ at a diagonal J (rational in J11, J22), then J11 = L1, J22 = L2
+    diag_j = {jsyms[1]: 0, jsyms[2]: 0}
+    Kdiag = sp.Matrix(2, 2, lambda i, j: sp.cancel(sp.diff(mi, J[i, j]).subs(diag_j)))
+    K = Kdiag.subs({jsyms[0]: Jc[0, 0].subs(at), jsyms[3]: Jc[1, 1].subs(at)})
+    grad = sp.zeros(2, 2)
+    for k in range(2):
+        for m in range(2):
+            grad[k, m] = sum(K[i, j] * sp.diff(Jc[i, j], C[k, m]).subs(at)
+                             for i in range(2) for j in range(2))
+    cs, xs = (c1, c2), (x1, x2)
+    expected = sp.zeros(2, 2)
+    for k in range(2):
+        zk = cs[k] * xs[k]
+        Lk = cs[k] * _gp(zk)
+        kap = Lk / ((1 - Lk**2) * LN2)
+        for m in range(2):
+            expected[k, m] = _gp(zk) * kap * (int(k == m) - 2 * cs[k] * _g(zk) * xs[m])
+    return grad, expected, (c1, c2, x1, x2)
+
+
+# ----------------------------------------------------------------------------- statements
+def _A4_dI_dL() -> Derivation:
+    derived = dI_dL_expr()
+    printed = L / ((1 - L**2) * LN2)
+    itilde = mi_tilde_expr()
+    exp_form = sp.simplify(sp.exp(2 * LN2 * itilde))
+    printed_exp = sp.exp(2 * LN2 * itilde) * L / LN2
+    ok = _zero(derived - printed) and _zero(exp_form - 1 / (1 - L**2)) \
+        and _zero(printed_exp - printed)
+    return Derivation(
+        "A.4.dI_dL", printed=sp.Eq(sp.Symbol("dI/dL"), printed), derived=derived, agrees=ok,
+        steps={"I": _theta + itilde, "dI/dL (diff; theta constant)": derived,
+               "e^{2 ln2 I~}": exp_form, "(1/ln2) e^{2 ln2 I~} L": sp.simplify(printed_exp)},
+        note="diff of theta - 1/2 log2(1-L^2); e^{(2 ln 2) I~} = 1/(1-L^2) derived, so the "
+             "printed second form equals the first.")
+
+
+def _A4_dL_dc() -> Derivation:
+    derived = sp.expand(dL_dc_expr())
+    gpp = sp.diff(_gp(z), z)
+    printed1 = (_gp(z) + c * x * gpp).subs(z, c * x)
+    printed2 = ((1 - 2 * z * _g(z)) * _gp(z)).subs(z, c * x)
+    ok_gp = _zero(sp.diff(_g(z), z) - (1 - _g(z) ** 2))
+    ok_gpp = _zero(gpp - (-2 * _g(z) * _gp(z)))
+    ok = ok_gp and ok_gpp and _zero(derived - printed1) and _zero(derived - printed2)
+    return Derivation(
+        "A.4.dL_dc", printed="dL/dc = g'(z) + c x g''(z) = (1 - 2 z g(z)) g'(z)",
+        derived=derived, agrees=ok,
+        steps={"L": _L_of_cx(), "g'": sp.diff(_g(z), z), "g''": gpp,
+               "g' = 1 - g^2": ok_gp, "g'' = -2 g g'": ok_gpp,
+               "line 1 (g' + c x g'')": printed1, "line 2 ((1-2zg) g')": printed2},
+        note="diff of c g'(c x) in c at fixed x; both printed lines equal the derivative.")
+
+
+def _A4_dI_dc() -> Derivation:
+    derived = dI_dc_expr()
+    itilde = mi_tilde_expr().subs(L, _L_of_cx())
+    Lcx = _L_of_cx()
+    printed = Lcx * _gp(c * x) / LN2 * sp.exp(2 * LN2 * itilde) * (1 - 2 * c * x * _g(c * x))
+    ok = _zero(derived - printed)
+    return Derivation(
+        "A.4.dI_dc", printed="dI/dc = L g'(z)/ln2 e^{(2 ln 2) I~} (1 - 2 z g(z))",
+        derived=derived, agrees=ok, steps={"chain rule dI/dL * dL/dc": derived},
+        note="chain rule of the derived dI/dL and dL/dc, compared with the printed product.")
+
+
+def _A4() -> Derivation:
+    """End to end: diff of theta - 1/2 log2(1 - c^2 g'(cx)^2) in c equals the printed dI/dc."""
+    full = _theta + mi_tilde_expr().subs(L, _L_of_cx())
+    derived = sp.diff(full, c)
+    chain = dI_dc_expr()
+    ok = _zero(derived - chain) and _A4_dI_dc().agrees
+    return Derivation(
+        "A.4", printed="dI/dc via dI/dL and dL/dc (App. A.4)", derived=derived, agrees=ok,
+        steps={"I(c) at fixed x": full, "d/dc directly": derived},
+        note="direct diff of I(c, x) at fixed x equals the chain-rule product of App. A.4.")
+
+
+def _eq34() -> Derivation:
+    grad = eps0 * dI_dc_expr()
+    target = eps_expr() * (1 - 2 * c * x * _g(c * x))
+    ratio = sp.simplify(grad / target)
+    absorbed = ratio
+    ok = sp.simplify(absorbed - 1 / LN2) == 0
+    Lg = sp.simplify(_L_of_cx() * _gp(c * x) - c * (1 - _g(c * x) ** 2) ** 2)
+    return Derivation(
+        "eq34", printed=sp.Eq(sp.Symbol("epsilon"), eps_expr()), derived=ratio, agrees=ok,
+        steps={"eps0 dI/dc": grad, "eps(1 - 2 c x g(cx)) with printed eps": target,
+               "ratio (the absorbed constant)": ratio, "L g' - c (1-g^2)^2": Lg},
+        note="eps0 dI/dc = (1/ln 2) * eps_printed * (1 - 2cxg(cx)) exactly: the printed eps "
+             "holds with the constant 1/ln 2 absorbed into eps0 (L g'(z) = c (1-g^2)^2).")
+
+
+def _eq35() -> Derivation:
+    derived = sp.expand(eps * (1 - 2 * z * _g(z)).subs(z, c * x))
+    ok = _zero(derived - rule_expr()) and _eq34().agrees
+    return Derivation(
+        "eq35", printed=sp.Eq(sp.Symbol("Delta c"), rule_expr()), derived=derived, agrees=ok,
+        steps={"eps0 dI/dc / (eps of eq 34)": 1 - 2 * c * x * _g(c * x)},
+        note="eq (29) with the derived dI/dc and eps of eq (34) gives eps - 2 eps c x g(cx).")
+
+
+def _eq29() -> Derivation:
+    h = sp.Symbol("h", positive=True)  # stands for eps0
+    G = sp.Symbol("G", real=True)  # the gradient, a constant during the step
+    full = mi_tilde_expr().subs(L, _L_of_cx())
+    grad = sp.diff(full, c)
+    first = sp.diff(full.subs(c, c + h * G), h).subs(h, 0).subs(G, grad)
+    ok = _zero(first - grad**2)
+    step = h * _rsimp(first)
+    return Derivation(
+        "eq29", printed="Delta c = eps0 dI(X_{t+1}; X_t)/dc", derived=step, agrees=ok,
+        steps={"dI/dc": grad, "I(c + eps0 dI/dc) - I(c) to O(eps0)": step},
+        note="gradient ascent: to first order in eps0 the step raises I by eps0 (dI/dc)^2 >= 0 "
+             "(h stands for eps0).")
+
+
+def _eq30() -> Derivation:
+    xt, yt = sp.symbols("x_t y_t", real=True)
+    online = rule_expr().subs(_g(c * x), yt).subs(x, xt)
+    printed = online_rule_expr().subs({x: xt, y: yt})
+    ok = _zero(online - printed)
+    return Derivation(
+        "eq30", printed=sp.Eq(sp.Symbol("Delta c"), printed), derived=online, agrees=ok,
+        steps={"rule 35": rule_expr(), "x -> x_t, g(cx) -> y_t": online},
+        note="eq (35) with the fixed point replaced by the current sensor value x_t and "
+             "g(cx) by the motor value y_t = g(c x_t).")
+
+
+def _eq30_stationary() -> Derivation:
+    cs, xs = rule_stationary_point(prec=40)
+    stationary = sp.solve(sp.Eq(online_rule_expr().subs(y, x), 0), c)[0]
+    # 1.191 is the correct rounding iff |c - 1.191| <= 5e-4
+    ok = _zero(stationary - 1 / (2 * x**2)) and abs(cs - sp.Rational(1191, 1000)) <= 5e-4
+    return Derivation(
+        "eq30.stationary", printed="1 = 2cxy = 2cx^2, x = tanh(cx)  =>  c = 1.191",
+        derived=sp.Eq(c, cs), agrees=bool(ok),
+        steps={"Delta c = 0 at y = x": sp.Eq(c, stationary), "c": cs, "x": xs},
+        note="nsolve at 40 digits; the printed 1.191 is the correct 4-digit rounding.")
+
+
+def _eq30_anti_hebbian() -> Derivation:
+    xy = sp.Symbol("xy", real=True)
+    rule = eps - 2 * eps * c * xy
+    slope = sp.diff(rule, xy)
+    # with y_t = g(c x_t): c x_t y_t = z tanh z (z = c x_t), even in z and > 0 for z > 0
+    w = sp.Symbol("w", positive=True)
+    term = (c * x * y).subs(y, _g(c * x)).subs(x, z / c)
+    even = sp.simplify(term.subs(z, -z) - term) == 0
+    positive = bool((w * sp.tanh(w)).is_positive)
+    ok = sp.simplify(slope + 2 * eps * c) == 0 and even and positive
+    return Derivation(
+        "eq30.anti_hebbian", printed="besides the constant driving term it has an anti-Hebbian "
+        "structure", derived=slope, agrees=ok,
+        steps={"d(Delta c)/d(x_t y_t)": slope, "c x_t y_t with y_t = g(c x_t)": term,
+               "even in z": even, "positive for z > 0": positive},
+        note="the increment falls with the pre x post product x_t y_t (slope -2 eps c < 0 for "
+             "c > 0): anti-Hebbian; and c x_t y_t = z tanh z >= 0, so Delta c <= eps always.")
+
+
+def _A4_total_derivative() -> Derivation:
+    total, dxdc = _total_dL_dc_general()
+    reduced = total_dL_dc_expr()
+    t = sp.tanh(z)
+    Lz = z * (1 - t**2) / t
+    closed = (1 - t**2) * (t - z * (1 + t**2)) / (t * (1 - Lz))
+    ok_closed = _zero(reduced - closed)
+    # signs on z > 0: z - tanh z > 0 (derivative tanh^2 >= 0, zero at 0) and
+    # 1 - L > 0 <=> sinh(2z) > 2z (derivative 2 cosh 2z - 2 > 0, zero at 0)
+    ok_num = _zero(sp.diff(z - sp.tanh(z), z) - sp.tanh(z) ** 2)
+    ok_den = _zero(sp.diff(sp.sinh(2 * z) - 2 * z, z) - 2 * (sp.cosh(2 * z) - 1))
+    ok_link = _zero((1 - Lz) * t * sp.cosh(z) ** 2 * 2 - (sp.sinh(2 * z) - 2 * z))
+    ok_dx = _zero(dxdc - x * _gp(c * x) / (1 - c * _gp(c * x)))
+    ok = ok_closed and ok_num and ok_den and ok_link and ok_dx
+    return Derivation(
+        "A.4.total_derivative",
+        printed="including the dependence of x on c the gradient drives c to the BP at c = 1",
+        derived=reduced, agrees=ok,
+        steps={"dx*/dc (implicit)": dxdc, "dL/dc total": total,
+               "on the branch, z = c x*": closed,
+               "numerator t - z(1+t^2) < 0 (z > tanh z)": ok_num,
+               "1 - L = (sinh 2z - 2z)/(2 t cosh^2 z) > 0": ok_link and ok_den,
+               "below the BP (x* = 0): L = c, dL/dc": 1},
+        note="dL/dc = g'(z)(t - z(1+t^2))/(t(1-L)) < 0 for every c > 1 and dL/dc = 1 > 0 for "
+             "c < 1; with dI/dL > 0 the exact gradient ascent moves c to c = 1 from both "
+             "sides (the text's 'gradient descent' means ascent of I).")
+
+
+def _mc_lyapunov() -> Derivation:
+    K, Kadj, J = lyapunov_gradient()
+    diffs = [sp.cancel(sp.together((K[i, j] - Kadj[i, j]) * LN2))
+             for i in range(2) for j in range(2)]
+    ok = all(dd == 0 for dd in diffs)
+    return Derivation(
+        "eq35.multichannel.lyapunov",
+        printed="(not in the paper) 2-D loop: I = 1/2 log2 det(Sigma / sigma^2)",
+        derived=Kadj, agrees=ok,
+        steps={"S = J S J^T + 1 solved": True, "dI/dJ = M J S / ln 2": Kadj},
+        note="exact for the linearised 2-D loop with isotropic white noise: "
+             "M = J^T M J + S^{-1} (adjoint discrete Lyapunov); checked against entrywise "
+             "diff of 1/2 log2 det S(J) for a general 2x2 J (rational identity).")
+
+
+def _mc_gradient() -> Derivation:
+    grad, expected, _ = channel_gradient_at_diagonal()
+    ok = all(_zero(grad[i, j] - expected[i, j]) for i in range(2) for j in range(2))
+    return Derivation(
+        "eq35.multichannel.gradient",
+        printed="(not in the paper) dI/dC for J = diag(g'(Cx)) C, x held fixed",
+        derived=grad, agrees=ok,
+        steps={"at C = diag(c1, c2)": expected},
+        note="dI/dC_kl = g'(z_k) kappa_k (delta_kl - 2 c_k y_k x_l) at diagonal C: with the "
+             "positive row factors eps0 g'(z_k) kappa_k absorbed into eps the online rule is "
+             "Delta C = eps (1 - 2 diag(C) y_t x_t^T).")
+
+
+def _mc_reduction() -> Derivation:
+    grad, _, (c1, c2, x1, x2) = channel_gradient_at_diagonal()
+    sub = {c1: c, c2: c, x1: x, x2: x}
+    diag_rule = _rsimp(eps0 * grad[0, 0].subs(sub))
+    one_d = _rsimp(eps0 * dI_dc_expr())
+    off = _rsimp(grad[0, 1].subs(sub) / grad[0, 0].subs(sub))
+    ok = _zero(diag_rule - one_d) and _zero(
+        eps0 * grad[0, 0].subs(sub) - eps_expr() * (1 - 2 * c * x * _g(c * x)) / LN2)
+    return Derivation(
+        "eq35.multichannel.reduction",
+        printed="C = diag(c, c): rule (35) per channel", derived=diag_rule, agrees=ok,
+        steps={"eps0 dI/dC_11": diag_rule, "eps0 dI/dc (1-D)": one_d,
+               "dI/dC_12 / dI/dC_11": off},
+        note="for C = diag(c, c) (both channels at the same fixed point) the diagonal "
+             "gradient is the 1-D dI/dc of App. A.4, hence rule (35) per channel with the "
+             "same eps of eq (34); the off-diagonal entries add -2 eps c y_k x_l.")
+
+
+STATEMENTS = {
+    "A.4": _A4,
+    "A.4.dI_dL": _A4_dI_dL,
+    "A.4.dL_dc": _A4_dL_dc,
+    "A.4.dI_dc": _A4_dI_dc,
+    "A.4.total_derivative": _A4_total_derivative,
+    "eq29": _eq29,
+    "eq30": _eq30,
+    "eq30.stationary": _eq30_stationary,
+    "eq30.anti_hebbian": _eq30_anti_hebbian,
+    "eq34": _eq34,
+    "eq35": _eq35,
+    "eq35.multichannel.lyapunov": _mc_lyapunov,
+    "eq35.multichannel.gradient": _mc_gradient,
+    "eq35.multichannel.reduction": _mc_reduction,
+}

@@ -1,0 +1,415 @@
+"""The learning rule of Sec. 5 running online: eqs (29)-(30), (34)-(35), App. A.4.
+
+Rule (30), ``c <- c + eps (1 - 2 c x_t y_t)`` with ``y_t = tanh(c x_t)``, runs on the noisy
+tanh map ``x_{t+1} = y_t + sigma xi_{t+1}`` (:func:`learn_map`) and, as the 2-channel
+generalisation derived in :mod:`predinfo_theory.derivations.learning_rule`, on the loop
+``x' = tanh(C x) + sigma xi`` (:func:`learn_loop`).  :func:`exact_gradient_ascent` climbs
+the exact I(c) of :mod:`predinfo_theory.transfer` (eq. 29 with the true MI), and
+:func:`learning_rule_fixed_point` is the stationary point 1 = 2 c x^2, x = tanh(c x).
+The two-channel versions, :func:`learn_loop` (the loop) and :func:`learn_arena` (the
+arena robot), live in :mod:`.learning_arena` and are importable from here.
+
+Determinism: ``rng`` is normalised once; one SeedSequence child is spawned for the call
+and one grandchild per chain, so chain ``i`` is the same whatever ``n_chains`` is.
+Noise is drawn per chain in blocks of :data:`BLOCK` steps.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from ._validation import (
+    as_finite_array,
+    as_rng,
+    check_finite,
+    check_int,
+    check_range,
+    to_base,
+)
+
+__all__ = [
+    "BLOCK",
+    "LearningDiverged",
+    "LearningResult",
+    "GradientAscentResult",
+    "learning_rule_fixed_point",
+    "rule_adiabatic_point",
+    "learn_map",
+    "exact_gradient_ascent",
+]
+
+#: steps of noise drawn per chain at a time (fixed, so streams never depend on n_chains)
+BLOCK = 4096
+
+#: names defined in :mod:`.learning_arena` (two channels: the loop and the robot),
+#: importable from here (loaded on first use; that module imports this one)
+_TWO_CHANNEL = ("ArenaLearningResult", "LoopLearningResult", "learn_arena", "learn_loop",
+                "loop_mi_gradient")
+__all__.extend(_TWO_CHANNEL)
+
+
+def __getattr__(name):
+    if name in _TWO_CHANNEL:
+        from . import learning_arena
+
+        return getattr(learning_arena, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+class LearningDiverged(ValueError):
+    """The learned gain left ``c_bounds``.  Attributes: ``t`` (n_recorded,) and ``trace``
+    (n_recorded, ...) the record up to the divergence (time first), ``step`` the first step
+    out of bounds, ``chain`` its chain, ``value`` its gain (may be inf or nan)."""
+
+    def __init__(self, message, *, t, trace, step, chain, value):
+        super().__init__(message)
+        self.t, self.trace = t, trace
+        self.step, self.chain, self.value = step, chain, value
+
+
+@dataclasses.dataclass(frozen=True)
+class LearningResult:
+    """Result of :func:`learn_map`.
+
+    ``t`` (n_recorded,): step of each recorded row (0: the initial gain); ``c_trace``
+    (n_recorded, n_chains): the gain every ``decimate`` steps, time first; ``c_final``
+    (n_chains,): after ``n_steps``; ``c_mean``, ``c_std`` (n_chains,): mean and standard
+    deviation over every step of the last ``average_last`` of the run; ``x_final``
+    (n_chains,): the last sensor value; ``settings``: the arguments (per-chain arrays).
+    """
+
+    t: np.ndarray
+    c_trace: np.ndarray
+    c_final: np.ndarray
+    c_mean: np.ndarray
+    c_std: np.ndarray
+    x_final: np.ndarray
+    settings: dict
+
+
+def learning_rule_fixed_point():
+    """Stationary point of rule (30)/(35) with x at the fixed point (Sec. 5).
+
+    Solves ``1 = 2 c x^2`` and ``x = tanh(c x)``: with ``c = 1/(2 x^2)`` the single
+    equation ``x = tanh(1/(2x))`` (increasing minus decreasing on ``x > 0``, one root) is
+    solved by Newton's method to machine precision.
+
+    Returns ``(c, x)`` floats: c = 1.19104893894542..., x = 0.64791822902960... (the
+    paper prints c = 1.191).
+
+    Examples
+    --------
+    >>> c, x = learning_rule_fixed_point()
+    >>> round(c, 12), abs(2 * c * x * x - 1) < 1e-15, abs(x - math.tanh(c * x)) < 1e-15
+    (1.191048938945, True, True)
+    """
+    x = 0.65
+    for _ in range(60):
+        th = math.tanh(1.0 / (2.0 * x))
+        f = x - th
+        df = 1.0 + (1.0 - th * th) / (2.0 * x * x)
+        dx = f / df
+        x -= dx
+        if abs(dx) < 1e-17:
+            break
+    return 1.0 / (2.0 * x * x), x
+
+
+def rule_adiabatic_point(sigma, *, n=None):
+    """Where rule (30) stops on the noisy map in the slow-learning limit eps -> 0.
+
+    For eps -> 0 the state samples the stationary density p_c of the map at the current
+    gain, so learning stops where the mean increment vanishes:
+    ``2 c E_{p_c}[x tanh(c x)] = 1`` (p_c from :func:`predinfo_theory.stationary_density`;
+    root by Brent's method on [0.5, 3]).  ``sigma = 0`` gives
+    :func:`learning_rule_fixed_point`.
+
+    ``sigma >= 0``; ``n``: transfer-operator half-grid nodes (default: fine enough for
+    c up to 3).  Returns the gain (float).
+
+    Examples
+    --------
+    >>> round(rule_adiabatic_point(0.1), 4)
+    1.2098
+    """
+    from scipy.optimize import brentq
+
+    from . import transfer
+
+    sigma = check_range("sigma", sigma, 0.0, math.inf)
+    if sigma == 0:
+        return learning_rule_fixed_point()[0]
+    n = transfer.auto_nodes(3.0, sigma) if n is None else n
+
+    def excess(c):
+        d = transfer.stationary_density(c, sigma, n=n, refine=False)
+        x = d.nodes
+        return 2.0 * c * float(np.sum(d.weights * d.values * x * np.tanh(c * x))) - 1.0
+
+    return float(brentq(excess, 0.5, 3.0, xtol=1e-13, rtol=4 * np.finfo(float).eps))
+
+
+def _per_chain(name, value, n_chains):
+    arr = as_finite_array(name, value)
+    if arr.ndim > 1 or (arr.ndim == 1 and arr.size not in (1, n_chains)):
+        raise ValueError(f"{name} must be a scalar or have shape ({n_chains},), got shape "
+                         f"{arr.shape}")
+    return np.broadcast_to(arr.reshape(-1) if arr.ndim else arr, (n_chains,)).copy()
+
+
+def _infer_chains(n_chains, *values):
+    if n_chains is not None:
+        return check_int("n_chains", n_chains, minimum=1)
+    sizes = {np.size(v) for v in values if np.ndim(v) == 1}
+    return max(sizes | {1})
+
+
+def _chain_generators(rng, n_chains):
+    seq = as_rng(rng).bit_generator.seed_seq
+    call = seq.spawn(1)[0]
+    return [np.random.Generator(np.random.PCG64(s)) for s in call.spawn(n_chains)]
+
+
+def _check_bounds(c_bounds, c0, name="c0"):
+    if np.ndim(c_bounds) != 1 or np.size(c_bounds) != 2:
+        raise ValueError(f"c_bounds must be a pair (low, high), got {c_bounds!r}")
+    lo = check_finite("c_bounds[0]", c_bounds[0])
+    hi = check_range("c_bounds[1]", c_bounds[1], lo, math.inf, closed=(False, True))
+    if np.any((c0 < lo) | (c0 > hi)):
+        raise ValueError(f"{name} must lie in c_bounds [{lo}, {hi}], got {c0}")
+    return lo, hi
+
+
+def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=0.5, decimate=None,
+              average_last=0.5, rng=None, c_bounds=(-10.0, 10.0)) -> LearningResult:
+    """Run rule (30) online on the noisy tanh map, vectorised over chains (Sec. 5).
+
+    Per step: ``y_t = tanh(c_t x_t)``, ``c_{t+1} = c_t + eps (1 - 2 c_t x_t y_t)``,
+    ``x_{t+1} = y_t + sigma xi_{t+1}``.
+
+    Parameters
+    ----------
+    c0 : float or array_like, shape (n_chains,)
+        Initial gain(s), finite, inside ``c_bounds``.
+    sigma : float or array_like, shape (n_chains,)
+        Noise standard deviation(s), >= 0 (0: the deterministic map).
+    n_steps : int >= 1
+    eps : float or array_like, shape (n_chains,)
+        Learning rate(s) of eq. (30), > 0.
+    n_chains : int, optional
+        Number of chains; default: the length of any array argument, else 1.
+    x0 : float or array_like
+        Initial sensor value(s).  With ``sigma = 0`` and ``x0 = 0`` the map stays at 0
+        (then c grows by eps per step), so the default is 0.5.
+    decimate : int, optional
+        Record every ``decimate``-th step; default ``max(1, n_steps // 1000)``.
+    average_last : float in (0, 1]
+        Fraction of the run (at the end) over which ``c_mean`` and ``c_std`` are taken.
+    rng : None, int, SeedSequence or Generator
+    c_bounds : (float, float)
+        A chain whose gain leaves ``[low, high]`` raises :class:`LearningDiverged`.
+
+    Returns
+    -------
+    LearningResult
+
+    Raises
+    ------
+    ValueError
+        ``eps <= 0``, ``sigma < 0``, non-finite or out-of-bounds ``c0``, bad sizes.
+    LearningDiverged
+        (a ValueError) if a gain leaves ``c_bounds``; it carries the trace so far.
+
+    Notes
+    -----
+    ``c x_t y_t = z tanh z >= 0`` (z = c x_t), so ``Delta c <= eps`` at every step.  Without
+    noise the joint fixed point of (x, c) is ``x = tanh(c x)``, ``1 = 2 c x^2`` for every
+    eps (:func:`learning_rule_fixed_point`); eps sets the speed (App. A.4).
+
+    References
+    ----------
+    Ay et al. (2008), eqs. (29)-(30), (35) and App. A.4.
+
+    Examples
+    --------
+    >>> r = learn_map(1.5, 0.0, 20000, eps=0.01)
+    >>> bool(abs(r.c_final[0] - learning_rule_fixed_point()[0]) < 1e-6)
+    True
+    """
+    n_chains = _infer_chains(n_chains, c0, sigma, eps, x0)
+    c = _per_chain("c0", c0, n_chains)
+    sig = _per_chain("sigma", sigma, n_chains)
+    if np.any(sig < 0):
+        raise ValueError(f"sigma must be >= 0, got {sigma!r}")
+    ee = _per_chain("eps", eps, n_chains)
+    if np.any(ee <= 0):
+        raise ValueError(f"eps must be > 0, got {eps!r}")
+    x = _per_chain("x0", x0, n_chains)
+    n_steps = check_int("n_steps", n_steps, minimum=1)
+    decimate = max(1, n_steps // 1000) if decimate is None else decimate
+    decimate = check_int("decimate", decimate, minimum=1)
+    average_last = check_range("average_last", average_last, 0.0, 1.0, closed=(False, True))
+    lo, hi = _check_bounds(c_bounds, c)
+    gens = _chain_generators(rng, n_chains)
+    noisy = bool(np.any(sig > 0))
+    settings = dict(c0=c.copy(), sigma=sig.copy(), eps=ee.copy(), x0=x.copy(),
+                    n_steps=n_steps, decimate=decimate, average_last=average_last,
+                    c_bounds=(lo, hi))
+
+    avg_from = n_steps - max(1, int(round(average_last * n_steps)))  # first step averaged
+    rec_t, rec_c = [np.array([0])], [c[None, :].copy()]
+    s1 = np.zeros(n_chains)
+    s2 = np.zeros(n_chains)
+    two_eps = 2.0 * ee
+    z = np.empty(n_chains)
+    y = np.empty(n_chains)
+    done = 0
+    while done < n_steps:
+        nb = min(BLOCK, n_steps - done)
+        if noisy:
+            noise = np.stack([g.standard_normal(nb) for g in gens], axis=1)
+            noise *= sig
+        else:
+            noise = np.zeros((nb, n_chains))
+        cbuf = np.empty((nb, n_chains))
+        for i in range(nb):
+            np.multiply(c, x, out=z)
+            np.tanh(z, out=y)
+            z *= y
+            z *= two_eps
+            c += ee
+            c -= z
+            np.add(y, noise[i], out=x)
+            cbuf[i] = c
+        steps = np.arange(done + 1, done + nb + 1)
+        bad = ~((cbuf >= lo) & (cbuf <= hi))
+        keep = steps % decimate == 0
+        if bad.any():
+            row, chain = np.argwhere(bad)[0]
+            keep &= steps <= steps[row]
+            rec_t.append(steps[keep])
+            rec_c.append(cbuf[keep])
+            raise LearningDiverged(
+                f"c left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
+                f"(c = {cbuf[row, chain]!r}); eps = {ee[chain]!r} may be too large",
+                t=np.concatenate(rec_t), trace=np.concatenate(rec_c), step=int(steps[row]),
+                chain=int(chain), value=float(cbuf[row, chain]))
+        rec_t.append(steps[keep])
+        rec_c.append(cbuf[keep])
+        win = cbuf[steps > avg_from]
+        s1 += win.sum(axis=0)
+        s2 += (win * win).sum(axis=0)
+        done += nb
+    n_avg = n_steps - avg_from
+    mean = s1 / n_avg
+    std = np.sqrt(np.maximum(s2 / n_avg - mean * mean, 0.0))
+    return LearningResult(np.concatenate(rec_t), np.concatenate(rec_c), c.copy(), mean, std,
+                          x.copy(), settings)
+
+
+@dataclasses.dataclass(frozen=True)
+class GradientAscentResult:
+    """Result of :func:`exact_gradient_ascent`: ``c_final`` (the maximiser of the exact MI
+    to ``tol``), ``mi_final`` (exact MI there, units of ``base``), ``gradient`` (central
+    difference dI/dc there), ``path`` and ``mi_path`` (n_iter + 1,) the gains visited and
+    their MI, ``converged``, ``settings``."""
+
+    c_final: float
+    mi_final: float
+    gradient: float
+    path: np.ndarray
+    mi_path: np.ndarray
+    converged: bool
+    settings: dict
+
+
+def exact_gradient_ascent(c0, sigma, *, step=None, h=None, tol=1e-7, max_iter=200,
+                          max_move=0.05, base=2, n=None) -> GradientAscentResult:
+    """Gradient ascent of eq. (29) on the *exact* MI of the noisy tanh map.
+
+    Each iteration evaluates ``I(c - h), I(c), I(c + h)`` with
+    :func:`predinfo_theory.exact_mutual_information` on one fixed grid (so I(c) is a
+    smooth function of c) and moves ``Delta c = eps0 dI/dc`` with
+    ``eps0 = step`` (plain eq. 29) or, by default, the adaptive ``eps0 = -1/I''`` where
+    I is concave (a Newton step) and a backtracked gradient step elsewhere.  Moves are
+    capped at ``max_move`` and never lower I.
+
+    Parameters
+    ----------
+    c0, sigma : float
+        Start ``0 < c0 < 5`` and noise ``sigma > 0``.
+    step : float, optional
+        Constant eps0 of eq. (29); None for the adaptive rate.
+    h : float, optional
+        Difference step; default ``min(1e-3, 0.01 sigma)``.  With the transfer-operator
+        accuracy delta ~ 1e-8 bits (documented bound; tested far lower) the gradient error
+        is ``~ delta/h + h^2 |I'''| / 6``, and the peak width ~ sigma sets |I'''|.
+    tol, max_iter, max_move : float, int, float
+        Stop when ``|Delta c| < tol`` or after ``max_iter``; largest move per iteration.
+    base : float
+        Logarithm base of the reported MI.
+    n : int, optional
+        Transfer-operator half-grid nodes; default fine enough for c up to
+        ``max(2, 2 c0)``.
+
+    Returns
+    -------
+    GradientAscentResult
+
+    Raises
+    ------
+    ValueError
+        Bad ``c0``, ``sigma``, ``step``, ``h``, ``tol`` or ``max_iter``.
+
+    Examples
+    --------
+    >>> r = exact_gradient_ascent(1.3, 0.1)
+    >>> r.converged and abs(r.c_final - 1.1035) < 1e-3
+    True
+    """
+    from . import transfer
+
+    c = check_range("c0", c0, 0.0, 5.0, closed=(False, False))
+    sigma = check_range("sigma", sigma, 0.0, math.inf, closed=(False, False))
+    if step is not None:
+        step = check_range("step", step, 0.0, math.inf, closed=(False, False))
+    h = min(1e-3, 0.01 * sigma) if h is None else check_range("h", h, 0.0, 0.1,
+                                                               closed=(False, True))
+    tol = check_range("tol", tol, 0.0, math.inf, closed=(False, False))
+    max_iter = check_int("max_iter", max_iter, minimum=1)
+    max_move = check_range("max_move", max_move, 0.0, math.inf, closed=(False, False))
+    c_cap = max(2.0, 2.0 * c)
+    n = transfer.auto_nodes(c_cap, sigma) if n is None else n
+
+    def mi(cc):
+        return transfer.exact_mutual_information(cc, sigma, n=n)
+
+    path, mis = [c], [mi(c)]
+    converged, g = False, math.nan
+    for _ in range(max_iter):
+        f0 = mis[-1]
+        fm, fp = mi(c - h), mi(c + h)
+        g = (fp - fm) / (2 * h)
+        curv = (fp - 2 * f0 + fm) / (h * h)
+        d = step * g if step is not None else (-g / curv if curv < 0 else 1e-2 * g)
+        d = float(np.clip(d, -max_move, max_move))
+        while True:
+            cn = min(max(c + d, h), c_cap)
+            fn = mi(cn)
+            if fn >= f0 - 1e-13 or abs(d) < tol:
+                break
+            d *= 0.5
+        moved = cn - c
+        c = cn
+        path.append(c)
+        mis.append(fn)
+        if abs(moved) < tol:
+            converged = True
+            break
+    settings = dict(c0=float(c0), sigma=sigma, step=step, h=h, tol=tol, max_iter=max_iter,
+                    max_move=max_move, n=n)
+    return GradientAscentResult(c, float(to_base(mis[-1], base)), g, np.array(path),
+                                np.asarray(to_base(np.array(mis), base)), converged, settings)

@@ -1,0 +1,394 @@
+"""The learning rule on two channels: the loop ``x' = tanh(C x) + sigma xi`` and the robot.
+
+Multichannel rule (derived in :mod:`predinfo_theory.derivations.learning_rule`, ids
+``eq35.multichannel.*``).  For the linearised loop ``dx' = J dx + xi``, ``J = diag(g'(Cx))
+C`` at the fixed point x (held fixed, as App. A.4 does) and ``xi ~ N(0, sigma^2 1)``, the
+stationary ``S = Sigma/sigma^2`` solves ``S = J S J^T + 1`` and ``I = 1/2 log2 det S``.
+Exactly, ``dI/dJ = K = M J S / ln 2`` with ``M = J^T M J + S^{-1}``, and
+
+    dI/dC_kl = g'(z_k) (K_kl - 2 d_k y_k x_l),   d_k = sum_j K_kj C_kj,  y = g(z), z = C x.
+
+At diagonal ``C`` this is ``g'(z_k) kappa_k (delta_kl - 2 C_kk y_k x_l)`` with
+``kappa_k = L_k/((1 - L_k^2) ln 2)``; absorbing the positive row factors into eps (as eq. 34
+does) gives the ``"local"`` rule ``Delta C = eps (1 - 2 diag(C) y_t x_t^T)``: rule (35) on
+the diagonal, anti-Hebbian decorrelation off it.  ``"lyapunov"`` uses the exact gradient
+(any C) divided by ``tr(G' K)/2`` (= g' kappa of eq. 34 when C = c 1 and x_1 = x_2, so it
+reduces to rule 35 per channel there); ``"diagonal"`` learns only C_11, C_22 by rule 35.
+
+Measured behaviour (tests and ``paper_checks/checks/symbolic_learning.py``): "diagonal"
+reaches c = 1.19105 per channel without noise; "local" keeps the off-diagonals near 0
+with noise (decorrelation) but has no fixed point without noise (y_1 x_2 = 0 cannot hold
+with both channels active) and its diagonal grows with eps (off-diagonal fluctuations);
+"lyapunov" chases the stability edge of the linearisation (spectral radius of J -> 1,
+often through rotation-like C), where the linearised MI diverges, as in 1-D (App. A.4).
+
+:func:`learn_arena` runs rule (30) in the arena robot of :mod:`predinfo_theory.arena`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from ._validation import as_finite_array, as_rng, check_int, check_positive, check_range
+from .learning import (
+    BLOCK,
+    LearningDiverged,
+    _chain_generators,
+    _check_bounds,
+    _infer_chains,
+    _per_chain,
+)
+
+__all__ = ["LoopLearningResult", "ArenaLearningResult", "loop_mi_gradient", "learn_loop",
+           "learn_arena"]
+
+RULES = ("local", "diagonal", "lyapunov")
+
+
+def _lyapunov(J, Q):
+    """Solve ``S = J S J^T + Q`` for stacks of 2x2 matrices (vectorised 4x4 solves)."""
+    lead = J.shape[:-2]
+    kron = np.einsum("...ij,...kl->...ikjl", J, J).reshape(*lead, 4, 4)
+    A = np.eye(4) - kron
+    return np.linalg.solve(A, Q.reshape(*lead, 4, 1)).reshape(*lead, 2, 2)
+
+
+def loop_mi_gradient(C, x):
+    """Linearised MI of the 2-channel loop and its gradient in C at fixed x (bits).
+
+    Parameters
+    ----------
+    C : array_like, shape (..., 2, 2)
+        Controller matrices.
+    x : array_like, shape (..., 2)
+        The point of linearisation (the fixed point), held fixed.
+
+    Returns
+    -------
+    mi : ndarray, shape (...)
+        ``1/2 log2 det S`` with ``S = J S J^T + 1``, ``J = diag(g'(Cx)) C``.
+    grad : ndarray, shape (..., 2, 2)
+        ``dI/dC`` (module docstring); valid where the spectral radius of J is < 1.
+    K : ndarray, shape (..., 2, 2)
+        ``dI/dJ = M J S / ln 2``.
+
+    Examples
+    --------
+    >>> mi, grad, _ = loop_mi_gradient(0.5 * np.eye(2), np.zeros(2))
+    >>> bool(np.isclose(mi, -np.log2(1 - 0.25)))       # two channels of eq. 17
+    True
+    >>> bool(np.allclose(grad, np.eye(2) * 0.5 / (0.75 * np.log(2))))
+    True
+    """
+    C = as_finite_array("C", C)
+    x = as_finite_array("x", x)
+    if C.shape[-2:] != (2, 2) or x.shape[-1:] != (2,):
+        raise ValueError(f"C must have shape (..., 2, 2) and x (..., 2), got {C.shape} and "
+                         f"{x.shape}")
+    z = np.einsum("...ij,...j->...i", C, x)
+    y = np.tanh(z)
+    gp = 1.0 - y * y
+    J = gp[..., :, None] * C
+    eye = np.broadcast_to(np.eye(2), J.shape)
+    S = _lyapunov(J, eye)
+    M = _lyapunov(np.swapaxes(J, -1, -2), np.linalg.inv(S))
+    K = M @ J @ S / math.log(2)
+    d = np.sum(K * C, axis=-1)
+    grad = gp[..., :, None] * (K - 2.0 * (d * y)[..., :, None] * x[..., None, :])
+    det = np.linalg.det(S)
+    ok = det > 0  # no stationary state (spectral radius >= 1): MI undefined
+    mi = np.where(ok, 0.5 * np.log2(np.where(ok, det, 1.0)), np.nan)
+    return mi, grad, K
+
+
+@dataclasses.dataclass(frozen=True)
+class LoopLearningResult:
+    """Result of :func:`learn_loop`: ``t`` (n_recorded,), ``C_trace`` (n_recorded,
+    n_chains, 2, 2), ``C_final`` and ``C_mean`` (n_chains, 2, 2; mean over the last
+    ``average_last`` of the steps), ``x_final`` (n_chains, 2), ``settings``."""
+
+    t: np.ndarray
+    C_trace: np.ndarray
+    C_final: np.ndarray
+    C_mean: np.ndarray
+    x_final: np.ndarray
+    settings: dict
+
+
+def _per_chain_matrix(C0, n_chains):
+    C = as_finite_array("C0", C0)
+    if C.shape == (2, 2):
+        C = np.broadcast_to(C, (n_chains, 2, 2))
+    if C.shape != (n_chains, 2, 2):
+        raise ValueError(f"C0 must have shape (2, 2) or ({n_chains}, 2, 2), got {C.shape}")
+    return C.copy()
+
+
+def learn_loop(C0, sigma, n_steps, *, eps, rule="local", n_chains=None, x0=(0.5, 0.5),
+               decimate=None, average_last=0.5, rng=None, c_bounds=(-10.0, 10.0)):
+    """Learn the 2x2 matrix C online on the loop ``x_{t+1} = tanh(C x_t) + sigma xi``.
+
+    Parameters
+    ----------
+    C0 : array_like, shape (2, 2) or (n_chains, 2, 2)
+    sigma : float
+        Noise, >= 0 (independent per channel).
+    n_steps : int >= 1
+    eps : float > 0
+    rule : {"local", "diagonal", "lyapunov"}
+        See the module docstring; all three equal rule (35) per channel for diagonal C
+        and equal channel states.
+    n_chains : int, optional
+        Default from ``C0`` (1 for a single matrix).
+    x0 : array_like, shape (2,) or (n_chains, 2)
+    decimate, average_last, rng, c_bounds
+        As for :func:`predinfo_theory.learn_map` (bounds apply to every entry of C).
+
+    Returns
+    -------
+    LoopLearningResult
+
+    Raises
+    ------
+    ValueError
+        Bad arguments; :class:`~predinfo_theory.learning.LearningDiverged` if an entry of
+        C leaves ``c_bounds``.
+
+    Examples
+    --------
+    >>> r = learn_loop(np.diag([1.5, 0.9]), 0.0, 20000, eps=0.01, rule="diagonal")
+    >>> bool(np.allclose(np.diag(r.C_final[0]), 1.1910489389, atol=1e-8))
+    True
+    """
+    if rule not in RULES:
+        raise ValueError(f"rule must be one of {RULES}, got {rule!r}")
+    if n_chains is None:
+        n_chains = np.shape(C0)[0] if np.ndim(C0) == 3 else 1
+    n_chains = check_int("n_chains", n_chains, minimum=1)
+    C = _per_chain_matrix(C0, n_chains)
+    sigma = check_positive("sigma", sigma, allow_zero=True)
+    eps = check_positive("eps", eps)
+    n_steps = check_int("n_steps", n_steps, minimum=1)
+    x = as_finite_array("x0", x0)
+    if x.shape not in ((2,), (n_chains, 2)):
+        raise ValueError(f"x0 must have shape (2,) or ({n_chains}, 2), got {x.shape}")
+    x = np.broadcast_to(x, (n_chains, 2)).copy()
+    decimate = max(1, n_steps // 1000) if decimate is None else decimate
+    decimate = check_int("decimate", decimate, minimum=1)
+    average_last = check_range("average_last", average_last, 0.0, 1.0, closed=(False, True))
+    lo, hi = _check_bounds(c_bounds, C.ravel(), "C0")
+    gens = _chain_generators(rng, n_chains)
+    settings = dict(C0=C.copy(), sigma=sigma, eps=eps, rule=rule, x0=x.copy(),
+                    n_steps=n_steps, decimate=decimate, average_last=average_last,
+                    c_bounds=(lo, hi))
+    avg_from = n_steps - max(1, int(round(average_last * n_steps)))
+    rec_t, rec_C = [np.array([0])], [C[None].copy()]
+    acc = np.zeros((n_chains, 2, 2))
+    done = 0
+    while done < n_steps:
+        nb = min(BLOCK, n_steps - done)
+        if sigma > 0:
+            noise = sigma * np.stack([g.standard_normal((nb, 2)) for g in gens], axis=1)
+        else:
+            noise = np.zeros((nb, n_chains, 2))
+        buf = np.empty((nb, n_chains, 2, 2))
+        for i in range(nb):
+            z = np.einsum("nij,nj->ni", C, x)
+            y = np.tanh(z)
+            if rule == "lyapunov":
+                _, grad, K = loop_mi_gradient(C, x)
+                nu = 0.5 * np.einsum("ni,nii->n", 1.0 - y * y, K)
+                dC = grad / nu[:, None, None]
+            else:
+                dC = -2.0 * (np.diagonal(C, axis1=1, axis2=2) * y)[:, :, None] * x[:, None, :]
+                dC[:, 0, 0] += 1.0
+                dC[:, 1, 1] += 1.0
+                if rule == "diagonal":
+                    dC[:, 0, 1] = dC[:, 1, 0] = 0.0
+            C = C + eps * dC
+            x = y + noise[i]
+            buf[i] = C
+        steps = np.arange(done + 1, done + nb + 1)
+        bad = ~((buf >= lo) & (buf <= hi)).all(axis=(2, 3))
+        keep = steps % decimate == 0
+        if bad.any():
+            row, chain = np.argwhere(bad)[0]
+            keep &= steps <= steps[row]
+            rec_t.append(steps[keep])
+            rec_C.append(buf[keep])
+            raise LearningDiverged(
+                f"C left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain}",
+                t=np.concatenate(rec_t), trace=np.concatenate(rec_C), step=int(steps[row]),
+                chain=int(chain), value=float(np.abs(buf[row, chain]).max()))
+        rec_t.append(steps[keep])
+        rec_C.append(buf[keep])
+        acc += buf[steps > avg_from].sum(axis=0)
+        done += nb
+    return LoopLearningResult(np.concatenate(rec_t), np.concatenate(rec_C), C.copy(),
+                              acc / (n_steps - avg_from), x.copy(), settings)
+
+
+@dataclasses.dataclass(frozen=True)
+class ArenaLearningResult:
+    """Result of :func:`learn_arena`.
+
+    Attributes
+    ----------
+    t : ndarray (n_recorded,)
+    c_trace : ndarray (n_recorded, n_robots) or (n_recorded, n_robots, 2)
+        Shared gain, or per-wheel gains for ``channels="separate"``.
+    poses : ndarray (n_recorded, n_robots, 3)
+        Body pose at the recorded steps.
+    c_final, c_mean, c_std : ndarray (n_robots,) or (n_robots, 2)
+    contact_fraction : ndarray (n_robots,)
+        Fraction of learning steps in contact with a wall or an obstacle.
+    spatial_entropy : ndarray (n_robots,)
+        Spatial entropy (bits, ``bins`` x ``bins`` grid) of a fixed-gain run at
+        ``c_final`` (NaN if ``entropy_steps == 0``).
+    evaluation : ArenaRun or None
+        That run.
+    settings : dict
+    """
+
+    t: np.ndarray
+    c_trace: np.ndarray
+    poses: np.ndarray
+    c_final: np.ndarray
+    c_mean: np.ndarray
+    c_std: np.ndarray
+    contact_fraction: np.ndarray
+    spatial_entropy: np.ndarray
+    evaluation: object
+    settings: dict
+
+
+def learn_arena(c0, n_steps, *, eps, n_robots=1, sigma=0.06, rng=None, channels="shared",
+                decimate=None, average_last=0.5, c_bounds=(-10.0, 10.0), arena=None,
+                entropy_steps=None, bins=10, dt=0.01):
+    """Run rule (30) online in the arena robot (Secs. 4-5).
+
+    Per step, robot i senses its wheel rates x (``World.sense``), adds its own sensor
+    noise ``sigma xi`` (the controller sees ``xs = x + sigma xi``), sets ``y = tanh(c xs)``,
+    updates the gain and drives (``World.step(y)``).  ``channels="shared"`` keeps C = c 1
+    with ``Delta c = eps (1 - c (xs_1 y_1 + xs_2 y_2))`` (the mean of rule 30 over the two
+    wheels: the gradient of the summed channel MI); ``"separate"`` learns C = diag(c_1, c_2)
+    by rule 30 per wheel.
+
+    Parameters
+    ----------
+    c0 : float or array_like (n_robots,)
+    n_steps : int >= 1
+    eps : float > 0
+    n_robots : int >= 1
+    sigma : float > 0
+        Sensor noise (paper: 0.06).
+    rng : None, int, SeedSequence or Generator
+        Spawns three streams: the world's (per-robot headings), the per-robot noise, and
+        the evaluation run's.  Robot i is the same whatever ``n_robots``.
+    channels : {"shared", "separate"}
+    decimate, average_last, c_bounds
+        As for :func:`predinfo_theory.learn_map`.
+    arena : Arena, optional
+        Default the paper's.
+    entropy_steps : int, optional
+        Length of the fixed-gain evaluation run at ``c_final`` (default ``n_steps``;
+        0 skips it).
+    bins : int
+        Floor cells per side of the spatial entropy (paper: 10).
+    dt : float
+
+    Returns
+    -------
+    ArenaLearningResult
+
+    Raises
+    ------
+    ValueError
+        Bad arguments; LearningDiverged if a gain leaves ``c_bounds``.
+
+    Examples
+    --------
+    >>> r = learn_arena(1.0, 100, eps=0.01, rng=1, entropy_steps=0)
+    >>> r.c_trace.shape, bool(np.all(np.diff(r.c_trace[:, 0]) <= 0.01 + 1e-12))
+    ((101, 1), True)
+    """
+    from .arena import World
+    from .arena import run as arena_run
+
+    if channels not in ("shared", "separate"):
+        raise ValueError(f"channels must be 'shared' or 'separate', got {channels!r}")
+    n_robots = check_int("n_robots", n_robots, minimum=1)
+    n_robots = _infer_chains(n_robots, c0)
+    c = _per_chain("c0", c0, n_robots)
+    eps = check_positive("eps", eps)
+    sigma = check_positive("sigma", sigma)
+    n_steps = check_int("n_steps", n_steps, minimum=1)
+    decimate = max(1, n_steps // 1000) if decimate is None else decimate
+    decimate = check_int("decimate", decimate, minimum=1)
+    average_last = check_range("average_last", average_last, 0.0, 1.0, closed=(False, True))
+    entropy_steps = n_steps if entropy_steps is None else entropy_steps
+    entropy_steps = check_int("entropy_steps", entropy_steps, minimum=0)
+    lo, hi = _check_bounds(c_bounds, c)
+    g_world, g_noise, g_eval = as_rng(rng).spawn(3)
+    world = World(arena, n_robots, rng=g_world, dt=dt)
+    gens = g_noise.spawn(n_robots)
+    cc = np.stack([c, c], axis=1)  # per-wheel gains (equal for "shared")
+    avg_from = n_steps - max(1, int(round(average_last * n_steps)))
+    rec_t, rec_c, rec_p = [0], [cc.copy()], [world.pose]
+    s1 = np.zeros((n_robots, 2))
+    s2 = np.zeros((n_robots, 2))
+    contacts = np.zeros(n_robots)
+    done = 0
+    while done < n_steps:
+        nb = min(BLOCK, n_steps - done)
+        noise = sigma * np.stack([g.standard_normal((nb, 2)) for g in gens], axis=1)
+        for i in range(nb):
+            xs = world.sense() + noise[i]
+            y = np.tanh(cc * xs)
+            prod = cc * xs * y
+            if channels == "shared":
+                cc = cc + eps * (1.0 - prod.sum(axis=1, keepdims=True))
+            else:
+                cc = cc + eps * (1.0 - 2.0 * prod)
+            world.step(y)
+            contacts += world.in_contact
+            step = done + i + 1
+            if not np.all((cc >= lo) & (cc <= hi)):
+                chain = int(np.argwhere(~((cc >= lo) & (cc <= hi)).all(axis=1))[0, 0])
+                raise LearningDiverged(
+                    f"c left c_bounds [{lo}, {hi}] at step {step} in robot {chain}",
+                    t=np.array(rec_t), trace=np.array(rec_c), step=step, chain=chain,
+                    value=float(cc[chain, 0]))
+            if step > avg_from:
+                s1 += cc
+                s2 += cc * cc
+            if step % decimate == 0:
+                rec_t.append(step)
+                rec_c.append(cc.copy())
+                rec_p.append(world.pose)
+        done += nb
+    n_avg = n_steps - avg_from
+    mean = s1 / n_avg
+    std = np.sqrt(np.maximum(s2 / n_avg - mean * mean, 0.0))
+    trace = np.array(rec_c)
+    evaluation, h = None, np.full(n_robots, np.nan)
+    if entropy_steps >= 2:
+        if channels == "shared":
+            evaluation = arena_run(cc[:, 0], entropy_steps, n_robots=1, sigma=sigma,
+                                   arena=world.arena, rng=g_eval, dt=dt, record_sensors=False)
+        else:
+            Cm = np.zeros((n_robots, 2, 2))
+            Cm[:, 0, 0], Cm[:, 1, 1] = cc[:, 0], cc[:, 1]
+            evaluation = arena_run(None, entropy_steps, C=Cm, n_robots=1, sigma=sigma,
+                                   arena=world.arena, rng=g_eval, dt=dt, record_sensors=False)
+        h = evaluation.spatial_entropy(bins)[:, 0]
+    pick = (lambda a: a[..., 0]) if channels == "shared" else (lambda a: a)
+    settings = dict(c0=c.copy(), eps=eps, sigma=sigma, n_steps=n_steps, n_robots=n_robots,
+                    channels=channels, decimate=decimate, average_last=average_last,
+                    c_bounds=(lo, hi), entropy_steps=entropy_steps, bins=bins, dt=dt)
+    return ArenaLearningResult(np.array(rec_t), pick(trace), np.array(rec_p), pick(cc),
+                               pick(mean), pick(std), contacts / n_steps, h, evaluation,
+                               settings)
