@@ -14,33 +14,28 @@ identity (``fn``'s qualified name, the root seed and the grid; ``manifest.json``
 it).  An interrupted or killed sweep resumes without recomputing finished tasks.  Failed
 tasks are reported with their parameters (``SweepResult.errors`` and a
 :class:`SweepTaskWarning`), never stored, and retried by a rerun.
+
+By concept: :mod:`._sweep_result` (:class:`SweepResult`, :class:`SweepTaskWarning`, both
+re-exported here), :mod:`._sweep_store` (the store) and :mod:`._sweep_exec` (executors,
+per-task seeds, submission).
 """
 
 from __future__ import annotations
 
 import concurrent.futures as cf
-import hashlib
 import inspect
-import json
-import multiprocessing
-import os
 import pickle
-import tempfile
-import traceback
 import warnings
 from collections.abc import Mapping
-from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
+from ._sweep_exec import _check_executor, _drive, _resolve_executor, _run_task, _task_seed
+from ._sweep_result import SweepResult, SweepTaskWarning
+from ._sweep_store import _Store
 from ._validation import check_finite, check_int, check_positive
 
 __all__ = ["sweep", "SweepResult", "SweepTaskWarning", "demo_task"]
-
-
-class SweepTaskWarning(UserWarning):
-    """A sweep task raised; the message names its parameters. The other tasks go on."""
 
 
 def demo_task(c, sigma, n_steps=1000, rng=None) -> float:
@@ -84,109 +79,6 @@ def demo_task(c, sigma, n_steps=1000, rng=None) -> float:
         x = c * x + noise[t]
         xs[t] = x
     return float(np.var(xs))
-
-
-@dataclass
-class SweepResult:
-    """Results of :func:`sweep`, laid out on the grid.
-
-    Attributes
-    ----------
-    axes : tuple of str
-        Parameter names, in grid order.
-    coords : dict
-        ``name -> list of values`` of every axis.
-    values : numpy.ndarray of object, shape ``(len(v1), len(v2), ...)``
-        Task results; ``None`` where a task failed.
-    errors : dict
-        Multi-index -> formatted exception (parameters, message, traceback).
-    n_computed, n_loaded : int
-        Tasks run by this call, and tasks read back from the store.
-    store : pathlib.Path or None
-        The directory holding this sweep's task files.
-    """
-
-    axes: tuple
-    coords: dict
-    values: np.ndarray
-    errors: dict = field(default_factory=dict)
-    n_computed: int = 0
-    n_loaded: int = 0
-    store: Path | None = None
-
-    @property
-    def shape(self) -> tuple:
-        return self.values.shape
-
-    def params(self, index) -> dict:
-        """Parameters of a task, given its multi-index (tuple) or flat position (int)."""
-        if isinstance(index, (int, np.integer)) and not isinstance(index, bool):
-            if not 0 <= index < self.values.size:
-                raise ValueError(f"index must be in [0, {self.values.size}), got {index!r}")
-            index = np.unravel_index(int(index), self.shape)
-        index = tuple(int(i) for i in index)
-        if len(index) != len(self.axes) or not all(0 <= i < n for i, n in
-                                                   zip(index, self.shape, strict=True)):
-            raise ValueError(f"index must be a position in a grid of shape {self.shape}, "
-                             f"got {index!r}")
-        return {a: self.coords[a][i] for a, i in zip(self.axes, index, strict=True)}
-
-    def to_array(self, key=None) -> np.ndarray:
-        """Float array of shape ``grid shape + result shape`` (NaN where a task failed).
-
-        Results must be numbers or equal-shaped arrays; for dict results, ``key`` picks
-        the entry.  Raises ValueError otherwise.
-        """
-        arrays, inner = [], None
-        for pos, v in enumerate(self.values.flat):
-            if v is None:
-                arrays.append(None)
-                continue
-            if isinstance(v, Mapping):
-                if key is None or key not in v:
-                    raise ValueError(f"results are dicts with keys {sorted(v)}; "
-                                     f"pass key= one of them, got key={key!r}")
-                v = v[key]
-            elif key is not None:
-                raise ValueError(f"key={key!r} given but result {pos} is not a dict")
-            try:
-                a = np.asarray(v, dtype=float)
-            except (TypeError, ValueError):
-                raise ValueError(f"result {pos} is not numeric: {v!r}") from None
-            if inner is not None and a.shape != inner:
-                raise ValueError(f"results have shapes {inner} and {a.shape}")
-            inner = a.shape
-            arrays.append(a)
-        inner = () if inner is None else inner
-        out = np.full(self.shape + inner, np.nan)
-        flat = out.reshape((-1, *inner))
-        for pos, a in enumerate(arrays):
-            if a is not None:
-                flat[pos] = a
-        return out
-
-    def stack(self) -> dict:
-        """``{key: float array}`` for dict results, ``{"value": array}`` for numbers."""
-        first = next((v for v in self.values.flat if v is not None), None)
-        if isinstance(first, Mapping):
-            return {k: self.to_array(k) for k in first}
-        return {"value": self.to_array()}
-
-    def to_dict(self) -> dict:
-        """JSON-ready summary: axes, coords, stacked values (NaN -> None), errors."""
-        def clean(x):
-            if isinstance(x, list):
-                return [clean(y) for y in x]
-            return None if isinstance(x, float) and not np.isfinite(x) else x
-        try:
-            values = {k: clean(a.tolist()) for k, a in self.stack().items()}
-        except ValueError:
-            values = {"repr": [repr(v) for v in self.values.flat]}
-        coords = {a: [v if isinstance(v, (int, float, str, bool)) else repr(v) for v in vs]
-                  for a, vs in self.coords.items()}
-        return {"axes": list(self.axes), "shape": list(self.shape), "coords": coords,
-                "values": values, "n_computed": self.n_computed, "n_loaded": self.n_loaded,
-                "errors": {",".join(map(str, k)): e for k, e in self.errors.items()}}
 
 
 # --------------------------------------------------------------------------- helpers
@@ -261,113 +153,8 @@ def _root_seed(rng) -> np.random.SeedSequence:
         raise bad from None
 
 
-def _task_seed(root: np.random.SeedSequence, flat: int) -> np.random.SeedSequence:
-    return np.random.SeedSequence(entropy=root.entropy, spawn_key=(*root.spawn_key, flat),
-                                  pool_size=root.pool_size)
-
-
-def _run_task(fn, params, seed):
-    """Worker side: call ``fn(**params, rng=default_rng(seed))``; capture an Exception."""
-    try:
-        return True, fn(**params, rng=np.random.default_rng(seed))
-    except Exception as exc:
-        head = "".join(traceback.format_exception_only(type(exc), exc)).strip()
-        return False, (head, traceback.format_exc())
-
-
 def _show(params) -> str:
     return ", ".join(f"{k}={v!r}" for k, v in params.items())
-
-
-def _atomic_pickle(path: Path, obj) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".pkl")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            pickle.dump(obj, fh, protocol=pickle.HIGHEST_PROTOCOL)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
-class _Store:
-    """One directory per sweep identity; one pickle per finished task."""
-
-    def __init__(self, root, identity: dict):
-        blob = json.dumps(identity, sort_keys=True).encode()
-        self.dir = Path(root) / f"sweep-{hashlib.sha256(blob).hexdigest()[:16]}"
-        self.dir.mkdir(parents=True, exist_ok=True)
-        manifest = self.dir / "manifest.json"
-        if manifest.exists():
-            if json.loads(manifest.read_text()).get("identity") != identity:
-                raise ValueError(f"store {self.dir} holds a different sweep (manifest "
-                                 f"mismatch); use another store directory")
-        else:
-            fd, tmp = tempfile.mkstemp(dir=self.dir, prefix=".tmp-", suffix=".json")
-            with os.fdopen(fd, "w") as fh:
-                json.dump({"identity": identity, "format": "one pickle per task: "
-                           "{'index', 'params', 'result'}"}, fh, indent=1)
-            os.replace(tmp, manifest)
-
-    def _path(self, flat: int, params: dict) -> Path:
-        h = hashlib.sha256(repr(sorted(params.items())).encode()).hexdigest()[:10]
-        return self.dir / f"task-{flat:07d}-{h}.pkl"
-
-    def load(self, params_of) -> dict:
-        done = {}
-        for path in sorted(self.dir.glob("task-*.pkl")):
-            try:
-                with path.open("rb") as fh:
-                    rec = pickle.load(fh)
-                flat = rec["index"]
-                ok = repr(rec["params"]) == repr(params_of(flat))
-            except Exception as exc:  # unreadable file: recompute that task
-                warnings.warn(f"sweep store: ignoring unreadable {path.name}: {exc}",
-                              SweepTaskWarning, stacklevel=3)
-                continue
-            if ok:
-                done[flat] = rec["result"]
-        return done
-
-    def save(self, flat: int, params: dict, result) -> None:
-        _atomic_pickle(self._path(flat, params),
-                       {"index": flat, "params": params, "result": result})
-
-
-def _n_cores() -> int:
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:  # pragma: no cover - not Linux
-        return os.cpu_count() or 1
-
-
-def _is_int(x) -> bool:
-    return isinstance(x, (int, np.integer)) and not isinstance(x, bool)
-
-
-def _check_executor(executor) -> None:
-    if executor in (None, "serial", "local", "processes") or isinstance(executor, cf.Executor) \
-            or callable(getattr(executor, "get_executor", None)):
-        return
-    if _is_int(executor):
-        if executor < 1:
-            raise ValueError(f"executor (a number of processes) must be >= 1, got {executor}")
-        return
-    raise ValueError(f"executor must be None, 'serial', 'local', a number of processes, a "
-                     f"concurrent.futures.Executor or a dask Client, got {executor!r}")
-
-
-def _resolve_executor(executor, n_todo):
-    """Return ``(executor, or None for in-process; owned by sweep?)``."""
-    if executor == "serial":
-        return None, False
-    if isinstance(executor, cf.Executor):
-        return executor, False
-    if callable(getattr(executor, "get_executor", None)):  # a dask.distributed.Client
-        return executor.get_executor(), False
-    n = int(executor) if _is_int(executor) else _n_cores()
-    return cf.ProcessPoolExecutor(max_workers=min(n, n_todo),
-                                  mp_context=multiprocessing.get_context("spawn")), True
 
 
 # ----------------------------------------------------------------------------- sweep
@@ -527,34 +314,3 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
         if owned:
             ex.shutdown(wait=True)
     return result
-
-
-def _drive(ex, todo, fn, call_params, root, finish, bar, max_pending) -> None:
-    """Submit with at most ``max_pending`` in flight; hand results over as they finish."""
-    queue = iter(todo)
-    pending = {}
-    try:
-        while True:
-            while max_pending is None or len(pending) < max_pending:
-                flat = next(queue, None)
-                if flat is None:
-                    break
-                fut = ex.submit(_run_task, fn, call_params(flat), _task_seed(root, flat))
-                pending[fut] = flat
-            if not pending:
-                return
-            finished, _ = cf.wait(pending, return_when=cf.FIRST_COMPLETED)
-            for fut in finished:
-                flat = pending.pop(fut)
-                exc = fut.exception()
-                if exc is None:
-                    finish(flat, *fut.result())
-                elif isinstance(exc, Exception) and not isinstance(exc, cf.BrokenExecutor):
-                    head = "".join(traceback.format_exception_only(type(exc), exc)).strip()
-                    finish(flat, False, (head, ""))  # e.g. the result did not unpickle
-                else:
-                    raise exc
-                bar.update()
-    finally:
-        for fut in pending:
-            fut.cancel()

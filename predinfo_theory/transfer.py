@@ -19,20 +19,36 @@ Accuracy: the trapezoid rule is spectrally accurate for smooth integrands that d
 ends; the node spacing is ``min(sigma, 0.5) / (2 max(1, |c|))`` (half the narrowest
 width of the kernel in x), for which the refinement error (:attr:`StationaryDensity.error`)
 is below 2e-12 bits for c in [0, 8] and sigma in [0.003, 3] (measured; see the tests).
+
+This module holds the solver and the public entry points for the density, entropies and
+MI; by concept, :mod:`.transfer_spectral` holds the mixing time, :mod:`.transfer_landmarks`
+the MI maximum and the onset of bimodality, :mod:`.transfer_binned` the binned limit.
+Their names are importable from here too (``from predinfo_theory.transfer import
+binned_quantities``), loaded on first use: those modules import this one.
 """
 
 from __future__ import annotations
 
 import contextlib
 import dataclasses
+import importlib
 import math
 from functools import lru_cache
-from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg
 
-from ._validation import check_finite, check_int, check_positive, check_range, to_base
+from ._validation import check_finite, check_int, check_positive, to_base
+
+#: names defined in the concept modules, re-exported here and loaded on first use (importing
+#: them at the top would be circular: those modules import this one)
+_MOVED = {
+    "mixing_time": "transfer_spectral", "log_mixing_time": "transfer_spectral",
+    "_log_gap": "transfer_spectral", "_log_gap_flux": "transfer_spectral",
+    "mi_maximum": "transfer_landmarks", "bimodal_onset": "transfer_landmarks",
+    "MIMaximum": "transfer_landmarks", "_curvature_at_zero": "transfer_landmarks",
+    "binned_quantities": "transfer_binned", "BinnedQuantities": "transfer_binned",
+}
 
 __all__ = [
     "StationaryDensity",
@@ -40,16 +56,10 @@ __all__ = [
     "exact_entropy",
     "exact_conditional_entropy",
     "exact_mutual_information",
-    "mixing_time",
-    "mi_maximum",
-    "bimodal_onset",
-    "binned_quantities",
-    "log_mixing_time",
     "auto_nodes",
     "nystrom_entropy",
-    "MIMaximum",
-    "BinnedQuantities",
     "MAX_NODES",
+    *(name for name in _MOVED if not name.startswith("_")),
 ]
 
 #: interval half-width is 1 + TAIL * sigma (mass outside ~ exp(-TAIL^2/2) ~ 2e-22)
@@ -58,7 +68,6 @@ TAIL = 10.0
 RESOLUTION = 2.0
 #: largest half-grid size accepted (memory: a dense n x n float64 matrix)
 MAX_NODES = 4000
-_LOG_SQRT_2PI = 0.5 * math.log(2 * math.pi)
 
 
 def _one_thread(n: int):
@@ -350,311 +359,16 @@ def exact_mutual_information(c, sigma, *, base=2, n=None) -> float:
     return float(to_base(i_nats / math.log(2), base))
 
 
-# --------------------------------------------------------------------------- mixing time
-
-_FLUX_REGIME = 1e-4  # below this spectral gap, use the (grid-independent) flux identity
-
-
-def _log_odd_kernel(y, x, m, sigma):
-    """log(K(y|x_j) - K(-y|x_j)) for y > 0, m_j > 0, without cancellation or underflow."""
-    d = (y[:, None] - m[None, :]) / sigma
-    a = 2.0 * y[:, None] * m[None, :] / (sigma * sigma)
-    return -0.5 * d * d - math.log(sigma) - _LOG_SQRT_2PI + np.log(-np.expm1(-a))
-
-
-def _lse(a, axis=-1):
-    mx = np.max(a, axis=axis, keepdims=True)
-    mx = np.where(np.isfinite(mx), mx, 0.0)
-    return np.squeeze(mx, axis) + np.log(np.sum(np.exp(a - mx), axis=axis))
+def __getattr__(name: str):
+    """The names of the concept modules (:data:`_MOVED`), imported on first use."""
+    try:
+        module = _MOVED[name]
+    except KeyError:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+    value = getattr(importlib.import_module(f".{module}", __package__), name)
+    globals()[name] = value
+    return value
 
 
-def _log_gap_flux(c, x, w, m, sigma, phi0, *, maxit=3000, rtol=1e-11):
-    """log(1 - lambda_2) from the flux identity of the odd eigenfunction phi >= 0:
-
-    (1 - lambda_2) int_0^X phi = 2 int_0^X phi(x) P(x' < 0 | x) dx,
-
-    with phi refined by power iterations in log space (its small values near the saddle
-    x = 0 carry the flux and underflow or drown in rounding in linear space), and the
-    integrals by 8-point Gauss-Legendre on every grid interval, phi there from the Nystrom
-    interpolant (both integrands vanish linearly at 0, so the trapezoid would be O(h^2)).
-    """
-    from scipy.special import log_ndtr
-
-    xi, mi, wi = x[1:], m[1:], w[1:]
-    logk = _log_odd_kernel(xi, xi, mi, sigma) + np.log(wi)[None, :]
-    gx, gw = np.polynomial.legendre.leggauss(8)
-    lo, hi = x[:-1], x[1:]
-    y = (0.5 * (hi - lo)[:, None] * (gx[None, :] + 1) + lo[:, None]).ravel()
-    ly = np.log(np.repeat(0.5 * (hi - lo), 8) * np.tile(gw, lo.size))
-    lwi = np.log(wi)
-
-    def log_phi_at_y(lphi):  # Nystrom interpolant at the Gauss points, in blocks (memory)
-        return np.concatenate([
-            _lse(_log_odd_kernel(y[k:k + 2048], xi, mi, sigma) + (lwi + lphi)[None, :])
-            for k in range(0, y.size, 2048)])
-
-    log_cross = log_ndtr(-np.tanh(c * y) / sigma)
-    # start from the linear-space vector where it is reliable and from 0 (log -inf) where
-    # it is not: the small values then rise to their fixed point within ~20 iterations
-    # (from above, a too-large start would decay only at the saddle's local rate)
-    good = phi0 > 1e-10 * np.max(phi0)
-    lphi = np.where(good, np.log(np.where(good, phi0, 1.0)), -np.inf)
-    prev = None
-    for it in range(maxit):
-        lphi = _lse(logk + lphi[None, :])
-        lphi -= np.max(lphi)
-        if it % 10 == 9:
-            lpy = log_phi_at_y(lphi)
-            val = math.log(2.0) + _lse(ly + lpy + log_cross) - _lse(ly + lpy)
-            if prev is not None and abs(val - prev) <= rtol * max(1.0, abs(val)):
-                return float(val)
-            prev = val
-    raise RuntimeError(f"flux iteration did not converge in {maxit} iterations")
-
-
-@lru_cache(maxsize=256)
-def _log_gap(c: float, sigma: float, n: int) -> float:
-    from scipy.sparse.linalg import eigs
-
-    x, w = _half_grid(sigma, n)
-    m = np.tanh(c * x)
-    xi, mi = x[1:], m[1:]
-    o = (_gauss((xi[:, None] - mi[None, :]) / sigma, sigma)
-         - _gauss((xi[:, None] + mi[None, :]) / sigma, sigma)) * w[1:][None, :]
-    with _one_thread(xi.size):
-        vals, vecs = eigs(o, k=1, which="LR", v0=np.ones(xi.size), tol=0.0)
-    lam = float(vals[0].real)
-    phi = np.abs(vecs[:, 0].real)
-    if 1.0 - lam > _FLUX_REGIME:
-        return math.log(1.0 - lam)
-    return _log_gap_flux(c, x, w, m, sigma, phi)
-
-
-def mixing_time(c, sigma, *, n=None) -> float:
-    """Mode-switching (relaxation) time ``1 / (1 - lambda_2)`` in steps.
-
-    ``lambda_2`` is the leading eigenvalue of the transfer operator on odd functions (the
-    slowest relaxation of an antisymmetric perturbation, i.e. of the imbalance between the
-    two modes above the bifurcation point; ``lambda_2 -> c`` as sigma -> 0 for c < 1).
-
-    Parameters
-    ----------
-    c : float
-        Gain; the result depends on ``|c|`` (for ``c < 0`` lambda_2 is negative and the
-        time returned is ``1 / (1 - |lambda_2|)``).
-    sigma : float, > 0
-    n : int, optional
-        Half-grid nodes (see :func:`stationary_density`).
-
-    Returns
-    -------
-    float
-        Relaxation time in steps (``np.inf`` only if it overflows a double).
-
-    Notes
-    -----
-    In a two-state picture with switching probability k per step from either mode,
-    ``lambda_2 = 1 - 2k``: the relaxation time is ``1/(2k)`` and the mean residence time in
-    one mode is ``1/k = 2 / (1 - lambda_2)``, twice the value returned.  Where
-    ``1 - lambda_2 < 1e-4`` the eigenvalue loses relative precision (none below ~1e-13), so
-    the gap is computed from the exact flux identity ``(1 - lambda_2) int_0 phi =
-    2 int_0 phi(x) P(x' < 0 | x) dx`` of the odd eigenfunction phi, in log space
-    (``scipy.special.log_ndtr``).
-
-    Examples
-    --------
-    >>> round(mixing_time(0.5, 0.01), 3)   # linear limit: 1 / (1 - c)
-    2.0
-    """
-    c = abs(check_finite("c", c))
-    sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
-    if c == 0.0:
-        return 1.0
-    lg = _log_gap(c, sigma, n)
-    return math.exp(-lg) if -lg < 709.0 else math.inf
-
-
-def log_mixing_time(c, sigma, *, n=None) -> float:
-    """Natural log of :func:`mixing_time` (finite even where the time overflows)."""
-    c = abs(check_finite("c", c))
-    sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
-    return 0.0 if c == 0.0 else -_log_gap(c, sigma, n)
-
-
-# ------------------------------------------------------------------ maximum and onset
-
-class MIMaximum(NamedTuple):
-    """Location and value of the maximum of the exact MI over c."""
-
-    c: float
-    mi: float
-
-
-def mi_maximum(sigma, *, c_range=(0.5, 2.0), base=2, xatol=1e-7) -> MIMaximum:
-    """Maximum over c of the exact MI at noise ``sigma`` (compare Fig. 3, c ~ 1.07).
-
-    A scan over 41 values of c in ``c_range`` brackets the largest value, then a bounded
-    scalar optimisation (Brent, ``xatol``) refines it, all on one grid (the one
-    :func:`auto_nodes` picks for the upper end of ``c_range``) so that I(c) is smooth.
-    If the maximum lies at an end of ``c_range`` that end is returned.
-
-    Returns
-    -------
-    MIMaximum
-        ``(c, mi)``: the maximiser (to ``xatol``) and the maximum in units of ``base``.
-
-    Examples
-    --------
-    >>> m = mi_maximum(0.06)
-    >>> 1.0 < m.c < 1.3 and m.mi > 1.5
-    True
-    """
-    from scipy.optimize import minimize_scalar
-
-    sigma = _check_sigma(sigma)
-    lo = check_finite("c_range[0]", c_range[0])
-    hi = check_range("c_range[1]", c_range[1], lo, math.inf, closed=(False, True))
-    n = _check_n(None, max(abs(lo), abs(hi)), sigma)
-
-    def mi(c):
-        return exact_mutual_information(c, sigma, n=n)
-
-    grid = np.linspace(lo, hi, 41)
-    vals = np.array([mi(c) for c in grid])
-    k = int(np.argmax(vals))
-    if k in (0, grid.size - 1):
-        return MIMaximum(float(grid[k]), float(to_base(vals[k], base)))
-    res = minimize_scalar(lambda c: -mi(c), bounds=(grid[k - 1], grid[k + 1]),
-                          method="bounded", options={"xatol": xatol})
-    return MIMaximum(float(res.x), float(to_base(-res.fun, base)))
-
-
-def _curvature_at_zero(c: float, sigma: float, n: int) -> float:
-    """p''(0) of the Nystrom interpolant, times sigma^3 (sign: > 0 means bimodal)."""
-    x, w, p, _ = _solve_tanh(c, sigma, n)
-    xf, wf, pf = _full(x, w, p)
-    m = np.tanh(c * xf)
-    k = _gauss(m / sigma, sigma)
-    return float(np.sum(wf * pf * k * ((m / sigma) ** 2 - 1.0))) * sigma
-
-
-def bimodal_onset(sigma, *, c_max=5.0, xtol=1e-10) -> float:
-    """The gain c at which the stationary density turns bimodal (``p''(0) = 0``).
-
-    Below it ``x = 0`` is the maximum of the density; above it a local minimum.  For
-    sigma -> 0 it tends to the bifurcation point c = 1; with noise it lies above (the
-    "effective bifurcation point" of Sec. 3.3).
-
-    Returns
-    -------
-    float
-        The root in c (Brent, ``xtol``), on one fixed grid.
-
-    Raises
-    ------
-    ValueError
-        If the density is still unimodal at ``c_max``.
-
-    Examples
-    --------
-    >>> 1.0 < bimodal_onset(0.06) < 1.2
-    True
-    """
-    from scipy.optimize import brentq
-
-    sigma = _check_sigma(sigma)
-    c_max = check_range("c_max", c_max, 1.0, math.inf, closed=(False, True))
-    c_prev = 1.0
-    for c in np.arange(1.05, c_max + 1e-12, 0.05):
-        if _curvature_at_zero(float(c), sigma, _check_n(None, c, sigma)) > 0:
-            n = _check_n(None, c, sigma)
-            return float(brentq(_curvature_at_zero, c_prev, float(c), args=(sigma, n),
-                                xtol=xtol))
-        c_prev = float(c)
-    raise ValueError(f"the density is still unimodal at c_max={c_max!r} for sigma={sigma!r}")
-
-
-# ------------------------------------------------------------------ binned (plug-in) limit
-
-class BinnedQuantities(NamedTuple):
-    """Exact infinite-sample limit of the binned plug-in estimates (units of ``base``)."""
-
-    mi: float
-    entropy: float
-    conditional_entropy: float
-    joint: np.ndarray  # joint[i, j] = P(X_t in bin i, X_{t+1} in bin j)
-
-
-def _plogp(q: np.ndarray) -> float:
-    q = q[q > 0]
-    return float(-np.sum(q * np.log2(q)))
-
-
-def binned_quantities(c, sigma, bins=30, range=(-1.0, 1.0), *, base=2, n=None):
-    """Exact binned MI, H and H_cond of the stationary process (the paper's estimator limit).
-
-    The simulated 30-bin estimates of Fig. 3 (bins on ``range``, values outside clamped to
-    the edge bins) converge to these values as the run length grows, *not* to the
-    differential-entropy MI of :func:`exact_mutual_information`: binning loses the
-    information finer than a bin (binned MI < exact MI, by a lot when sigma is much
-    smaller than the bin width), and the binned entropies are discrete (Shannon) entropies
-    of the bin probabilities, not differential entropies.
-
-    Returns
-    -------
-    BinnedQuantities
-        ``mi = H(A) + H(B) - H(A, B)``, ``entropy = H(A)``, ``conditional_entropy =
-        H(A, B) - H(A)`` of the bin indices A = bin(X_t), B = bin(X_{t+1}), and ``joint``.
-
-    Notes
-    -----
-    Marginal and transition bin probabilities are integrated exactly against the Gaussian
-    kernel (``ndtr``); the joint ``int_{bin i} p(x) P(x' in bin j | x) dx`` by 12-point
-    Gauss-Legendre panels no wider than ``sigma / max(1, |c|)``, with p from the Nystrom
-    interpolant.
-
-    Examples
-    --------
-    >>> b = binned_quantities(0.5, 0.1)
-    >>> round(float(b.joint.sum()), 10), b.mi < exact_mutual_information(0.5, 0.1)
-    (1.0, True)
-    """
-    from scipy.special import ndtr
-
-    c = abs(check_finite("c", c))
-    sigma = _check_sigma(sigma)
-    bins = check_int("bins", bins, minimum=2)
-    lo = check_finite("range[0]", range[0])
-    hi = check_range("range[1]", range[1], lo, math.inf, closed=(False, True))
-    d = stationary_density(c, sigma, n=_check_n(n, c, sigma), refine=False)
-    edges = np.linspace(lo, hi, bins + 1)
-    big = d.nodes[-1]
-    lims = np.clip(np.concatenate([[-big], edges[1:-1], [big]]), -big, big)
-    gx, gw = np.polynomial.legendre.leggauss(12)
-    width = sigma / max(1.0, c)
-    ys, ws, idx = [], [], []
-    for i in np.arange(bins):
-        a, b = lims[i], lims[i + 1]
-        if b <= a:
-            continue
-        k = int(math.ceil((b - a) / width))
-        t = np.linspace(a, b, k + 1)
-        half = 0.5 * np.diff(t)
-        ys.append(((gx[None, :] + 1) * half[:, None] + t[:-1, None]).ravel())
-        ws.append((gw[None, :] * half[:, None]).ravel())
-        idx.append(np.full(ys[-1].size, i))
-    y, wy, iy = np.concatenate(ys), np.concatenate(ws), np.concatenate(idx)
-    py = d(y)
-    inner = np.concatenate([[-np.inf], edges[1:-1], [np.inf]])
-    cdf = ndtr((inner[None, :] - np.tanh(c * y)[:, None]) / sigma)
-    trans = np.diff(cdf, axis=1)  # P(x' in bin j | y)
-    joint = np.zeros((bins, bins))
-    np.add.at(joint, iy, (wy * py)[:, None] * trans)
-    joint /= joint.sum()
-    h_a = _plogp(joint.sum(axis=1))
-    h_b = _plogp(joint.sum(axis=0))
-    h_ab = _plogp(joint.ravel())
-    return BinnedQuantities(float(to_base(h_a + h_b - h_ab, base)), float(to_base(h_a, base)),
-                            float(to_base(h_ab - h_a, base)), joint)
+def __dir__():
+    return sorted([*globals(), *_MOVED])

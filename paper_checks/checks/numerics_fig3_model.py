@@ -2,9 +2,10 @@
 
 The "theory" curves of Fig. 3 are binned (30 bins on [-1, 1]) estimates of the MI of the
 noisy tanh map from 600 000-step runs, with and without random restarts.  Here they are
-simulated by :func:`predinfo_theory.simulate.map_statistics` and set against the exact
-numerics of :mod:`predinfo_theory.transfer`: the differential MI and entropies, their
-exact 30-bin limits, and the mode-switching time that explains the drop near c = 1.2.
+simulated by a sweep (:func:`predinfo_theory.sweep.sweep`) of
+:func:`predinfo_theory.simulate_stats.binned_run_task`, one task per run, and set against
+the exact numerics of :mod:`predinfo_theory.transfer`: the differential MI and entropies,
+their exact 30-bin limits, and the mode-switching time that explains the drop near c = 1.2.
 """
 
 from __future__ import annotations
@@ -53,18 +54,35 @@ def _fig3_runs(ctx):
 
 
 def _runs(ctx, key, gains, n_chains, seed):
-    """Per-chain binned MI, H(X), H(X'|X) of runs without and with restarts (cached)."""
-    from predinfo_theory.simulate import map_statistics
+    """Per-run binned MI, H(X), H(X'|X) without and with restarts, (n_gains, n_chains) each.
+
+    One sweep task per (restart setting, run), each run covering every gain (common random
+    numbers across the gains of a run: one step is one vectorised update of all of them).
+    Task k draws from the k-th child of ``seed`` whatever the executor: in-process in fast
+    mode (two tasks), a local process pool on all cores with ``--full``.  Finished tasks
+    are stored under ``cache/sweeps/<source hash>/`` (not with ``--no-cache``), so an
+    interrupted run resumes without recomputing them; the assembled arrays are cached.
+    """
+    from predinfo_theory.simulate_stats import binned_run_task
+    from predinfo_theory.sweep import sweep
 
     def compute():
+        grid = {"c": [tuple(float(g) for g in gains)], "sigma": [SIGMA], "n_steps": [RUN],
+                "restart_every": [None, RESTART], "seed": range(n_chains)}
+        store = None
+        if ctx.use_cache:
+            from paper_checks.cache import source_hash
+
+            store = ctx.cache_dir / "sweeps" / source_hash()
+        res = sweep(binned_run_task, grid, executor=None if ctx.full else "serial",
+                    rng=seed, store=store, progress=ctx.progress)
+        if res.errors:
+            raise RuntimeError(next(iter(res.errors.values())))
         out = {}
-        for tag, rs, child in (("plain", None, 0), ("restart", RESTART, 1)):
-            s = map_statistics(gains, SIGMA, RUN, n_chains=n_chains, restart_every=rs,
-                               track_every=None, rng=seed.spawn(2)[child],
-                               progress=ctx.progress)
-            out[f"mi_{tag}"] = s.mi_chains
-            out[f"h_{tag}"] = s.entropy_chains
-            out[f"hc_{tag}"] = s.conditional_entropy_chains
+        for name, field in (("mi", "mi"), ("h", "entropy"), ("hc", "conditional_entropy")):
+            per_run = res.to_array(field)[0, 0, 0]  # (restart setting, run, gain)
+            for i, tag in enumerate(("plain", "restart")):
+                out[f"{name}_{tag}"] = per_run[i].T
         return out
 
     return ctx.cached(key, compute, gains=[float(g) for g in gains], n_chains=n_chains,

@@ -6,9 +6,11 @@ to functions that take no argument and return a :class:`Derivation`.  A derivati
 *derives* its result with sympy (``integrate``, ``series``, ``diff``, ``solve``) and
 compares it with the statement as printed; restating a formula is not a derivation.
 
-Submodules: :mod:`.loop` (eqs 1-10), :mod:`.gaussian` (eqs 11-22, A.1, A.2),
-:mod:`.bimodal` (eqs 23-28, A.3), :mod:`.asymptotics` (eq 33, large c),
-:mod:`.learning_rule` (eqs 29-30, 34-35, A.4).
+Submodules: :mod:`.loop` (eqs 1-10), :mod:`.gaussian` (eqs 11-22, 31-32, A.1, A.2; its
+sympy model in :mod:`.gaussian_model`, eqs 31-32 and A.1 derived in :mod:`.markov`, whose
+``STATEMENTS`` are merged into gaussian's: so markov is not listed in ``SUBMODULES``),
+:mod:`.bimodal` (eqs 23-28, A.3; building blocks in :mod:`.bimodal_model`),
+:mod:`.asymptotics` (eq 33, large c), :mod:`.learning_rule` (eqs 29-30, 34-35, A.4).
 """
 
 from __future__ import annotations

@@ -1,0 +1,96 @@
+"""Executors of :func:`predinfo_theory.sweep.sweep`: which one, how tasks are submitted.
+
+``_task_seed`` gives task ``k`` its stream (the ``k``-th child of the root seed), whatever
+the executor; ``_run_task`` is the worker side; ``_drive`` keeps at most ``max_pending``
+tasks in flight and hands results over as they finish.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import multiprocessing
+import os
+import traceback
+
+import numpy as np
+
+
+def _task_seed(root: np.random.SeedSequence, flat: int) -> np.random.SeedSequence:
+    return np.random.SeedSequence(entropy=root.entropy, spawn_key=(*root.spawn_key, flat),
+                                  pool_size=root.pool_size)
+
+
+def _run_task(fn, params, seed):
+    """Worker side: call ``fn(**params, rng=default_rng(seed))``; capture an Exception."""
+    try:
+        return True, fn(**params, rng=np.random.default_rng(seed))
+    except Exception as exc:
+        head = "".join(traceback.format_exception_only(type(exc), exc)).strip()
+        return False, (head, traceback.format_exc())
+
+
+def _n_cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        return os.cpu_count() or 1
+
+
+def _is_int(x) -> bool:
+    return isinstance(x, (int, np.integer)) and not isinstance(x, bool)
+
+
+def _check_executor(executor) -> None:
+    if executor in (None, "serial", "local", "processes") or isinstance(executor, cf.Executor) \
+            or callable(getattr(executor, "get_executor", None)):
+        return
+    if _is_int(executor):
+        if executor < 1:
+            raise ValueError(f"executor (a number of processes) must be >= 1, got {executor}")
+        return
+    raise ValueError(f"executor must be None, 'serial', 'local', a number of processes, a "
+                     f"concurrent.futures.Executor or a dask Client, got {executor!r}")
+
+
+def _resolve_executor(executor, n_todo):
+    """Return ``(executor, or None for in-process; owned by sweep?)``."""
+    if executor == "serial":
+        return None, False
+    if isinstance(executor, cf.Executor):
+        return executor, False
+    if callable(getattr(executor, "get_executor", None)):  # a dask.distributed.Client
+        return executor.get_executor(), False
+    n = int(executor) if _is_int(executor) else _n_cores()
+    return cf.ProcessPoolExecutor(max_workers=min(n, n_todo),
+                                  mp_context=multiprocessing.get_context("spawn")), True
+
+
+def _drive(ex, todo, fn, call_params, root, finish, bar, max_pending) -> None:
+    """Submit with at most ``max_pending`` in flight; hand results over as they finish."""
+    queue = iter(todo)
+    pending = {}
+    try:
+        while True:
+            while max_pending is None or len(pending) < max_pending:
+                flat = next(queue, None)
+                if flat is None:
+                    break
+                fut = ex.submit(_run_task, fn, call_params(flat), _task_seed(root, flat))
+                pending[fut] = flat
+            if not pending:
+                return
+            finished, _ = cf.wait(pending, return_when=cf.FIRST_COMPLETED)
+            for fut in finished:
+                flat = pending.pop(fut)
+                exc = fut.exception()
+                if exc is None:
+                    finish(flat, *fut.result())
+                elif isinstance(exc, Exception) and not isinstance(exc, cf.BrokenExecutor):
+                    head = "".join(traceback.format_exception_only(type(exc), exc)).strip()
+                    finish(flat, False, (head, ""))  # e.g. the result did not unpickle
+                else:
+                    raise exc
+                bar.update()
+    finally:
+        for fut in pending:
+            fut.cancel()

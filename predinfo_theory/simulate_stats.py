@@ -1,0 +1,223 @@
+"""Streamed statistics of long runs of the noisy tanh map: binned MI, entropies, moments.
+
+:func:`map_statistics` simulates like :func:`predinfo_theory.simulate.simulate_map` and
+feeds the run chunk by chunk into :class:`~predinfo_theory.information.StreamingBinnedMI`
+and running moment sums, so memory is one chunk whatever the run length: the paper's
+measurement (Sec. 4.2, Fig. 3).  :func:`binned_run_task` is the same measurement as a
+picklable :func:`predinfo_theory.sweep.sweep` task.  The names are re-exported by
+:mod:`predinfo_theory.simulate`.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from ._simulate_engine import _chunks, _map_engine
+from ._validation import check_int
+
+__all__ = ["map_statistics", "MapStatistics", "binned_run_task"]
+
+
+class MapStatistics(NamedTuple):
+    """Streamed statistics of :func:`map_statistics` (information in units of ``base``).
+
+    ``mi``, ``entropy``, ``conditional_entropy`` have shape ``np.shape(c)``: plug-in binned
+    I(X_{t+1}; X_t), H(X_t), H(X_{t+1} | X_t) of each gain with the joint counts summed over
+    its chains; the ``*_chains`` fields (shape ``(*np.shape(c), n_chains)``) are the same per
+    chain, as are ``mean``, ``var`` (time averages) and ``autocorr`` (lag-1 sample
+    autocorrelation).  ``history_n[k]`` pairs per chain had been counted when the pooled
+    MI was ``history_mi[k]`` (shape ``(m, *np.shape(c))``) and the per-chain MI
+    ``history_mi_chains[k]`` (shape ``(m, *np.shape(c), n_chains)``).  Count-based fields
+    do not depend on the chunking; the moments are float sums, equal to round-off.
+    """
+
+    c: np.ndarray
+    mi: np.ndarray
+    entropy: np.ndarray
+    conditional_entropy: np.ndarray
+    mi_chains: np.ndarray
+    entropy_chains: np.ndarray
+    conditional_entropy_chains: np.ndarray
+    mean: np.ndarray
+    var: np.ndarray
+    autocorr: np.ndarray
+    n_pairs: int
+    history_n: np.ndarray
+    history_mi: np.ndarray
+    history_mi_chains: np.ndarray
+    base: float
+
+
+class _Moments:
+    """Running sums of x - k, (x - k)^2 and lag-1 products per series (k = first value)."""
+
+    def __init__(self):
+        self.k = None
+
+    def update(self, x):
+        if self.k is None:
+            self.k, self.last = x[0].copy(), np.zeros(x.shape[1:])
+            self.n, self.s1, self.s2, self.s12 = 0, 0.0, 0.0, 0.0
+        a = x - self.k
+        self.s12 = (self.s12 + self.last * a[0] * (self.n > 0)
+                    + np.einsum("t...,t...->...", a[:-1], a[1:]))
+        self.s1 = self.s1 + a.sum(axis=0)
+        self.s2 = self.s2 + np.einsum("t...,t...->...", a, a)
+        self.n += a.shape[0]
+        self.last = a[-1].copy()
+
+    def result(self):
+        n, m = self.n, self.s1 / self.n
+        var = np.maximum(self.s2 / n - m * m, 0.0)
+        # sum over the n-1 pairs of (a_t - m)(a_{t+1} - m); a_first = 0 by the shift
+        pairs = self.s12 - m * ((self.s1 - self.last) + self.s1) + (n - 1) * m * m
+        with np.errstate(invalid="ignore", divide="ignore"):
+            r1 = np.where(var > 0, pairs / np.where(var > 0, n * var, 1.0), 0.0)
+        return self.k + m, var, r1
+
+
+def map_statistics(c, sigma, n_steps, *, n_chains=1, bins=30, range=(-1.0, 1.0),
+                   x0=None, burn_in=0, restart_every=None, restart_scale=None,
+                   track_every="auto", chunk_steps=None, rng=None, base=2, progress=False):
+    """Binned MI, entropies and moments of long runs of the noisy tanh map, streamed.
+
+    Simulates like :func:`simulate_map` (same arguments and streams: the numbers are those
+    of the concatenated run) and feeds chunks into
+    :class:`~predinfo_theory.information.StreamingBinnedMI` and running moment sums, so
+    memory is one chunk, whatever ``n_steps``.  This is the paper's measurement (Sec. 4.2,
+    Fig. 3): ``bins`` equal bins on ``range``, values outside clamped to the edge bins.
+
+    Parameters
+    ----------
+    c, sigma, n_chains, x0, burn_in, restart_every, restart_scale, rng
+        As in :func:`simulate_map`.
+    n_steps : int
+        Rows per chain, ``>= 2`` (``n_steps - 1`` pairs).
+    bins : int, default 30
+    range : (float, float), default (-1, 1)
+    track_every : int, "auto" or None
+        Record the pooled MI whenever the pairs per chain reach a multiple of this
+        (``"auto"``: about 100 records; ``None``: none).  Independent of the chunking.
+    chunk_steps : int, optional
+        Rows per chunk; default keeps a chunk near 2^21 values (16 MB).
+    base : float, default 2
+    progress : bool, default False
+        Show a tqdm progress bar.
+
+    Returns
+    -------
+    MapStatistics
+
+    Examples
+    --------
+    >>> s = map_statistics(0.5, 0.1, 20_000, n_chains=2, rng=1)
+    >>> s.mi.shape, s.mi_chains.shape, s.history_mi.shape
+    ((), (2,), (100,))
+    >>> bool(abs(s.var.mean() - 0.1**2 / (1 - 0.25)) < 1.5e-3)   # eq. (13), linear regime
+    True
+    """
+    from .information import StreamingBinnedMI
+
+    n_steps = check_int("n_steps", n_steps, minimum=2)
+    eng, n_steps, burn_in, _ = _map_engine(
+        c, sigma, n_steps, n_chains, x0, burn_in, restart_every, restart_scale, rng)
+    size = int(np.prod(eng.shape))
+    if chunk_steps is None:
+        chunk_steps = int(np.clip((1 << 21) // size, 64, 65536))
+    chunk_steps = check_int("chunk_steps", chunk_steps, minimum=1)
+    if isinstance(track_every, str) and track_every == "auto":
+        track_every = max(1, (n_steps - 1) // 100)
+    elif track_every is not None:
+        track_every = check_int("track_every", track_every, minimum=1)
+    acc = StreamingBinnedMI(bins=bins, range=range, base=base)
+    mom = _Moments()
+    hist_n, hist_v, hist_c = [], [], []
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=n_steps, unit="step", leave=False)
+    rows = 0
+    for chunk in _chunks(eng, n_steps, burn_in, chunk_steps):
+        mom.update(chunk)
+        cuts = [] if track_every is None else [
+            r - rows for r in _ranges(rows, rows + len(chunk), track_every)]
+        a = 0
+        for b in cuts:
+            acc.update(chunk[a:b])
+            hist_n.append(acc.n_pairs)
+            hist_c.append(np.asarray(acc.value()))
+            hist_v.append(np.asarray(acc.value(axis=-1)))
+            a = b
+        if a < len(chunk):
+            acc.update(chunk[a:])
+        rows += len(chunk)
+        if bar is not None:
+            bar.update(len(chunk))
+    if bar is not None:
+        bar.close()
+    mean, var, r1 = mom.result()
+    shape = eng.shape[:-1]
+    return MapStatistics(
+        eng.c, np.asarray(acc.value(axis=-1)),
+        np.asarray(acc.entropy(axis=-1)), np.asarray(acc.conditional_entropy(axis=-1)),
+        np.asarray(acc.value()), np.asarray(acc.entropy()),
+        np.asarray(acc.conditional_entropy()), mean, var, r1, acc.n_pairs,
+        np.asarray(hist_n, dtype=np.int64),
+        np.asarray(hist_v).reshape((len(hist_v), *shape)),
+        np.asarray(hist_c).reshape((len(hist_c), *eng.shape)), float(base))
+
+
+def _ranges(r0, r1, every):
+    """Row counts in (r0, r1] at which the pairs (rows - 1) are a positive multiple."""
+    first = max(every, -(-r0 // every) * every)
+    return [p + 1 for p in range(first, r1, every)]
+
+
+def binned_run_task(c, sigma, n_steps, *, restart_every=None, restart_scale=None, burn_in=0,
+                    bins=30, range=(-1.0, 1.0), base=2, rng=None) -> dict:
+    """One run per gain reduced to its binned statistics, as a task of :func:`~.sweep.sweep`.
+
+    :func:`map_statistics` with ``n_chains=1`` and ``track_every=None``, returned as a
+    small dict of plain arrays (picklable, for process pools and the sweep store).  Sweep
+    it over a replicate axis (``"seed": range(k)``, not passed on) to get ``k`` runs, each
+    with its own child stream of the sweep's root seed: the numbers do not depend on the
+    executor.  All gains of one task share the run's noise (common random numbers).
+
+    Parameters
+    ----------
+    c : float or sequence of float
+        Gain(s) of the run (a tuple of gains is one grid value: a block of gains).
+    sigma, n_steps, restart_every, restart_scale, burn_in, bins, range, base, rng
+        As in :func:`map_statistics`.
+
+    Returns
+    -------
+    dict of str to ndarray of shape ``np.shape(c)``
+        ``"mi"``, ``"entropy"``, ``"conditional_entropy"``: the binned plug-in
+        I(X_{t+1}; X_t), H(X_t), H(X_{t+1} | X_t) of the run (units of ``base``);
+        ``"mean"``, ``"var"``, ``"autocorr"``: its time average, variance and lag-1
+        autocorrelation.
+
+    Examples
+    --------
+    >>> from predinfo_theory.sweep import sweep
+    >>> grid = {"c": [(0.5, 1.2)], "sigma": [0.1], "n_steps": [2000],
+    ...         "restart_every": [None, 500]}
+    >>> res = sweep(binned_run_task, grid, executor="serial", rng=3, progress=False)
+    >>> res.to_array("mi").shape   # grid (1, 1, 1, 2) + one value per gain
+    (1, 1, 1, 2, 2)
+    >>> task_1 = np.random.default_rng(np.random.SeedSequence(3).spawn(2)[1])
+    >>> s = map_statistics((0.5, 1.2), 0.1, 2000, restart_every=500, track_every=None,
+    ...                    rng=task_1)
+    >>> bool(np.array_equal(res.to_array("mi")[0, 0, 0, 1], s.mi_chains[..., 0]))
+    True
+    """
+    s = map_statistics(c, sigma, n_steps, n_chains=1, bins=bins, range=range,
+                       burn_in=burn_in, restart_every=restart_every,
+                       restart_scale=restart_scale, track_every=None, rng=rng, base=base)
+    return {"mi": s.mi_chains[..., 0], "entropy": s.entropy_chains[..., 0],
+            "conditional_entropy": s.conditional_entropy_chains[..., 0],
+            "mean": s.mean[..., 0], "var": s.var[..., 0], "autocorr": s.autocorr[..., 0]}

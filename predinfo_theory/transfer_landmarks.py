@@ -1,0 +1,111 @@
+"""Landmarks of the exact MI curve over c: its maximum and the onset of bimodality.
+
+:func:`mi_maximum` locates the maximum of the exact ``I(X_{t+1}; X_t)`` over the gain
+(compare Fig. 3, c ~ 1.07); :func:`bimodal_onset` the gain at which the stationary density
+turns bimodal (the "effective bifurcation point" of Sec. 3.3).  Both work on one fixed
+transfer-operator grid of :mod:`predinfo_theory.transfer` so that the curves are smooth in
+c.  The names are re-exported by :mod:`predinfo_theory.transfer`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from ._validation import check_finite, check_range, to_base
+from .transfer import _check_n, _check_sigma, _full, _gauss, _solve_tanh, exact_mutual_information
+
+__all__ = ["mi_maximum", "bimodal_onset", "MIMaximum"]
+
+
+class MIMaximum(NamedTuple):
+    """Location and value of the maximum of the exact MI over c."""
+
+    c: float
+    mi: float
+
+
+def mi_maximum(sigma, *, c_range=(0.5, 2.0), base=2, xatol=1e-7) -> MIMaximum:
+    """Maximum over c of the exact MI at noise ``sigma`` (compare Fig. 3, c ~ 1.07).
+
+    A scan over 41 values of c in ``c_range`` brackets the largest value, then a bounded
+    scalar optimisation (Brent, ``xatol``) refines it, all on one grid (the one
+    :func:`auto_nodes` picks for the upper end of ``c_range``) so that I(c) is smooth.
+    If the maximum lies at an end of ``c_range`` that end is returned.
+
+    Returns
+    -------
+    MIMaximum
+        ``(c, mi)``: the maximiser (to ``xatol``) and the maximum in units of ``base``.
+
+    Examples
+    --------
+    >>> m = mi_maximum(0.06)
+    >>> 1.0 < m.c < 1.3 and m.mi > 1.5
+    True
+    """
+    from scipy.optimize import minimize_scalar
+
+    sigma = _check_sigma(sigma)
+    lo = check_finite("c_range[0]", c_range[0])
+    hi = check_range("c_range[1]", c_range[1], lo, math.inf, closed=(False, True))
+    n = _check_n(None, max(abs(lo), abs(hi)), sigma)
+
+    def mi(c):
+        return exact_mutual_information(c, sigma, n=n)
+
+    grid = np.linspace(lo, hi, 41)
+    vals = np.array([mi(c) for c in grid])
+    k = int(np.argmax(vals))
+    if k in (0, grid.size - 1):
+        return MIMaximum(float(grid[k]), float(to_base(vals[k], base)))
+    res = minimize_scalar(lambda c: -mi(c), bounds=(grid[k - 1], grid[k + 1]),
+                          method="bounded", options={"xatol": xatol})
+    return MIMaximum(float(res.x), float(to_base(-res.fun, base)))
+
+
+def _curvature_at_zero(c: float, sigma: float, n: int) -> float:
+    """p''(0) of the Nystrom interpolant, times sigma^3 (sign: > 0 means bimodal)."""
+    x, w, p, _ = _solve_tanh(c, sigma, n)
+    xf, wf, pf = _full(x, w, p)
+    m = np.tanh(c * xf)
+    k = _gauss(m / sigma, sigma)
+    return float(np.sum(wf * pf * k * ((m / sigma) ** 2 - 1.0))) * sigma
+
+
+def bimodal_onset(sigma, *, c_max=5.0, xtol=1e-10) -> float:
+    """The gain c at which the stationary density turns bimodal (``p''(0) = 0``).
+
+    Below it ``x = 0`` is the maximum of the density; above it a local minimum.  For
+    sigma -> 0 it tends to the bifurcation point c = 1; with noise it lies above (the
+    "effective bifurcation point" of Sec. 3.3).
+
+    Returns
+    -------
+    float
+        The root in c (Brent, ``xtol``), on one fixed grid.
+
+    Raises
+    ------
+    ValueError
+        If the density is still unimodal at ``c_max``.
+
+    Examples
+    --------
+    >>> 1.0 < bimodal_onset(0.06) < 1.2
+    True
+    """
+    from scipy.optimize import brentq
+
+    sigma = _check_sigma(sigma)
+    c_max = check_range("c_max", c_max, 1.0, math.inf, closed=(False, True))
+    c_prev = 1.0
+    for c in np.arange(1.05, c_max + 1e-12, 0.05):
+        if _curvature_at_zero(float(c), sigma, _check_n(None, c, sigma)) > 0:
+            n = _check_n(None, c, sigma)
+            return float(brentq(_curvature_at_zero, c_prev, float(c), args=(sigma, n),
+                                xtol=xtol))
+        c_prev = float(c)
+    raise ValueError(f"the density is still unimodal at c_max={c_max!r} for sigma={sigma!r}")
