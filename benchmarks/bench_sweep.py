@@ -1,6 +1,6 @@
 """Speed-up of ``predinfo_theory.sweep`` on 2 local processes against the serial run.
 
-CPU-bound tasks (:func:`predinfo_theory.sweep.demo_task`: a pure-Python AR(1) loop) are
+CPU-bound tasks (:func:`predinfo_theory.sweeps.demo_task`: a pure-Python AR(1) loop) are
 swept serially and on a 2-process pool; the ratio serial / parallel is reported twice:
 "cold" (``executor=2``, the pool and its spawned workers created inside the timing) and
 "warm" (a pool started and warmed up beforehand).  The ideal ratio is 2; results are
@@ -21,7 +21,7 @@ import time
 
 import numpy as np
 
-from predinfo_theory.sweep import demo_task, sweep
+from predinfo_theory.sweeps import demo_task, sweep
 
 
 def _time(fn) -> tuple[float, object]:

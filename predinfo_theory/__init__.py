@@ -80,7 +80,7 @@ _API: dict[str, str] = {
     "mi_meanfield": "meanfield",
     "meanfield_solutions": "meanfield",
     # parameter sweeps
-    "sweep": "sweep",
+    "sweep": "sweeps",
     "SweepResult": "_sweep_result",
 }
 

@@ -1,4 +1,4 @@
-"""Executors of :func:`predinfo_theory.sweep.sweep`: which one, how tasks are submitted.
+"""Executors of :func:`predinfo_theory.sweeps.sweep`: which one, how tasks are submitted.
 
 ``_task_seed`` gives task ``k`` its stream (the ``k``-th child of the root seed), whatever
 the executor; ``_run_task`` is the worker side; ``_drive`` keeps at most ``max_pending``

@@ -1,6 +1,6 @@
-"""The result of :func:`predinfo_theory.sweep.sweep` laid out on its grid, and its warning.
+"""The result of :func:`predinfo_theory.sweeps.sweep` laid out on its grid, and its warning.
 
-Re-exported by :mod:`predinfo_theory.sweep`.
+Re-exported by :mod:`predinfo_theory.sweeps`.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ class SweepTaskWarning(UserWarning):
 
 @dataclass
 class SweepResult:
-    """Results of :func:`~predinfo_theory.sweep.sweep`, laid out on the grid.
+    """Results of :func:`~predinfo_theory.sweeps.sweep`, laid out on the grid.
 
     Attributes
     ----------

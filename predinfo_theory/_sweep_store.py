@@ -1,4 +1,4 @@
-"""The resumable store of :func:`predinfo_theory.sweep.sweep`: one pickle per finished task.
+"""The resumable store of :func:`predinfo_theory.sweeps.sweep`: one pickle per finished task.
 
 ``DIR/sweep-<id>/`` holds ``manifest.json`` (the sweep's identity, hashed into ``<id>``)
 and ``task-<k>-<hash of params>.pkl`` files, each written atomically (temporary file, then

@@ -4,7 +4,7 @@
 feeds the run chunk by chunk into :class:`~predinfo_theory.information.StreamingBinnedMI`
 and running moment sums, so memory is one chunk whatever the run length: the paper's
 measurement (Sec. 4.2, Fig. 3).  :func:`binned_run_task` is the same measurement as a
-picklable :func:`predinfo_theory.sweep.sweep` task.  The names are re-exported by
+picklable :func:`predinfo_theory.sweeps.sweep` task.  The names are re-exported by
 :mod:`predinfo_theory.simulate`.
 """
 
@@ -203,7 +203,7 @@ def binned_run_task(c, sigma, n_steps, *, restart_every=None, restart_scale=None
 
     Examples
     --------
-    >>> from predinfo_theory.sweep import sweep
+    >>> from predinfo_theory.sweeps import sweep
     >>> grid = {"c": [(0.5, 1.2)], "sigma": [0.1], "n_steps": [2000],
     ...         "restart_every": [None, 500]}
     >>> res = sweep(binned_run_task, grid, executor="serial", rng=3, progress=False)

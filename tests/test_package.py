@@ -74,3 +74,10 @@ def test_ruff_clean():
     r = subprocess.run([ruff, "check", "--no-cache", str(ROOT)], capture_output=True,
                        text=True)
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_sweep_stays_the_function_after_its_module_is_imported():
+    import predinfo_theory.sweeps  # binds the submodule on the package
+
+    assert callable(predinfo_theory.sweep)
+    assert predinfo_theory.sweep is predinfo_theory.sweeps.sweep

@@ -1,4 +1,4 @@
-"""predinfo_theory.sweep: determinism across executors, resumable store, failures, CLI."""
+"""predinfo_theory.sweep (in predinfo_theory.sweeps): executors, store, failures, CLI."""
 
 import concurrent.futures as cf
 import json
@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from paper_checks.cli import main
-from predinfo_theory.sweep import SweepResult, SweepTaskWarning, demo_task, sweep
+from predinfo_theory.sweeps import SweepResult, SweepTaskWarning, demo_task, sweep
 
 HERE = Path(__file__).resolve().parent
 GRID = {"i": list(range(6)), "scale": [1.0, 2.0]}
@@ -151,7 +151,7 @@ def test_resume_after_sigkill(tmp_path):
     marks.mkdir()
     grid = {"i": list(range(12)), "marker_dir": [str(marks)], "delay": [0.15]}
     code = ("import sys; sys.path.insert(0, sys.argv[1]); import _sweep_tasks as T; "
-            "from predinfo_theory.sweep import sweep; "
+            "from predinfo_theory.sweeps import sweep; "
             f"sweep(T.marked, {grid!r}, executor='serial', rng=4, store=sys.argv[2], "
             "progress=False)")
     proc = subprocess.Popen([sys.executable, "-c", code, str(HERE), str(store)])

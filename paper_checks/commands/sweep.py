@@ -42,7 +42,7 @@ def task_exact_mi(c, sigma=0.06, rng=None) -> float:
 
 def task_demo(c, sigma=1.0, n_steps=1000, rng=None) -> float:
     """Sample variance of the linear channel x_{t+1} = c x_t + xi (compare sigma²/(1-c²))."""
-    from predinfo_theory.sweep import demo_task
+    from predinfo_theory.sweeps import demo_task
 
     return demo_task(c, sigma, n_steps, rng=rng)
 
@@ -149,7 +149,7 @@ def render(result, max_rows: int = 40) -> str:
 
 
 def _cmd_sweep(args) -> int:
-    from predinfo_theory.sweep import sweep
+    from predinfo_theory.sweeps import sweep
 
     from ..cache import atomic_write_bytes
 
