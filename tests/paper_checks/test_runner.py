@@ -34,7 +34,7 @@ def test_registered_ids_name_paper_items():
 
 
 def test_report_covers_whole_paper_and_schema(tmp_path):
-    rows = runner.run_checks(only=["eq1", "fig4"], out_dir=tmp_path, progress=False)
+    rows = runner.run_checks(only=["eq1", "fig2"], out_dir=tmp_path, progress=False)
     doc = json.loads((tmp_path / "results.json").read_text())
     assert doc["complete"] is True
     assert {r["id"] for r in doc["checks"]} == {r.id for r in rows}
@@ -43,7 +43,7 @@ def test_report_covers_whole_paper_and_schema(tmp_path):
         assert r["status"] in {s.value for s in Status}
         assert r["kind"] in {"equation", "claim", "figure"}
         assert r["cost"] in {"fast", "full"}
-    assert any(r.id.startswith("fig4") for r in rows)
+    assert any(r.id.startswith("fig2") for r in rows)
     text = (tmp_path / "report.md").read_text()
     assert "| id |" in text
 

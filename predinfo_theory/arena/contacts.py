@@ -1,0 +1,243 @@
+"""Vectorised collision detection of many robots against the arena's walls and obstacles.
+
+The robot's collision shape (see :meth:`RobotParams.points`) is a capsule for the body box
+plus a disc per wheel.  For two disjoint convex shapes in the plane the closest pair of
+points has a vertex of one of them, so the candidate contacts are
+
+* every robot point (the capsule's two segment ends with the capsule radius, the two wheel
+  centres with the wheel radius) against every wall half-plane, box and disc;
+* every box corner and every disc centre against the capsule's segment (interior points of
+  the segment only: at its ends the first kind covers it).
+
+A candidate becomes a contact when its gap (distance minus radii; negative when
+penetrating) is below the speculative margin.  Boxes and discs are first culled by an
+axis-aligned overlap test against the robot's bounding disc, so the narrow phase runs only
+on nearby (robot, obstacle) pairs.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from .geometry import box_signed_distance
+
+__all__ = ["Contacts", "Grid", "detect", "min_gap"]
+
+_CORNERS = np.array([[1.0, 1.0], [1.0, -1.0], [-1.0, 1.0], [-1.0, -1.0]])
+_WALL_N = np.array([[-1.0, 0.0], [1.0, 0.0], [0.0, -1.0], [0.0, 1.0]])
+
+
+class Grid:
+    """Broad phase: for each cell of a uniform grid over the floor, which boxes and discs
+    may be within ``reach`` of a centre of mass in that cell (a superset)."""
+
+    def __init__(self, arena, reach, cell=0.5):
+        self.arena, self.reach, self.cell = arena, float(reach), float(cell)
+        self.nx = max(1, int(np.ceil(2 * arena.half_width / cell)))
+        self.ny = max(1, int(np.ceil(2 * arena.half_height / cell)))
+        x0 = -arena.half_width + cell * np.arange(self.nx)
+        y0 = -arena.half_height + cell * np.arange(self.ny)
+        r = self.reach
+
+        def table(cx, cy, ex, ey):
+            ox = (x0[:, None] - r < cx + ex) & (x0[:, None] + cell + r > cx - ex)  # (nx, m)
+            oy = (y0[:, None] - r < cy + ey) & (y0[:, None] + cell + r > cy - ey)  # (ny, m)
+            return (ox[:, None, :] & oy[None, :, :]).reshape(self.nx * self.ny, -1)
+
+        b, d = arena.boxes, arena.discs
+        self.boxes = self._lists(table(b[:, 0], b[:, 1], b[:, 2], b[:, 3]))
+        self.discs = self._lists(table(d[:, 0], d[:, 1], d[:, 2], d[:, 2]))
+
+    @staticmethod
+    def _lists(mask):
+        """Per cell the candidate obstacle indices, padded with -1: (n_cells, k_max)."""
+        k = max(1, int(mask.sum(axis=1).max(initial=0)))
+        out = np.full((mask.shape[0], k), -1, dtype=np.int64)
+        for i, row in enumerate(mask):
+            idx = np.flatnonzero(row)
+            out[i, :len(idx)] = idx
+        return out
+
+    def pairs(self, table, cells):
+        """(robot, obstacle) candidate pairs of robots in ``cells`` from a cell table."""
+        cand = table[cells]
+        ri, col = np.nonzero(cand >= 0)
+        return ri, cand[ri, col]
+
+    def cells(self, x, y):
+        a = self.arena
+        ix = ((x + a.half_width) * (1.0 / self.cell)).astype(np.int64)
+        iy = ((y + a.half_height) * (1.0 / self.cell)).astype(np.int64)
+        np.clip(ix, 0, self.nx - 1, out=ix)
+        np.clip(iy, 0, self.ny - 1, out=iy)
+        return ix * self.ny + iy
+
+
+class Contacts(NamedTuple):
+    """Contacts of one step (all 1-D arrays of length n_contacts).
+
+    ``robot`` index, world normal ``(nx, ny)`` pointing from the obstacle to the robot,
+    offset ``(rx, ry)`` from the robot's centre of mass to the contact point on the robot,
+    and ``gap`` (negative: penetration depth).
+    """
+
+    robot: np.ndarray
+    nx: np.ndarray
+    ny: np.ndarray
+    rx: np.ndarray
+    ry: np.ndarray
+    gap: np.ndarray
+
+    @property
+    def size(self) -> int:
+        return len(self.robot)
+
+
+def _empty() -> Contacts:
+    z = np.zeros(0)
+    return Contacts(np.zeros(0, dtype=np.int64), z, z, z, z, z)
+
+
+def _segment_contacts(ax, ay, bx, by, cx, cy, extra_r, rad, margin):
+    """Points (cx, cy) against segments A-B (all broadcast together): the closest point q
+    of the segment, the offset d = q - c, its length, the gap, and whether the point lies
+    within the margin of the segment's interior."""
+    ex, ey = bx - ax, by - ay
+    t = ((cx - ax) * ex + (cy - ay) * ey) / (ex * ex + ey * ey)
+    qx = ax + t * ex
+    qy = ay + t * ey
+    dx, dy = qx - cx, qy - cy
+    dist = np.hypot(dx, dy)
+    gap = dist - rad - extra_r
+    keep = (gap < margin) & (t > 0.0) & (t < 1.0) & (dist > 1e-12)
+    return keep, qx, qy, dx, dy, dist, gap
+
+
+def _box_sdf(dx, dy, hx, hy):
+    """Signed distance to an axis-aligned box of half sides (hx, hy) at offset (dx, dy)."""
+    qx = np.abs(dx) - hx
+    qy = np.abs(dy) - hy
+    return np.hypot(np.maximum(qx, 0.0), np.maximum(qy, 0.0)) + np.minimum(
+        np.maximum(qx, qy), 0.0)
+
+
+def detect(x, y, cos, sin, pts, radii, arena, margin, bounding_radius, grid=None) -> Contacts:
+    """All contacts with gap < ``margin`` of robots with centres of mass (x, y) (n,).
+
+    ``pts`` (4, 2) and ``radii`` (4,) are the body-frame collision points (rows 0-1: the
+    capsule's segment ends, 2-3: the wheels); ``arena`` an :class:`Arena`; ``grid`` an
+    optional :class:`Grid` of the same arena with reach >= bounding_radius + margin.
+    """
+    px = x[:, None] + cos[:, None] * pts[:, 0] - sin[:, None] * pts[:, 1]  # (n, 4)
+    py = y[:, None] + sin[:, None] * pts[:, 0] + cos[:, None] * pts[:, 1]
+    out = []
+
+    reach = bounding_radius + margin
+    # --- walls: inner faces of the rectangle, normals into the floor (robots near them)
+    hw, hh = arena.half_width, arena.half_height
+    wr = np.flatnonzero((np.abs(x) > hw - reach) | (np.abs(y) > hh - reach))
+    if len(wr):
+        qx, qy = px[wr], py[wr]
+        gaps = np.stack([hw - qx - radii, qx - radii + hw, hh - qy - radii, qy - radii + hh],
+                        axis=-1)  # (n_near, 4 points, 4 walls)
+        k, pi, wi = np.nonzero(gaps < margin)
+        if len(k):
+            ri = wr[k]
+            nx, ny = _WALL_N[wi, 0], _WALL_N[wi, 1]
+            r = radii[pi]
+            out.append((ri, nx, ny, px[ri, pi] - nx * r - x[ri], py[ri, pi] - ny * r - y[ri],
+                        gaps[k, pi, wi]))
+
+    seg_r = radii[0]
+    # the segment's points lie within seg_half of the centre of mass
+    seg_half = float(np.max(np.hypot(pts[:2, 0], pts[:2, 1])))
+    seg_reach = seg_half + seg_r + margin
+    # --- boxes
+    boxes = arena.boxes
+    cells = grid.cells(x, y) if grid is not None else None
+    if len(boxes):
+        if grid is None:
+            ri, bj = np.nonzero(np.ones((len(x), len(boxes)), dtype=bool))
+        else:
+            ri, bj = grid.pairs(grid.boxes, cells)
+        # exact pair test: the centre of mass within reach of the box
+        keep = _box_sdf(x[ri] - boxes[bj, 0], y[ri] - boxes[bj, 1], boxes[bj, 2],
+                        boxes[bj, 3]) < reach
+        ri, bj = ri[keep], bj[keep]
+        if len(ri):
+            b = boxes[bj]
+            bx, by, hx, hy = (b[:, i, None] for i in range(4))
+            gap = _box_sdf(px[ri] - bx, py[ri] - by, hx, hy) - radii  # (P, 4)
+            k, p = np.nonzero(gap < margin)
+            if len(k):
+                rr = ri[k]
+                _, cnx, cny = box_signed_distance(px[rr, p], py[rr, p], b[k])
+                out.append((rr, cnx, cny, px[rr, p] - cnx * radii[p] - x[rr],
+                            py[rr, p] - cny * radii[p] - y[rr], gap[k, p]))
+            # box corners against the body segment, for corners within its reach
+            cx = bx + _CORNERS[:, 0] * hx  # (P, 4)
+            cy = by + _CORNERS[:, 1] * hy
+            k, c = np.nonzero((cx - x[ri, None]) ** 2 + (cy - y[ri, None]) ** 2
+                              < seg_reach * seg_reach)
+            if len(k):
+                rr = ri[k]
+                keep, qx, qy, dx, dy, d, gap = _segment_contacts(
+                    px[rr, 0], py[rr, 0], px[rr, 1], py[rr, 1], cx[k, c], cy[k, c], 0.0,
+                    seg_r, margin)
+                # only corners touched from their outward quadrant (else a face or an end)
+                keep &= (dx * _CORNERS[c, 0] >= 0) & (dy * _CORNERS[c, 1] >= 0)
+                j = np.flatnonzero(keep)
+                if len(j):
+                    rr = rr[j]
+                    cnx, cny = dx[j] / d[j], dy[j] / d[j]
+                    out.append((rr, cnx, cny, qx[j] - cnx * seg_r - x[rr],
+                                qy[j] - cny * seg_r - y[rr], gap[j]))
+
+    # --- discs
+    discs = arena.discs
+    if len(discs):
+        if grid is None:
+            ri, dj = np.nonzero(np.hypot(x[:, None] - discs[:, 0], y[:, None] - discs[:, 1])
+                                < discs[:, 2] + reach)
+        else:
+            ri, dj = grid.pairs(grid.discs, cells)
+            keep = np.hypot(x[ri] - discs[dj, 0], y[ri] - discs[dj, 1]) < discs[dj, 2] + reach
+            ri, dj = ri[keep], dj[keep]
+        if len(ri):
+            d = discs[dj]
+            dx = px[ri] - d[:, 0, None]
+            dy = py[ri] - d[:, 1, None]
+            dist = np.hypot(dx, dy)
+            gap = dist - radii - d[:, 2, None]
+            k, p = np.nonzero((gap < margin) & (dist > 1e-12))
+            if len(k):
+                rr = ri[k]
+                cnx, cny = dx[k, p] / dist[k, p], dy[k, p] / dist[k, p]
+                out.append((rr, cnx, cny, px[rr, p] - cnx * radii[p] - x[rr],
+                            py[rr, p] - cny * radii[p] - y[rr], gap[k, p]))
+            keep, qx, qy, dx, dy, dd, gap = _segment_contacts(
+                px[ri, 0, None], py[ri, 0, None], px[ri, 1, None], py[ri, 1, None],
+                d[:, 0, None], d[:, 1, None], d[:, 2, None], seg_r, margin)
+            k, c = np.nonzero(keep)
+            if len(k):
+                rr = ri[k]
+                cnx, cny = dx[k, c] / dd[k, c], dy[k, c] / dd[k, c]
+                out.append((rr, cnx, cny, qx[k, c] - cnx * seg_r - x[rr],
+                            qy[k, c] - cny * seg_r - y[rr], gap[k, c]))
+
+    if not out:
+        return _empty()
+    if len(out) == 1:
+        return Contacts(*out[0])
+    return Contacts(*(np.concatenate(parts) for parts in zip(*out, strict=True)))
+
+
+def min_gap(x, y, cos, sin, pts, radii, arena, bounding_radius):
+    """Smallest gap (n,) of each robot's shape to any wall or obstacle (large if none near)."""
+    c = detect(np.atleast_1d(x), np.atleast_1d(y), np.atleast_1d(cos), np.atleast_1d(sin),
+               pts, radii, arena, 1.0, bounding_radius)
+    g = np.full(len(np.atleast_1d(x)), np.inf)
+    np.minimum.at(g, c.robot, c.gap)
+    return g

@@ -1,0 +1,353 @@
+"""Closed-loop runs of the embodied experiment (Sec. 4, Figs. 3-4), streamed chunk by chunk.
+
+Each step, for every robot (eqs 1-3 and Sec. 4): sense the wheel rates x (rate / max rate),
+add the sensor noise sigma xi that the controller sees, y = tanh(C (x + sigma xi)), drive
+the servos with target rate y * max rate, advance the physics by dt.  The measured sensor
+series is the noisy one the controller sees (as the lpzrobots controller measured it);
+the noiseless one is accumulated too (``source="clean"``).
+
+Randomness: robot ``i`` owns the child stream ``as_rng(rng).spawn(n_robots)[i]`` (the same
+as :class:`World`'s): first its initial heading, then its noise in consecutive blocks.
+Robot ``i`` has the same start and noise at every gain of a call (common random numbers),
+and its run does not depend on ``n_robots``, the other gains or ``chunk_steps``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from .._validation import as_finite_array, as_rng, check_int, check_positive
+from ..information import StreamingBinnedMI
+from . import measures
+from .geometry import Arena
+from .world import World
+
+__all__ = ["run", "ArenaRun"]
+
+
+@dataclasses.dataclass
+class ArenaRun:
+    """Result of :func:`run`.  Array axes: ``(*gain_shape, n_robots, ...)``.
+
+    Attributes
+    ----------
+    c : ndarray (*gain_shape)
+        Gains (NaN where a general ``C`` was given).
+    C : ndarray (*gain_shape, 2, 2)
+    n_steps, n_robots, sigma, dt, decimate : run settings.
+    sensors : ndarray (n_rec, *gain_shape, n_robots, 2) or None
+        Noisy sensor values every ``decimate`` steps: row k holds the value the
+        controller used at step t = k * decimate (t = 0 is the first step).
+    poses : ndarray (n_rec, *gain_shape, n_robots, 3) or None
+        Body-centre x, y, heading after step t = k * decimate.
+    contact : ndarray (n_rec, *gain_shape, n_robots) bool or None
+        Contact flags every ``decimate`` steps (recorded with the poses).
+    """
+
+    c: np.ndarray
+    C: np.ndarray
+    n_steps: int
+    n_robots: int
+    sigma: float
+    dt: float
+    decimate: int
+    arena: Arena
+    sensors: np.ndarray | None
+    poses: np.ndarray | None
+    contact: np.ndarray | None
+    _mi: StreamingBinnedMI
+    _mi_clean: StreamingBinnedMI
+    _visits: np.ndarray
+    _distance: np.ndarray
+    _contact_steps: np.ndarray
+    _blocked_steps: np.ndarray
+    _deadlock_steps: np.ndarray
+    _longest_blocked: np.ndarray
+    _max_penetration: np.ndarray
+
+    def _acc(self, source):
+        if source == "noisy":
+            return self._mi
+        if source == "clean":
+            return self._mi_clean
+        raise ValueError(f"source must be 'noisy' or 'clean', got {source!r}")
+
+    def mutual_information(self, *, source="noisy", base=2):
+        """One-step MI I(X_{t+1}; X_t) per robot and channel (*gain_shape, n_robots, 2):
+        30 bins on [-1, 1], edge-clamped (Sec. 4.2), bits unless ``base``."""
+        return self._acc(source).value() * _rebase(base)
+
+    def entropy(self, *, source="noisy", base=2):
+        """H(X_t) of each sensor channel (*gain_shape, n_robots, 2), same binning."""
+        return self._acc(source).entropy() * _rebase(base)
+
+    def conditional_entropy(self, *, source="noisy", base=2):
+        """H(X_{t+1} | X_t) of each sensor channel (*gain_shape, n_robots, 2)."""
+        return self._acc(source).conditional_entropy() * _rebase(base)
+
+    def visit_counts(self, bins=10) -> np.ndarray:
+        """Steps spent in each floor cell (*gain_shape, n_robots, bins, bins)."""
+        return measures.coarsen_counts(self._visits, bins)
+
+    def spatial_entropy(self, bins=10, *, base=2):
+        """Entropy of the visited cells on a bins x bins floor grid (*gain_shape, n_robots)."""
+        return measures.spatial_entropy(self._visits, bins, base=base)
+
+    def cells_visited(self, bins=10):
+        """Number of floor cells visited at least once (*gain_shape, n_robots)."""
+        return measures.cells_visited(self._visits, bins)
+
+    def radius_of_gyration(self):
+        """RMS distance of the visited positions from their mean (*gain_shape, n_robots),
+        from the visit counts on the fine grid (resolution 0.3 for the paper's arena)."""
+        return measures.radius_of_gyration(self._visits, self.arena.half_width,
+                                           self.arena.half_height)
+
+    def distance(self):
+        """Path length of the body centre (*gain_shape, n_robots)."""
+        return self._distance.copy()
+
+    def contact_fraction(self):
+        """Fraction of steps touching a wall or an obstacle (*gain_shape, n_robots)."""
+        return self._contact_steps / self.n_steps
+
+    def blocked_fraction(self):
+        """Fraction of steps blocked: in contact, body (nearly) still, a wheel turning
+        (thresholds :data:`measures.BLOCK_SPEED` etc.) (*gain_shape, n_robots)."""
+        return self._blocked_steps / self.n_steps
+
+    def deadlock_fraction(self):
+        """Fraction of steps spent in a blocked spell that has lasted at least
+        :data:`measures.DEADLOCK_STEPS` steps (*gain_shape, n_robots)."""
+        return self._deadlock_steps / self.n_steps
+
+    def longest_blocked(self):
+        """Longest blocked spell, in steps (*gain_shape, n_robots)."""
+        return self._longest_blocked.copy()
+
+    def max_penetration(self):
+        """Largest penetration depth into a wall or obstacle (*gain_shape, n_robots)."""
+        return self._max_penetration.copy()
+
+
+def _rebase(base):
+    from .._validation import to_base
+
+    return to_base(1.0, base)
+
+
+def _gains(c, C):
+    if C is None:
+        if c is None:
+            raise ValueError("c must be given (a gain or an array of gains) when C is None")
+        c = as_finite_array("c", c)
+        Cm = c[..., None, None] * np.eye(2)
+        return c, Cm
+    if c is not None:
+        raise ValueError("give either c (C = c I) or a matrix C, not both")
+    Cm = as_finite_array("C", C)
+    if Cm.ndim < 2 or Cm.shape[-2:] != (2, 2):
+        raise ValueError(f"C must have shape (..., 2, 2), got shape {Cm.shape}")
+    return np.full(Cm.shape[:-2], np.nan), Cm
+
+
+def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, decimate=None,
+        record_sensors=True, record_poses=True, progress=False, chunk_steps=None,
+        params=None, start=None, heading=None, dt=0.01, bins=30):
+    """Run the closed loop y = tanh(C (x + sigma xi)) of ``n_robots`` robots per gain.
+
+    Parameters
+    ----------
+    c : float or array_like
+        Gain(s) c of C = c I (eq. 3); pass ``c=None`` with a matrix ``C`` instead.
+    n_steps : int >= 2
+    n_robots : int >= 1
+        Robots per gain (independent experiments).
+    sigma : float > 0
+        Sensor noise seen by the controller (paper: 0.06).
+    arena : Arena, optional
+        Default :meth:`Arena.paper`.
+    C : array_like (2, 2) or (..., 2, 2), optional
+        General controller matrices (then ``c`` must be None).
+    rng : None, int, SeedSequence or Generator
+    decimate : int, optional
+        Keep every ``decimate``-th step of the recorded series (default: so that at most
+        100 000 rows are kept).  The streamed measures use every step.
+    record_sensors, record_poses : bool
+        Keep the decimated noisy sensor series / poses and contact flags.
+    progress : bool
+        tqdm progress bar over the chunks.
+    chunk_steps : int, optional
+        Steps per streamed chunk (default: about 2^20 values per buffer).
+    params, start, heading, dt
+        As for :class:`World`.
+    bins : int
+        Sensor bins of the MI and entropies (paper: 30 on [-1, 1]).
+
+    Returns
+    -------
+    ArenaRun
+
+    Raises
+    ------
+    ValueError
+        Bad gains, sizes, sigma <= 0, or a start in collision (see :class:`World`).
+
+    Examples
+    --------
+    >>> r = run(0.5, 400, n_robots=2, rng=3)
+    >>> r.mutual_information().shape, r.sensors.shape, r.poses.shape
+    ((2, 2), (400, 2, 2), (400, 2, 3))
+    >>> bool(np.all(r.distance() < 5.0))   # at c = 0.5 the robot stays near its start
+    True
+    """
+    c_arr, Cm = _gains(c, C)
+    n_steps = check_int("n_steps", n_steps, minimum=2)
+    n_robots = check_int("n_robots", n_robots, minimum=1)
+    sigma = check_positive("sigma", sigma)
+    bins = check_int("bins", bins, minimum=2)
+    G = c_arr.shape
+    n_gain = int(np.prod(G, dtype=np.int64))
+    N = n_gain * n_robots
+    if decimate is None:
+        decimate = max(1, math.ceil(n_steps / 100_000))
+    decimate = check_int("decimate", decimate, minimum=1)
+    if chunk_steps is None:
+        chunk_steps = int(np.clip((1 << 20) // (N * 2), 64, 20_000))
+    chunk_steps = check_int("chunk_steps", chunk_steps, minimum=1)
+
+    children = as_rng(rng).spawn(n_robots)
+    th0 = np.array([g.uniform(-np.pi, np.pi) for g in children])
+    if heading is not None:
+        h = as_finite_array("heading", heading)
+        if h.ndim > 1 or (h.ndim == 1 and len(h) != n_robots):
+            raise ValueError(f"heading must be a scalar or of shape ({n_robots},), got shape "
+                             f"{h.shape}")
+        th0 = np.broadcast_to(h, (n_robots,)).astype(float)
+    if start is not None:
+        s = as_finite_array("start", start)
+        if s.ndim == 2 and s.shape[0] != n_robots:
+            raise ValueError(f"start must have shape (2,), (3,), ({n_robots}, 2) or "
+                             f"({n_robots}, 3), got shape {s.shape}")
+        s = np.broadcast_to(s, (n_robots, s.shape[-1]))
+        start = np.tile(s, (n_gain, 1))
+    world = World(arena, N, params=params, start=start, dt=dt, heading=np.tile(th0, n_gain),
+                  rng=0)
+    arena = world.arena
+    p = world.params
+    robot_of = np.tile(np.arange(n_robots), n_gain)  # world robot -> noise stream
+    Cw = np.repeat(Cm.reshape(n_gain, 2, 2), n_robots, axis=0)  # (N, 2, 2)
+    diag = bool(np.all(Cw[:, 0, 1] == 0) and np.all(Cw[:, 1, 0] == 0))
+    c0, c1 = Cw[:, 0, 0].copy(), Cw[:, 1, 1].copy()
+
+    shape = (*G, n_robots)
+    mi = StreamingBinnedMI(bins=bins, range=(-1.0, 1.0), lag=1)
+    mi_clean = StreamingBinnedMI(bins=bins, range=(-1.0, 1.0), lag=1)
+    nf = measures.FINE_BINS ** 2
+    visits = np.zeros(N * nf, dtype=np.int64)
+    dist = np.zeros(N)
+    contact_steps = np.zeros(N, dtype=np.int64)
+    blocked_steps = np.zeros(N, dtype=np.int64)
+    deadlock_steps = np.zeros(N, dtype=np.int64)
+    streak = np.zeros(N, dtype=np.int64)
+    longest = np.zeros(N, dtype=np.int64)
+    long_spell = measures.DEADLOCK_STEPS
+    max_pen = np.zeros(N)
+    n_rec = (n_steps + decimate - 1) // decimate
+    rec_s = np.empty((n_rec, N, 2)) if record_sensors else None
+    rec_p = np.empty((n_rec, N, 3)) if record_poses else None
+    rec_c = np.empty((n_rec, N), dtype=bool) if record_poses else None
+
+    st = world.state
+    off = p.com_offset
+    rate = p.max_rate
+    v_block = measures.BLOCK_SPEED * p.max_speed
+    w_block = measures.BLOCK_TURN * p.max_speed / p.half_track
+    m = min(chunk_steps, n_steps)
+    noise = np.empty((m, n_robots, 2))
+    buf_x = np.empty((m, N, 2))
+    buf_xn = np.empty((m, N, 2))
+    buf_pos = np.empty((m, N, 2))
+    buf_th = np.empty((m, N))
+    buf_c = np.empty((m, N), dtype=bool)
+    buf_b = np.empty((m, N), dtype=bool)
+    prev = np.stack([st.x - off * np.cos(st.theta), st.y - off * np.sin(st.theta)], axis=1)
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=n_steps, desc=f"arena run ({N} robots)", unit="step", leave=False)
+    t0 = 0
+    while t0 < n_steps:
+        k = min(m, n_steps - t0)
+        for i, g in enumerate(children):
+            noise[:k, i, :] = g.standard_normal((k, 2))
+        nz = sigma * noise[:k][:, robot_of, :]  # (k, N, 2)
+        for t in range(k):
+            x = st.spin / rate
+            xn = x + nz[t]
+            buf_x[t] = x
+            buf_xn[t] = xn
+            if diag:
+                y0 = np.tanh(c0 * xn[:, 0])
+                y1 = np.tanh(c1 * xn[:, 1])
+                target = np.stack([y0, y1], axis=1) * rate
+            else:
+                target = np.tanh(np.einsum("nij,nj->ni", Cw, xn)) * rate
+            world._advance(target)
+            cs, sn = np.cos(st.theta), np.sin(st.theta)
+            buf_pos[t, :, 0] = st.x - off * cs
+            buf_pos[t, :, 1] = st.y - off * sn
+            buf_th[t] = st.theta
+            buf_c[t] = st.in_contact
+            b = (st.in_contact & (np.hypot(st.vx, st.vy) < v_block)
+                 & (np.abs(st.omega) < w_block)
+                 & (np.abs(st.spin).max(axis=1) > measures.BLOCK_WHEEL * rate))
+            buf_b[t] = b
+            streak += 1
+            streak *= b
+            deadlock_steps += streak >= long_spell
+            np.maximum(longest, streak, out=longest)
+            np.maximum(max_pen, st.penetration, out=max_pen)
+        # ---- stream the chunk into the measures
+        mi.update(buf_xn[:k].reshape(k, *shape, 2))
+        mi_clean.update(buf_x[:k].reshape(k, *shape, 2))
+        pos = buf_pos[:k]
+        cell = arena.cell_index(pos[..., 0], pos[..., 1], measures.FINE_BINS)
+        visits += np.bincount((cell + np.arange(N) * nf).ravel(), minlength=N * nf)
+        steps = np.diff(np.concatenate([prev[None], pos]), axis=0)
+        dist += np.hypot(steps[..., 0], steps[..., 1]).sum(axis=0)
+        prev = pos[-1].copy()
+        contact_steps += buf_c[:k].sum(axis=0)
+        blocked_steps += buf_b[:k].sum(axis=0)
+        rows = np.arange(t0, t0 + k)
+        sel = rows % decimate == 0
+        ri = rows[sel] // decimate
+        if rec_s is not None:
+            rec_s[ri] = buf_xn[:k][sel]
+        if rec_p is not None:
+            rec_p[ri, :, :2] = pos[sel]
+            rec_p[ri, :, 2] = np.angle(np.exp(1j * buf_th[:k][sel]))
+            rec_c[ri] = buf_c[:k][sel]
+        t0 += k
+        if bar is not None:
+            bar.update(k)
+    if bar is not None:
+        bar.close()
+
+    def shaped(a, tail=()):
+        return a.reshape(*shape, *tail)
+
+    def rec(a):
+        return None if a is None else a.reshape(a.shape[0], *shape, *a.shape[2:])
+
+    return ArenaRun(c=c_arr, C=Cm, n_steps=n_steps, n_robots=n_robots, sigma=sigma,
+                    dt=world.dt, decimate=decimate, arena=arena, sensors=rec(rec_s),
+                    poses=rec(rec_p), contact=rec(rec_c), _mi=mi, _mi_clean=mi_clean,
+                    _visits=shaped(visits, (nf,)), _distance=shaped(dist),
+                    _contact_steps=shaped(contact_steps), _blocked_steps=shaped(blocked_steps),
+                    _deadlock_steps=shaped(deadlock_steps), _longest_blocked=shaped(longest),
+                    _max_penetration=shaped(max_pen))

@@ -1,0 +1,201 @@
+"""``World``: many independent robots in one arena, stepped together (Sec. 4).
+
+The stepping contract (used by :func:`predinfo_theory.learn_arena` and by :func:`run`)::
+
+    world = World(arena=None, n_robots=1, *, params=None, rng=None, start=None, dt=0.01)
+    x = world.sense()        # (n_robots, 2) noiseless wheel sensors: spin / max_rate
+    world.step(y)            # y (n_robots, 2) motor values in [-1, 1]; advances dt
+    world.pose               # (n_robots, 3) [x, y, heading] of the body-box centre
+    world.in_contact         # (n_robots,) bool: touched a wall or an obstacle this step
+
+Robots do not collide with each other (each is its own experiment).  Robot ``i`` draws its
+random initial heading from its own child stream ``as_rng(rng).spawn(n_robots)[i]``, so it
+is the same whatever ``n_robots``; the child streams stay available as
+:attr:`World.robot_rngs` (``run`` draws the sensor noise of robot i from them).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validation import as_finite_array, as_rng, check_int, check_positive
+from .contacts import detect
+from .geometry import Arena
+from .physics import Constants, State, step
+from .robot import RobotParams
+
+__all__ = ["World"]
+
+
+def _as_params(params) -> RobotParams:
+    if params is None:
+        return RobotParams()
+    if isinstance(params, RobotParams):
+        return params
+    if isinstance(params, dict):
+        return RobotParams(**params)
+    raise ValueError(f"params must be a RobotParams, a dict or None, got {params!r}")
+
+
+class World:
+    """Robots in an arena (see the module docstring for the contract).
+
+    Parameters
+    ----------
+    arena : Arena, optional
+        Default :meth:`Arena.paper`.
+    n_robots : int >= 1
+    params : RobotParams or dict, optional
+        Robot parameters (defaults: NOTES.md).
+    rng : None, int, SeedSequence or Generator
+        Source of the per-robot child streams (initial headings).
+    start : array_like, optional
+        Start of the body centre: (2,) or (n_robots, 2) positions, or (3,) /
+        (n_robots, 3) poses with heading.  Default: ``arena.start``.
+    dt : float > 0
+        Time step, 0.01 s in the paper.
+    heading : float or array_like (n_robots,), optional
+        Initial headings (override the random ones and a pose's third column).
+
+    Raises
+    ------
+    ValueError
+        Bad n_robots, dt, params, start shape, or a start pose at which a robot's shape
+        overlaps a wall or an obstacle (the message names robot and obstacle).
+
+    Examples
+    --------
+    >>> w = World(n_robots=2, rng=1, heading=0.0)
+    >>> for _ in range(100):
+    ...     w.step(np.ones((2, 2)))
+    >>> w.sense().round(2)     # both wheels at the commanded rate after the servo transient
+    array([[1., 1.],
+           [1., 1.]])
+    >>> w.pose[:, 0].round(1)  # 1 s of driving towards +x from x = -5
+    array([-1.5, -1.5])
+    """
+
+    def __init__(self, arena=None, n_robots=1, *, params=None, rng=None, start=None,
+                 dt=0.01, heading=None):
+        self.arena = Arena.paper() if arena is None else arena
+        if not isinstance(self.arena, Arena):
+            raise ValueError(f"arena must be an Arena or None, got {arena!r}")
+        self.n_robots = check_int("n_robots", n_robots, minimum=1)
+        self.dt = check_positive("dt", dt)
+        self.params = _as_params(params)
+        self.robot_rngs = as_rng(rng).spawn(self.n_robots)
+        n = self.n_robots
+        random_heading = np.array([g.uniform(-np.pi, np.pi) for g in self.robot_rngs])
+        pos, th = self._start(start, random_heading)
+        if heading is not None:
+            h = as_finite_array("heading", heading)
+            if h.ndim > 1 or (h.ndim == 1 and len(h) != n):
+                raise ValueError(f"heading must be a scalar or of shape ({n},), got shape "
+                                 f"{h.shape}")
+            th = np.broadcast_to(h, (n,)).astype(float)
+        off = self.params.com_offset
+        self._K = Constants(self.params, self.dt)
+        self.state = State(pos[:, 0] + off * np.cos(th), pos[:, 1] + off * np.sin(th), th)
+        self._check_free()
+        self.time = 0
+
+    def _start(self, start, random_heading):
+        n = self.n_robots
+        if start is None:
+            return np.tile(np.asarray(self.arena.start, float), (n, 1)), random_heading
+        s = as_finite_array("start", start)
+        if s.ndim == 1:
+            s = np.tile(s, (n, 1))
+        if s.ndim != 2 or s.shape[0] != n or s.shape[1] not in (2, 3):
+            raise ValueError(f"start must have shape (2,), (3,), ({n}, 2) or ({n}, 3), got "
+                             f"shape {np.shape(start)}")
+        th = s[:, 2].copy() if s.shape[1] == 3 else random_heading
+        return s[:, :2].copy(), th
+
+    def _check_free(self):
+        st, K = self.state, self._K
+        c, s = np.cos(st.theta), np.sin(st.theta)
+        con = detect(st.x, st.y, c, s, K.pts, K.radii, self.arena, 1e-9, K.bounding)
+        bad = con.robot[con.gap < 0]
+        if len(bad) == 0:
+            return
+        i = int(bad[0])
+        pose = tuple(round(float(v), 4) for v in self.pose[i])
+        hw, hh = self.arena.half_width, self.arena.half_height
+        if abs(pose[0]) >= hw or abs(pose[1]) >= hh:
+            raise ValueError(f"start pose {pose} of robot {i} is outside the arena floor "
+                             f"[-{hw}, {hw}] x [-{hh}, {hh}]")
+        what = "a wall"
+        for j, b in enumerate(self.arena.boxes):
+            one = Arena(hw + 10, hh + 10, b[None], np.zeros((0, 3)), (b[0] + b[2] + 5, b[1]))
+            if np.any(detect(st.x[i:i + 1], st.y[i:i + 1], c[i:i + 1], s[i:i + 1], K.pts,
+                             K.radii, one, 1e-9, K.bounding).gap < 0):
+                what = f"box {j} at ({b[0]:g}, {b[1]:g})"
+                break
+        else:
+            for j, d in enumerate(self.arena.discs):
+                one = Arena(hw + 10, hh + 10, np.zeros((0, 4)), d[None], (d[0] + d[2] + 5, d[1]))
+                if np.any(detect(st.x[i:i + 1], st.y[i:i + 1], c[i:i + 1], s[i:i + 1], K.pts,
+                                 K.radii, one, 1e-9, K.bounding).gap < 0):
+                    what = f"disc {j} at ({d[0]:g}, {d[1]:g})"
+                    break
+        raise ValueError(f"start pose {pose} of robot {i}: the robot overlaps {what} "
+                         f"(it must start in free space)")
+
+    # ------------------------------------------------------------------ contract
+    def sense(self) -> np.ndarray:
+        """Noiseless wheel sensors (n_robots, 2): spin rate / max_rate (not clipped)."""
+        return self.state.spin / self.params.max_rate
+
+    def step(self, y) -> None:
+        """Apply motor values ``y`` (n_robots, 2) in [-1, 1] and advance one dt."""
+        y = np.asarray(y, dtype=float)
+        if y.shape != (self.n_robots, 2):
+            raise ValueError(f"y must have shape ({self.n_robots}, 2), got {y.shape}")
+        if not np.all(np.abs(y) <= 1.0):  # also catches NaN
+            bad = y[~(np.abs(y) <= 1.0)][0]
+            raise ValueError(f"y must hold motor values in [-1, 1], got {bad}")
+        self._advance(y * self.params.max_rate)
+
+    def _advance(self, target) -> None:
+        step(self.state, target, self._K, self.arena)
+        self.time += 1
+
+    @property
+    def pose(self) -> np.ndarray:
+        """(n_robots, 3): body-box centre x, y and heading in (-pi, pi]."""
+        st = self.state
+        off = self.params.com_offset
+        th = np.angle(np.exp(1j * st.theta))
+        return np.stack([st.x - off * np.cos(st.theta), st.y - off * np.sin(st.theta), th],
+                        axis=1)
+
+    @property
+    def in_contact(self) -> np.ndarray:
+        """(n_robots,) bool: a wall or obstacle was touched in the last step."""
+        return self.state.in_contact.copy()
+
+    # ------------------------------------------------------------------ extras
+    @property
+    def penetration(self) -> np.ndarray:
+        """(n_robots,) largest penetration depth seen at the start of the last step."""
+        return self.state.penetration.copy()
+
+    @property
+    def velocity(self) -> np.ndarray:
+        """(n_robots, 3): centre-of-mass vx, vy and yaw rate."""
+        st = self.state
+        return np.stack([st.vx, st.vy, st.omega], axis=1)
+
+    def outline(self, i: int = 0):
+        """World outline of robot ``i`` for drawing: (body corners (4, 2), wheel centres
+        (2, 2), wheel radius)."""
+        p = self.params
+        x, y, th = self.pose[i]
+        c, s = np.cos(th), np.sin(th)
+        rot = np.array([[c, -s], [s, c]])
+        hl, hw = p.body_length / 2, p.body_width / 2
+        body = np.array([[-hl, -hw], [hl, -hw], [hl, hw], [-hl, hw]]) @ rot.T + [x, y]
+        wheels = np.array([[p.axle_offset, p.half_track],
+                           [p.axle_offset, -p.half_track]]) @ rot.T + [x, y]
+        return body, wheels, p.wheel_radius
