@@ -44,7 +44,6 @@
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
-from IPython.display import display
 
 from predinfo_theory import fixed_points, linear_gain, simulate_loop, simulate_map
 from predinfo_theory.derivations import derive
@@ -54,19 +53,8 @@ sp.init_printing(use_latex="mathjax")  # LaTeX rendered by the browser
 
 
 def show(d):
-    """Print a Derivation: printed form, derived form, verdict and its named steps."""
-    print(f"[{d.id}]  agrees with the printed form: {d.agrees}")
-    print("printed:")
-    display(d.printed)
-    print("derived:")
-    display(d.derived)
-    for name, value in d.steps.items():
-        print(f"  step: {name}")
-        display(value)
-    if d.corrected is not None:
-        print("corrected form:")
-        display(d.corrected)
-    print("note:", d.note)
+    """Display a Derivation (printed form, derived form, verdict, steps)."""
+    d.show()
 
 
 # %% [markdown]

@@ -38,7 +38,6 @@
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
-from IPython.display import display
 
 from predinfo_theory import (
     exact_gradient_ascent,
@@ -48,7 +47,7 @@ from predinfo_theory import (
     learn_map,
     learning_rule_fixed_point,
     mi_maximum,
-    stationary_density,
+    rule_adiabatic_point,
 )
 from predinfo_theory.derivations import derive
 
@@ -56,19 +55,8 @@ sp.init_printing(use_latex="mathjax")  # LaTeX rendered by the browser
 
 
 def show(d):
-    """Print a Derivation: printed form, derived form, verdict and its named steps."""
-    print(f"[{d.id}]  agrees with the printed form: {d.agrees}")
-    print("printed:")
-    display(d.printed)
-    print("derived:")
-    display(d.derived)
-    for name, value in d.steps.items():
-        print(f"  step: {name}")
-        display(value)
-    if d.corrected is not None:
-        print("corrected form:")
-        display(d.corrected)
-    print("note:", d.note)
+    """Display a Derivation (printed form, derived form, verdict, steps)."""
+    d.show()
 
 
 # %% [markdown]
@@ -180,22 +168,8 @@ peaks = [mi_maximum(s) for s in SIGMAS]
 ascents = [exact_gradient_ascent(1.3, s) for s in SIGMAS]
 c_peak = np.array([p.c for p in peaks])
 
-c_drift = np.linspace(1.0, 1.4, 161)
-
-
-def mean_drift(c, s):
-    """<1 - 2 c x tanh(c x)> over the exact stationary density (quadrature glue)."""
-    dens = stationary_density(c, s, refine=False)
-    x = dens.nodes
-    return 1.0 - 2.0 * c * np.sum(dens.weights * dens.values * x * np.tanh(c * x))
-
-
-c_zero = []
-for s in SIGMAS:
-    dr = np.array([mean_drift(c, s) for c in c_drift])
-    k = int(np.flatnonzero(np.diff(np.sign(dr)))[0])
-    c_zero.append(np.interp(0.0, dr[[k + 1, k]], c_drift[[k + 1, k]]))
-c_zero = np.array(c_zero)
+# the rule's eps -> 0 end point: where its mean drift (per unit eps) vanishes
+c_zero = np.array([rule_adiabatic_point(s) for s in SIGMAS])
 
 fig, (ax, ax2) = plt.subplots(1, 2, figsize=(12, 4.2))
 ax.plot(SIGMAS, c_rule, "o-", label="rule (30), time average")

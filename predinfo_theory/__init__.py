@@ -46,6 +46,7 @@ _API: dict[str, str] = {
     "exact_gradient_ascent": "learning",
     "learn_arena": "learning",
     "rule_adiabatic_point": "learning",
+    "rule_mean_drift": "learning",
     # simulation of the noisy tanh map (eqs 6-8)
     "simulate_map": "simulate",
     "simulate_loop": "simulate",

@@ -26,6 +26,7 @@ from ._validation import (
     as_rng,
     check_finite,
     check_int,
+    check_positive,
     check_range,
     to_base,
 )
@@ -37,6 +38,7 @@ __all__ = [
     "GradientAscentResult",
     "learning_rule_fixed_point",
     "rule_adiabatic_point",
+    "rule_mean_drift",
     "learn_map",
     "exact_gradient_ascent",
 ]
@@ -118,14 +120,39 @@ def learning_rule_fixed_point():
     return 1.0 / (2.0 * x * x), x
 
 
+def rule_mean_drift(c, sigma, *, n=None):
+    """Mean increment of rule (30) per unit eps, ``1 - 2 c E_{p_c}[x tanh(c x)]``.
+
+    The expectation is over the exact stationary density ``p_c`` of the noisy map at the
+    gain ``c`` (:func:`predinfo_theory.stationary_density`), which is what the state
+    samples when learning is slow (eps -> 0).  Learning drifts up where this is positive
+    and down where it is negative.
+
+    ``c`` finite, ``sigma > 0``; ``n``: transfer-operator half-grid nodes (default: fine
+    enough for c up to 3).  Returns a float.
+
+    Examples
+    --------
+    >>> bool(rule_mean_drift(1.0, 0.1) > 0 > rule_mean_drift(1.4, 0.1))
+    True
+    """
+    from . import transfer
+
+    c = check_finite("c", c)
+    sigma = check_positive("sigma", sigma)
+    n = transfer.auto_nodes(3.0, sigma) if n is None else n
+    d = transfer.stationary_density(c, sigma, n=n, refine=False)
+    x = d.nodes
+    return 1.0 - 2.0 * c * float(np.sum(d.weights * d.values * x * np.tanh(c * x)))
+
+
 def rule_adiabatic_point(sigma, *, n=None):
     """Where rule (30) stops on the noisy map in the slow-learning limit eps -> 0.
 
     For eps -> 0 the state samples the stationary density p_c of the map at the current
     gain, so learning stops where the mean increment vanishes:
-    ``2 c E_{p_c}[x tanh(c x)] = 1`` (p_c from :func:`predinfo_theory.stationary_density`;
-    root by Brent's method on [0.5, 3]).  ``sigma = 0`` gives
-    :func:`learning_rule_fixed_point`.
+    ``2 c E_{p_c}[x tanh(c x)] = 1`` (:func:`rule_mean_drift` = 0; root by Brent's
+    method on [0.5, 3]).  ``sigma = 0`` gives :func:`learning_rule_fixed_point`.
 
     ``sigma >= 0``; ``n``: transfer-operator half-grid nodes (default: fine enough for
     c up to 3).  Returns the gain (float).
@@ -143,13 +170,8 @@ def rule_adiabatic_point(sigma, *, n=None):
     if sigma == 0:
         return learning_rule_fixed_point()[0]
     n = transfer.auto_nodes(3.0, sigma) if n is None else n
-
-    def excess(c):
-        d = transfer.stationary_density(c, sigma, n=n, refine=False)
-        x = d.nodes
-        return 2.0 * c * float(np.sum(d.weights * d.values * x * np.tanh(c * x))) - 1.0
-
-    return float(brentq(excess, 0.5, 3.0, xtol=1e-13, rtol=4 * np.finfo(float).eps))
+    return float(brentq(lambda c: -rule_mean_drift(c, sigma, n=n), 0.5, 3.0, xtol=1e-13,
+                        rtol=4 * np.finfo(float).eps))
 
 
 def _per_chain(name, value, n_chains):

@@ -14,8 +14,8 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
+from paper_checks.checks._derived import EXACT, derivation_row
 
-EXACT = "exact (sympy simplify)"
 LN2 = math.log(2.0)
 
 
@@ -31,11 +31,8 @@ def _numeric(name):
     return numeric(name)
 
 
-def _symbolic_row(pid, claim, *, extra_ok=True, observed=None, message="", values=None):
-    d = _derive(pid)
-    status = Status.VERIFIED if d.agrees and extra_ok else Status.FAILED
-    return Outcome(status, claim=claim, observed=observed or str(d.derived), tolerance=EXACT,
-                   message=(message + " " + d.note).strip(), values=values or {})
+def _symbolic_row(pid, claim, **kw):
+    return derivation_row(_derive(pid), claim, **kw)
 
 
 # ------------------------------------------------------------------ numeric routes

@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
-from paper_checks.checks.symbolic_loop import EXACT, status_of
+from paper_checks.checks._derived import EXACT, derivation_row, status_of
 
 LOG2E = math.log2(math.e)
 
@@ -24,12 +24,8 @@ def _derive(pid):
     return gaussian.STATEMENTS[pid]()
 
 
-def _row(pid, claim, *, extra_ok=True, observed=None, tolerance=EXACT, message=None,
-         values=None):
-    d = _derive(pid)
-    return Outcome(status_of(d, extra_ok), claim=claim,
-                   observed=observed if observed is not None else str(d.derived),
-                   tolerance=tolerance, message=message or d.note, values=values or {})
+def _row(pid, claim, **kw):
+    return derivation_row(_derive(pid), claim, **kw)
 
 
 def _evalf(expr, **vals):

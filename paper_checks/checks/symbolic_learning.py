@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
+from paper_checks.checks._derived import derivation_row
 
 EXACT = "exact (sympy: rational cancel / simplify)"
 C_PRINTED = 1.191
@@ -26,13 +27,8 @@ def _derive(pid):
     return learning_rule.STATEMENTS[pid]()
 
 
-def _row(pid, claim, *, extra_ok=True, observed=None, message="", values=None,
-         tolerance=EXACT):
-    d = _derive(pid)
-    status = Status.VERIFIED if d.agrees and extra_ok else Status.FAILED
-    return Outcome(status, claim=claim, observed=observed or str(d.derived),
-                   tolerance=tolerance, message=(message + " " + d.note).strip(),
-                   values=values or {})
+def _row(pid, claim, tolerance=EXACT, **kw):
+    return derivation_row(_derive(pid), claim, tolerance=tolerance, **kw)
 
 
 @check("A.4", paper_ref="App. A.4", kind="equation")

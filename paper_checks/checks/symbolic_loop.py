@@ -9,8 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from paper_checks import Outcome, Status, check
-
-EXACT = "exact (sympy simplify)"
+from paper_checks.checks._derived import EXACT, derivation_row, status_of
 
 
 def _derive(pid):
@@ -20,22 +19,8 @@ def _derive(pid):
     return loop.STATEMENTS[pid]()
 
 
-def status_of(d, extra_ok: bool = True) -> Status:
-    """verified if the derivation agrees; erratum if a corrected form is verified; else failed."""
-    if d.agrees and extra_ok:
-        return Status.VERIFIED
-    if (not d.agrees and d.corrected is not None and d.steps.get("corrected verified")
-            and extra_ok):
-        return Status.ERRATUM
-    return Status.FAILED
-
-
-def _row(pid, claim, *, extra_ok=True, observed=None, tolerance=EXACT, message=None,
-         values=None):
-    d = _derive(pid)
-    return Outcome(status_of(d, extra_ok), claim=claim,
-                   observed=observed if observed is not None else str(d.derived),
-                   tolerance=tolerance, message=message or d.note, values=values or {})
+def _row(pid, claim, **kw):
+    return derivation_row(_derive(pid), claim, **kw)
 
 
 @check("eq1", paper_ref="Eq. (1), Sec. 2.1")

@@ -60,6 +60,28 @@ class Derivation:
     def latex(self) -> str:
         return sp.latex(self.derived)
 
+    def show(self) -> None:
+        """Display the printed form, the derived form, the verdict and the named steps
+        (rendered by IPython in a notebook, printed as text elsewhere)."""
+        try:
+            from IPython.display import display
+        except ImportError:  # plain Python: sympy's pretty printer
+            def display(obj):
+                print(sp.pretty(obj) if isinstance(obj, sp.Basic) else obj)
+
+        print(f"[{self.id}]  agrees with the printed form: {self.agrees}")
+        print("printed:")
+        display(self.printed)
+        print("derived:")
+        display(self.derived)
+        for name, value in self.steps.items():
+            print(f"  step: {name}")
+            display(value)
+        if self.corrected is not None:
+            print("corrected form:")
+            display(self.corrected)
+        print("note:", self.note)
+
 
 def statements() -> dict[str, Callable[[], Derivation]]:
     """All derivations of all submodules present, keyed by paper id."""
