@@ -44,38 +44,86 @@ def _size(ctx):
     return FULL if ctx.full else FAST
 
 
+#: the gain sweep is cut into this many blocks of interleaved gains, one sweep task each
+#: (fixed, so the numbers never depend on the number of cores)
+N_BLOCKS_FULL = 4
+
+_MEASURES = ("mi", "h", "hc", "mi_clean", "spatial", "cells", "gyration", "distance",
+             "contact", "blocked", "deadlock", "longest", "penetration")
+
+
+def gain_block_task(gains, n_steps, n_robots, sigma, decimate, rng=None) -> dict:
+    """One block of gains of the Fig. 3 sweep as a :func:`predinfo_theory.sweep` task.
+
+    Runs ``n_robots`` robots per gain (:func:`predinfo_theory.arena.run`) and returns the
+    per-gain, per-robot measures (leading axis: the block's gains) and the decimated
+    (x, y) track of robot 0 of every gain, as plain arrays (picklable for process pools
+    and the sweep store).
+    """
+    from predinfo_theory.arena import run
+
+    r = run(np.asarray(gains, float), n_steps, n_robots=n_robots, sigma=sigma, rng=rng,
+            decimate=decimate, record_sensors=False, progress=False)
+    values = dict(mi=r.mutual_information(), h=r.entropy(), hc=r.conditional_entropy(),
+                  mi_clean=r.mutual_information(source="clean"),
+                  spatial=r.spatial_entropy(10), cells=r.cells_visited(10),
+                  gyration=r.radius_of_gyration(), distance=r.distance(),
+                  contact=r.contact_fraction(), blocked=r.blocked_fraction(),
+                  deadlock=r.deadlock_fraction(), longest=r.longest_blocked(),
+                  penetration=r.max_penetration())
+    out = {k: np.asarray(v) for k, v in values.items()}
+    out["track"] = np.moveaxis(r.poses[:, :, 0, :2], 1, 0)  # (gain, time, 2)
+    return out
+
+
 def _sweep(ctx) -> dict:
-    """The gain sweep (cached): per gain and robot the MI, entropies and behaviour."""
+    """The gain sweep (cached): per gain and robot the MI, entropies and behaviour.
+
+    The gains are cut into blocks of interleaved gains (one block in fast mode, run
+    in-process; ``N_BLOCKS_FULL`` with ``--full``, on a local process pool), each a task of
+    :func:`predinfo_theory.sweep` with its own child stream of the check's seed, so the
+    numbers do not depend on the executor.  Finished blocks are stored under
+    ``cache/sweeps/<source hash>/``, so an interrupted ``--full`` run resumes.
+    """
     size = _size(ctx)
     gains = np.asarray(size["gains"], float)
     n_steps, n_robots = size["n_steps"], size["n_robots"]
     seed = int(ctx.rng("fig3.experiment").integers(2 ** 63))
+    n_blocks = N_BLOCKS_FULL if ctx.full else 1
 
     def compute():
-        from predinfo_theory.arena import run
         from predinfo_theory.simulate import map_statistics
+        from predinfo_theory.sweeps import sweep
 
         decimate = max(1, n_steps // TRACK_POINTS)
-        r = run(gains, n_steps, n_robots=n_robots, sigma=SIGMA, rng=seed, decimate=decimate,
-                record_sensors=False, progress=ctx.progress)
-        out = dict(gains=gains, mi=r.mutual_information(), h=r.entropy(),
-                   hc=r.conditional_entropy(), mi_clean=r.mutual_information(source="clean"),
-                   spatial=r.spatial_entropy(10), cells=r.cells_visited(10),
-                   gyration=r.radius_of_gyration(),
-                   distance=r.distance(), contact=r.contact_fraction(),
-                   blocked=r.blocked_fraction(), deadlock=r.deadlock_fraction(),
-                   longest=r.longest_blocked(), penetration=r.max_penetration(),
-                   decimate=np.array(decimate))
+        blocks = [tuple(gains[b::n_blocks].tolist()) for b in range(n_blocks)]
+        store = None
+        if ctx.use_cache:
+            from paper_checks.cache import source_hash
+
+            store = ctx.cache_dir / "sweeps" / source_hash()
+        res = sweep(gain_block_task, {"gains": blocks, "n_steps": [n_steps],
+                                      "n_robots": [n_robots], "sigma": [SIGMA],
+                                      "decimate": [decimate]},
+                    executor=None if ctx.full else "serial", rng=seed, store=store,
+                    progress=ctx.progress)
+        if res.errors:
+            raise RuntimeError(next(iter(res.errors.values())))
+        parts = [res.values.reshape(-1)[b] for b in range(n_blocks)]
+        order = np.argsort(np.concatenate([gains[b::n_blocks] for b in range(n_blocks)]),
+                           kind="stable")
+        out = {k: np.concatenate([p[k] for p in parts])[order] for k in _MEASURES}
+        track = np.concatenate([p["track"] for p in parts])[order]
+        out.update(gains=gains, decimate=np.array(decimate))
         for k, c in enumerate(FIG4_GAINS):
-            i = int(np.argmin(np.abs(gains - c)))
-            out[f"track{k}"] = r.poses[:, i, 0, :2]
+            out[f"track{k}"] = track[int(np.argmin(np.abs(gains - c)))]
         model = map_statistics(gains, SIGMA, n_steps, n_chains=n_robots, track_every=None,
                                rng=seed + 1)
         out["model_mi"] = model.mi_chains
         return out
 
     return ctx.cached("arena.fig3_sweep", compute, gains=gains.tolist(), n_steps=n_steps,
-                      n_robots=n_robots, sigma=SIGMA, seed=seed, v=2)
+                      n_robots=n_robots, sigma=SIGMA, seed=seed, n_blocks=n_blocks, v=3)
 
 
 def _exact_curves(gains):
