@@ -13,13 +13,16 @@ as in a long run) for 1, 64 and 1024 robots:
   Python, ``space.step`` per robot.
 
 Reported: robot-steps per second (CPU time, best of repeats) and the ratio; the goal is
->= 20x pymunk per robot-step at 1024 robots.  Nothing is asserted.
+>= 20x pymunk per robot-step at 1024 robots.  Nothing is asserted.  The header shows the
+load average (the machine may be shared; both engines run in the same process and
+conditions, so the ratio is steadier than the rates).
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
 import platform
 import time
 
@@ -64,8 +67,10 @@ def main(argv=None):
         start = np.column_stack([np.full(n, -5.0), np.full(n, 5.0), headings[:n]])
         return PymunkTwin(arena, n, start=start)
 
+    load = ", load average {:.2f} {:.2f} {:.2f}".format(*os.getloadavg()) \
+        if hasattr(os, "getloadavg") else ""
     print(f"# arena benchmark ({platform.processor() or platform.machine()}, "
-          f"numpy {np.__version__})")
+          f"numpy {np.__version__}{load})")
     print(f"{'robots':>7} {'ours [r-steps/s]':>17} {'pymunk [r-steps/s]':>19} "
           f"{'ratio':>7} {'contact':>8}")
     sizes = (1, 64, 1024)

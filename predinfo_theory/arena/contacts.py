@@ -21,11 +21,10 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .geometry import box_signed_distance
-
 __all__ = ["Contacts", "Grid", "detect", "min_gap"]
 
 _CORNERS = np.array([[1.0, 1.0], [1.0, -1.0], [-1.0, 1.0], [-1.0, -1.0]])
+_CORNERS_X, _CORNERS_Y = _CORNERS[:, 0].copy(), _CORNERS[:, 1].copy()
 _WALL_N = np.array([[-1.0, 0.0], [1.0, 0.0], [0.0, -1.0], [0.0, 1.0]])
 
 
@@ -63,15 +62,17 @@ class Grid:
     def pairs(self, table, cells):
         """(robot, obstacle) candidate pairs of robots in ``cells`` from a cell table."""
         cand = table[cells]
-        ri, col = np.nonzero(cand >= 0)
+        ri, col = (cand >= 0).nonzero()
         return ri, cand[ri, col]
 
     def cells(self, x, y):
         a = self.arena
         ix = ((x + a.half_width) * (1.0 / self.cell)).astype(np.int64)
         iy = ((y + a.half_height) * (1.0 / self.cell)).astype(np.int64)
-        np.clip(ix, 0, self.nx - 1, out=ix)
-        np.clip(iy, 0, self.ny - 1, out=iy)
+        np.maximum(ix, 0, out=ix)
+        np.minimum(ix, self.nx - 1, out=ix)
+        np.maximum(iy, 0, out=iy)
+        np.minimum(iy, self.ny - 1, out=iy)
         return ix * self.ny + iy
 
 
@@ -123,6 +124,47 @@ def _box_sdf(dx, dy, hx, hy):
         np.maximum(qx, qy), 0.0)
 
 
+def _box_normal(dx, dy, qx, qy, ox, oy, dist):
+    """The outward normal of :func:`~.geometry.box_signed_distance` from its intermediate
+    values (offset d, q = |d| - h, o = max(q, 0), dist = hypot(o)), bit for bit."""
+    nx = np.where(dx >= 0, ox, -ox)  # = sign(dx) * ox
+    ny = np.where(dy >= 0, oy, -oy)
+    inside = dist == 0.0  # = (qx <= 0) & (qy <= 0)
+    if inside.any():
+        x_face = qx >= qy
+        sx = np.where(dx >= 0, 1.0, -1.0)
+        sy = np.where(dy >= 0, 1.0, -1.0)
+        dist = np.where(inside, 1.0, dist)
+        nx /= dist
+        ny /= dist
+        nx[inside] = np.where(x_face, sx, 0.0)[inside]
+        ny[inside] = np.where(x_face, 0.0, sy)[inside]
+    else:
+        nx /= dist
+        ny /= dist
+    return nx, ny
+
+
+def _points(x, y, cos, sin, pts, rows):
+    """World positions (len(rows), npt) of the collision points of robots ``rows``."""
+    xr, yr = x.take(rows)[:, None], y.take(rows)[:, None]
+    cr, sr = cos.take(rows)[:, None], sin.take(rows)[:, None]
+    return xr + cr * pts[:, 0] - sr * pts[:, 1], yr + sr * pts[:, 0] + cr * pts[:, 1]
+
+
+_SEG_HALF: dict = {}
+
+
+def _seg_half(pts) -> float:
+    """Largest distance of the capsule's segment ends (rows 0-1 of pts) from the centre of
+    mass (cached per shape)."""
+    key = pts[:2].tobytes()
+    v = _SEG_HALF.get(key)
+    if v is None:
+        v = _SEG_HALF[key] = float(np.max(np.hypot(pts[:2, 0], pts[:2, 1])))
+    return v
+
+
 def detect(x, y, cos, sin, pts, radii, arena, margin, bounding_radius, grid=None) -> Contacts:
     """All contacts with gap < ``margin`` of robots with centres of mass (x, y) (n,).
 
@@ -130,70 +172,100 @@ def detect(x, y, cos, sin, pts, radii, arena, margin, bounding_radius, grid=None
     capsule's segment ends, 2-3: the wheels); ``arena`` an :class:`Arena`; ``grid`` an
     optional :class:`Grid` of the same arena with reach >= bounding_radius + margin.
     """
-    px = x[:, None] + cos[:, None] * pts[:, 0] - sin[:, None] * pts[:, 1]  # (n, 4)
-    py = y[:, None] + sin[:, None] * pts[:, 0] + cos[:, None] * pts[:, 1]
     out = []
+    npt = len(pts)
 
     reach = bounding_radius + margin
     # --- walls: inner faces of the rectangle, normals into the floor (robots near them)
     hw, hh = arena.half_width, arena.half_height
-    wr = np.flatnonzero((np.abs(x) > hw - reach) | (np.abs(y) > hh - reach))
+    wr = ((np.abs(x) > hw - reach) | (np.abs(y) > hh - reach)).nonzero()[0]
     if len(wr):
-        qx, qy = px[wr], py[wr]
-        gaps = np.stack([hw - qx - radii, qx - radii + hw, hh - qy - radii, qy - radii + hh],
-                        axis=-1)  # (n_near, 4 points, 4 walls)
-        k, pi, wi = np.nonzero(gaps < margin)
+        qx, qy = _points(x, y, cos, sin, pts, wr)
+        gaps = np.empty((len(wr), 4, 4))  # (n_near, 4 points, 4 walls)
+        g = gaps[..., 0]
+        np.subtract(hw, qx, out=g)
+        g -= radii
+        g = gaps[..., 1]
+        np.subtract(qx, radii, out=g)
+        g += hw
+        g = gaps[..., 2]
+        np.subtract(hh, qy, out=g)
+        g -= radii
+        g = gaps[..., 3]
+        np.subtract(qy, radii, out=g)
+        g += hh
+        k, pi, wi = (gaps < margin).nonzero()
         if len(k):
             ri = wr[k]
             nx, ny = _WALL_N[wi, 0], _WALL_N[wi, 1]
             r = radii[pi]
-            out.append((ri, nx, ny, px[ri, pi] - nx * r - x[ri], py[ri, pi] - ny * r - y[ri],
+            out.append((ri, nx, ny, qx[k, pi] - nx * r - x[ri], qy[k, pi] - ny * r - y[ri],
                         gaps[k, pi, wi]))
 
     seg_r = radii[0]
     # the segment's points lie within seg_half of the centre of mass
-    seg_half = float(np.max(np.hypot(pts[:2, 0], pts[:2, 1])))
-    seg_reach = seg_half + seg_r + margin
+    seg_reach = _seg_half(pts) + seg_r + margin
     # --- boxes
     boxes = arena.boxes
     cells = grid.cells(x, y) if grid is not None else None
     if len(boxes):
         if grid is None:
-            ri, bj = np.nonzero(np.ones((len(x), len(boxes)), dtype=bool))
+            ri, bj = np.ones((len(x), len(boxes)), dtype=bool).nonzero()
         else:
             ri, bj = grid.pairs(grid.boxes, cells)
         # exact pair test: the centre of mass within reach of the box
-        keep = _box_sdf(x[ri] - boxes[bj, 0], y[ri] - boxes[bj, 1], boxes[bj, 2],
-                        boxes[bj, 3]) < reach
-        ri, bj = ri[keep], bj[keep]
-        if len(ri):
-            b = boxes[bj]
+        b = boxes.take(bj, axis=0)
+        keep = (_box_sdf(x.take(ri) - b[:, 0], y.take(ri) - b[:, 1], b[:, 2], b[:, 3])
+                < reach).nonzero()[0]
+        if len(keep):
+            ri, b = ri.take(keep), b.take(keep, axis=0)
             bx, by, hx, hy = (b[:, i, None] for i in range(4))
-            gap = _box_sdf(px[ri] - bx, py[ri] - by, hx, hy) - radii  # (P, 4)
-            k, p = np.nonzero(gap < margin)
-            if len(k):
-                rr = ri[k]
-                _, cnx, cny = box_signed_distance(px[rr, p], py[rr, p], b[k])
-                out.append((rr, cnx, cny, px[rr, p] - cnx * radii[p] - x[rr],
-                            py[rr, p] - cny * radii[p] - y[rr], gap[k, p]))
+            # narrow phase of the points: the signed distance of box_signed_distance
+            px, py = _points(x, y, cos, sin, pts, ri)  # (P, npt)
+            dx = px - bx
+            dy = py - by
+            qx = np.abs(dx)
+            qx -= hx
+            qy = np.abs(dy)
+            qy -= hy
+            ox = np.maximum(qx, 0.0)
+            oy = np.maximum(qy, 0.0)
+            dist = np.hypot(ox, oy)
+            gap = np.maximum(qx, qy)
+            np.minimum(gap, 0.0, out=gap)
+            np.add(dist, gap, out=gap)
+            gap -= radii
+            f = (gap < margin).ravel().nonzero()[0]  # flat (pair, point) indices
+            if len(f):
+                k, p = np.divmod(f, npt)
+                rr = ri.take(k)
+                cnx, cny = _box_normal(dx.take(f), dy.take(f), qx.take(f), qy.take(f),
+                                       ox.take(f), oy.take(f), dist.take(f))
+                rp = radii.take(p)
+                out.append((rr, cnx, cny, px.take(f) - cnx * rp - x.take(rr),
+                            py.take(f) - cny * rp - y.take(rr), gap.take(f)))
             # box corners against the body segment, for corners within its reach
             cx = bx + _CORNERS[:, 0] * hx  # (P, 4)
             cy = by + _CORNERS[:, 1] * hy
-            k, c = np.nonzero((cx - x[ri, None]) ** 2 + (cy - y[ri, None]) ** 2
-                              < seg_reach * seg_reach)
-            if len(k):
-                rr = ri[k]
+            f = ((cx - x.take(ri)[:, None]) ** 2 + (cy - y.take(ri)[:, None]) ** 2
+                 < seg_reach * seg_reach).ravel().nonzero()[0]
+            if len(f):
+                k, c = np.divmod(f, 4)
+                rr = ri.take(k)
+                i0 = k * npt
+                i1 = i0 + 1
                 keep, qx, qy, dx, dy, d, gap = _segment_contacts(
-                    px[rr, 0], py[rr, 0], px[rr, 1], py[rr, 1], cx[k, c], cy[k, c], 0.0,
-                    seg_r, margin)
+                    px.take(i0), py.take(i0), px.take(i1), py.take(i1), cx.take(f),
+                    cy.take(f), 0.0, seg_r, margin)
                 # only corners touched from their outward quadrant (else a face or an end)
-                keep &= (dx * _CORNERS[c, 0] >= 0) & (dy * _CORNERS[c, 1] >= 0)
-                j = np.flatnonzero(keep)
+                keep &= (dx * _CORNERS_X.take(c) >= 0) & (dy * _CORNERS_Y.take(c) >= 0)
+                j = keep.nonzero()[0]
                 if len(j):
-                    rr = rr[j]
-                    cnx, cny = dx[j] / d[j], dy[j] / d[j]
-                    out.append((rr, cnx, cny, qx[j] - cnx * seg_r - x[rr],
-                                qy[j] - cny * seg_r - y[rr], gap[j]))
+                    rr = rr.take(j)
+                    dj = d.take(j)
+                    cnx, cny = dx.take(j) / dj, dy.take(j) / dj
+                    out.append((rr, cnx, cny, qx.take(j) - cnx * seg_r - x.take(rr),
+                                qy.take(j) - cny * seg_r - y.take(rr), gap.take(j)))
 
     # --- discs
     discs = arena.discs
@@ -207,18 +279,19 @@ def detect(x, y, cos, sin, pts, radii, arena, margin, bounding_radius, grid=None
             ri, dj = ri[keep], dj[keep]
         if len(ri):
             d = discs[dj]
-            dx = px[ri] - d[:, 0, None]
-            dy = py[ri] - d[:, 1, None]
+            px, py = _points(x, y, cos, sin, pts, ri)  # (P, npt)
+            dx = px - d[:, 0, None]
+            dy = py - d[:, 1, None]
             dist = np.hypot(dx, dy)
             gap = dist - radii - d[:, 2, None]
             k, p = np.nonzero((gap < margin) & (dist > 1e-12))
             if len(k):
                 rr = ri[k]
                 cnx, cny = dx[k, p] / dist[k, p], dy[k, p] / dist[k, p]
-                out.append((rr, cnx, cny, px[rr, p] - cnx * radii[p] - x[rr],
-                            py[rr, p] - cny * radii[p] - y[rr], gap[k, p]))
+                out.append((rr, cnx, cny, px[k, p] - cnx * radii[p] - x[rr],
+                            py[k, p] - cny * radii[p] - y[rr], gap[k, p]))
             keep, qx, qy, dx, dy, dd, gap = _segment_contacts(
-                px[ri, 0, None], py[ri, 0, None], px[ri, 1, None], py[ri, 1, None],
+                px[:, 0, None], py[:, 0, None], px[:, 1, None], py[:, 1, None],
                 d[:, 0, None], d[:, 1, None], d[:, 2, None], seg_r, margin)
             k, c = np.nonzero(keep)
             if len(k):

@@ -33,6 +33,8 @@ from __future__ import annotations
 import numpy as np
 
 from .contacts import Grid, detect
+from .levels import dot3, level_plan, level_views, sweep
+from .single import solve_one, sweep_one
 
 __all__ = ["State", "step"]
 
@@ -101,6 +103,7 @@ class Constants:
         self.contact_sweeps = p.contact_sweeps
         self.position_sweeps = p.position_sweeps
         self.grid = None
+        self.work = None
         # bound of the change of a contact point's normal speed by traction in one step
         self.dv_traction = (2 * self.Pm + self.Qm) / self.M + (
             2 * self.s * self.Pm + abs(self.a) * self.Qm) / self.I * self.bounding
@@ -160,101 +163,156 @@ class _WheelRoot:
         return np.minimum(np.maximum(P, -Pm), Pm)
 
 
-def _level_order(robot, gap):
-    """Order of the contacts in Gauss-Seidel levels: level k holds the k-th deepest contact
-    of every robot that has one (so a level has distinct robots); returns the order and
-    the [start, stop) bounds of the levels."""
-    o1 = np.lexsort((gap, robot))
-    r = robot[o1]
-    n = len(r)
-    starts = np.flatnonzero(np.r_[True, r[1:] != r[:-1]])
-    rank = np.arange(n) - np.repeat(starts, np.diff(np.r_[starts, n]))
-    o2 = np.argsort(rank, kind="stable")
-    ends = np.cumsum(np.bincount(rank))
-    return o1[o2], list(zip(np.r_[0, ends[:-1]].tolist(), ends.tolist(), strict=True))
+class _Work:
+    """Preallocated work arrays of the wheel iterations for ``n`` robots."""
 
-
-def _levels(bounds, rob, J, Jm, ikl, tgt, lam):
-    """Per level: views (robots, J, M^-1 J, 1 / (J M^-1 J), targets, impulses)."""
-    return [(rob[a:b], J[a:b], Jm[a:b], ikl[a:b], tgt[a:b], lam[a:b]) for a, b in bounds]
-
-
-def _sweep(X, levels) -> None:
-    """One projected Gauss-Seidel sweep over contact levels (distinct robots per level):
-    accumulated impulses lam >= 0 pushing J X up to the targets.  A fixed number of
-    sweeps (no global convergence test), so robot i's result does not depend on the
-    other robots."""
-    for r, Jl, Jml, ikl, tl, lam in levels:
-        vn = np.einsum("ij,ij->i", X[r], Jl)
-        d = np.maximum(lam - (vn - tl) * ikl, 0.0) - lam
-        X[r] += d[:, None] * Jml
-        lam += d
+    def __init__(self, n):
+        self.n = n
+        self.g = np.empty((2, n))
+        self.zc = np.empty((2, n))
+        self.tmp = np.empty((2, n))
+        self.d = np.empty((3, n))
+        self.PQ = np.empty((3, n))
+        self.new = np.empty((3, n))
+        self.x = np.empty(n)
+        self.y = np.empty(n)
 
 
 def step(st: State, target, K: Constants, arena) -> None:
-    """Advance every robot of ``st`` by ``K.dt`` in place; ``target`` (n, 2) wheel rates."""
+    """Advance every robot of ``st`` by ``K.dt`` in place; ``target`` (n, 2) wheel rates.
+
+    Internally the velocities are stored by rows, V (3, n) = [u (forward), w (left),
+    omega], with the robots in contact first (:func:`level_plan`); every operation is
+    the same floating-point operation on the same operands as in the row-per-robot form.
+    """
     dt = K.dt
     c, s = np.cos(st.theta), np.sin(st.theta)
     if K.grid is None or K.grid.arena is not arena:
         K.grid = Grid(arena, K.bounding + K.margin)
     con = detect(st.x, st.y, c, s, K.pts, K.radii, arena, K.margin, K.bounding, K.grid)
     n = len(c)
+    W = K.work
+    if W is None or W.n != n:
+        W = K.work = _Work(n)
     # body-frame velocities V = [u (forward), w (left), omega]
-    V = np.empty((n, 3))
-    V[:, 0] = st.vx * c + st.vy * s
-    V[:, 1] = st.vy * c - st.vx * s
-    V[:, 2] = st.omega
-    spin0 = st.spin
-    PQ = np.zeros((n, 3))  # accumulated impulses: traction left, right, lateral
+    V = np.empty((3, n))
+    np.multiply(st.vx, c, out=V[0])
+    V[0] += np.multiply(st.vy, s, out=W.x)
+    np.multiply(st.vy, c, out=V[1])
+    V[1] -= np.multiply(st.vx, s, out=W.x)
+    V[2] = st.omega
+    spin0 = st.spin.T
+    target = target.T
     nc = con.size
     if nc:
         rob, gap = con.robot, con.gap
-        cr, sr = c[rob], s[rob]
-        J = np.empty((nc, 3))  # body-frame Jacobian of the normal velocity
-        J[:, 0] = con.nx * cr + con.ny * sr
-        J[:, 1] = con.ny * cr - con.nx * sr
+        cr, sr = c.take(rob), s.take(rob)
+        J = np.empty((3, nc))  # body-frame Jacobian of the normal velocity
+        J[0] = con.nx * cr + con.ny * sr
+        J[1] = con.ny * cr - con.nx * sr
         ru = con.rx * cr + con.ry * sr
         rw = con.ry * cr - con.rx * sr
-        J[:, 2] = ru * J[:, 1] - rw * J[:, 0]
-        vn0 = (V[rob] * J).sum(axis=1)
+        J[2] = ru * J[1] - rw * J[0]
+        p = V.take(rob, axis=1)
+        p *= J
+        vn0 = p[0] + p[1]
+        vn0 += p[2]
         # drop speculative contacts that cannot close within the step: the traction can
         # change a contact point's speed by at most K.dv_traction, the other contacts of the
         # robot by at most 2 (1 + e) times its largest point speed
-        speed = np.hypot(V[:, 0], V[:, 1]) + np.abs(V[:, 2]) * K.bounding
-        reach = (np.maximum(-vn0, 0.0) + K.dv_traction + K.dv_factor * speed[rob]) * dt
-        keep = np.flatnonzero(gap < reach + K.slop)
+        speed = np.hypot(V[0], V[1]) + np.abs(V[2]) * K.bounding
+        reach = (np.maximum(-vn0, 0.0) + K.dv_traction + K.dv_factor * speed.take(rob)) * dt
+        keep = (gap < reach + K.slop).nonzero()[0]
         nc = len(keep)
     if nc:
-        order, bounds = _level_order(rob[keep], gap[keep])
-        sel = keep[order]
-        rob, gap, J, vn0 = rob[sel], gap[sel], J[sel], vn0[sel]
-        Jm = J * K.minv
-        ikl = 1.0 / np.einsum("ij,ij->i", J, Jm)
+        sel, ur, sizes, loc = level_plan(rob.take(keep), gap.take(keep), n == 1)
+        sel = keep.take(sel)
+        rob, gap, J, vn0 = rob.take(sel), gap.take(sel), J.take(sel, axis=1), vn0.take(sel)
+        Jm = J * K.minv[:, None]
+        ikl = 1.0 / dot3(J, Jm)
         hits = gap + vn0 * dt < 1e-3  # the gap closes within this step
         bounce = hits & (vn0 < -K.v_bounce)
         tgt = np.where(bounce, -K.e * vn0, -np.maximum(gap, 0.0) / dt)
         lam = np.zeros(nc)
-        levels = _levels(bounds, rob, J, Jm, ikl, tgt, lam)
-    root = _WheelRoot(spin0, target, K.k_wheel + K.gamma, K.Tm, K.Iw, K.R)
-    new = np.empty((n, 3))
-    for _ in range(K.iterations):
+        levels = level_views(sizes, J, Jm, ikl, tgt, lam)
+        # solve with the robots reordered: those in contact first, in level order
+        m = len(ur)
+        rest = np.ones(n, dtype=bool)
+        rest[ur] = False
+        perm = np.concatenate((ur, rest.nonzero()[0]))
+        iperm = np.empty(n, dtype=np.int64)
+        iperm[perm] = np.arange(n)
+        V = V.take(perm, axis=1)
+        spin0 = st.spin.take(perm, axis=0).T
+        target = target.T.take(perm, axis=0).T
+    # wheel root (see _WheelRoot), constants of the step
+    Kw = K.k_wheel + K.gamma
+    delta = target - spin0
+    h = delta * (K.R + Kw * K.Iw / K.R)
+    Rspin0 = K.R * spin0
+    ra = (K.R * delta - h) / Kw
+    tcap, iK, ikk = Kw * K.Tm / K.R, 1.0 / Kw, 1.0 / (Kw + K.R * K.R / K.Iw)
+    PQ, new, g, zc, tmp, d, x = W.PQ, W.new, W.g, W.zc, W.tmp, W.d, W.x
+    PQ.fill(0.0)  # accumulated impulses: traction left, right, lateral
+    S = K.S[:, None]
+    one = n == 1  # the same operations on Python floats (see .single)
+    if one:
+        cl = list(zip(*J.tolist(), *Jm.tolist(), ikl.tolist(), tgt.tolist(), strict=True)) \
+            if nc else []
+        ll = [0.0] * nc
+        X1 = V[:, 0].tolist()
+        PQ[:, 0] = solve_one(X1, (Rspin0[:, 0].tolist(), h[:, 0].tolist(), ra[:, 0].tolist(),
+                                  (tcap, iK, ikk)), K, cl, ll)
+        V[:, 0] = X1
+        if nc:
+            lam[:] = ll
+    for _ in range(0 if one else K.iterations):
         # wheels and lateral friction, Jacobi (weakly coupled), each solved exactly
-        g0 = V[:, 0:1] - K.S * V[:, 2:3] - K.k_wheel * PQ[:, :2]
-        new[:, :2] = root(g0, K.Pm)
-        lat = V[:, 1] + K.a * V[:, 2]
-        new[:, 2] = np.minimum(np.maximum(PQ[:, 2] - lat * K.ik_lat, -K.Qm), K.Qm)
-        d = new - PQ
-        V[:, 0] += (d[:, 0] + d[:, 1]) * K.iM
-        V[:, 1] += d[:, 2] * K.iM
-        V[:, 2] += (K.s * (d[:, 1] - d[:, 0]) + K.a * d[:, 2]) * K.iI
+        np.multiply(S, V[2], out=g)
+        np.subtract(V[0], g, out=g)
+        g -= np.multiply(K.k_wheel, PQ[:2], out=tmp)  # slip g0 of each wheel
+        g -= Rspin0
+        g -= h
+        np.maximum(g, -tcap, out=zc)
+        np.minimum(zc, tcap, out=zc)
+        P = new[:2]
+        np.subtract(ra, np.multiply(zc, iK, out=tmp), out=P)
+        np.subtract(g, zc, out=tmp)
+        tmp *= ikk
+        P -= tmp
+        np.maximum(P, -K.Pm, out=P)
+        np.minimum(P, K.Pm, out=P)
+        q = new[2]
+        np.multiply(K.a, V[2], out=x)
+        np.add(V[1], x, out=x)  # lateral slip of the axle
+        x *= K.ik_lat
+        np.subtract(PQ[2], x, out=q)
+        np.maximum(q, -K.Qm, out=q)
+        np.minimum(q, K.Qm, out=q)
+        np.subtract(new, PQ, out=d)
+        np.add(d[0], d[1], out=x)
+        x *= K.iM
+        V[0] += x
+        V[1] += np.multiply(d[2], K.iM, out=x)
+        np.subtract(d[1], d[0], out=x)
+        x *= K.s
+        x += np.multiply(K.a, d[2], out=W.y)
+        x *= K.iI
+        V[2] += x
         PQ, new = new, PQ
         if nc:
-            _sweep(V, levels)
-    if nc:
+            sweep(V, levels)
+    W.PQ, W.new = PQ, new
+    if nc and not one:
         for _ in range(K.contact_sweeps):  # contacts have the last word (no penetration)
-            _sweep(V, levels)
-    st.spin = spin_after(PQ[:, :2], spin0, target, K.Tm, K.Iw, K.R)
-    u, w, om = V[:, 0], V[:, 1], V[:, 2]
+            sweep(V, levels)
+    spin = spin_after(PQ[:2], spin0, target, K.Tm, K.Iw, K.R)
+    if nc:  # back to the robots' order
+        Vp, V = V, V.take(iperm, axis=1)
+        st.spin = spin.T.take(iperm, axis=0)
+    else:
+        st.spin = np.ascontiguousarray(spin.T)
+    u, w, om = V
     st.vx = u * c - w * s
     st.vy = u * s + w * c
     st.omega = om.copy()
@@ -265,17 +323,25 @@ def step(st: State, target, K: Constants, arena) -> None:
     st.penetration[:] = 0.0
     st.n_contacts = nc
     if nc:
-        gap_after = gap + np.einsum("ij,ij->i", V[rob], J) * dt
+        gap_after = gap + dot3(Vp.take(loc, axis=1), J) * dt
         st.in_contact[rob[(lam > 0) | (gap_after < 1e-3)]] = True
         np.maximum.at(st.penetration, rob, -gap)
         # position projection of the excess penetration: pseudo-velocity (split impulse)
         # Gauss-Seidel on the same Jacobians, so wedged robots can also turn out
         need = K.beta * np.maximum(-K.slop - gap_after, 0.0)
-        if np.any(need > 0):
-            X = np.zeros((n, 3))
-            plev = _levels(bounds, rob, J, Jm, ikl, need, np.zeros(nc))
-            for _ in range(K.position_sweeps):
-                _sweep(X, plev)
-            st.x += X[:, 0] * c - X[:, 1] * s
-            st.y += X[:, 0] * s + X[:, 1] * c
-            st.theta += X[:, 2]
+        if (need > 0).any():
+            if one:
+                X1, ll = [0.0, 0.0, 0.0], [0.0] * nc
+                cl = [(*c[:7], t) for c, t in zip(cl, need.tolist(), strict=True)]
+                for _ in range(K.position_sweeps):
+                    sweep_one(X1, cl, ll)
+                X = np.array(X1)[:, None]
+            else:
+                X = np.zeros((3, m))
+                plev = level_views(sizes, J, Jm, ikl, need, np.zeros(nc))
+                for _ in range(K.position_sweeps):
+                    sweep(X, plev)
+            cu, su = c.take(ur), s.take(ur)
+            st.x[ur] += X[0] * cu - X[1] * su
+            st.y[ur] += X[0] * su + X[1] * cu
+            st.theta[ur] += X[2]

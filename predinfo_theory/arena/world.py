@@ -152,7 +152,7 @@ class World:
         y = np.asarray(y, dtype=float)
         if y.shape != (self.n_robots, 2):
             raise ValueError(f"y must have shape ({self.n_robots}, 2), got {y.shape}")
-        if not np.all(np.abs(y) <= 1.0):  # also catches NaN
+        if not (np.abs(y) <= 1.0).all():  # also catches NaN
             bad = y[~(np.abs(y) <= 1.0)][0]
             raise ValueError(f"y must hold motor values in [-1, 1], got {bad}")
         self._advance(y * self.params.max_rate)

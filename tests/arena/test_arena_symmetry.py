@@ -54,3 +54,15 @@ def test_mirrored_scene_gives_the_mirrored_trajectory(c):
     assert err < 1e-6
     if c > 1:
         assert contacts > 50  # the comparison includes collisions
+
+
+@pytest.mark.parametrize("c", [0.8, 1.15])
+def test_single_robot_path_matches_the_vectorised_path(c):
+    # a lone robot takes the scalar fast path of physics (n == 1); the same robot in a
+    # two-robot run takes the vectorised path: both must give the same numbers (contacts
+    # included: c = 1.15 spends much of its time pressed against obstacles)
+    one = run(c, 4000, n_robots=1, rng=21)
+    two = run(c, 4000, n_robots=2, rng=21)
+    assert one.contact_fraction()[0] > 0 or c < 1
+    assert np.array_equal(one.poses[:, 0], two.poses[:, 0])
+    assert np.array_equal(one.sensors[:, 0], two.sensors[:, 0])
