@@ -130,14 +130,14 @@ def run_checks(*, full: bool = False, only: Iterable[str] | None = None,
     out_dir.mkdir(parents=True, exist_ok=True)
     ctx = CheckContext(out_dir=out_dir, full=full, seed=seed, progress=progress,
                        use_cache=use_cache)
-    specs = [s for s in load_checks() if _matches(s.id, only) and (full or s.cost == "fast")]
+    every = load_checks()
+    specs = [s for s in every if _matches(s.id, only) and (full or s.cost == "fast")]
     if only:
         known = {s.id for s in REGISTRY} | set(ITEMS) | set(EXPECTED)
         unknown = [o for o in only if not any(_matches(k, [o]) for k in known)]
         if unknown:
             raise ValueError(f"only names no check or paper item: {unknown}")
-    skipped = [s for s in load_checks() if _matches(s.id, only) and not full
-               and s.cost == "full"]
+    skipped = [s for s in every if _matches(s.id, only) and not full and s.cost == "full"]
     pending = _pending_rows(specs, only)
     results: list[CheckResult] = []
 
