@@ -76,7 +76,7 @@ def _gain(name: str, value) -> np.ndarray:
     arr = as_finite_array(name, value)
     if np.any(np.abs(arr) >= 1):
         bad = arr[np.abs(arr) >= 1].ravel()[0]
-        raise ValueError(f"{name} must satisfy |{name}| < 1, got {bad!r}")
+        raise ValueError(f"{name} must satisfy |{name}| < 1, got {float(bad)!r}")
     return arr
 
 
