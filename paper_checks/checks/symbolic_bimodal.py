@@ -9,6 +9,7 @@ linear gain :func:`predinfo_theory.dynamics.linear_gain`.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -366,6 +367,7 @@ def eq33_error(ctx):
 
 
 # ------------------------------------------------------------------ large c
+@functools.cache
 def _large_c_errors():
     from predinfo_theory.dynamics import linear_gain
 
@@ -377,14 +379,20 @@ def _large_c_errors():
     return cs, ls, rel_l, rel_i
 
 
+def _large_c_fit(cs, rel, pred):
+    """Whether ``rel`` follows its predicted leading correction ``pred`` within 5 % for
+    c >= 6, and the smallest c from which ``|rel|`` stays below 1 % and 10 %."""
+    tail = cs >= 6
+    follows = bool(np.all(np.abs(rel[tail] / pred[tail] - 1) < 0.05))
+    return follows, _smallest_above(cs, rel, 0.01), _smallest_above(cs, rel, 0.1)
+
+
 @check("A.3.large_c_gain", paper_ref="App. A.3")
 def a3_large_c_gain(ctx):
     d = _derive("A.3.large_c_gain")
     cs, _, rel, _ = _large_c_errors()
     pred = -(4 * cs - 2) * np.exp(-2 * cs)             # printed/exact - 1 ~ -(4c-2) e^{-2c}
-    tail = cs >= 6
-    follows = bool(np.all(np.abs(rel[tail] / pred[tail] - 1) < 0.05))
-    c1, c10 = _smallest_above(cs, rel, 0.01), _smallest_above(cs, rel, 0.1)
+    follows, c1, c10 = _large_c_fit(cs, rel, pred)
     ok = d.agrees and follows and c1 is not None
     return Outcome(
         Status.APPROXIMATION if ok else Status.FAILED,
@@ -403,9 +411,7 @@ def a3_large_c_mi(ctx):
     d = _derive("A.3.large_c_mi")
     cs, _, _, rel = _large_c_errors()
     pred = -(8 * cs - 4) * np.exp(-2 * cs)
-    tail = cs >= 6
-    follows = bool(np.all(np.abs(rel[tail] / pred[tail] - 1) < 0.05))
-    c1, c10 = _smallest_above(cs, rel, 0.01), _smallest_above(cs, rel, 0.1)
+    follows, c1, c10 = _large_c_fit(cs, rel, pred)
     ok = d.agrees and follows and c1 is not None
     return Outcome(
         Status.APPROXIMATION if ok else Status.FAILED,
