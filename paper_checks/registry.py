@@ -11,13 +11,21 @@ verified
     the printed statement was derived or measured and agrees within the tolerance.
 erratum
     the printed form is shown wrong *and* a corrected form is verified; both are reported.
+extraction
+    the text available to us is garbled or lost there: the row shows the reconstruction and
+    why it is the likely reading, and claims nothing about the paper.
+definition
+    a modelling choice: the row checks that the code implements it.
 approximation
     the printed statement is an approximation; its measured error and range of validity
-    are reported.
+    are reported, with a verdict on the range the paper states.
 reproduced
-    a figure or an empirical claim was reproduced by measurement.
+    a figure or an empirical claim was reproduced by measurement, with a stated criterion.
+not-reproduced
+    a claim of the paper judged against measurements and contradicted (a finding, not a
+    failure of the library).
 failed
-    the statement could not be confirmed (or the check raised).
+    the library itself is inconsistent (two routes disagree, or the check raised).
 not-yet-implemented
     the item is registered in :mod:`paper_checks.items` but no check covers it yet.
 """
@@ -38,8 +46,11 @@ ROOT = Path(__file__).resolve().parent.parent
 class Status(str, enum.Enum):
     VERIFIED = "verified"
     ERRATUM = "erratum"
+    EXTRACTION = "extraction"
+    DEFINITION = "definition"
     APPROXIMATION = "approximation"
     REPRODUCED = "reproduced"
+    NOT_REPRODUCED = "not-reproduced"
     FAILED = "failed"
     NOT_YET_IMPLEMENTED = "not-yet-implemented"
 
@@ -47,7 +58,8 @@ class Status(str, enum.Enum):
         return self.value
 
 
-KINDS = ("equation", "claim", "figure")
+#: "extension": beyond the paper (not counted among its items)
+KINDS = ("equation", "claim", "figure", "extension")
 COSTS = ("fast", "full")
 
 
