@@ -5,5 +5,9 @@ and writes ``build/paper_checks/report.md``, ``results.json`` and ``figures/``.
 """
 
 from .registry import REGISTRY, CheckContext, CheckResult, Outcome, Status, check
+from .results import load_results, read_rows
 
-__all__ = ["REGISTRY", "CheckContext", "CheckResult", "Outcome", "Status", "check"]
+__all__ = [
+    "REGISTRY", "CheckContext", "CheckResult", "Outcome", "Status", "check", "load_results",
+    "read_rows",
+]

@@ -368,7 +368,7 @@ def exact_gradient_ascent(c0, sigma, *, step=None, h=None, tol=1e-7, max_iter=20
     h : float, optional
         Difference step; default ``min(1e-3, 0.01 sigma)``.  With the transfer-operator
         accuracy delta ~ 1e-8 bits (documented bound; tested far lower) the gradient error
-        is ``~ delta/h + h^2 |I'''| / 6``, and the peak width ~ sigma sets |I'''|.
+        is ``~ delta/h + h^2 |I'''| / 6``, and the peak width ~ sigma sets ``|I'''|``.
     tol, max_iter, max_move : float, int, float
         Stop when ``|Delta c| < tol`` or after ``max_iter``; largest move per iteration.
     base : float

@@ -108,7 +108,7 @@ def simulate_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_e
 
     Returns
     -------
-    ndarray of shape (n_steps, *np.shape(c), n_chains)
+    ndarray of shape ``(n_steps, *np.shape(c), n_chains)``
         x_t for t = burn_in, ..., burn_in + n_steps - 1 (time first).
 
     Raises
@@ -155,7 +155,7 @@ def simulate_linear(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, rng=No
 
     Returns
     -------
-    ndarray of shape (n_steps, *np.shape(c), n_chains)
+    ndarray of shape ``(n_steps, *np.shape(c), n_chains)``
 
     Raises
     ------

@@ -8,7 +8,7 @@ measures: MI per channel, entropies, spatial entropy, distance, contacts, deadlo
 :mod:`.twin` rebuilds the same scene in pymunk for cross-checks (optional dependency).
 
 Model choices and departures from NOTES.md (the original ran ODE in 3-D)
-----------------------------------------------------------------------
+------------------------------------------------------------------------
 * Planar rigid body (x, y, heading and their rates) with two wheel spin states; no pitch,
   no tumbling (the paper mentions tumbling); gravity enters only the wheel loads.
 * The body box (2.13 x 0.27) lies along the driving direction (Nimm2's cigar mode: the

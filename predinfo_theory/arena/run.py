@@ -34,16 +34,16 @@ class ArenaRun:
 
     Attributes
     ----------
-    c : ndarray (*gain_shape)
+    c : ndarray ``(*gain_shape)``
         Gains (NaN where a general ``C`` was given).
-    C : ndarray (*gain_shape, 2, 2)
+    C : ndarray ``(*gain_shape, 2, 2)``
     n_steps, n_robots, sigma, dt, decimate : run settings.
-    sensors : ndarray (n_rec, *gain_shape, n_robots, 2) or None
+    sensors : ndarray ``(n_rec, *gain_shape, n_robots, 2)`` or None
         Noisy sensor values every ``decimate`` steps: row k holds the value the
         controller used at step t = k * decimate (t = 0 is the first step).
-    poses : ndarray (n_rec, *gain_shape, n_robots, 3) or None
+    poses : ndarray ``(n_rec, *gain_shape, n_robots, 3)`` or None
         Body-centre x, y, heading after step t = k * decimate.
-    contact : ndarray (n_rec, *gain_shape, n_robots) bool or None
+    contact : ndarray ``(n_rec, *gain_shape, n_robots)`` bool or None
         Contact flags every ``decimate`` steps (recorded with the poses).
     """
 
@@ -76,60 +76,60 @@ class ArenaRun:
         raise ValueError(f"source must be 'noisy' or 'clean', got {source!r}")
 
     def mutual_information(self, *, source="noisy", base=2):
-        """One-step MI I(X_{t+1}; X_t) per robot and channel (*gain_shape, n_robots, 2):
+        """One-step MI I(X_{t+1}; X_t) per robot and channel ``(*gain_shape, n_robots, 2)``:
         30 bins on [-1, 1], edge-clamped (Sec. 4.2), bits unless ``base``."""
         return self._acc(source).value() * _rebase(base)
 
     def entropy(self, *, source="noisy", base=2):
-        """H(X_t) of each sensor channel (*gain_shape, n_robots, 2), same binning."""
+        """H(X_t) of each sensor channel ``(*gain_shape, n_robots, 2)``, same binning."""
         return self._acc(source).entropy() * _rebase(base)
 
     def conditional_entropy(self, *, source="noisy", base=2):
-        """H(X_{t+1} | X_t) of each sensor channel (*gain_shape, n_robots, 2)."""
+        """H(X_{t+1} | X_t) of each sensor channel ``(*gain_shape, n_robots, 2)``."""
         return self._acc(source).conditional_entropy() * _rebase(base)
 
     def visit_counts(self, bins=10) -> np.ndarray:
-        """Steps spent in each floor cell (*gain_shape, n_robots, bins, bins)."""
+        """Steps spent in each floor cell ``(*gain_shape, n_robots, bins, bins)``."""
         return measures.coarsen_counts(self._visits, bins)
 
     def spatial_entropy(self, bins=10, *, base=2):
-        """Entropy of the visited cells on a bins x bins floor grid (*gain_shape, n_robots)."""
+        """Entropy of the visited cells on a bins x bins floor grid ``(*gain_shape, n_robots)``."""
         return measures.spatial_entropy(self._visits, bins, base=base)
 
     def cells_visited(self, bins=10):
-        """Number of floor cells visited at least once (*gain_shape, n_robots)."""
+        """Number of floor cells visited at least once ``(*gain_shape, n_robots)``."""
         return measures.cells_visited(self._visits, bins)
 
     def radius_of_gyration(self):
-        """RMS distance of the visited positions from their mean (*gain_shape, n_robots),
+        """RMS distance of the visited positions from their mean ``(*gain_shape, n_robots)``,
         from the visit counts on the fine grid (resolution 0.3 for the paper's arena)."""
         return measures.radius_of_gyration(self._visits, self.arena.half_width,
                                            self.arena.half_height)
 
     def distance(self):
-        """Path length of the body centre (*gain_shape, n_robots)."""
+        """Path length of the body centre ``(*gain_shape, n_robots)``."""
         return self._distance.copy()
 
     def contact_fraction(self):
-        """Fraction of steps touching a wall or an obstacle (*gain_shape, n_robots)."""
+        """Fraction of steps touching a wall or an obstacle ``(*gain_shape, n_robots)``."""
         return self._contact_steps / self.n_steps
 
     def blocked_fraction(self):
         """Fraction of steps blocked: in contact, body (nearly) still, a wheel turning
-        (thresholds :data:`measures.BLOCK_SPEED` etc.) (*gain_shape, n_robots)."""
+        (thresholds :data:`measures.BLOCK_SPEED` etc.) ``(*gain_shape, n_robots)``."""
         return self._blocked_steps / self.n_steps
 
     def deadlock_fraction(self):
         """Fraction of steps spent in a blocked spell that has lasted at least
-        :data:`measures.DEADLOCK_STEPS` steps (*gain_shape, n_robots)."""
+        :data:`measures.DEADLOCK_STEPS` steps ``(*gain_shape, n_robots)``."""
         return self._deadlock_steps / self.n_steps
 
     def longest_blocked(self):
-        """Longest blocked spell, in steps (*gain_shape, n_robots)."""
+        """Longest blocked spell, in steps ``(*gain_shape, n_robots)``."""
         return self._longest_blocked.copy()
 
     def max_penetration(self):
-        """Largest penetration depth into a wall or obstacle (*gain_shape, n_robots)."""
+        """Largest penetration depth into a wall or obstacle ``(*gain_shape, n_robots)``."""
         return self._max_penetration.copy()
 
 

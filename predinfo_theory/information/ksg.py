@@ -71,7 +71,7 @@ class KSG(Estimator):
     k : int, default 4
         Number of nearest neighbours in the joint space (>= 1, < number of samples).
     theiler : int, default 0
-        Theiler window w: samples i and j with |i − j| <= w (temporally close, for time
+        Theiler window w: samples i and j with ``|i − j| <= w`` (temporally close, for time
         series) are never neighbours, neither in the joint space nor in the marginal
         counts.
 

@@ -124,7 +124,7 @@ class StreamingBinnedMI:
         self._tail = np.empty((0, n_series), dtype=np.int64)
 
     def update(self, chunk):
-        """Add the pairs of a time-first chunk of shape (n, *series_shape); returns self."""
+        """Add the pairs of a time-first chunk of shape ``(n, *series_shape)``; returns self."""
         x = as_finite_array("chunk", chunk)
         if x.ndim == 0:
             raise ValueError(f"chunk must be time-first of shape (n, ...), got scalar {chunk!r}")
@@ -207,7 +207,7 @@ class StreamingBinnedMI:
 
     @property
     def joint_counts(self) -> np.ndarray:
-        """Joint counts (*series_shape, bins, bins); [..., i, j]: X_t in i, X_{t+lag} in j."""
+        """Joint counts ``(*series_shape, bins, bins)``; [..., i, j]: X_t in i, X_{t+lag} in j."""
         if self._counts is None:
             raise ValueError("StreamingBinnedMI has no data: call update(chunk) first")
         return self._counts.reshape(*self._series_shape, self.bins, self.bins).copy()
@@ -250,7 +250,7 @@ class StreamingBinnedMI:
 
     @property
     def history(self) -> ConvergenceTrace:
-        """Convergence trace (n_pairs (m,), estimate (m, *series_shape)) every track_every."""
+        """Convergence trace (n_pairs ``(m,)``, estimate ``(m, *series_shape)``) per track_every."""
         shape = self._series_shape or ()
         if not self._hist_n:
             return ConvergenceTrace(np.zeros(0, dtype=np.int64), np.zeros((0, *shape)))

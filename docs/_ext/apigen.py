@@ -1,0 +1,137 @@
+"""Write the API reference pages from the packages' ``__all__``.
+
+Every public name gets an autosummary entry (and so its own page generated from its
+numpydoc docstring): the top-level names of :mod:`predinfo_theory`, grouped by the module
+that defines them (``predinfo_theory._API``); the ``__all__`` of each public subpackage
+(``arena``, ``information``, ``derivations``, ...), where names that are the same object
+as a top-level name are linked to it rather than documented twice; and the public names
+of :mod:`paper_checks`.  ``tests/test_docs.py`` compares the built inventory with
+``__all__``, so a name that fails to document fails the suite.
+"""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+from pathlib import Path
+
+DATA = ("__version__", "__bibtex__")
+
+
+def _title(module) -> str:
+    doc = (module.__doc__ or module.__name__).strip().splitlines()[0]
+    return doc.rstrip(".")
+
+
+def _underline(text: str, char: str) -> str:
+    return f"{text}\n{char * len(text)}\n"
+
+
+def public_subpackages() -> list[str]:
+    """Names of the subpackages of predinfo_theory that declare an ``__all__``."""
+    import predinfo_theory
+
+    out = []
+    for mod in pkgutil.iter_modules(predinfo_theory.__path__):
+        if mod.ispkg and not mod.name.startswith("_"):
+            m = importlib.import_module(f"predinfo_theory.{mod.name}")
+            if hasattr(m, "__all__"):
+                out.append(mod.name)
+    return sorted(out)
+
+
+def _autosummary(names: list[str], template: str | None = None) -> str:
+    lines = [".. autosummary::", "   :toctree: generated", "   :nosignatures:"]
+    if template:
+        lines.append(f"   :template: {template}")
+    lines.append("")
+    lines += [f"   {n}" for n in names]
+    return "\n".join(lines) + "\n"
+
+
+def toplevel_page() -> str:
+    import predinfo_theory as pt
+
+    groups: dict[str, list[str]] = {}
+    for name, module in pt._API.items():
+        groups.setdefault(module, []).append(name)
+    out = [_underline("predinfo_theory", "="),
+           ".. currentmodule:: predinfo_theory\n",
+           ".. automodule:: predinfo_theory\n   :no-members:\n",
+           "The public names below are importable from the top level "
+           "(``import predinfo_theory as pt; pt.fixed_points(1.5)``); the subpackages "
+           "have their own pages.\n"]
+    for module in sorted(groups, key=lambda m: list(pt._API.values()).index(m)):
+        mod = importlib.import_module(f"predinfo_theory.{module}")
+        out.append(_underline(_title(mod), "-"))
+        out.append(f"Defined in ``predinfo_theory.{module}``.\n")
+        out.append(_autosummary(groups[module]))
+    out.append(_underline("Package data", "-"))
+    out.append("The subpackage :mod:`predinfo_theory.arena` (the robot in its arena) is "
+               "importable as ``pt.arena``.\n")
+    for name in DATA:
+        value = getattr(pt, name)
+        out.append(f".. data:: {name}\n   :type: str\n")
+        if name == "__version__":
+            out.append(f"   The package version, ``{value!r}`` (the one place it is set).\n")
+        else:
+            out.append("   The paper's BibTeX entry::\n")
+            out.append("\n".join(f"      {line}" for line in value.splitlines()) + "\n")
+    return "\n".join(out)
+
+
+def subpackage_page(name: str) -> str:
+    import predinfo_theory as pt
+
+    mod = importlib.import_module(f"predinfo_theory.{name}")
+    own, shared = [], []
+    for n in mod.__all__:
+        obj = getattr(mod, n)
+        top = pt._API.get(n)
+        if top is not None and getattr(pt, n) is obj:
+            shared.append(n)
+        else:
+            own.append(n)
+    out = [_underline(f"predinfo_theory.{name}", "="),
+           f".. automodule:: predinfo_theory.{name}\n   :no-members:\n",
+           f".. currentmodule:: predinfo_theory.{name}\n"]
+    if own:
+        out.append(_autosummary(own))
+    if shared:
+        refs = ", ".join(f":obj:`~predinfo_theory.{n}`" for n in shared)
+        out.append(f"Also exported here, documented at the top level: {refs}.\n")
+    return "\n".join(out)
+
+
+def paper_checks_page() -> str:
+    import paper_checks
+
+    out = [_underline("paper_checks", "="),
+           ".. automodule:: paper_checks\n   :no-members:\n",
+           ".. currentmodule:: paper_checks\n",
+           _autosummary(list(paper_checks.__all__))]
+    return "\n".join(out)
+
+
+def write(api_dir: Path) -> list[Path]:
+    """Write ``index.rst`` and one page per package into ``api_dir``; return the pages."""
+    api_dir.mkdir(parents=True, exist_ok=True)
+    pages = {"predinfo_theory": toplevel_page()}
+    for sub in public_subpackages():
+        pages[f"predinfo_theory.{sub}"] = subpackage_page(sub)
+    pages["paper_checks"] = paper_checks_page()
+    index = [_underline("API reference", "="),
+             "Generated from the docstrings (numpydoc).  Equation numbers refer to "
+             "Ay et al. (2008), see :doc:`../paper`.\n",
+             ".. toctree::\n   :maxdepth: 1\n", *[f"   {p}" for p in pages], ""]
+    pages["index"] = "\n".join(index)
+    written = []
+    for stem, text in pages.items():
+        path = api_dir / f"{stem}.rst"
+        if not path.exists() or path.read_text() != text:
+            path.write_text(text)
+        written.append(path)
+    for old in api_dir.glob("*.rst"):
+        if old not in written:
+            old.unlink()
+    return written
