@@ -2,14 +2,20 @@
 
 Each notebook is kept as a jupytext percent script ``notebooks/NN_name.py`` (the source
 that is reviewed and linted) paired with ``notebooks/NN_name.ipynb`` (what Jupyter opens).
-The tests check that each pair is in sync and execute the ``.ipynb`` with nbclient.
+The tests check that each pair is in sync and execute the ``.ipynb`` with nbclient,
+through ``docs/_ext/nbcache.py``: the executed copy is kept in ``build/executed_notebooks/``
+(keyed by the notebook, the package sources and the library versions) and the docs build
+(``tests/test_docs.py``) renders the same copy, so a notebook runs once per source state.
+``PREDINFO_NB_FRESH=1`` forces a fresh execution.
 """
 
+import sys
 from pathlib import Path
 
 import pytest
 
-NB_DIR = Path(__file__).resolve().parent.parent / "notebooks"
+ROOT = Path(__file__).resolve().parent.parent
+NB_DIR = ROOT / "notebooks"
 SCRIPTS = sorted(NB_DIR.glob("[0-9][0-9]_*.py"))
 
 jupytext = pytest.importorskip("jupytext")
@@ -31,13 +37,16 @@ def test_notebook_pair_in_sync(script):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: p.stem)
-def test_notebook_executes(script, tmp_path):
+def test_notebook_executes(script):
     import nbformat
 
-    nb = nbformat.read(script.with_suffix(".ipynb"), as_version=4)
-    client = nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
-                                     resources={"metadata": {"path": str(tmp_path)}})
-    client.execute()
+    sys.path.insert(0, str(ROOT / "docs" / "_ext"))
+    import nbcache
+
+    nb = nbformat.read(nbcache.executed(script.with_suffix(".ipynb"), timeout=300),
+                       as_version=4)
+    assert all("execution_count" in c and c.execution_count for c in nb.cells
+               if c.cell_type == "code" and c.source.strip())
     errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])
               if o.get("output_type") == "error"]
     assert not errors
