@@ -70,6 +70,7 @@ def test_wheel_installs_and_runs_outside_the_repo(tmp_path):
     predinfo = venv / "bin" / "predinfo"
     r = _run([str(predinfo), "check", "--only", "eq9,eq25", "--no-progress"], env=env,
              cwd=work)
+    assert "summary:" in r.stdout and "eq25" in r.stdout, r.stdout
     rows = json.loads((work / "build" / "paper_checks" / "results.json").read_text())["checks"]
     assert rows and {r["id"].split(".")[0] for r in rows} == {"eq9", "eq25"}
     assert not [r["id"] for r in rows if r["status"] in ("failed", "not-yet-implemented")]
