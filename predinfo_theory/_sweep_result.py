@@ -104,6 +104,50 @@ class SweepResult:
             return {k: self.to_array(k) for k in first}
         return {"value": self.to_array()}
 
+    def to_xarray(self, key=None):
+        """The results on the labelled grid, as an ``xarray`` object (needs xarray).
+
+        Parameters
+        ----------
+        key : str, optional
+            For dict results, the entry to return as a DataArray.
+
+        Returns
+        -------
+        xarray.DataArray or xarray.Dataset
+            Dimensions: the grid axes in grid order, labelled with the grid values, then
+            ``<name>_dim_i`` for array-valued results; NaN where a task failed.  Dict
+            results give a Dataset (one variable per key), numbers or arrays a DataArray
+            named ``"value"``.  ``attrs``: ``n_computed``, ``n_loaded``, ``n_failed``.
+        """
+        from ._sweep_labelled import to_xarray
+
+        return to_xarray(self, key)
+
+    def to_dataframe(self, key=None):
+        """The results in long format, a row per task (needs pandas).
+
+        Parameters
+        ----------
+        key : str, optional
+            For dict results, the one entry to return; by default each is a column.
+
+        Returns
+        -------
+        pandas.DataFrame
+            A column per grid axis (the task's parameters), ``<name>_dim_i`` indices for
+            array-valued results (then a row per element), and a value column per result
+            (``"value"``, or the dict keys).  Rows in task (C grid) order.
+
+        Raises
+        ------
+        ValueError
+            If dict entries have different shapes and no ``key`` picks one.
+        """
+        from ._sweep_labelled import to_dataframe
+
+        return to_dataframe(self, key)
+
     def to_dict(self) -> dict:
         """JSON-ready summary: axes, coords, stacked values (NaN -> None), errors."""
         def clean(x):
