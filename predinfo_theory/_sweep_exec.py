@@ -3,12 +3,17 @@
 ``_task_seed`` gives task ``k`` its stream (the ``k``-th child of the root seed), whatever
 the executor; ``_run_task`` is the worker side; ``_drive`` keeps at most ``max_pending``
 tasks in flight and hands results over as they finish.
+
+The default local executor is loky's reusable process pool (:func:`_local_pool`): its
+workers start once per Python process and are reused by every later sweep; tasks are
+sent with cloudpickle, so functions defined in a notebook, at the prompt or in a script
+without a ``__main__`` guard (closures and lambdas included) run; workers are started
+fresh (not forked), are safe next to threads, and exit with the interpreter.
 """
 
 from __future__ import annotations
 
 import concurrent.futures as cf
-import multiprocessing
 import os
 import traceback
 
@@ -52,8 +57,44 @@ def _check_executor(executor) -> None:
                      f"concurrent.futures.Executor or a dask Client, got {executor!r}")
 
 
+def _check_picklable(fn, *, by_value: bool) -> None:
+    """Raise a ValueError naming ``fn`` if it cannot be sent to worker processes.
+
+    ``by_value``: the local pool sends tasks with cloudpickle (functions of ``__main__``,
+    closures and lambdas by value); a plain ``ProcessPoolExecutor`` needs ``pickle``.
+    """
+    try:
+        if by_value:
+            import cloudpickle
+
+            cloudpickle.dumps(fn)
+        else:
+            import pickle
+
+            pickle.dumps(fn)
+    except Exception as exc:
+        need = "serialisable by cloudpickle" if by_value else "picklable (module-level)"
+        raise ValueError(f"fn must be {need} to run on a process pool, got {fn!r}: "
+                         f"{type(exc).__name__}: {exc}") from None
+
+
+def _local_pool(n_workers: int):
+    """loky's reusable executor with ``n_workers`` workers (started once, then reused).
+
+    Idle workers are kept (``timeout=None``) so that every sweep of a session reuses
+    them; asking for another size resizes the same pool.
+    """
+    from loky import get_reusable_executor
+
+    return get_reusable_executor(max_workers=n_workers, timeout=None)
+
+
 def _resolve_executor(executor, n_todo):
-    """Return ``(executor, or None for in-process; owned by sweep?)``."""
+    """Return ``(executor or None for in-process, is it sweep's own local pool?)``.
+
+    ``n_todo`` is unused (the local pool keeps its size across sweeps, so that its
+    workers are reused); it stays in the signature for callers.
+    """
     if executor == "serial":
         return None, False
     if isinstance(executor, cf.Executor):
@@ -61,8 +102,7 @@ def _resolve_executor(executor, n_todo):
     if callable(getattr(executor, "get_executor", None)):  # a dask.distributed.Client
         return executor.get_executor(), False
     n = int(executor) if _is_int(executor) else _n_cores()
-    return cf.ProcessPoolExecutor(max_workers=min(n, n_todo),
-                                  mp_context=multiprocessing.get_context("spawn")), True
+    return _local_pool(n), True
 
 
 def _drive(ex, todo, fn, call_params, root, finish, bar, max_pending) -> None:

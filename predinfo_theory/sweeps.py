@@ -24,13 +24,19 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import inspect
-import pickle
 import warnings
 from collections.abc import Mapping
 
 import numpy as np
 
-from ._sweep_exec import _check_executor, _drive, _resolve_executor, _run_task, _task_seed
+from ._sweep_exec import (
+    _check_executor,
+    _check_picklable,
+    _drive,
+    _resolve_executor,
+    _run_task,
+    _task_seed,
+)
 from ._sweep_result import SweepResult, SweepTaskWarning
 from ._sweep_store import _Store
 from ._validation import check_finite, check_int, check_positive
@@ -166,9 +172,11 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
     Parameters
     ----------
     fn : callable
-        Task, called as ``fn(**params, rng=generator)``.  For process pools and Dask it
-        must be picklable: a module-level function of an importable module (installed on
-        the workers for a remote cluster), not a lambda or a closure.
+        Task, called as ``fn(**params, rng=generator)``.  On the default local pool and
+        on Dask it is sent with cloudpickle, so a function defined in a notebook cell, at
+        the prompt or in a script (a closure or a lambda too) works; a plain
+        ``ProcessPoolExecutor`` needs a picklable, module-level function.  On a remote
+        cluster the modules ``fn`` imports must be installed on the workers.
     grid : mapping of str to non-empty sequences
         Axes of the grid, e.g. ``{"c": [0.9, 1.0], "sigma": [0.06], "seed": range(4)}``;
         tasks run over the Cartesian product in C order (last axis fastest).  Numpy
@@ -176,10 +184,11 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
         named ``seed`` is a replicate axis: it is passed to ``fn`` only if ``fn`` accepts
         a ``seed`` argument (each grid position has its own stream anyway).
     executor : None, "serial", "local", int, Executor or dask Client, default None
-        ``None``/``"local"``: a ``ProcessPoolExecutor`` on all cores (``int``: that many
-        processes), created and shut down by ``sweep``; it uses the ``"spawn"`` start
-        method, safe with threads (tqdm, dask) and the same on every OS, at the cost of
-        ~1 s of worker start-up.  ``"serial"`` runs in-process.  Any other
+        ``None``/``"local"``: loky's reusable process pool on all cores (``int``: that
+        many processes); its workers start on the first sweep of the Python process
+        (about a second) and every later sweep reuses them.  Workers are started fresh
+        (not forked), safe next to threads (tqdm, dask) and the same on every OS; they
+        exit with the interpreter.  ``"serial"`` runs in-process.  Any other
         ``concurrent.futures.Executor`` (threads, ``Client.get_executor()``) is used as
         given and not shut down; a ``dask.distributed.Client`` is turned into its executor.
     rng : None, int, SeedSequence, Generator or BitGenerator
@@ -215,8 +224,10 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
 
     Notes
     -----
-    With the ``"spawn"`` start method workers re-import the caller's ``__main__``: a
-    script using the default executor needs the ``if __name__ == "__main__":`` guard.
+    The local pool's workers never re-import the caller's ``__main__`` (tasks travel by
+    cloudpickle), so a script needs no ``if __name__ == "__main__":`` guard.  An
+    interrupted sweep (``KeyboardInterrupt``) kills the pool's workers; the next sweep
+    starts new ones.
     The store keeps one pickle per finished task, ``task-<k>-<hash of params>.pkl``
     holding ``{"index", "params", "result"}``, written by the calling process as results
     arrive (so a remote cluster needs no shared disk); a killed sweep loses at most the
@@ -297,20 +308,13 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
                 finish(flat, *_run_task(fn, call_params(flat), _task_seed(root, flat)))
                 bar.update()
         else:
-            if isinstance(ex, cf.ProcessPoolExecutor):
-                try:
-                    pickle.dumps(fn)
-                except Exception as exc:
-                    raise ValueError(f"fn must be picklable (a module-level function) for "
-                                     f"a process pool, got {fn!r}: {exc}") from None
+            if owned or isinstance(ex, cf.ProcessPoolExecutor):
+                _check_picklable(fn, by_value=owned)
             _drive(ex, todo, fn, call_params, root, finish, bar, max_pending)
     except BaseException:
-        if owned:
-            ex.shutdown(wait=False, cancel_futures=True)
-            owned = False
+        if owned:  # interrupted: stop the running tasks too (the next sweep starts anew)
+            ex.shutdown(wait=False, kill_workers=True)
         raise
     finally:
         bar.close()
-        if owned:
-            ex.shutdown(wait=True)
     return result

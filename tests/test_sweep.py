@@ -85,7 +85,7 @@ def test_demo_task_estimates_stationary_variance():
 # -------------------------------------------------------------- executors, bit for bit
 
 def test_default_local_processes_bit_identical(serial):
-    # the default: a spawn ProcessPoolExecutor on all cores, created and shut down here
+    # the default: loky's reusable pool on all cores (started once, reused by later sweeps)
     _same(sweep(T.draw, GRID, rng=11, progress=False), serial)
     _same(sweep(T.draw, GRID, executor=2, rng=11, progress=False, max_pending=3), serial)
 
@@ -279,8 +279,15 @@ def test_bad_options(kw, match):
 def test_bad_fn():
     with pytest.raises(ValueError, match="fn must be callable"):
         sweep(3, {"c": [1]})
-    with pytest.raises(ValueError, match="picklable"):
-        sweep(lambda c, rng: c, {"c": [1]}, executor=1, progress=False)
+    # the local pool sends tasks with cloudpickle: a lambda runs, a lock does not travel
+    assert sweep(lambda c, rng: 3 * c, {"c": [1, 2]}, executor=1,
+                 progress=False).to_array().tolist() == [3.0, 6.0]
+    lock = threading.Lock()
+    with pytest.raises(ValueError, match="fn must be serialisable by cloudpickle"):
+        sweep(lambda c, rng: lock and c, {"c": [1]}, executor=1, progress=False)
+    # a plain ProcessPoolExecutor pickles by reference: no lambdas
+    with cf.ProcessPoolExecutor(1) as ex, pytest.raises(ValueError, match="picklable"):
+        sweep(lambda c, rng: c, {"c": [1]}, executor=ex, progress=False)
     # in-process, a lambda is fine
     assert sweep(lambda c, rng: 2 * c, {"c": [1, 2]}, executor="serial",
                  progress=False).to_array().tolist() == [2.0, 4.0]
