@@ -250,7 +250,7 @@ def jacobian(C, x):
 
 
 def is_stable(c, x, *, atol=1e-9):
-    """Whether the fixed point x of x -> tanh(cx) is linearly stable, |c g'(cx)| < 1.
+    """Whether the fixed point x of x -> tanh(cx) is linearly stable, ``|c g'(cx)| < 1``.
 
     Parameters
     ----------

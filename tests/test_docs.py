@@ -11,6 +11,7 @@ build shows ``build/paper_checks/`` (or runs the fast checks into it).
 import importlib
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -28,28 +29,69 @@ pytest.importorskip("numpydoc")
 pytest.importorskip("pydata_sphinx_theme")
 
 
-def public_names() -> set[str]:
-    """Every public name: predinfo_theory.__all__, its subpackages' and paper_checks'."""
+def _public_modules() -> list[str]:
+    """Public subpackages and modules of predinfo_theory that declare ``__all__``."""
+    import pkgutil
+
+    import predinfo_theory as pt
+
+    return [m.name for m in pkgutil.iter_modules(pt.__path__) if not m.name.startswith("_")
+            and hasattr(importlib.import_module(f"predinfo_theory.{m.name}"), "__all__")]
+
+
+def _resolve(full: str):
+    parts = full.split(".")
+    for i in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:i]))
+        except ImportError:
+            continue
+        for attr in parts[i:]:
+            obj = getattr(obj, attr)
+        return obj
+    raise ImportError(full)
+
+
+def undocumented(documented: set[str]) -> list[str]:
+    """Public names (top level, public subpackages and modules, paper_checks) with no
+    documented entry: neither under their own full name nor as the same function or
+    class documented under another name."""
     import paper_checks
     import predinfo_theory as pt
 
-    names = {f"predinfo_theory.{n}" for n in pt.__all__}
-    sys.path.insert(0, str(ROOT / "docs" / "_ext"))
-    import apigen
-
-    for sub in apigen.public_subpackages():
+    objects = {}
+    for full in documented:
+        if full.startswith(("predinfo_theory.", "paper_checks.")):
+            try:
+                obj = _resolve(full)
+            except (ImportError, AttributeError):
+                continue
+            if callable(obj) or isinstance(obj, type):
+                objects[id(obj)] = full
+    wanted = [(f"predinfo_theory.{n}", getattr(pt, n)) for n in pt.__all__]
+    wanted += [(f"paper_checks.{n}", getattr(paper_checks, n)) for n in paper_checks.__all__]
+    for sub in _public_modules():
         mod = importlib.import_module(f"predinfo_theory.{sub}")
-        for n in mod.__all__:
-            same_as_top = n in pt._API and getattr(pt, n) is getattr(mod, n)
-            names.add(f"predinfo_theory.{n}" if same_as_top else f"predinfo_theory.{sub}.{n}")
-    names |= {f"paper_checks.{n}" for n in paper_checks.__all__}
-    return names
+        wanted += [(f"predinfo_theory.{sub}.{n}", getattr(mod, n)) for n in mod.__all__]
+    return sorted(full for full, obj in wanted if full not in documented
+                  and not ((callable(obj) or isinstance(obj, type)) and id(obj) in objects))
 
 
-def test_public_subpackages_are_found():
+def test_api_pages_cover_the_public_modules():
     import apigen
 
-    assert {"arena", "information", "derivations"} <= set(apigen.public_subpackages())
+    assert set(apigen.public_subpackages()) == set(_public_modules())
+    assert {"arena", "information", "derivations", "dynamics"} <= set(_public_modules())
+    # a documented set with one public name removed is caught
+    plan = apigen.plan()
+    documented = {full for where in plan.values() for full in where.values()}
+    documented |= {f"predinfo_theory.{n}" for n in apigen.DATA} | {"predinfo_theory.arena"}
+    import paper_checks
+
+    documented |= {f"paper_checks.{n}" for n in paper_checks.__all__}
+    assert undocumented(documented) == []
+    assert undocumented(documented - {"predinfo_theory.arena.Arena"}) == [
+        "predinfo_theory.arena.Arena"]
 
 
 def test_status_legend_defines_every_status():
@@ -86,7 +128,8 @@ def test_docs_build_with_warnings_as_errors(tmp_path):
                         "-b", "html", "-d", str(tmp_path / "doctrees"), str(ROOT / "docs"),
                         str(out)], capture_output=True, text=True, env=env, cwd=ROOT,
                        timeout=900)
-    warnings = [line for line in r.stderr.splitlines() if "WARNING" in line or "ERROR" in line]
+    # Sphinx's own messages ("WARNING:", "ERROR:"); kernels log "[IPKernelApp] WARNING |"
+    warnings = [line for line in r.stderr.splitlines() if re.search(r"(WARNING|ERROR):", line)]
     assert r.returncode == 0 and not warnings, r.stdout[-3000:] + r.stderr[-6000:]
 
     # every public name has an entry in the built inventory
@@ -95,8 +138,8 @@ def test_docs_build_with_warnings_as_errors(tmp_path):
     inv = getattr(inv, "data", inv)  # a dict {role: {name: ...}} (an object in Sphinx >= 9.1)
     documented = {name for role, names in inv.items() if role.startswith("py:")
                   for name in names}
-    missing = public_names() - documented
-    assert not missing, sorted(missing)
+    missing = undocumented(documented)
+    assert not missing, missing
 
     # the notebooks are rendered executed, with their figures
     import nbcache

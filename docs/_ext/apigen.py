@@ -3,9 +3,9 @@
 Every public name gets an autosummary entry (and so its own page generated from its
 numpydoc docstring): the top-level names of :mod:`predinfo_theory`, grouped by the module
 that defines them (``predinfo_theory._API``); the ``__all__`` of each public subpackage
-(``arena``, ``information``, ``derivations``, ...), where names that are the same object
-as a top-level name are linked to it rather than documented twice; and the public names
-of :mod:`paper_checks`.  ``tests/test_docs.py`` compares the built inventory with
+and module (``arena``, ``information``, ``dynamics``, ...), where a function or class
+already documented (the same object) is linked rather than documented twice; and the
+public names of :mod:`paper_checks`.  ``tests/test_docs.py`` compares the built inventory with
 ``__all__``, so a name that fails to document fails the suite.
 """
 
@@ -28,25 +28,54 @@ def _underline(text: str, char: str) -> str:
 
 
 def public_subpackages() -> list[str]:
-    """Names of the subpackages of predinfo_theory that declare an ``__all__``."""
+    """Public subpackages and modules of predinfo_theory that declare an ``__all__``.
+
+    Subpackages first, then modules, each alphabetically (the order of the pages).
+    """
     import predinfo_theory
 
-    out = []
+    pkgs, mods = [], []
     for mod in pkgutil.iter_modules(predinfo_theory.__path__):
-        if mod.ispkg and not mod.name.startswith("_"):
+        if not mod.name.startswith("_"):
             m = importlib.import_module(f"predinfo_theory.{mod.name}")
             if hasattr(m, "__all__"):
-                out.append(mod.name)
-    return sorted(out)
+                (pkgs if mod.ispkg else mods).append(mod.name)
+    return sorted(pkgs) + sorted(mods)
 
 
-def _autosummary(names: list[str], template: str | None = None) -> str:
-    lines = [".. autosummary::", "   :toctree: generated", "   :nosignatures:"]
-    if template:
-        lines.append(f"   :template: {template}")
-    lines.append("")
+def _autosummary(names: list[str]) -> str:
+    lines = [".. autosummary::", "   :toctree: generated", "   :nosignatures:", ""]
     lines += [f"   {n}" for n in names]
     return "\n".join(lines) + "\n"
+
+
+def plan() -> dict[str, dict[str, str]]:
+    """``{module: {public name: the full name it is documented under}}``.
+
+    A function or class is documented once, where it is first met (the top level, then
+    the subpackages and modules in page order); later modules exporting the same object
+    link to it.  Data (constants) are documented in every module that exports them.
+    """
+    import predinfo_theory as pt
+
+    seen: dict[int, str] = {}
+    out: dict[str, dict[str, str]] = {"predinfo_theory": {}}
+    for n in pt._API:
+        out["predinfo_theory"][n] = f"predinfo_theory.{n}"
+        seen[id(getattr(pt, n))] = f"predinfo_theory.{n}"
+    for sub in public_subpackages():
+        mod = importlib.import_module(f"predinfo_theory.{sub}")
+        out[sub] = {}
+        for n in mod.__all__:
+            obj = getattr(mod, n)
+            shareable = callable(obj) or isinstance(obj, type)
+            if shareable and id(obj) in seen:
+                out[sub][n] = seen[id(obj)]
+            else:
+                out[sub][n] = f"predinfo_theory.{sub}.{n}"
+                if shareable:
+                    seen[id(obj)] = out[sub][n]
+    return out
 
 
 def toplevel_page() -> str:
@@ -60,7 +89,7 @@ def toplevel_page() -> str:
            ".. automodule:: predinfo_theory\n   :no-members:\n",
            "The public names below are importable from the top level "
            "(``import predinfo_theory as pt; pt.fixed_points(1.5)``); the subpackages "
-           "have their own pages.\n"]
+           "and modules have their own pages.\n"]
     for module in sorted(groups, key=lambda m: list(pt._API.values()).index(m)):
         mod = importlib.import_module(f"predinfo_theory.{module}")
         out.append(_underline(_title(mod), "-"))
@@ -80,26 +109,17 @@ def toplevel_page() -> str:
     return "\n".join(out)
 
 
-def subpackage_page(name: str) -> str:
-    import predinfo_theory as pt
-
-    mod = importlib.import_module(f"predinfo_theory.{name}")
-    own, shared = [], []
-    for n in mod.__all__:
-        obj = getattr(mod, n)
-        top = pt._API.get(n)
-        if top is not None and getattr(pt, n) is obj:
-            shared.append(n)
-        else:
-            own.append(n)
+def subpackage_page(name: str, where: dict[str, str]) -> str:
+    own = [n for n, full in where.items() if full == f"predinfo_theory.{name}.{n}"]
+    shared = [full for n, full in where.items() if n not in own]
     out = [_underline(f"predinfo_theory.{name}", "="),
            f".. automodule:: predinfo_theory.{name}\n   :no-members:\n",
            f".. currentmodule:: predinfo_theory.{name}\n"]
     if own:
         out.append(_autosummary(own))
     if shared:
-        refs = ", ".join(f":obj:`~predinfo_theory.{n}`" for n in shared)
-        out.append(f"Also exported here, documented at the top level: {refs}.\n")
+        refs = ", ".join(f":obj:`~{full}`" for full in shared)
+        out.append(f"Also exported here, documented elsewhere: {refs}.\n")
     return "\n".join(out)
 
 
@@ -117,8 +137,9 @@ def write(api_dir: Path) -> list[Path]:
     """Write ``index.rst`` and one page per package into ``api_dir``; return the pages."""
     api_dir.mkdir(parents=True, exist_ok=True)
     pages = {"predinfo_theory": toplevel_page()}
-    for sub in public_subpackages():
-        pages[f"predinfo_theory.{sub}"] = subpackage_page(sub)
+    for sub, where in plan().items():
+        if sub != "predinfo_theory":
+            pages[f"predinfo_theory.{sub}"] = subpackage_page(sub, where)
     pages["paper_checks"] = paper_checks_page()
     index = [_underline("API reference", "="),
              "Generated from the docstrings (numpydoc).  Equation numbers refer to "
