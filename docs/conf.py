@@ -43,6 +43,7 @@ extensions = [
     "sphinx.ext.viewcode",
     "numpydoc",
     "myst_nb",
+    "eqlinks",                      # "Eq. (10)" in docstrings -> the equations page
 ]
 
 exclude_patterns = ["_build", "_intersphinx", "_templates", "_generated", "**/.*"]

@@ -103,6 +103,21 @@ def test_status_legend_defines_every_status():
     assert set(reportpage.KIND_LEGEND) == set(KINDS)
 
 
+def test_equation_numbers_in_docstrings_link_to_the_paper_page():
+    import eqlinks
+
+    assert eqlinks.link_equations("as in Eq. (10), see eq. 26") == (
+        "as in :ref:`Eq. (10) <eq10>`, see :ref:`eq. 26 <eq26>`")
+    assert eqlinks.link_equations("eqs. 11-14 hold") == ":ref:`eqs. 11 <eq11>`-14 hold"
+    # literals, roles, check ids and numbers beyond the paper's 35 stay as they are
+    for text in ["``eq. (10)``", ":math:`eq. (9)`", 'derive("eq10")', "eq. (36)"]:
+        assert eqlinks.link_equations(text) == text
+    lines = ["", "Summary, eq. (9).", "", ".. math::", "", "   eq. (9)", "", "after eq. (9)"]
+    eqlinks._process(None, "function", "f", None, {}, lines)
+    assert lines[1] == "Summary, eq. (9)." and lines[5] == "   eq. (9)"
+    assert lines[7] == "after :ref:`eq. (9) <eq9>`"
+
+
 def test_report_cells_are_inert_markdown():
     # every ASCII punctuation is escaped, so a claim cannot break the table (|), start
     # maths ($), emphasis (*, _), a role ({...}`) or a link ([..](..)).

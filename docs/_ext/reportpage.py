@@ -45,6 +45,12 @@ def md(text) -> str:
     return _PUNCT.sub(r"\\\1", " ".join(str(text).split()))
 
 
+def _rst_inline(text: str) -> str:
+    """The registry's reST inline markup as Markdown (roles and ``literals`` -> `code`)."""
+    text = re.sub(r":\w+:`~?([^`]+)`", r"`\1`", text)
+    return re.sub(r"``([^`]+)``", r"`\1`", text).replace("|", "\\|")
+
+
 def status_legend() -> dict[str, str]:
     """``{status: definition}`` parsed from the ``Statuses`` section of the registry."""
     from paper_checks import registry
@@ -87,7 +93,8 @@ def locate() -> tuple[Path, str]:
 
 def _legend_rows(legend: dict[str, str], counts: dict[str, int]) -> list[str]:
     out = ["| status | rows | meaning |", "|---|---|---|"]
-    out += [f"| **{md(s)}** | {counts.get(s, 0)} | {md(d)} |" for s, d in legend.items()]
+    out += [f"| **{md(s)}** | {counts.get(s, 0)} | {_rst_inline(d)} |"
+            for s, d in legend.items()]
     return out
 
 
