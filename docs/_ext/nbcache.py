@@ -8,7 +8,8 @@ written atomically; a per-notebook file lock makes a second caller (another pyte
 worker, or the docs build running next to the notebook tests) wait for the first one and
 reuse its copy instead of executing the notebook a second time.
 
-``PREDINFO_NB_FRESH=1`` ignores existing copies (every caller executes).
+``PREDINFO_NB_FRESH=1`` ignores existing copies (every caller executes).  Each execution
+appends a line (notebook, key, process id, seconds) to ``build/executed_notebooks/log.txt``.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ import hashlib
 import os
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -95,7 +97,11 @@ def executed(path: Path, *, timeout: int = 600) -> Path:
     with _lock(path.stem):
         if target.exists() and os.environ.get("PREDINFO_NB_FRESH") != "1":
             return target
+        t0 = time.perf_counter()
         nb = execute(path, timeout=timeout)
+        with open(CACHE / "log.txt", "a") as log:
+            log.write(f"{path.stem} {target.stem.rsplit('-', 1)[1]} pid={os.getpid()} "
+                      f"{time.perf_counter() - t0:.1f}s\n")
         for old in CACHE.glob(f"{path.stem}-*.ipynb"):
             old.unlink()
         fd, tmp = tempfile.mkstemp(dir=CACHE, prefix=f".{path.stem}.", suffix=".tmp")
