@@ -91,7 +91,7 @@ def main(argv=None):
         print(f"simulator {len(gains):3d} gain(s) x {chains:5d} chains    {rate:11.3e} "
               f"updates/s  ({ratio:.3f} of ceiling, {rate / naive:8.1f} x naive)")
     # steady state: the inner loop alone (private engine, output buffer reused)
-    from predinfo_theory.simulate import _map_engine
+    from predinfo_theory.simulate.engine import _map_engine
 
     for chains in (1024, 4096):
         eng = _map_engine(1.07, 0.06, 1, chains, None, 0, None, None, 3)[0]

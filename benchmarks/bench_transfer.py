@@ -20,13 +20,15 @@ import time
 import numpy as np
 
 from predinfo_theory import transfer as T
+from predinfo_theory.transfer.operator import _solve_tanh
+from predinfo_theory.transfer.spectral import _log_gap
 
 
 def best_time(fn, repeats):
     best, out = math.inf, None
     for _ in range(repeats):
-        T._solve_tanh.cache_clear()
-        T._log_gap.cache_clear()
+        _solve_tanh.cache_clear()
+        _log_gap.cache_clear()
         t0 = time.perf_counter()
         out = fn()
         best = min(best, time.perf_counter() - t0)

@@ -51,7 +51,9 @@ def test_no_global_numpy_random_state(path):
 
 
 def test_public_api_resolves():
-    for name in predinfo_theory._API:
+    modules = {"arena", "derivations", "information", "learning", "simulate", "sweeps",
+               "transfer"}
+    for name in set(predinfo_theory.__all__) - {"__version__", "__bibtex__"} - modules:
         assert callable(getattr(predinfo_theory, name)), name
     assert importlib.import_module("predinfo_theory.arena").run
 

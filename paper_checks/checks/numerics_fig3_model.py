@@ -3,7 +3,7 @@
 The "theory" curves of Fig. 3 are binned (30 bins on [-1, 1]) estimates of the MI of the
 noisy tanh map from 600 000-step runs, with and without random restarts.  Here they are
 simulated by a sweep (:func:`predinfo_theory.sweeps.sweep`) of
-:func:`predinfo_theory.simulate_stats.binned_run_task`, one task per run, and set against
+:func:`predinfo_theory.simulate.binned_run_task`, one task per run, and set against
 the exact numerics of :mod:`predinfo_theory.transfer`: the differential MI and entropies,
 their exact 30-bin limits, and the mode-switching time that explains the drop near c = 1.2.
 """
@@ -63,7 +63,7 @@ def _runs(ctx, key, gains, n_chains, seed):
     are stored under ``cache/sweeps/<source hash>/`` (not with ``--no-cache``), so an
     interrupted run resumes without recomputing them; the assembled arrays are cached.
     """
-    from predinfo_theory.simulate_stats import binned_run_task
+    from predinfo_theory.simulate import binned_run_task
     from predinfo_theory.sweeps import sweep
 
     def compute():

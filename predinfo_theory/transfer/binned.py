@@ -3,7 +3,10 @@
 The simulated estimates of Fig. 3 use 30 equal bins on [-1, 1]; :func:`binned_quantities`
 integrates the stationary density of :mod:`predinfo_theory.transfer` and the Gaussian
 kernel over the bins, giving the values those estimates converge to as the run grows.
-The names are re-exported by :mod:`predinfo_theory.transfer`.
+Public names are re-exported by :mod:`predinfo_theory.transfer`.
+
+May import: numpy, scipy.special, :mod:`predinfo_theory._validation`, :mod:`.operator`,
+:mod:`.density`.
 """
 
 from __future__ import annotations
@@ -13,8 +16,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._validation import check_finite, check_int, check_range, to_base
-from .transfer import _check_n, _check_sigma, stationary_density
+from .._validation import check_finite, check_int, check_range, to_base
+from .density import stationary_density
+from .operator import _check_n, _check_sigma
 
 __all__ = ["binned_quantities", "BinnedQuantities"]
 

@@ -1,17 +1,17 @@
-"""The learning rule of Sec. 5 running online: eqs (29)-(30), (34)-(35), App. A.4.
+"""Rule (30) of Sec. 5 on the noisy tanh map, and where it stops (eqs. 29-30, App. A.4).
 
 Rule (30), ``c <- c + eps (1 - 2 c x_t y_t)`` with ``y_t = tanh(c x_t)``, runs on the noisy
-tanh map ``x_{t+1} = y_t + sigma xi_{t+1}`` (:func:`learn_map`) and, as the 2-channel
-generalisation derived in :mod:`predinfo_theory.derivations.learning_rule`, on the loop
-``x' = tanh(C x) + sigma xi`` (:func:`learn_loop`).  :func:`exact_gradient_ascent` climbs
-the exact I(c) of :mod:`predinfo_theory.transfer` (eq. 29 with the true MI), and
-:func:`learning_rule_fixed_point` is the stationary point 1 = 2 c x^2, x = tanh(c x).
-The two-channel versions, :func:`learn_loop` (the loop) and :func:`learn_arena` (the
-arena robot), live in :mod:`.learning_arena` and are importable from here.
+tanh map ``x_{t+1} = y_t + sigma xi_{t+1}`` (:func:`learn_map`);
+:func:`learning_rule_fixed_point` is the stationary point 1 = 2 c x^2, x = tanh(c x),
+:func:`rule_mean_drift` and :func:`rule_adiabatic_point` the slow-learning limit on the
+exact stationary density.
 
 Determinism: ``rng`` is normalised once; one SeedSequence child is spawned for the call
 and one grandchild per chain, so chain ``i`` is the same whatever ``n_chains`` is.
-Noise is drawn per chain in blocks of :data:`BLOCK` steps.
+Noise is drawn per chain in blocks of :data:`~.common.BLOCK` steps.
+
+May import: numpy, scipy.optimize, :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory.transfer`, :mod:`.common`.
 """
 
 from __future__ import annotations
@@ -21,55 +21,29 @@ import math
 
 import numpy as np
 
-from ._validation import (
-    as_finite_array,
-    as_rng,
+from .. import transfer
+from .._validation import (
     check_finite,
     check_int,
     check_positive,
     check_range,
-    to_base,
+)
+from .common import (
+    BLOCK,
+    LearningDiverged,
+    _chain_generators,
+    _check_bounds,
+    _infer_chains,
+    _per_chain,
 )
 
 __all__ = [
-    "BLOCK",
-    "LearningDiverged",
     "LearningResult",
-    "GradientAscentResult",
     "learning_rule_fixed_point",
     "rule_adiabatic_point",
     "rule_mean_drift",
     "learn_map",
-    "exact_gradient_ascent",
 ]
-
-#: steps of noise drawn per chain at a time (fixed, so streams never depend on n_chains)
-BLOCK = 4096
-
-#: names defined in :mod:`.learning_arena` (two channels: the loop and the robot),
-#: importable from here (loaded on first use; that module imports this one)
-_TWO_CHANNEL = ("ArenaLearningResult", "LoopLearningResult", "learn_arena", "learn_loop",
-                "loop_mi_gradient")
-__all__.extend(_TWO_CHANNEL)
-
-
-def __getattr__(name):
-    if name in _TWO_CHANNEL:
-        from . import learning_arena
-
-        return getattr(learning_arena, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-class LearningDiverged(ValueError):
-    """The learned gain left ``c_bounds``.  Attributes: ``t`` (n_recorded,) and ``trace``
-    (n_recorded, ...) the record up to the divergence (time first), ``step`` the first step
-    out of bounds, ``chain`` its chain, ``value`` its gain (may be inf or nan)."""
-
-    def __init__(self, message, *, t, trace, step, chain, value):
-        super().__init__(message)
-        self.t, self.trace = t, trace
-        self.step, self.chain, self.value = step, chain, value
 
 
 @dataclasses.dataclass(frozen=True)
@@ -136,8 +110,6 @@ def rule_mean_drift(c, sigma, *, n=None):
     >>> bool(rule_mean_drift(1.0, 0.1) > 0 > rule_mean_drift(1.4, 0.1))
     True
     """
-    from . import transfer
-
     c = check_finite("c", c)
     sigma = check_positive("sigma", sigma)
     n = transfer.auto_nodes(3.0, sigma) if n is None else n
@@ -164,45 +136,12 @@ def rule_adiabatic_point(sigma, *, n=None):
     """
     from scipy.optimize import brentq
 
-    from . import transfer
-
     sigma = check_range("sigma", sigma, 0.0, math.inf)
     if sigma == 0:
         return learning_rule_fixed_point()[0]
     n = transfer.auto_nodes(3.0, sigma) if n is None else n
     return float(brentq(lambda c: -rule_mean_drift(c, sigma, n=n), 0.5, 3.0, xtol=1e-13,
                         rtol=4 * np.finfo(float).eps))
-
-
-def _per_chain(name, value, n_chains):
-    arr = as_finite_array(name, value)
-    if arr.ndim > 1 or (arr.ndim == 1 and arr.size not in (1, n_chains)):
-        raise ValueError(f"{name} must be a scalar or have shape ({n_chains},), got shape "
-                         f"{arr.shape}")
-    return np.broadcast_to(arr.reshape(-1) if arr.ndim else arr, (n_chains,)).copy()
-
-
-def _infer_chains(n_chains, *values):
-    if n_chains is not None:
-        return check_int("n_chains", n_chains, minimum=1)
-    sizes = {np.size(v) for v in values if np.ndim(v) == 1}
-    return max(sizes | {1})
-
-
-def _chain_generators(rng, n_chains):
-    seq = as_rng(rng).bit_generator.seed_seq
-    call = seq.spawn(1)[0]
-    return [np.random.Generator(np.random.PCG64(s)) for s in call.spawn(n_chains)]
-
-
-def _check_bounds(c_bounds, c0, name="c0"):
-    if np.ndim(c_bounds) != 1 or np.size(c_bounds) != 2:
-        raise ValueError(f"c_bounds must be a pair (low, high), got {c_bounds!r}")
-    lo = check_finite("c_bounds[0]", c_bounds[0])
-    hi = check_range("c_bounds[1]", c_bounds[1], lo, math.inf, closed=(False, True))
-    if np.any((c0 < lo) | (c0 > hi)):
-        raise ValueError(f"{name} must lie in c_bounds [{lo}, {hi}], got {c0}")
-    return lo, hi
 
 
 def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=0.5, decimate=None,
@@ -330,108 +269,3 @@ def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=0.5, decimate=None,
     std = np.sqrt(np.maximum(s2 / n_avg - mean * mean, 0.0))
     return LearningResult(np.concatenate(rec_t), np.concatenate(rec_c), c.copy(), mean, std,
                           x.copy(), settings)
-
-
-@dataclasses.dataclass(frozen=True)
-class GradientAscentResult:
-    """Result of :func:`exact_gradient_ascent`: ``c_final`` (the maximiser of the exact MI
-    to ``tol``), ``mi_final`` (exact MI there, units of ``base``), ``gradient`` (central
-    difference dI/dc there), ``path`` and ``mi_path`` (n_iter + 1,) the gains visited and
-    their MI, ``converged``, ``settings``."""
-
-    c_final: float
-    mi_final: float
-    gradient: float
-    path: np.ndarray
-    mi_path: np.ndarray
-    converged: bool
-    settings: dict
-
-
-def exact_gradient_ascent(c0, sigma, *, step=None, h=None, tol=1e-7, max_iter=200,
-                          max_move=0.05, base=2, n=None) -> GradientAscentResult:
-    """Gradient ascent of eq. (29) on the *exact* MI of the noisy tanh map.
-
-    Each iteration evaluates ``I(c - h), I(c), I(c + h)`` with
-    :func:`predinfo_theory.exact_mutual_information` on one fixed grid (so I(c) is a
-    smooth function of c) and moves ``Delta c = eps0 dI/dc`` with
-    ``eps0 = step`` (plain eq. 29) or, by default, the adaptive ``eps0 = -1/I''`` where
-    I is concave (a Newton step) and a backtracked gradient step elsewhere.  Moves are
-    capped at ``max_move`` and never lower I.
-
-    Parameters
-    ----------
-    c0, sigma : float
-        Start ``0 < c0 < 5`` and noise ``sigma > 0``.
-    step : float, optional
-        Constant eps0 of eq. (29); None for the adaptive rate.
-    h : float, optional
-        Difference step; default ``min(1e-3, 0.01 sigma)``.  With the transfer-operator
-        accuracy delta ~ 1e-8 bits (documented bound; tested far lower) the gradient error
-        is ``~ delta/h + h^2 |I'''| / 6``, and the peak width ~ sigma sets |I'''|.
-    tol, max_iter, max_move : float, int, float
-        Stop when ``|Delta c| < tol`` or after ``max_iter``; largest move per iteration.
-    base : float
-        Logarithm base of the reported MI.
-    n : int, optional
-        Transfer-operator half-grid nodes; default fine enough for c up to
-        ``max(2, 2 c0)``.
-
-    Returns
-    -------
-    GradientAscentResult
-
-    Raises
-    ------
-    ValueError
-        Bad ``c0``, ``sigma``, ``step``, ``h``, ``tol`` or ``max_iter``.
-
-    Examples
-    --------
-    >>> r = exact_gradient_ascent(1.3, 0.1)
-    >>> r.converged and abs(r.c_final - 1.1035) < 1e-3
-    True
-    """
-    from . import transfer
-
-    c = check_range("c0", c0, 0.0, 5.0, closed=(False, False))
-    sigma = check_range("sigma", sigma, 0.0, math.inf, closed=(False, False))
-    if step is not None:
-        step = check_range("step", step, 0.0, math.inf, closed=(False, False))
-    h = min(1e-3, 0.01 * sigma) if h is None else check_range("h", h, 0.0, 0.1,
-                                                               closed=(False, True))
-    tol = check_range("tol", tol, 0.0, math.inf, closed=(False, False))
-    max_iter = check_int("max_iter", max_iter, minimum=1)
-    max_move = check_range("max_move", max_move, 0.0, math.inf, closed=(False, False))
-    c_cap = max(2.0, 2.0 * c)
-    n = transfer.auto_nodes(c_cap, sigma) if n is None else n
-
-    def mi(cc):
-        return transfer.exact_mutual_information(cc, sigma, n=n)
-
-    path, mis = [c], [mi(c)]
-    converged, g = False, math.nan
-    for _ in range(max_iter):
-        f0 = mis[-1]
-        fm, fp = mi(c - h), mi(c + h)
-        g = (fp - fm) / (2 * h)
-        curv = (fp - 2 * f0 + fm) / (h * h)
-        d = step * g if step is not None else (-g / curv if curv < 0 else 1e-2 * g)
-        d = float(np.clip(d, -max_move, max_move))
-        while True:
-            cn = min(max(c + d, h), c_cap)
-            fn = mi(cn)
-            if fn >= f0 - 1e-13 or abs(d) < tol:
-                break
-            d *= 0.5
-        moved = cn - c
-        c = cn
-        path.append(c)
-        mis.append(fn)
-        if abs(moved) < tol:
-            converged = True
-            break
-    settings = dict(c0=float(c0), sigma=sigma, step=step, h=h, tol=tol, max_iter=max_iter,
-                    max_move=max_move, n=n)
-    return GradientAscentResult(c, float(to_base(mis[-1], base)), g, np.array(path),
-                                np.asarray(to_base(np.array(mis), base)), converged, settings)

@@ -15,9 +15,11 @@ it).  An interrupted or killed sweep resumes without recomputing finished tasks.
 tasks are reported with their parameters (``SweepResult.errors`` and a
 :class:`SweepTaskWarning`), never stored, and retried by a rerun.
 
-By concept: :mod:`._sweep_result` (:class:`SweepResult`, :class:`SweepTaskWarning`, both
-re-exported here), :mod:`._sweep_store` (the store) and :mod:`._sweep_exec` (executors,
-per-task seeds, submission).
+By concept: :mod:`.result` (:class:`~.result.SweepResult`, :class:`~.result.SweepTaskWarning`),
+:mod:`.store` (the store) and :mod:`.executors` (executors, per-task seeds, submission).
+
+May import: numpy, tqdm, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory._rng`,
+:mod:`.executors`, :mod:`.result`, :mod:`.store`.
 """
 
 from __future__ import annotations
@@ -30,55 +32,12 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from ._sweep_exec import _check_executor, _drive, _resolve_executor, _run_task, _task_seed
-from ._sweep_result import SweepResult, SweepTaskWarning
-from ._sweep_store import _Store
-from ._validation import check_finite, check_int, check_positive
+from .._validation import check_int
+from .executors import _check_executor, _drive, _resolve_executor, _run_task, _task_seed
+from .result import SweepResult, SweepTaskWarning
+from .store import _Store
 
-__all__ = ["sweep", "SweepResult", "SweepTaskWarning", "demo_task"]
-
-
-def demo_task(c, sigma, n_steps=1000, rng=None) -> float:
-    r"""Sample variance of a simulated linear channel :math:`x_{t+1} = c x_t + \xi_{t+1}`.
-
-    A small, real sweep task (the linearised channel of eqs 11-14, lost in the text):
-    ``n_steps`` steps of the AR(1) process with Gaussian noise :math:`\xi \sim N(0,
-    \sigma^2)`, started in its stationary law when :math:`|c| < 1`, else at 0.
-
-    Parameters
-    ----------
-    c : float
-        Gain, finite.  For :math:`|c| < 1` the process is stationary.
-    sigma : float
-        Noise standard deviation, ``> 0``.
-    n_steps : int, default 1000
-        Length of the run, ``>= 2``.
-    rng : None, int, SeedSequence or Generator
-        Randomness (a sweep passes each task its own child generator).
-
-    Returns
-    -------
-    float
-        The sample variance of the run; for :math:`|c| < 1` it estimates the stationary
-        variance :math:`\sigma^2 / (1 - c^2)` (eq. 13).
-
-    Examples
-    --------
-    >>> v = demo_task(0.5, 1.0, n_steps=20000, rng=1)
-    >>> abs(v / (1 / (1 - 0.5**2)) - 1) < 0.07   # relative sd ~ 1.3 % at this length
-    True
-    """
-    c = check_finite("c", c)
-    sigma = check_positive("sigma", sigma)
-    n_steps = check_int("n_steps", n_steps, minimum=2)
-    gen = np.random.default_rng(rng)
-    noise = (sigma * gen.standard_normal(n_steps)).tolist()
-    x = noise[0] / np.sqrt(1 - c * c) if abs(c) < 1 else 0.0
-    xs = [0.0] * n_steps
-    for t in range(n_steps):
-        x = c * x + noise[t]
-        xs[t] = x
-    return float(np.var(xs))
+__all__ = ["sweep"]
 
 
 # --------------------------------------------------------------------------- helpers
@@ -226,6 +185,7 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
 
     Examples
     --------
+    >>> from predinfo_theory.sweeps import demo_task
     >>> res = sweep(demo_task, {"c": [0.0, 0.5], "sigma": [1.0], "n_steps": [100]},
     ...             executor="serial", rng=7, progress=False)
     >>> res.axes, res.shape

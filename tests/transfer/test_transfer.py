@@ -9,6 +9,8 @@ from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 from predinfo_theory import transfer as T
+from predinfo_theory.transfer.operator import _half_grid
+from predinfo_theory.transfer.spectral import _log_gap_flux
 
 
 def eq25(c):
@@ -142,13 +144,13 @@ def test_flux_identity_matches_eigenvalue():
 
     c, s = 1.1, 0.06
     n = T.auto_nodes(c, s)
-    x, w = T._half_grid(s, n)
+    x, w = _half_grid(s, n)
     m = np.tanh(c * x)
     o = (np.exp(-0.5 * ((x[1:, None] - m[1:]) / s) ** 2)
          - np.exp(-0.5 * ((x[1:, None] + m[1:]) / s) ** 2)) / (s * math.sqrt(2 * math.pi)) * w[1:]
     vals, vecs = eigs(o, k=1, which="LR", tol=0)
     gap = 1 - vals[0].real  # ~1.3e-3: eigenvalue good to ~1e-13 relative here
-    lf = T._log_gap_flux(c, x, w, m, s, np.abs(vecs[:, 0].real))
+    lf = _log_gap_flux(c, x, w, m, s, np.abs(vecs[:, 0].real))
     assert abs(lf - math.log(gap)) < 1e-9
     # and the flux value is grid independent where the eigenvalue is not resolvable
     assert T.log_mixing_time(2.0, 0.05) == pytest.approx(

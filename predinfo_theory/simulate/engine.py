@@ -1,17 +1,18 @@
-"""The stepping engine behind :mod:`predinfo_theory.simulate` (private).
+"""The stepping engine behind :mod:`predinfo_theory.simulate`.
 
 :class:`_Engine` advances ``x_{t+1} = f(x_t) + sigma xi_{t+1}`` for many chains block by
 block, with the per-chain noise and state streams of the determinism rule in
-:mod:`predinfo_theory.simulate`'s docstring; the ``_map_engine`` / ``_collect`` /
-``_chunks`` helpers build and drive it for the public simulators and for
-:mod:`predinfo_theory.simulate_stats`.
+:mod:`.simulators`' docstring; the ``_map_engine`` / ``_collect`` / ``_chunks`` helpers
+build and drive it for the public simulators and for :mod:`.statistics`.
+
+May import: numpy, :mod:`predinfo_theory._validation`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_finite_array, as_rng, check_int, check_positive
+from .._validation import as_finite_array, as_rng, check_int, check_positive
 
 #: noise values drawn per block (all chains), and chains per tile of the noise transpose
 _BLOCK_VALUES = 1 << 21

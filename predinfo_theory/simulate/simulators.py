@@ -20,15 +20,17 @@ from, so successive calls with it give fresh numbers (numpy's SPEC 7 semantics).
 Array convention: time first, ``(n_steps, *np.shape(c), n_chains)``; row ``t`` holds x_t
 of the full run with x_0 the initial state, after discarding ``burn_in`` rows.
 
-The stepping engine lives in :mod:`._simulate_engine`; the streamed statistics
-(:func:`map_statistics`, :class:`MapStatistics`) in :mod:`.simulate_stats`, re-exported here.
+The stepping engine lives in :mod:`.engine`; the streamed statistics in :mod:`.statistics`.
+
+May import: numpy, :mod:`predinfo_theory._validation`, :mod:`.engine`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ._simulate_engine import (
+from .._validation import as_finite_array
+from .engine import (
     _chunks,
     _collect,
     _Engine,
@@ -37,11 +39,8 @@ from ._simulate_engine import (
     _validate_common,
     _x0,
 )
-from ._validation import as_finite_array
-from .simulate_stats import MapStatistics, map_statistics
 
-__all__ = ["simulate_map", "stream_map", "simulate_loop", "simulate_linear", "map_statistics",
-           "MapStatistics"]
+__all__ = ["simulate_map", "stream_map", "simulate_loop", "simulate_linear"]
 
 
 def stream_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_every=None,

@@ -3,6 +3,8 @@
 ``DIR/sweep-<id>/`` holds ``manifest.json`` (the sweep's identity, hashed into ``<id>``)
 and ``task-<k>-<hash of params>.pkl`` files, each written atomically (temporary file, then
 :func:`os.replace`).
+
+May import: the standard library, :mod:`.result`.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import tempfile
 import warnings
 from pathlib import Path
 
-from ._sweep_result import SweepTaskWarning
+from .result import SweepTaskWarning
 
 
 def _atomic_pickle(path: Path, obj) -> None:

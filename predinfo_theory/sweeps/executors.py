@@ -3,6 +3,8 @@
 ``_task_seed`` gives task ``k`` its stream (the ``k``-th child of the root seed), whatever
 the executor; ``_run_task`` is the worker side; ``_drive`` keeps at most ``max_pending``
 tasks in flight and hands results over as they finish.
+
+May import: numpy, the standard library.
 """
 
 from __future__ import annotations

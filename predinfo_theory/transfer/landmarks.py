@@ -3,8 +3,11 @@
 :func:`mi_maximum` locates the maximum of the exact ``I(X_{t+1}; X_t)`` over the gain
 (compare Fig. 3, c ~ 1.07); :func:`bimodal_onset` the gain at which the stationary density
 turns bimodal (the "effective bifurcation point" of Sec. 3.3).  Both work on one fixed
-transfer-operator grid of :mod:`predinfo_theory.transfer` so that the curves are smooth in
-c.  The names are re-exported by :mod:`predinfo_theory.transfer`.
+transfer-operator grid of :mod:`.operator` so that the curves are smooth in
+c.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
+
+May import: numpy, scipy.optimize, :mod:`predinfo_theory._validation`, :mod:`.operator`,
+:mod:`.density`.
 """
 
 from __future__ import annotations
@@ -14,8 +17,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._validation import check_finite, check_range, to_base
-from .transfer import _check_n, _check_sigma, _full, _gauss, _solve_tanh, exact_mutual_information
+from .._validation import check_finite, check_range, to_base
+from .density import exact_mutual_information
+from .operator import _check_n, _check_sigma, _full, _gauss, _solve_tanh
 
 __all__ = ["mi_maximum", "bimodal_onset", "MIMaximum"]
 

@@ -1,6 +1,6 @@
 """The result of :func:`predinfo_theory.sweeps.sweep` laid out on its grid, and its warning.
 
-Re-exported by :mod:`predinfo_theory.sweeps`.
+Re-exported by :mod:`predinfo_theory.sweeps`.  May import: numpy.
 """
 
 from __future__ import annotations

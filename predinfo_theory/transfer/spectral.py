@@ -1,11 +1,14 @@
 """Mode-switching (relaxation) time of the noisy tanh map from its transfer operator.
 
-The operator of :mod:`predinfo_theory.transfer` restricted to *odd* functions has the
+The operator of :mod:`.operator` restricted to *odd* functions has the
 leading eigenvalue lambda_2; ``1 / (1 - lambda_2)`` is the relaxation time of an imbalance
 between the two modes above the bifurcation point (the drop of Fig. 3's model curve near
 c = 1.2 happens where it exceeds the run length).  Where the gap ``1 - lambda_2`` is too
 small for the eigenvalue to resolve, it comes from an exact flux identity evaluated in log
-space.  The names are re-exported by :mod:`predinfo_theory.transfer`.
+space.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
+
+May import: numpy, scipy (sparse eigensolver, special), :mod:`predinfo_theory._validation`,
+:mod:`.operator`.
 """
 
 from __future__ import annotations
@@ -15,8 +18,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from ._validation import check_finite
-from .transfer import _check_n, _check_sigma, _gauss, _half_grid, _one_thread
+from .._validation import check_finite
+from .operator import _check_n, _check_sigma, _gauss, _half_grid, _one_thread
 
 __all__ = ["mixing_time", "log_mixing_time"]
 

@@ -4,8 +4,11 @@
 feeds the run chunk by chunk into :class:`~predinfo_theory.information.StreamingBinnedMI`
 and running moment sums, so memory is one chunk whatever the run length: the paper's
 measurement (Sec. 4.2, Fig. 3).  :func:`binned_run_task` is the same measurement as a
-picklable :func:`predinfo_theory.sweeps.sweep` task.  The names are re-exported by
+picklable :func:`predinfo_theory.sweeps.sweep` task.  The public names are re-exported by
 :mod:`predinfo_theory.simulate`.
+
+May import: numpy, tqdm, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory.information`,
+:mod:`.engine`.
 """
 
 from __future__ import annotations
@@ -14,8 +17,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._simulate_engine import _chunks, _map_engine
-from ._validation import check_int
+from .._validation import check_int
+from .engine import _chunks, _map_engine
 
 __all__ = ["map_statistics", "MapStatistics", "binned_run_task"]
 
@@ -118,7 +121,7 @@ def map_statistics(c, sigma, n_steps, *, n_chains=1, bins=30, range=(-1.0, 1.0),
     >>> bool(abs(s.var.mean() - 0.1**2 / (1 - 0.25)) < 1.5e-3)   # eq. (13), linear regime
     True
     """
-    from .information import StreamingBinnedMI
+    from ..information import StreamingBinnedMI
 
     n_steps = check_int("n_steps", n_steps, minimum=2)
     eng, n_steps, burn_in, _ = _map_engine(

@@ -1,0 +1,63 @@
+"""Pieces shared by the online learning rules: per-chain arguments, streams, bounds.
+
+:data:`BLOCK` fixes how many steps of noise a chain draws at a time (so the streams never
+depend on the number of chains); :class:`LearningDiverged` is raised when a learned gain
+leaves ``c_bounds``.
+
+May import: numpy, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory._rng`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .._validation import as_finite_array, as_rng, check_finite, check_int, check_range
+
+__all__ = ["BLOCK", "LearningDiverged"]
+
+#: steps of noise drawn per chain at a time (fixed, so streams never depend on n_chains)
+BLOCK = 4096
+
+
+class LearningDiverged(ValueError):
+    """The learned gain left ``c_bounds``.  Attributes: ``t`` (n_recorded,) and ``trace``
+    (n_recorded, ...) the record up to the divergence (time first), ``step`` the first step
+    out of bounds, ``chain`` its chain, ``value`` its gain (may be inf or nan)."""
+
+    def __init__(self, message, *, t, trace, step, chain, value):
+        super().__init__(message)
+        self.t, self.trace = t, trace
+        self.step, self.chain, self.value = step, chain, value
+
+
+def _per_chain(name, value, n_chains):
+    arr = as_finite_array(name, value)
+    if arr.ndim > 1 or (arr.ndim == 1 and arr.size not in (1, n_chains)):
+        raise ValueError(f"{name} must be a scalar or have shape ({n_chains},), got shape "
+                         f"{arr.shape}")
+    return np.broadcast_to(arr.reshape(-1) if arr.ndim else arr, (n_chains,)).copy()
+
+
+def _infer_chains(n_chains, *values):
+    if n_chains is not None:
+        return check_int("n_chains", n_chains, minimum=1)
+    sizes = {np.size(v) for v in values if np.ndim(v) == 1}
+    return max(sizes | {1})
+
+
+def _chain_generators(rng, n_chains):
+    seq = as_rng(rng).bit_generator.seed_seq
+    call = seq.spawn(1)[0]
+    return [np.random.Generator(np.random.PCG64(s)) for s in call.spawn(n_chains)]
+
+
+def _check_bounds(c_bounds, c0, name="c0"):
+    if np.ndim(c_bounds) != 1 or np.size(c_bounds) != 2:
+        raise ValueError(f"c_bounds must be a pair (low, high), got {c_bounds!r}")
+    lo = check_finite("c_bounds[0]", c_bounds[0])
+    hi = check_range("c_bounds[1]", c_bounds[1], lo, math.inf, closed=(False, True))
+    if np.any((c0 < lo) | (c0 > hi)):
+        raise ValueError(f"{name} must lie in c_bounds [{lo}, {hi}], got {c0}")
+    return lo, hi
