@@ -2,8 +2,8 @@
 
 One module per concept:
 
-- :mod:`.operator`: the grid, the Gaussian kernel and the Nystrom solver (private helpers);
-- :mod:`.density`: stationary density, differential entropy, conditional entropy and the
+- :mod:`.operator`: the grid, the Gaussian kernel and the Nystrom solver (private helpers),
+  and on it the stationary density, differential entropy, conditional entropy and the
   exact MI ``I(X_{t+1}; X_t)`` (eqs. 16, 18-21);
 - :mod:`.spectral`: the mode-switching (relaxation) time from the odd part of the operator;
 - :mod:`.landmarks`: the maximum of the exact MI over c and the onset of bimodality;
@@ -14,16 +14,17 @@ module that defines them.  May import: numpy, scipy, :mod:`predinfo_theory._vali
 """
 
 from .binned import BinnedQuantities, binned_quantities
-from .density import (
+from .landmarks import MIMaximum, bimodal_onset, mi_maximum
+from .operator import (
+    MAX_NODES,
     StationaryDensity,
+    auto_nodes,
     exact_conditional_entropy,
     exact_entropy,
     exact_mutual_information,
     nystrom_entropy,
     stationary_density,
 )
-from .landmarks import MIMaximum, bimodal_onset, mi_maximum
-from .operator import MAX_NODES, auto_nodes
 from .spectral import log_mixing_time, mixing_time
 
 __all__ = [

@@ -17,8 +17,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .._validation import check_finite, check_int, check_range, to_base
-from .density import stationary_density
-from .operator import _check_n, _check_sigma
+from .operator import _check_n, _check_sigma, stationary_density
 
 __all__ = ["binned_quantities", "BinnedQuantities"]
 

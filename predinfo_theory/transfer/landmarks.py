@@ -18,8 +18,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .._validation import check_finite, check_range, to_base
-from .density import exact_mutual_information
-from .operator import _check_n, _check_sigma, _full, _gauss, _solve_tanh
+from .operator import _check_n, _check_sigma, _full, _gauss, _solve_tanh, exact_mutual_information
 
 __all__ = ["mi_maximum", "bimodal_onset", "MIMaximum"]
 
