@@ -248,7 +248,8 @@ plt.tight_layout()
 
 # %%
 tmix = np.array([mixing_time(c, SIGMA) for c in C_EXACT])
-binned_limit = np.array([binned_quantities(c, SIGMA, 30, (-1.0, 1.0)).mi for c in C_SIM])
+binned_limit = np.array([binned_quantities(c, SIGMA, bins=30, value_range=(-1.0, 1.0)).mi
+                         for c in C_SIM])
 run = map_statistics(C_SIM, SIGMA, N_STEPS, rng=SEED)
 run_rs = map_statistics(C_SIM, SIGMA, N_STEPS, restart_every=RESTART_EVERY, rng=SEED)
 

@@ -105,7 +105,7 @@ print(world.params.describe())
 # mode at $c = 1.3$; collisions show up as sudden drops of a wheel rate.
 
 # %%
-r = arena.run(GAINS, N_STEPS, n_robots=N_ROBOTS, sigma=SIGMA, rng=SEED)
+r = arena.run(GAINS, SIGMA, N_STEPS, n_chains=N_ROBOTS, rng=SEED)
 gi = {c: k for k, c in enumerate(GAINS)}
 t_s = np.arange(300) * r.dt * r.decimate
 fig, axes = plt.subplots(3, 1, figsize=(9, 6), sharex=True)
@@ -132,8 +132,8 @@ plt.tight_layout()
 mi = r.mutual_information()[:, 0, :].mean(axis=-1)  # (gains,) mean over the wheels
 h = r.entropy()[:, 0, :].mean(axis=-1)
 hc = r.conditional_entropy()[:, 0, :].mean(axis=-1)
-h_space = r.spatial_entropy(bins=10)[:, 0]
-model = np.array([binned_quantities(c, SIGMA, 30, (-1.0, 1.0)).mi for c in GAINS])
+h_space = r.spatial_entropy(cells=10)[:, 0]
+model = np.array([binned_quantities(c, SIGMA, bins=30, value_range=(-1.0, 1.0)).mi for c in GAINS])
 
 fig, ax = plt.subplots(figsize=(7, 4.5))
 ax.plot(GAINS, mi, "o-", label="MI - robot")

@@ -211,7 +211,7 @@ for k, s in enumerate(SIGMAS):
 # averaged over the wheels).  The gain settles near $c^*$ within a few thousand steps.
 
 # %%
-robot = learn_arena(0.8, N_ARENA, eps=0.002, rng=SEED, entropy_steps=0)
+robot = learn_arena(0.8, 0.06, N_ARENA, eps=0.002, rng=SEED, entropy_steps=0)
 fig, ax = plt.subplots(figsize=(6, 3.5))
 ax.plot(robot.t, robot.c_trace[:, 0])
 ax.axhline(c_star, color="k", ls=":", label="c* = 1.191")

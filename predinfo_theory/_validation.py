@@ -20,7 +20,6 @@ __all__ = [
     "check_range",
     "check_base",
     "to_base",
-    "as_rng",
 ]
 
 
@@ -104,15 +103,3 @@ def to_base(value_bits, base=2):
     if b == 2:
         return value_bits
     return value_bits * (math.log(2) / math.log(b))
-
-
-def as_rng(rng) -> np.random.Generator:
-    """Normalise an ``rng`` keyword (None, int seed, SeedSequence or Generator), SPEC 7."""
-    if isinstance(rng, bool):
-        raise ValueError(f"rng must be None, an int, a SeedSequence or a Generator, got {rng!r}")
-    try:
-        return np.random.default_rng(rng)
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"rng must be None, an int, a SeedSequence or a Generator, got {rng!r}"
-        ) from None

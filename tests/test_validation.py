@@ -33,15 +33,6 @@ def test_to_base_converts_bits():
     with pytest.raises(ValueError, match="base"):
         v.to_base(1.0, 1)
 
-
-def test_as_rng_is_deterministic():
-    a = v.as_rng(3).normal(size=4)
-    b = v.as_rng(np.random.SeedSequence(3)).normal(size=4)
-    assert np.array_equal(a, b)
-    with pytest.raises(ValueError, match="rng"):
-        v.as_rng("seed")
-
-
 def test_as_finite_array():
     with pytest.raises(ValueError, match="x must be finite"):
         v.as_finite_array("x", [1.0, np.nan])

@@ -62,7 +62,7 @@ def gain_block_task(gains, n_steps, n_robots, sigma, decimate, rng=None) -> dict
     """
     from predinfo_theory.arena import run
 
-    r = run(np.asarray(gains, float), n_steps, n_robots=n_robots, sigma=sigma, rng=rng,
+    r = run(np.asarray(gains, float), sigma, n_steps, n_chains=n_robots, rng=rng,
             decimate=decimate, record_sensors=False, progress=False)
     values = dict(mi=r.mutual_information(), h=r.entropy(), hc=r.conditional_entropy(),
                   mi_clean=r.mutual_information(source="clean"),
@@ -127,15 +127,12 @@ def _sweep(ctx) -> dict:
 
 
 def _exact_curves(gains):
-    """Exact stationary MI of the model (differential and 30-bin), if transfer.py is there."""
-    try:
-        from predinfo_theory import exact_mutual_information
-        from predinfo_theory.transfer import binned_quantities
-    except (ImportError, AttributeError):  # pragma: no cover - optional route
-        return None
+    """Exact stationary MI of the model (differential and 30-bin limit)."""
+    from predinfo_theory import binned_quantities, exact_mutual_information
+
     fine = np.linspace(gains.min(), gains.max(), 36)
     return dict(c=fine, mi=np.array([exact_mutual_information(c, SIGMA) for c in fine]),
-                mi_bin=np.array([binned_quantities(c, SIGMA, bins=30, range=(-1.0, 1.0)).mi
+                mi_bin=np.array([binned_quantities(c, SIGMA, bins=30, value_range=(-1.0, 1.0)).mi
                                  for c in fine]))
 
 
@@ -242,9 +239,8 @@ def _plot_fig3(path, d, exact, size_text):
                     color=col, capsize=2, lw=1, label=f"MI - experiment, {lab}")
     ax.plot(gains, d["model_mi"].mean(1), "s--", ms=3, color="C2", lw=1,
             label="MI - theory (map simulation, same run length)")
-    if exact is not None:
-        ax.plot(exact["c"], exact["mi_bin"], "k--", lw=1, label="exact model, 30-bin limit")
-        ax.plot(exact["c"], exact["mi"], "k:", lw=1, label="exact model, differential MI")
+    ax.plot(exact["c"], exact["mi_bin"], "k--", lw=1, label="exact model, 30-bin limit")
+    ax.plot(exact["c"], exact["mi"], "k:", lw=1, label="exact model, differential MI")
     ax.axvline(C_PAPER, color="r", lw=0.8, ls=":")
     ax.set_ylabel("I(X_{t+1}; X_t) [bit]")
     ax.legend(fontsize=7)

@@ -98,7 +98,7 @@ def _exact(gains):
     )
     from predinfo_theory.transfer import binned_quantities
 
-    b = [binned_quantities(c, SIGMA, bins=30, range=(-1.0, 1.0)) for c in gains]
+    b = [binned_quantities(c, SIGMA, bins=30, value_range=(-1.0, 1.0)) for c in gains]
     return {
         "mi": np.array([exact_mutual_information(c, SIGMA) for c in gains]),
         "h": np.array([exact_entropy(c, SIGMA) for c in gains]),

@@ -195,7 +195,7 @@ def eq30_anti_hebbian(ctx):
             and bool(np.all(dc <= eps + 1e-18))
         rows.append((c, corr, term / eps, slope / eps))
     # learning from a strongly correlated start lowers c
-    r = learn_map(3.0, 0.1, 2000, eps=0.01, rng=ctx.rng("ah-learn"))
+    r = learn_map(3.0, 0.1, 2000, eps=0.01, x0=0.5, rng=ctx.rng("ah-learn"))
     ok_num &= bool(r.c_final[0] < 3.0)
     obs = "; ".join(f"c={c}: corr(x,y)={k:.3f}, <-2cxy>={t:.3f}, slope/eps={s:.3f}"
                     for c, k, t, s in rows)
@@ -252,11 +252,11 @@ def mc_reduction(ctx):
     from predinfo_theory.learning import learn_loop, learning_rule_fixed_point
 
     c_star, _ = learning_rule_fixed_point()
-    r = learn_loop(np.diag([1.5, 0.9]), 0.0, 20000, eps=0.01, rule="diagonal")
+    r = learn_loop(np.diag([1.5, 0.9]), 0.0, 20000, eps=0.01, rule="diagonal", x0=(0.5, 0.5))
     err_diag = float(np.max(np.abs(np.diag(r.C_final[0]) - c_star)))
     n = 40000 if not ctx.full else 400000
     rn = learn_loop(1.2 * np.eye(2), 0.06, n, eps=1e-3, rule="local", n_chains=2,
-                    rng=ctx.rng("mc-red"))
+                    x0=(0.5, 0.5), rng=ctx.rng("mc-red"))
     off = float(np.max(np.abs(rn.C_mean[:, [0, 1], [1, 0]])))
     return _row("eq35.multichannel.reduction", "C = diag(c, c): rule (35) per channel",
                 extra_ok=err_diag < 1e-8 and off < 0.05,

@@ -19,7 +19,9 @@ import math
 
 import numpy as np
 
-from .._validation import as_finite_array, as_rng, check_int, check_positive
+from .._progress import progress_bar
+from .._rng import robot_streams
+from .._validation import as_finite_array, check_int, check_positive
 from ..information import StreamingBinnedMI
 from . import measures
 from .geometry import Arena
@@ -92,13 +94,13 @@ class ArenaRun:
         """Steps spent in each floor cell (*gain_shape, n_robots, bins, bins)."""
         return measures.coarsen_counts(self._visits, bins)
 
-    def spatial_entropy(self, bins=10, *, base=2):
-        """Entropy of the visited cells on a bins x bins floor grid (*gain_shape, n_robots)."""
-        return measures.spatial_entropy(self._visits, bins, base=base)
+    def spatial_entropy(self, cells=10, *, base=2):
+        """Entropy of the visited cells on a cells x cells floor grid (*gain_shape, n_chains)."""
+        return measures.spatial_entropy(self._visits, cells, base=base)
 
-    def cells_visited(self, bins=10):
-        """Number of floor cells visited at least once (*gain_shape, n_robots)."""
-        return measures.cells_visited(self._visits, bins)
+    def cells_visited(self, cells=10):
+        """Number of floor cells visited at least once (*gain_shape, n_chains)."""
+        return measures.cells_visited(self._visits, cells)
 
     def radius_of_gyration(self):
         """RMS distance of the visited positions from their mean (*gain_shape, n_robots),
@@ -154,20 +156,21 @@ def _gains(c, C):
     return np.full(Cm.shape[:-2], np.nan), Cm
 
 
-def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, decimate=None,
-        record_sensors=True, record_poses=True, progress=False, chunk_steps=None,
-        params=None, start=None, heading=None, dt=0.01, bins=30):
-    """Run the closed loop y = tanh(C (x + sigma xi)) of ``n_robots`` robots per gain.
+def run(c, sigma, n_steps, *, n_chains=None, arena=None, C=None, rng=None, decimate=None,
+        record_sensors=True, record_poses=True, progress=True, chunk_steps=None,
+        params=None, start=None, heading=None, dt=0.01, bins=30) -> ArenaRun:
+    """Run the closed loop y = tanh(C (x + sigma xi)) of ``n_chains`` robots per gain.
 
     Parameters
     ----------
     c : float or array_like
         Gain(s) c of C = c I (eq. 3); pass ``c=None`` with a matrix ``C`` instead.
-    n_steps : int >= 2
-    n_robots : int >= 1
-        Robots per gain (independent experiments).
     sigma : float > 0
         Sensor noise seen by the controller (paper: 0.06).
+    n_steps : int >= 2
+    n_chains : int >= 1, optional
+        Robots per gain (independent experiments; one chain = one robot, as in
+        :func:`predinfo_theory.learn_arena`); default 1.
     arena : Arena, optional
         Default :meth:`Arena.paper`.
     C : array_like (2, 2) or (..., 2, 2), optional
@@ -178,8 +181,8 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
         100 000 rows are kept).  The streamed measures use every step.
     record_sensors, record_poses : bool
         Keep the decimated noisy sensor series / poses and contact flags.
-    progress : bool
-        tqdm progress bar over the chunks.
+    progress : bool, default True
+        tqdm progress bar over the chunks, shown once the call has run a few seconds.
     chunk_steps : int, optional
         Steps per streamed chunk (default: about 2^20 values per buffer).
     params, start, heading, dt
@@ -198,7 +201,7 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
 
     Examples
     --------
-    >>> r = run(0.5, 400, n_robots=2, rng=3)
+    >>> r = run(0.5, 0.06, 400, n_chains=2, rng=3)
     >>> r.mutual_information().shape, r.sensors.shape, r.poses.shape
     ((2, 2), (400, 2, 2), (400, 2, 3))
     >>> bool(np.all(r.distance() < 5.0))   # at c = 0.5 the robot stays near its start
@@ -206,7 +209,7 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
     """
     c_arr, Cm = _gains(c, C)
     n_steps = check_int("n_steps", n_steps, minimum=2)
-    n_robots = check_int("n_robots", n_robots, minimum=1)
+    n_robots = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
     sigma = check_positive("sigma", sigma)
     bins = check_int("bins", bins, minimum=2)
     G = c_arr.shape
@@ -219,7 +222,7 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
         chunk_steps = int(np.clip((1 << 20) // (N * 2), 64, 20_000))
     chunk_steps = check_int("chunk_steps", chunk_steps, minimum=1)
 
-    children = as_rng(rng).spawn(n_robots)
+    children = robot_streams(rng, n_robots)
     th0 = np.array([g.uniform(-np.pi, np.pi) for g in children])
     if heading is not None:
         h = as_finite_array("heading", heading)
@@ -275,11 +278,7 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
     buf_c = np.empty((m, N), dtype=bool)
     buf_b = np.empty((m, N), dtype=bool)
     prev = np.stack([st.x - off * np.cos(st.theta), st.y - off * np.sin(st.theta)], axis=1)
-    bar = None
-    if progress:
-        from tqdm.auto import tqdm
-
-        bar = tqdm(total=n_steps, desc=f"arena run ({N} robots)", unit="step", leave=False)
+    bar = progress_bar(progress, n_steps, f"arena run ({N} robots)")
     t0 = 0
     while t0 < n_steps:
         k = min(m, n_steps - t0)
@@ -333,10 +332,8 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
             rec_p[ri, :, 2] = np.angle(np.exp(1j * buf_th[:k][sel]))
             rec_c[ri] = buf_c[:k][sel]
         t0 += k
-        if bar is not None:
-            bar.update(k)
-    if bar is not None:
-        bar.close()
+        bar.update(k)
+    bar.close()
 
     def shaped(a, tail=()):
         return a.reshape(*shape, *tail)

@@ -18,7 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import as_finite_array, as_rng, check_int, check_positive
+from .._rng import as_rng
+from .._validation import as_finite_array, check_int, check_positive
 from .contacts import detect
 from .geometry import Arena
 from .physics import Constants, State, step

@@ -10,7 +10,8 @@ import math
 
 import numpy as np
 
-from .._validation import as_rng, check_int, to_base
+from .._rng import as_rng
+from .._validation import check_int, to_base
 from ._core import Estimator, as_pair, delay_embed
 from .counts import _mi_bits
 from .streaming import _check_range

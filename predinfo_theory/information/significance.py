@@ -7,7 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_rng, check_base, check_int, to_base
+from .._rng import as_rng
+from .._validation import check_base, check_int, to_base
 from ._core import as_pair, unit_name
 from .definitions import resolve_estimator
 

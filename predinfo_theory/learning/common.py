@@ -4,7 +4,7 @@
 depend on the number of chains); :class:`LearningDiverged` is raised when a learned gain
 leaves ``c_bounds``.
 
-May import: numpy, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory._rng`.
+May import: numpy, :mod:`predinfo_theory._validation`.
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from .._validation import as_finite_array, as_rng, check_finite, check_int, check_range
+from .._validation import as_finite_array, check_finite, check_int, check_range
 
 __all__ = ["BLOCK", "LearningDiverged"]
 
@@ -45,12 +45,6 @@ def _infer_chains(n_chains, *values):
         return check_int("n_chains", n_chains, minimum=1)
     sizes = {np.size(v) for v in values if np.ndim(v) == 1}
     return max(sizes | {1})
-
-
-def _chain_generators(rng, n_chains):
-    seq = as_rng(rng).bit_generator.seed_seq
-    call = seq.spawn(1)[0]
-    return [np.random.Generator(np.random.PCG64(s)) for s in call.spawn(n_chains)]
 
 
 def _check_bounds(c_bounds, c0, name="c0"):

@@ -18,10 +18,22 @@ __all__ = ["GradientAscentResult", "exact_gradient_ascent"]
 
 @dataclasses.dataclass(frozen=True)
 class GradientAscentResult:
-    """Result of :func:`exact_gradient_ascent`: ``c_final`` (the maximiser of the exact MI
-    to ``tol``), ``mi_final`` (exact MI there, units of ``base``), ``gradient`` (central
-    difference dI/dc there), ``path`` and ``mi_path`` (n_iter + 1,) the gains visited and
-    their MI, ``converged``, ``settings``."""
+    """Result of :func:`exact_gradient_ascent`.
+
+    Attributes
+    ----------
+    c_final : float
+        The maximiser of the exact MI (to ``tol``).
+    mi_final : float
+        Exact MI there, in units of ``base``.
+    gradient : float
+        Central difference dI/dc there, in units of ``base`` per unit of c.
+    path, mi_path : ndarray, shape (n_iter + 1,)
+        The gains visited and their MI (units of ``base``).
+    converged : bool
+    settings : dict
+        The arguments.
+    """
 
     c_final: float
     mi_final: float
@@ -33,7 +45,7 @@ class GradientAscentResult:
 
 
 def exact_gradient_ascent(c0, sigma, *, step=None, h=None, tol=1e-7, max_iter=200,
-                          max_move=0.05, base=2, n=None) -> GradientAscentResult:
+                          max_move=0.05, base=2, nodes=None) -> GradientAscentResult:
     """Gradient ascent of eq. (29) on the *exact* MI of the noisy tanh map.
 
     Each iteration evaluates ``I(c - h), I(c), I(c + h)`` with
@@ -57,7 +69,7 @@ def exact_gradient_ascent(c0, sigma, *, step=None, h=None, tol=1e-7, max_iter=20
         Stop when ``|Delta c| < tol`` or after ``max_iter``; largest move per iteration.
     base : float
         Logarithm base of the reported MI.
-    n : int, optional
+    nodes : int, optional
         Transfer-operator half-grid nodes; default fine enough for c up to
         ``max(2, 2 c0)``.
 
@@ -86,10 +98,10 @@ def exact_gradient_ascent(c0, sigma, *, step=None, h=None, tol=1e-7, max_iter=20
     max_iter = check_int("max_iter", max_iter, minimum=1)
     max_move = check_range("max_move", max_move, 0.0, math.inf, closed=(False, False))
     c_cap = max(2.0, 2.0 * c)
-    n = transfer.auto_nodes(c_cap, sigma) if n is None else n
+    n = transfer.auto_nodes(c_cap, sigma) if nodes is None else nodes
 
     def mi(cc):
-        return transfer.exact_mutual_information(cc, sigma, n=n)
+        return transfer.exact_mutual_information(cc, sigma, nodes=n)
 
     path, mis = [c], [mi(c)]
     converged, g = False, math.nan
@@ -114,6 +126,7 @@ def exact_gradient_ascent(c0, sigma, *, step=None, h=None, tol=1e-7, max_iter=20
             converged = True
             break
     settings = dict(c0=float(c0), sigma=sigma, step=step, h=h, tol=tol, max_iter=max_iter,
-                    max_move=max_move, n=n)
-    return GradientAscentResult(c, float(to_base(mis[-1], base)), g, np.array(path),
-                                np.asarray(to_base(np.array(mis), base)), converged, settings)
+                    max_move=max_move, nodes=n)
+    return GradientAscentResult(c, float(to_base(mis[-1], base)), float(to_base(g, base)),
+                                np.array(path), np.asarray(to_base(np.array(mis), base)),
+                                converged, settings)

@@ -34,11 +34,11 @@ import math
 
 import numpy as np
 
+from .._rng import learning_streams
 from .._validation import as_finite_array, check_int, check_positive, check_range
 from .common import (
     BLOCK,
     LearningDiverged,
-    _chain_generators,
     _check_bounds,
 )
 
@@ -126,7 +126,7 @@ def _per_chain_matrix(C0, n_chains):
     return C.copy()
 
 
-def learn_loop(C0, sigma, n_steps, *, eps, rule="local", n_chains=None, x0=(0.5, 0.5),
+def learn_loop(C0, sigma, n_steps, *, eps, rule="local", n_chains=None, x0=None,
                decimate=None, average_last=0.5, rng=None, c_bounds=(-10.0, 10.0)):
     """Learn the 2x2 matrix C online on the loop ``x_{t+1} = tanh(C x_t) + sigma xi``.
 
@@ -142,7 +142,9 @@ def learn_loop(C0, sigma, n_steps, *, eps, rule="local", n_chains=None, x0=(0.5,
         and equal channel states.
     n_chains : int, optional
         Default from ``C0`` (1 for a single matrix).
-    x0 : array_like, shape (2,) or (n_chains, 2)
+    x0 : array_like, shape (2,) or (n_chains, 2), optional
+        Initial state; default uniform on ``[-1, 1]^2`` per chain from its state stream
+        (the x_0 of :func:`predinfo_theory.simulate_loop` with the same ``rng``).
     decimate, average_last, rng, c_bounds
         As for :func:`predinfo_theory.learn_map` (bounds apply to every entry of C).
 
@@ -171,15 +173,18 @@ def learn_loop(C0, sigma, n_steps, *, eps, rule="local", n_chains=None, x0=(0.5,
     sigma = check_positive("sigma", sigma, allow_zero=True)
     eps = check_positive("eps", eps)
     n_steps = check_int("n_steps", n_steps, minimum=1)
-    x = as_finite_array("x0", x0)
-    if x.shape not in ((2,), (n_chains, 2)):
-        raise ValueError(f"x0 must have shape (2,) or ({n_chains}, 2), got {x.shape}")
-    x = np.broadcast_to(x, (n_chains, 2)).copy()
+    gens, state = learning_streams(rng, n_chains)
+    if x0 is None:  # uniform on [-1, 1]^2, the same x_0 as simulate_loop for this rng
+        x = np.stack([g.uniform(-1.0, 1.0, size=(1, 2))[0] for g in state])
+    else:
+        x = as_finite_array("x0", x0)
+        if x.shape not in ((2,), (n_chains, 2)):
+            raise ValueError(f"x0 must have shape (2,) or ({n_chains}, 2), got {x.shape}")
+        x = np.broadcast_to(x, (n_chains, 2)).copy()
     decimate = max(1, n_steps // 1000) if decimate is None else decimate
     decimate = check_int("decimate", decimate, minimum=1)
     average_last = check_range("average_last", average_last, 0.0, 1.0, closed=(False, True))
     lo, hi = _check_bounds(c_bounds, C.ravel(), "C0")
-    gens = _chain_generators(rng, n_chains)
     settings = dict(C0=C.copy(), sigma=sigma, eps=eps, rule=rule, x0=x.copy(),
                     n_steps=n_steps, decimate=decimate, average_last=average_last,
                     c_bounds=(lo, hi))

@@ -10,7 +10,9 @@ import dataclasses
 
 import numpy as np
 
-from .._validation import as_rng, check_int, check_positive, check_range
+from .._progress import progress_bar
+from .._rng import robot_streams
+from .._validation import check_int, check_positive, check_range
 from .common import BLOCK, LearningDiverged, _check_bounds, _infer_chains, _per_chain
 
 __all__ = ["ArenaLearningResult", "learn_arena"]
@@ -23,15 +25,15 @@ class ArenaLearningResult:
     Attributes
     ----------
     t : ndarray (n_recorded,)
-    c_trace : ndarray (n_recorded, n_robots) or (n_recorded, n_robots, 2)
+    c_trace : ndarray (n_recorded, n_chains) or (n_recorded, n_chains, 2)
         Shared gain, or per-wheel gains for ``channels="separate"``.
-    poses : ndarray (n_recorded, n_robots, 3)
+    poses : ndarray (n_recorded, n_chains, 3)
         Body pose at the recorded steps.
-    c_final, c_mean, c_std : ndarray (n_robots,) or (n_robots, 2)
-    contact_fraction : ndarray (n_robots,)
+    c_final, c_mean, c_std : ndarray (n_chains,) or (n_chains, 2)
+    contact_fraction : ndarray (n_chains,)
         Fraction of learning steps in contact with a wall or an obstacle.
-    spatial_entropy : ndarray (n_robots,)
-        Spatial entropy (bits, ``bins`` x ``bins`` grid) of a fixed-gain run at
+    spatial_entropy : ndarray (n_chains,)
+        Spatial entropy (bits, ``cells`` x ``cells`` grid) of a fixed-gain run at
         ``c_final`` (NaN if ``entropy_steps == 0``).
     evaluation : ArenaRun or None
         That run.
@@ -50,9 +52,9 @@ class ArenaLearningResult:
     settings: dict
 
 
-def learn_arena(c0, n_steps, *, eps, n_robots=1, sigma=0.06, rng=None, channels="shared",
+def learn_arena(c0, sigma, n_steps, *, eps, n_chains=None, rng=None, channels="shared",
                 decimate=None, average_last=0.5, c_bounds=(-10.0, 10.0), arena=None,
-                entropy_steps=None, bins=10, dt=0.01):
+                entropy_steps=None, cells=10, dt=0.01, progress=True) -> ArenaLearningResult:
     """Run rule (30) online in the arena robot (Secs. 4-5).
 
     Per step, robot i senses its wheel rates x (``World.sense``), adds its own sensor
@@ -64,15 +66,22 @@ def learn_arena(c0, n_steps, *, eps, n_robots=1, sigma=0.06, rng=None, channels=
 
     Parameters
     ----------
-    c0 : float or array_like (n_robots,)
-    n_steps : int >= 1
-    eps : float > 0
-    n_robots : int >= 1
+    c0 : float or array_like (n_chains,)
+        Initial gain(s), one per robot.
     sigma : float > 0
         Sensor noise (paper: 0.06).
+    n_steps : int >= 1
+    eps : float > 0
+    n_chains : int >= 1, optional
+        Robots (independent experiments; one chain = one robot, as in
+        :func:`predinfo_theory.arena.run`); default: the length of ``c0``, else 1.
     rng : None, int, SeedSequence or Generator
-        Spawns three streams: the world's (per-robot headings), the per-robot noise, and
-        the evaluation run's.  Robot i is the same whatever ``n_robots``.
+        Robot ``i`` owns the stream ``as_rng(rng).spawn(n_chains)[i]``
+        (:func:`predinfo_theory._rng.robot_streams`), exactly as in
+        :func:`predinfo_theory.arena.run`: first its initial heading, then its sensor noise
+        in consecutive blocks, so robot ``i`` starts with the same heading and sees the same
+        noise as robot ``i`` of ``arena.run`` with the same ``rng``, whatever ``n_chains``.
+        The evaluation run draws from a child spawned off robot 0's stream.
     channels : {"shared", "separate"}
     decimate, average_last, c_bounds
         As for :func:`predinfo_theory.learn_map`.
@@ -81,9 +90,11 @@ def learn_arena(c0, n_steps, *, eps, n_robots=1, sigma=0.06, rng=None, channels=
     entropy_steps : int, optional
         Length of the fixed-gain evaluation run at ``c_final`` (default ``n_steps``;
         0 skips it).
-    bins : int
+    cells : int
         Floor cells per side of the spatial entropy (paper: 10).
     dt : float
+    progress : bool, default True
+        tqdm progress bar, shown once the call has run a few seconds.
 
     Returns
     -------
@@ -96,7 +107,7 @@ def learn_arena(c0, n_steps, *, eps, n_robots=1, sigma=0.06, rng=None, channels=
 
     Examples
     --------
-    >>> r = learn_arena(1.0, 100, eps=0.01, rng=1, entropy_steps=0)
+    >>> r = learn_arena(1.0, 0.06, 100, eps=0.01, rng=1, entropy_steps=0)
     >>> r.c_trace.shape, bool(np.all(np.diff(r.c_trace[:, 0]) <= 0.01 + 1e-12))
     ((101, 1), True)
     """
@@ -105,8 +116,7 @@ def learn_arena(c0, n_steps, *, eps, n_robots=1, sigma=0.06, rng=None, channels=
 
     if channels not in ("shared", "separate"):
         raise ValueError(f"channels must be 'shared' or 'separate', got {channels!r}")
-    n_robots = check_int("n_robots", n_robots, minimum=1)
-    n_robots = _infer_chains(n_robots, c0)
+    n_robots = _infer_chains(n_chains, c0)
     c = _per_chain("c0", c0, n_robots)
     eps = check_positive("eps", eps)
     sigma = check_positive("sigma", sigma)
@@ -117,15 +127,17 @@ def learn_arena(c0, n_steps, *, eps, n_robots=1, sigma=0.06, rng=None, channels=
     entropy_steps = n_steps if entropy_steps is None else entropy_steps
     entropy_steps = check_int("entropy_steps", entropy_steps, minimum=0)
     lo, hi = _check_bounds(c_bounds, c)
-    g_world, g_noise, g_eval = as_rng(rng).spawn(3)
-    world = World(arena, n_robots, rng=g_world, dt=dt)
-    gens = g_noise.spawn(n_robots)
+    gens = robot_streams(rng, n_robots)
+    heading = np.array([g.uniform(-np.pi, np.pi) for g in gens])
+    g_eval = gens[0].spawn(1)[0]  # spawning does not consume robot 0's draws
+    world = World(arena, n_robots, rng=0, dt=dt, heading=heading)
     cc = np.stack([c, c], axis=1)  # per-wheel gains (equal for "shared")
     avg_from = n_steps - max(1, int(round(average_last * n_steps)))
     rec_t, rec_c, rec_p = [0], [cc.copy()], [world.pose]
     s1 = np.zeros((n_robots, 2))
     s2 = np.zeros((n_robots, 2))
     contacts = np.zeros(n_robots)
+    bar = progress_bar(progress, n_steps, f"learn_arena ({n_robots} robots)")
     done = 0
     while done < n_steps:
         nb = min(BLOCK, n_steps - done)
@@ -143,6 +155,7 @@ def learn_arena(c0, n_steps, *, eps, n_robots=1, sigma=0.06, rng=None, channels=
             step = done + i + 1
             if not np.all((cc >= lo) & (cc <= hi)):
                 chain = int(np.argwhere(~((cc >= lo) & (cc <= hi)).all(axis=1))[0, 0])
+                bar.close()
                 raise LearningDiverged(
                     f"c left c_bounds [{lo}, {hi}] at step {step} in robot {chain}",
                     t=np.array(rec_t), trace=np.array(rec_c), step=step, chain=chain,
@@ -155,6 +168,8 @@ def learn_arena(c0, n_steps, *, eps, n_robots=1, sigma=0.06, rng=None, channels=
                 rec_c.append(cc.copy())
                 rec_p.append(world.pose)
         done += nb
+        bar.update(nb)
+    bar.close()
     n_avg = n_steps - avg_from
     mean = s1 / n_avg
     std = np.sqrt(np.maximum(s2 / n_avg - mean * mean, 0.0))
@@ -162,18 +177,20 @@ def learn_arena(c0, n_steps, *, eps, n_robots=1, sigma=0.06, rng=None, channels=
     evaluation, h = None, np.full(n_robots, np.nan)
     if entropy_steps >= 2:
         if channels == "shared":
-            evaluation = arena_run(cc[:, 0], entropy_steps, n_robots=1, sigma=sigma,
-                                   arena=world.arena, rng=g_eval, dt=dt, record_sensors=False)
+            evaluation = arena_run(cc[:, 0], sigma, entropy_steps, n_chains=1, arena=world.arena,
+                                   rng=g_eval, dt=dt,
+                                   record_sensors=False, progress=progress)
         else:
             Cm = np.zeros((n_robots, 2, 2))
             Cm[:, 0, 0], Cm[:, 1, 1] = cc[:, 0], cc[:, 1]
-            evaluation = arena_run(None, entropy_steps, C=Cm, n_robots=1, sigma=sigma,
-                                   arena=world.arena, rng=g_eval, dt=dt, record_sensors=False)
-        h = evaluation.spatial_entropy(bins)[:, 0]
+            evaluation = arena_run(None, sigma, entropy_steps, C=Cm, n_chains=1,
+                                   arena=world.arena, rng=g_eval, dt=dt,
+                                   record_sensors=False, progress=progress)
+        h = evaluation.spatial_entropy(cells)[:, 0]
     pick = (lambda a: a[..., 0]) if channels == "shared" else (lambda a: a)
-    settings = dict(c0=c.copy(), eps=eps, sigma=sigma, n_steps=n_steps, n_robots=n_robots,
+    settings = dict(c0=c.copy(), eps=eps, sigma=sigma, n_steps=n_steps, n_chains=n_robots,
                     channels=channels, decimate=decimate, average_last=average_last,
-                    c_bounds=(lo, hi), entropy_steps=entropy_steps, bins=bins, dt=dt)
+                    c_bounds=(lo, hi), entropy_steps=entropy_steps, cells=cells, dt=dt)
     return ArenaLearningResult(np.array(rec_t), pick(trace), np.array(rec_p), pick(cc),
                                pick(mean), pick(std), contacts / n_steps, h, evaluation,
                                settings)

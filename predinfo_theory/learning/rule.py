@@ -22,6 +22,8 @@ import math
 import numpy as np
 
 from .. import transfer
+from .._progress import progress_bar
+from .._rng import learning_streams
 from .._validation import (
     check_finite,
     check_int,
@@ -31,7 +33,6 @@ from .._validation import (
 from .common import (
     BLOCK,
     LearningDiverged,
-    _chain_generators,
     _check_bounds,
     _infer_chains,
     _per_chain,
@@ -94,7 +95,7 @@ def learning_rule_fixed_point():
     return 1.0 / (2.0 * x * x), x
 
 
-def rule_mean_drift(c, sigma, *, n=None):
+def rule_mean_drift(c: float, sigma: float, *, nodes: int | None = None) -> float:
     """Mean increment of rule (30) per unit eps, ``1 - 2 c E_{p_c}[x tanh(c x)]``.
 
     The expectation is over the exact stationary density ``p_c`` of the noisy map at the
@@ -102,7 +103,7 @@ def rule_mean_drift(c, sigma, *, n=None):
     samples when learning is slow (eps -> 0).  Learning drifts up where this is positive
     and down where it is negative.
 
-    ``c`` finite, ``sigma > 0``; ``n``: transfer-operator half-grid nodes (default: fine
+    ``c`` finite, ``sigma > 0``; ``nodes``: transfer-operator half-grid nodes (default: fine
     enough for c up to 3).  Returns a float.
 
     Examples
@@ -112,13 +113,13 @@ def rule_mean_drift(c, sigma, *, n=None):
     """
     c = check_finite("c", c)
     sigma = check_positive("sigma", sigma)
-    n = transfer.auto_nodes(3.0, sigma) if n is None else n
-    d = transfer.stationary_density(c, sigma, n=n, refine=False)
+    n = transfer.auto_nodes(3.0, sigma) if nodes is None else nodes
+    d = transfer.stationary_density(c, sigma, nodes=n, refine=False)
     x = d.nodes
     return 1.0 - 2.0 * c * float(np.sum(d.weights * d.values * x * np.tanh(c * x)))
 
 
-def rule_adiabatic_point(sigma, *, n=None):
+def rule_adiabatic_point(sigma: float, *, nodes: int | None = None) -> float:
     """Where rule (30) stops on the noisy map in the slow-learning limit eps -> 0.
 
     For eps -> 0 the state samples the stationary density p_c of the map at the current
@@ -126,7 +127,7 @@ def rule_adiabatic_point(sigma, *, n=None):
     ``2 c E_{p_c}[x tanh(c x)] = 1`` (:func:`rule_mean_drift` = 0; root by Brent's
     method on [0.5, 3]).  ``sigma = 0`` gives :func:`learning_rule_fixed_point`.
 
-    ``sigma >= 0``; ``n``: transfer-operator half-grid nodes (default: fine enough for
+    ``sigma >= 0``; ``nodes``: transfer-operator half-grid nodes (default: fine enough for
     c up to 3).  Returns the gain (float).
 
     Examples
@@ -139,13 +140,14 @@ def rule_adiabatic_point(sigma, *, n=None):
     sigma = check_range("sigma", sigma, 0.0, math.inf)
     if sigma == 0:
         return learning_rule_fixed_point()[0]
-    n = transfer.auto_nodes(3.0, sigma) if n is None else n
-    return float(brentq(lambda c: -rule_mean_drift(c, sigma, n=n), 0.5, 3.0, xtol=1e-13,
+    n = transfer.auto_nodes(3.0, sigma) if nodes is None else nodes
+    return float(brentq(lambda c: -rule_mean_drift(c, sigma, nodes=n), 0.5, 3.0, xtol=1e-13,
                         rtol=4 * np.finfo(float).eps))
 
 
-def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=0.5, decimate=None,
-              average_last=0.5, rng=None, c_bounds=(-10.0, 10.0)) -> LearningResult:
+def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=None, decimate=None,
+              average_last=0.5, rng=None, c_bounds=(-10.0, 10.0),
+              progress=True) -> LearningResult:
     """Run rule (30) online on the noisy tanh map, vectorised over chains (Sec. 5).
 
     Per step: ``y_t = tanh(c_t x_t)``, ``c_{t+1} = c_t + eps (1 - 2 c_t x_t y_t)``,
@@ -162,9 +164,11 @@ def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=0.5, decimate=None,
         Learning rate(s) of eq. (30), > 0.
     n_chains : int, optional
         Number of chains; default: the length of any array argument, else 1.
-    x0 : float or array_like
-        Initial sensor value(s).  With ``sigma = 0`` and ``x0 = 0`` the map stays at 0
-        (then c grows by eps per step), so the default is 0.5.
+    x0 : float or array_like, shape (n_chains,), optional
+        Initial sensor value(s).  Default: drawn per chain uniformly on ``[-1, 1]`` from the
+        chain's state stream, the same x_0 as :func:`predinfo_theory.simulate_map` draws for
+        chain ``i`` with the same ``rng``.  (With ``sigma = 0`` and ``x0 = 0`` the map stays
+        at 0 and c grows by eps per step.)
     decimate : int, optional
         Record every ``decimate``-th step; default ``max(1, n_steps // 1000)``.
     average_last : float in (0, 1]
@@ -172,6 +176,8 @@ def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=0.5, decimate=None,
     rng : None, int, SeedSequence or Generator
     c_bounds : (float, float)
         A chain whose gain leaves ``[low, high]`` raises :class:`LearningDiverged`.
+    progress : bool, default True
+        tqdm progress bar, shown once the call has run a few seconds.
 
     Returns
     -------
@@ -208,13 +214,14 @@ def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=0.5, decimate=None,
     ee = _per_chain("eps", eps, n_chains)
     if np.any(ee <= 0):
         raise ValueError(f"eps must be > 0, got {eps!r}")
-    x = _per_chain("x0", x0, n_chains)
+    gens, state = learning_streams(rng, n_chains)
+    x = (np.array([g.uniform(-1.0, 1.0) for g in state]) if x0 is None
+         else _per_chain("x0", x0, n_chains))
     n_steps = check_int("n_steps", n_steps, minimum=1)
     decimate = max(1, n_steps // 1000) if decimate is None else decimate
     decimate = check_int("decimate", decimate, minimum=1)
     average_last = check_range("average_last", average_last, 0.0, 1.0, closed=(False, True))
     lo, hi = _check_bounds(c_bounds, c)
-    gens = _chain_generators(rng, n_chains)
     noisy = bool(np.any(sig > 0))
     settings = dict(c0=c.copy(), sigma=sig.copy(), eps=ee.copy(), x0=x.copy(),
                     n_steps=n_steps, decimate=decimate, average_last=average_last,
@@ -227,6 +234,7 @@ def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=0.5, decimate=None,
     two_eps = 2.0 * ee
     z = np.empty(n_chains)
     y = np.empty(n_chains)
+    bar = progress_bar(progress, n_steps, "learn_map")
     done = 0
     while done < n_steps:
         nb = min(BLOCK, n_steps - done)
@@ -253,6 +261,7 @@ def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=0.5, decimate=None,
             keep &= steps <= steps[row]
             rec_t.append(steps[keep])
             rec_c.append(cbuf[keep])
+            bar.close()
             raise LearningDiverged(
                 f"c left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
                 f"(c = {cbuf[row, chain]!r}); eps = {ee[chain]!r} may be too large",
@@ -264,6 +273,8 @@ def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=0.5, decimate=None,
         s1 += win.sum(axis=0)
         s2 += (win * win).sum(axis=0)
         done += nb
+        bar.update(nb)
+    bar.close()
     n_avg = n_steps - avg_from
     mean = s1 / n_avg
     std = np.sqrt(np.maximum(s2 / n_avg - mean * mean, 0.0))

@@ -5,14 +5,15 @@ block, with the per-chain noise and state streams of the determinism rule in
 :mod:`.simulators`' docstring; the ``_map_engine`` / ``_collect`` / ``_chunks`` helpers
 build and drive it for the public simulators and for :mod:`.statistics`.
 
-May import: numpy, :mod:`predinfo_theory._validation`.
+May import: numpy, :mod:`predinfo_theory._rng`, :mod:`predinfo_theory._validation`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .._validation import as_finite_array, as_rng, check_int, check_positive
+from .._rng import chain_streams
+from .._validation import as_finite_array, check_int, check_positive
 
 #: noise values drawn per block (all chains), and chains per tile of the noise transpose
 _BLOCK_VALUES = 1 << 21
@@ -22,7 +23,7 @@ _TILE = 64
 def _validate_common(sigma, n_steps, n_chains, burn_in, chunk_steps=1):
     sigma = check_positive("sigma", sigma, allow_zero=True)
     n_steps = check_int("n_steps", n_steps, minimum=1)
-    n_chains = check_int("n_chains", n_chains, minimum=1)
+    n_chains = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
     burn_in = check_int("burn_in", burn_in, minimum=0)
     chunk_steps = check_int("chunk_steps", chunk_steps, minimum=1)
     return sigma, n_steps, n_chains, burn_in, chunk_steps
@@ -30,16 +31,7 @@ def _validate_common(sigma, n_steps, n_chains, burn_in, chunk_steps=1):
 
 def _chain_streams(rng, n_chains):
     """(noise generators, state generators), one of each per chain (module docstring)."""
-    seq = as_rng(rng).bit_generator.seed_seq
-    if not hasattr(seq, "spawn"):
-        raise ValueError(f"rng must carry a SeedSequence (spawnable), got {rng!r}")
-    call = seq.spawn(1)[0]
-    noise, state = [], []
-    for child in call.spawn(n_chains):
-        a, b = child.spawn(2)
-        noise.append(np.random.Generator(np.random.PCG64(a)))
-        state.append(np.random.Generator(np.random.PCG64(b)))
-    return noise, state
+    return chain_streams(rng, n_chains)
 
 
 class _Engine:

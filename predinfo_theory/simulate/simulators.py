@@ -43,7 +43,7 @@ from .engine import (
 __all__ = ["simulate_map", "stream_map", "simulate_loop", "simulate_linear"]
 
 
-def stream_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_every=None,
+def stream_map(c, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, restart_every=None,
                restart_scale=None, rng=None, chunk_steps=65536):
     """Simulate the noisy tanh map chunk by chunk (a generator), eqs (6)-(9).
 
@@ -69,7 +69,7 @@ def stream_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_eve
     return _chunks(eng, n_steps, burn_in, chunk_steps)
 
 
-def simulate_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_every=None,
+def simulate_map(c, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, restart_every=None,
                  restart_scale=None, rng=None):
     """Simulate x_{t+1} = tanh(c x_t) + sigma xi_{t+1}, the one-channel model, eqs (6)-(9).
 
@@ -82,8 +82,8 @@ def simulate_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_e
         Noise amplitude, ``>= 0``; ``0`` is the deterministic map of eq. (9).
     n_steps : int
         Rows returned, ``>= 1`` (estimators need at least 2; they check that themselves).
-    n_chains : int, default 1
-        Independent chains per gain, ``>= 1``.
+    n_chains : int, optional
+        Independent chains per gain, ``>= 1``; default (None) 1.
     x0 : float or array_like, optional
         Initial state x_0, broadcastable to ``(*np.shape(c), n_chains)``.  Default: drawn
         per chain uniformly on ``[-restart_scale, restart_scale]`` (``[-1, 1]``), i.e. the
@@ -138,7 +138,7 @@ def simulate_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_e
     return _collect(eng, n_steps, burn_in)
 
 
-def simulate_linear(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, rng=None):
+def simulate_linear(c, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, rng=None):
     """Simulate the linear Gaussian channel x_{t+1} = c x_t + sigma xi_{t+1}, eqs (11)-(14).
 
     Parameters
@@ -182,7 +182,7 @@ def simulate_linear(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, rng=No
     return _collect(eng, n_steps, burn_in)
 
 
-def simulate_loop(C, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, rng=None):
+def simulate_loop(C, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, rng=None):
     """Simulate the two-channel loop x_{t+1} = tanh(C x_t) + sigma xi_{t+1}, eqs (2)-(8).
 
     Parameters

@@ -17,6 +17,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .._progress import progress_bar
 from .._validation import check_int
 from .engine import _chunks, _map_engine
 
@@ -81,16 +82,16 @@ class _Moments:
         return self.k + m, var, r1
 
 
-def map_statistics(c, sigma, n_steps, *, n_chains=1, bins=30, range=(-1.0, 1.0),
+def map_statistics(c, sigma, n_steps, *, n_chains=None, bins=30, value_range=(-1.0, 1.0),
                    x0=None, burn_in=0, restart_every=None, restart_scale=None,
-                   track_every="auto", chunk_steps=None, rng=None, base=2, progress=False):
+                   track_every="auto", chunk_steps=None, rng=None, base=2, progress=True):
     """Binned MI, entropies and moments of long runs of the noisy tanh map, streamed.
 
     Simulates like :func:`simulate_map` (same arguments and streams: the numbers are those
     of the concatenated run) and feeds chunks into
     :class:`~predinfo_theory.information.StreamingBinnedMI` and running moment sums, so
     memory is one chunk, whatever ``n_steps``.  This is the paper's measurement (Sec. 4.2,
-    Fig. 3): ``bins`` equal bins on ``range``, values outside clamped to the edge bins.
+    Fig. 3): ``bins`` equal bins on ``value_range``, values outside clamped to the edge bins.
 
     Parameters
     ----------
@@ -99,15 +100,15 @@ def map_statistics(c, sigma, n_steps, *, n_chains=1, bins=30, range=(-1.0, 1.0),
     n_steps : int
         Rows per chain, ``>= 2`` (``n_steps - 1`` pairs).
     bins : int, default 30
-    range : (float, float), default (-1, 1)
+    value_range : (float, float), default (-1, 1)
     track_every : int, "auto" or None
         Record the pooled MI whenever the pairs per chain reach a multiple of this
         (``"auto"``: about 100 records; ``None``: none).  Independent of the chunking.
     chunk_steps : int, optional
         Rows per chunk; default keeps a chunk near 2^21 values (16 MB).
     base : float, default 2
-    progress : bool, default False
-        Show a tqdm progress bar.
+    progress : bool, default True
+        tqdm progress bar, shown once the call has run a few seconds.
 
     Returns
     -------
@@ -134,14 +135,10 @@ def map_statistics(c, sigma, n_steps, *, n_chains=1, bins=30, range=(-1.0, 1.0),
         track_every = max(1, (n_steps - 1) // 100)
     elif track_every is not None:
         track_every = check_int("track_every", track_every, minimum=1)
-    acc = StreamingBinnedMI(bins=bins, range=range, base=base)
+    acc = StreamingBinnedMI(bins=bins, range=value_range, base=base)
     mom = _Moments()
     hist_n, hist_v, hist_c = [], [], []
-    bar = None
-    if progress:
-        from tqdm.auto import tqdm
-
-        bar = tqdm(total=n_steps, unit="step", leave=False)
+    bar = progress_bar(progress, n_steps, "map_statistics")
     rows = 0
     for chunk in _chunks(eng, n_steps, burn_in, chunk_steps):
         mom.update(chunk)
@@ -157,10 +154,8 @@ def map_statistics(c, sigma, n_steps, *, n_chains=1, bins=30, range=(-1.0, 1.0),
         if a < len(chunk):
             acc.update(chunk[a:])
         rows += len(chunk)
-        if bar is not None:
-            bar.update(len(chunk))
-    if bar is not None:
-        bar.close()
+        bar.update(len(chunk))
+    bar.close()
     mean, var, r1 = mom.result()
     shape = eng.shape[:-1]
     return MapStatistics(
@@ -180,7 +175,7 @@ def _ranges(r0, r1, every):
 
 
 def binned_run_task(c, sigma, n_steps, *, restart_every=None, restart_scale=None, burn_in=0,
-                    bins=30, range=(-1.0, 1.0), base=2, rng=None) -> dict:
+                    bins=30, value_range=(-1.0, 1.0), base=2, rng=None) -> dict:
     """One run per gain reduced to its binned statistics, as a task of :func:`~.sweep.sweep`.
 
     :func:`map_statistics` with ``n_chains=1`` and ``track_every=None``, returned as a
@@ -193,7 +188,7 @@ def binned_run_task(c, sigma, n_steps, *, restart_every=None, restart_scale=None
     ----------
     c : float or sequence of float
         Gain(s) of the run (a tuple of gains is one grid value: a block of gains).
-    sigma, n_steps, restart_every, restart_scale, burn_in, bins, range, base, rng
+    sigma, n_steps, restart_every, restart_scale, burn_in, bins, value_range, base, rng
         As in :func:`map_statistics`.
 
     Returns
@@ -218,7 +213,7 @@ def binned_run_task(c, sigma, n_steps, *, restart_every=None, restart_scale=None
     >>> bool(np.array_equal(res.to_array("mi")[0, 0, 0, 1], s.mi_chains[..., 0]))
     True
     """
-    s = map_statistics(c, sigma, n_steps, n_chains=1, bins=bins, range=range,
+    s = map_statistics(c, sigma, n_steps, n_chains=1, bins=bins, value_range=value_range,
                        burn_in=burn_in, restart_every=restart_every,
                        restart_scale=restart_scale, track_every=None, rng=rng, base=base)
     return {"mi": s.mi_chains[..., 0], "entropy": s.entropy_chains[..., 0],

@@ -32,8 +32,9 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from .._rng import root_seed, task_seed
 from .._validation import check_int
-from .executors import _check_executor, _drive, _resolve_executor, _run_task, _task_seed
+from .executors import _check_executor, _drive, _resolve_executor, _run_task
 from .result import SweepResult, SweepTaskWarning
 from .store import _Store
 
@@ -91,25 +92,6 @@ def _check_fn(fn, axes) -> frozenset:
             err = exc
     raise ValueError(f"fn {_fn_name(fn)}{sig} cannot be called as fn(**params, rng=...) "
                      f"with the grid's parameters {list(axes)}: {err}")
-
-
-def _root_seed(rng) -> np.random.SeedSequence:
-    if isinstance(rng, np.random.SeedSequence):
-        return rng
-    if isinstance(rng, (np.random.Generator, np.random.BitGenerator)):
-        bg = rng.bit_generator if isinstance(rng, np.random.Generator) else rng
-        seq = getattr(bg, "seed_seq", None) or bg._seed_seq
-        if not isinstance(seq, np.random.SeedSequence):
-            raise ValueError(f"rng's bit generator has no SeedSequence, got {rng!r}")
-        return seq.spawn(1)[0]
-    bad = ValueError(f"rng must be None, an int >= 0, a SeedSequence or a Generator, "
-                     f"got {rng!r}")
-    if isinstance(rng, (bool, float, str, bytes)):
-        raise bad
-    try:
-        return np.random.SeedSequence(rng)
-    except (TypeError, ValueError):
-        raise bad from None
 
 
 def _show(params) -> str:
@@ -196,7 +178,7 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
     """
     axes, coords = _normalise_grid(grid)
     drop = _check_fn(fn, axes)
-    root = _root_seed(rng)
+    root = root_seed(rng)
     _check_executor(executor)
     if max_pending is not None:
         max_pending = check_int("max_pending", max_pending, minimum=1)
@@ -254,7 +236,7 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
     try:
         if ex is None:
             for flat in todo:
-                finish(flat, *_run_task(fn, call_params(flat), _task_seed(root, flat)))
+                finish(flat, *_run_task(fn, call_params(flat), task_seed(root, flat)))
                 bar.update()
         else:
             if isinstance(ex, cf.ProcessPoolExecutor):

@@ -1,10 +1,10 @@
 """Executors of :func:`predinfo_theory.sweeps.sweep`: which one, how tasks are submitted.
 
-``_task_seed`` gives task ``k`` its stream (the ``k``-th child of the root seed), whatever
-the executor; ``_run_task`` is the worker side; ``_drive`` keeps at most ``max_pending``
-tasks in flight and hands results over as they finish.
+Task ``k`` gets its stream from :func:`predinfo_theory._rng.task_seed` (the ``k``-th child
+of the root seed), whatever the executor; ``_run_task`` is the worker side; ``_drive`` keeps
+at most ``max_pending`` tasks in flight and hands results over as they finish.
 
-May import: numpy, the standard library.
+May import: numpy, the standard library, :mod:`predinfo_theory._rng`.
 """
 
 from __future__ import annotations
@@ -16,16 +16,13 @@ import traceback
 
 import numpy as np
 
-
-def _task_seed(root: np.random.SeedSequence, flat: int) -> np.random.SeedSequence:
-    return np.random.SeedSequence(entropy=root.entropy, spawn_key=(*root.spawn_key, flat),
-                                  pool_size=root.pool_size)
+from .._rng import generator, task_seed
 
 
 def _run_task(fn, params, seed):
     """Worker side: call ``fn(**params, rng=default_rng(seed))``; capture an Exception."""
     try:
-        return True, fn(**params, rng=np.random.default_rng(seed))
+        return True, fn(**params, rng=generator(seed))
     except Exception as exc:
         head = "".join(traceback.format_exception_only(type(exc), exc)).strip()
         return False, (head, traceback.format_exc())
@@ -77,7 +74,7 @@ def _drive(ex, todo, fn, call_params, root, finish, bar, max_pending) -> None:
                 flat = next(queue, None)
                 if flat is None:
                     break
-                fut = ex.submit(_run_task, fn, call_params(flat), _task_seed(root, flat))
+                fut = ex.submit(_run_task, fn, call_params(flat), task_seed(root, flat))
                 pending[fut] = flat
             if not pending:
                 return

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._rng import as_rng
 from .._validation import check_finite, check_int, check_positive
 
 __all__ = ["demo_task"]
@@ -49,7 +50,7 @@ def demo_task(c, sigma, n_steps=1000, rng=None) -> float:
     c = check_finite("c", c)
     sigma = check_positive("sigma", sigma)
     n_steps = check_int("n_steps", n_steps, minimum=2)
-    gen = np.random.default_rng(rng)
+    gen = as_rng(rng)
     noise = (sigma * gen.standard_normal(n_steps)).tolist()
     x = noise[0] / np.sqrt(1 - c * c) if abs(c) < 1 else 0.0
     xs = [0.0] * n_steps

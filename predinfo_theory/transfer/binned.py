@@ -36,10 +36,11 @@ def _plogp(q: np.ndarray) -> float:
     return float(-np.sum(q * np.log2(q)))
 
 
-def binned_quantities(c, sigma, bins=30, range=(-1.0, 1.0), *, base=2, n=None):
+def binned_quantities(c, sigma, *, bins=30, value_range=(-1.0, 1.0), base=2,
+                      nodes=None) -> BinnedQuantities:
     """Exact binned MI, H and H_cond of the stationary process (the paper's estimator limit).
 
-    The simulated 30-bin estimates of Fig. 3 (bins on ``range``, values outside clamped to
+    The simulated 30-bin estimates of Fig. 3 (bins on ``value_range``, values outside clamped to
     the edge bins) converge to these values as the run length grows, *not* to the
     differential-entropy MI of :func:`exact_mutual_information`: binning loses the
     information finer than a bin (binned MI < exact MI, by a lot when sigma is much
@@ -71,9 +72,9 @@ def binned_quantities(c, sigma, bins=30, range=(-1.0, 1.0), *, base=2, n=None):
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
     bins = check_int("bins", bins, minimum=2)
-    lo = check_finite("range[0]", range[0])
-    hi = check_range("range[1]", range[1], lo, math.inf, closed=(False, True))
-    d = stationary_density(c, sigma, n=_check_n(n, c, sigma), refine=False)
+    lo = check_finite("value_range[0]", value_range[0])
+    hi = check_range("value_range[1]", value_range[1], lo, math.inf, closed=(False, True))
+    d = stationary_density(c, sigma, nodes=_check_n(nodes, c, sigma), refine=False)
     edges = np.linspace(lo, hi, bins + 1)
     big = d.nodes[-1]
     lims = np.clip(np.concatenate([[-big], edges[1:-1], [big]]), -big, big)

@@ -57,7 +57,7 @@ def mi_maximum(sigma, *, c_range=(0.5, 2.0), base=2, xatol=1e-7) -> MIMaximum:
     n = _check_n(None, max(abs(lo), abs(hi)), sigma)
 
     def mi(c):
-        return exact_mutual_information(c, sigma, n=n)
+        return exact_mutual_information(c, sigma, nodes=n)
 
     grid = np.linspace(lo, hi, 41)
     vals = np.array([mi(c) for c in grid])

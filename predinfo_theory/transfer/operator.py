@@ -85,25 +85,26 @@ def auto_nodes(c: float, sigma: float) -> int:
 
 
 def _check_n(n, c: float, sigma: float) -> int:
+    """Validate the ``nodes`` argument of the public functions (None: :func:`auto_nodes`)."""
     if n is None:
         n = auto_nodes(c, sigma)
         if n > MAX_NODES:
             raise ValueError(
-                f"sigma={sigma!r} with c={c!r} needs n={n} nodes (spacing "
+                f"sigma={sigma!r} with c={c!r} needs nodes={n} (spacing "
                 f"sigma/(2 max(1,|c|)) on [0, 1+{TAIL:g} sigma]) > MAX_NODES={MAX_NODES}: too "
                 "small a noise to resolve with the dense transfer operator"
             )
         return n
-    n = check_int("n", n, minimum=9)
+    n = check_int("nodes", n, minimum=9)
     h = (1.0 + TAIL * sigma) / (n - 1)
     if h > _width(c, sigma):
         raise ValueError(
-            f"n={n} too small: node spacing {h:.3g} exceeds the kernel width "
-            f"min(sigma, 0.5)/max(1,|c|) = {_width(c, sigma):.3g} (need n >= "
+            f"nodes={n} too small: node spacing {h:.3g} exceeds the kernel width "
+            f"min(sigma, 0.5)/max(1,|c|) = {_width(c, sigma):.3g} (need nodes >= "
             f"{int(math.ceil((1 + TAIL * sigma) / _width(c, sigma))) + 1})"
         )
     if n > MAX_NODES:
-        raise ValueError(f"n must be <= MAX_NODES={MAX_NODES}, got {n}")
+        raise ValueError(f"nodes must be <= MAX_NODES={MAX_NODES}, got {n}")
     return n
 
 
@@ -197,7 +198,7 @@ def _full(x, w, p):
     return np.concatenate([-x[:0:-1], x]), wf, np.concatenate([p[:0:-1], p])
 
 
-def nystrom_entropy(drift, sigma, *, half_width, n, base=2) -> float:
+def nystrom_entropy(drift, sigma, *, half_width, nodes, base=2) -> float:
     """Differential entropy of the stationary density of ``x' = drift(x) + N(0, sigma^2)``.
 
     The same folded Nystrom solver as for the tanh map, for any *odd* vectorised
@@ -207,19 +208,19 @@ def nystrom_entropy(drift, sigma, *, half_width, n, base=2) -> float:
     Examples
     --------
     >>> s, c = 0.1, 0.6
-    >>> h = nystrom_entropy(lambda x: c * x, s, half_width=12 * s / 0.8, n=200)
+    >>> h = nystrom_entropy(lambda x: c * x, s, half_width=12 * s / 0.8, nodes=200)
     >>> bool(abs(h - 0.5 * np.log2(2 * np.pi * np.e * s * s / (1 - c * c))) < 1e-10)
     True
     """
     sigma = _check_sigma(sigma)
     half_width = check_positive("half_width", half_width)
-    n = check_int("n", n, minimum=9)
+    n = check_int("nodes", nodes, minimum=9)
     x, w = _half_grid(sigma, n, half_width)
     p, _ = _solve_even(x, w, np.asarray(drift(x), dtype=float), sigma)
     return float(to_base(_entropy_nats(p, w) / math.log(2), base))
 
 
-def stationary_density(c, sigma, *, n=None, refine=True) -> StationaryDensity:
+def stationary_density(c, sigma, *, nodes=None, refine=True) -> StationaryDensity:
     """Stationary density of the noisy tanh map ``x' = tanh(c x) + N(0, sigma^2)``.
 
     Parameters
@@ -228,7 +229,7 @@ def stationary_density(c, sigma, *, n=None, refine=True) -> StationaryDensity:
         Gain (any finite real; the density depends on ``|c|`` only).
     sigma : float
         Noise standard deviation, > 0.
-    n : int, optional
+    nodes : int, optional
         Nodes on the half-line ``[0, 1 + 10 sigma]`` (the full grid has ``2n - 1``);
         default :func:`auto_nodes`.  The node spacing must resolve the kernel width
         ``sigma / max(1, |c|)``.
@@ -243,7 +244,7 @@ def stationary_density(c, sigma, *, n=None, refine=True) -> StationaryDensity:
     Raises
     ------
     ValueError
-        ``sigma <= 0``, non-finite ``c``, ``n`` too small or too large.
+        ``sigma <= 0``, non-finite ``c``, ``nodes`` too small or too large.
 
     Notes
     -----
@@ -261,7 +262,7 @@ def stationary_density(c, sigma, *, n=None, refine=True) -> StationaryDensity:
     """
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
+    n = _check_n(nodes, c, sigma)
     x, w, p, h = _solve_tanh(c, sigma, n)
     err = derr = math.nan
     if refine and 2 * n - 1 <= MAX_NODES:
@@ -272,7 +273,7 @@ def stationary_density(c, sigma, *, n=None, refine=True) -> StationaryDensity:
     return StationaryDensity(c, sigma, xf, wf, pf, h / math.log(2), err, derr)
 
 
-def exact_entropy(c, sigma, *, base=2, n=None) -> float:
+def exact_entropy(c, sigma, *, base=2, nodes=None) -> float:
     """Differential entropy ``H(X)`` of the stationary density (eq. 18 for the tanh map).
 
     Examples
@@ -283,7 +284,7 @@ def exact_entropy(c, sigma, *, base=2, n=None) -> float:
     """
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
+    n = _check_n(nodes, c, sigma)
     return float(to_base(_solve_tanh(c, sigma, n)[3] / math.log(2), base))
 
 
@@ -300,7 +301,7 @@ def exact_conditional_entropy(c, sigma, *, base=2) -> float:
     return float(to_base(0.5 * math.log2(2 * math.pi * math.e * sigma * sigma), base))
 
 
-def exact_mutual_information(c, sigma, *, base=2, n=None) -> float:
+def exact_mutual_information(c, sigma, *, base=2, nodes=None) -> float:
     """Exact ``I(X_{t+1}; X_t)`` of the stationary noisy tanh map (eqs. 16, 21).
 
     ``I = H(X) - 1/2 log2(2 pi e sigma^2)``; compare eq. 25 (``-1/2 log2(1 - c^2)``, small
@@ -312,7 +313,7 @@ def exact_mutual_information(c, sigma, *, base=2, n=None) -> float:
     sigma : float, > 0
     base : float
         Logarithm base of the result (2: bits).
-    n : int, optional
+    nodes : int, optional
         Half-grid nodes (see :func:`stationary_density`).
 
     Returns
@@ -329,7 +330,7 @@ def exact_mutual_information(c, sigma, *, base=2, n=None) -> float:
     """
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
+    n = _check_n(nodes, c, sigma)
     h = _solve_tanh(c, sigma, n)[3]
     i_nats = h - 0.5 * math.log(2 * math.pi * math.e * sigma * sigma)
     return float(to_base(i_nats / math.log(2), base))

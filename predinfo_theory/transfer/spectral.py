@@ -102,7 +102,7 @@ def _log_gap(c: float, sigma: float, n: int) -> float:
     return _log_gap_flux(c, x, w, m, sigma, phi)
 
 
-def mixing_time(c, sigma, *, n=None) -> float:
+def mixing_time(c, sigma, *, nodes=None) -> float:
     """Mode-switching (relaxation) time ``1 / (1 - lambda_2)`` in steps.
 
     ``lambda_2`` is the leading eigenvalue of the transfer operator on odd functions (the
@@ -115,7 +115,7 @@ def mixing_time(c, sigma, *, n=None) -> float:
         Gain; the result depends on ``|c|`` (for ``c < 0`` lambda_2 is negative and the
         time returned is ``1 / (1 - |lambda_2|)``).
     sigma : float, > 0
-    n : int, optional
+    nodes : int, optional
         Half-grid nodes (see :func:`stationary_density`).
 
     Returns
@@ -140,16 +140,16 @@ def mixing_time(c, sigma, *, n=None) -> float:
     """
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
+    n = _check_n(nodes, c, sigma)
     if c == 0.0:
         return 1.0
     lg = _log_gap(c, sigma, n)
     return math.exp(-lg) if -lg < 709.0 else math.inf
 
 
-def log_mixing_time(c, sigma, *, n=None) -> float:
+def log_mixing_time(c, sigma, *, nodes=None) -> float:
     """Natural log of :func:`mixing_time` (finite even where the time overflows)."""
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
+    n = _check_n(nodes, c, sigma)
     return 0.0 if c == 0.0 else -_log_gap(c, sigma, n)

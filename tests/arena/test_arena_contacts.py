@@ -114,7 +114,7 @@ def _inside_floor(poses, arena, tol):
        seed=st.integers(0, 2 ** 16))
 def test_random_runs_stay_in_the_arena(c, sigma, heading, seed):
     arena = Arena.paper()
-    r = run(c, 150, n_robots=3, sigma=sigma, heading=heading, rng=seed, arena=arena)
+    r = run(c, sigma, 150, n_chains=3, heading=heading, rng=seed, arena=arena)
     assert r.max_penetration().max() < 0.03
     assert _inside_floor(r.poses, arena, 0.03) < 0.03
 

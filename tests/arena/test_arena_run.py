@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from predinfo_theory._validation import as_rng
+from predinfo_theory._rng import as_rng
 from predinfo_theory.arena import Arena, run
 from predinfo_theory.information import StreamingBinnedMI
 
@@ -23,7 +23,7 @@ def test_free_loop_is_the_papers_map():
     # x~_{t+1} = tanh(c x~_t) + sigma xi_{t+1}.  At c = 0.5 the rare exceptions are steps
     # where the change needs more than the traction cap (measured 0.03-0.08 %).
     c, n = 0.5, 2000
-    r = run(c, n, n_robots=2, rng=4, arena=Arena.empty(20.0), start=(0.0, 0.0))
+    r = run(c, 0.06, n, n_chains=2, rng=4, arena=Arena.empty(20.0), start=(0.0, 0.0))
     xi = _noise(4, 2, n)
     res = r.sensors[1:] - np.tanh(c * r.sensors[:-1]) - 0.06 * xi[1:]
     assert np.mean(np.abs(res) < 1e-9) > 0.995
@@ -34,7 +34,7 @@ def test_free_loop_with_a_general_matrix():
     # y = tanh(C x~) with cross couplings (eq. 2): x~_{t+1} = tanh(C x~_t) + sigma xi_{t+1}
     C = np.array([[0.5, 0.2], [-0.2, 0.5]])
     n = 1500
-    r = run(None, n, C=C, rng=6, arena=Arena.empty(20.0), start=(0.0, 0.0))
+    r = run(None, 0.06, n, C=C, rng=6, arena=Arena.empty(20.0), start=(0.0, 0.0))
     xi = _noise(6, 1, n)
     xs = r.sensors[:, 0]
     res = xs[1:] - np.tanh(xs[:-1] @ C.T) - 0.06 * xi[1:, 0]
@@ -42,7 +42,7 @@ def test_free_loop_with_a_general_matrix():
 
 
 def test_measures_agree_with_the_recorded_series():
-    r = run(np.array([0.8, 1.1]), 1200, n_robots=2, rng=9)
+    r = run(np.array([0.8, 1.1]), 0.06, 1200, n_chains=2, rng=9)
     acc = StreamingBinnedMI(bins=30, range=(-1, 1)).update(r.sensors)
     assert np.array_equal(r.mutual_information(), acc.value())
     assert np.allclose(r.entropy(), acc.entropy())
@@ -69,18 +69,18 @@ def test_measures_agree_with_the_recorded_series():
 
 def test_small_gain_stays_on_the_spot():
     # c = 0.3: x ~ N(0, sigma^2 c^2 / (1 - c^2)), speed ~ 0.08 m/s in random directions
-    r = run(0.3, 2000, n_robots=2, rng=1)
+    r = run(0.3, 0.06, 2000, n_chains=2, rng=1)
     assert np.all(r.cells_visited() == 1) and np.all(r.spatial_entropy() == 0.0)
     assert np.all(r.distance() < 5.0)
 
 
 def test_decimate_and_general_C():
-    r = run(None, 1001, C=[[1.2, 0.3], [-0.3, 1.2]], rng=2, decimate=10, record_sensors=False)
+    r = run(None, 0.06, 1001, C=[[1.2, 0.3], [-0.3, 1.2]], rng=2, decimate=10, record_sensors=False)
     assert r.sensors is None and r.poses.shape == (101, 1, 3)
     assert np.isnan(r.c) and r.C.shape == (2, 2)
-    r = run(1.0, 50, rng=2, record_poses=False, progress=True)
+    r = run(1.0, 0.06, 50, rng=2, record_poses=False, progress=True)
     assert r.poses is None and r.sensors.shape == (50, 1, 2)
-    grid = run(np.array([[0.5, 1.0], [1.1, 1.2]]), 20, n_robots=3, rng=2)
+    grid = run(np.array([[0.5, 1.0], [1.1, 1.2]]), 0.06, 20, n_chains=3, rng=2)
     assert grid.spatial_entropy().shape == (2, 2, 3)
     assert grid.sensors.shape == (20, 2, 2, 3, 2)
 
@@ -89,7 +89,7 @@ def test_decimate_and_general_C():
     (dict(sigma=0.0), "sigma must be > 0, got 0.0"),
     (dict(sigma=-0.1), "sigma must be > 0, got -0.1"),
     (dict(n_steps=1), "n_steps must be >= 2"),
-    (dict(n_robots=0), "n_robots must be >= 1"),
+    (dict(n_chains=0), "n_chains must be >= 1"),
     (dict(C=np.eye(2)), "either c"),
     (dict(c=None, C=np.eye(3)), "C must have shape"),
     (dict(c=np.nan), "c must be finite"),
@@ -103,10 +103,10 @@ def test_decimate_and_general_C():
     (dict(start=np.zeros((2, 2))), "start must have shape"),
 ])
 def test_run_bad_input(kwargs, match):
-    args = dict(c=1.0, n_steps=10)
+    args = dict(c=1.0, sigma=0.06, n_steps=10)
     args.update(kwargs)
     with pytest.raises(ValueError, match=match):
-        run(args.pop("c"), args.pop("n_steps"), **args)
+        run(args.pop("c"), args.pop("sigma"), args.pop("n_steps"), **args)
 
 
 def test_radius_of_gyration_of_visits():
@@ -117,5 +117,5 @@ def test_radius_of_gyration_of_visits():
     fine[20 * measures.FINE_BINS + 30] = 5
     fine[30 * measures.FINE_BINS + 30] = 5
     assert measures.radius_of_gyration(fine, 9.0, 9.0) == pytest.approx(1.5, abs=1e-12)
-    r = run(0.3, 500, rng=1)
+    r = run(0.3, 0.06, 500, rng=1)
     assert r.radius_of_gyration()[0] < 0.3  # a robot on the spot

@@ -7,8 +7,8 @@ from predinfo_theory.arena import Arena, World, run
 
 
 def test_robot_i_is_the_same_whatever_n_robots_gains_and_chunks():
-    a = run(np.array([0.9, 1.1]), 1500, n_robots=1, rng=5)
-    b = run(np.array([1.1, 0.9, 1.2]), 1500, n_robots=3, rng=5, chunk_steps=333)
+    a = run(np.array([0.9, 1.1]), 0.06, 1500, n_chains=1, rng=5)
+    b = run(np.array([1.1, 0.9, 1.2]), 0.06, 1500, n_chains=3, rng=5, chunk_steps=333)
     # gain 1.1 is a[1] and b[0]; gain 0.9 is a[0] and b[1]; robot 0 in each
     assert np.array_equal(a.poses[:, 1, 0], b.poses[:, 0, 0])
     assert np.array_equal(a.poses[:, 0, 0], b.poses[:, 1, 0])
@@ -20,14 +20,14 @@ def test_robot_i_is_the_same_whatever_n_robots_gains_and_chunks():
 
 
 def test_run_start_heading_matches_world():
-    r = run(0.5, 2, n_robots=3, rng=11, params={"mu": 1e-12})  # no traction: heading kept
+    r = run(0.5, 0.06, 2, n_chains=3, rng=11, params={"mu": 1e-12})  # no traction: heading kept
     w = World(n_robots=3, rng=11)
     assert r.poses[0, :, 2] == pytest.approx(w.pose[:, 2], abs=1e-12)
 
 
 def test_different_seeds_differ():
-    a = run(1.0, 300, rng=1)
-    b = run(1.0, 300, rng=2)
+    a = run(1.0, 0.06, 300, rng=1)
+    b = run(1.0, 0.06, 300, rng=2)
     assert not np.array_equal(a.poses, b.poses)
 
 
@@ -61,8 +61,8 @@ def test_single_robot_path_matches_the_vectorised_path(c):
     # a lone robot takes the scalar fast path of physics (n == 1); the same robot in a
     # two-robot run takes the vectorised path: both must give the same numbers (contacts
     # included: c = 1.15 spends much of its time pressed against obstacles)
-    one = run(c, 4000, n_robots=1, rng=21)
-    two = run(c, 4000, n_robots=2, rng=21)
+    one = run(c, 0.06, 4000, n_chains=1, rng=21)
+    two = run(c, 0.06, 4000, n_chains=2, rng=21)
     assert one.contact_fraction()[0] > 0 or c < 1
     assert np.array_equal(one.poses[:, 0], two.poses[:, 0])
     assert np.array_equal(one.sensors[:, 0], two.sensors[:, 0])

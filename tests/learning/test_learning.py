@@ -176,8 +176,8 @@ def test_exact_gradient_ascent_bad_input():
 
 # ------------------------------------------------------------------------------ arena
 def test_learn_arena_small():
-    a = learn_arena(1.0, 150, eps=0.01, n_robots=2, rng=4, entropy_steps=0, decimate=10)
-    b = learn_arena(1.0, 150, eps=0.01, n_robots=1, rng=4, entropy_steps=0, decimate=10)
+    a = learn_arena(1.0, 0.06, 150, eps=0.01, n_chains=2, rng=4, entropy_steps=0, decimate=10)
+    b = learn_arena(1.0, 0.06, 150, eps=0.01, n_chains=1, rng=4, entropy_steps=0, decimate=10)
     assert a.c_trace.shape == (16, 2) and a.poses.shape == (16, 2, 3)
     assert np.array_equal(a.c_trace[:, 0], b.c_trace[:, 0])  # robot 0 the same
     assert np.all(np.isnan(a.spatial_entropy))
@@ -186,6 +186,35 @@ def test_learn_arena_small():
 
 def test_learn_arena_bad_input():
     with pytest.raises(ValueError, match="channels"):
-        learn_arena(1.0, 10, eps=0.01, channels="both")
+        learn_arena(1.0, 0.06, 10, eps=0.01, channels="both")
     with pytest.raises(ValueError, match="eps"):
-        learn_arena(1.0, 10, eps=-1.0)
+        learn_arena(1.0, 0.06, 10, eps=-1.0)
+
+
+def test_learn_arena_accepts_one_gain_per_robot():
+    # regression: the documented (n_robots,) array of initial gains used to be rejected
+    r = learn_arena([0.9, 1.0, 1.1], 0.06, 20, eps=1e-3, rng=1, entropy_steps=0, decimate=1)
+    assert r.c_trace.shape == (21, 3)
+    np.testing.assert_array_equal(r.c_trace[0], [0.9, 1.0, 1.1])
+    with pytest.raises(ValueError, match="c0 must be a scalar or have shape"):
+        learn_arena([0.9, 1.0, 1.1], 0.06, 20, eps=1e-3, n_chains=2, entropy_steps=0)
+
+
+def test_exact_gradient_ascent_reports_every_information_value_in_base():
+    # regression: base=e converted mi_final and mi_path but not gradient
+    bits = exact_gradient_ascent(1.3, 0.1, max_iter=3)
+    nats = exact_gradient_ascent(1.3, 0.1, max_iter=3, base=math.e)
+    # same iterations (the ascent runs in bits); only the units differ: 1 bit = ln 2 nats
+    assert nats.c_final == bits.c_final
+    assert nats.mi_final == pytest.approx(bits.mi_final * math.log(2), rel=1e-12)
+    assert nats.gradient == pytest.approx(bits.gradient * math.log(2), rel=1e-12)
+    np.testing.assert_allclose(nats.mi_path, bits.mi_path * math.log(2), rtol=1e-12)
+
+
+def test_learn_map_random_x0_is_the_simulators_x0():
+    # one convention for x0: default drawn from the chain's state stream, as simulate_map
+    from predinfo_theory import simulate_map
+
+    r = learn_map(1.0, 0.1, 1, eps=1e-9, n_chains=3, rng=5, decimate=1)
+    x = simulate_map(1.0, 0.1, 1, n_chains=3, rng=5)
+    np.testing.assert_array_equal(r.settings["x0"], x[0])

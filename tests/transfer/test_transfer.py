@@ -33,7 +33,7 @@ def test_linear_kernel_recovers_gaussian_mi(c):
     s = 0.1
     sd = s / math.sqrt(1 - c * c)
     n = int(12 * sd / (s / 2)) + 1  # spacing s/2 on [0, 12 sd]
-    h = T.nystrom_entropy(lambda x: c * x, s, half_width=12 * sd, n=n)
+    h = T.nystrom_entropy(lambda x: c * x, s, half_width=12 * sd, nodes=n)
     assert abs(h - 0.5 * math.log2(2 * math.pi * math.e * s * s) - eq25(c)) < 1e-10
 
 
@@ -154,7 +154,7 @@ def test_flux_identity_matches_eigenvalue():
     assert abs(lf - math.log(gap)) < 1e-9
     # and the flux value is grid independent where the eigenvalue is not resolvable
     assert T.log_mixing_time(2.0, 0.05) == pytest.approx(
-        T.log_mixing_time(2.0, 0.05, n=int(1.5 * T.auto_nodes(2.0, 0.05))), rel=1e-10)
+        T.log_mixing_time(2.0, 0.05, nodes=int(1.5 * T.auto_nodes(2.0, 0.05))), rel=1e-10)
 
 
 def test_mixing_time_against_simulated_sign_decay():
@@ -185,7 +185,7 @@ def test_mi_maximum_is_a_maximum():
     m = T.mi_maximum(0.06)
     n = T.auto_nodes(2.0, 0.06)
     for dc in (-1e-3, 1e-3):
-        assert T.exact_mutual_information(m.c + dc, 0.06, n=n) < m.mi
+        assert T.exact_mutual_information(m.c + dc, 0.06, nodes=n) < m.mi
     assert 1.0 < m.c < 1.1
 
 
@@ -251,11 +251,11 @@ def test_bad_c(c):
 
 
 def test_bad_n_and_too_small_sigma():
-    with pytest.raises(ValueError, match="n=20 too small"):
-        T.stationary_density(2.0, 0.05, n=20)
+    with pytest.raises(ValueError, match="nodes=20 too small"):
+        T.stationary_density(2.0, 0.05, nodes=20)
     with pytest.raises(ValueError, match="MAX_NODES"):
         T.exact_mutual_information(1.0, 1e-5)
-    with pytest.raises(ValueError, match="n must be an integer"):
-        T.mixing_time(1.0, 0.1, n=100.5)
+    with pytest.raises(ValueError, match="nodes must be an integer"):
+        T.mixing_time(1.0, 0.1, nodes=100.5)
     with pytest.raises(ValueError, match="bins"):
         T.binned_quantities(1.0, 0.1, bins=1)

@@ -1,0 +1,131 @@
+"""The one place random streams are made: ``rng`` normalisation, per-chain, per-robot and
+per-task streams (Scientific Python SPEC 7).
+
+Every random number in the package comes from a stream built here:
+
+- :func:`as_rng` normalises the public ``rng`` keyword (None, int seed, SeedSequence or
+  Generator) to a :class:`numpy.random.Generator`;
+- :func:`chain_seeds` gives the per-chain seeds of the simulators and of the learning rule
+  on the map and the loop: one child SeedSequence for the call, then one grandchild per
+  chain, so chain ``i`` is the same whatever the number of chains;
+- :func:`robot_streams` gives robot ``i`` of :func:`predinfo_theory.arena.run` and of
+  :func:`predinfo_theory.learn_arena` the same child generator (first its heading, then its
+  sensor noise), so robot ``i`` is the same whatever the number of robots;
+- :func:`root_seed` and :func:`task_seed` give task ``k`` of a sweep the ``k``-th child of the
+  sweep's root seed, whatever the executor.
+
+Only public numpy API is used (``Generator.spawn``, ``BitGenerator.seed_seq``,
+``SeedSequence.spawn``).  May import: numpy.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["as_rng", "chain_seeds", "chain_streams", "generator", "learning_streams",
+           "robot_streams", "root_seed", "task_seed"]
+
+
+def as_rng(rng) -> np.random.Generator:
+    """Normalise an ``rng`` keyword (None, int seed, SeedSequence or Generator), SPEC 7.
+
+    A Generator is returned as it is (so successive calls with it give fresh numbers); an
+    int or a SeedSequence gives ``np.random.default_rng(rng)``.
+
+    Raises
+    ------
+    ValueError
+        ``rng`` is a bool or anything numpy cannot seed from.
+    """
+    if isinstance(rng, bool):
+        raise ValueError(f"rng must be None, an int, a SeedSequence or a Generator, got {rng!r}")
+    try:
+        return np.random.default_rng(rng)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"rng must be None, an int, a SeedSequence or a Generator, got {rng!r}"
+        ) from None
+
+
+def generator(seed: np.random.SeedSequence) -> np.random.Generator:
+    """The package's bit generator (PCG64) on ``seed``."""
+    return np.random.Generator(np.random.PCG64(seed))
+
+
+def _spawnable_seed(rng) -> np.random.SeedSequence:
+    seq = as_rng(rng).bit_generator.seed_seq
+    if not isinstance(seq, np.random.SeedSequence):
+        raise ValueError(f"rng must carry a SeedSequence (spawnable), got {rng!r}")
+    return seq
+
+
+def chain_seeds(rng, n_chains: int) -> list[np.random.SeedSequence]:
+    """One seed per chain: the grandchildren ``call.spawn(n_chains)`` of one child ``call``
+    of ``rng``'s seed sequence (a Generator passed twice gives fresh chains)."""
+    call = _spawnable_seed(rng).spawn(1)[0]
+    return call.spawn(n_chains)
+
+
+def chain_streams(rng, n_chains: int) -> tuple[list[np.random.Generator],
+                                                list[np.random.Generator]]:
+    """(noise, state) generators of the simulators: chain seed ``s_i`` spawns two children,
+    the noise stream and the state stream (initial and restart states)."""
+    noise, state = [], []
+    for child in chain_seeds(rng, n_chains):
+        a, b = child.spawn(2)
+        noise.append(generator(a))
+        state.append(generator(b))
+    return noise, state
+
+
+def learning_streams(rng, n_chains: int) -> tuple[list[np.random.Generator],
+                                                   list[np.random.Generator]]:
+    """(noise, state) generators of the learning rules on the map and the loop.
+
+    The noise stream is the chain seed ``s_i`` itself (as it always was, so learning runs
+    keep their numbers); the state stream is the simulators' (second child of ``s_i``), so
+    a random ``x0`` of chain ``i`` is the same in :func:`~predinfo_theory.learn_map` and
+    :func:`~predinfo_theory.simulate_map` given the same ``rng``.
+    """
+    noise, state = [], []
+    for child in chain_seeds(rng, n_chains):
+        noise.append(generator(child))
+        state.append(generator(child.spawn(2)[1]))
+    return noise, state
+
+
+def robot_streams(rng, n_robots: int) -> list[np.random.Generator]:
+    """Robot ``i``'s generator ``as_rng(rng).spawn(n_robots)[i]``: its heading, then its
+    sensor noise in consecutive blocks (the same in ``arena.run`` and ``learn_arena``)."""
+    return as_rng(rng).spawn(n_robots)
+
+
+def root_seed(rng) -> np.random.SeedSequence:
+    """The root SeedSequence of a sweep.
+
+    A SeedSequence is used as it is; an int or None gives ``SeedSequence(rng)``; a Generator
+    or BitGenerator contributes a fresh child of its seed sequence (as ``Generator.spawn(1)``),
+    so two sweeps given one generator get independent streams.
+    """
+    if isinstance(rng, np.random.SeedSequence):
+        return rng
+    if isinstance(rng, (np.random.Generator, np.random.BitGenerator)):
+        bg = rng.bit_generator if isinstance(rng, np.random.Generator) else rng
+        seq = bg.seed_seq
+        if not isinstance(seq, np.random.SeedSequence):
+            raise ValueError(f"rng's bit generator has no SeedSequence, got {rng!r}")
+        return seq.spawn(1)[0]
+    bad = ValueError(f"rng must be None, an int >= 0, a SeedSequence or a Generator, "
+                     f"got {rng!r}")
+    if isinstance(rng, (bool, float, str, bytes)):
+        raise bad
+    try:
+        return np.random.SeedSequence(rng)
+    except (TypeError, ValueError):
+        raise bad from None
+
+
+def task_seed(root: np.random.SeedSequence, flat: int) -> np.random.SeedSequence:
+    """Task ``flat``'s seed: the ``flat``-th child of ``root`` (without spawning them all)."""
+    return np.random.SeedSequence(entropy=root.entropy, spawn_key=(*root.spawn_key, flat),
+                                  pool_size=root.pool_size)
