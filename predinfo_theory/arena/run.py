@@ -30,7 +30,7 @@ from .world import World
 __all__ = ["run", "ArenaRun"]
 
 
-@dataclasses.dataclass
+@dataclasses.dataclass(frozen=True)
 class ArenaRun:
     """Result of :func:`run`.  Array axes: ``(*gain_shape, n_robots, ...)``.
 
@@ -47,6 +47,17 @@ class ArenaRun:
         Body-centre x, y, heading after step t = k * decimate.
     contact : ndarray (n_rec, *gain_shape, n_robots) bool or None
         Contact flags every ``decimate`` steps (recorded with the poses).
+    mi_counts, mi_counts_clean : StreamingBinnedMI
+        The streamed 30-bin counts of the noisy / noiseless sensor series (every step).
+    visits : ndarray (*gain_shape, n_robots, FINE_BINS**2) int
+        Steps spent in each cell of the fine floor grid (:mod:`.measures`).
+    path_length, contact_steps, blocked_steps, deadlock_steps : ndarray
+        Shape (*gain_shape, n_robots): path length of the body centre; steps in contact,
+        blocked, in a long blocked spell.
+    longest_blocked_steps, max_penetration_depth : ndarray (*gain_shape, n_robots)
+        Longest blocked spell (steps) and largest penetration into a wall or an obstacle.
+
+    The methods below derive the paper's measures from these fields.
     """
 
     c: np.ndarray
@@ -60,21 +71,21 @@ class ArenaRun:
     sensors: np.ndarray | None
     poses: np.ndarray | None
     contact: np.ndarray | None
-    _mi: StreamingBinnedMI
-    _mi_clean: StreamingBinnedMI
-    _visits: np.ndarray
-    _distance: np.ndarray
-    _contact_steps: np.ndarray
-    _blocked_steps: np.ndarray
-    _deadlock_steps: np.ndarray
-    _longest_blocked: np.ndarray
-    _max_penetration: np.ndarray
+    mi_counts: StreamingBinnedMI
+    mi_counts_clean: StreamingBinnedMI
+    visits: np.ndarray
+    path_length: np.ndarray
+    contact_steps: np.ndarray
+    blocked_steps: np.ndarray
+    deadlock_steps: np.ndarray
+    longest_blocked_steps: np.ndarray
+    max_penetration_depth: np.ndarray
 
     def _acc(self, source):
         if source == "noisy":
-            return self._mi
+            return self.mi_counts
         if source == "clean":
-            return self._mi_clean
+            return self.mi_counts_clean
         raise ValueError(f"source must be 'noisy' or 'clean', got {source!r}")
 
     def mutual_information(self, *, source="noisy", base=2):
@@ -92,47 +103,47 @@ class ArenaRun:
 
     def visit_counts(self, bins=10) -> np.ndarray:
         """Steps spent in each floor cell (*gain_shape, n_robots, bins, bins)."""
-        return measures.coarsen_counts(self._visits, bins)
+        return measures.coarsen_counts(self.visits, bins)
 
     def spatial_entropy(self, cells=10, *, base=2):
         """Entropy of the visited cells on a cells x cells floor grid (*gain_shape, n_chains)."""
-        return measures.spatial_entropy(self._visits, cells, base=base)
+        return measures.spatial_entropy(self.visits, cells, base=base)
 
     def cells_visited(self, cells=10):
         """Number of floor cells visited at least once (*gain_shape, n_chains)."""
-        return measures.cells_visited(self._visits, cells)
+        return measures.cells_visited(self.visits, cells)
 
     def radius_of_gyration(self):
         """RMS distance of the visited positions from their mean (*gain_shape, n_robots),
         from the visit counts on the fine grid (resolution 0.3 for the paper's arena)."""
-        return measures.radius_of_gyration(self._visits, self.arena.half_width,
+        return measures.radius_of_gyration(self.visits, self.arena.half_width,
                                            self.arena.half_height)
 
     def distance(self):
         """Path length of the body centre (*gain_shape, n_robots)."""
-        return self._distance.copy()
+        return self.path_length.copy()
 
     def contact_fraction(self):
         """Fraction of steps touching a wall or an obstacle (*gain_shape, n_robots)."""
-        return self._contact_steps / self.n_steps
+        return self.contact_steps / self.n_steps
 
     def blocked_fraction(self):
         """Fraction of steps blocked: in contact, body (nearly) still, a wheel turning
         (thresholds :data:`measures.BLOCK_SPEED` etc.) (*gain_shape, n_robots)."""
-        return self._blocked_steps / self.n_steps
+        return self.blocked_steps / self.n_steps
 
     def deadlock_fraction(self):
         """Fraction of steps spent in a blocked spell that has lasted at least
         :data:`measures.DEADLOCK_STEPS` steps (*gain_shape, n_robots)."""
-        return self._deadlock_steps / self.n_steps
+        return self.deadlock_steps / self.n_steps
 
     def longest_blocked(self):
         """Longest blocked spell, in steps (*gain_shape, n_robots)."""
-        return self._longest_blocked.copy()
+        return self.longest_blocked_steps.copy()
 
     def max_penetration(self):
         """Largest penetration depth into a wall or obstacle (*gain_shape, n_robots)."""
-        return self._max_penetration.copy()
+        return self.max_penetration_depth.copy()
 
 
 def _rebase(base):
@@ -343,8 +354,8 @@ def run(c, sigma, n_steps, *, n_chains=None, arena=None, C=None, rng=None, decim
 
     return ArenaRun(c=c_arr, C=Cm, n_steps=n_steps, n_robots=n_robots, sigma=sigma,
                     dt=world.dt, decimate=decimate, arena=arena, sensors=rec(rec_s),
-                    poses=rec(rec_p), contact=rec(rec_c), _mi=mi, _mi_clean=mi_clean,
-                    _visits=shaped(visits, (nf,)), _distance=shaped(dist),
-                    _contact_steps=shaped(contact_steps), _blocked_steps=shaped(blocked_steps),
-                    _deadlock_steps=shaped(deadlock_steps), _longest_blocked=shaped(longest),
-                    _max_penetration=shaped(max_pen))
+                    poses=rec(rec_p), contact=rec(rec_c), mi_counts=mi,
+                    mi_counts_clean=mi_clean, visits=shaped(visits, (nf,)),
+                    path_length=shaped(dist), contact_steps=shaped(contact_steps),
+                    blocked_steps=shaped(blocked_steps), deadlock_steps=shaped(deadlock_steps),
+                    longest_blocked_steps=shaped(longest), max_penetration_depth=shaped(max_pen))

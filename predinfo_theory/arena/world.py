@@ -9,16 +9,19 @@ The stepping contract (used by :func:`predinfo_theory.learn_arena` and by :func:
     world.in_contact         # (n_robots,) bool: touched a wall or an obstacle this step
 
 Robots do not collide with each other (each is its own experiment).  Robot ``i`` draws its
-random initial heading from its own child stream ``as_rng(rng).spawn(n_robots)[i]``, so it
-is the same whatever ``n_robots``; the child streams stay available as
-:attr:`World.robot_rngs` (``run`` draws the sensor noise of robot i from them).
+random initial heading from its own child stream
+(:func:`predinfo_theory._rng.robot_streams`, ``as_rng(rng).spawn(n_robots)[i]``), so it is
+the same whatever ``n_robots``.  A World draws no noise: :func:`~predinfo_theory.arena.run`
+and :func:`~predinfo_theory.learn_arena` take the same per-robot streams themselves (heading
+first, then the sensor noise) and pass the headings in with ``heading=``; the World's own
+streams are kept as :attr:`World.robot_rngs`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .._rng import as_rng
+from .._rng import robot_streams
 from .._validation import as_finite_array, check_int, check_positive
 from .contacts import detect
 from .geometry import Arena
@@ -84,7 +87,7 @@ class World:
         self.n_robots = check_int("n_robots", n_robots, minimum=1)
         self.dt = check_positive("dt", dt)
         self.params = _as_params(params)
-        self.robot_rngs = as_rng(rng).spawn(self.n_robots)
+        self.robot_rngs = robot_streams(rng, self.n_robots)
         n = self.n_robots
         random_heading = np.array([g.uniform(-np.pi, np.pi) for g in self.robot_rngs])
         pos, th = self._start(start, random_heading)

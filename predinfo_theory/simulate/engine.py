@@ -41,12 +41,15 @@ class _Engine:
     ``dim`` values per step, laid out in the trailing axes (``trail == (dim,)`` if dim > 1).
     ``kind`` selects f: ``"tanh"`` f(x) = tanh(gain x), ``"linear"`` f(x) = gain x,
     ``"matrix"`` f(x) = tanh(x @ gain) (gain = C^T).  ``draw_state(gen, k)`` returns k
-    random states of one chain, shape (k, dim).
+    random states of one chain, shape (k, dim).  ``c`` (the gains as given) is kept for
+    the callers' records; ``x0_scale`` multiplies the random initial states.  Every
+    attribute is set here; the stepping methods only advance the state.
     """
 
     def __init__(self, shape, n_lead, dim, sigma, kind, gain, x0, draw_state, rng,
-                 restart_every=None):
+                 restart_every=None, *, c=None, x0_scale=None):
         self.shape, self.dim, self.sigma, self.kind = shape, dim, sigma, kind
+        self.c = c  # the gains as given (for the callers' records)
         self.gain = gain
         self.n_chains = shape[n_lead]
         self.bshape = (1,) * n_lead + (self.n_chains,) + ((dim,) if dim > 1 else ())
@@ -59,6 +62,8 @@ class _Engine:
         self.buf = None
         if x0 is None:
             self.x0 = self._states(1)[0]
+            if x0_scale is not None:  # e.g. the stationary sd of the linear channel
+                self.x0 = self.x0 * x0_scale
         else:
             try:
                 self.x0 = np.broadcast_to(x0, shape)
@@ -173,8 +178,7 @@ def _map_engine(c, sigma, n_steps, n_chains, x0, burn_in, restart_every, restart
         sigma, n_steps, n_chains, burn_in, chunk_steps)
     restart_every, scale = _restart_args(restart_every, restart_scale)
     eng = _Engine(c.shape + (n_chains,), c.ndim, 1, sigma, "tanh", _gain(c), _x0(x0),
-                  lambda g, k: g.uniform(-scale, scale, size=(k, 1)), rng, restart_every)
-    eng.c = c
+                  lambda g, k: g.uniform(-scale, scale, size=(k, 1)), rng, restart_every, c=c)
     return eng, n_steps, burn_in, chunk_steps
 
 

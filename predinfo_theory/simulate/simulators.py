@@ -176,9 +176,8 @@ def simulate_linear(c, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, rng
         raise ValueError(f"c must satisfy |c| < 1 for the stationary default x0, got {bad}")
     cb = c[..., None]
     eng = _Engine(c.shape + (n_chains,), c.ndim, 1, sigma, "linear", _gain(c), x0,
-                  lambda g, k: g.standard_normal(size=(k, 1)), rng)
-    if x0 is None:
-        eng.x0 = eng.x0 * (sigma / np.sqrt(1.0 - cb**2))
+                  lambda g, k: g.standard_normal(size=(k, 1)), rng,
+                  x0_scale=None if x0 is not None else sigma / np.sqrt(1.0 - cb**2))
     return _collect(eng, n_steps, burn_in)
 
 
