@@ -25,7 +25,7 @@ from .._validation import as_finite_array, check_int, check_positive
 from ..information import StreamingBinnedMI
 from . import measures
 from .geometry import Arena
-from .world import World
+from .world import World, check_headings
 
 __all__ = ["run", "ArenaRun"]
 
@@ -236,11 +236,7 @@ def run(c, sigma, n_steps, *, n_chains=None, arena=None, C=None, rng=None, decim
     children = robot_streams(rng, n_robots)
     th0 = np.array([g.uniform(-np.pi, np.pi) for g in children])
     if heading is not None:
-        h = as_finite_array("heading", heading)
-        if h.ndim > 1 or (h.ndim == 1 and len(h) != n_robots):
-            raise ValueError(f"heading must be a scalar or of shape ({n_robots},), got shape "
-                             f"{h.shape}")
-        th0 = np.broadcast_to(h, (n_robots,)).astype(float)
+        th0 = check_headings(heading, n_robots)
     if start is not None:
         s = as_finite_array("start", start)
         if s.ndim == 2 and s.shape[0] != n_robots:

@@ -41,6 +41,15 @@ def _as_params(params) -> RobotParams:
     raise ValueError(f"params must be a RobotParams, a dict or None, got {params!r}")
 
 
+def check_headings(heading, n_robots: int) -> np.ndarray:
+    """``heading`` (a scalar or ``(n_robots,)``) as a float array of shape ``(n_robots,)``."""
+    h = as_finite_array("heading", heading)
+    if h.ndim > 1 or (h.ndim == 1 and len(h) != n_robots):
+        raise ValueError(f"heading must be a scalar or of shape ({n_robots},), got shape "
+                         f"{h.shape}")
+    return np.broadcast_to(h, (n_robots,)).astype(float)
+
+
 class World:
     """Robots in an arena (see the module docstring for the contract).
 
@@ -92,11 +101,7 @@ class World:
         random_heading = np.array([g.uniform(-np.pi, np.pi) for g in self.robot_rngs])
         pos, th = self._start(start, random_heading)
         if heading is not None:
-            h = as_finite_array("heading", heading)
-            if h.ndim > 1 or (h.ndim == 1 and len(h) != n):
-                raise ValueError(f"heading must be a scalar or of shape ({n},), got shape "
-                                 f"{h.shape}")
-            th = np.broadcast_to(h, (n,)).astype(float)
+            th = check_headings(heading, n)
         off = self.params.com_offset
         self._K = Constants(self.params, self.dt)
         self.state = State(pos[:, 0] + off * np.cos(th), pos[:, 1] + off * np.sin(th), th)

@@ -47,6 +47,12 @@ def _infer_chains(n_chains, *values):
     return max(sizes | {1})
 
 
+def _mean_std(s1, s2, n_avg):
+    """Mean and standard deviation from running sums of x and x^2 over ``n_avg`` steps."""
+    mean = s1 / n_avg
+    return mean, np.sqrt(np.maximum(s2 / n_avg - mean * mean, 0.0))
+
+
 def _check_bounds(c_bounds, c0, name="c0"):
     if np.ndim(c_bounds) != 1 or np.size(c_bounds) != 2:
         raise ValueError(f"c_bounds must be a pair (low, high), got {c_bounds!r}")

@@ -13,7 +13,7 @@ import numpy as np
 from .._progress import progress_bar
 from .._rng import robot_streams
 from .._validation import check_int, check_positive, check_range
-from .common import BLOCK, LearningDiverged, _check_bounds, _infer_chains, _per_chain
+from .common import BLOCK, LearningDiverged, _check_bounds, _infer_chains, _mean_std, _per_chain
 
 __all__ = ["ArenaLearningResult", "learn_arena"]
 
@@ -170,9 +170,7 @@ def learn_arena(c0, sigma, n_steps, *, eps, n_chains=None, rng=None, channels="s
         done += nb
         bar.update(nb)
     bar.close()
-    n_avg = n_steps - avg_from
-    mean = s1 / n_avg
-    std = np.sqrt(np.maximum(s2 / n_avg - mean * mean, 0.0))
+    mean, std = _mean_std(s1, s2, n_steps - avg_from)
     trace = np.array(rec_c)
     evaluation, h = None, np.full(n_robots, np.nan)
     if entropy_steps >= 2:

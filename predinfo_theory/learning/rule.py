@@ -35,6 +35,7 @@ from .common import (
     LearningDiverged,
     _check_bounds,
     _infer_chains,
+    _mean_std,
     _per_chain,
 )
 
@@ -275,8 +276,6 @@ def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=None, decimate=None,
         done += nb
         bar.update(nb)
     bar.close()
-    n_avg = n_steps - avg_from
-    mean = s1 / n_avg
-    std = np.sqrt(np.maximum(s2 / n_avg - mean * mean, 0.0))
+    mean, std = _mean_std(s1, s2, n_steps - avg_from)
     return LearningResult(np.concatenate(rec_t), np.concatenate(rec_c), c.copy(), mean, std,
                           x.copy(), settings)
