@@ -59,3 +59,19 @@ def test_same_rng_same_robot_headings_in_run_and_learn_arena(n_robots):
     # difference is far below 1e-9)
     r = run(1.0, 0.06, 5, n_chains=n_robots, rng=9, progress=False)
     np.testing.assert_allclose(le.poses[1:], r.poses, rtol=0, atol=1e-9)
+
+
+def test_rng_is_keyword_only_in_every_public_function():
+    import inspect
+
+    import predinfo_theory as pt
+
+    seen = []
+    for mod in (pt, pt.arena, pt.information, pt.learning, pt.simulate, pt.sweeps, pt.transfer):
+        for name in getattr(mod, "__all__", []):
+            obj = getattr(mod, name)
+            if inspect.isfunction(obj) and "rng" in inspect.signature(obj).parameters:
+                kind = inspect.signature(obj).parameters["rng"].kind
+                assert kind is inspect.Parameter.KEYWORD_ONLY, f"{mod.__name__}.{name}"
+                seen.append(name)
+    assert {"permutation_test", "simulate_map", "learn_arena", "run", "sweep"} <= set(seen)

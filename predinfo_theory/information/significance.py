@@ -41,7 +41,7 @@ class PermutationResult:
         return int(self.null_distribution.size)
 
 
-def permutation_test(x, y, estimator="binned", n_permutations=200, rng=None, *, base=2):
+def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, base=2):
     """Test H0: X and Y independent, by re-estimating with the rows of y permuted.
 
     Parameters

@@ -17,7 +17,7 @@ from .._validation import check_finite, check_int, check_positive
 __all__ = ["demo_task"]
 
 
-def demo_task(c, sigma, n_steps=1000, rng=None) -> float:
+def demo_task(c: float, sigma: float, n_steps: int = 1000, *, rng=None) -> float:
     r"""Sample variance of a simulated linear channel :math:`x_{t+1} = c x_t + \xi_{t+1}`.
 
     A small, real sweep task (the linearised channel of eqs 11-14, lost in the text):
