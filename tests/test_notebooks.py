@@ -7,13 +7,13 @@ The tests check that each pair is in sync and execute the ``.ipynb`` with nbclie
 
 from pathlib import Path
 
+import jupytext
+import nbclient
 import pytest
 
 NB_DIR = Path(__file__).resolve().parent.parent / "notebooks"
 SCRIPTS = sorted(NB_DIR.glob("[0-9][0-9]_*.py"))
 
-jupytext = pytest.importorskip("jupytext")
-nbclient = pytest.importorskip("nbclient")
 
 
 def test_there_are_notebooks():

@@ -69,9 +69,7 @@ def test_import_is_light():
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
-@pytest.mark.skipif(shutil.which("ruff") is None and not Path(sys.executable).with_name(
-    "ruff").exists(), reason="ruff not installed")
-def test_ruff_clean():
+def test_ruff_clean():  # ruff is a test dependency (pyproject [test])
     ruff = shutil.which("ruff") or str(Path(sys.executable).with_name("ruff"))
     r = subprocess.run([ruff, "check", "--no-cache", str(ROOT)], capture_output=True,
                        text=True)

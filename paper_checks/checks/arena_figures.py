@@ -118,7 +118,7 @@ def _sweep(ctx) -> dict:
         for k, c in enumerate(FIG4_GAINS):
             out[f"track{k}"] = track[int(np.argmin(np.abs(gains - c)))]
         model = map_statistics(gains, SIGMA, n_steps, n_chains=n_robots, track_every=None,
-                               rng=seed + 1)
+                               rng=seed + 1, progress=False)
         out["model_mi"] = model.mi_chains
         return out
 

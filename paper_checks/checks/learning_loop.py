@@ -38,7 +38,7 @@ def _running(ctx):
         finals = np.empty((eps.size, c0.size))
         for i, e in enumerate(eps):
             n = int(round(60 / e))
-            r = learn_map(c0, 0.0, n, eps=e, x0=0.5, decimate=max(1, n // 400))
+            r = learn_map(c0, 0.0, n, eps=e, x0=0.5, decimate=max(1, n // 400), progress=False)
             finals[i] = r.c_final
             out[f"t{i}"], out[f"c{i}"] = r.t, r.c_trace
         out["finals"] = finals
@@ -105,7 +105,7 @@ def _vicinity(ctx):
 
     def compute():
         r = learn_map(1.2, np.repeat(sig, n_rep), n_steps, eps=eps, x0=0.5,
-                      rng=ctx.rng("sec5"))
+                      rng=ctx.rng("sec5"), progress=False)
         cm = r.c_mean.reshape(sig.size, n_rep)
         c_rule = cm.mean(axis=1)
         se = cm.std(axis=1, ddof=1) / np.sqrt(n_rep)
@@ -223,9 +223,11 @@ def _eps_runs(ctx):
     def compute():
         E = np.repeat(eps, 2 * 2)
         C0 = np.tile(np.repeat(c0, 2), eps.size)
-        r = learn_map(C0, 0.06, n_steps, eps=E, x0=0.5, decimate=10, rng=ctx.rng("eps"))
+        r = learn_map(C0, 0.06, n_steps, eps=E, x0=0.5, decimate=10, rng=ctx.rng("eps"),
+                      progress=False)
         rs = learn_map(np.repeat(c0, sigmas.size), np.tile(sigmas, c0.size), 20_000,
-                       eps=3e-3, x0=0.5, decimate=10, rng=ctx.rng("eps-sig"))
+                       eps=3e-3, x0=0.5, decimate=10, rng=ctx.rng("eps-sig"),
+                       progress=False)
         return dict(eps=E, c0=C0, t=r.t, c=r.c_trace, mean=r.c_mean, std=r.c_std,
                     st=rs.t, sc=rs.c_trace, s_c0=np.repeat(c0, sigmas.size),
                     s_sigma=np.tile(sigmas, c0.size))
@@ -298,9 +300,9 @@ def sec5_arena(ctx):
 
     def compute():
         r = learn_arena(1.0, 0.06, n_learn, eps=3e-3, n_chains=n_rob, rng=ctx.rng("arena"),
-                        entropy_steps=n_eval)
+                        entropy_steps=n_eval, progress=False)
         sweep = run(grid, 0.06, n_eval, n_chains=n_rob, rng=ctx.rng("arena-sweep"),
-                    record_sensors=False, record_poses=False)
+                    record_sensors=False, record_poses=False, progress=False)
         return dict(t=r.t, c=r.c_trace, c_final=r.c_final, c_mean=r.c_mean,
                     h=r.spatial_entropy, h_sweep=sweep.spatial_entropy(10).mean(axis=-1),
                     contact=r.contact_fraction)

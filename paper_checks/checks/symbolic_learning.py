@@ -195,7 +195,7 @@ def eq30_anti_hebbian(ctx):
             and bool(np.all(dc <= eps + 1e-18))
         rows.append((c, corr, term / eps, slope / eps))
     # learning from a strongly correlated start lowers c
-    r = learn_map(3.0, 0.1, 2000, eps=0.01, x0=0.5, rng=ctx.rng("ah-learn"))
+    r = learn_map(3.0, 0.1, 2000, eps=0.01, x0=0.5, rng=ctx.rng("ah-learn"), progress=False)
     ok_num &= bool(r.c_final[0] < 3.0)
     obs = "; ".join(f"c={c}: corr(x,y)={k:.3f}, <-2cxy>={t:.3f}, slope/eps={s:.3f}"
                     for c, k, t, s in rows)

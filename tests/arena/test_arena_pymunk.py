@@ -6,11 +6,10 @@ compare the two contact solvers (same capsule + disc shapes, frictionless, resti
 """
 
 import numpy as np
+import pymunk  # noqa: F401  (a test dependency: fail loudly if it is missing)
 import pytest
 
 from predinfo_theory.arena import Arena, RobotParams, World
-
-pytest.importorskip("pymunk")
 from predinfo_theory.arena.twin import PymunkTwin
 
 

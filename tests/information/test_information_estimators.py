@@ -1,5 +1,6 @@
 """Estimator-specific tests: peers (scikit-learn), brute force, bias corrections."""
 
+import importlib
 import math
 import warnings
 
@@ -13,8 +14,8 @@ from scipy.special import digamma
 from predinfo_theory.information import KSG, Binned, Gaussian, ShortSeriesWarning
 from predinfo_theory.information.ksg import count_strictly_closer_1d
 
-sk_mi = pytest.importorskip("sklearn.feature_selection._mutual_info")
-sk_metrics = pytest.importorskip("sklearn.metrics")
+sk_mi = importlib.import_module("sklearn.feature_selection._mutual_info")
+sk_metrics = importlib.import_module("sklearn.metrics")
 
 
 def _pair(n, seed, a=0.5):

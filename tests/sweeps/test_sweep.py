@@ -91,7 +91,7 @@ def test_default_local_processes_bit_identical(serial):
 
 
 def test_dask_local_cluster_bit_identical(serial, tmp_path):
-    distributed = pytest.importorskip("dask.distributed")
+    import dask.distributed as distributed
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
@@ -342,13 +342,11 @@ def test_cli_help_and_parse_axis(capsys):
     assert parse_axis("c=0.5:1.5:11")[1][1] == pytest.approx(0.6)
 
 
-@pytest.mark.parametrize("task, module, grid", [
-    ("map_mi", "simulate", ["c=0.5", "sigma=0.3", "n_steps=4000", "bins=10"]),
-    ("exact_mi", "transfer", ["c=0.5", "sigma=0.3"]),
+@pytest.mark.parametrize("task, grid", [
+    ("map_mi", ["c=0.5", "sigma=0.3", "n_steps=4000", "bins=10"]),
+    ("exact_mi", ["c=0.5", "sigma=0.3"]),
 ])
-def test_cli_paper_tasks(task, module, grid, tmp_path):
-    # map_mi and exact_mi depend on modules written concurrently; skip until they land
-    pytest.importorskip(f"predinfo_theory.{module}")
+def test_cli_paper_tasks(task, grid, tmp_path):
     out = tmp_path / "t.json"
     argv = ["sweep", "--task", task, "--executor", "serial", "--no-progress", "--out",
             str(out)]
