@@ -18,6 +18,7 @@ import dataclasses
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._progress import progress_bar
 from .._rng import robot_streams
@@ -152,7 +153,7 @@ def _rebase(base):
     return to_base(1.0, base)
 
 
-def _gains(c, C):
+def _gains(c: ArrayLike, C: ArrayLike | None):
     if C is None:
         if c is None:
             raise ValueError("c must be given (a gain or an array of gains) when C is None")
@@ -167,8 +168,8 @@ def _gains(c, C):
     return np.full(Cm.shape[:-2], np.nan), Cm
 
 
-def run(c, sigma, n_steps, *, n_chains=None, arena=None, C=None, rng=None, decimate=None,
-        record_sensors=True, record_poses=True, progress=True, chunk_steps=None,
+def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, C=None, rng=None,
+        decimate=None, record_sensors=True, record_poses=True, progress=True, chunk_steps=None,
         params=None, start=None, heading=None, dt=0.01, bins=30) -> ArenaRun:
     """Run the closed loop y = tanh(C (x + sigma xi)) of ``n_chains`` robots per gain.
 

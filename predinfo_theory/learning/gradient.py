@@ -44,7 +44,7 @@ class GradientAscentResult:
     settings: dict
 
 
-def exact_gradient_ascent(c0, sigma, *, step=None, h=None, tol=1e-7, max_iter=200,
+def exact_gradient_ascent(c0: float, sigma: float, *, step=None, h=None, tol=1e-7, max_iter=200,
                           max_move=0.05, base=2, nodes=None) -> GradientAscentResult:
     """Gradient ascent of eq. (29) on the *exact* MI of the noisy tanh map.
 

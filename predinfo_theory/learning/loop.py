@@ -33,6 +33,7 @@ import dataclasses
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._rng import learning_streams
 from .._validation import as_finite_array, check_int, check_positive, check_range
@@ -55,7 +56,7 @@ def _lyapunov(J, Q):
     return np.linalg.solve(A, Q.reshape(*lead, 4, 1)).reshape(*lead, 2, 2)
 
 
-def loop_mi_gradient(C, x):
+def loop_mi_gradient(C: ArrayLike, x: ArrayLike):
     """Linearised MI of the 2-channel loop and its gradient in C at fixed x (bits).
 
     Parameters
@@ -117,7 +118,7 @@ class LoopLearningResult:
     settings: dict
 
 
-def _per_chain_matrix(C0, n_chains):
+def _per_chain_matrix(C0: ArrayLike, n_chains):
     C = as_finite_array("C0", C0)
     if C.shape == (2, 2):
         C = np.broadcast_to(C, (n_chains, 2, 2))
@@ -126,8 +127,8 @@ def _per_chain_matrix(C0, n_chains):
     return C.copy()
 
 
-def learn_loop(C0, sigma, n_steps, *, eps, rule="local", n_chains=None, x0=None,
-               decimate=None, average_last=0.5, rng=None, c_bounds=(-10.0, 10.0)):
+def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", n_chains=None,
+               x0=None, decimate=None, average_last=0.5, rng=None, c_bounds=(-10.0, 10.0)):
     """Learn the 2x2 matrix C online on the loop ``x_{t+1} = tanh(C x_t) + sigma xi``.
 
     Parameters

@@ -9,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._progress import progress_bar
 from .._rng import robot_streams
@@ -52,9 +53,10 @@ class ArenaLearningResult:
     settings: dict
 
 
-def learn_arena(c0, sigma, n_steps, *, eps, n_chains=None, rng=None, channels="shared",
-                decimate=None, average_last=0.5, c_bounds=(-10.0, 10.0), arena=None,
-                entropy_steps=None, cells=10, dt=0.01, progress=True) -> ArenaLearningResult:
+def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None, rng=None,
+                channels="shared", decimate=None, average_last=0.5, c_bounds=(-10.0, 10.0),
+                arena=None, entropy_steps=None, cells=10, dt=0.01,
+                progress=True) -> ArenaLearningResult:
     """Run rule (30) online in the arena robot (Secs. 4-5).
 
     Per step, robot i senses its wheel rates x (``World.sense``), adds its own sensor

@@ -20,6 +20,7 @@ import dataclasses
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import transfer
 from .._progress import progress_bar
@@ -146,8 +147,8 @@ def rule_adiabatic_point(sigma: float, *, nodes: int | None = None) -> float:
                         rtol=4 * np.finfo(float).eps))
 
 
-def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=None, decimate=None,
-              average_last=0.5, rng=None, c_bounds=(-10.0, 10.0),
+def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=None, x0=None,
+              decimate=None, average_last=0.5, rng=None, c_bounds=(-10.0, 10.0),
               progress=True) -> LearningResult:
     """Run rule (30) online on the noisy tanh map, vectorised over chains (Sec. 5).
 

@@ -28,6 +28,7 @@ May import: numpy, :mod:`predinfo_theory._validation`, :mod:`.engine`.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validation import as_finite_array
 from .engine import (
@@ -43,8 +44,8 @@ from .engine import (
 __all__ = ["simulate_map", "stream_map", "simulate_loop", "simulate_linear"]
 
 
-def stream_map(c, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, restart_every=None,
-               restart_scale=None, rng=None, chunk_steps=65536):
+def stream_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
+               restart_every=None, restart_scale=None, rng=None, chunk_steps=65536):
     """Simulate the noisy tanh map chunk by chunk (a generator), eqs (6)-(9).
 
     Same arguments and result as :func:`simulate_map`, plus ``chunk_steps``: the run is
@@ -69,8 +70,8 @@ def stream_map(c, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, restart_
     return _chunks(eng, n_steps, burn_in, chunk_steps)
 
 
-def simulate_map(c, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, restart_every=None,
-                 restart_scale=None, rng=None):
+def simulate_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
+                 restart_every=None, restart_scale=None, rng=None):
     """Simulate x_{t+1} = tanh(c x_t) + sigma xi_{t+1}, the one-channel model, eqs (6)-(9).
 
     Parameters
@@ -138,7 +139,8 @@ def simulate_map(c, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, restar
     return _collect(eng, n_steps, burn_in)
 
 
-def simulate_linear(c, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, rng=None):
+def simulate_linear(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
+                    rng=None):
     """Simulate the linear Gaussian channel x_{t+1} = c x_t + sigma xi_{t+1}, eqs (11)-(14).
 
     Parameters
@@ -181,7 +183,8 @@ def simulate_linear(c, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, rng
     return _collect(eng, n_steps, burn_in)
 
 
-def simulate_loop(C, sigma, n_steps, *, n_chains=None, x0=None, burn_in=0, rng=None):
+def simulate_loop(C: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
+                  rng=None):
     """Simulate the two-channel loop x_{t+1} = tanh(C x_t) + sigma xi_{t+1}, eqs (2)-(8).
 
     Parameters

@@ -16,6 +16,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._progress import progress_bar
 from .._validation import check_int
@@ -82,9 +83,10 @@ class _Moments:
         return self.k + m, var, r1
 
 
-def map_statistics(c, sigma, n_steps, *, n_chains=None, bins=30, value_range=(-1.0, 1.0),
-                   x0=None, burn_in=0, restart_every=None, restart_scale=None,
-                   track_every="auto", chunk_steps=None, rng=None, base=2, progress=True):
+def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, bins=30,
+                   value_range=(-1.0, 1.0), x0=None, burn_in=0, restart_every=None,
+                   restart_scale=None, track_every="auto", chunk_steps=None, rng=None, base=2,
+                   progress=True):
     """Binned MI, entropies and moments of long runs of the noisy tanh map, streamed.
 
     Simulates like :func:`simulate_map` (same arguments and streams: the numbers are those
@@ -174,8 +176,9 @@ def _ranges(r0, r1, every):
     return [p + 1 for p in range(first, r1, every)]
 
 
-def binned_run_task(c, sigma, n_steps, *, restart_every=None, restart_scale=None, burn_in=0,
-                    bins=30, value_range=(-1.0, 1.0), base=2, rng=None) -> dict:
+def binned_run_task(c: ArrayLike, sigma: float, n_steps: int, *, restart_every=None,
+                    restart_scale=None, burn_in=0, bins=30, value_range=(-1.0, 1.0), base=2,
+                    rng=None) -> dict:
     """One run per gain reduced to its binned statistics, as a task of :func:`~.sweep.sweep`.
 
     :func:`map_statistics` with ``n_chains=1`` and ``track_every=None``, returned as a

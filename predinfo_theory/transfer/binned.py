@@ -36,7 +36,7 @@ def _plogp(q: np.ndarray) -> float:
     return float(-np.sum(q * np.log2(q)))
 
 
-def binned_quantities(c, sigma, *, bins=30, value_range=(-1.0, 1.0), base=2,
+def binned_quantities(c: float, sigma: float, *, bins=30, value_range=(-1.0, 1.0), base=2,
                       nodes=None) -> BinnedQuantities:
     """Exact binned MI, H and H_cond of the stationary process (the paper's estimator limit).
 

@@ -31,10 +31,12 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import math
+from collections.abc import Callable
 from functools import lru_cache
 
 import numpy as np
 import scipy.linalg
+from numpy.typing import ArrayLike
 
 from .._validation import check_finite, check_int, check_positive, to_base
 
@@ -66,7 +68,7 @@ def _one_thread(n: int):
 _CONTROLLER = None
 
 
-def _check_sigma(sigma) -> float:
+def _check_sigma(sigma: float) -> float:
     return check_positive("sigma", sigma)
 
 
@@ -121,13 +123,13 @@ def _gauss(d: np.ndarray, sigma: float) -> np.ndarray:
     return np.exp(-0.5 * d * d) / (sigma * math.sqrt(2 * math.pi))
 
 
-def _even_operator(x, w, m, sigma):
+def _even_operator(x: ArrayLike, w, m, sigma: float):
     """B[i, j] = w_j (K(x_i|x_j) + K(-x_i|x_j)) on the folded grid x >= 0."""
     return (_gauss((x[:, None] - m[None, :]) / sigma, sigma)
             + _gauss((x[:, None] + m[None, :]) / sigma, sigma)) * w[None, :]
 
 
-def _solve_even(x, w, m, sigma):
+def _solve_even(x: ArrayLike, w, m, sigma: float):
     """Stationary density on the folded grid (normalised on the full line)."""
     b = _even_operator(x, w, m, sigma)
     v = 2.0 * w  # full-line mass of an even function
@@ -191,14 +193,15 @@ def _solve_tanh(c: float, sigma: float, n: int):
     return x, w, p, _entropy_nats(p, w)
 
 
-def _full(x, w, p):
+def _full(x: ArrayLike, w, p):
     """Unfold the half grid: nodes, trapezoid weights (centre node h) and values."""
     wf = np.concatenate([w[:0:-1], w])
     wf[x.size - 1] = 2.0 * w[0]
     return np.concatenate([-x[:0:-1], x]), wf, np.concatenate([p[:0:-1], p])
 
 
-def nystrom_entropy(drift, sigma, *, half_width, nodes, base=2) -> float:
+def nystrom_entropy(drift: Callable[[np.ndarray], np.ndarray], sigma: float, *, half_width, nodes,
+                    base=2) -> float:
     """Differential entropy of the stationary density of ``x' = drift(x) + N(0, sigma^2)``.
 
     The same folded Nystrom solver as for the tanh map, for any *odd* vectorised
@@ -220,7 +223,7 @@ def nystrom_entropy(drift, sigma, *, half_width, nodes, base=2) -> float:
     return float(to_base(_entropy_nats(p, w) / math.log(2), base))
 
 
-def stationary_density(c, sigma, *, nodes=None, refine=True) -> StationaryDensity:
+def stationary_density(c: float, sigma: float, *, nodes=None, refine=True) -> StationaryDensity:
     """Stationary density of the noisy tanh map ``x' = tanh(c x) + N(0, sigma^2)``.
 
     Parameters
@@ -273,7 +276,7 @@ def stationary_density(c, sigma, *, nodes=None, refine=True) -> StationaryDensit
     return StationaryDensity(c, sigma, xf, wf, pf, h / math.log(2), err, derr)
 
 
-def exact_entropy(c, sigma, *, base=2, nodes=None) -> float:
+def exact_entropy(c: float, sigma: float, *, base=2, nodes=None) -> float:
     """Differential entropy ``H(X)`` of the stationary density (eq. 18 for the tanh map).
 
     Examples
@@ -288,7 +291,7 @@ def exact_entropy(c, sigma, *, base=2, nodes=None) -> float:
     return float(to_base(_solve_tanh(c, sigma, n)[3] / math.log(2), base))
 
 
-def exact_conditional_entropy(c, sigma, *, base=2) -> float:
+def exact_conditional_entropy(c: float, sigma: float, *, base=2) -> float:
     """``H(X_{t+1} | X_t) = 1/2 log2(2 pi e sigma^2)`` (eq. 19; independent of c).
 
     Examples
@@ -301,7 +304,7 @@ def exact_conditional_entropy(c, sigma, *, base=2) -> float:
     return float(to_base(0.5 * math.log2(2 * math.pi * math.e * sigma * sigma), base))
 
 
-def exact_mutual_information(c, sigma, *, base=2, nodes=None) -> float:
+def exact_mutual_information(c: float, sigma: float, *, base=2, nodes=None) -> float:
     """Exact ``I(X_{t+1}; X_t)`` of the stationary noisy tanh map (eqs. 16, 21).
 
     ``I = H(X) - 1/2 log2(2 pi e sigma^2)``; compare eq. 25 (``-1/2 log2(1 - c^2)``, small

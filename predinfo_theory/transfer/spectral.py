@@ -17,6 +17,7 @@ import math
 from functools import lru_cache
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validation import check_finite
 from .operator import _check_n, _check_sigma, _gauss, _half_grid, _one_thread
@@ -27,7 +28,7 @@ _LOG_SQRT_2PI = 0.5 * math.log(2 * math.pi)
 _FLUX_REGIME = 1e-4  # below this spectral gap, use the (grid-independent) flux identity
 
 
-def _log_odd_kernel(y, x, m, sigma):
+def _log_odd_kernel(y, x: ArrayLike, m, sigma: float):
     """log(K(y|x_j) - K(-y|x_j)) for y > 0, m_j > 0, without cancellation or underflow."""
     d = (y[:, None] - m[None, :]) / sigma
     a = 2.0 * y[:, None] * m[None, :] / (sigma * sigma)
@@ -40,7 +41,7 @@ def _lse(a, axis=-1):
     return np.squeeze(mx, axis) + np.log(np.sum(np.exp(a - mx), axis=axis))
 
 
-def _log_gap_flux(c, x, w, m, sigma, phi0, *, maxit=3000, rtol=1e-11):
+def _log_gap_flux(c: float, x: ArrayLike, w, m, sigma: float, phi0, *, maxit=3000, rtol=1e-11):
     """log(1 - lambda_2) from the flux identity of the odd eigenfunction phi >= 0:
 
     (1 - lambda_2) int_0^X phi = 2 int_0^X phi(x) P(x' < 0 | x) dx,
@@ -102,7 +103,7 @@ def _log_gap(c: float, sigma: float, n: int) -> float:
     return _log_gap_flux(c, x, w, m, sigma, phi)
 
 
-def mixing_time(c, sigma, *, nodes=None) -> float:
+def mixing_time(c: float, sigma: float, *, nodes=None) -> float:
     """Mode-switching (relaxation) time ``1 / (1 - lambda_2)`` in steps.
 
     ``lambda_2`` is the leading eigenvalue of the transfer operator on odd functions (the
@@ -147,7 +148,7 @@ def mixing_time(c, sigma, *, nodes=None) -> float:
     return math.exp(-lg) if -lg < 709.0 else math.inf
 
 
-def log_mixing_time(c, sigma, *, nodes=None) -> float:
+def log_mixing_time(c: float, sigma: float, *, nodes=None) -> float:
     """Natural log of :func:`mixing_time` (finite even where the time overflows)."""
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
