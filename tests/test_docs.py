@@ -21,12 +21,11 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "docs" / "_ext"))
 
+import myst_nb  # noqa: E402,F401  (the docs dependencies are test dependencies)
+import numpydoc  # noqa: E402,F401
+import pydata_sphinx_theme  # noqa: E402,F401
 import reportpage  # noqa: E402
-
-pytest.importorskip("sphinx")
-pytest.importorskip("myst_nb")
-pytest.importorskip("numpydoc")
-pytest.importorskip("pydata_sphinx_theme")
+import sphinx  # noqa: E402,F401
 
 
 def _public_modules() -> list[str]:
@@ -85,7 +84,8 @@ def test_api_pages_cover_the_public_modules():
     # a documented set with one public name removed is caught
     plan = apigen.plan()
     documented = {full for where in plan.values() for full in where.values()}
-    documented |= {f"predinfo_theory.{n}" for n in apigen.DATA} | {"predinfo_theory.arena"}
+    documented |= {f"predinfo_theory.{n}" for n in apigen.DATA}
+    documented |= {f"predinfo_theory.{m}" for m in _public_modules()}  # their automodule
     import paper_checks
 
     documented |= {f"paper_checks.{n}" for n in paper_checks.__all__}

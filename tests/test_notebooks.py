@@ -12,14 +12,12 @@ through ``docs/_ext/nbcache.py``: the executed copy is kept in ``build/executed_
 import sys
 from pathlib import Path
 
+import jupytext
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 NB_DIR = ROOT / "notebooks"
 SCRIPTS = sorted(NB_DIR.glob("[0-9][0-9]_*.py"))
-
-jupytext = pytest.importorskip("jupytext")
-nbclient = pytest.importorskip("nbclient")
 
 
 def test_there_are_notebooks():

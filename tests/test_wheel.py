@@ -24,8 +24,9 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 
-pytest.importorskip("build")
-pytest.importorskip("nbclient")
+import nbclient  # noqa: E402,F401
+
+import build  # noqa: E402,F401  (test dependencies: the builder and the notebook runner)
 
 
 def _run(cmd, **kw):

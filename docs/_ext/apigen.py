@@ -2,7 +2,7 @@
 
 Every public name gets an autosummary entry (and so its own page generated from its
 numpydoc docstring): the top-level names of :mod:`predinfo_theory`, grouped by the module
-that defines them (``predinfo_theory._API``); the ``__all__`` of each public subpackage
+that defines them (the stub ``__init__.pyi``); the ``__all__`` of each public subpackage
 and module (``arena``, ``information``, ``dynamics``, ...), where a function or class
 already documented (the same object) is linked rather than documented twice; and the
 public names of :mod:`paper_checks`.  ``tests/test_docs.py`` compares the built inventory with
@@ -11,11 +11,29 @@ public names of :mod:`paper_checks`.  ``tests/test_docs.py`` compares the built 
 
 from __future__ import annotations
 
+import ast
 import importlib
 import pkgutil
 from pathlib import Path
 
 DATA = ("__version__", "__bibtex__")
+
+
+def stub_groups() -> dict[str, list[str]]:
+    """``{defining module: [top-level names]}`` read from ``predinfo_theory/__init__.pyi``.
+
+    The stub is the one list of the top-level API (lazy_loader reads it too); submodules
+    imported there (``from . import arena``) are left out: they have their own pages.
+    """
+    import predinfo_theory as pt
+
+    stub = ast.parse((Path(pt.__file__).parent / "__init__.pyi").read_text())
+    groups: dict[str, list[str]] = {}
+    for node in stub.body:
+        if isinstance(node, ast.ImportFrom) and node.module:
+            for a in node.names:
+                groups.setdefault(node.module, []).append(a.asname or a.name)
+    return groups
 
 
 def _title(module) -> str:
@@ -60,9 +78,10 @@ def plan() -> dict[str, dict[str, str]]:
 
     seen: dict[int, str] = {}
     out: dict[str, dict[str, str]] = {"predinfo_theory": {}}
-    for n in pt._API:
-        out["predinfo_theory"][n] = f"predinfo_theory.{n}"
-        seen[id(getattr(pt, n))] = f"predinfo_theory.{n}"
+    for names in stub_groups().values():
+        for n in names:
+            out["predinfo_theory"][n] = f"predinfo_theory.{n}"
+            seen[id(getattr(pt, n))] = f"predinfo_theory.{n}"
     for sub in public_subpackages():
         mod = importlib.import_module(f"predinfo_theory.{sub}")
         out[sub] = {}
@@ -81,23 +100,23 @@ def plan() -> dict[str, dict[str, str]]:
 def toplevel_page() -> str:
     import predinfo_theory as pt
 
-    groups: dict[str, list[str]] = {}
-    for name, module in pt._API.items():
-        groups.setdefault(module, []).append(name)
+    groups = stub_groups()
     out = [_underline("predinfo_theory", "="),
            ".. currentmodule:: predinfo_theory\n",
            ".. automodule:: predinfo_theory\n   :no-members:\n",
            "The public names below are importable from the top level "
            "(``import predinfo_theory as pt; pt.fixed_points(1.5)``); the subpackages "
            "and modules have their own pages.\n"]
-    for module in sorted(groups, key=lambda m: list(pt._API.values()).index(m)):
+    for module, names in groups.items():
         mod = importlib.import_module(f"predinfo_theory.{module}")
         out.append(_underline(_title(mod), "-"))
-        out.append(f"Defined in ``predinfo_theory.{module}``.\n")
-        out.append(_autosummary(groups[module]))
-    out.append(_underline("Package data", "-"))
-    out.append("The subpackage :mod:`predinfo_theory.arena` (the robot in its arena) is "
-               "importable as ``pt.arena``.\n")
+        out.append(f"From ``predinfo_theory.{module}``.\n")
+        out.append(_autosummary(names))
+    subs = [n for n in pt.__all__ if n not in DATA and
+            not any(n in names for names in groups.values())]
+    out.append(_underline("Subpackages and package data", "-"))
+    out.append("Importable as attributes too (``pt.arena.run``): "
+               + ", ".join(f":mod:`predinfo_theory.{n}`" for n in subs) + ".\n")
     for name in DATA:
         value = getattr(pt, name)
         out.append(f".. data:: {name}\n   :type: str\n")

@@ -7,7 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_rng, check_base, check_int, to_base
+from .._rng import as_rng
+from .._validation import check_base, check_int, to_base
 from ._core import as_pair, unit_name
 from .definitions import resolve_estimator
 
@@ -40,7 +41,7 @@ class PermutationResult:
         return int(self.null_distribution.size)
 
 
-def permutation_test(x, y, estimator="binned", n_permutations=200, rng=None, *, base=2):
+def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, base=2):
     """Test H0: X and Y independent, by re-estimating with the rows of y permuted.
 
     Parameters

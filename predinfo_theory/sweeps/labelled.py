@@ -5,6 +5,8 @@ around the functions here.  Each imports its library only when called (``pip ins
 "predinfo_theory[xarray]"`` or ``[pandas]``), so the sweep itself needs neither.  Values
 are those of :meth:`SweepResult.stack` (floats, NaN where a task failed); an array-valued
 result adds trailing dimensions ``<name>_dim_0, <name>_dim_1, ...``.
+
+May import: numpy; xarray and pandas inside the function that needs each.
 """
 
 from __future__ import annotations

@@ -1,11 +1,14 @@
 """Mode-switching (relaxation) time of the noisy tanh map from its transfer operator.
 
-The operator of :mod:`predinfo_theory.transfer` restricted to *odd* functions has the
+The operator of :mod:`.operator` restricted to *odd* functions has the
 leading eigenvalue lambda_2; ``1 / (1 - lambda_2)`` is the relaxation time of an imbalance
 between the two modes above the bifurcation point (the drop of Fig. 3's model curve near
 c = 1.2 happens where it exceeds the run length).  Where the gap ``1 - lambda_2`` is too
 small for the eigenvalue to resolve, it comes from an exact flux identity evaluated in log
-space.  The names are re-exported by :mod:`predinfo_theory.transfer`.
+space.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
+
+May import: numpy, scipy (sparse eigensolver, special), :mod:`predinfo_theory._validation`,
+:mod:`.operator`.
 """
 
 from __future__ import annotations
@@ -14,9 +17,10 @@ import math
 from functools import lru_cache
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from ._validation import check_finite
-from .transfer import _check_n, _check_sigma, _gauss, _half_grid, _one_thread
+from .._validation import check_finite
+from .operator import _check_n, _check_sigma, _gauss, _half_grid, _one_thread
 
 __all__ = ["mixing_time", "log_mixing_time"]
 
@@ -24,7 +28,7 @@ _LOG_SQRT_2PI = 0.5 * math.log(2 * math.pi)
 _FLUX_REGIME = 1e-4  # below this spectral gap, use the (grid-independent) flux identity
 
 
-def _log_odd_kernel(y, x, m, sigma):
+def _log_odd_kernel(y, x: ArrayLike, m, sigma: float):
     """log(K(y|x_j) - K(-y|x_j)) for y > 0, m_j > 0, without cancellation or underflow."""
     d = (y[:, None] - m[None, :]) / sigma
     a = 2.0 * y[:, None] * m[None, :] / (sigma * sigma)
@@ -37,7 +41,7 @@ def _lse(a, axis=-1):
     return np.squeeze(mx, axis) + np.log(np.sum(np.exp(a - mx), axis=axis))
 
 
-def _log_gap_flux(c, x, w, m, sigma, phi0, *, maxit=3000, rtol=1e-11):
+def _log_gap_flux(c: float, x: ArrayLike, w, m, sigma: float, phi0, *, maxit=3000, rtol=1e-11):
     """log(1 - lambda_2) from the flux identity of the odd eigenfunction phi >= 0:
 
     (1 - lambda_2) int_0^X phi = 2 int_0^X phi(x) P(x' < 0 | x) dx,
@@ -99,7 +103,7 @@ def _log_gap(c: float, sigma: float, n: int) -> float:
     return _log_gap_flux(c, x, w, m, sigma, phi)
 
 
-def mixing_time(c, sigma, *, n=None) -> float:
+def mixing_time(c: float, sigma: float, *, nodes=None) -> float:
     """Mode-switching (relaxation) time ``1 / (1 - lambda_2)`` in steps.
 
     ``lambda_2`` is the leading eigenvalue of the transfer operator on odd functions (the
@@ -112,7 +116,7 @@ def mixing_time(c, sigma, *, n=None) -> float:
         Gain; the result depends on ``|c|`` (for ``c < 0`` lambda_2 is negative and the
         time returned is ``1 / (1 - |lambda_2|)``).
     sigma : float, > 0
-    n : int, optional
+    nodes : int, optional
         Half-grid nodes (see :func:`stationary_density`).
 
     Returns
@@ -137,16 +141,16 @@ def mixing_time(c, sigma, *, n=None) -> float:
     """
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
+    n = _check_n(nodes, c, sigma)
     if c == 0.0:
         return 1.0
     lg = _log_gap(c, sigma, n)
     return math.exp(-lg) if -lg < 709.0 else math.inf
 
 
-def log_mixing_time(c, sigma, *, n=None) -> float:
+def log_mixing_time(c: float, sigma: float, *, nodes=None) -> float:
     """Natural log of :func:`mixing_time` (finite even where the time overflows)."""
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
+    n = _check_n(nodes, c, sigma)
     return 0.0 if c == 0.0 else -_log_gap(c, sigma, n)

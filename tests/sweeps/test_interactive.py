@@ -21,7 +21,7 @@ import pytest
 
 import predinfo_theory as pt
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 # The same user code in all three situations: a closure over a local variable, a lambda,
 # and a check against the serial run (exact equality: the same floats must come back).
@@ -84,8 +84,9 @@ def test_interactive_prompt(tmp_path):
 
 @pytest.mark.slow
 def test_notebook_kernel(tmp_path):
-    nbformat = pytest.importorskip("nbformat")
-    nbclient = pytest.importorskip("nbclient")
+    import nbclient
+    import nbformat
+
     cells = [nbformat.v4.new_code_cell(c) for c in USER_CODE.split("\n\n")]
     nb = nbformat.v4.new_notebook(cells=cells)
     client = nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
@@ -117,7 +118,7 @@ def test_workers_start_once_per_process():
     def pid(i, rng):
         return os.getpid()
 
-    from predinfo_theory._sweep_exec import _local_pool, _n_cores
+    from predinfo_theory.sweeps.executors import _local_pool, _n_cores
 
     grid = {"i": list(range(8))}
     first = set(pt.sweep(pid, grid, rng=0, progress=False).to_array().astype(int).ravel())
@@ -131,7 +132,8 @@ def test_workers_start_once_per_process():
 
 @pytest.mark.slow
 def test_inline_task_matches_dask():
-    distributed = pytest.importorskip("dask.distributed")
+    from dask import distributed
+
     offset = 0.25
     task = lambda c, rng: offset + c * rng.standard_normal(3)  # noqa: E731
 

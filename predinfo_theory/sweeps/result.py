@@ -1,6 +1,7 @@
 """The result of :func:`predinfo_theory.sweeps.sweep` laid out on its grid, and its warning.
 
-Re-exported by :mod:`predinfo_theory.sweeps`.
+Re-exported by :mod:`predinfo_theory.sweeps`.  May import: numpy, :mod:`.labelled` (inside
+the methods that need xarray or pandas).
 """
 
 from __future__ import annotations
@@ -120,7 +121,7 @@ class SweepResult:
             results give a Dataset (one variable per key), numbers or arrays a DataArray
             named ``"value"``.  ``attrs``: ``n_computed``, ``n_loaded``, ``n_failed``.
         """
-        from ._sweep_labelled import to_xarray
+        from .labelled import to_xarray
 
         return to_xarray(self, key)
 
@@ -144,7 +145,7 @@ class SweepResult:
         ValueError
             If dict entries have different shapes and no ``key`` picks one.
         """
-        from ._sweep_labelled import to_dataframe
+        from .labelled import to_dataframe
 
         return to_dataframe(self, key)
 
