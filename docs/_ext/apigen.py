@@ -174,4 +174,13 @@ def write(api_dir: Path) -> list[Path]:
     for old in api_dir.glob("*.rst"):
         if old not in written:
             old.unlink()
+    # autosummary writes one stub per entry into generated/ but never removes one: drop
+    # the stubs of names that are no longer documented (renamed or moved modules)
+    import paper_checks
+
+    current = {full for where in plan().values() for full in where.values()}
+    current |= {f"paper_checks.{n}" for n in paper_checks.__all__}
+    for stub in (api_dir / "generated").glob("*.rst"):
+        if stub.stem not in current:
+            stub.unlink()
     return written
