@@ -105,12 +105,18 @@ def _copy_if_changed(src: Path, dst: Path) -> None:
 
 
 def _notebooks() -> None:
+    """Copy the executed notebooks in, executing the missing ones two at a time."""
+    from concurrent.futures import ThreadPoolExecutor
+
     out = DOCS / "notebooks"
     out.mkdir(exist_ok=True)
+    srcs = nbcache.sources()
+    with ThreadPoolExecutor(max_workers=2) as pool:  # each runs a kernel process
+        executed = list(pool.map(nbcache.executed, srcs))
     wanted = set()
-    for src in nbcache.sources():
+    for src, copy in zip(srcs, executed, strict=True):
         dst = out / f"{src.stem}.ipynb"
-        _copy_if_changed(nbcache.executed(src), dst)
+        _copy_if_changed(copy, dst)
         wanted.add(dst)
     for old in out.glob("*.ipynb"):
         if old not in wanted:

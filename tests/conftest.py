@@ -13,3 +13,20 @@ settings.register_profile(
 )
 settings.register_profile("dev", max_examples=60, deadline=None)
 settings.load_profile("ci" if os.environ.get("CI") else os.environ.get("HYPOTHESIS_PROFILE", "dev"))
+
+
+def pytest_collection_modifyitems(config, items):
+    """Run the docs build right after the notebook executions it renders.
+
+    tests/test_docs.py renders the executed copies that tests/test_notebooks.py leaves in
+    build/executed_notebooks/ (docs/_ext/nbcache.py): scheduled after them, the docs build
+    finds the notebooks executed (in parallel, one per worker) or waits for the one still
+    running, instead of executing all of them itself.
+    """
+    docs = [i for i in items if i.name == "test_docs_build_with_warnings_as_errors"]
+    if not docs:
+        return
+    rest = [i for i in items if i not in docs]
+    runs = [k for k, i in enumerate(rest) if i.name.startswith("test_notebook_executes")]
+    at = runs[-1] + 1 if runs else len(rest)
+    items[:] = rest[:at] + docs + rest[at:]
