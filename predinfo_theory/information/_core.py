@@ -1,10 +1,27 @@
-"""Shared machinery of the MI estimators: input validation, the estimator protocol, units.
+"""Shared machinery of the estimators: input validation, the estimator protocol, units.
 
-Every estimator (:class:`~predinfo_theory.information.Binned`,
-:class:`~predinfo_theory.information.Gaussian`, :class:`~predinfo_theory.information.KSG`)
-subclasses :class:`Estimator` and implements ``_mi_nats(x, y)`` and ``_local_nats(x, y)`` on
-validated 2-D sample arrays of shape (n, d).  The public methods convert to the requested
-base and warn with :class:`ShortSeriesWarning` when there are too few samples to trust.
+Every estimator (:class:`~predinfo_theory.information.Discrete`,
+:class:`~predinfo_theory.information.Binned`, :class:`~predinfo_theory.information.Gaussian`,
+:class:`~predinfo_theory.information.KSG`,
+:class:`~predinfo_theory.information.KozachenkoLeonenko`) subclasses :class:`Estimator`.
+Every measure of the package reduces to one of four *queries* on blocks of samples (each
+block a validated (n, d) array, row t of every block belonging to the same sample):
+
+=================  ==========  =================================================
+kind               blocks      value as a signed sum of joint entropies
+=================  ==========  =================================================
+``entropy``        (a,)        H(a)
+``cond_entropy``   (a, b)      H(a | b) = H(a, b) − H(b)
+``mi``             (a, b)      I(a; b) = H(a) + H(b) − H(a, b)
+``cmi``            (a, b, c)   I(a; b | c) = H(a, c) + H(b, c) − H(a, b, c) − H(c)
+=================  ==========  =================================================
+
+An estimator implements ``_local_query(kind, blocks)`` (local values in nats, shape (n,))
+and lists the kinds it supports in ``kinds``; ``_prepare(name, value)`` turns raw data of
+one variable into the arrays its kernels work on (floats by default, bin numbers for
+Binned, labels for Discrete) and is applied to a whole series before delay embedding.
+The public methods convert to the requested base and warn with :class:`ShortSeriesWarning`
+when there are too few samples to trust.
 """
 
 from __future__ import annotations
@@ -18,9 +35,20 @@ import numpy as np
 
 from .._validation import check_base, to_base
 
-__all__ = ["Estimator", "ShortSeriesWarning", "as_samples", "as_pair", "unit_name", "delay_embed"]
+__all__ = ["Estimator", "ShortSeriesWarning", "as_samples", "as_pair", "unit_name",
+           "delay_embed", "TERMS", "KINDS"]
 
 LN2 = math.log(2)
+
+#: kind -> [(sign, subset of block indices)]: the value is sum sign * H(joint of the subset)
+TERMS: dict[str, list[tuple[int, tuple[int, ...]]]] = {
+    "entropy": [(1, (0,))],
+    "cond_entropy": [(1, (0, 1)), (-1, (1,))],
+    "mi": [(1, (0,)), (1, (1,)), (-1, (0, 1))],
+    "cmi": [(1, (0, 2)), (1, (1, 2)), (-1, (0, 1, 2)), (-1, (2,))],
+}
+KINDS = tuple(TERMS)
+_N_BLOCKS = {"entropy": 1, "cond_entropy": 2, "mi": 2, "cmi": 3}
 
 
 class ShortSeriesWarning(UserWarning):
@@ -122,45 +150,92 @@ def _user_stacklevel() -> int:
 
 
 class Estimator:
-    """Base class of the MI estimators (how information is estimated).
+    """Base class of the estimators (how information is estimated).
 
-    Subclasses implement ``_mi_nats(x, y)``, ``_local_nats(x, y)`` and
-    ``_min_samples(dx, dy)`` on validated arrays of shape (n, dx), (n, dy).
+    Subclasses set ``kinds`` (the queries they support, see the module docstring) and
+    implement ``_local_query(kind, blocks)`` (nats, shape (n,)) and
+    ``_min_samples_blocks(kind, blocks)``; they may override ``_value_query`` (default:
+    the mean of the local values), ``_prepare`` (default: finite floats (n, d)) and
+    ``_check_n`` (raise ValueError when n samples cannot work at all).
     """
 
     name = "estimator"
+    kinds: tuple[str, ...] = ("mi",)
 
     # -- to implement ---------------------------------------------------------------
-    def _mi_nats(self, x: np.ndarray, y: np.ndarray) -> float:  # pragma: no cover
+    def _local_query(self, kind: str, blocks) -> np.ndarray:  # pragma: no cover
         raise NotImplementedError
 
-    def _local_nats(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:  # pragma: no cover
-        raise NotImplementedError
-
-    def _min_samples(self, dx: int, dy: int) -> int:  # pragma: no cover
+    def _min_samples_blocks(self, kind: str, blocks) -> int:  # pragma: no cover
         raise NotImplementedError
 
     def _check_n(self, n: int) -> None:
         """Raise ValueError if the estimator cannot work with n samples at all."""
 
-    def _pi_nats(self, series: np.ndarray, past: int, future: int) -> tuple[float, int, int, int]:
-        """Predictive information of a validated (n, d) series: (nats, n_used, dx, dy)."""
-        pb, fb = delay_embed(series, past, future)
-        self._check_n(pb.shape[0])
-        return self._mi_nats(pb, fb), pb.shape[0], pb.shape[1], fb.shape[1]
+    def _prepare(self, name: str, value) -> np.ndarray:
+        """Raw samples of one variable -> the (n, d) array the kernels work on."""
+        return as_samples(name, value)
 
-    # -- public -----------------------------------------------------------------------
+    def _value_query(self, kind: str, blocks) -> float:
+        return float(np.mean(self._local_query(kind, blocks)))
+
+    # -- shared -----------------------------------------------------------------------
+    def _check_kind(self, kind: str) -> None:
+        if kind not in self.kinds:
+            what = {"entropy": "entropies", "cond_entropy": "conditional entropies",
+                    "mi": "mutual information", "cmi": "conditional mutual information"}[kind]
+            raise ValueError(f"estimator {self!r} does not estimate {what} (it supports "
+                             f"{', '.join(self.kinds)}); see the estimator table in "
+                             "predinfo_theory.information")
+
+    def _mi_nats(self, x: np.ndarray, y: np.ndarray) -> float:
+        """I(X; Y) in nats of prepared blocks (kept for the two-argument API)."""
+        return self._value_query("mi", (x, y))
+
+    def _local_nats(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        return self._local_query("mi", (x, y))
+
     def _convert(self, nats, base):
         return to_base(nats / LN2, base)
 
-    def _warn_if_short(self, value: float, n: int, dx: int, dy: int, what: str) -> None:
-        need = self._min_samples(dx, dy)
+    def _warn_if_short(self, value: float, n: int, need: int, what: str) -> None:
         if n < need:
             warnings.warn(ShortSeriesWarning(
                 f"{what}: {n} samples are too few for {self!r} (wants >= {need}); "
                 f"the estimate {value:.4g} is not to be trusted", value, n, need),
                 stacklevel=_user_stacklevel())
 
+    def _pair(self, x, y) -> tuple[np.ndarray, np.ndarray]:
+        xa = self._prepare("x", x)
+        ya = self._prepare("y", y)
+        if xa.shape[0] != ya.shape[0]:
+            raise ValueError("x and y must have the same number of samples, got "
+                             f"{xa.shape[0]} and {ya.shape[0]}")
+        return xa, ya
+
+    def query(self, kind: str, blocks, *, base=2, what: str | None = None) -> float:
+        """Value of a query (see the module docstring) on prepared blocks, in ``base``.
+
+        ``blocks`` must already be prepared (``_prepare``) and have equal lengths; the
+        definitions (:class:`TransferEntropy`, ...) build them.  Warns with
+        ShortSeriesWarning when the blocks are too short to trust.
+        """
+        check_base(base)
+        self._check_kind(kind)
+        n = blocks[0].shape[0]
+        self._check_n(n)
+        value = float(self._convert(self._value_query(kind, blocks), base))
+        self._warn_if_short(value, n, self._min_samples_blocks(kind, blocks), what or kind)
+        return value
+
+    def local_query(self, kind: str, blocks, *, base=2) -> np.ndarray:
+        """Local values of a query on prepared blocks, shape (n,), in ``base``."""
+        check_base(base)
+        self._check_kind(kind)
+        self._check_n(blocks[0].shape[0])
+        return np.asarray(self._convert(self._local_query(kind, blocks), base))
+
+    # -- public -----------------------------------------------------------------------
     def estimate(self, x, y, *, base=2) -> float:
         """Estimate I(X; Y) from paired samples x (n,) or (n, dx) and y (n,) or (n, dy).
 
@@ -168,18 +243,16 @@ class Estimator:
         ShortSeriesWarning (carrying the estimate) when n is too small to trust.
         """
         check_base(base)
-        xa, ya = as_pair(x, y)
-        self._check_n(xa.shape[0])
-        value = float(self._convert(self._mi_nats(xa, ya), base))
-        self._warn_if_short(value, xa.shape[0], xa.shape[1], ya.shape[1], "mutual information")
-        return value
+        self._check_kind("mi")
+        xa, ya = self._pair(x, y)
+        return self.query("mi", (xa, ya), base=base, what="mutual information")
 
     def local(self, x, y, *, base=2) -> np.ndarray:
         """Local (pointwise) MI i(x_t; y_t), shape (n,), in units of base; mean = estimate."""
         check_base(base)
-        xa, ya = as_pair(x, y)
-        self._check_n(xa.shape[0])
-        return np.asarray(self._convert(self._local_nats(xa, ya), base))
+        self._check_kind("mi")
+        xa, ya = self._pair(x, y)
+        return self.local_query("mi", (xa, ya), base=base)
 
     def __repr__(self) -> str:
         params = ", ".join(f"{k}={v!r}" for k, v in vars(self).items() if not k.startswith("_"))

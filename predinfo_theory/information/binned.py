@@ -11,8 +11,9 @@ import math
 import numpy as np
 
 from .._validation import as_rng, check_int, to_base
-from ._core import Estimator, as_pair, delay_embed
+from ._core import Estimator, as_samples
 from .counts import _mi_bits
+from .plugin import plugin_local, plugin_value
 from .streaming import _check_range
 
 __all__ = ["Binned"]
@@ -168,34 +169,32 @@ class Binned(Estimator):
             loc += (np.count_nonzero(cx) + np.count_nonzero(cy) - cnt.size - 1) / (2.0 * n)
         return loc
 
-    def _labels(self, x, y):
-        lx, nx = self.codes(self.digits(x, "x"))
-        ly, ny = self.codes(self.digits(y, "y"))
-        return lx, nx, ly, ny
-
     # ------------------------------------------------------------------ protocol
-    def _mi_nats(self, x, y) -> float:
-        lx, nx, ly, ny = self._labels(x, y)
-        return self._mi_labels(lx, nx, ly, ny, self.miller_madow)
+    kinds = ("entropy", "cond_entropy", "mi", "cmi")
 
-    def _local_nats(self, x, y) -> np.ndarray:
-        lx, _, ly, _ = self._labels(x, y)
-        return self._local_labels(lx, ly, self.miller_madow)
+    def _prepare(self, name, value) -> np.ndarray:
+        """Bin numbers (n, d) of the samples of one variable (a whole series at once)."""
+        return self.digits(as_samples(name, value), name)
 
-    def _min_samples(self, dx, dy) -> int:
-        return 5 * self.bins ** (dx + dy)
+    def _value_query(self, kind, blocks) -> float:
+        if kind == "mi":  # fast dense / sparse joint histogram
+            lx, nx = self.codes(blocks[0])
+            ly, ny = self.codes(blocks[1])
+            return self._mi_labels(lx, nx, ly, ny, self.miller_madow)
+        return plugin_value(kind, blocks, self.miller_madow)
 
-    def _pi_nats(self, series, past, future):
-        # bin the whole series once (range of the whole series), then embed the bin numbers
-        dig = self.digits(series, "series")
-        pb, fb = delay_embed(dig, past, future)
-        lx, nx = self.codes(pb)
-        ly, ny = self.codes(fb)
-        return (self._mi_labels(lx, nx, ly, ny, self.miller_madow), pb.shape[0],
-                pb.shape[1], fb.shape[1])
+    def _local_query(self, kind, blocks) -> np.ndarray:
+        if kind == "mi":
+            return self._local_labels(self.codes(blocks[0])[0], self.codes(blocks[1])[0],
+                                      self.miller_madow)
+        return plugin_local(kind, blocks, self.miller_madow)
+
+    def _min_samples_blocks(self, kind, blocks) -> int:
+        return 5 * self.bins ** sum(b.shape[1] for b in blocks)
 
     def _null_nats(self, x, y, perms) -> np.ndarray:
-        lx, nx, ly, ny = self._labels(x, y)
+        lx, nx = self.codes(x)
+        ly, ny = self.codes(y)
         return np.array([self._mi_labels(lx, nx, ly[p], ny, self.miller_madow) for p in perms])
 
     def shuffle_bias(self, x, y, n_shuffles=20, rng=None, *, base=2) -> float:
@@ -217,6 +216,6 @@ class Binned(Estimator):
         """
         n_shuffles = check_int("n_shuffles", n_shuffles, minimum=1)
         gen = as_rng(rng)
-        xa, ya = as_pair(x, y)
+        xa, ya = self._pair(x, y)
         perms = [gen.permutation(xa.shape[0]) for _ in range(n_shuffles)]
         return float(to_base(np.mean(self._null_nats(xa, ya, perms)) / math.log(2), base))

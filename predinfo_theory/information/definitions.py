@@ -15,11 +15,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import check_base, check_int
-from ._core import Estimator, as_samples, delay_embed, unit_name
-from .binned import Binned
-from .gaussian import Gaussian
-from .ksg import KSG
+from .._validation import check_int
+from ._core import as_samples, delay_embed
+from ._resolve import Measure, resolve_estimator
+from .binned import Binned  # noqa: F401  (the doctests' namespace)
+from .embedding import as_trials, embed_trials
 
 __all__ = [
     "MutualInformation",
@@ -29,21 +29,8 @@ __all__ = [
     "resolve_estimator",
 ]
 
-_NAMES = {"binned": Binned, "gaussian": Gaussian, "ksg": KSG}
-
-
-def resolve_estimator(estimator) -> Estimator:
-    """An Estimator from an instance or one of "binned" (30 bins), "gaussian", "ksg" (k=4)."""
-    if isinstance(estimator, Estimator):
-        return estimator
-    if isinstance(estimator, str) and estimator.lower() in _NAMES:
-        return _NAMES[estimator.lower()]()
-    raise ValueError(f"estimator must be an Estimator or one of {sorted(_NAMES)}, "
-                     f"got {estimator!r}")
-
-
 @dataclass(frozen=True)
-class MutualInformation:
+class MutualInformation(Measure):
     """Mutual information I(X; Y) between paired samples, in units of ``base`` (bits).
 
     Parameters
@@ -63,11 +50,10 @@ class MutualInformation:
     base: float = 2
 
     def __post_init__(self):
-        check_base(self.base)
+        self._check_base()
 
-    @property
-    def unit(self) -> str:
-        return unit_name(self.base)
+    def _blocks(self, est, x, y, trials=False):
+        return list(est._pair(x, y))
 
     def estimate(self, x, y, estimator="binned") -> float:
         """Estimate I(X; Y) from x (n,) or (n, dx) and y (n,) or (n, dy)."""
@@ -77,9 +63,13 @@ class MutualInformation:
         """Local (pointwise) values i(x_t; y_t), shape (n,); their mean is the estimate."""
         return resolve_estimator(estimator).local(x, y, base=self.base)
 
+    def significance(self, x, y, estimator="binned", n_permutations=200, *, rng=None):
+        """Permutation test of I(X; Y) = 0 (rows of y permuted): a PermutationResult."""
+        return self._significance(estimator, x, y, n_permutations=n_permutations, rng=rng)
+
 
 @dataclass(frozen=True)
-class PredictiveInformation:
+class PredictiveInformation(Measure):
     """Predictive information I(X_{t-k+1..t}; X_{t+1..t+l}) of a stationary series.
 
     Parameters
@@ -114,11 +104,7 @@ class PredictiveInformation:
     def __post_init__(self):
         check_int("past", self.past, minimum=1)
         check_int("future", self.future, minimum=1)
-        check_base(self.base)
-
-    @property
-    def unit(self) -> str:
-        return unit_name(self.base)
+        self._check_base()
 
     def _series(self, series) -> np.ndarray:
         s = as_samples("series", series)
@@ -132,19 +118,30 @@ class PredictiveInformation:
         """(past block (m, k*d), future block (m, l*d)) with m = n - k - l + 1."""
         return delay_embed(self._series(series), self.past, self.future)
 
-    def estimate(self, series, estimator="binned") -> float:
-        """Estimate the predictive information of a time-first series (n,) or (n, d)."""
-        est = resolve_estimator(estimator)
-        s = self._series(series)
-        nats, m, dx, dy = est._pi_nats(s, self.past, self.future)
-        value = float(est._convert(nats, self.base))
-        est._warn_if_short(value, m, dx, dy, "predictive information")
-        return value
+    def _blocks(self, est, series, trials=False):
+        parts = as_trials("series", series, trials, est)
+        if not trials and parts[0].shape[0] - self.past - self.future + 1 < 2:
+            self._series(parts[0])  # raises the historical message
+        past = list(range(-self.past + 1, 1))
+        future = list(range(1, self.future + 1))
+        return embed_trials({"series": parts}, [("series", past), ("series", future)])
 
-    def local(self, series, estimator="binned") -> np.ndarray:
-        """Local values of the embedded pairs, shape (n - k - l + 1,)."""
-        pb, fb = self.embed(series)
-        return resolve_estimator(estimator).local(pb, fb, base=self.base)
+    def estimate(self, series, estimator="binned", *, trials=False) -> float:
+        """Estimate the predictive information of a time-first series (n,) or (n, d).
+
+        ``trials=True``: several trials (see :mod:`.embedding`), pooled.
+        """
+        return self._estimate(estimator, series, trials=trials)
+
+    def local(self, series, estimator="binned", *, trials=False) -> np.ndarray:
+        """Local values of the embedded pairs, shape (n - k - l + 1,) (summed over trials)."""
+        return self._local(estimator, series, trials=trials)
+
+    def significance(self, series, estimator="binned", n_permutations=200, *, rng=None,
+                     trials=False):
+        """Permutation test (future blocks permuted against past blocks)."""
+        return self._significance(estimator, series, n_permutations=n_permutations, rng=rng,
+                                  trials=trials)
 
 
 def mutual_information(x, y, estimator="binned", *, base=2) -> float:
@@ -189,7 +186,8 @@ def mutual_information(x, y, estimator="binned", *, base=2) -> float:
     return MutualInformation(base).estimate(x, y, estimator)
 
 
-def predictive_information(series, past=1, future=1, estimator="binned", *, base=2) -> float:
+def predictive_information(series, past=1, future=1, estimator="binned", *, base=2,
+                           trials=False) -> float:
     """Estimate the predictive information I(X_{t-k+1..t}; X_{t+1..t+l}) of a series.
 
     Parameters
@@ -202,6 +200,9 @@ def predictive_information(series, past=1, future=1, estimator="binned", *, base
         As in :func:`mutual_information`; Binned bins the whole series once (its range
         when ``range`` is None) and then embeds the bin numbers.
     base : float, default 2
+    trials : bool, default False
+        ``series`` holds several trials (time first: (n_steps, n_trials[, d]) or a list of
+        (n_i[, d]) arrays), embedded separately and pooled.
 
     Returns
     -------
@@ -220,5 +221,5 @@ def predictive_information(series, past=1, future=1, estimator="binned", *, base
     >>> bool(abs(predictive_information(x, 2, 2, "gaussian") - exact) < 0.03)
     True
     """
-    return PredictiveInformation(past, future, base).estimate(series, estimator)
+    return PredictiveInformation(past, future, base).estimate(series, estimator, trials=trials)
 

@@ -1,46 +1,68 @@
-"""Gaussian (covariance) MI estimator: exact for jointly Gaussian variables.
+"""Gaussian (covariance) estimator: exact for jointly Gaussian variables.
 
 For the linear channel x_{t+1} = c x_t + ξ of the paper (eqs 11–17, lost in the text and
 restored in NOTES.md) the pair (X_t, X_{t+1}) is jointly Gaussian and
-I = −½ log₂(1 − c²); this estimator recovers it from the sample covariance.
+I = −½ log₂(1 − c²); this estimator recovers it from the sample covariance.  Every query
+(entropy, conditional entropy, MI, conditional MI, hence transfer entropy, active
+information storage, entropy rate) is a signed sum of Gaussian joint entropies
+H(S) = ½ log((2πe)^{d_S} det Σ_S), from samples or from a given covariance matrix.
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 
-from ._core import Estimator
+from .._validation import as_finite_array, check_base
+from ._core import TERMS, Estimator, _user_stacklevel
 
 __all__ = ["Gaussian"]
 
-
 _RCOND = 1e-12  # eigenvalue ratio below which a correlation matrix counts as singular
+_NAMES = {"entropy": ("x",), "cond_entropy": ("x", "y"), "mi": ("x", "y"),
+          "cmi": ("x", "y", "z")}
+_LOG2PI = math.log(2 * math.pi)
 
 
-def _logdet(s: np.ndarray) -> float:
+def _logdet(r: np.ndarray) -> float:
     """log det of a correlation matrix; -inf when (numerically) singular."""
-    ev = np.linalg.eigvalsh(s)
+    ev = np.linalg.eigvalsh(r)
     if ev[0] <= _RCOND * ev[-1]:
         return -math.inf
     return float(np.sum(np.log(ev)))
 
 
+def _as_bool(name, value) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be a bool, got {value!r}")
+    return bool(value)
+
+
 class Gaussian(Estimator):
-    """MI of the Gaussian with the samples' mean and covariance.
+    """Estimates of the Gaussian with the samples' mean and covariance.
+
+    Parameters
+    ----------
+    drop_redundant : bool, default False
+        What to do with a constant column or with columns of one variable that are
+        linear combinations of each other: False raises ValueError; True drops them
+        (keeping, in column order, each column that is not a linear combination of the
+        ones kept before it) and warns with a UserWarning naming them, as JIDT's Gaussian
+        calculators do.  A dropped column carries no information beyond the kept ones, so
+        MI and conditional MI are unchanged; an entropy then refers to the kept columns.
 
     Notes
     -----
-    I(X; Y) = ½ log(det Σ_x det Σ_y / det Σ_xy) with the maximum-likelihood covariance
-    (divisor N).  The local value of sample t is
-    log N(z_t; Σ_xy) / (N(x_t; Σ_x) N(y_t; Σ_y))
-    = I − ½ (z_tᵀ Σ_xy⁻¹ z_t − x_tᵀ Σ_x⁻¹ x_t − y_tᵀ Σ_y⁻¹ y_t) (centred samples); with the
-    ML covariance the quadratic forms average to d_xy − d_x − d_y = 0, so the mean of the
-    locals is the estimate.  A singular joint covariance with regular marginals (an exact
-    linear relation, smallest eigenvalue of the correlation matrix <= 1e-12 times the largest)
-    gives +inf; a constant dimension or linearly dependent dimensions within x or y raise
-    ValueError.
+    Maximum-likelihood covariance (divisor N, ``ddof=0``; JIDT and scipy's ``np.cov``
+    default ``ddof=1`` give the same MI, since MI is scale-free, but entropies differ by
+    ½ d log(N/(N−1))).  H(S) = ½ (d_S log 2πe + log det Σ_S) and, e.g.,
+    I(X; Y) = ½ log(det Σ_x det Σ_y / det Σ_xy).  The local value of sample t is the same
+    signed sum of −log N(z_{S,t}; Σ_S) (centred samples); with the ML covariance the
+    quadratic forms average to d_S, so the mean of the locals is the estimate.  A singular
+    joint covariance with regular parts (an exact linear relation between x and y, smallest
+    eigenvalue of the correlation matrix ≤ 1e-12 times the largest) gives +inf MI.
 
     Examples
     --------
@@ -50,53 +72,161 @@ class Gaussian(Estimator):
     >>> x = z[:, 0]; y = rho * z[:, 0] + np.sqrt(1 - rho**2) * z[:, 1]  # corr exactly rho
     >>> bool(np.isclose(Gaussian().estimate(x, y), -0.5 * np.log2(1 - rho**2), atol=1e-12))
     True
+    >>> cov = [[1.0, rho], [rho, 1.0]]                 # the same from a covariance matrix
+    >>> bool(np.isclose(Gaussian.mi_from_covariance(cov, [0], [1]),
+    ...                 -0.5 * np.log2(1 - rho**2), rtol=1e-14))
+    True
     """
 
     name = "gaussian"
+    kinds = ("entropy", "cond_entropy", "mi", "cmi")
 
-    def __init__(self):
-        pass
+    def __init__(self, drop_redundant=False):
+        self.drop_redundant = _as_bool("drop_redundant", drop_redundant)
 
-    def _parts(self, x, y):
-        z = np.hstack([x, y])
+    def _min_samples_blocks(self, kind, blocks) -> int:
+        return 10 * sum(b.shape[1] for b in blocks)
+
+    # ------------------------------------------------------------------ columns
+    def _keep(self, kind, r, sd, spans) -> list[np.ndarray]:
+        """Column indices kept per block (constant / redundant ones dropped or refused)."""
+        kept, dropped = [], []
+        for name, (lo, hi) in zip(_NAMES[kind], spans, strict=True):
+            cols: list[int] = []
+            for j in range(lo, hi):
+                if sd[j] == 0:
+                    if not self.drop_redundant:
+                        raise ValueError(f"{name} must not be constant: dimension {j - lo} "
+                                         "has zero variance (Gaussian(drop_redundant=True) "
+                                         "drops it)")
+                    dropped.append(f"{name}[{j - lo}] (constant)")
+                    continue
+                trial = [*cols, j]
+                if len(trial) > 1 and not math.isfinite(_logdet(r[np.ix_(trial, trial)])):
+                    if not self.drop_redundant:
+                        raise ValueError(f"{name} must have a non-singular covariance (its "
+                                         "dimensions are linearly dependent; "
+                                         "Gaussian(drop_redundant=True) drops the redundant)")
+                    dropped.append(f"{name}[{j - lo}] (linear combination of the others)")
+                    continue
+                cols.append(j)
+            if not cols:
+                raise ValueError(f"{name} has no non-constant dimension left")
+            kept.append(np.asarray(cols))
+        if dropped:
+            warnings.warn(f"Gaussian: dropped redundant columns {', '.join(dropped)}",
+                          UserWarning, stacklevel=_user_stacklevel())
+        return kept
+
+    def _terms(self, kind, r, logsd, kept):
+        """[(sign, indices, logdet Σ_S)] of the query (raise / inf on singular terms)."""
+        out = []
+        for sign, subset in TERMS[kind]:
+            idx = np.concatenate([kept[i] for i in subset])
+            ld = _logdet(r[np.ix_(idx, idx)])
+            if not math.isfinite(ld) and (sign > 0) == (kind in ("mi", "cmi")):
+                raise ValueError(f"the {kind} query is ill-defined for these data: the "
+                                 "variables are exact linear functions of each other "
+                                 f"({' '.join(_NAMES[kind][i] for i in subset)} singular)")
+            out.append((sign, idx, ld + 2.0 * float(np.sum(logsd[idx]))))
+        return out
+
+    @staticmethod
+    def _value(kind, terms) -> float:
+        total = 0.0
+        for sign, idx, ld in terms:
+            if not math.isfinite(ld):
+                return math.inf  # a negative-sign joint term is singular: exact relation
+            total += sign * 0.5 * (idx.size * (_LOG2PI + 1.0) + ld)
+        return max(total, 0.0) if kind in ("mi", "cmi") else total
+
+    def _standardise(self, kind, blocks):
+        z = np.hstack(blocks)
         z = z - z.mean(axis=0)
-        dx = x.shape[1]
         sd = np.sqrt(np.mean(z * z, axis=0))
-        if np.any(sd == 0):
-            j = int(np.flatnonzero(sd == 0)[0])
-            name, col = ("x", j) if j < dx else ("y", j - dx)
-            raise ValueError(f"{name} must not be constant: dimension {col} has zero variance")
-        z = z / sd  # correlation scale: same MI, better conditioned determinants
-        s = (z.T @ z) / z.shape[0]
-        return z, s, dx
+        u = z / np.where(sd > 0, sd, 1.0)
+        r = (u.T @ u) / z.shape[0]
+        edges = np.cumsum([0] + [b.shape[1] for b in blocks])
+        kept = self._keep(kind, r, sd, list(zip(edges[:-1], edges[1:], strict=True)))
+        logsd = np.log(np.where(sd > 0, sd, 1.0))
+        return u, r, logsd, kept
 
-    def _mi_from_cov(self, s, dx) -> float:
-        lx = _logdet(s[:dx, :dx])
-        ly = _logdet(s[dx:, dx:])
-        if not (math.isfinite(lx) and math.isfinite(ly)):
-            bad = "x" if not math.isfinite(lx) else "y"
-            raise ValueError(f"{bad} must have a non-singular covariance (its dimensions are "
-                             "linearly dependent)")
-        lxy = _logdet(s)
-        if not math.isfinite(lxy):
-            return math.inf
-        return max(0.5 * (lx + ly - lxy), 0.0)
+    # ------------------------------------------------------------------ protocol
+    def _value_query(self, kind, blocks) -> float:
+        _, r, logsd, kept = self._standardise(kind, blocks)
+        return self._value(kind, self._terms(kind, r, logsd, kept))
 
-    def _mi_nats(self, x, y) -> float:
-        _, s, dx = self._parts(x, y)
-        return self._mi_from_cov(s, dx)
+    def _local_query(self, kind, blocks) -> np.ndarray:
+        u, r, logsd, kept = self._standardise(kind, blocks)
+        terms = self._terms(kind, r, logsd, kept)
+        if not math.isfinite(self._value(kind, terms)):
+            raise ValueError(f"x and y are linearly dependent: local Gaussian {kind} is "
+                             "infinite")
+        out = np.zeros(u.shape[0])
+        for sign, idx, ld in terms:
+            uu = u[:, idx]
+            q = np.einsum("ij,ij->i", uu @ np.linalg.inv(r[np.ix_(idx, idx)]), uu)
+            out += sign * 0.5 * (idx.size * _LOG2PI + ld + q)
+        return out
 
-    def _local_nats(self, x, y) -> np.ndarray:
-        z, s, dx = self._parts(x, y)
-        mi = self._mi_from_cov(s, dx)
-        if not math.isfinite(mi):
-            raise ValueError("x and y are linearly dependent: local Gaussian MI is infinite")
+    # ------------------------------------------------------------------ covariance input
+    def _from_covariance(self, kind, cov, index_blocks, base) -> float:
+        check_base(base)
+        c = as_finite_array("cov", cov)
+        if c.ndim != 2 or c.shape[0] != c.shape[1] or c.shape[0] == 0:
+            raise ValueError(f"cov must be a square matrix, got shape {c.shape}")
+        if not np.allclose(c, c.T, rtol=1e-10, atol=0):
+            raise ValueError("cov must be symmetric")
+        blocks = []
+        for name, idx in zip(_NAMES[kind], index_blocks, strict=True):
+            ix = np.atleast_1d(np.asarray(idx))
+            if ix.size == 0 or ix.dtype.kind not in "iu" or ix.ndim != 1 \
+                    or ix.min() < 0 or ix.max() >= c.shape[0]:
+                raise ValueError(f"{name} must be a non-empty list of indices into cov "
+                                 f"(0..{c.shape[0] - 1}), got {idx!r}")
+            blocks.append(ix)
+        idx = np.concatenate(blocks)
+        sub = c[np.ix_(idx, idx)]
+        var = np.diag(sub).copy()
+        if np.any(var < 0):
+            raise ValueError(f"cov must have a non-negative diagonal, got {var.min()!r}")
+        sd = np.sqrt(var)
+        s = np.where(sd > 0, sd, 1.0)
+        r = sub / s[:, None] / s[None, :]
+        edges = np.cumsum([0] + [b.size for b in blocks])
+        kept = self._keep(kind, r, sd, list(zip(edges[:-1], edges[1:], strict=True)))
+        nats = self._value(kind, self._terms(kind, r, np.log(s), kept))
+        return float(self._convert(nats, base))
 
-        def quad(zz, ss):
-            return np.einsum("ij,ij->i", zz @ np.linalg.inv(ss), zz)
+    @classmethod
+    def mi_from_covariance(cls, cov, x, y, z=None, *, base=2, drop_redundant=False) -> float:
+        """I(X; Y) (or I(X; Y | Z) when ``z`` is given) of a Gaussian with covariance cov.
 
-        q = quad(z, s) - quad(z[:, :dx], s[:dx, :dx]) - quad(z[:, dx:], s[dx:, dx:])
-        return mi - 0.5 * q
+        ``x``, ``y``, ``z`` are lists of row/column indices of ``cov``; e.g. for a
+        stationary Gaussian process with autocovariance γ, the block Toeplitz matrix of
+        γ gives the exact transfer entropy or predictive information (see
+        :mod:`predinfo_theory.testing`).  In units of ``base``.
+        """
+        est = cls(drop_redundant)
+        if z is None:
+            return est._from_covariance("mi", cov, (x, y), base)
+        return est._from_covariance("cmi", cov, (x, y, z), base)
 
-    def _min_samples(self, dx, dy) -> int:
-        return 10 * (dx + dy)
+    @classmethod
+    def entropy_from_covariance(cls, cov, x=None, given=None, *, base=2,
+                                drop_redundant=False) -> float:
+        """Differential entropy H(X) (or H(X | given)) of a Gaussian with covariance cov.
+
+        ``x`` defaults to all indices.  In units of ``base``.
+
+        Examples
+        --------
+        >>> round(Gaussian.entropy_from_covariance([[1.0]], base=np.e), 12)   # ½ ln 2πe
+        1.418938533205
+        """
+        est = cls(drop_redundant)
+        if x is None:
+            x = list(range(np.shape(cov)[0]))
+        if given is None:
+            return est._from_covariance("entropy", cov, (x,), base)
+        return est._from_covariance("cond_entropy", cov, (x, given), base)

@@ -1,70 +1,50 @@
-"""Kraskov-Stögbauer-Grassberger (2004) nearest-neighbour MI estimator, algorithm 1.
+"""Kraskov–Stögbauer–Grassberger (2004) nearest-neighbour MI estimators, and Frenzel–Pompe CMI.
 
 A binning-free cross-check of the paper's 30-bin estimates: it needs far fewer samples
-than a histogram of the same resolution and has no bin-size parameter beyond k.
+than a histogram of the same resolution and has no bin-size parameter beyond k.  The
+conditional MI of Frenzel & Pompe (2007) gives the transfer entropy (Schreiber 2000) and
+the other conditional measures of information dynamics.
 """
 
 from __future__ import annotations
 
-import warnings
-
 import numpy as np
-from scipy.spatial import cKDTree
 from scipy.special import digamma
 
 from .._validation import check_int
-from ._core import Estimator, _user_stacklevel
+from ._core import Estimator
+from ._neighbours import Space, count_strictly_closer_1d, count_within, kth_neighbours
 
-__all__ = ["KSG"]
+__all__ = ["KSG", "count_strictly_closer_1d", "check_metric"]
 
-
-def _fix_prefix(pred, n: int, idx: np.ndarray) -> np.ndarray:
-    """Move idx to the length of the true prefix of a monotone predicate pred(j, rows)."""
-    rows = np.arange(idx.size)
-    while True:  # forward: while pred(idx) holds
-        m = idx < n
-        m[m] = pred(idx[m], rows[m])
-        if not m.any():
-            break
-        idx[m] += 1
-    while True:  # backward: while pred(idx - 1) fails
-        m = idx > 0
-        m[m] = ~pred(idx[m] - 1, rows[m])
-        if not m.any():
-            break
-        idx[m] -= 1
-    return idx
+_METRICS = ("max", "euclidean")
 
 
-def count_strictly_closer_1d(v: np.ndarray, eps: np.ndarray) -> np.ndarray:
-    """#{j != i : |v_j - v_i| < eps_i} for 1-D values by binary search on the sorted values.
-
-    The comparison is done on the floating-point difference |v_j − v_i| itself (as a
-    k-d tree does), not on v_i ± eps_i, so boundary points are classified exactly: the
-    approximate ``searchsorted`` positions are corrected by a few vectorised steps.
-    Queries run in sorted order (cache-friendly), the counts are returned in input order.
-    """
-    order = np.argsort(v, kind="stable")
-    s = v[order]
-    e = eps[order]
-    n = s.size
-    hi = np.searchsorted(s, s + e, side="left")
-    hi = _fix_prefix(lambda j, r: s[j] - s[r] < e[r], n, hi)  # #{s_j - v < eps}
-    lo = np.searchsorted(s, s - e, side="right")
-    lo = _fix_prefix(lambda j, r: s[r] - s[j] >= e[r], n, lo)  # #{v - s_j >= eps}
-    out = np.empty(n, dtype=np.int64)
-    out[order] = np.where(e > 0, np.maximum(hi - lo, 0) - 1, 0)
-    return out
+def check_metric(metric) -> str:
+    """'max' (alias 'chebyshev', 'inf') or 'euclidean' (alias 'l2')."""
+    aliases = {"max": "max", "chebyshev": "max", "inf": "max", "euclidean": "euclidean",
+               "l2": "euclidean"}
+    if not isinstance(metric, str) or metric.lower() not in aliases:
+        raise ValueError(f"metric must be one of {list(_METRICS)}, got {metric!r}")
+    return aliases[metric.lower()]
 
 
-def _tree(a: np.ndarray) -> tuple[cKDTree, np.ndarray]:
-    """A k-d tree of a and its leaf order (querying in that order is cache-friendly)."""
-    tree = cKDTree(a, balanced_tree=False, compact_nodes=False)
-    return tree, tree.indices
+def _constant(a: np.ndarray) -> bool:
+    return bool(np.all(a == a[0]))
+
+
+def _tie_error(eps: np.ndarray, k: int, what: str) -> None:
+    n_zero = int(np.count_nonzero(eps == 0))
+    if n_zero:
+        raise ValueError(
+            f"{what}: {n_zero} of {eps.size} samples have at least k = {k} exact duplicates "
+            "(k-th neighbour distance 0): nearest-neighbour estimators need continuous data "
+            "(ties make them return arbitrarily large values); use Discrete or Binned for "
+            "discrete data, or add noise yourself")
 
 
 class KSG(Estimator):
-    """KSG estimator (algorithm 1, max-norm) of I(X; Y), in bits unless ``base``.
+    """KSG estimator of I(X; Y) (algorithm 1 or 2) and Frenzel–Pompe I(X; Y | Z).
 
     Parameters
     ----------
@@ -74,21 +54,40 @@ class KSG(Estimator):
         Theiler window w: samples i and j with |i − j| <= w (temporally close, for time
         series) are never neighbours, neither in the joint space nor in the marginal
         counts.
+    algorithm : {1, 2}, default 1
+        KSG's first or second estimator (eqs 8 and 9 of Kraskov et al. 2004).  JIDT and
+        MILCA default to 2; scikit-learn, NPEET and infomeasure to 1.
+    metric : {"max", "euclidean"}, default "max"
+        Norm within each variable; the joint space uses the maximum of the variables'
+        norms (see :mod:`predinfo_theory.information._neighbours`).
 
     Notes
     -----
-    For each sample i, ε_i is the max-norm distance to its k-th neighbour in the joint
-    space (x, y); n_x(i), n_y(i) count the samples strictly closer than ε_i in each
-    marginal.  Then (Kraskov, Stögbauer, Grassberger, Phys. Rev. E 69, 066138 (2004),
-    eq. 8)
+    ε_i is the distance of sample i to its k-th neighbour in the joint space.
 
-        I = ψ(k) + ψ(N) − ⟨ψ(n_x + 1) + ψ(n_y + 1)⟩,
+    *Algorithm 1*: n_x(i), n_y(i) count the samples strictly closer than ε_i in each
+    marginal, and I = ψ(k) + ψ(N) − ⟨ψ(n_x + 1) + ψ(n_y + 1)⟩.
 
-    and the local value of sample i is the term inside the mean.  The estimate is not
-    clipped at 0: a small negative value means zero within the estimator's error.
-    Neighbours are found with ``scipy.spatial.cKDTree``; 1-D marginal counts use binary
-    search on the sorted values (exact boundary handling, see
-    :func:`count_strictly_closer_1d`).
+    *Algorithm 2*: ε_x(i), ε_y(i) are the largest marginal distances among the k
+    neighbours, n_x(i), n_y(i) count the samples (other than i) at marginal distance
+    ≤ ε_x(i), ≤ ε_y(i), and I = ψ(k) − 1/k + ψ(N) − ⟨ψ(n_x) + ψ(n_y)⟩.
+
+    *Conditional MI* (Frenzel & Pompe 2007, algorithm-1 type): with ε_i from the (x, y, z)
+    space, I(X; Y | Z) = ψ(k) − ⟨ψ(n_xz + 1) + ψ(n_yz + 1) − ψ(n_z + 1)⟩ with strict
+    counts in the (x, z), (y, z) and z spaces.  ``algorithm=2`` is not available for the
+    conditional MI (ValueError).
+
+    The local value of sample i is the term inside the mean.  Estimates are not clipped at
+    0.  Conventions where peers differ: no noise is added (infomeasure adds N(0, 1e-10²),
+    scikit-learn 1e-10 × mean |x|, JIDT 1e-8 after normalising; the data are used as
+    given); no normalisation to unit variance (scikit-learn and JIDT do; KSG is invariant
+    to it only in the max-norm with 1-D variables); ψ(N) not ψ(N − 1).  infomeasure's
+    ``ksg_id=2`` and its Euclidean joint distance are other estimators (a common radius
+    ε_i for all marginals; the Euclidean norm of the stacked coordinates).
+
+    A variable that is constant gives the exact answer 0 (for MI, and for conditional MI
+    when x or y is constant).  Samples whose k-th neighbour distance is 0 (ties, discrete
+    data) raise ValueError: the digamma terms would be meaningless and the estimate large.
 
     Examples
     --------
@@ -98,13 +97,20 @@ class KSG(Estimator):
     >>> y = 0.6 * x + 0.8 * rng.standard_normal(4000)
     >>> bool(abs(KSG().estimate(x, y) - (-0.5 * np.log2(1 - 0.6**2))) < 0.04)
     True
+    >>> bool(abs(KSG(algorithm=2).estimate(x, y) - (-0.5 * np.log2(1 - 0.6**2))) < 0.04)
+    True
     """
 
     name = "ksg"
+    kinds = ("mi", "cmi")
 
-    def __init__(self, k=4, theiler=0):
+    def __init__(self, k=4, theiler=0, algorithm=1, metric="max"):
         self.k = check_int("k", k, minimum=1)
         self.theiler = check_int("theiler", theiler, minimum=0)
+        if isinstance(algorithm, bool) or algorithm not in (1, 2):
+            raise ValueError(f"algorithm must be 1 or 2, got {algorithm!r}")
+        self.algorithm = int(algorithm)
+        self.metric = check_metric(metric)
 
     def _check_n(self, n: int) -> None:
         if self.k > n - 1 - 2 * self.theiler:
@@ -113,55 +119,53 @@ class KSG(Estimator):
                                  f"(n = {n} samples, theiler = {self.theiler}), got {self.k}")
             raise ValueError(f"k must be < the number of samples n = {n}, got {self.k}")
 
-    def _min_samples(self, dx, dy) -> int:
+    def _min_samples_blocks(self, kind, blocks) -> int:
         return max(50, 10 * self.k)
 
-    # ------------------------------------------------------------------ neighbours
-    def _eps(self, z: np.ndarray) -> np.ndarray:
-        k, w = self.k, self.theiler
-        tree, order = _tree(z)
-        eps = np.empty(z.shape[0])
-        if w == 0:
-            d, _ = tree.query(z[order], k=[k + 1], p=np.inf)  # k+1: the point itself is one
-            eps[order] = d[:, 0]
-            return eps
-        # among the k + 2w + 1 nearest, at most 2w + 1 (the point included) lie in the
-        # window, so at least k remain
-        d, idx = tree.query(z[order], k=k + 2 * w + 1, p=np.inf)
-        far = np.abs(idx - order[:, None]) > w
-        pos = np.argmax(np.cumsum(far, axis=1) == k, axis=1)
-        eps[order] = d[np.arange(z.shape[0]), pos]
-        return eps
+    # ------------------------------------------------------------------ MI
+    def _mi_local(self, x, y) -> np.ndarray:
+        n, k, w = x.shape[0], self.k, self.theiler
+        if _constant(x) or _constant(y):
+            return np.zeros(n)  # exact: I(X; Y) = 0 when one variable is constant
+        joint = Space([x, y], self.metric)
+        eps, nbr = kth_neighbours(joint, k, w)
+        _tie_error(eps, k, "KSG mutual information")
+        sx, sy = Space([x], self.metric), Space([y], self.metric)
+        if self.algorithm == 1:
+            nx = count_within(sx, eps, w, strict=True)
+            ny = count_within(sy, eps, w, strict=True)
+            table = digamma(np.arange(1, max(nx.max(), ny.max()) + 2, dtype=float))
+            return (digamma(k) + digamma(n)) - table[nx] - table[ny]
+        ex = np.array([sx.dist_to(i, nbr[i]).max() for i in range(n)]) if not sx.simple \
+            else np.max(np.abs(x[nbr] - x[:, None, :]).max(axis=2), axis=1)
+        ey = np.array([sy.dist_to(i, nbr[i]).max() for i in range(n)]) if not sy.simple \
+            else np.max(np.abs(y[nbr] - y[:, None, :]).max(axis=2), axis=1)
+        nx = count_within(sx, ex, w, strict=False)
+        ny = count_within(sy, ey, w, strict=False)
+        table = digamma(np.arange(0, max(nx.max(), ny.max()) + 1, dtype=float))  # nx >= k >= 1
+        return (digamma(k) - 1.0 / k + digamma(n)) - table[nx] - table[ny]
 
-    def _marginal_counts(self, a: np.ndarray, eps: np.ndarray) -> np.ndarray:
-        if a.shape[1] == 1:
-            cnt = count_strictly_closer_1d(np.ascontiguousarray(a[:, 0]), eps)
-        else:
-            tree, order = _tree(a)
-            r = np.nextafter(eps[order], 0)  # dist <= nextafter(eps, 0)  <=>  dist < eps
-            cnt = np.empty(a.shape[0], dtype=np.int64)
-            cnt[order] = tree.query_ball_point(a[order], r, p=np.inf, return_length=True)
-            cnt = np.where(eps > 0, cnt - 1, 0)
-        n = a.shape[0]
-        for lag in range(1, self.theiler + 1):  # remove temporally close neighbours
-            dist = np.max(np.abs(a[lag:] - a[:-lag]), axis=1)
-            cnt[:n - lag] -= dist < eps[:n - lag]
-            cnt[lag:] -= dist < eps[lag:]
-        return cnt
+    # ------------------------------------------------------------------ CMI
+    def _cmi_local(self, x, y, z) -> np.ndarray:
+        n, k, w = x.shape[0], self.k, self.theiler
+        if self.algorithm != 1:
+            raise ValueError("algorithm must be 1 for the KSG conditional MI (Frenzel-Pompe), "
+                             f"got {self.algorithm}")
+        if _constant(x) or _constant(y):
+            return np.zeros(n)
+        if _constant(z):
+            return self._mi_local(x, y)  # conditioning on a constant changes nothing
+        joint = Space([x, y, z], self.metric)
+        eps, _ = kth_neighbours(joint, k, w)
+        _tie_error(eps, k, "KSG conditional mutual information")
+        nxz = count_within(Space([x, z], self.metric), eps, w, strict=True)
+        nyz = count_within(Space([y, z], self.metric), eps, w, strict=True)
+        nz = count_within(Space([z], self.metric), eps, w, strict=True)
+        top = max(nxz.max(), nyz.max(), nz.max())
+        table = digamma(np.arange(1, top + 2, dtype=float))  # psi(m + 1)
+        return digamma(k) - table[nxz] - table[nyz] + table[nz]
 
-    def _local_nats(self, x, y) -> np.ndarray:
-        n = x.shape[0]
-        eps = self._eps(np.hstack([x, y]))
-        n_zero = int(np.count_nonzero(eps == 0))
-        if n_zero:
-            warnings.warn(f"KSG: {n_zero} of {n} samples have more than k = {self.k} exact "
-                          "duplicates (k-th neighbour distance 0); KSG assumes continuous "
-                          "data: add tiny noise or use Binned", UserWarning,
-                          stacklevel=_user_stacklevel())
-        nx = self._marginal_counts(x, eps)
-        ny = self._marginal_counts(y, eps)
-        table = digamma(np.arange(1, max(nx.max(), ny.max()) + 2, dtype=float))  # psi(m+1)
-        return (digamma(self.k) + digamma(n)) - table[nx] - table[ny]
-
-    def _mi_nats(self, x, y) -> float:
-        return float(np.mean(self._local_nats(x, y)))
+    def _local_query(self, kind, blocks) -> np.ndarray:
+        if kind == "mi":
+            return self._mi_local(*blocks)
+        return self._cmi_local(*blocks)

@@ -1,4 +1,10 @@
-"""Significance of an MI estimate by a permutation (shuffle) test."""
+"""Significance of an information estimate by a permutation (shuffle) test.
+
+Every definition's ``significance`` method and :func:`permutation_test` (MI) run
+:func:`permutation_null`: the rows of one block are permuted (the source history for
+transfer entropy, the past for AIS and the entropy rate, y for MI), which destroys the
+dependence the measure is about and keeps the marginals.
+"""
 
 from __future__ import annotations
 
@@ -8,10 +14,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validation import as_rng, check_base, check_int, to_base
-from ._core import as_pair, unit_name
-from .definitions import resolve_estimator
+from ._core import unit_name
+from ._resolve import resolve_estimator
 
-__all__ = ["PermutationResult", "permutation_test"]
+__all__ = ["PermutationResult", "permutation_test", "permutation_null"]
 
 
 @dataclass(frozen=True)
@@ -38,6 +44,34 @@ class PermutationResult:
     @property
     def n_permutations(self) -> int:
         return int(self.null_distribution.size)
+
+
+def permutation_null(est, kind, blocks, index, n_permutations, rng, base, tail, what):
+    """Permutation test of a query: re-estimate with the rows of ``blocks[index]`` permuted.
+
+    ``tail="upper"``: H0 is "no dependence", large values are significant (MI, CMI,
+    transfer entropy, AIS, PI); ``tail="lower"``: small values are (conditional entropy,
+    entropy rate: memory lowers them).
+    """
+    n_permutations = check_int("n_permutations", n_permutations, minimum=1)
+    check_base(base)
+    gen = as_rng(rng)
+    n = blocks[0].shape[0]
+    est._check_n(n)
+    value = est.query(kind, blocks, base=base, what=what)  # warns once if short
+    perms = [gen.permutation(n) for _ in range(n_permutations)]
+    if kind == "mi" and index == 1 and hasattr(est, "_null_nats"):
+        null_nats = est._null_nats(blocks[0], blocks[1], perms)
+    else:
+        null_nats = []
+        for p in perms:
+            shuffled = list(blocks)
+            shuffled[index] = blocks[index][p]
+            null_nats.append(est._value_query(kind, shuffled))
+    null = np.asarray(to_base(np.asarray(null_nats, dtype=float) / math.log(2), base))
+    extreme = null >= value if tail == "upper" else null <= value
+    p_value = (1 + int(np.count_nonzero(extreme))) / (1 + n_permutations)
+    return PermutationResult(value, p_value, null, unit_name(base))
 
 
 def permutation_test(x, y, estimator="binned", n_permutations=200, rng=None, *, base=2):
@@ -76,17 +110,9 @@ def permutation_test(x, y, estimator="binned", n_permutations=200, rng=None, *, 
     (0.01, (99,), 'bits')
     """
     est = resolve_estimator(estimator)
+    est._check_kind("mi")
     n_permutations = check_int("n_permutations", n_permutations, minimum=1)
     check_base(base)
-    gen = as_rng(rng)
-    xa, ya = as_pair(x, y)
-    est._check_n(xa.shape[0])
-    value = est.estimate(xa, ya, base=base)  # warns once if the series is short
-    perms = [gen.permutation(xa.shape[0]) for _ in range(n_permutations)]
-    if hasattr(est, "_null_nats"):
-        null_nats = est._null_nats(xa, ya, perms)
-    else:
-        null_nats = np.array([est._mi_nats(xa, ya[p]) for p in perms])
-    null = np.asarray(to_base(np.asarray(null_nats, dtype=float) / math.log(2), base))
-    p = (1 + int(np.count_nonzero(null >= value))) / (1 + n_permutations)
-    return PermutationResult(value, p, null, unit_name(base))
+    xa, ya = est._pair(x, y)
+    return permutation_null(est, "mi", (xa, ya), 1, n_permutations, rng, base, "upper",
+                            "mutual information")

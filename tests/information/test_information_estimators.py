@@ -219,9 +219,11 @@ def test_gaussian_degenerate_inputs():
         Gaussian().estimate(x, np.column_stack([x, 2 * x]))
 
 
-def test_ksg_warns_on_duplicated_samples():
-    x = np.repeat(np.arange(20.0), 10)  # each value 10 times > k = 4: distance 0
-    with pytest.warns(UserWarning, match="exact duplicates"):
+def test_ksg_refuses_duplicated_samples():
+    # each value 10 times > k = 4: k-th neighbour distance 0; the digamma sums would give
+    # psi(4) + psi(200) - 2 psi(10) = 3.1 nats for 4.3 bits of true MI: refused instead
+    x = np.repeat(np.arange(20.0), 10)
+    with pytest.raises(ValueError, match="exact duplicates"):
         KSG(4).estimate(x, x)
 
 

@@ -1,0 +1,176 @@
+"""Nearest-neighbour search and neighbour counts for the KSG and Kozachenko–Leonenko estimators.
+
+Distances follow Kraskov, Stögbauer, Grassberger (2004), Sec. II: within each variable a
+norm (``"max"``: the max-norm, ``"euclidean"``: the Euclidean norm), and on a product of
+variables the maximum of the variables' norms, ‖(x, y)‖ = max(‖x‖, ‖y‖), so that an
+ε-ball of the joint space is the product of the marginal ε-balls (the derivation of KSG
+needs this; JIDT uses the same construction).  With the max-norm, or with one-dimensional
+variables, this is the max-norm of the stacked coordinates and a ``scipy.spatial.cKDTree``
+with ``p=inf`` answers every query; otherwise candidates come from a Euclidean tree on the
+stacked coordinates with radius √m·ε (‖z‖₂ ≤ √m max_b ‖z_b‖₂ for m variables) and are
+checked exactly.
+
+A Theiler window w excludes pairs |i − j| ≤ w (temporally close samples of a time series)
+both from the neighbour search and from the counts.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+__all__ = ["Space", "count_strictly_closer_1d", "kth_neighbours", "count_within"]
+
+
+def _fix_prefix(pred, n: int, idx: np.ndarray) -> np.ndarray:
+    """Move idx to the length of the true prefix of a monotone predicate pred(j, rows)."""
+    rows = np.arange(idx.size)
+    while True:  # forward: while pred(idx) holds
+        m = idx < n
+        m[m] = pred(idx[m], rows[m])
+        if not m.any():
+            break
+        idx[m] += 1
+    while True:  # backward: while pred(idx - 1) fails
+        m = idx > 0
+        m[m] = ~pred(idx[m] - 1, rows[m])
+        if not m.any():
+            break
+        idx[m] -= 1
+    return idx
+
+
+def count_strictly_closer_1d(v: np.ndarray, eps: np.ndarray) -> np.ndarray:
+    """#{j != i : |v_j - v_i| < eps_i} for 1-D values by binary search on the sorted values.
+
+    The comparison is done on the floating-point difference |v_j − v_i| itself (as a
+    k-d tree does), not on v_i ± eps_i, so boundary points are classified exactly: the
+    approximate ``searchsorted`` positions are corrected by a few vectorised steps.
+    Queries run in sorted order (cache-friendly), the counts are returned in input order.
+    """
+    order = np.argsort(v, kind="stable")
+    s = v[order]
+    e = eps[order]
+    n = s.size
+    hi = np.searchsorted(s, s + e, side="left")
+    hi = _fix_prefix(lambda j, r: s[j] - s[r] < e[r], n, hi)  # #{s_j - v < eps}
+    lo = np.searchsorted(s, s - e, side="right")
+    lo = _fix_prefix(lambda j, r: s[r] - s[j] >= e[r], n, lo)  # #{v - s_j >= eps}
+    out = np.empty(n, dtype=np.int64)
+    out[order] = np.where(e > 0, np.maximum(hi - lo, 0) - 1, 0)
+    return out
+
+
+class Space:
+    """Samples of a product of variables: (n, d) coordinates, block spans, metric."""
+
+    def __init__(self, blocks, metric: str):
+        self.z = np.ascontiguousarray(np.hstack(blocks))
+        widths = [b.shape[1] for b in blocks]
+        edges = np.cumsum([0, *widths])
+        self.spans = list(zip(edges[:-1], edges[1:], strict=True))
+        self.metric = metric
+        self.simple = metric == "max" or max(widths) == 1  # plain max-norm of z
+
+    @property
+    def n(self) -> int:
+        return self.z.shape[0]
+
+    def dist_to(self, i: int, j: np.ndarray) -> np.ndarray:
+        """Distances from sample i to samples j (max over the blocks' norms)."""
+        d = np.zeros(j.size)
+        for lo, hi in self.spans:
+            diff = self.z[j, lo:hi] - self.z[i, lo:hi]
+            nb = (np.max(np.abs(diff), axis=1) if self.metric == "max"
+                  else np.sqrt(np.einsum("ij,ij->i", diff, diff)))
+            np.maximum(d, nb, out=d)
+        return d
+
+    def lag_dist(self, lag: int) -> np.ndarray:
+        """Distances between samples t and t + lag, shape (n - lag,)."""
+        d = np.zeros(self.n - lag)
+        for lo, hi in self.spans:
+            diff = self.z[lag:, lo:hi] - self.z[:-lag, lo:hi]
+            nb = (np.max(np.abs(diff), axis=1) if self.metric == "max"
+                  else np.sqrt(np.einsum("ij,ij->i", diff, diff)))
+            np.maximum(d, nb, out=d)
+        return d
+
+    def tree(self) -> cKDTree:
+        return cKDTree(self.z, balanced_tree=False, compact_nodes=False)
+
+
+def kth_neighbours(space: Space, k: int, theiler: int) -> tuple[np.ndarray, np.ndarray]:
+    """Distance to the k-th neighbour of every sample and the indices of its k neighbours.
+
+    Returns (eps (n,), idx (n, k)); neighbours exclude the sample and the Theiler window.
+    """
+    n, w = space.n, theiler
+    tree = space.tree()
+    eps = np.empty(n)
+    nbr = np.empty((n, k), dtype=np.int64)
+    if space.simple:
+        order = tree.indices  # leaf order: cache-friendly queries
+        m = k + 2 * w + 1  # at most 2w + 1 of the m nearest (self included) lie in the window
+        d, idx = tree.query(space.z[order], k=m, p=np.inf)
+        far = np.abs(idx - order[:, None]) > w
+        rank = np.cumsum(far, axis=1)
+        pos = np.argmax(rank == k, axis=1)
+        eps[order] = d[np.arange(n), pos]
+        sel = far & (rank <= k)
+        nbr[order] = idx[sel].reshape(n, k)
+        return eps, nbr
+    m_blocks = len(space.spans)
+    kk = min(n, k + 2 * w + 1)
+    d2, idx2 = tree.query(space.z, k=kk, p=2)
+    for i in range(n):
+        cand = idx2[i][np.abs(idx2[i] - i) > w]
+        r = np.sort(space.dist_to(i, cand))[k - 1] if cand.size >= k else math.inf
+        if not math.isfinite(r):  # rare: fall back to all samples
+            ball = np.arange(n)
+        else:
+            ball = np.asarray(tree.query_ball_point(space.z[i], math.sqrt(m_blocks) * r
+                                                    * (1 + 1e-12), p=2), dtype=np.int64)
+        ball = ball[np.abs(ball - i) > w]
+        dist = space.dist_to(i, ball)
+        part = np.argsort(dist, kind="stable")[:k]
+        eps[i] = dist[part[-1]]
+        nbr[i] = ball[part]
+    return eps, nbr
+
+
+def count_within(space: Space, eps: np.ndarray, theiler: int, *, strict: bool) -> np.ndarray:
+    """#{j != i, |i − j| > theiler : dist(i, j) < eps_i} (``strict``) or ``<= eps_i``."""
+    n = space.n
+    r = eps if not strict else np.nextafter(eps, 0)  # d <= nextafter(e, 0)  <=>  d < e
+    if space.simple and space.z.shape[1] == 1:
+        e1 = np.nextafter(eps, np.inf) if not strict else eps  # |d| < next(e) <=> |d| <= e
+        cnt = count_strictly_closer_1d(space.z[:, 0], e1)
+        if strict:
+            cnt = np.where(eps > 0, cnt, 0)
+    elif space.simple:
+        tree = space.tree()
+        order = tree.indices
+        cnt = np.empty(n, dtype=np.int64)
+        cnt[order] = tree.query_ball_point(space.z[order], r[order], p=np.inf,
+                                           return_length=True)
+        cnt = cnt - 1 if not strict else np.where(eps > 0, cnt - 1, 0)
+    else:
+        tree = space.tree()
+        m_blocks = len(space.spans)
+        cnt = np.empty(n, dtype=np.int64)
+        for i in range(n):
+            ball = np.asarray(tree.query_ball_point(space.z[i], math.sqrt(m_blocks) * eps[i]
+                                                    * (1 + 1e-12), p=2), dtype=np.int64)
+            ball = ball[ball != i]
+            d = space.dist_to(i, ball)
+            cnt[i] = np.count_nonzero(d < eps[i] if strict else d <= eps[i])
+    for lag in range(1, theiler + 1):  # remove temporally close neighbours
+        dist = space.lag_dist(lag)
+        close_fw = dist < eps[:n - lag] if strict else dist <= eps[:n - lag]
+        close_bw = dist < eps[lag:] if strict else dist <= eps[lag:]
+        cnt[:n - lag] -= close_fw
+        cnt[lag:] -= close_bw
+    return cnt
