@@ -161,6 +161,8 @@ class Estimator:
 
     name = "estimator"
     kinds: tuple[str, ...] = ("mi",)
+    #: entropies are differential (continuous estimators) or of discrete states (plug-in)
+    differential = True
 
     # -- to implement ---------------------------------------------------------------
     def _local_query(self, kind: str, blocks) -> np.ndarray:  # pragma: no cover

@@ -171,6 +171,7 @@ class Binned(Estimator):
 
     # ------------------------------------------------------------------ protocol
     kinds = ("entropy", "cond_entropy", "mi", "cmi")
+    differential = False  # its entropies are of the discrete (binned) states
 
     def _prepare(self, name, value) -> np.ndarray:
         """Bin numbers (n, d) of the samples of one variable (a whole series at once)."""

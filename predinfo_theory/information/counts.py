@@ -36,6 +36,14 @@ def _as_counts(name: str, counts) -> np.ndarray:
     return c
 
 
+def _check_mm_counts(name: str, c: np.ndarray) -> None:
+    """Miller-Madow needs a sample size N: refuse non-integer counts (weights, probabilities)."""
+    if c.size and np.any(c != np.round(c)):
+        bad = c[c != np.round(c)].ravel()[0]
+        raise ValueError(f"{name} must be integer counts for miller_madow=True (the correction "
+                         f"(m - 1)/(2N) needs a sample size N), got {bad!r}")
+
+
 def _plogq_sum(p: np.ndarray, q: np.ndarray, axes) -> np.ndarray:
     """sum over ``axes`` of p log2 q, with terms where p == 0 taken as 0."""
     pos = p > 0
@@ -63,7 +71,8 @@ def entropy_from_counts(counts, *, axis=-1, base=2, miller_madow=False):
         Logarithm base of the result (2: bits, ``math.e``: nats).
     miller_madow : bool, default False
         Add the Miller-Madow correction (m_occ − 1)/(2N) nats, m_occ the number of
-        occupied bins and N the total count of each histogram.
+        occupied bins and N the total count of each histogram; the counts must then be
+        integers (ValueError otherwise: N is a sample size).
 
     Returns
     -------
@@ -89,6 +98,8 @@ def entropy_from_counts(counts, *, axis=-1, base=2, miller_madow=False):
         raise ValueError(f"axis must be an integer, got {axis!r}")
     if not -c.ndim <= axis < c.ndim:
         raise ValueError(f"axis must be in [{-c.ndim}, {c.ndim - 1}], got {axis!r}")
+    if miller_madow:
+        _check_mm_counts("counts", c)
     c = np.moveaxis(c, axis, -1)
     n = c.sum(axis=-1)
     if c.shape[-1] == 0 or np.any(n <= 0):
@@ -138,6 +149,8 @@ def mi_from_counts(joint, *, base=2, miller_madow=False):
     check_base(base)
     if c.ndim < 2:
         raise ValueError(f"joint must have shape (..., nx, ny), got shape {c.shape}")
+    if miller_madow:
+        _check_mm_counts("joint", c)
     n = c.sum(axis=(-2, -1))
     if c.shape[-1] == 0 or c.shape[-2] == 0 or np.any(n <= 0):
         raise ValueError("joint must hold non-empty histograms (total > 0), got totals "

@@ -118,13 +118,16 @@ class PredictiveInformation(Measure):
         """(past block (m, k*d), future block (m, l*d)) with m = n - k - l + 1."""
         return delay_embed(self._series(series), self.past, self.future)
 
+    def embedding_spec(self) -> tuple[str, list[tuple[str, list[int]]]]:
+        """(query kind, [(variable, time offsets)] per block), see :mod:`.embedding`."""
+        return "mi", [("series", list(range(-self.past + 1, 1))),
+                      ("series", list(range(1, self.future + 1)))]
+
     def _blocks(self, est, series, trials=False):
         parts = as_trials("series", series, trials, est)
         if not trials and parts[0].shape[0] - self.past - self.future + 1 < 2:
             self._series(parts[0])  # raises the historical message
-        past = list(range(-self.past + 1, 1))
-        future = list(range(1, self.future + 1))
-        return embed_trials({"series": parts}, [("series", past), ("series", future)])
+        return embed_trials({"series": parts}, self.embedding_spec()[1])
 
     def estimate(self, series, estimator="binned", *, trials=False) -> float:
         """Estimate the predictive information of a time-first series (n,) or (n, d).

@@ -98,6 +98,7 @@ class Discrete(Estimator):
 
     name = "discrete"
     kinds = ("entropy", "cond_entropy", "mi", "cmi")
+    differential = False  # its entropies are of the discrete (binned) states
 
     def __init__(self, miller_madow=False):
         self.miller_madow = _as_bool("miller_madow", miller_madow)

@@ -40,13 +40,15 @@ class _Series(Measure):
         check_int("tau", self.tau, minimum=1)
         self._check_base()
 
-    def _spec(self):
-        return [("series", history_offsets(self.k, self.tau)), ("series", [1])]
+    def embedding_spec(self) -> tuple[str, list[tuple[str, list[int]]]]:
+        """(query kind, [(variable, time offsets)] per block), see :mod:`.embedding`."""
+        past = ("series", history_offsets(self.k, self.tau))
+        nxt = ("series", [1])
+        return self.kind, ([past, nxt] if self.kind == "mi" else [nxt, past])
 
     def _blocks(self, est, series, trials=False):
         parts = as_trials("series", series, trials, est)
-        past, nxt = embed_trials({"series": parts}, self._spec())
-        return [past, nxt] if self.kind == "mi" else [nxt, past]
+        return embed_trials({"series": parts}, self.embedding_spec()[1])
 
     def estimate(self, series, estimator="binned", *, trials=False) -> float:
         """Estimate from a time-first series (n,) or (n, d); ``trials=True`` for ensembles."""
@@ -185,12 +187,15 @@ class TransferEntropy(Measure):
             check_int(name, getattr(self, name), minimum=1)
         self._check_base()
 
+    def embedding_spec(self) -> tuple[str, list[tuple[str, list[int]]]]:
+        """(query kind, [(variable, time offsets)] per block), see :mod:`.embedding`."""
+        return self.kind, [("source", history_offsets(self.l, self.tau, end=1 - self.lag)),
+                           ("target", [1]), ("target", history_offsets(self.k, self.tau))]
+
     def _blocks(self, est, source, target, trials=False):
         src = as_trials("source", source, trials, est)
         tgt = as_trials("target", target, trials, est)
-        spec = [("source", history_offsets(self.l, self.tau, end=1 - self.lag)),
-                ("target", [1]), ("target", history_offsets(self.k, self.tau))]
-        return embed_trials({"target": tgt, "source": src}, spec)
+        return embed_trials({"target": tgt, "source": src}, self.embedding_spec()[1])
 
     def estimate(self, source, target, estimator="ksg", *, trials=False) -> float:
         """Estimate T_{source→target}; ``trials=True`` for ensembles (same shapes)."""

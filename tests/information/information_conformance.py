@@ -46,6 +46,14 @@ CASES = [
     # KSG k = 4: sd 0.021 at n = 2000, 0.014 at 4000; i.i.d. sd 0.010 at 4000
     Case("ksg", KSG, 4000, 0.07, 0.05),
     Case("ksg-theiler", lambda: KSG(k=3, theiler=2), 4000, 0.08, 0.06, False),
+    # algorithm 2: sd 0.018 at n = 4000 (measured), i.i.d. bias ~ -0.003
+    Case("ksg2", lambda: KSG(k=4, algorithm=2), 4000, 0.07, 0.05),
+    # Euclidean norm within each variable (1-D here: the same as max-norm, other route)
+    Case("ksg-euclidean", lambda: KSG(k=4, metric="euclidean"), 4000, 0.07, 0.05),
+    Case("ksg2-euclidean-theiler", lambda: KSG(k=3, algorithm=2, metric="euclidean",
+                                               theiler=1), 4000, 0.08, 0.06, False),
+    # drop_redundant changes nothing on regular data
+    Case("gaussian-drop", lambda: Gaussian(drop_redundant=True), 2000, 0.06, 0.004),
 ]
 
 

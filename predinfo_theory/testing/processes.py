@@ -1,0 +1,210 @@
+"""Processes with exact information values: the paper's tanh map and linear Gaussian ones.
+
+* :class:`TanhMap`: x_{t+1} = tanh(c x_t) + σ ξ (paper eqs 6–8), a stationary Markov chain
+  of order 1 with a non-Gaussian (for c > 1 bimodal) stationary density.  The transfer
+  operator (:mod:`predinfo_theory.transfer`) gives H(X) (eq. 18) and I(X_{t+1}; X_t)
+  (eqs 16, 21) to ~1e-12 bits; H(X_{t+1} | X_t) = ½ log₂(2πeσ²) (eq. 19).  By the Markov
+  property (Appendix A.1) the predictive information of any past/future lengths, and the
+  active information storage of any history, equal the one-step MI, and the entropy rate
+  h(k) of any k equals H(X_{t+1} | X_t).
+* :class:`LinearGaussian`: a stationary VAR(1) state s_{t+1} = A s_t + ε, ε ~ N(0, Q),
+  observed through some components (AR(p) in companion form, coupled channels).  Its
+  stationary covariance Σ = A Σ Aᵀ + Q gives cov(s_{t+i}, s_{t+j}) = A^{i−j} Σ, hence the
+  exact value of every embedded measure (transfer entropy, PI, AIS, entropy rate) through
+  :meth:`predinfo_theory.information.Gaussian.mi_from_covariance`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+from .._validation import as_finite_array, as_rng, check_finite, check_int, check_positive
+
+__all__ = ["TanhMap", "LinearGaussian", "ar_process"]
+
+_MAP_MEASURES = ("mi", "pi", "ais", "entropy_rate", "entropy")
+
+
+@dataclass(frozen=True)
+class TanhMap:
+    """The one-channel map x_{t+1} = tanh(c x_t) + σ ξ_{t+1} (paper eqs 6–8).
+
+    ``burn_in`` steps (default: 20 mixing times, at least 200) are discarded so that a
+    sample starts in the stationary law.
+    """
+
+    c: float
+    sigma: float
+
+    def __post_init__(self):
+        check_finite("c", self.c)
+        check_positive("sigma", self.sigma)
+
+    @property
+    def variables(self) -> tuple[str, ...]:
+        return ("series",)
+
+    def burn_in(self) -> int:
+        from .. import mixing_time
+
+        tau = mixing_time(self.c, self.sigma)
+        return int(max(200, min(20 * tau, 1e6))) if math.isfinite(tau) else 1_000_000
+
+    def simulate(self, n_steps: int, rng) -> dict[str, np.ndarray]:
+        """{"series": (n_steps,)} from the stationary law (after the burn-in)."""
+        from .. import simulate_map
+
+        x = simulate_map(self.c, self.sigma, n_steps, burn_in=self.burn_in(), rng=rng)
+        return {"series": x[:, 0]}
+
+    def exact(self, definition, *, base=2) -> float:
+        """Exact value of a one-series definition (MI/PI/AIS: the one-step MI, eq. 16;
+        EntropyRate: ½ log(2πeσ²), eq. 19; Entropy: H(X), eq. 18)."""
+        from .. import exact_conditional_entropy, exact_entropy, exact_mutual_information
+
+        kind = _definition_kind(definition)
+        if kind == "mi":
+            return exact_mutual_information(self.c, self.sigma, base=base)
+        if kind == "cond_entropy":
+            return exact_conditional_entropy(self.c, self.sigma, base=base)
+        if kind == "entropy":
+            return exact_entropy(self.c, self.sigma, base=base)
+        raise ValueError(f"definition must be a one-series measure (PI, AIS, entropy rate, "
+                         f"entropy) for the one-channel map, got {definition!r}")
+
+
+def _definition_kind(definition) -> str:
+    from ..information import Entropy
+
+    if isinstance(definition, Entropy):
+        return "entropy"
+    spec = getattr(definition, "embedding_spec", None)
+    if spec is None:
+        raise ValueError(f"definition must be an information definition with an "
+                         f"embedding_spec (or Entropy), got {definition!r}")
+    return spec()[0]
+
+
+def embedding_of(definition) -> tuple[str, list[tuple[str, list[int]]]]:
+    """(kind, spec) of a definition; Entropy is H(X_t): [("series", [0])]."""
+    if _definition_kind(definition) == "entropy":
+        return "entropy", [("series", [0])]
+    return definition.embedding_spec()
+
+
+class LinearGaussian:
+    """Stationary linear Gaussian VAR(1) s_{t+1} = A s_t + ε, ε ~ N(0, Q), observed.
+
+    Parameters
+    ----------
+    A : (m, m) array, spectral radius < 1
+    Q : (m, m) array, positive semi-definite noise covariance
+    observe : dict name -> list of state components (default {"series": [0]})
+    """
+
+    def __init__(self, A, Q, observe=None):
+        self.A = as_finite_array("A", A)
+        self.Q = as_finite_array("Q", Q)
+        m = self.A.shape[0]
+        if self.A.shape != (m, m) or self.Q.shape != (m, m):
+            raise ValueError(f"A and Q must be square of the same size, got {self.A.shape} "
+                             f"and {self.Q.shape}")
+        rho = float(np.max(np.abs(np.linalg.eigvals(self.A))))
+        if rho >= 1:
+            raise ValueError(f"A must have spectral radius < 1 (stationary), got {rho:.4g}")
+        self.observe = {"series": [0]} if observe is None else {
+            k: list(v) for k, v in observe.items()}
+        self.sigma = scipy.linalg.solve_discrete_lyapunov(self.A, self.Q)
+        self._chol_q = _psd_factor(self.Q)
+        self._chol_s = _psd_factor(self.sigma)
+
+    @property
+    def variables(self) -> tuple[str, ...]:
+        return tuple(self.observe)
+
+    def __repr__(self) -> str:
+        return (f"LinearGaussian(A={self.A.tolist()}, Q={self.Q.tolist()}, "
+                f"observe={self.observe})")
+
+    def simulate(self, n_steps: int, rng) -> dict[str, np.ndarray]:
+        """{name: (n_steps, d)} started in the stationary law N(0, Σ)."""
+        n_steps = check_int("n_steps", n_steps, minimum=1)
+        gen = as_rng(rng)
+        m = self.A.shape[0]
+        e = gen.standard_normal((n_steps, m)) @ self._chol_q.T
+        s = np.empty((n_steps, m))
+        s[0] = self._chol_s @ gen.standard_normal(m)
+        for t in range(1, n_steps):
+            s[t] = self.A @ s[t - 1] + e[t]
+        return {k: s[:, v] for k, v in self.observe.items()}
+
+    def covariance(self, items: list[tuple[str, int]]) -> np.ndarray:
+        """Covariance of the observed (variable, time offset) items, stacked in order."""
+        rows = [(c, off) for name, off in items for c in self.observe[name]]
+        k = len(rows)
+        cov = np.empty((k, k))
+        for i, (ci, ti) in enumerate(rows):
+            for j, (cj, tj) in enumerate(rows):
+                lag = ti - tj
+                if lag >= 0:
+                    cov[i, j] = (np.linalg.matrix_power(self.A, lag) @ self.sigma)[ci, cj]
+                else:
+                    cov[i, j] = (np.linalg.matrix_power(self.A, -lag) @ self.sigma)[cj, ci]
+        return cov
+
+    def exact(self, definition, *, base=2) -> float:
+        """Exact value of a definition (TransferEntropy, PI, AIS, EntropyRate, Entropy)."""
+        from ..information import Gaussian
+
+        kind, spec = embedding_of(definition)
+        items, index_blocks, pos = [], [], 0
+        for name, offsets in spec:
+            if name not in self.observe:
+                raise ValueError(f"definition needs variable {name!r}, the process observes "
+                                 f"{sorted(self.observe)}")
+            width = len(self.observe[name])
+            index_blocks.append(list(range(pos, pos + width * len(offsets))))
+            pos += width * len(offsets)
+            items += [(name, o) for o in offsets]
+        cov = self.covariance(items)
+        if kind == "entropy":
+            return Gaussian.entropy_from_covariance(cov, base=base)
+        if kind == "cond_entropy":
+            return Gaussian.entropy_from_covariance(cov, index_blocks[0], index_blocks[1],
+                                                    base=base)
+        return Gaussian.mi_from_covariance(cov, *index_blocks, base=base)
+
+
+def _psd_factor(m: np.ndarray) -> np.ndarray:
+    """F with F Fᵀ = m for a symmetric positive semi-definite m."""
+    w, v = np.linalg.eigh(0.5 * (m + m.T))
+    if w.min() < -1e-10 * max(1.0, w.max()):
+        raise ValueError(f"covariance must be positive semi-definite, got eigenvalue {w.min()}")
+    return v * np.sqrt(np.clip(w, 0, None))
+
+
+def ar_process(coefficients, noise=1.0) -> LinearGaussian:
+    """AR(p) x_{t+1} = Σ_i a_i x_{t+1−i} + noise·ξ as a LinearGaussian (companion form).
+
+    Examples
+    --------
+    >>> from predinfo_theory.information import PredictiveInformation
+    >>> ar = ar_process([0.8])                           # paper eq. (17): -½ log2(1 - c²)
+    >>> round(ar.exact(PredictiveInformation(3, 2)), 12) == round(-0.5 * math.log2(0.36), 12)
+    True
+    """
+    a = as_finite_array("coefficients", coefficients).ravel()
+    if a.size == 0:
+        raise ValueError("coefficients must hold at least one AR coefficient")
+    noise = check_positive("noise", noise)
+    p = a.size
+    A = np.zeros((p, p))
+    A[0] = a
+    A[1:, :-1] = np.eye(p - 1)
+    Q = np.zeros((p, p))
+    Q[0, 0] = noise * noise
+    return LinearGaussian(A, Q, {"series": [0]})

@@ -1,0 +1,133 @@
+"""Hypothesis strategies for the paper's map and for Gaussian AR processes (needs hypothesis).
+
+Parameters are drawn where the exact transfer-operator numerics resolve them (refinement
+error below 1e-10 bits: noise σ in [0.05, 0.5], gain c in [0, 3], at most a few hundred
+nodes), in three regimes defined relative to the onset of bimodality c_on(σ) of the
+stationary density (:func:`predinfo_theory.transfer.bimodal_onset`, slightly above 1):
+
+* ``"unimodal"``: c ≤ 0.9 c_on;
+* ``"near-bifurcation"``: 0.95 c_on ≤ c ≤ 1.1 c_on;
+* ``"bimodal"``: 1.25 c_on ≤ c ≤ 3.
+
+σ is drawn on a grid of step 0.01 (so that c_on is computed once per σ).  Example::
+
+    from hypothesis import given
+    from predinfo_theory.testing import strategies as pst
+
+    @given(pst.map_parameters("bimodal"))
+    def test_mi_above_one_bit(params):
+        c, sigma = params
+        ...
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+
+import numpy as np
+
+try:
+    from hypothesis import strategies as st
+except ImportError as err:  # pragma: no cover - optional dependency
+    raise ImportError("predinfo_theory.testing.strategies needs hypothesis "
+                      "(pip install hypothesis)") from err
+
+__all__ = ["REGIMES", "noises", "gains", "map_parameters", "map_series", "ar_coefficients",
+           "ar_series"]
+
+REGIMES = ("unimodal", "near-bifurcation", "bimodal")
+SIGMA_RANGE = (0.05, 0.5)
+C_MAX = 3.0
+
+
+@lru_cache(maxsize=128)
+def _onset(sigma: float) -> float:
+    from ..transfer import bimodal_onset
+
+    return float(bimodal_onset(sigma))
+
+
+def _check_regime(regime) -> None:
+    if regime is not None and regime not in REGIMES:
+        raise ValueError(f"regime must be None or one of {REGIMES}, got {regime!r}")
+
+
+def noises(low: float = SIGMA_RANGE[0], high: float = SIGMA_RANGE[1]):
+    """Noise σ on the grid 0.01 within [low, high] ⊂ [0.05, 0.5]."""
+    if not (SIGMA_RANGE[0] <= low <= high <= SIGMA_RANGE[1]):
+        raise ValueError(f"low, high must satisfy 0.05 <= low <= high <= 0.5, got {low}, {high}")
+    return st.integers(math.ceil(round(low * 100, 9)), math.floor(round(high * 100, 9))).map(
+        lambda i: i / 100)
+
+
+def _c_interval(regime: str, sigma: float) -> tuple[float, float]:
+    on = _onset(sigma)
+    return {"unimodal": (0.0, 0.9 * on), "near-bifurcation": (0.95 * on, 1.1 * on),
+            "bimodal": (1.25 * on, C_MAX)}[regime]
+
+
+def gains(regime: str, sigma: float):
+    """Gains c of a regime at noise σ."""
+    _check_regime(regime)
+    lo, hi = _c_interval(regime, sigma)
+    return st.floats(lo, hi, allow_nan=False, allow_infinity=False)
+
+
+def map_parameters(regime: str | None = None, *, sigma_range=SIGMA_RANGE,
+                   max_mixing_time: float | None = None):
+    """(c, σ) of the map in a regime (any of them when None).
+
+    ``max_mixing_time`` keeps only parameters whose mixing time (steps,
+    :func:`predinfo_theory.mixing_time`) is at most that, so that a sample of a few
+    thousand steps visits both modes (for estimator tests against the exact values).
+    """
+    _check_regime(regime)
+    regimes = st.sampled_from(REGIMES) if regime is None else st.just(regime)
+
+    def draw(pair):
+        reg, sigma = pair
+        return gains(reg, sigma).map(lambda c: (float(c), sigma))
+
+    out = st.tuples(regimes, noises(*sigma_range)).flatmap(draw)
+    if max_mixing_time is not None:
+        from .. import mixing_time
+
+        out = out.filter(lambda p: mixing_time(*p) <= max_mixing_time)
+    return out
+
+
+def map_series(n_steps: int = 2000, regime: str | None = None, **kwargs):
+    """(c, σ, series (n_steps,)) with the series drawn from the stationary map."""
+    from .processes import TanhMap
+
+    def draw(args):
+        (c, sigma), seed = args
+        return (c, sigma, TanhMap(c, sigma).simulate(n_steps, seed)["series"])
+
+    return st.tuples(map_parameters(regime, **kwargs), st.integers(0, 2**32 - 1)).map(draw)
+
+
+def ar_coefficients(order: int = 1, *, margin: float = 0.05):
+    """Coefficients of a stationary AR(1) or AR(2) (roots at least ``margin`` inside)."""
+    if order == 1:
+        return st.floats(-1 + margin, 1 - margin).map(lambda a: (a,))
+    if order != 2:
+        raise ValueError(f"order must be 1 or 2, got {order!r}")
+
+    def ok(a):
+        roots = np.roots([1.0, -a[0], -a[1]])
+        return bool(np.max(np.abs(roots)) <= 1 - margin)
+
+    return st.tuples(st.floats(-1.9, 1.9), st.floats(-0.95, 0.95)).filter(ok)
+
+
+def ar_series(n_steps: int = 2000, order: int = 1):
+    """(coefficients, series (n_steps,)) of a unit-noise stationary AR process."""
+    from .processes import ar_process
+
+    def draw(args):
+        coef, seed = args
+        return coef, ar_process(coef).simulate(n_steps, seed)["series"][:, 0]
+
+    return st.tuples(ar_coefficients(order), st.integers(0, 2**32 - 1)).map(draw)

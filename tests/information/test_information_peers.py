@@ -1,0 +1,182 @@
+"""Cross-checks against the peers on the same data: pyinform, infomeasure, scikit-learn.
+
+Where the algorithm is the same the values agree to round-off (asserted at 1e-10):
+discrete plug-in TE / AIS / entropy rate / conditional entropy / MI with pyinform
+(0.2, also on ensembles = pyinform's 2-D "initial conditions", and the local values);
+discrete TE with lag, CMI and Miller-Madow entropy / MI with infomeasure (0.6,
+``approach="discrete"`` / ``"miller_madow"``, base 2); KSG algorithm 1 MI and
+Frenzel-Pompe CMI / TE and the Kozachenko-Leonenko entropy with infomeasure (same k,
+max-norm, ``noise_level=0``; KL also Euclidean); KSG with scikit-learn (in
+test_information_estimators.py).  Where the peers differ by convention the test says so.
+"""
+
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+from predinfo_theory.information import (
+    KSG,
+    ActiveInformationStorage,
+    Discrete,
+    EntropyRate,
+    KozachenkoLeonenko,
+    ShortSeriesWarning,
+    TransferEntropy,
+    active_information_storage,
+    conditional_entropy,
+    conditional_mutual_information,
+    entropy,
+    entropy_rate,
+    mutual_information,
+    transfer_entropy,
+)
+
+pyinform = pytest.importorskip("pyinform")
+im = pytest.importorskip("infomeasure")
+
+TOL = 1e-10  # same algorithm on the same data: round-off only (measured <= 2e-15)
+
+
+@pytest.fixture(autouse=True)
+def _quiet():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ShortSeriesWarning)
+        yield
+
+
+def _driven(n, seed, states=3, flip=0.3):
+    """x i.i.d. uniform on `states`; y_{t+1} = x_t, or x_t + 1 (mod states) w.p. flip."""
+    rng = np.random.default_rng(seed)
+    x = rng.integers(0, states, n)
+    y = np.zeros(n, dtype=int)
+    y[1:] = (x[:-1] + (rng.random(n - 1) < flip)) % states
+    return x, y
+
+
+X, Y = _driven(3000, 0)
+
+
+# ---------------------------------------------------------------- pyinform
+@pytest.mark.parametrize("k", [1, 2, 3])
+def test_discrete_vs_pyinform(k):
+    assert transfer_entropy(X, Y, k, 1, "discrete") == pytest.approx(
+        pyinform.transfer_entropy(X, Y, k), abs=TOL)
+    assert transfer_entropy(Y, X, k, 1, "discrete") == pytest.approx(
+        pyinform.transfer_entropy(Y, X, k), abs=TOL)
+    assert active_information_storage(Y, k, "discrete") == pytest.approx(
+        pyinform.active_info(Y, k), abs=TOL)
+    assert entropy_rate(Y, k, "discrete") == pytest.approx(pyinform.entropy_rate(Y, k),
+                                                           abs=TOL)
+    # pyinform.conditional_entropy(xs, ys) is H(ys | xs)
+    assert conditional_entropy(Y, X, "discrete") == pytest.approx(
+        pyinform.conditional_entropy(X, Y), abs=TOL)
+    assert mutual_information(X, Y, "discrete") == pytest.approx(
+        pyinform.mutual_info(X, Y), abs=TOL)
+
+
+def test_discrete_locals_vs_pyinform():
+    np.testing.assert_allclose(TransferEntropy(k=2).local(X, Y, "discrete"),
+                               pyinform.transfer_entropy(X, Y, 2, local=True).ravel(),
+                               rtol=0, atol=TOL)
+    np.testing.assert_allclose(ActiveInformationStorage(k=2).local(Y, "discrete"),
+                               pyinform.active_info(Y, 2, local=True).ravel(), rtol=0, atol=TOL)
+    np.testing.assert_allclose(EntropyRate(k=2).local(Y, "discrete"),
+                               pyinform.entropy_rate(Y, 2, local=True).ravel(), rtol=0, atol=TOL)
+
+
+def test_ensembles_vs_pyinform_initial_conditions():
+    # pyinform pools the rows of a 2-D array (n_trials, n_steps) without crossing rows;
+    # ours: time-first (n_steps, n_trials) with trials=True, or a list of trials
+    rng = np.random.default_rng(1)
+    xs = rng.integers(0, 2, (6, 250))
+    ys = np.roll(xs, 1, axis=1) ^ (rng.random((6, 250)) < 0.2)
+    assert transfer_entropy(xs.T, ys.T, 2, estimator="discrete", trials=True) == \
+        pytest.approx(pyinform.transfer_entropy(xs, ys, 2), abs=TOL)
+    assert transfer_entropy(list(xs), list(ys), 2, estimator="discrete", trials=True) == \
+        pytest.approx(pyinform.transfer_entropy(xs, ys, 2), abs=TOL)
+    assert active_information_storage(ys.T, 3, "discrete", trials=True) == pytest.approx(
+        pyinform.active_info(ys, 3), abs=TOL)
+    assert entropy_rate(ys.T, 2, "discrete", trials=True) == pytest.approx(
+        pyinform.entropy_rate(ys, 2), abs=TOL)
+    np.testing.assert_allclose(
+        TransferEntropy(k=2).local(xs.T, ys.T, "discrete", trials=True),
+        pyinform.transfer_entropy(xs, ys, 2, local=True).ravel(), rtol=0, atol=TOL)
+    # pooling is not concatenation: the concatenated series has boundary pairs
+    joined = transfer_entropy(xs.ravel(), ys.ravel(), 2, estimator="discrete")
+    assert abs(joined - pyinform.transfer_entropy(xs, ys, 2)) > 1e-6
+
+
+# ---------------------------------------------------------------- infomeasure, discrete
+def test_discrete_vs_infomeasure():
+    z = np.random.default_rng(2).integers(0, 2, X.size)
+    assert transfer_entropy(X, Y, 2, 2, "discrete") == pytest.approx(
+        im.transfer_entropy(X, Y, approach="discrete", src_hist_len=2, dest_hist_len=2,
+                            base=2), abs=TOL)
+    # lag u = prop_time + 1
+    assert transfer_entropy(X, Y, 1, 1, "discrete", lag=3) == pytest.approx(
+        im.transfer_entropy(X, Y, approach="discrete", prop_time=2, base=2), abs=TOL)
+    assert conditional_mutual_information(X, Y, z, "discrete") == pytest.approx(
+        im.conditional_mutual_information(X, Y, cond=z, approach="discrete", base=2), abs=TOL)
+    mm = Discrete(miller_madow=True)
+    assert entropy(X, mm) == pytest.approx(im.entropy(X, approach="miller_madow", base=2),
+                                           abs=TOL)
+    assert mutual_information(X, Y, mm) == pytest.approx(
+        im.mutual_information(X, Y, approach="miller_madow", base=2), abs=TOL)
+    assert entropy(Y, "discrete", base=math.e) == pytest.approx(
+        im.entropy(Y, approach="discrete", base="e"), abs=TOL)
+
+
+# ---------------------------------------------------------------- infomeasure, continuous
+def _continuous(n, seed):
+    rng = np.random.default_rng(seed)
+    x = rng.standard_normal(n)
+    y = 0.6 * x + 0.8 * rng.standard_normal(n)
+    z = x + rng.standard_normal(n)
+    return x, y, z
+
+
+@pytest.mark.parametrize("k", [1, 4, 7])
+def test_ksg_vs_infomeasure(k):
+    x, y, z = _continuous(800, k)
+    kw = dict(approach="ksg", k=k, noise_level=0, minkowski_p=np.inf, base="e")
+    assert KSG(k).estimate(x, y, base=math.e) == pytest.approx(
+        im.mutual_information(x, y, **kw), abs=TOL)
+    assert conditional_mutual_information(x, y, z, KSG(k), base=math.e) == pytest.approx(
+        im.conditional_mutual_information(x, y, cond=z, **kw), abs=TOL)
+    # infomeasure's src_hist_len = l, dest_hist_len = k (target)
+    kw.pop("minkowski_p")
+    assert transfer_entropy(x, z, 2, 1, KSG(k), base=math.e) == pytest.approx(
+        im.transfer_entropy(x, z, src_hist_len=1, dest_hist_len=2, **kw), abs=TOL)
+    assert transfer_entropy(x, z, 1, 2, KSG(k), base=math.e) == pytest.approx(
+        im.transfer_entropy(x, z, src_hist_len=2, dest_hist_len=1, **kw), abs=TOL)
+
+
+def test_ksg_multivariate_vs_infomeasure():
+    rng = np.random.default_rng(5)
+    x = rng.standard_normal((600, 2))
+    y = x @ [[0.5], [0.3]] + rng.standard_normal((600, 1))
+    assert KSG(4).estimate(x, y, base=math.e) == pytest.approx(
+        im.mutual_information(x, y, approach="ksg", k=4, noise_level=0, base="e"), abs=TOL)
+
+
+@pytest.mark.parametrize("metric, p", [("max", np.inf), ("euclidean", 2)])
+@pytest.mark.parametrize("d", [1, 3])
+def test_kozachenko_leonenko_vs_infomeasure(metric, p, d):
+    a = np.random.default_rng(6 + d).standard_normal((700, d))
+    ours = entropy(a, KozachenkoLeonenko(4, metric=metric), base=math.e)
+    ref = im.entropy(a, approach="kl", k=4, noise_level=0, minkowski_p=p, base="e")
+    assert ours == pytest.approx(ref, abs=TOL)
+
+
+def test_conventions_that_differ_from_infomeasure():
+    # documented, not hidden: infomeasure's Euclidean KSG uses the norm of the stacked
+    # (x, y) coordinates; KSG (and ours) the max of the marginal norms.  With 1-D
+    # variables our Euclidean KSG equals the max-norm KSG, infomeasure's does not.
+    x, y, _ = _continuous(500, 9)
+    ours = KSG(4, metric="euclidean").estimate(x, y, base=math.e)
+    assert ours == KSG(4).estimate(x, y, base=math.e)
+    theirs = im.mutual_information(x, y, approach="ksg", k=4, noise_level=0, minkowski_p=2,
+                                   base="e")
+    assert abs(ours - theirs) > 1e-3
