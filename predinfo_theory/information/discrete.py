@@ -48,7 +48,7 @@ def as_labels(name: str, value) -> np.ndarray:
         frac = arr != np.round(arr)
         if np.any(frac):
             raise ValueError(f"{name} must hold integer or categorical values for Discrete, "
-                             f"got {arr[frac].ravel()[0]!r} (use Binned or a continuous "
+                             f"got {float(arr[frac].ravel()[0])!r} (use Binned or a continuous "
                              "estimator for real-valued data)")
         if np.max(np.abs(arr)) >= 2.0**53:
             raise ValueError(f"{name} must hold integers below 2**53, got {np.max(arr)!r}")
