@@ -146,9 +146,10 @@ def _builtins() -> None:
     for regime, (c, s) in MAP_REGIMES.items():
         proc = TanhMap(c, s)
         base = f"tanh-map/{regime}"
-        for tag, d in [("mi", PredictiveInformation(1, 1)), ("pi(2,2)", PredictiveInformation(2, 2)),
-                       ("ais(3)", ActiveInformationStorage(3)), ("entropy-rate(2)", EntropyRate(2)),
-                       ("entropy", Entropy())]:
+        for tag, d in [("mi", PredictiveInformation(1, 1)),
+                       ("pi(2,2)", PredictiveInformation(2, 2)),
+                       ("ais(3)", ActiveInformationStorage(3)),
+                       ("entropy-rate(2)", EntropyRate(2)), ("entropy", Entropy())]:
             _REGISTRY[f"{base}/{tag}"] = ExactCase(f"{base}/{tag}", proc, d,
                                                    ("map", regime, tag.split("(")[0]))
     ar1 = ar_process([0.8])
