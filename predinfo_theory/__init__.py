@@ -66,6 +66,22 @@ _API: dict[str, str] = {
     "mi_from_counts": "information",
     "entropy_from_counts": "information",
     "ShortSeriesWarning": "information",
+    # information dynamics (issue 13): more definitions and estimators
+    "Discrete": "information",
+    "KozachenkoLeonenko": "information",
+    "Entropy": "information",
+    "ConditionalEntropy": "information",
+    "ConditionalMutualInformation": "information",
+    "TransferEntropy": "information",
+    "ActiveInformationStorage": "information",
+    "EntropyRate": "information",
+    "entropy": "information",
+    "conditional_entropy": "information",
+    "conditional_mutual_information": "information",
+    "transfer_entropy": "information",
+    "active_information_storage": "information",
+    "entropy_rate": "information",
+    "check_estimator": "testing",
     # exact numerics of the stationary process
     "exact_mutual_information": "transfer",
     "stationary_density": "transfer",
@@ -85,12 +101,12 @@ _API: dict[str, str] = {
     "SweepResult": "_sweep_result",
 }
 
-__all__ = sorted([*_API, "__version__", "__bibtex__", "arena"])
+__all__ = sorted([*_API, "__version__", "__bibtex__", "arena", "testing"])
 
 
 def __getattr__(name: str):
-    if name == "arena":
-        return importlib.import_module(".arena", __name__)
+    if name in ("arena", "testing"):
+        return importlib.import_module(f".{name}", __name__)
     try:
         module = _API[name]
     except KeyError:
