@@ -24,6 +24,25 @@ estimator                  H      H|     I      I|     data
 :class:`KozachenkoLeonenko` yes   yes    –      –      real, nearest neighbours
 =========================  =====  =====  =====  =====  ==================================
 
+Conventions where the peers differ (JIDT, pyinform, infomeasure, NPEET, scikit-learn)
+-----------------------------------------------------------------------------------
+* KSG: algorithm 1 by default (scikit-learn, NPEET, infomeasure; JIDT and MILCA default
+  to 2); digamma terms ψ(k) + ψ(N) − ⟨ψ(n_x + 1) + ψ(n_y + 1)⟩ (ψ(N), not ψ(N − 1));
+  the joint norm is the max of the variables' norms (infomeasure's Euclidean KSG uses the
+  norm of the stacked coordinates instead); no noise is added and no rescaling is done
+  (scikit-learn scales to unit variance and adds 1e-10·mean|x| noise, infomeasure adds
+  N(0, 1e-10²), JIDT normalises and adds 1e-8): ties raise ValueError instead.
+* Kozachenko–Leonenko: ψ(N) − ψ(k) + log V_d + d⟨log ε⟩ with the unit ball of the norm
+  (infomeasure's ``"kl"`` convention).
+* Gaussian: maximum-likelihood covariance (``ddof=0``); MI and CMI do not depend on it,
+  entropies differ from ``ddof=1`` by ½ d log(N/(N − 1)).
+* Discrete / Binned: plug-in; Miller–Madow adds (m − 1)/(2N) nats per joint entropy
+  (m occupied states), as infomeasure's ``"miller_madow"``.
+* Transfer entropy: JIDT's embedding (k, l, one τ, lag u); pyinform's
+  ``transfer_entropy(s, t, k)`` is l = τ = u = 1; infomeasure's ``prop_time`` is u − 1 and
+  its ``step_size`` subsamples time (not τ).
+* Ensembles: pooled like pyinform's initial conditions (no embedding across trials).
+
 Histogram kernels: :func:`entropy_from_counts`, :func:`mi_from_counts`; streaming
 accumulation of the one-step MI of long runs: :class:`StreamingBinnedMI` (the paper's
 Fig. 3 measurement).  Significance: :func:`permutation_test`.  Too-short series:

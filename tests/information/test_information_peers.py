@@ -110,6 +110,7 @@ def test_ensembles_vs_pyinform_initial_conditions():
 
 # ---------------------------------------------------------------- infomeasure, discrete
 def test_discrete_vs_infomeasure():
+    X, Y = _driven(1000, 3)  # infomeasure's discrete TE is slow: a shorter series
     z = np.random.default_rng(2).integers(0, 2, X.size)
     assert transfer_entropy(X, Y, 2, 2, "discrete") == pytest.approx(
         im.transfer_entropy(X, Y, approach="discrete", src_hist_len=2, dest_hist_len=2,
