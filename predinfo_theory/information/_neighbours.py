@@ -6,9 +6,10 @@ variables the maximum of the variables' norms, ‖(x, y)‖ = max(‖x‖, ‖y�
 ε-ball of the joint space is the product of the marginal ε-balls (the derivation of KSG
 needs this; JIDT uses the same construction).  With the max-norm, or with one-dimensional
 variables, this is the max-norm of the stacked coordinates and a ``scipy.spatial.cKDTree``
-with ``p=inf`` answers every query; otherwise candidates come from a Euclidean tree on the
-stacked coordinates with radius √m·ε (‖z‖₂ ≤ √m max_b ‖z_b‖₂ for m variables) and are
-checked exactly.
+with ``p=inf`` answers every query; otherwise (Euclidean norms of multi-dimensional
+variables) the max-norm ball of the same radius is a superset of the ball (‖z‖∞ is at
+most every variable's Euclidean norm), so its points are the candidates and their exact
+distances decide, all vectorised.
 
 A Theiler window w excludes pairs |i − j| ≤ w (temporally close samples of a time series)
 both from the neighbour search and from the counts.
@@ -16,12 +17,11 @@ both from the neighbour search and from the counts.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from scipy.spatial import cKDTree
 
 __all__ = ["Space", "count_strictly_closer_1d", "kth_neighbours", "count_within"]
+
 
 
 def _fix_prefix(pred, n: int, idx: np.ndarray) -> np.ndarray:
@@ -78,11 +78,11 @@ class Space:
     def n(self) -> int:
         return self.z.shape[0]
 
-    def dist_to(self, i: int, j: np.ndarray) -> np.ndarray:
-        """Distances from sample i to samples j (max over the blocks' norms)."""
-        d = np.zeros(j.size)
+    def dist_pairs(self, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+        """Distances between samples i[p] and j[p] (max over the blocks' norms)."""
+        d = np.zeros(i.size)
         for lo, hi in self.spans:
-            diff = self.z[j, lo:hi] - self.z[i, lo:hi]
+            diff = self.z[i, lo:hi] - self.z[j, lo:hi]
             nb = (np.max(np.abs(diff), axis=1) if self.metric == "max"
                   else np.sqrt(np.einsum("ij,ij->i", diff, diff)))
             np.maximum(d, nb, out=d)
@@ -122,23 +122,35 @@ def kth_neighbours(space: Space, k: int, theiler: int) -> tuple[np.ndarray, np.n
         sel = far & (rank <= k)
         nbr[order] = idx[sel].reshape(n, k)
         return eps, nbr
-    m_blocks = len(space.spans)
-    kk = min(n, k + 2 * w + 1)
-    d2, idx2 = tree.query(space.z, k=kk, p=2)
-    for i in range(n):
-        cand = idx2[i][np.abs(idx2[i] - i) > w]
-        r = np.sort(space.dist_to(i, cand))[k - 1] if cand.size >= k else math.inf
-        if not math.isfinite(r):  # rare: fall back to all samples
-            ball = np.arange(n)
-        else:
-            ball = np.asarray(tree.query_ball_point(space.z[i], math.sqrt(m_blocks) * r
-                                                    * (1 + 1e-12), p=2), dtype=np.int64)
-        ball = ball[np.abs(ball - i) > w]
-        dist = space.dist_to(i, ball)
-        part = np.argsort(dist, kind="stable")[:k]
-        eps[i] = dist[part[-1]]
-        nbr[i] = ball[part]
+    # mixed norms: ‖·‖∞ <= dist on the stacked coordinates, so a max-norm ball of radius
+    # r contains every sample at dist <= r.  r = the k-th smallest dist among the max-norm
+    # k + 2w + 1 nearest (outside the window) bounds the true k-th neighbour distance.
+    m = k + 2 * w + 1
+    _, idx = tree.query(space.z, k=m, p=np.inf)
+    rows = np.repeat(np.arange(n), m)
+    d = space.dist_pairs(rows, idx.ravel()).reshape(n, m)
+    d[np.abs(idx - np.arange(n)[:, None]) <= w] = np.inf
+    r = np.sort(d, axis=1)[:, k - 1]
+    ii, jj = _ball_pairs(tree, space.z, r)
+    keep = np.abs(ii - jj) > w
+    ii, jj = ii[keep], jj[keep]
+    dd = space.dist_pairs(ii, jj)
+    order = np.lexsort((dd, ii))  # by sample, then by distance
+    ii, jj, dd = ii[order], jj[order], dd[order]
+    start = np.searchsorted(ii, np.arange(n))
+    pick = start[:, None] + np.arange(k)[None, :]
+    nbr[:] = jj[pick]
+    eps[:] = dd[pick[:, -1]]
     return eps, nbr
+
+
+def _ball_pairs(tree: cKDTree, z: np.ndarray, r: np.ndarray):
+    """All (i, j) with max-norm distance <= r_i, as two flat index arrays."""
+    # a relative margin: sqrt(sum of squares) may round 1 ulp below a max component
+    lists = tree.query_ball_point(z, r * (1 + 1e-12), p=np.inf)
+    lens = np.fromiter(map(len, lists), dtype=np.int64, count=len(lists))
+    jj = np.concatenate([np.asarray(v, dtype=np.int64) for v in lists])
+    return np.repeat(np.arange(len(lists)), lens), jj
 
 
 def count_within(space: Space, eps: np.ndarray, theiler: int, *, strict: bool) -> np.ndarray:
@@ -157,16 +169,12 @@ def count_within(space: Space, eps: np.ndarray, theiler: int, *, strict: bool) -
         cnt[order] = tree.query_ball_point(space.z[order], r[order], p=np.inf,
                                            return_length=True)
         cnt = cnt - 1 if not strict else np.where(eps > 0, cnt - 1, 0)
-    else:
+    else:  # mixed norms: candidates from the max-norm ball (a superset), checked exactly
         tree = space.tree()
-        m_blocks = len(space.spans)
-        cnt = np.empty(n, dtype=np.int64)
-        for i in range(n):
-            ball = np.asarray(tree.query_ball_point(space.z[i], math.sqrt(m_blocks) * eps[i]
-                                                    * (1 + 1e-12), p=2), dtype=np.int64)
-            ball = ball[ball != i]
-            d = space.dist_to(i, ball)
-            cnt[i] = np.count_nonzero(d < eps[i] if strict else d <= eps[i])
+        ii, jj = _ball_pairs(tree, space.z, eps)
+        d = space.dist_pairs(ii, jj)
+        ok = (d < eps[ii] if strict else d <= eps[ii]) & (ii != jj)
+        cnt = np.bincount(ii[ok], minlength=n).astype(np.int64)
     for lag in range(1, theiler + 1):  # remove temporally close neighbours
         dist = space.lag_dist(lag)
         close_fw = dist < eps[:n - lag] if strict else dist <= eps[:n - lag]

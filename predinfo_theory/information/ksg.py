@@ -136,10 +136,9 @@ class KSG(Estimator):
             ny = count_within(sy, eps, w, strict=True)
             table = digamma(np.arange(1, max(nx.max(), ny.max()) + 2, dtype=float))
             return (digamma(k) + digamma(n)) - table[nx] - table[ny]
-        ex = np.array([sx.dist_to(i, nbr[i]).max() for i in range(n)]) if not sx.simple \
-            else np.max(np.abs(x[nbr] - x[:, None, :]).max(axis=2), axis=1)
-        ey = np.array([sy.dist_to(i, nbr[i]).max() for i in range(n)]) if not sy.simple \
-            else np.max(np.abs(y[nbr] - y[:, None, :]).max(axis=2), axis=1)
+        rows = np.repeat(np.arange(n), k)
+        ex = sx.dist_pairs(rows, nbr.ravel()).reshape(n, k).max(axis=1)
+        ey = sy.dist_pairs(rows, nbr.ravel()).reshape(n, k).max(axis=1)
         nx = count_within(sx, ex, w, strict=False)
         ny = count_within(sy, ey, w, strict=False)
         table = digamma(np.arange(0, max(nx.max(), ny.max()) + 1, dtype=float))  # nx >= k >= 1
