@@ -154,9 +154,10 @@ def mutual_information(x, y, estimator="binned", *, base=2) -> float:
     ----------
     x, y : array_like of shape (n,) or (n, d)
         Paired samples (row t of x goes with row t of y); finite, n >= 2.
-    estimator : Estimator or {"binned", "gaussian", "ksg"}, default "binned"
+    estimator : Estimator or {"binned", "gaussian", "ksg", "discrete"}, default "binned"
         How to estimate: "binned" is ``Binned()`` (30 bins over the data range),
-        "gaussian" is ``Gaussian()``, "ksg" is ``KSG(k=4)``.
+        "gaussian" is ``Gaussian()``, "ksg" is ``KSG(k=4)``, "discrete" is
+        ``Discrete()`` (integer / categorical data).
     base : float, default 2
         Logarithm base (2: bits).
 
@@ -168,7 +169,8 @@ def mutual_information(x, y, estimator="binned", *, base=2) -> float:
     Raises
     ------
     ValueError
-        Non-finite values, mismatched lengths, n < 2, k >= n for KSG, unknown estimator.
+        Non-finite values, mismatched lengths, n < 2, k >= n for KSG, unknown estimator,
+        ties for KSG (k-th neighbour distance 0), non-integer data for Discrete.
 
     Warns
     -----

@@ -13,6 +13,11 @@ and JIDT's ``addObservations`` per trial).  The estimator's ``_prepare`` sees th
 ensemble of a variable at once (Binned bins all trials on a common range; Discrete
 labels all trials with a common alphabet).
 
+Nearest-neighbour estimators treat the pooled rows as one sample set (neighbours may come
+from other trials: they are samples of the same law); their Theiler window acts on the
+pooled row order, so near a trial boundary it also excludes a few rows of the next trial
+(conservative).
+
 Embedding of a variable at sample time t: offsets o_1 < ... < o_m, the block is
 (x_{t+o_1}, ..., x_{t+o_m}) flattened to m·dim columns (earliest first).
 """
@@ -20,8 +25,6 @@ Embedding of a variable at sample time t: offsets o_1 < ... < o_m, the block is
 from __future__ import annotations
 
 import numpy as np
-
-from .._validation import check_int
 
 __all__ = ["as_trials", "embed_trials", "history_offsets"]
 
@@ -98,7 +101,3 @@ def embed_trials(variables: dict[str, list[np.ndarray]],
         raise ValueError(f"series must give at least 2 embedded samples, got "
                          f"{out[0].shape[0]} (history and lags span {span + 1} steps)")
     return out
-
-
-def check_embedding_int(name: str, value, minimum: int = 1) -> int:
-    return check_int(name, value, minimum=minimum)

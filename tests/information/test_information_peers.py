@@ -181,3 +181,18 @@ def test_conventions_that_differ_from_infomeasure():
     theirs = im.mutual_information(x, y, approach="ksg", k=4, noise_level=0, minkowski_p=2,
                                    base="e")
     assert abs(ours - theirs) > 1e-3
+
+
+def test_predictive_information_and_ais_vs_infomeasure_on_the_embedded_blocks():
+    # PI(k, l) is the MI of the delay-embedded past and future blocks (paper Sec. 2)
+    from predinfo_theory.information import PredictiveInformation
+
+    x, _, _ = _continuous(900, 11)
+    x = np.convolve(x, [1.0, 0.6, 0.3], mode="same")  # some memory
+    pb, fb = PredictiveInformation(2, 3).embed(x)
+    assert PredictiveInformation(2, 3).estimate(x, KSG(4)) == pytest.approx(
+        im.mutual_information(pb, fb, approach="ksg", k=4, noise_level=0, base=2), abs=TOL)
+    xd = (x > 0).astype(int)
+    # discrete AIS(k) = pyinform's active_info; infomeasure's MI with offset 1 is AIS(1)
+    assert active_information_storage(xd, 1, "discrete") == pytest.approx(
+        im.mutual_information(xd, xd, approach="discrete", offset=1, base=2), abs=TOL)
