@@ -13,7 +13,13 @@ from scipy.special import digamma
 
 from .._validation import check_int
 from ._core import Estimator
-from ._neighbours import Space, count_strictly_closer_1d, count_within, kth_neighbours
+from ._neighbours import (
+    Space,
+    _ball_pairs,
+    count_strictly_closer_1d,
+    count_within,
+    kth_neighbours,
+)
 
 __all__ = ["KSG", "count_strictly_closer_1d", "check_metric"]
 
@@ -70,7 +76,10 @@ class KSG(Estimator):
 
     *Algorithm 2*: ε_x(i), ε_y(i) are the largest marginal distances among the k
     neighbours, n_x(i), n_y(i) count the samples (other than i) at marginal distance
-    ≤ ε_x(i), ≤ ε_y(i), and I = ψ(k) − 1/k + ψ(N) − ⟨ψ(n_x) + ψ(n_y)⟩.
+    ≤ ε_x(i), ≤ ε_y(i), and I = ψ(k) − 1/k + ψ(N) − ⟨ψ(n_x) + ψ(n_y)⟩.  Should other
+    samples tie with the k-th neighbour's joint distance (possible with discretised
+    coordinates), all samples at joint distance ≤ ε_i count as neighbours for ε_x, ε_y, so
+    the value does not depend on the order of the samples.
 
     *Conditional MI* (Frenzel & Pompe 2007, algorithm-1 type): with ε_i from the (x, y, z)
     space, I(X; Y | Z) = ψ(k) − ⟨ψ(n_xz + 1) + ψ(n_yz + 1) − ψ(n_z + 1)⟩ with strict
@@ -128,7 +137,7 @@ class KSG(Estimator):
         if _constant(x) or _constant(y):
             return np.zeros(n)  # exact: I(X; Y) = 0 when one variable is constant
         joint = Space([x, y], self.metric)
-        eps, nbr = kth_neighbours(joint, k, w)
+        eps, _ = kth_neighbours(joint, k, w)
         _tie_error(eps, k, "KSG mutual information")
         sx, sy = Space([x], self.metric), Space([y], self.metric)
         if self.algorithm == 1:
@@ -136,9 +145,17 @@ class KSG(Estimator):
             ny = count_within(sy, eps, w, strict=True)
             table = digamma(np.arange(1, max(nx.max(), ny.max()) + 2, dtype=float))
             return (digamma(k) + digamma(n)) - table[nx] - table[ny]
-        rows = np.repeat(np.arange(n), k)
-        ex = sx.dist_pairs(rows, nbr.ravel()).reshape(n, k).max(axis=1)
-        ey = sy.dist_pairs(rows, nbr.ravel()).reshape(n, k).max(axis=1)
+        # all samples at joint distance <= eps_i (the k neighbours, and any sample tied with
+        # the k-th: an order-independent choice)
+        ii, jj = _ball_pairs(joint.tree(), joint.z, eps)
+        keep = np.abs(ii - jj) > w
+        ii, jj = ii[keep], jj[keep]
+        keep = joint.dist_pairs(ii, jj) <= eps[ii]
+        ii, jj = ii[keep], jj[keep]
+        ex = np.zeros(n)
+        ey = np.zeros(n)
+        np.maximum.at(ex, ii, sx.dist_pairs(ii, jj))
+        np.maximum.at(ey, ii, sy.dist_pairs(ii, jj))
         nx = count_within(sx, ex, w, strict=False)
         ny = count_within(sy, ey, w, strict=False)
         table = digamma(np.arange(0, max(nx.max(), ny.max()) + 1, dtype=float))  # nx >= k >= 1

@@ -10,6 +10,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.special import digamma, gammaln
 
 from predinfo_theory.information import (
@@ -43,8 +45,9 @@ def _brute_mi(x, y, k, algorithm, metric, theiler=0):
         if algorithm == 1:
             e = d[nbr[-1]]
             acc += digamma(np.sum((dx < e) & ok) + 1) + digamma(np.sum((dy < e) & ok) + 1)
-        else:
-            ex, ey = dx[nbr].max(), dy[nbr].max()
+        else:  # all samples within the k-th joint distance (ties included)
+            within = (d <= d[nbr[-1]]) & ok
+            ex, ey = dx[within].max(), dy[within].max()
             acc += digamma(np.sum((dx <= ex) & ok)) + digamma(np.sum((dy <= ey) & ok))
     if algorithm == 1:
         return digamma(k) + digamma(n) - acc / n
@@ -180,3 +183,18 @@ def test_validation_of_knn_estimators():
         KozachenkoLeonenko().estimate(np.arange(10.0), np.arange(10.0))
     with pytest.raises(ValueError, match="k must be <= n - 1"):
         entropy(np.arange(5.0), KozachenkoLeonenko(k=5))
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.sampled_from([1, 2]), st.sampled_from(["max", "euclidean"]),
+       st.integers(1, 3), st.integers(0, 1))
+def test_ksg_matches_brute_force_with_marginal_ties(seed, algorithm, metric, dy, theiler):
+    # x on a coarse grid (many exact ties and boundary points at distance exactly eps),
+    # y continuous so that the joint k-th neighbour distance stays > 0
+    rng = np.random.default_rng(seed)
+    n = 60
+    x = rng.integers(-3, 4, (n, 2)) / 4
+    y = x[:, :1] + rng.standard_normal((n, dy))
+    ours = KSG(3, theiler=theiler, algorithm=algorithm, metric=metric).estimate(
+        x, y, base=math.e)
+    assert ours == pytest.approx(_brute_mi(x, y, 3, algorithm, metric, theiler), abs=1e-11)
