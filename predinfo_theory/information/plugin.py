@@ -49,8 +49,8 @@ def _log_ratios(kind: str, blocks):
 
     The local value of a sample in joint state s is Σ_S −sign_S log(n_S(s)/N)
     = log(N^{Σ sign} Π_S n_S(s)^{−sign}); the product is formed in floating point from
-    integer counts (exact for N < 2**17 per factor) and logged once, so that e.g. the MI of
-    two copies of a fair bit is exactly one bit.
+    integer counts (exact while the products stay below 2**53, else to a relative 1e-16) and
+    logged once, so that e.g. the MI of two copies of a fair bit is exactly one bit.
     """
     codes = [row_codes(b) for b in blocks]
     n = blocks[0].shape[0]

@@ -228,3 +228,16 @@ def test_strategies_validate():
         pst.map_parameters("chaotic")
     with pytest.raises(ValueError, match="order must be 1 or 2"):
         pst.ar_coefficients(3)
+
+
+@settings(max_examples=4, deadline=None)
+@given(pst.map_parameters(max_mixing_time=50.0))
+def test_drawn_map_parameters_as_exact_cases(params):
+    # the kit's intended use: draw a process, wrap it as an ExactCase, check an estimator.
+    # KSG at n = 2000: sd <= 0.05 bits on these maps (table of check_estimator), mean of 2
+    # samples: sd <= 0.035; tolerance 0.15 ~ 4 sd
+    c, sigma = params
+    case = ExactCase(f"drawn c={c:.3f} sigma={sigma}", TanhMap(c, sigma),
+                     PredictiveInformation(1, 1))
+    rep = check_estimator(KSG(), case, lengths=(500, 2000), n_repeats=2, tolerance=0.15)
+    assert rep.passed, rep.table()
