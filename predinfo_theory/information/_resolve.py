@@ -6,6 +6,7 @@ import numpy as np
 
 from .._validation import check_base
 from ._core import Estimator, unit_name
+from ._permutation import permutation_null
 from .binned import Binned
 from .discrete import Discrete
 from .gaussian import Gaussian
@@ -66,8 +67,6 @@ class Measure:
         return est.local_query(self.kind, blocks, base=self.base)
 
     def _significance(self, estimator, *data, n_permutations=200, rng=None, trials=False):
-        from .significance import permutation_null
-
         est = resolve_estimator(estimator)
         est._check_kind(self.kind)
         blocks = self._blocks(est, *data, trials=trials)
