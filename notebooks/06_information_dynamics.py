@@ -86,7 +86,7 @@ LONG = (1, 2, 4, 8)  # ... of the Gaussian one (cheap in high dimension)
 # %%
 r = arena.run(GAINS, N_STEPS, sigma=SIGMA, rng=SEED, decimate=1, record_poses=False)
 robot = {c: r.sensors[BURN:, k, 0, :] for k, c in enumerate(GAINS)}  # (n, 2) per gain
-model = {c: simulate_loop(c * np.eye(2), SIGMA, N_STEPS - BURN, burn_in=BURN,
+model = {c: simulate_loop(c * np.eye(2), SIGMA, N_STEPS - BURN, n_chains=1, burn_in=BURN,
                           rng=SEED)[:, 0, :] for c in GAINS}
 exact_pi = {c: exact_mutual_information(c, SIGMA) for c in GAINS}
 exact_h = exact_conditional_entropy(1.0, SIGMA)  # independent of c (eq. 19)

@@ -58,7 +58,8 @@ class TanhMap:
         """{"series": (n_steps,)} from the stationary law (after the burn-in)."""
         from .. import simulate_map
 
-        x = simulate_map(self.c, self.sigma, n_steps, burn_in=self.burn_in(), rng=rng)
+        x = simulate_map(self.c, self.sigma, n_steps, n_chains=1, burn_in=self.burn_in(),
+                         rng=rng)
         return {"series": x[:, 0]}
 
     def exact(self, definition, *, base=2) -> float:
