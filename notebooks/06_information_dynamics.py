@@ -160,7 +160,8 @@ for c in GAINS:
 # - **Below and at the bifurcation** ($c \le 1.075$) the robot's PI (KSG) is the model's
 #   exact value to $\lesssim 0.1$ bit.  The Gaussian estimate overshoots by 0.4 bit at
 #   $c = 1.075$, where the stationary density is already bimodal: the MI of a covariance
-#   is not the MI of a non-Gaussian law (the test kit's bimodal cases catch exactly this).  **Above** ($c = 1.2$) the robot stays in one mode during
+#   is not the MI of a non-Gaussian law (the test kit's bimodal cases catch exactly this).
+#   **Above** ($c = 1.2$) the robot stays in one mode during
 #   the run and its PI is about one bit below the exact value: the extra bit of eq. (26)
 #   needs mode switches, which a run shorter than the mixing time does not see (notebook 3).
 
