@@ -196,3 +196,51 @@ def test_predictive_information_and_ais_vs_infomeasure_on_the_embedded_blocks():
     # discrete AIS(k) = pyinform's active_info; infomeasure's MI with offset 1 is AIS(1)
     assert active_information_storage(xd, 1, "discrete") == pytest.approx(
         im.mutual_information(xd, xd, approach="discrete", offset=1, base=2), abs=TOL)
+
+
+# ---------------------------------------------------------------- published values
+# Expected values printed (6 decimals) in pyinform's own test suite, ELIFE-ASU/PyInform,
+# test/test_transferentropy.py and test/test_activeinfo.py (binary series, bits, k = 2);
+# pyinform's transfer_entropy(source, target, k): our TE(k=2, l=1) from source to target.
+PYINFORM_TE = [  # (source, target, expected)
+    ([1, 1, 0, 0, 1], [1, 1, 1, 0, 0], 0.666667),
+    ([1, 1, 1, 0, 0], [1, 1, 0, 0, 1], 0.000000),
+    ([1, 1, 0, 0, 0, 0, 0, 0, 1, 1], [0, 0, 1, 1, 1, 0, 0, 0, 0, 1], 0.500000),
+    ([0, 0, 1, 1, 1, 0, 0, 0, 0, 1], [1, 1, 0, 0, 0, 0, 0, 0, 1, 1], 0.106844),
+    ([0, 0, 1, 0, 1, 1, 1, 0, 1, 1], [0, 1, 0, 1, 0, 0, 1, 1, 0, 0], 0.344361),
+    ([0, 1, 0, 1, 0, 0, 1, 1, 0, 0], [0, 0, 1, 0, 1, 1, 1, 0, 1, 1], 0.250000),
+]
+TE_XS = [[1, 1, 1, 0, 0, 1, 1, 0, 1, 0], [0, 1, 0, 1, 1, 1, 0, 0, 0, 0],
+         [0, 0, 0, 1, 0, 0, 0, 1, 0, 0], [0, 0, 1, 0, 0, 0, 1, 0, 0, 1],
+         [0, 0, 1, 1, 1, 1, 1, 0, 0, 0]]
+TE_YS = [[0, 1, 0, 0, 0, 1, 0, 1, 1, 0], [0, 0, 0, 1, 1, 1, 0, 1, 0, 0],
+         [1, 0, 1, 0, 1, 0, 0, 0, 1, 0], [0, 1, 1, 0, 1, 1, 1, 1, 1, 1],
+         [0, 0, 1, 1, 0, 0, 0, 0, 0, 1]]
+PYINFORM_AIS = [([1, 1, 0, 0, 1, 0, 0, 1], 0.918296), ([1, 0, 0, 0, 0, 0, 0, 0, 0], 0.0),
+                ([0, 0, 1, 1, 1, 1, 0, 0, 0], 0.305958), ([1, 0, 0, 0, 0, 0, 0, 1, 1], 0.347458),
+                ([0, 0, 0, 0, 0, 1, 1, 0, 0], 0.399533), ([1, 1, 1, 0, 0, 0, 0, 1, 1], 0.305958)]
+
+
+@pytest.mark.parametrize("source, target, expected", PYINFORM_TE)
+def test_transfer_entropy_published_by_pyinform(source, target, expected):
+    assert transfer_entropy(source, target, 2, 1, "discrete") == pytest.approx(expected,
+                                                                              abs=5e-7)
+
+
+def test_ensemble_values_published_by_pyinform():
+    xs, ys = np.array(TE_XS).T, np.array(TE_YS).T  # ours: time first
+    te = TransferEntropy(k=2)
+    assert te.estimate(ys, xs, "discrete", trials=True) == pytest.approx(0.091141, abs=5e-7)
+    assert te.estimate(xs, ys, "discrete", trials=True) == pytest.approx(0.107630, abs=5e-7)
+    assert te.estimate(ys[:, :-1], xs[:, :-1], "discrete", trials=True) == pytest.approx(
+        0.134536, abs=5e-7)
+    assert te.estimate(xs, xs, "discrete", trials=True) == pytest.approx(0.0, abs=5e-7)
+    ais = ActiveInformationStorage(k=2)
+    two = [[1, 1, 0, 0, 1, 0, 0, 1], [0, 0, 0, 1, 0, 0, 0, 1]]
+    assert ais.estimate(two, "discrete", trials=True) == pytest.approx(0.459148, abs=5e-7)
+
+
+@pytest.mark.parametrize("series, expected", PYINFORM_AIS)
+def test_active_information_published_by_pyinform(series, expected):
+    assert active_information_storage(series, 2, "discrete") == pytest.approx(expected,
+                                                                             abs=5e-7)
