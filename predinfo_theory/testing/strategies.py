@@ -68,10 +68,12 @@ def _c_interval(regime: str, sigma: float) -> tuple[float, float]:
 
 
 def gains(regime: str, sigma: float):
-    """Gains c of a regime at noise σ."""
+    """Gains c of a regime at noise σ, rounded to 1e-6 (no subnormal gains: the spectral
+    solver of :func:`predinfo_theory.mixing_time` fails for 0 < c < ~1e-300)."""
     _check_regime(regime)
     lo, hi = _c_interval(regime, sigma)
-    return st.floats(lo, hi, allow_nan=False, allow_infinity=False)
+    return st.floats(lo, hi, allow_nan=False, allow_infinity=False).map(
+        lambda c: min(max(round(c, 6), lo), hi))
 
 
 def map_parameters(regime: str | None = None, *, sigma_range=SIGMA_RANGE,

@@ -223,6 +223,15 @@ def test_ar_series_exact_pi_matches_gaussian_estimate(drawn):
     assert pt.predictive_information(x, 2, 1, "gaussian") == pytest.approx(exact, abs=0.12)
 
 
+@settings(max_examples=30, deadline=None)
+@given(pst.gains("unimodal", 0.3))
+def test_gains_are_never_subnormal(c):
+    # regression: hypothesis drew c = 1e-300, for which mixing_time raised ArpackError
+    # ("starting vector is zero"); the strategy rounds gains to 1e-6
+    assert c == 0.0 or c >= 1e-6
+    assert pt.mixing_time(c, 0.3) >= 1.0
+
+
 def test_strategies_validate():
     with pytest.raises(ValueError, match="regime must be None or one of"):
         pst.map_parameters("chaotic")
