@@ -84,7 +84,8 @@ LONG = (1, 2, 4, 8)  # ... of the Gaussian one (cheap in high dimension)
 # process of the same length gives.
 
 # %%
-r = arena.run(GAINS, N_STEPS, sigma=SIGMA, rng=SEED, decimate=1, record_poses=False)
+r = arena.run(GAINS, SIGMA, N_STEPS, n_chains=1, rng=SEED, decimate=1, record_poses=False,
+              progress=False)
 robot = {c: r.sensors[BURN:, k, 0, :] for k, c in enumerate(GAINS)}  # (n, 2) per gain
 model = {c: simulate_loop(c * np.eye(2), SIGMA, N_STEPS - BURN, n_chains=1, burn_in=BURN,
                           rng=SEED)[:, 0, :] for c in GAINS}

@@ -51,7 +51,9 @@ def test_no_global_numpy_random_state(path):
 
 
 def test_public_api_resolves():
-    for name in predinfo_theory._API:
+    modules = {"arena", "derivations", "information", "learning", "simulate", "sweeps",
+               "testing", "transfer"}
+    for name in set(predinfo_theory.__all__) - {"__version__", "__bibtex__"} - modules:
         assert callable(getattr(predinfo_theory, name)), name
     assert importlib.import_module("predinfo_theory.arena").run
 
@@ -67,9 +69,7 @@ def test_import_is_light():
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
-@pytest.mark.skipif(shutil.which("ruff") is None and not Path(sys.executable).with_name(
-    "ruff").exists(), reason="ruff not installed")
-def test_ruff_clean():
+def test_ruff_clean():  # ruff is a test dependency (pyproject [test])
     ruff = shutil.which("ruff") or str(Path(sys.executable).with_name("ruff"))
     r = subprocess.run([ruff, "check", "--no-cache", str(ROOT)], capture_output=True,
                        text=True)

@@ -15,7 +15,7 @@ from ._resolve import resolve_estimator
 __all__ = ["PermutationResult", "permutation_test", "permutation_null"]
 
 
-def permutation_test(x, y, estimator="binned", n_permutations=200, rng=None, *, base=2):
+def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, base=2):
     """Test H0: X and Y independent, by re-estimating with the rows of y permuted.
 
     Parameters

@@ -12,6 +12,11 @@ exposes them for testing any estimator, ours or a third party's:
 * :class:`TanhMap`, :class:`LinearGaussian`, :func:`ar_process`: the processes;
 * :mod:`predinfo_theory.testing.strategies`: hypothesis strategies (needs hypothesis).
 
+Re-exports the public names only.  May import: numpy, scipy, hypothesis (strategies only),
+:mod:`predinfo_theory.information`, :mod:`predinfo_theory.transfer`,
+:mod:`predinfo_theory.simulate`, :mod:`predinfo_theory._rng`,
+:mod:`predinfo_theory._validation`.
+
 Example: scikit-learn's ``mutual_info_regression`` (KSG algorithm 1, k = 3, nats) and
 our ``KSG(k=3)`` side by side on the one-dimensional MI cases (the documented example of
 :func:`check_estimator`; lengths 250 and 1000, 3 repeats, seed 0).  Both pass a 0.05-bit

@@ -17,7 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_rng, check_base, check_int, check_positive
+from .._rng import as_rng
+from .._validation import check_base, check_int, check_positive
 from ..information import Estimator, ShortSeriesWarning
 from .exact import ExactCase, exact_cases, get_exact_case
 

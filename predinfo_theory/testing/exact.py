@@ -18,7 +18,8 @@ from functools import cached_property
 
 import numpy as np
 
-from .._validation import as_rng, check_int
+from .._rng import as_rng
+from .._validation import check_int
 from ..information.embedding import embed_trials
 from .processes import LinearGaussian, TanhMap, ar_process, embedding_of
 

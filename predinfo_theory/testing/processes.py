@@ -22,7 +22,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from .._validation import as_finite_array, as_rng, check_finite, check_int, check_positive
+from .._rng import as_rng
+from .._validation import as_finite_array, check_finite, check_int, check_positive
 
 __all__ = ["TanhMap", "LinearGaussian", "ar_process"]
 
@@ -49,14 +50,14 @@ class TanhMap:
         return ("series",)
 
     def burn_in(self) -> int:
-        from .. import mixing_time
+        from ..transfer import mixing_time
 
         tau = mixing_time(self.c, self.sigma)
         return int(max(200, min(20 * tau, 1e6))) if math.isfinite(tau) else 1_000_000
 
     def simulate(self, n_steps: int, rng) -> dict[str, np.ndarray]:
         """{"series": (n_steps,)} from the stationary law (after the burn-in)."""
-        from .. import simulate_map
+        from ..simulate import simulate_map
 
         x = simulate_map(self.c, self.sigma, n_steps, n_chains=1, burn_in=self.burn_in(),
                          rng=rng)
@@ -65,7 +66,7 @@ class TanhMap:
     def exact(self, definition, *, base=2) -> float:
         """Exact value of a one-series definition (MI/PI/AIS: the one-step MI, eq. 16;
         EntropyRate: ½ log(2πeσ²), eq. 19; Entropy: H(X), eq. 18)."""
-        from .. import exact_conditional_entropy, exact_entropy, exact_mutual_information
+        from ..transfer import exact_conditional_entropy, exact_entropy, exact_mutual_information
 
         kind = _definition_kind(definition)
         if kind == "mi":

@@ -93,7 +93,7 @@ def map_parameters(regime: str | None = None, *, sigma_range=SIGMA_RANGE,
 
     out = st.tuples(regimes, noises(*sigma_range)).flatmap(draw)
     if max_mixing_time is not None:
-        from .. import mixing_time
+        from ..transfer import mixing_time
 
         out = out.filter(lambda p: mixing_time(*p) <= max_mixing_time)
     return out

@@ -3,7 +3,10 @@
 The simulated estimates of Fig. 3 use 30 equal bins on [-1, 1]; :func:`binned_quantities`
 integrates the stationary density of :mod:`predinfo_theory.transfer` and the Gaussian
 kernel over the bins, giving the values those estimates converge to as the run grows.
-The names are re-exported by :mod:`predinfo_theory.transfer`.
+Public names are re-exported by :mod:`predinfo_theory.transfer`.
+
+May import: numpy, scipy.special, :mod:`predinfo_theory._validation`, :mod:`.operator`,
+:mod:`.density`.
 """
 
 from __future__ import annotations
@@ -13,8 +16,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._validation import check_finite, check_int, check_range, to_base
-from .transfer import _check_n, _check_sigma, stationary_density
+from .._validation import check_finite, check_int, check_range, to_base
+from .operator import _check_n, _check_sigma, stationary_density
 
 __all__ = ["binned_quantities", "BinnedQuantities"]
 
@@ -33,10 +36,11 @@ def _plogp(q: np.ndarray) -> float:
     return float(-np.sum(q * np.log2(q)))
 
 
-def binned_quantities(c, sigma, bins=30, range=(-1.0, 1.0), *, base=2, n=None):
+def binned_quantities(c: float, sigma: float, *, bins=30, value_range=(-1.0, 1.0), base=2,
+                      nodes=None) -> BinnedQuantities:
     """Exact binned MI, H and H_cond of the stationary process (the paper's estimator limit).
 
-    The simulated 30-bin estimates of Fig. 3 (bins on ``range``, values outside clamped to
+    The simulated 30-bin estimates of Fig. 3 (bins on ``value_range``, values outside clamped to
     the edge bins) converge to these values as the run length grows, *not* to the
     differential-entropy MI of :func:`exact_mutual_information`: binning loses the
     information finer than a bin (binned MI < exact MI, by a lot when sigma is much
@@ -68,9 +72,9 @@ def binned_quantities(c, sigma, bins=30, range=(-1.0, 1.0), *, base=2, n=None):
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
     bins = check_int("bins", bins, minimum=2)
-    lo = check_finite("range[0]", range[0])
-    hi = check_range("range[1]", range[1], lo, math.inf, closed=(False, True))
-    d = stationary_density(c, sigma, n=_check_n(n, c, sigma), refine=False)
+    lo = check_finite("value_range[0]", value_range[0])
+    hi = check_range("value_range[1]", value_range[1], lo, math.inf, closed=(False, True))
+    d = stationary_density(c, sigma, nodes=_check_n(nodes, c, sigma), refine=False)
     edges = np.linspace(lo, hi, bins + 1)
     big = d.nodes[-1]
     lims = np.clip(np.concatenate([[-big], edges[1:-1], [big]]), -big, big)
