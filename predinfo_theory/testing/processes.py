@@ -34,8 +34,12 @@ _MAP_MEASURES = ("mi", "pi", "ais", "entropy_rate", "entropy")
 class TanhMap:
     """The one-channel map x_{t+1} = tanh(c x_t) + σ ξ_{t+1} (paper eqs 6–8).
 
-    ``burn_in`` steps (default: 20 mixing times, at least 200) are discarded so that a
-    sample starts in the stationary law.
+    ``burn_in`` steps (20 mixing times, at least 200, at most 10⁶) are discarded so that a
+    sample starts in the stationary law.  A sample much shorter than the mixing time
+    (:func:`predinfo_theory.mixing_time`; 10⁵ steps and more above the bifurcation at small
+    σ) stays in one mode and does not see the exact MI's extra bit (eq. 26): compare
+    estimates with the exact values only where the mixing time is short (the built-in
+    cases; ``max_mixing_time`` of :func:`.strategies.map_parameters`).
     """
 
     c: float
