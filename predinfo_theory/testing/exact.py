@@ -42,6 +42,21 @@ class ExactCase:
         ActiveInformationStorage, EntropyRate, TransferEntropy) or Entropy.
     tags : tuple of str
         Free labels for filtering ("map", "gaussian", "unimodal", "bimodal", ...).
+
+    Examples
+    --------
+    A new exact case (here: transfer entropy of a coupled linear Gaussian pair; an
+    extension registers its own with :func:`register_exact_case`), used directly:
+
+    >>> from predinfo_theory.information import Gaussian, TransferEntropy
+    >>> from predinfo_theory.testing import LinearGaussian, check_estimator
+    >>> proc = LinearGaussian([[0.5, 0.0], [0.4, 0.3]], np.eye(2),
+    ...                       {"source": [0], "target": [1]})
+    >>> case = ExactCase("my/te", proc, TransferEntropy(1, 1))
+    >>> round(case.exact_bits, 4)
+    0.1328
+    >>> check_estimator(Gaussian(), case, lengths=(500, 2000), n_repeats=2).passed
+    True
     """
 
     name: str
