@@ -67,11 +67,13 @@ def test_rng_is_keyword_only_in_every_public_function():
     import predinfo_theory as pt
 
     seen = []
-    for mod in (pt, pt.arena, pt.information, pt.learning, pt.simulate, pt.sweeps, pt.transfer):
+    for mod in (pt, pt.arena, pt.information, pt.learning, pt.simulate, pt.sweeps, pt.testing,
+                pt.transfer):
         for name in getattr(mod, "__all__", []):
             obj = getattr(mod, name)
             if inspect.isfunction(obj) and "rng" in inspect.signature(obj).parameters:
                 kind = inspect.signature(obj).parameters["rng"].kind
                 assert kind is inspect.Parameter.KEYWORD_ONLY, f"{mod.__name__}.{name}"
                 seen.append(name)
-    assert {"permutation_test", "simulate_map", "learn_arena", "run", "sweep"} <= set(seen)
+    assert {"permutation_test", "simulate_map", "learn_arena", "run", "sweep",
+            "check_estimator"} <= set(seen)

@@ -210,7 +210,7 @@ def check_estimator(estimator, cases=None, *, lengths: Iterable[int] = (500, 100
         per_len = stream.spawn(len(lengths))
         rmses = []
         for n, s in zip(lengths, per_len, strict=True):
-            est = np.array([run(case.kind, case.sample(n, g)) for g in s.spawn(n_repeats)])
+            est = np.array([run(case.kind, case.sample(n, rng=g)) for g in s.spawn(n_repeats)])
             mean = float(est.mean())
             rmse = float(np.sqrt(np.mean((est - exact) ** 2)))
             rows.append(CaseResult(case.name, n, exact, mean, mean - exact,

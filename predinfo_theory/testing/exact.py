@@ -1,6 +1,6 @@
 """Registry of exact cases: a process, a measure, its exact value and a sampler.
 
-An :class:`ExactCase` pairs a process (anything with ``simulate(n_steps, rng)`` returning
+An :class:`ExactCase` pairs a process (anything with ``simulate(n_steps, *, rng)`` returning
 ``{variable: series}`` and ``exact(definition, base=...)``) with a definition of
 :mod:`predinfo_theory.information` (its ``embedding_spec`` says which blocks of which
 variables are compared).  :func:`register_exact_case` adds a case (other packages add
@@ -35,7 +35,7 @@ class ExactCase:
     name : str
         Unique name, e.g. ``"tanh-map/bimodal/pi(2,2)"``.
     process : object
-        ``simulate(n_steps, rng) -> {variable: (n_steps[, d])}``, ``exact(definition, *,
+        ``simulate(n_steps, *, rng) -> {variable: (n_steps[, d])}``, ``exact(definition, *,
         base)``.
     definition : object
         A definition with ``embedding_spec()`` (PredictiveInformation,
@@ -81,19 +81,19 @@ class ExactCase:
     @cached_property
     def dims(self) -> tuple[int, ...]:
         """Width of each block of the query (from a tiny sample)."""
-        return tuple(b.shape[1] for b in self.sample(2, 0))
+        return tuple(b.shape[1] for b in self.sample(2, rng=0))
 
     def exact(self, base=2) -> float:
         """The exact value in units of ``base``."""
         return self.exact_bits * math.log(2) / math.log(base)
 
-    def sample(self, n: int, rng=None) -> list[np.ndarray]:
+    def sample(self, n: int, *, rng=None) -> list[np.ndarray]:
         """Exactly ``n`` embedded samples: the blocks of the query (float arrays (n, d))."""
         n = check_int("n", n, minimum=2)
         _, spec = embedding_of(self.definition)
         lo = min(min(o) for _, o in spec)
         hi = max(max(o) for _, o in spec)
-        series = self.process.simulate(n + hi - lo, as_rng(rng))
+        series = self.process.simulate(n + hi - lo, rng=as_rng(rng))
         parts = {k: [np.asarray(v, dtype=float).reshape(len(v), -1)] for k, v in series.items()}
         return embed_trials(parts, spec)
 

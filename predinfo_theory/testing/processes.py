@@ -59,7 +59,7 @@ class TanhMap:
         tau = mixing_time(self.c, self.sigma)
         return int(max(200, min(20 * tau, 1e6))) if math.isfinite(tau) else 1_000_000
 
-    def simulate(self, n_steps: int, rng) -> dict[str, np.ndarray]:
+    def simulate(self, n_steps: int, *, rng=None) -> dict[str, np.ndarray]:
         """{"series": (n_steps,)} from the stationary law (after the burn-in)."""
         from ..simulate import simulate_map
 
@@ -136,7 +136,7 @@ class LinearGaussian:
         return (f"LinearGaussian(A={self.A.tolist()}, Q={self.Q.tolist()}, "
                 f"observe={self.observe})")
 
-    def simulate(self, n_steps: int, rng) -> dict[str, np.ndarray]:
+    def simulate(self, n_steps: int, *, rng=None) -> dict[str, np.ndarray]:
         """{name: (n_steps, d)} started in the stationary law N(0, Σ)."""
         n_steps = check_int("n_steps", n_steps, minimum=1)
         gen = as_rng(rng)

@@ -105,7 +105,7 @@ def map_series(n_steps: int = 2000, regime: str | None = None, **kwargs):
 
     def draw(args):
         (c, sigma), seed = args
-        return (c, sigma, TanhMap(c, sigma).simulate(n_steps, seed)["series"])
+        return (c, sigma, TanhMap(c, sigma).simulate(n_steps, rng=seed)["series"])
 
     return st.tuples(map_parameters(regime, **kwargs), st.integers(0, 2**32 - 1)).map(draw)
 
@@ -130,6 +130,6 @@ def ar_series(n_steps: int = 2000, order: int = 1):
 
     def draw(args):
         coef, seed = args
-        return coef, ar_process(coef).simulate(n_steps, seed)["series"][:, 0]
+        return coef, ar_process(coef).simulate(n_steps, rng=seed)["series"][:, 0]
 
     return st.tuples(ar_coefficients(order), st.integers(0, 2**32 - 1)).map(draw)

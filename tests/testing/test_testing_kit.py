@@ -77,8 +77,8 @@ def test_linear_gaussian_exact_values_are_the_closed_forms():
 
 def test_case_samples_are_deterministic_and_have_the_embedding_shape():
     case = get_exact_case("tanh-map/bimodal/pi(2,2)")
-    a = case.sample(300, 5)
-    b = case.sample(300, 5)
+    a = case.sample(300, rng=5)
+    b = case.sample(300, rng=5)
     assert [x.shape for x in a] == [(300, 2), (300, 2)]
     np.testing.assert_array_equal(a[0], b[0])
     assert case.dims == (2, 2) and case.kind == "mi"
