@@ -14,15 +14,15 @@ Time series are time-first; ensembles of trials with ``trials=True`` (see
 Estimators and the queries they answer (H: entropy, H|: conditional entropy, I: MI,
 I|: conditional MI; every time-series measure is one of these on embedded blocks):
 
-=========================  =====  =====  =====  =====  ==================================
-estimator                  H      H|     I      I|     data
-=========================  =====  =====  =====  =====  ==================================
-:class:`Discrete`          yes    yes    yes    yes    integer / categorical, plug-in
-:class:`Binned`            yes    yes    yes    yes    real, equal bins, plug-in
-:class:`Gaussian`          yes    yes    yes    yes    real, covariance (or given cov)
-:class:`KSG`               –      –      yes    yes    real, nearest neighbours
-:class:`KozachenkoLeonenko` yes   yes    –      –      real, nearest neighbours
-=========================  =====  =====  =====  =====  ==================================
+===========================  ===  ===  ===  ===  ===============================
+estimator                    H    H|   I    I|   data
+===========================  ===  ===  ===  ===  ===============================
+:class:`Discrete`            yes  yes  yes  yes  integer / categorical, plug-in
+:class:`Binned`              yes  yes  yes  yes  real, equal bins, plug-in
+:class:`Gaussian`            yes  yes  yes  yes  real, covariance (or given cov)
+:class:`KSG`                 –    –    yes  yes  real, nearest neighbours
+:class:`KozachenkoLeonenko`  yes  yes  –    –    real, nearest neighbours
+===========================  ===  ===  ===  ===  ===============================
 
 Conventions where the peers differ (JIDT, pyinform, infomeasure, NPEET, scikit-learn)
 -----------------------------------------------------------------------------------
