@@ -25,7 +25,7 @@ estimator                    H    H|   I    I|   data
 ===========================  ===  ===  ===  ===  ===============================
 
 Conventions where the peers differ (JIDT, pyinform, infomeasure, NPEET, scikit-learn)
------------------------------------------------------------------------------------
+-------------------------------------------------------------------------------------
 * KSG: algorithm 1 by default (scikit-learn, NPEET, infomeasure; JIDT and MILCA default
   to 2); digamma terms ψ(k) + ψ(N) − ⟨ψ(n_x + 1) + ψ(n_y + 1)⟩ (ψ(N), not ψ(N − 1));
   the joint norm is the max of the variables' norms (infomeasure's Euclidean KSG uses the

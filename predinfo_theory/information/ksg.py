@@ -88,7 +88,7 @@ class KSG(Estimator):
 
     The local value of sample i is the term inside the mean.  Estimates are not clipped at
     0.  Conventions where peers differ: no noise is added (infomeasure adds N(0, 1e-10²),
-    scikit-learn 1e-10 × mean |x|, JIDT 1e-8 after normalising; the data are used as
+    scikit-learn 1e-10 × mean ``|x|``, JIDT 1e-8 after normalising; the data are used as
     given); no normalisation to unit variance (scikit-learn and JIDT do; KSG is invariant
     to it only in the max-norm with 1-D variables); ψ(N) not ψ(N − 1).  infomeasure's
     ``ksg_id=2`` and its Euclidean joint distance are other estimators (a common radius

@@ -20,7 +20,7 @@ Re-exports the public names only.  May import: numpy, scipy, hypothesis (strateg
 Example: scikit-learn's ``mutual_info_regression`` (KSG algorithm 1, k = 3, nats) and
 our ``KSG(k=3)`` side by side on the one-dimensional MI cases (the documented example of
 :func:`check_estimator`; lengths 250 and 1000, 3 repeats, seed 0).  Both pass a 0.05-bit
-tolerance on |bias| at n = 1000; they agree to ~1e-4 bits (sklearn rescales the variables
+tolerance on ``|bias|`` at n = 1000; they agree to ~1e-4 bits (sklearn rescales the variables
 and adds 1e-10 noise, otherwise it is the same estimator)::
 
     case                           exact     bias (sklearn / ours)      sd     slope

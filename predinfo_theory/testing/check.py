@@ -5,7 +5,7 @@ callable — on samples of registered exact cases (:mod:`.exact`) at growing len
 reports, per case and length, the mean, bias, standard deviation and RMSE of the estimates,
 the convergence exponent (slope of log RMSE against log n: −½ for an unbiased estimator
 with √n errors, near 0 once a bias dominates) and a verdict: a case passes when
-|bias| ≤ ``tolerance`` at the largest length.
+``|bias|`` ≤ ``tolerance`` at the largest length.
 """
 
 from __future__ import annotations
@@ -48,13 +48,13 @@ class EstimatorReport:
     estimator : str
         Its repr (or the ``name`` given).
     tolerance : float
-        Largest |bias| (bits) at the largest length for a case to pass.
+        Largest ``|bias|`` (bits) at the largest length for a case to pass.
     rows : tuple of CaseResult
         One per (case, length), cases in order, lengths increasing.
     convergence : tuple of (case, exponent)
         Least-squares slope of log RMSE against log n per case.
     failures : tuple of str
-        Cases whose |bias| at the largest length exceeds the tolerance.
+        Cases whose ``|bias|`` at the largest length exceeds the tolerance.
     """
 
     estimator: str
@@ -67,7 +67,7 @@ class EstimatorReport:
 
     @property
     def passed(self) -> bool:
-        """True when every case's |bias| at the largest length is within the tolerance."""
+        """True when every case's ``|bias|`` at the largest length is within the tolerance."""
         return not self.failures
 
     def row(self, case: str, n: int | None = None) -> CaseResult:
@@ -159,7 +159,7 @@ def check_estimator(estimator, cases=None, *, lengths: Iterable[int] = (500, 100
     n_repeats : int, default 5
         Independent samples per length (>= 2).
     tolerance : float, default 0.05
-        Largest |bias| in bits at the largest length for a case to pass.
+        Largest ``|bias|`` in bits at the largest length for a case to pass.
     rng : seed, default 0
         Case i, length j, repeat r uses the child stream spawn order (i, j, r): the same
         numbers whatever the cases' order of evaluation.
