@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .registry import ROOT
+from .paths import ROOT
 
 
 @lru_cache(maxsize=1)

@@ -1,4 +1,9 @@
-"""The ``predinfo`` command line."""
+"""The ``predinfo`` command line.
+
+``predinfo check`` exits 0 when no row is ``failed`` and every status equals the committed
+baseline (:mod:`paper_checks.baseline`), 1 otherwise (printing the differences), 2 on a
+usage error.
+"""
 
 from __future__ import annotations
 
@@ -17,6 +22,12 @@ def _add_check(sub):
     p.add_argument("--no-cache", action="store_true", help="recompute every check")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--seed", type=int, default=20080329, help="root seed of every check")
+    p.add_argument("--baseline", default=None, metavar="FILE.tsv",
+                   help="the committed findings to compare with (default: "
+                   "paper_checks/baseline.tsv)")
+    p.add_argument("--update-baseline", action="store_true",
+                   help="write the statuses of this run into the baseline (the column of "
+                   "this mode) instead of failing on differences; review with git diff")
     p.set_defaults(func=_cmd_check)
 
 
@@ -32,9 +43,24 @@ def _cmd_check(args) -> int:
     except ValueError as exc:
         print(f"predinfo check: error: {exc}", file=sys.stderr)
         return 2
+    from . import baseline
+    from .paths import BASELINE
+
     print(render_table(rows))
     print(f"\nreport: {Path(args.out) / 'report.md'}")
-    return 1 if any(r.status.value == "failed" for r in rows) else 0
+    mode = "full" if args.full else "fast"
+    path = Path(args.baseline) if args.baseline else BASELINE
+    complete = only is None
+    failed = [r.id for r in rows if r.status.value == "failed"]
+    if failed:
+        print(f"failed rows (the library is inconsistent): {', '.join(failed)}")
+    if args.update_baseline:
+        n = baseline.update(rows, mode, complete=complete, path=path)
+        print(f"baseline ({mode}): {n} entr{'y' if n == 1 else 'ies'} changed in {path}")
+        return 1 if failed else 0
+    diffs = baseline.compare(rows, mode, complete=complete, path=path)
+    print(baseline.render_differences(diffs, mode))
+    return 1 if failed or diffs else 0
 
 
 def build_parser() -> argparse.ArgumentParser:

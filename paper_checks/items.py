@@ -1,9 +1,8 @@
 """Every item of the paper that gets a row in the report.
 
-``ITEMS`` maps a paper id to what the item states.  ``EXPECTED`` lists the sub-checks
-that later work adds to an item, with the reason they are not there yet: when no check
-with that id is registered, the runner reports a ``not-yet-implemented`` row, so the
-report always shows the whole paper and what is still missing.
+``ITEMS`` maps a paper id to what the item states; every check id belongs to one item
+(:func:`item_of`).  An item that no registered check covers gets a ``failed`` row from the
+runner, so the report always shows the whole paper.
 """
 
 from __future__ import annotations
@@ -69,39 +68,15 @@ ITEMS: dict[str, Item] = {
         Item("A.4", "App. A.4", "equation", "derivative of I and the learning rule"),
         Item("sec4.2", "Sec. 4.2", "claim",
              "MI estimation: 30 bins (10, 20, 50 the same), convergence after 1e5-1e6 steps"),
+        Item("sec4.3", "Sec. 4.3", "claim",
+             "the faster decay of the empirical MI: the robot's large mass stabilizes "
+             "rotational modes against being switched by the noise"),
         Item("sec5", "Sec. 5", "claim",
              "the rule drives c near the MI maximum; not correct for small noise"),
         Item("fig2", "Fig. 2", "figure", "the arena at start"),
         Item("fig3", "Fig. 3", "figure", "MI, entropies and spatial entropy against c"),
         Item("fig4", "Fig. 4", "figure", "trajectories for c = 0.8, 1.0, 1.075, 1.15"),
     ]
-}
-
-_NUMERICS = "needs the simulator, estimators and exact numerics (issue: numerical routes)"
-_ARENA = "needs the 2-D arena robot (issue: embodied experiment)"
-_LEARN = "needs learning in the loop (issue: learning)"
-
-#: sub-check id -> reason it is pending until a check with that id is registered
-EXPECTED: dict[str, str] = {
-    "eq13.simulation": _NUMERICS,
-    "eq17.simulation": _NUMERICS,
-    "eq25.exact": _NUMERICS,
-    "eq26.extra_bit": _NUMERICS,
-    "eq28.meanfield_error": _NUMERICS,
-    "eq33.exact": _NUMERICS,
-    "A.1.simulation": _NUMERICS,
-    "sec4.2.bins": _NUMERICS,
-    "sec4.2.convergence": _NUMERICS,
-    "fig3.model": _NUMERICS,
-    "fig2.arena": _ARENA,
-    "fig3.experiment": _ARENA,
-    "fig3.argmax": _ARENA,
-    "fig4.trajectories": _ARENA,
-    "eq30.running_rule": _LEARN,
-    "sec5.vicinity": _LEARN,
-    "sec5.small_noise": _LEARN,
-    "sec5.eps_speed": _LEARN,
-    "sec5.arena": _LEARN,
 }
 
 

@@ -5,29 +5,9 @@ id (``"eq10"``, ``"eq10.intermediate"``, ``"A.3.large_c"``, ``"fig3.model"``).  
 registry adds what the function does not know about itself (its id, paper reference,
 kind, cost and source file) and turns the outcome into a :class:`CheckResult`.
 
-Statuses
---------
-verified
-    the printed statement was derived or measured and agrees within the tolerance.
-erratum
-    the printed form is shown wrong *and* a corrected form is verified; both are reported.
-extraction
-    the text available to us is garbled or lost there: the row shows the reconstruction and
-    why it is the likely reading, and claims nothing about the paper.
-definition
-    a modelling choice: the row checks that the code implements it.
-approximation
-    the printed statement is an approximation; its measured error and range of validity
-    are reported, with a verdict on the range the paper states.
-reproduced
-    a figure or an empirical claim was reproduced by measurement, with a stated criterion.
-not-reproduced
-    a claim of the paper judged against measurements and contradicted (a finding, not a
-    failure of the library).
-failed
-    the library itself is inconsistent (two routes disagree, or the check raised).
-not-yet-implemented
-    the item is registered in :mod:`paper_checks.items` but no check covers it yet.
+The statuses (:data:`LEGEND` holds the same text for report.md and the README) separate
+what a row finds about the paper from the health of the library: every status but
+``failed`` is a finding; ``failed`` means the library contradicts itself.
 """
 
 from __future__ import annotations
@@ -38,9 +18,10 @@ import inspect
 from collections.abc import Callable
 from pathlib import Path
 
-__all__ = ["Status", "Outcome", "CheckResult", "CheckSpec", "CheckContext", "check", "REGISTRY"]
+from .paths import ROOT
 
-ROOT = Path(__file__).resolve().parent.parent
+__all__ = ["Status", "Outcome", "CheckResult", "CheckSpec", "CheckContext", "check", "REGISTRY",
+           "LEGEND", "KINDS", "COSTS"]
 
 
 class Status(str, enum.Enum):
@@ -52,11 +33,30 @@ class Status(str, enum.Enum):
     REPRODUCED = "reproduced"
     NOT_REPRODUCED = "not-reproduced"
     FAILED = "failed"
-    NOT_YET_IMPLEMENTED = "not-yet-implemented"
 
     def __str__(self) -> str:  # pragma: no cover - trivial
         return self.value
 
+
+#: what each status means (the legend of report.md and of the README)
+LEGEND: dict[Status, str] = {
+    Status.VERIFIED: "derived or computed by a route independent of the printed "
+                     "transcription, and equal to it",
+    Status.ERRATUM: "printed form shown wrong, corrected form verified, size of the error "
+                    "given",
+    Status.EXTRACTION: "the text available to us is garbled or lost there: the row shows "
+                       "the reconstruction and why it is the likely reading, and claims "
+                       "nothing about the paper",
+    Status.DEFINITION: "a modelling choice: the row checks that the code implements it",
+    Status.APPROXIMATION: "measured error and range of validity of an approximation; where "
+                          "the paper states a range, a separate row judges it",
+    Status.REPRODUCED: "a claim of the paper (a figure, a sentence) met the stated "
+                       "criterion on our measurements",
+    Status.NOT_REPRODUCED: "a claim of the paper judged against measurements and "
+                           "contradicted by them (a finding, not a failure)",
+    Status.FAILED: "the library itself is inconsistent (two routes disagree, a check "
+                   "raised, an item has no check)",
+}
 
 #: "extension": beyond the paper (not counted among its items)
 KINDS = ("equation", "claim", "figure", "extension")
@@ -231,7 +231,8 @@ def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = 
         paper item the check covers.
     paper_ref : str
         Where in the paper, e.g. ``"Eq. (10), Sec. 2.3"``.
-    kind : {"equation", "claim", "figure"}
+    kind : {"equation", "claim", "figure", "extension"}
+        ``extension``: a row beyond the paper (counted apart from the paper's items).
     cost : {"fast", "full"}
         ``fast`` checks run by default; ``full`` only with ``--full``.
     """

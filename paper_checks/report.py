@@ -8,14 +8,44 @@ from __future__ import annotations
 
 from collections import Counter
 
-from .registry import CheckResult, Status
+from .registry import LEGEND, CheckResult, Status
 
 ORDER = [s.value for s in Status]
 
 
 def summary(rows: list[CheckResult]) -> dict[str, int]:
+    """Rows per status (every status its own count: ``definition`` and ``extraction`` are
+    not ``verified``), in the order of :class:`Status`, zero counts left out."""
     c = Counter(r.status.value for r in rows)
     return {s: c[s] for s in ORDER if c[s]}
+
+
+def split_summary(rows: list[CheckResult]) -> tuple[dict[str, int], dict[str, int]]:
+    """:func:`summary` of the paper's rows and of the ``extension`` rows, apart."""
+    paper = [r for r in rows if r.kind != "extension"]
+    ext = [r for r in rows if r.kind == "extension"]
+    return summary(paper), summary(ext)
+
+
+def _counts(s: dict[str, int], bold: bool = False) -> str:
+    b = "**" if bold else ""
+    return ", ".join(f"{k} {b}{v}{b}" for k, v in s.items()) or "none"
+
+
+def summary_line(rows: list[CheckResult], bold: bool = False) -> str:
+    """``paper's items (N rows): ...; extensions (M rows): ...``."""
+    paper, ext = split_summary(rows)
+    text = f"paper's items ({sum(paper.values())} rows): {_counts(paper, bold)}"
+    if ext:
+        text += f"; extensions beyond the paper ({sum(ext.values())} rows): {_counts(ext, bold)}"
+    return text
+
+
+def legend_markdown() -> list[str]:
+    """The status legend as markdown lines (also pasted into the README)."""
+    out = ["| status | meaning |", "|---|---|"]
+    out += [f"| `{s.value}` | {text} |" for s, text in LEGEND.items()]
+    return out
 
 
 def _cell(text: str, width: int | None = None) -> str:
@@ -33,9 +63,8 @@ def render_table(rows: list[CheckResult], width: int = 60) -> str:
     for r in rows:
         obs = r.observed or r.message
         lines.append(f"{r.id:<{w_id}}  {r.status.value:<{w_st}}  {_cell(obs, width)}")
-    s = summary(rows)
     lines.append("")
-    lines.append("summary: " + ", ".join(f"{k} {v}" for k, v in s.items()))
+    lines.append("summary: " + summary_line(rows))
     return "\n".join(lines)
 
 
@@ -45,8 +74,12 @@ def render_markdown(rows: list[CheckResult], *, full: bool, partial: bool = Fals
     out = ["# Paper checks: Ay et al. (2008), Eur. Phys. J. B 63, 329", ""]
     if partial:
         out += ["> **Partial report**: the run is still going or was interrupted.", ""]
-    out.append(f"Mode: **{'full' if full else 'fast'}**. "
-               + ", ".join(f"{k}: **{v}**" for k, v in summary(rows).items()) + ".")
+    out.append(f"Mode: **{'full' if full else 'fast'}**. Rows of the "
+               + summary_line(rows, bold=True) + ".")
+    out += ["", "Statuses: every status but `failed` is a finding about the paper; `failed` "
+            "means the library contradicts itself. Rows of kind `extension` go beyond the "
+            "paper and are counted apart.", ""]
+    out += legend_markdown()
     if skipped:
         out += ["", f"Checks run only with `--full`: {', '.join(skipped)}."]
     out += ["", "| id | paper | kind | status | claim (as printed) | derived / measured | "
@@ -58,8 +91,6 @@ def render_markdown(rows: list[CheckResult], *, full: bool, partial: bool = Fals
             f"`{r.source}`"]) + " |")
     out += ["", "## Details", ""]
     for r in rows:
-        if r.status is Status.NOT_YET_IMPLEMENTED:
-            continue
         out.append(f"### `{r.id}` — {r.status.value}")
         out.append("")
         out.append(f"*{r.paper_ref}* · {r.kind} · {r.cost} · `{r.source}` · {r.seconds:.2f} s")
@@ -80,10 +111,5 @@ def render_markdown(rows: list[CheckResult], *, full: bool, partial: bool = Fals
                 out += ["", f"![{r.id}]({a})"]
             else:
                 out.append(f"- artefact: `{a}`")
-        out.append("")
-    pend = [r for r in rows if r.status is Status.NOT_YET_IMPLEMENTED]
-    if pend:
-        out += ["## Not yet implemented", ""]
-        out += [f"- `{r.id}` ({r.paper_ref}): {r.message}" for r in pend]
         out.append("")
     return "\n".join(out)

@@ -1,8 +1,8 @@
 """Run the registered paper checks and write ``report.md`` and ``results.json``.
 
 The runner computes nothing about the paper itself: it runs checks, catches their
-failures, adds ``not-yet-implemented`` rows for paper items no check covers yet, and hands
-the rows to :mod:`paper_checks.report`.  Each finished check is persisted at once (its
+failures (a ``failed`` row), adds a ``failed`` row for any paper item that no check covers,
+and hands the rows to :mod:`paper_checks.report`.  Each finished check is persisted at once (its
 row is cached under a key of its id, the mode and the source hash, and the report files
 are rewritten atomically), so an interrupted run loses nothing and a rerun resumes.
 """
@@ -19,10 +19,11 @@ from pathlib import Path
 
 from . import checks as _checks_pkg
 from .cache import atomic_write_bytes, source_hash
-from .items import EXPECTED, ITEMS, item_of
+from .items import ITEMS, item_of
+from .paths import DEFAULT_OUT
 from .registry import REGISTRY, CheckContext, CheckResult, CheckSpec, Outcome, Status
 
-DEFAULT_OUT = Path("build/paper_checks")
+__all__ = ["run_checks", "run_one", "load_checks", "sort_key", "DEFAULT_OUT"]
 
 
 def load_checks() -> list[CheckSpec]:
@@ -51,26 +52,15 @@ def _matches(check_id: str, only: Iterable[str] | None) -> bool:
                for o in only)
 
 
-def _pending_rows(specs: list[CheckSpec], only) -> list[CheckResult]:
-    registered = {s.id for s in REGISTRY}
-    covered = {item_of(i) for i in registered}
-    rows = []
-    for item in ITEMS.values():
-        if item.id not in covered and _matches(item.id, only):
-            rows.append(_nyi(item.id, item.paper_ref, item.kind, item.what,
-                             "no check covers this item yet"))
-    for sub, reason in EXPECTED.items():
-        if sub not in registered and _matches(sub, only):
-            it = ITEMS[item_of(sub)]
-            rows.append(_nyi(sub, it.paper_ref, it.kind, it.what, reason))
-    return rows
-
-
-def _nyi(cid, ref, kind, what, reason) -> CheckResult:
-    return CheckResult(id=cid, paper_ref=ref, kind=kind, cost="fast",
-                       status=Status.NOT_YET_IMPLEMENTED, claim=what, observed="",
-                       tolerance="", message=reason, artefacts=(),
-                       source="paper_checks/items.py")
+def _uncovered_rows(only) -> list[CheckResult]:
+    """A ``failed`` row for every selected paper item that no registered check covers."""
+    covered = {item_of(s.id) for s in REGISTRY}
+    return [CheckResult(id=it.id, paper_ref=it.paper_ref, kind=it.kind, cost="fast",
+                        status=Status.FAILED, claim=it.what,
+                        observed="no check covers this paper item", tolerance="",
+                        message="every item of paper_checks.items needs a check",
+                        artefacts=(), source="paper_checks/items.py")
+            for it in ITEMS.values() if it.id not in covered and _matches(it.id, only)]
 
 
 def run_one(spec: CheckSpec, ctx: CheckContext) -> CheckResult:
@@ -123,7 +113,7 @@ def run_checks(*, full: bool = False, only: Iterable[str] | None = None,
 
     Returns
     -------
-    list of CheckResult, in paper order, including not-yet-implemented rows.
+    list of CheckResult, in paper order (a ``failed`` row for an uncovered item).
     """
     only = [o.strip() for o in only if o.strip()] if only else None
     out_dir = Path(out_dir)
@@ -133,12 +123,12 @@ def run_checks(*, full: bool = False, only: Iterable[str] | None = None,
     every = load_checks()
     specs = [s for s in every if _matches(s.id, only) and (full or s.cost == "fast")]
     if only:
-        known = {s.id for s in REGISTRY} | set(ITEMS) | set(EXPECTED)
+        known = {s.id for s in REGISTRY} | set(ITEMS)
         unknown = [o for o in only if not any(_matches(k, [o]) for k in known)]
         if unknown:
             raise ValueError(f"only names no check or paper item: {unknown}")
     skipped = [s for s in every if _matches(s.id, only) and not full and s.cost == "full"]
-    pending = _pending_rows(specs, only)
+    pending = _uncovered_rows(only)
     results: list[CheckResult] = []
 
     bar = None

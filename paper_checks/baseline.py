@@ -1,0 +1,117 @@
+"""The committed findings: the expected status of every row of the report, per mode.
+
+``paper_checks/baseline.tsv`` has one line per row id: ``id <TAB> fast <TAB> full``, the
+status expected in fast mode and with ``--full`` (``-`` where the row does not run in that
+mode).  ``predinfo check`` compares every row it ran with it and exits non-zero on any
+difference, so that changing a finding is a reviewed edit of that table: edit the file by
+hand, or run ``predinfo check --update-baseline`` (``--full`` for the full column) and
+review ``git diff paper_checks/baseline.tsv``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterable
+from pathlib import Path
+
+from .paths import BASELINE
+
+__all__ = ["Difference", "load", "compare", "update", "render_differences"]
+
+MODES = ("fast", "full")
+HEADER = "# id\tfast\tfull  (expected status per mode; '-': not run in that mode)"
+
+
+@dataclasses.dataclass(frozen=True)
+class Difference:
+    """A row whose status is not the committed one (``None``: no row / no entry)."""
+
+    id: str
+    expected: str | None
+    got: str | None
+
+    def __str__(self) -> str:
+        if self.expected is None:
+            return f"{self.id}: new row ({self.got}), not in the baseline"
+        if self.got is None:
+            return f"{self.id}: expected {self.expected}, but no such row ran"
+        return f"{self.id}: expected {self.expected}, got {self.got}"
+
+
+def load(path: Path | str = BASELINE) -> dict[str, dict[str, str]]:
+    """``{id: {"fast": status or "-", "full": status or "-"}}`` from the table at ``path``
+    (empty if the file does not exist)."""
+    path = Path(path)
+    out: dict[str, dict[str, str]] = {}
+    if not path.exists():
+        return out
+    for n, line in enumerate(path.read_text().splitlines(), 1):
+        if not line.strip() or line.startswith("#"):
+            continue
+        parts = line.split("\t")
+        if len(parts) != 3:
+            raise ValueError(f"{path}:{n}: expected 'id<TAB>fast<TAB>full', got {line!r}")
+        out[parts[0]] = dict(zip(MODES, (p.strip() for p in parts[1:]), strict=True))
+    return out
+
+
+def compare(rows: Iterable, mode: str, *, complete: bool,
+            path: Path | str = BASELINE) -> list[Difference]:
+    """The differences between the statuses of ``rows`` (CheckResults run in ``mode``) and
+    the baseline.  With ``complete`` (every check of the mode ran, no ``--only``), an entry
+    expected in this mode but absent from ``rows`` is a difference too."""
+    if mode not in MODES:
+        raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
+    base = load(path)
+    diffs, seen = [], set()
+    for r in rows:
+        seen.add(r.id)
+        want = base.get(r.id, {}).get(mode)
+        got = r.status.value
+        if want in (None, "-"):
+            diffs.append(Difference(r.id, None, got))
+        elif want != got:
+            diffs.append(Difference(r.id, want, got))
+    if complete:
+        diffs += [Difference(i, e[mode], None) for i, e in base.items()
+                  if e[mode] != "-" and i not in seen]
+    return diffs
+
+
+def update(rows: Iterable, mode: str, *, complete: bool, path: Path | str = BASELINE) -> int:
+    """Write the statuses of ``rows`` into the ``mode`` column of the baseline; with
+    ``complete``, entries of that mode that did not run become ``-`` (and rows in neither
+    mode are dropped).  Returns the number of entries changed."""
+    if mode not in MODES:
+        raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
+    base = load(path)
+    before = {k: dict(v) for k, v in base.items()}
+    ran = {r.id: r.status.value for r in rows}
+    for i, st in ran.items():
+        base.setdefault(i, {"fast": "-", "full": "-"})[mode] = st
+    if complete:
+        for i, e in base.items():
+            if i not in ran:
+                e[mode] = "-"
+        base = {i: e for i, e in base.items() if any(v != "-" for v in e.values())}
+    from .runner import sort_key
+
+    lines = [HEADER] + [f"{i}\t{e['fast']}\t{e['full']}"
+                        for i, e in sorted(base.items(), key=lambda kv: sort_key(kv[0]))]
+    from .cache import atomic_write_bytes
+
+    atomic_write_bytes(Path(path), ("\n".join(lines) + "\n").encode())
+    keys = set(before) | set(base)
+    return sum(before.get(k) != base.get(k) for k in keys)
+
+
+def render_differences(diffs: list[Difference], mode: str) -> str:
+    """Text for the terminal: one line per difference, and how to accept them."""
+    if not diffs:
+        return f"baseline ({mode}): every status as committed"
+    lines = [f"baseline ({mode}): {len(diffs)} status(es) differ from "
+             f"{BASELINE.name}:"]
+    lines += [f"  {d}" for d in diffs]
+    lines.append("  (a changed finding is a reviewed edit: predinfo check --update-baseline"
+                 + (" --full" if mode == "full" else "") + ", then git diff)")
+    return "\n".join(lines)

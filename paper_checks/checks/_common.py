@@ -1,0 +1,51 @@
+"""Small numeric helpers shared by the check modules (one copy each).
+
+Only reductions of arrays a check has already computed: where a curve peaks, where an
+error stays below a tolerance, the seeds of a check.  No paper statement is computed here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["argmax_refined", "largest_below", "smallest_above", "seeds"]
+
+
+def argmax_refined(x, y) -> float:
+    """Argmax of ``y(x)`` refined by the parabola through the largest point and its two
+    neighbours (any grid, uniform or not); a maximum at an end point is returned as it is,
+    and so is the grid point where the three points are not concave.
+    """
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    i = int(np.argmax(y))
+    if i in (0, len(y) - 1):
+        return float(x[i])
+    a, b, _ = np.polyfit(x[i - 1:i + 2], y[i - 1:i + 2], 2)
+    if a >= 0:
+        return float(x[i])
+    return float(np.clip(-b / (2 * a), x[i - 1], x[i + 1]))
+
+
+def largest_below(grid, err, tol) -> float | None:
+    """Largest grid value g such that ``|err| < tol`` at every grid point <= g
+    (``None`` if it fails at the first point)."""
+    ok = np.abs(np.asarray(err)) < tol
+    if not ok[0]:
+        return None
+    bad = np.flatnonzero(~ok)
+    return float(grid[-1] if bad.size == 0 else grid[bad[0] - 1])
+
+
+def smallest_above(grid, err, tol) -> float | None:
+    """Smallest grid value g such that ``|err| < tol`` at every grid point >= g
+    (``None`` if it fails at the last point)."""
+    ok = np.abs(np.asarray(err)) < tol
+    if not ok[-1]:
+        return None
+    bad = np.flatnonzero(~ok)
+    return float(grid[0] if bad.size == 0 else grid[bad[-1] + 1])
+
+
+def seeds(ctx, check_id: str, n: int):
+    """``n`` independent child SeedSequences of a check's stream (one per route / run)."""
+    return np.random.SeedSequence(ctx.rng(check_id).integers(2**63, size=4)).spawn(n)
