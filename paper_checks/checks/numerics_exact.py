@@ -13,6 +13,8 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
+from paper_checks.checks._common import argmax_refined, largest_below, smallest_above
+from paper_checks.plotting import pyplot, savefig
 
 _LN2 = math.log(2)
 
@@ -47,11 +49,7 @@ def eq25_exact(ctx):
     for s in sigmas:
         err = _exact(cs, s) - _eq25(cs)
         max_err[s] = float(np.max(np.abs(err[cs <= 0.9])))
-        ok = np.abs(err) < 0.01
-        # largest c such that every c' <= c is within 0.01 bit
-        bad = np.nonzero(~ok)[0]
-        c_valid[s] = float(cs[bad[0] - 1]) if bad.size and bad[0] > 0 else (
-            float(cs[-1]) if not bad.size else 0.0)
+        c_valid[s] = largest_below(cs, err, 0.01) or 0.0  # every c' <= c within 0.01 bit
     # O(sigma^2) convergence: the error at c = 0.5 shrinks 4x when sigma halves
     e1 = _exact([0.5], 0.01)[0] - _eq25(0.5)
     e2 = _exact([0.5], 0.005)[0] - _eq25(0.5)
@@ -116,11 +114,7 @@ def eq26_extra_bit(ctx):
 
 
 def _figure(ctx, curves):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     path, rel = ctx.figure_path("numerics_exact_mi.png")
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
     for ax, (s, cur) in zip(axes, curves.items(), strict=True):
@@ -137,53 +131,123 @@ def _figure(ctx, curves):
         ax.set_ylim(0, 5)
         ax.legend(fontsize=8)
     axes[0].set_ylabel("I(X_{t+1}; X_t) [bit]")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    savefig(fig, path)
     return rel
+
+
+def _c_eff_quadrature(c: float, sigma: float) -> float:
+    """c_eff of eqs. (27)-(28) by a route independent of :mod:`predinfo_theory.meanfield`:
+    k = c E[tanh(c x)/(c x)], x ~ N(0, sigma^2/(1 - k^2)) (eq. 13 at k), by 80-point
+    Gauss-Hermite quadrature and a bracketing root on the largest root in (0, 1)."""
+    from scipy.optimize import brentq
+
+    t, w = np.polynomial.hermite_e.hermegauss(80)
+    w = w / w.sum()
+
+    def f(k):
+        z = c * math.sqrt(sigma * sigma / (1 - k * k)) * t
+        gam = np.where(np.abs(z) < 1e-12, 1.0, np.tanh(z) / np.where(z == 0, 1, z))
+        return c * float(np.dot(w, gam)) - k
+
+    ks = np.linspace(0.0, 1 - 1e-9, 400)
+    vals = np.array([f(k) for k in ks])
+    up = np.flatnonzero(np.sign(vals[:-1]) != np.sign(vals[1:]))
+    return float(brentq(f, ks[up[-1]], ks[up[-1] + 1], xtol=1e-14)) if up.size else 0.0
+
+
+MF_SIGMAS = (0.02, 0.06, 0.1, 0.2)
+
+
+def _round(x, digits=4):
+    return None if x is None else round(x, digits)
+
+MF_TOL = 0.1  # bit: the tolerance of "approximately"
+
+
+def _meanfield(ctx):
+    from predinfo_theory import effective_gain, mi_meanfield
+
+    key = (ctx.seed, ctx.full, str(ctx.out_dir))
+    if key in _MF_MEMO:
+        return _MF_MEMO[key]
+    cs = np.linspace(0.5, 1.5, 101)
+    stats, curves = {}, {}
+    for s in MF_SIGMAS:
+        ex, mf = _exact(cs, s), np.asarray(mi_meanfield(cs, s))
+        err = mf - ex
+        stats[s] = {"max_err": float(np.max(np.abs(err))),
+                    "max_err_c_le_0.9": float(np.max(np.abs(err[cs <= 0.9]))),
+                    "err_at_c1": float(err[np.argmin(np.abs(cs - 1.0))]),
+                    "err_at_c1.05": float(err[np.argmin(np.abs(cs - 1.05))]),
+                    "err_at_c1.1": float(err[np.argmin(np.abs(cs - 1.1))]),
+                    "c_within_0.1bit": _round(largest_below(cs, err, MF_TOL))}
+        curves[s] = {"c": cs, "exact": ex, "meanfield": mf}
+    probe = [(c, s) for s in MF_SIGMAS for c in (0.6, 0.9, 1.0, 1.1, 1.3)]
+    route = max(abs(float(effective_gain(c, s)) - _c_eff_quadrature(c, s)) for c, s in probe)
+    _MF_MEMO.clear()
+    _MF_MEMO[key] = stats, curves, cs, route
+    return _MF_MEMO[key]
+
+
+_MF_MEMO: dict = {}
 
 
 @check("eq28.meanfield_error", paper_ref="Eqs. (27)-(28), Sec. 3.3", kind="equation",
        cost="fast", title="mean-field MI -1/2 log2(1 - c_eff^2) vs the exact MI")
 def eq28_meanfield_error(ctx):
-    from predinfo_theory import mi_meanfield
     from predinfo_theory.transfer import binned_quantities
 
-    cs = np.linspace(0.5, 1.5, 101)
-    stats, curves = {}, {}
-    for s in (0.02, 0.06, 0.1, 0.2):
-        ex, mf = _exact(cs, s), np.asarray(mi_meanfield(cs, s))
-        err = mf - ex
-        ok = np.abs(err) < 0.1
-        bad = np.nonzero(~ok)[0]
-        c_ok = float(cs[bad[0] - 1]) if bad.size and bad[0] > 0 else float(cs[-1])
-        stats[s] = {"max_err": float(np.max(np.abs(err))),
-                    "max_err_c_le_0.9": float(np.max(np.abs(err[cs <= 0.9]))),
-                    "err_at_c1": float(err[np.argmin(np.abs(cs - 1.0))]),
-                    "err_at_c1.1": float(err[np.argmin(np.abs(cs - 1.1))]),
-                    "c_within_0.1bit": c_ok}
-        if s in (0.02, 0.06):
-            curves[s] = {"c": cs, "exact": ex, "meanfield": mf}
+    stats, curves, cs, route = _meanfield(ctx)
+    curves = {s: dict(curves[s]) for s in (0.02, 0.06)}
     curves[0.06]["binned"] = np.array([binned_quantities(c, 0.06).mi for c in cs])
     rel = _figure(ctx, curves)
-    holds = all(stats[s]["max_err_c_le_0.9"] < 0.1 for s in (0.02, 0.06, 0.1))
+    routes_agree = route < 1e-6
+    below = all(stats[s]["max_err_c_le_0.9"] < MF_TOL for s in (0.02, 0.06, 0.1))
+    status = (Status.FAILED if not routes_agree else
+              Status.APPROXIMATION if below else Status.NOT_REPRODUCED)
+    c_ok = {s: v["c_within_0.1bit"] for s, v in stats.items()}
     return Outcome(
-        Status.APPROXIMATION if holds else Status.FAILED,
-        claim="I ~ -1/2 log2(1 - c_eff^2), c_eff = c <gamma(cx)> self-consistent, "
-              "'valid approximately even for c >~ 1'",
+        status,
+        claim="I ~ -1/2 log2(1 - c_eff^2), c_eff = c <gamma(cx)> made self-consistent with "
+              "the density of eq. (13) at c_eff",
         observed="; ".join(
             f"sigma={s}: |err| <= {_fmt(v['max_err_c_le_0.9'])} bit for c <= 0.9, "
             f"err(c=1) = {v['err_at_c1']:+.3f}, err(c=1.1) = {v['err_at_c1.1']:+.3f}, "
-            f"within 0.1 bit up to c = {v['c_within_0.1bit']:.3f}, max |err| on [0.5, 1.5] "
-            f"= {_fmt(v['max_err'])} bit" for s, v in stats.items()),
-        tolerance="approximation: 0.1 bit; it holds below and near the BP, and overestimates "
-                  "above it (c_eff -> 1 while the exact MI tends to eq. 26)",
-        message="Mean field is a crude surrogate: good for c <= ~0.9-1.0, wrong by bits above "
-                "the BP at small noise; it is closest for large noise, where the bimodality "
-                "is washed out.",
+            f"within {MF_TOL} bit up to c = {v['c_within_0.1bit']}, max |err| on [0.5, 1.5] "
+            f"= {_fmt(v['max_err'])} bit" for s, v in stats.items())
+        + f"; c_eff of meanfield vs Gauss-Hermite quadrature of eqs 27/13: max |dc| = "
+          f"{route:.1e} ({'agree' if routes_agree else 'DISAGREE'})",
+        tolerance=f"approximation: within {MF_TOL} bit for c <= 0.9 at sigma <= 0.1; the "
+                  "library's c_eff against an independent quadrature of the self-consistency "
+                  "to 1e-6 (else failed)",
+        message=(f"Valid to {MF_TOL} bit up to c = "
+                 + ", ".join(f"{c_ok[s]} (sigma={s})" for s in MF_SIGMAS)
+                 + "; the paper's range 'even for c >~ 1' is judged in eq28.validity."),
         artefacts=(rel,),
-        values={"by_sigma": {str(k): v for k, v in stats.items()}},
+        values={"by_sigma": {str(k): v for k, v in stats.items()}, "route_max_dc": route},
     )
+
+
+@check("eq28.validity", paper_ref="Sec. 3.3, after Eq. (28)", kind="claim", cost="fast",
+       title="the stated range of the mean field: 'valid approximately even for c >~ 1'")
+def eq28_validity(ctx):
+    stats, _, _, _ = _meanfield(ctx)
+    v = stats[0.06]
+    errs = {1.0: v["err_at_c1"], 1.05: v["err_at_c1.05"]}
+    ok = all(abs(e) <= MF_TOL for e in errs.values())
+    others = "; ".join(f"sigma={s}: err(c=1) = {w['err_at_c1']:+.3f}, err(1.05) = "
+                       f"{w['err_at_c1.05']:+.3f}" for s, w in stats.items() if s != 0.06)
+    return Outcome(
+        Status.REPRODUCED if ok else Status.NOT_REPRODUCED,
+        claim="the mean-field MI (28) is valid approximately even for c >~ 1",
+        observed=(f"sigma = 0.06 (the paper's): mean field - exact MI = {errs[1.0]:+.3f} bit at "
+                  f"c = 1 and {errs[1.05]:+.3f} bit at c = 1.05 "
+                  f"({'within' if ok else 'OUTSIDE'} {MF_TOL} bit); it holds to {MF_TOL} bit "
+                  f"only up to c = {v['c_within_0.1bit']}. Other noise: {others}"),
+        tolerance=f"|error| <= {MF_TOL} bit (the approximation row's tolerance) at c = 1 and "
+                  "1.05 for sigma = 0.06",
+        values={"err_sigma0.06": {str(k): e for k, e in errs.items()},
+                "c_within_0.1bit": {str(s): w["c_within_0.1bit"] for s, w in stats.items()}})
 
 
 @check("eq33.exact", paper_ref="Eq. (33), App. A.3", kind="equation", cost="fast",
@@ -225,8 +289,10 @@ def eq33_exact(ctx):
           f"{intrinsic[-1]:+.3f} at delta = 0.5",
         tolerance="approximation: 0.15 bit; window of validity delta_min(sigma) < delta < ~0.1,"
                   " delta_min shrinking with the noise",
-        message="As the paper says, eq. 33 fails close to the BP (the exact MI saturates where "
-                "the noise smears the two modes into one), the more so the larger the noise; "
+        message=("As the paper says, eq. 33 fails close to the BP (the exact MI saturates "
+                 "where the noise smears the two modes into one), the more so the larger the "
+                 "noise; " if shrinking else "The window of validity does NOT shrink with the "
+                 "noise as the paper's remark implies; ")
                 + ("at the paper's sigma = 0.06 it holds nowhere to 0.15 bit except where the "
                    "curves cross." if w06 is None or w06[1] / w06[0] < 2 else
                    "at sigma = 0.06 it holds in the window above."),
@@ -243,10 +309,8 @@ def a3_exact_large_c(ctx):
     for s in (0.02, 0.01):
         ex = _exact(cs, s)
         err = ex - law
-        ok = np.abs(err) < 1e-3
-        bad = np.nonzero(~ok)[0]
         res[s] = {"abs_err": [float(e) for e in err],
-                  "c_from_1e-3bit": float(cs[bad[-1] + 1]) if bad.size < cs.size else None,
+                  "c_from_1e-3bit": smallest_above(cs, err, 1e-3),
                   "excess_ratio_c4": float((ex[-1] - 1) / (law[-1] - 1)),
                   "excess_ratio_c1.5": float((ex[0] - 1) / (law[0] - 1))}
     holds = all(r["c_from_1e-3bit"] is not None and r["c_from_1e-3bit"] <= 2.5
@@ -261,8 +325,11 @@ def a3_exact_large_c(ctx):
             f"{r['excess_ratio_c4']:.3f} at c=4" for s, r in res.items()),
         tolerance="approximation: 1e-3 bit absolute; the excess over 1 bit is right to "
                   "~5% only at c = 4 (z* = c and g' ~ 4e^{-2z} are leading-order)",
-        message="The law captures the exponential decay towards exactly one bit; at moderate c "
-                "it underestimates the excess (by 2x at c = 1.5).",
+        message=(f"At sigma = 0.02 the exact excess over one bit is "
+                 f"{res[0.02]['excess_ratio_c1.5']:.2f}x the law's at c = 1.5 and "
+                 f"{res[0.02]['excess_ratio_c4']:.3f}x at c = 4: the law "
+                 + ("captures" if holds else "does NOT capture")
+                 + " the exponential decay towards one bit from c = 2.5 on."),
         values={"by_sigma": {str(k): v for k, v in res.items()}, "c": [float(c) for c in cs]},
     )
 
@@ -286,7 +353,12 @@ def fig3_exact_maximum(ctx):
     # gain at which the mean residence time in one mode (2 tau) equals the run length
     c_run = brentq(lambda c: log_mixing_time(c, s) - math.log(run / 2), 1.05, 1.5, xtol=1e-6)
     dist = abs(m.c - 1.07)
-    status = Status.REPRODUCED if dist <= 0.03 else Status.FAILED
+    # library consistency: the exact-MI curve on a fine grid peaks where mi_maximum says
+    fine = np.linspace(m.c - 0.02, m.c + 0.02, 21)
+    c_grid = argmax_refined(fine, _exact(fine, s))
+    consistent = abs(c_grid - m.c) < 2e-3
+    status = (Status.FAILED if not consistent else
+              Status.REPRODUCED if dist <= 0.03 else Status.NOT_REPRODUCED)
     return Outcome(
         status,
         claim="sharp MI maximum at c ~ 1.07 (robot experiment, sigma = 0.06, 600 000 steps); "
@@ -296,12 +368,16 @@ def fig3_exact_maximum(ctx):
                  f"({binned.max():.3f} bit); density bimodal from c = {onset:.4f}; relaxation "
                  f"time 1/(1 - lambda_2) at c = 1.2: {tau12:.3g} steps (mean residence "
                  f"{2 * tau12:.3g}) vs run length {run}; a 600 000-step run sees one switch "
-                 f"on average at c = {c_run:.3f}",
-        tolerance="reproduced if the model's maximum is within 0.03 of 1.07 "
-                  "(c* to 1e-6 by bounded Brent on a fixed grid)",
-        message="The claim 1.07 is about the robot; the model's own exact maximum lies close "
-                "to it, just above the (noise-shifted) bimodal onset. Mode switching becomes "
-                "slower than the run beyond c ~ 1.2, which explains the finite-run drop.",
+                 f"on average at c = {c_run:.3f}; parabola through the exact MI on a "
+                 f"0.002-grid: c = {c_grid:.4f} ({'consistent' if consistent else 'INCONSISTENT'}"
+                 f" with mi_maximum)",
+        tolerance="reproduced if the model's maximum is within 0.03 of the robot's 1.07 "
+                  "(c* to 1e-6 by bounded Brent); failed if the grid argmax of the exact MI "
+                  "differs from c* by 2e-3 or more",
+        message=(f"The claim 1.07 is about the robot; the model's exact maximum lies "
+                 f"{m.c - 1.07:+.3f} from it, {m.c - onset:+.3f} from the (noise-shifted) "
+                 f"bimodal onset. One mode switch per run at c = {c_run:.3f}: beyond it a "
+                 "finite run stays in one mode (the finite-run drop, judged in fig3.model)."),
         values={"c_star": m.c, "mi_star": m.mi, "bimodal_onset": onset,
                 "mixing_time_c1.2": tau12, "c_binned_max": cb,
                 "binned_mi_max": float(binned.max()), "c_one_switch_per_run": float(c_run)},

@@ -14,14 +14,17 @@ def specs():
 
 
 def test_registers_exactly_the_arena_ids(specs):
-    assert set(specs) == {"fig2.arena", "fig3.experiment", "fig3.argmax", "fig4.trajectories"}
-    assert {s.kind for i, s in specs.items() if i != "fig3.argmax"} == {"figure"}
-    assert specs["fig3.argmax"].kind == "claim"
+    assert set(specs) == {"fig2.arena", "fig3.experiment", "fig3.argmax", "fig3.coincidence",
+                          "fig3.agreement", "fig3.entropies", "fig4.trajectories"}
+    figures = {"fig2.arena", "fig3.experiment", "fig4.trajectories"}
+    assert {s.kind for i, s in specs.items() if i in figures} == {"figure"}
+    assert {s.kind for i, s in specs.items() if i not in figures} == {"claim"}
     assert {s.cost for s in specs.values()} == {"fast"}
 
 
 def test_argmax_refinement_finds_a_parabola_vertex():
-    from paper_checks.checks.arena_figures import _argmax, _argmax_with_spread
+    from paper_checks.checks._arena_sweep import argmax_with_spread as _argmax_with_spread
+    from paper_checks.checks._common import argmax_refined as _argmax
 
     x = np.array([0.9, 1.0, 1.05, 1.075, 1.1, 1.2])  # non-uniform grid
     y = -(x - 1.063) ** 2
@@ -36,5 +39,5 @@ def test_argmax_refinement_finds_a_parabola_vertex():
 
 def test_fig2_runs(specs, tmp_path):
     r = run_one(specs["fig2.arena"], CheckContext(out_dir=tmp_path, progress=False))
-    assert r.status == Status.REPRODUCED, r.message
+    assert r.status == Status.DEFINITION, r.message
     assert (tmp_path / r.artefacts[0]).stat().st_size > 10_000

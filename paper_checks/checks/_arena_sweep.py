@@ -1,0 +1,162 @@
+"""The gain sweep of the embodied experiment (Sec. 4, Figs. 3-4), shared by the arena rows.
+
+One sweep over the controller gain c (robots of lpzrobots' Nimm2 geometry in the paper's
+arena, sensor noise sigma = 0.06, 30-bin MI of each wheel channel, spatial entropy on the
+10 x 10 floor grid), and beside it the noisy tanh map run as long with as many chains (the
+model of Fig. 3).  Computed once per size and cached; read by fig3.*, fig4.*, sec4.3.* and
+sec5.* rows.  Fast mode runs a reduced sweep (fewer gains and steps); ``--full`` the paper's
+600 000-step runs.  May import predinfo_theory, numpy and :mod:`paper_checks.checks._common`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from paper_checks.checks._common import argmax_refined
+
+SIGMA = 0.06
+C_PAPER = 1.07
+FIG4_GAINS = (0.8, 1.0, 1.075, 1.15)
+FAST = dict(n_steps=12_000, n_robots=3,
+            gains=(0.7, 0.8, 0.9, 1.0, 1.05, 1.075, 1.1, 1.15, 1.2, 1.3, 1.4))
+FULL = dict(n_steps=600_000, n_robots=5,
+            gains=tuple(np.round(np.r_[np.arange(0.7, 0.951, 0.05),
+                                       np.arange(0.975, 1.2001, 0.025),
+                                       np.arange(1.25, 1.401, 0.05)], 4).tolist()))
+TRACK_POINTS = 30_000  # trajectory points kept per Fig. 4 panel
+CELL = 1.8  # side of a cell of the 10 x 10 grid over the 18 x 18 floor
+
+#: the gain sweep is cut into this many blocks of interleaved gains, one sweep task each
+#: (fixed, so the numbers never depend on the number of cores)
+N_BLOCKS_FULL = 4
+
+_MEASURES = ("mi", "h", "hc", "mi_clean", "spatial", "cells", "gyration", "distance",
+             "contact", "blocked", "deadlock", "longest", "penetration")
+
+
+def size(ctx) -> dict:
+    return FULL if ctx.full else FAST
+
+
+def gain_block_task(gains, n_steps, n_robots, sigma, decimate, rng=None) -> dict:
+    """One block of gains of the Fig. 3 sweep as a :func:`predinfo_theory.sweep` task.
+
+    Runs ``n_robots`` robots per gain (:func:`predinfo_theory.arena.run`) and returns the
+    per-gain, per-robot measures (leading axis: the block's gains) and the decimated
+    (x, y) track of robot 0 of every gain, as plain arrays (picklable for process pools
+    and the sweep store).
+    """
+    from predinfo_theory.arena import run
+
+    r = run(np.asarray(gains, float), n_steps, n_robots=n_robots, sigma=sigma, rng=rng,
+            decimate=decimate, record_sensors=False, progress=False)
+    values = dict(mi=r.mutual_information(), h=r.entropy(), hc=r.conditional_entropy(),
+                  mi_clean=r.mutual_information(source="clean"),
+                  spatial=r.spatial_entropy(10), cells=r.cells_visited(10),
+                  gyration=r.radius_of_gyration(), distance=r.distance(),
+                  contact=r.contact_fraction(), blocked=r.blocked_fraction(),
+                  deadlock=r.deadlock_fraction(), longest=r.longest_blocked(),
+                  penetration=r.max_penetration())
+    out = {k: np.asarray(v) for k, v in values.items()}
+    out["track"] = np.moveaxis(r.poses[:, :, 0, :2], 1, 0)  # (gain, time, 2)
+    return out
+
+
+def sweep(ctx) -> dict:
+    """The gain sweep (cached): per gain and robot the MI, entropies and behaviour, and
+    the model's (tanh map) MI and entropies per chain for the same run length.
+
+    The gains are cut into blocks of interleaved gains (one block in fast mode, run
+    in-process; ``N_BLOCKS_FULL`` with ``--full``, on a local process pool), each a task of
+    :func:`predinfo_theory.sweep` with its own child stream of the check's seed, so the
+    numbers do not depend on the executor.  Finished blocks are stored under
+    ``cache/sweeps/<source hash>/``, so an interrupted ``--full`` run resumes.
+    """
+    sz = size(ctx)
+    gains = np.asarray(sz["gains"], float)
+    n_steps, n_robots = sz["n_steps"], sz["n_robots"]
+    seed = int(ctx.rng("fig3.experiment").integers(2 ** 63))
+    n_blocks = N_BLOCKS_FULL if ctx.full else 1
+
+    def compute():
+        from predinfo_theory.simulate import map_statistics
+        from predinfo_theory.sweeps import sweep as run_sweep
+
+        decimate = max(1, n_steps // TRACK_POINTS)
+        blocks = [tuple(gains[b::n_blocks].tolist()) for b in range(n_blocks)]
+        store = None
+        if ctx.use_cache:
+            from paper_checks.cache import source_hash
+
+            store = ctx.cache_dir / "sweeps" / source_hash()
+        res = run_sweep(gain_block_task, {"gains": blocks, "n_steps": [n_steps],
+                                          "n_robots": [n_robots], "sigma": [SIGMA],
+                                          "decimate": [decimate]},
+                        executor=None if ctx.full else "serial", rng=seed, store=store,
+                        progress=ctx.progress)
+        if res.errors:
+            raise RuntimeError(next(iter(res.errors.values())))
+        parts = [res.values.reshape(-1)[b] for b in range(n_blocks)]
+        order = np.argsort(np.concatenate([gains[b::n_blocks] for b in range(n_blocks)]),
+                           kind="stable")
+        out = {k: np.concatenate([p[k] for p in parts])[order] for k in _MEASURES}
+        track = np.concatenate([p["track"] for p in parts])[order]
+        out.update(gains=gains, decimate=np.array(decimate))
+        for k, c in enumerate(FIG4_GAINS):
+            out[f"track{k}"] = track[int(np.argmin(np.abs(gains - c)))]
+        model = map_statistics(gains, SIGMA, n_steps, n_chains=n_robots, track_every=None,
+                               rng=seed + 1)
+        out["model_mi"] = model.mi_chains
+        out["model_h"] = model.entropy_chains
+        out["model_hc"] = model.conditional_entropy_chains
+        return out
+
+    return ctx.cached("arena.fig3_sweep", compute, gains=gains.tolist(), n_steps=n_steps,
+                      n_robots=n_robots, sigma=SIGMA, seed=seed, n_blocks=n_blocks, v=4)
+
+
+def exact_curves(gains) -> dict:
+    """Exact stationary MI of the model on a fine grid: differential and 30-bin limit."""
+    from predinfo_theory import exact_mutual_information
+    from predinfo_theory.transfer import binned_quantities
+
+    fine = np.linspace(gains.min(), gains.max(), 36)
+    return dict(c=fine, mi=np.array([exact_mutual_information(c, SIGMA) for c in fine]),
+                mi_bin=np.array([binned_quantities(c, SIGMA, bins=30, range=(-1.0, 1.0)).mi
+                                 for c in fine]))
+
+
+def argmax_with_spread(gains, per_robot, rng, n_boot=2000):
+    """Argmax of the robot-mean curve ``per_robot`` (gain, robot), its uncertainty u and
+    the per-robot argmaxes.  u = the bootstrap sd over robots, floored at a quarter of the
+    local grid spacing (the grid limits the resolution too)."""
+    mean = per_robot.mean(axis=1)
+    best = argmax_refined(gains, mean)
+    n = per_robot.shape[1]
+    idx = rng.integers(0, n, size=(n_boot, n))
+    boot = np.array([argmax_refined(gains, per_robot[:, k].mean(axis=1)) for k in idx])
+    each = np.array([argmax_refined(gains, per_robot[:, j]) for j in range(n)])
+    i = int(np.argmin(np.abs(gains - best)))
+    spacing = float(np.diff(gains)[min(i, len(gains) - 2)])
+    return best, max(float(boot.std()), spacing / 4), each
+
+
+def size_text(ctx, d) -> str:
+    n_steps = size(ctx)["n_steps"]
+    g, r = d["mi"].shape[:2]
+    text = f"{g} gains x {r} robots x {n_steps} steps"
+    return text + (" (paper size)" if ctx.full else " (fast reduced sweep; --full: paper's "
+                   "600 000-step runs, 20 gains x 5 robots)")
+
+
+def interp(c, gains, y) -> float:
+    """``y`` (per gain) linearly interpolated at ``c`` (clamped to the grid)."""
+    return float(np.interp(c, gains, y))
+
+
+def se(per_robot) -> np.ndarray:
+    """Standard error of the robot mean, per gain (ddof = 1)."""
+    n = per_robot.shape[1]
+    return per_robot.std(axis=1, ddof=1) / math.sqrt(n)
