@@ -2,8 +2,8 @@
 
 Rule (30) runs on the noisy tanh map (:func:`predinfo_theory.learn_map`); where it ends up
 is compared with the maximum of the exact MI (:func:`predinfo_theory.exact_gradient_ascent`,
-cross-checked with :func:`predinfo_theory.mi_maximum`), and the rule is run in the arena
-robot (:func:`predinfo_theory.learn_arena`).  Computations are cached by input; plotting
+cross-checked with :func:`predinfo_theory.mi_maximum`); the rule on the robot is in
+:mod:`paper_checks.checks.arena_learning`.  Computations are cached by input; plotting
 is separate (Agg backend).
 """
 
@@ -12,19 +12,22 @@ from __future__ import annotations
 import numpy as np
 
 from paper_checks import Outcome, Status, check
+from paper_checks.checks._common import smallest_above
+from paper_checks.plotting import pyplot, savefig
 
 C_PRINTED = 1.191
-GAP = 0.05  # "vicinity": |c_learned - c_maxMI| below this (in c)
+GAP = 0.05  # "vicinity" / "region": |c_learned - c_maxMI| below this (in c)
 MI_LOSS = 0.05  # ... and the MI lost by stopping there below this many bits
+SIGMA_PAPER = 0.06
+MODERATE = 0.2  # "moderate noise": sigma up to a fifth of the sensor range's half-width
 
 
 def _plt():
-    import matplotlib
+    return pyplot()
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
-    return plt
+def _judged(ok: bool) -> Status:
+    return Status.REPRODUCED if ok else Status.NOT_REPRODUCED
 
 
 # ------------------------------------------------------------------------- eq30 running
@@ -67,9 +70,7 @@ def eq30_running_rule(ctx):
     ax.set_ylabel("c")
     ax.set_title("rule (30) on the map, sigma = 0, c0 = 0.8 and 1.6")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    savefig(fig, path)
     ok = bool(np.all(err < 1e-4)) and abs(round(c_star, 3) - C_PRINTED) < 1e-12
     rows = ", ".join(f"eps={e:g}: {err[i].max():.1e}" for i, e in enumerate(d["eps"]))
     return Outcome(
@@ -137,46 +138,107 @@ def _table(d):
                                               d["mi_max"], d["mi_rule"], strict=True))
 
 
+def _near(d):
+    gap = d["c_rule"] - d["c_max"]
+    loss = d["mi_max"] - d["mi_rule"]
+    return gap, loss, (np.abs(gap) <= GAP) & (loss <= MI_LOSS)
+
+
+def _numerics_ok(d):
+    """The library's own consistency: exact ascent = mi_maximum, rule = its eps -> 0 limit."""
+    cross = float(np.max(np.abs(d["c_max"] - d["c_ref"])))
+    adiab = np.abs(d["c_rule"] - d["c_adiab"])
+    ok = bool(np.all(d["converged"])) and cross < 1e-5 and bool(
+        np.all(adiab <= 3e-3 + 4 * d["se"]))
+    text = (f"exact ascent vs mi_maximum: max |dc| = {cross:.1e}; running rule vs its eps -> 0 "
+            f"limit (2c E[x tanh cx] = 1 under the exact stationary density): max |dc| = "
+            f"{adiab.max():.1e} ({'consistent' if ok else 'INCONSISTENT'})")
+    return ok, text
+
+
+def _crossing_from(sig, y, level):
+    """Smallest sigma above which ``y <= level`` on the rest of the grid, interpolated
+    linearly between the last grid point above ``level`` and the next (None if never)."""
+    bad = np.flatnonzero(y > level)
+    if not bad.size:
+        return float(sig[0])
+    j = bad[-1]
+    if j == len(sig) - 1:
+        return None
+    return float(np.interp(level, [y[j + 1], y[j]], [sig[j + 1], sig[j]]))
+
+
+def sigma_from(d):
+    """sigma from which both vicinity criteria hold (interpolated), or None."""
+    gap, loss, _ = _near(d)
+    a = _crossing_from(d["sigma"], np.abs(gap), GAP)
+    b = _crossing_from(d["sigma"], loss, MI_LOSS)
+    return None if a is None or b is None else max(a, b)
+
+
 @check("sec5.vicinity", paper_ref="Sec. 5", kind="claim")
 def sec5_vicinity(ctx):
     d = _vicinity(ctx)
-    gap = d["c_rule"] - d["c_max"]
-    loss = d["mi_max"] - d["mi_rule"]
-    cross = float(np.max(np.abs(d["c_max"] - d["c_ref"])))
-    near = (np.abs(gap) <= GAP) & (loss <= MI_LOSS)
+    gap, loss, near = _near(d)
+    sig = d["sigma"]
     plt = _plt()
     path, rel = ctx.figure_path("sec5_vicinity.png")
     fig, ax = plt.subplots(figsize=(6.0, 4.0))
-    ax.errorbar(d["sigma"], d["c_rule"], yerr=d["c_std"], fmt="o-",
+    ax.errorbar(sig, d["c_rule"], yerr=d["c_std"], fmt="o-",
                 label="rule (30): long-run mean of c (+- sd of c)")
-    ax.plot(d["sigma"], d["c_max"], "s-", label="maximum of the exact MI")
+    ax.plot(sig, d["c_max"], "s-", label="maximum of the exact MI")
     ax.axhline(1.191049, color="k", ls=":", lw=0.8, label="1.191 (sigma -> 0)")
+    ax.axvline(SIGMA_PAPER, color="r", ls=":", lw=0.8)
     ax.set_xlabel("sigma")
     ax.set_ylabel("c")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    adiab = np.abs(d["c_rule"] - d["c_adiab"])
-    adiab_tol = 3e-3 + 4 * d["se"]
-    ok_num = bool(np.all(d["converged"])) and cross < 1e-5 and bool(np.all(adiab <= adiab_tol))
-    found = bool(near.any())
-    status = Status.REPRODUCED if ok_num and found else Status.FAILED
-    where = (f"vicinity (|gap| <= {GAP} and MI loss <= {MI_LOSS} bit) holds for sigma in "
-             f"{d['sigma'][near].tolist()}" if found else "vicinity holds for no sigma")
+    savefig(fig, path)
+    ok_num, num_text = _numerics_ok(d)
+    k = int(np.argmin(np.abs(sig - SIGMA_PAPER)))
+    here = bool(near[k])
+    s_from = smallest_above(sig, np.where(near, 0.0, 1.0), 0.5)
+    s_interp = sigma_from(d)
+    status = Status.FAILED if not ok_num else _judged(here)
     return Outcome(
-        status, claim="it drives c into the vicinity of the maximum mutual information; this "
-                      "might be appropriate for some moderate noise",
-        observed=f"{where}; {_table(d)}; exact ascent vs mi_maximum: max |dc| = {cross:.1e};"
-                 f" running rule vs its eps -> 0 limit (2c E[x tanh cx] = 1 under the exact "
-                 f"stationary density): max |dc| = {adiab.max():.1e}",
-        tolerance=f"|gap| <= {GAP} in c and MI loss <= {MI_LOSS} bit; exact maximum to 1e-5;"
-                  f" rule vs eps -> 0 limit within 3e-3 + 4 SE",
+        status, claim="the rule drives c into the vicinity of the maximum mutual information "
+                      "(at the paper's noise sigma = 0.06)",
+        observed=(f"sigma = {sig[k]:g}: c_rule = {d['c_rule'][k]:.4f}, exact MI maximum at "
+                  f"c = {d['c_max'][k]:.4f}, gap {gap[k]:+.3f}, MI lost "
+                  f"{loss[k]:.3f} bit ({'near' if here else 'NOT near'}); vicinity holds "
+                  + (f"for every sigma >= {s_from:g} of the grid (interpolated: from sigma "
+                     f"= {s_interp:.3f})" if s_from is not None and s_interp is not None
+                     else "at no sigma from which it holds for all larger ones")
+                  + f"; {_table(d)}; {num_text}"),
+        tolerance=f"|gap| <= {GAP} in c and MI loss <= {MI_LOSS} bit at sigma = {SIGMA_PAPER};"
+                  " exact maximum to 1e-5 and rule vs eps -> 0 limit within 3e-3 + 4 SE (else "
+                  "failed)",
         artefacts=(rel,),
-        message="The learned c rises slowly with sigma (1.191 -> 1.24) while the MI maximum "
-                "moves from 1 towards 1.25 and beyond; they meet only at fairly large noise. "
-                "At the paper's sigma = 0.06 the map's gap is about 0.14 in c.",
-        values={k: np.asarray(v).tolist() for k, v in d.items()})
+        message=(f"The learned c rises slowly with sigma ({d['c_rule'][0]:.3f} at sigma = "
+                 f"{sig[0]:g} -> {d['c_rule'][-1]:.3f} at {sig[-1]:g}) while the MI maximum "
+                 f"moves from {d['c_max'][0]:.3f} to {d['c_max'][-1]:.3f}."),
+        values={**{k2: np.asarray(v).tolist() for k2, v in d.items()},
+                "sigma_from_grid": s_from, "sigma_from": s_interp,
+                "near_at_paper_sigma": here})
+
+
+@check("sec5.vicinity.moderate", paper_ref="Sec. 5", kind="claim")
+def sec5_vicinity_moderate(ctx):
+    d = _vicinity(ctx)
+    gap, loss, near = _near(d)
+    sig = d["sigma"]
+    moderate = sig <= MODERATE + 1e-12
+    where = sig[near & moderate]
+    ok_num, num_text = _numerics_ok(d)
+    status = Status.FAILED if not ok_num else _judged(bool(where.size))
+    return Outcome(
+        status, claim="this might be appropriate for some moderate noise",
+        observed=(f"vicinity (|gap| <= {GAP}, MI loss <= {MI_LOSS} bit) holds for sigma in "
+                  f"{where.tolist()} of the moderate range sigma <= {MODERATE} "
+                  f"(grid {sig[moderate].tolist()}); " + "; ".join(
+                      f"sigma={s:g}: gap {g:+.3f}, loss {q:.3f} bit"
+                      for s, g, q in zip(sig, gap, loss, strict=True)) + f"; {num_text}"),
+        tolerance=f"the vicinity criterion met at some sigma <= {MODERATE} of the grid",
+        values={"sigma_near": where.tolist(), "gap": gap.tolist(), "loss": loss.tolist()})
 
 
 @check("sec5.small_noise", paper_ref="Sec. 5", kind="claim")
@@ -197,16 +259,15 @@ def sec5_small_noise(ctx):
     limit_ok = abs(gap[0] - (c_star - 1.0)) < 0.02 + 2 * sig[0]
     ok = bool(np.all(big[:k])) and k >= 2 and limit_ok
     return Outcome(
-        Status.REPRODUCED if ok else Status.FAILED,
+        _judged(ok),
         claim="(the rule) is not correct if the noise is small",
         observed=f"gap c_rule - c_maxMI exceeds {GAP} for sigma < {s_cross:.3f} "
                  f"(interpolated); at sigma = {sig[0]:g} the gap is {gap[0]:.3f} "
-                 f"(limit c* - 1 = {c_star - 1:.3f}: the rule stops at 1.191 while the MI "
-                 f"maximum tends to the BP c = 1); {_table(d)}",
-        tolerance=f"gap > {GAP} in c below the crossing; small-sigma gap within "
-                  f"0.02 + 2 sigma of c* - 1",
-        message="Small noise: the rule's stationary point 1.191 lies well above the MI "
-                "maximum (which approaches the BP), so the rule misses it.",
+                 f"(limit c* - 1 = {c_star - 1:.3f}: "
+                 f"{'within' if limit_ok else 'NOT within'} 0.02 + 2 sigma); {_table(d)}",
+        tolerance=f"gap > {GAP} in c for the two smallest sigma at least and below the "
+                  f"crossing; small-sigma gap within 0.02 + 2 sigma of c* - 1 (the rule stops "
+                  f"at 1.191 while the MI maximum tends to the BP c = 1)",
         values={"sigma_cross": s_cross, "gap": gap.tolist(), "sigma": sig.tolist()})
 
 
@@ -266,65 +327,19 @@ def sec5_eps_speed(ctx):
     axes[1].set_xlabel("t")
     axes[1].set_title("eps = 3e-3, c0 = 0.8 / 1.6")
     axes[1].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    savefig(fig, path)
     rows = "; ".join(f"eps={e:g}: <c>={m:.4f} (SE {s:.1e}), eps*t_reach={t:.2f}"
                      for e, m, s, t in zip(levels, m_by, se_by, tau, strict=True))
     return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+        _judged(ok),
         claim="eps may be kept constant since it influences only the learning speed",
         observed=f"sigma = 0.06, c0 in {{0.8, 1.6}}: {rows}; spread of <c> over eps "
                  f"{spread:.4f}; eps * t_reach constant within a factor {tau_ratio:.2f}",
         tolerance=f"spread of <c> <= {tol:.4f} (0.002 + 3 SE); eps t_reach within a factor 1.5",
         artefacts=(rel,),
-        message="The learned value does not depend on eps (within the statistical error); "
-                "the time to learn scales as 1/eps and the fluctuations of c as sqrt(eps).",
+        message=(f"The learned value {'does not depend' if spread <= tol else 'DEPENDS'} on "
+                 f"eps (spread {spread:.4f} vs {tol:.4f}); the time to learn "
+                 f"{'scales' if tau_ratio <= 1.5 else 'does NOT scale'} as 1/eps (eps t_reach "
+                 f"within a factor {tau_ratio:.2f})."),
         values={"eps": levels.tolist(), "c_mean": m_by.tolist(), "eps_t_reach": tau.tolist(),
                 "c_std": [float(d["std"][eps == e].mean()) for e in levels]})
-
-
-# ----------------------------------------------------------------------------- arena
-@check("sec5.arena", paper_ref="Sec. 5 (with Sec. 4, Fig. 3)", kind="claim")
-def sec5_arena(ctx):
-    from predinfo_theory import learn_arena, learning_rule_fixed_point
-    from predinfo_theory.arena import run
-
-    c_star, _ = learning_rule_fixed_point()
-
-    n_learn, n_eval, n_rob = (100_000, 100_000, 2) if ctx.full else (3000, 3000, 1)
-    grid = np.array([0.8, 1.0, 1.075, 1.15, 1.3])
-
-    def compute():
-        r = learn_arena(1.0, n_learn, eps=3e-3, n_robots=n_rob, sigma=0.06,
-                        rng=ctx.rng("arena"), entropy_steps=n_eval)
-        sweep = run(grid, n_eval, n_robots=n_rob, sigma=0.06, rng=ctx.rng("arena-sweep"),
-                    record_sensors=False, record_poses=False)
-        return dict(t=r.t, c=r.c_trace, c_final=r.c_final, c_mean=r.c_mean,
-                    h=r.spatial_entropy, h_sweep=sweep.spatial_entropy(10).mean(axis=-1),
-                    contact=r.contact_fraction)
-
-    d = ctx.cached("sec5.arena", compute, n=n_learn, m=n_eval, r=n_rob, v=1)
-    h_sweep, h = d["h_sweep"], float(np.mean(d["h"]))
-    c_end = float(np.mean(d["c_mean"]))
-    best = float(grid[int(np.argmax(h_sweep))])
-    interp = float(np.interp(c_end, grid, h_sweep))
-    ok = abs(c_end - c_star) <= GAP
-    sweep_txt = ", ".join(f"c={c:g}: {v:.2f}" for c, v in zip(grid, h_sweep, strict=True))
-    return Outcome(
-        Status.REPRODUCED if ok else Status.FAILED,
-        claim="learning stops at c = 1.191, in the region of the effective bifurcation point "
-              "found in the experiments (rule 30 run on the robot; Sec. 5 with Fig. 3)",
-        observed=f"learn_arena ({n_rob} robot(s), {n_learn} steps, eps = 3e-3, sigma = 0.06, "
-                 f"shared c): long-run c = {c_end:.3f} (from 1.0); spatial entropy at c_final "
-                 f"{h:.2f} bit vs fixed-c sweep ({n_eval} steps) {sweep_txt} "
-                 f"(sweep maximum at c = {best:g}, {c_end - best:+.3f} from the learned c; "
-                 f"sweep interpolated at the learned c {interp:.2f})",
-        tolerance=f"|c_learned - {c_star:.4f}| <= {GAP}; spatial entropies measured (short "
-                  "runs in the fast variant are far from converged: Fig. 3 needs ~1e5 steps)",
-        message="Status from where the rule ends on the robot (the map's stationary point "
-                "1.191 carries over when the wheel rates follow the motor values).  The "
-                "spatial entropy there is compared with the fixed-gain sweep, whose maximum "
-                "(Fig. 3: c ~ 1.07) lies below the learned c, as on the map at sigma = 0.06.",
-        values={"c_learned": c_end, "h_learned": h, "grid": grid.tolist(),
-                "h_sweep": h_sweep.tolist(), "contact_fraction": d["contact"].tolist()})

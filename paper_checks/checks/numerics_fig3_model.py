@@ -15,6 +15,8 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
+from paper_checks.checks._common import argmax_refined
+from paper_checks.plotting import pyplot, savefig
 
 SIGMA = 0.06
 RUN = 600_000  # steps per run (Fig. 3 caption)
@@ -110,15 +112,6 @@ def _exact(gains):
     }
 
 
-def _argmax_refined(x, y):
-    i = int(np.argmax(y))
-    if i in (0, len(y) - 1):
-        return float(x[i])
-    y0, y1, y2 = y[i - 1], y[i], y[i + 1]
-    den = y0 - 2 * y1 + y2
-    return float(x[i] + (0.0 if den == 0 else 0.5 * (y0 - y2) / den) * (x[i + 1] - x[i]))
-
-
 def _crossing(gains, tau, level):
     """c where log(tau) crosses log(level) (linear interpolation on the grid; nan if none)."""
     lt = np.log(np.minimum(tau, 1e300))
@@ -131,11 +124,7 @@ def _crossing(gains, tau, level):
 
 
 def _plot(path, gains, sim, ex, c_mix):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     fig, axes = plt.subplots(3, 1, figsize=(7, 9.5), sharex=True,
                              gridspec_kw={"height_ratios": [3, 2, 1.3]})
     ax = axes[0]
@@ -165,9 +154,7 @@ def _plot(path, gains, sim, ex, c_mix):
     for a in axes:
         if math.isfinite(c_mix):
             a.axvline(c_mix, color="r", lw=0.8, ls=":")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    savefig(fig, path)
 
 
 @check("fig3.model", paper_ref="Fig. 3, Sec. 4.3", kind="figure")
@@ -178,8 +165,8 @@ def fig3_model(ctx):
     ex = _exact(gains)
     step = float(gains[1] - gains[0])
     mi_plain, mi_rs = sim["mi_plain"].mean(-1), sim["mi_restart"].mean(-1)
-    am_sim = _argmax_refined(gains, mi_plain)
-    am_bin = _argmax_refined(gains, ex["mi_bin"])
+    am_sim = argmax_refined(gains, mi_plain)
+    am_bin = argmax_refined(gains, ex["mi_bin"])
     am_exact = mi_maximum(SIGMA).c
     c_mix = _crossing(gains, ex["tau"], RUN)  # relaxation time = run length
     c_res = _crossing(gains, ex["tau"], RUN / 2)  # mean residence time 2 tau = run length
@@ -196,13 +183,16 @@ def fig3_model(ctx):
     path, rel = ctx.figure_path("fig3_model.png")
     _plot(path, gains, sim, ex, c_mix)
     tol_c = 0.05  # in c: a factor ~50 in the mixing time near c = 1.2
-    ok = (abs(am_sim - am_bin) <= step and bool(np.all(d_plain <= tol_plain))
-          and dev_rs <= tol_rs
-          and math.isfinite(c_drop) and abs(c_drop - c_mix) <= tol_c)
+    # library consistency: simulation against the exact numerics of the same quantity
+    consistent = (abs(am_sim - am_bin) <= step and bool(np.all(d_plain <= tol_plain))
+                  and dev_rs <= tol_rs)
+    # the paper's explanation: the drop comes where a run stops switching modes
+    explained = math.isfinite(c_drop) and abs(c_drop - c_mix) <= tol_c
     size = (f"{len(gains)} gains x {n_chains} run(s) of {RUN} steps"
             + ("" if ctx.full else " (paper run length; --full: 101 gains x 4 runs)"))
     return Outcome(
-        Status.REPRODUCED if ok else Status.FAILED,
+        Status.FAILED if not consistent else
+        Status.REPRODUCED if explained else Status.NOT_REPRODUCED,
         claim="model MI from 600 000-step runs (sigma = 0.06, 30 bins) has its maximum near "
               "the effective bifurcation point and drops off at c ~ 1.2 because a finite run "
               "no longer switches between the modes; random restarts restore the extra bit",
@@ -214,16 +204,20 @@ def fig3_model(ctx):
                   f"exceeds it at c = {c_res:.3f}). |sim - exact 30-bin| <= {dev_plain:.3f} "
                   f"bit without restarts where tau < run/100, <= {dev_rs:.3f} bit with "
                   f"restarts everywhere; binned H(X), H(X'|X) with restarts within "
-                  f"{dev_h:.3f}, {dev_hc:.3f} bit of their exact limits"),
+                  f"{dev_h:.3f}, {dev_hc:.3f} bit of their exact limits. Simulation vs exact: "
+                  f"{'consistent' if consistent else 'INCONSISTENT'}; drop at the mixing-time "
+                  f"crossing: {'yes' if explained else 'NO'}"),
         tolerance=f"argmax within one grid step ({step:.3f}); curves within {BASE_TOL} bit "
                   "+ the 99th percentile of the mode-imbalance loss (6.63/(2 ln2 n_eff); "
                   f"n_eff = run/(2 tau) without restarts, judged where tau < run/100: tol <= "
                   f"{np.max(tol_plain):.3f}; n_eff = {RUN // RESTART} restarts: tol "
-                  f"{tol_rs:.3f}) of the exact 30-bin limit; drop within {tol_c} of the "
-                  "mixing-time crossing",
+                  f"{tol_rs:.3f}) of the exact 30-bin limit (else failed); reproduced if the "
+                  f"drop lies within {tol_c} of the mixing-time crossing",
         message=(f"{size}; restarts every {RESTART} steps from uniform[-1, 1].  The exact "
-                 "differential MI lies above every 30-bin estimate (binning loses the "
-                 "information finer than a bin, 0.07 wide vs sigma = 0.06)."),
+                 "differential MI lies "
+                 + ("above" if bool(np.all(ex["mi"] >= ex["mi_bin"])) else "NOT everywhere above")
+                 + " the exact 30-bin limit (binning loses the information finer than a bin, "
+                 "0.07 wide vs sigma = 0.06)."),
         artefacts=(rel,),
         values={"argmax_sim": am_sim, "argmax_exact_binned": am_bin,
                 "argmax_exact": am_exact, "c_drop": c_drop, "c_mixing_eq_run": c_mix,
@@ -251,28 +245,33 @@ def eq26_restarts(ctx):
     tol_extra = tol_dev = BASE_TOL + float(loss99(RUN / RESTART))
     dev = float(np.max(np.abs(mi_rs - ex["mi_bin"])))
     err_extra = np.abs(extra[judged] - 1.0)
-    ok = bool(judged.any() and np.all(err_extra <= tol_extra) and dev <= tol_dev)
+    consistent = dev <= tol_dev  # the restart runs against the exact binned limit
+    ok = bool(judged.any() and np.all(err_extra <= tol_extra))
     rows = [f"c={c:.3f}: plain {p:.3f}, restarts {r:.3f}, extra {e:+.3f} bit; exact 30-bin "
             f"{b:.3f}; exact MI {m:.3f} vs eq. 26 {q:.3f} (eq. 25 {u:.3f}); tau {t:.2g}"
             for c, p, r, e, b, m, q, u, t in zip(gains, mi_plain, mi_rs, extra, ex["mi_bin"],
                                                   ex["mi"], eq26, eq25, ex["tau"],
                                                   strict=True)]
     return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+        Status.FAILED if not consistent else
+        Status.REPRODUCED if ok else Status.NOT_REPRODUCED,
         claim="random restarts introduce the additional bit of eq. (26): I = 1 - 1/2 "
               "log2(1 - L^2) instead of the unimodal -1/2 log2(1 - L^2) seen by a run "
               "that stays in one mode",
-        observed="; ".join(rows),
+        observed="; ".join(rows) + (f"; max |extra - 1| = {err_extra.max():.3f} bit where "
+                                    f"judged" if err_extra.size else "; no c judged")
+                 + f"; restarts vs exact 30-bin limit: max {dev:.3f} bit",
         tolerance=f"(restarts - plain) within {tol_extra:.3f} bit of 1 bit at every c whose "
                   f"mixing time exceeds 10x the run, and the restart curve within "
-                  f"{tol_dev:.3f} bit of the exact 30-bin limit: {BASE_TOL} bit plug-in noise + "
+                  f"{tol_dev:.3f} bit of the exact 30-bin limit (else failed): {BASE_TOL} bit "
+                  "plug-in noise + "
                   f"the 99th percentile of the loss from unequal mode visits with "
                   f"{RUN // RESTART} restarts, 6.63/(2 ln2 n)",
         message=(f"sigma = {SIGMA}, {n_chains} run(s) of {RUN} steps per c (those of "
-                 f"fig3.model), restarts every {RESTART} steps from uniform[-1, 1].  The "
-                 "exact differential MI follows eq. 26 only roughly at sigma = 0.06 (eq. 26 "
-                 "neglects the mode overlap and the non-Gaussian mode shape); the binned "
-                 "estimates lie below it."),
+                 f"fig3.model), restarts every {RESTART} steps from uniform[-1, 1].  Exact "
+                 f"differential MI - eq. 26 ranges over "
+                 f"[{np.min(ex['mi'] - eq26):+.3f}, {np.max(ex['mi'] - eq26):+.3f}] bit here "
+                 "(eq. 26 neglects the mode overlap and the non-Gaussian mode shape)."),
         values={"gains": gains.tolist(), "extra_bit": extra.tolist(),
                 "max_abs_extra_minus_1": float(err_extra.max()) if err_extra.size else None,
                 "max_dev_restart_vs_binned_limit": dev,

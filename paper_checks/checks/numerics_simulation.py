@@ -14,13 +14,14 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
+from paper_checks.checks._common import argmax_refined
+from paper_checks.checks._common import seeds as _seeds
 
 LN2 = math.log(2)
 
 
-def _seeds(ctx, cid, n):
-    """n independent child SeedSequences for a check (one per route / gain)."""
-    return np.random.SeedSequence(ctx.rng(cid).integers(2**63, size=4)).spawn(n)
+def _agree(ok: bool) -> str:
+    return "agree" if ok else "do NOT agree"
 
 
 def _var_rel_sd(c, n):
@@ -116,9 +117,10 @@ def eq13_simulation(ctx):
         observed="; ".join(rows) + ". tanh map vs linearisation: " + "; ".join(tanh_rows),
         tolerance="5 sampling sd (Bartlett AR(1) formulas; 1.5x for the tanh map); KS p > 1e-3 "
                   "on thinned (c^k < 0.01) marginal samples and on the i.i.d. residuals",
-        message=(f"Linear channel: variance, lag-1 correlation and the transition density "
-                 f"agree with eqs 13-15 ({n * k} samples per c).  The tanh map's variance "
-                 f"matches the exact transfer-operator value; its deviation from the "
+        message=(f"Linear channel and tanh map: the measured moments and densities "
+                 f"{_agree(ok)} with eqs 13-15 and the exact transfer-operator variance "
+                 f"within the tolerances ({n * k} samples per c); the tanh map's deviation "
+                 f"from the "
                  f"linearised sigma^2/(1-c^2) (the nonlinearity) is largest at sigma="
                  f"{worst[0][0]}, c={worst[0][1]}: {worst[1]:+.3f}."),
         values=vals)
@@ -159,8 +161,9 @@ def eq17_simulation(ctx):
         observed="; ".join(rows),
         tolerance="Gaussian estimator: 5 sd, sd = c/(ln2 sqrt((1-c^2) N)); KSG (k=4, 2e4 "
                   "thinned pairs): 0.04 bit (about 4 sd); binned: reported only",
-        message="The Gaussian and KSG estimates of simulated runs agree with eq. 17; the "
-                "30-bin plug-in over the data range is biased by the binning (reported).",
+        message=f"The Gaussian and KSG estimates of simulated runs {_agree(ok)} with eq. 17 "
+                "within the tolerances; the 30-bin plug-in over the data range is biased by "
+                "the binning (reported only).",
         values=vals)
 
 
@@ -220,27 +223,17 @@ def a1_simulation(ctx):
         observed="; ".join(rows),
         tolerance="Gaussian: 5 sd of the one-step estimate + k l/(2 N ln 2) (chi^2 bias); "
                   "KSG (k=4, 2e4 steps): 0.04 bit (about 3-4 sd)",
-        message="Estimated I(past_k; future_l) does not grow with k or l and matches the "
-                "one-step MI, for the linear channel (Gaussian, KSG) and for the tanh map "
-                "(KSG against the exact transfer-operator MI).",
+        message=f"Estimated I(past_k; future_l) and the one-step MI {_agree(ok)} within the "
+                "tolerances, for the linear channel (Gaussian, KSG) and for the tanh map (KSG "
+                "against the exact transfer-operator MI).",
         values=vals)
 
 
 # ----------------------------------------------------------------------------- Sec. 4.2
 
 
-def _argmax_refined(x, y):
-    """Grid argmax of y(x) refined by the parabola through it and its neighbours."""
-    i = int(np.argmax(y))
-    if i in (0, len(y) - 1):
-        return float(x[i])
-    y0, y1, y2 = y[i - 1], y[i], y[i + 1]
-    den = y0 - 2 * y1 + y2
-    shift = 0.0 if den == 0 else 0.5 * (y0 - y2) / den
-    return float(x[i] + shift * (x[i + 1] - x[i]))
-
-
 BINS = (10, 20, 30, 50)
+LIMIT_TOL = 0.02  # bit: plug-in noise of a 6e5-step run (~0.005) and mode imbalance near 1.1
 
 
 def _bins_data(ctx, gains, n_steps, seed):
@@ -280,9 +273,9 @@ def sec42_bins(ctx):
     step = float(gains[1] - gains[0])
     ref = BINS.index(30)
     rows, ok, vals = [], True, {"gains": gains.tolist(), "bins": list(BINS)}
-    am_exact = _argmax_refined(gains, exact)
+    am_exact = argmax_refined(gains, exact)
     for name, curves in (("simulation", sim), ("exact binned limit", limit)):
-        am = [_argmax_refined(gains, y) for y in curves]
+        am = [argmax_refined(gains, y) for y in curves]
         r = [_corr(y, curves[ref]) for y in curves]
         dmax = [float(np.max(np.abs(y - curves[ref]))) for y in curves]
         good = [abs(a - am[ref]) <= step and rr >= 0.95 for a, rr in zip(am, r, strict=True)]
@@ -298,21 +291,31 @@ def sec42_bins(ctx):
     below = gains < 1.15  # where a 6e5-step run samples the stationary process
     dev = np.max(np.abs(sim[:, below] - exact[below]), axis=1)
     vals["max_dev_from_exact_below_1.15"] = dev.tolist()
+    # library consistency: each simulated binned curve against its exact binned limit
+    dev_lim = np.max(np.abs(sim[:, below] - limit[:, below]), axis=1)
+    consistent = bool(np.all(dev_lim <= LIMIT_TOL))
+    vals["max_dev_sim_vs_limit_below_1.15"] = dev_lim.tolist()
     vals["argmax_exact"] = am_exact
     size = "paper size" if ctx.full else f"reduced grid ({len(gains)} gains; --full: 41)"
     return Outcome(
-        Status.REPRODUCED if ok else Status.APPROXIMATION,
+        Status.FAILED if not consistent else
+        Status.REPRODUCED if ok else Status.NOT_REPRODUCED,
         claim="30 bins on [-1, 1] proved sufficiently accurate by comparison with 10, 20 and "
               "50 bins (the same MI-versus-c picture)",
         observed="; ".join(rows) + f"; exact (differential) MI argmax {am_exact:.3f}; max "
                  "|I_b - exact| for c < 1.15: " + ", ".join(
-                     f"{b} bins {x:.3f}" for b, x in zip(BINS, dev, strict=True)) + " bit",
+                     f"{b} bins {x:.3f}" for b, x in zip(BINS, dev, strict=True)) + " bit"
+                 + "; simulation vs its exact binned limit for c < 1.15: " + ", ".join(
+                     f"{b} bins {x:.3f}" for b, x in zip(BINS, dev_lim, strict=True))
+                 + f" bit ({'consistent' if consistent else 'INCONSISTENT'}); same picture: "
+                 + ("yes" if ok else "NO"),
         tolerance=f"argmax within one grid step ({step:.3f}) of the 30-bin argmax and "
                   "Pearson correlation >= 0.95 with the 30-bin curve, for simulation and for "
-                  "the exact binned limit",
+                  f"the exact binned limit; failed if a simulated curve is more than "
+                  f"{LIMIT_TOL} bit from its exact binned limit for c < 1.15",
         message=f"Model tanh map, sigma = 0.06, one {n_steps}-step run per c, {size}, clamped "
                 "edge bins.  The levels differ (coarse bins lose the information finer than "
-                "a bin: the 10-bin curve lies lowest), the shape and the maximum do not.",
+                f"a bin: the {BINS[int(np.argmin(sim.mean(axis=1)))]}-bin curve lies lowest).",
         values=vals)
 
 
@@ -364,7 +367,7 @@ def sec42_convergence(ctx):
             for c, mf, tl, ml, f, li, tau in zip(gains, med_final, to_limit, med_limit,
                                                  final, limit, taus, strict=True)]
     return Outcome(
-        Status.REPRODUCED if ok else Status.FAILED,
+        Status.REPRODUCED if ok else Status.NOT_REPRODUCED,
         claim="convergence of the MI estimate after about 1e5 to 1e6 steps, depending on c",
         observed="; ".join(rows),
         tolerance=f"'converged' = stays within {tol} bit of the exact binned limit "
