@@ -42,30 +42,11 @@
 # %%
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.patches import Circle, Polygon, Rectangle
 
+from paper_checks.plotting import draw_arena, draw_robot, draw_trajectory
 from predinfo_theory import arena
 from predinfo_theory.arena import Arena, World
 from predinfo_theory.transfer import binned_quantities
-
-
-def draw_arena(ax, a):
-    """Draw walls and obstacles of an Arena (plotting glue)."""
-    hw, hh, t = a.half_width, a.half_height, a.wall_thickness
-    ax.add_patch(Rectangle((-hw - t, -hh - t), 2 * (hw + t), 2 * (hh + t), fc="0.35"))
-    ax.add_patch(Rectangle((-hw, -hh), 2 * hw, 2 * hh, fc="white"))
-    for cx, cy, bx, by in a.boxes:
-        ax.add_patch(Rectangle((cx - bx, cy - by), 2 * bx, 2 * by, fc="0.55"))
-    ax.set(xlim=(-hw - 0.5, hw + 0.5), ylim=(-hh - 0.5, hh + 0.5), aspect="equal")
-
-
-def draw_robot(ax, world, i=0):
-    """Draw robot i of a World: body and wheels (plotting glue)."""
-    body, wheels, r = world.outline(i)
-    ax.add_patch(Polygon(body, fc="C3", ec="k"))
-    for w in wheels:
-        ax.add_patch(Circle(w, r, fc="k"))
-
 
 # %% [markdown]
 # ## Size of the run
@@ -163,11 +144,8 @@ for k, c in enumerate(GAINS):
 # %%
 fig, axes = plt.subplots(1, 4, figsize=(16, 4.4))
 for ax, c in zip(axes, (0.8, 1.0, 1.075, 1.15), strict=True):
-    draw_arena(ax, a)
-    xy = r.poses[:, gi[c], 0, :2]
-    ax.plot(xy[:, 0], xy[:, 1], lw=0.5, color="C0")
-    ax.plot(*a.start, "r*", ms=10)
-    ax.set_title(f"c = {c}: spatial entropy {h_space[gi[c]]:.2f} bit", fontsize=9)
+    draw_trajectory(ax, a, r.poses[:, gi[c], 0, :2], lw=0.5,
+                    title=f"c = {c}: spatial entropy {h_space[gi[c]]:.2f} bit")
 plt.tight_layout()
 
 # %% [markdown]

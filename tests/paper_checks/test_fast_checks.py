@@ -32,10 +32,33 @@ def test_no_check_raises(fast_run):
 @pytest.mark.slow
 def test_every_item_is_covered_by_a_check(fast_run):
     _, rows = fast_run
-    covered = {item_of(r.id) for r in rows if r.status is not Status.NOT_YET_IMPLEMENTED}
+    covered = {item_of(r.id) for r in rows if r.source != "paper_checks/items.py"}
     assert set(ITEMS) <= covered, sorted(set(ITEMS) - covered)
-    pending = [r.id for r in rows if r.status is Status.NOT_YET_IMPLEMENTED]
-    assert not pending, pending
+
+
+@pytest.mark.slow
+def test_statuses_are_the_committed_findings(fast_run):
+    """Every fast row has the status of paper_checks/baseline.tsv (a changed finding is a
+    reviewed edit of that table: ``predinfo check --update-baseline``)."""
+    from paper_checks import baseline
+
+    _, rows = fast_run
+    diffs = baseline.compare(rows, "fast", complete=True)
+    assert not diffs, "\n".join(map(str, diffs))
+    assert not [r.id for r in rows if r.status is Status.FAILED]
+
+
+@pytest.mark.slow
+def test_judged_rows_state_their_criterion_and_numbers(fast_run):
+    """A row judging the paper (reproduced / not-reproduced / approximation) states a
+    tolerance and carries numbers in its observed text."""
+    import re
+
+    _, rows = fast_run
+    for r in rows:
+        if r.status in (Status.REPRODUCED, Status.NOT_REPRODUCED, Status.APPROXIMATION):
+            assert r.tolerance, r.id
+            assert re.search(r"\d\.\d", r.observed), r.id
 
 
 @pytest.mark.slow

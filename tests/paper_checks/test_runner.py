@@ -5,8 +5,8 @@ import json
 import pytest
 
 from paper_checks import runner
-from paper_checks.items import EXPECTED, ITEMS, item_of
-from paper_checks.registry import Status
+from paper_checks.items import ITEMS, item_of
+from paper_checks.registry import KINDS, Status
 
 FIELDS = {"id", "paper_ref", "kind", "cost", "status", "claim", "observed", "tolerance",
           "message", "artefacts", "source"}
@@ -15,10 +15,8 @@ FIELDS = {"id", "paper_ref", "kind", "cost", "status", "claim", "observed", "tol
 def test_every_numbered_equation_appendix_and_figure_is_an_item():
     for n in range(1, 36):
         assert f"eq{n}" in ITEMS
-    for a in ("A.1", "A.2", "A.3", "A.4", "fig2", "fig3", "fig4"):
+    for a in ("A.1", "A.2", "A.3", "A.4", "sec4.2", "sec4.3", "sec5", "fig2", "fig3", "fig4"):
         assert a in ITEMS
-    for sub in EXPECTED:
-        assert item_of(sub) is not None, sub
 
 
 def test_item_of_prefers_longest_match():
@@ -41,11 +39,15 @@ def test_report_covers_whole_paper_and_schema(tmp_path):
     for r in doc["checks"]:
         assert FIELDS <= set(r), r
         assert r["status"] in {s.value for s in Status}
-        assert r["kind"] in {"equation", "claim", "figure"}
+        assert r["kind"] in KINDS
         assert r["cost"] in {"fast", "full"}
     assert any(r.id.startswith("fig2") for r in rows)
     text = (tmp_path / "report.md").read_text()
     assert "| id |" in text
+    # the legend names every status, at the top (before the table of rows)
+    for st in Status:
+        assert f"| `{st.value}` |" in text
+    assert text.index("| status | meaning |") < text.index("| id |")
 
 
 def test_unknown_only_is_an_error(tmp_path):
@@ -64,11 +66,104 @@ def test_failing_check_becomes_failed_row(tmp_path):
     assert row.status is Status.FAILED and "kaput" in row.observed
 
 
-def test_cli_exit_code_zero_without_failures(tmp_path):
+def _baseline(tmp_path, text):
+    p = tmp_path / "baseline.tsv"
+    p.write_text(text)
+    return str(p)
+
+
+def test_cli_exit_code_follows_the_baseline(tmp_path, capsys):
     from paper_checks.cli import main
 
-    assert main(["check", "--only", "eq1", "--out", str(tmp_path), "--no-progress"]) == 0
-    assert (tmp_path / "report.md").exists()
+    out = str(tmp_path / "out")
+    base = _baseline(tmp_path, "")
+    args = ["check", "--only", "eq1", "--out", out, "--no-progress", "--baseline", base]
+    assert main(args) == 1  # eq1 is not in the (empty) baseline: a new row is a difference
+    assert "eq1: new row" in capsys.readouterr().out
+    assert main([*args, "--update-baseline"]) == 0
+    got = (tmp_path / "baseline.tsv").read_text().splitlines()
+    row = [ln for ln in got if ln.startswith("eq1\t")]
+    assert len(row) == 1 and row[0].endswith("\t-"), got  # fast column set, full untouched
+    status = row[0].split("\t")[1]
+    assert main(args) == 0  # now as committed
+    assert (tmp_path / "out" / "report.md").exists()
+    other = "erratum" if status != "erratum" else "verified"
+    _baseline(tmp_path, f"eq1\t{other}\t-\n")
+    capsys.readouterr()
+    assert main(args) == 1  # a changed finding fails the run and is printed
+    assert f"eq1: expected {other}, got {status}" in capsys.readouterr().out
+
+
+def test_cli_exit_code_nonzero_on_a_failed_row(tmp_path, monkeypatch):
+    from paper_checks import registry
+    from paper_checks.cli import main
+    from paper_checks.registry import CheckSpec
+
+    def boom(ctx):
+        raise RuntimeError("kaput")
+
+    runner.load_checks()
+    monkeypatch.setitem(registry.REGISTRY.specs, "eq1.boom",
+                        CheckSpec("eq1.boom", "Eq. (1)", "equation", "fast", boom, "tests"))
+    base = _baseline(tmp_path, "eq1.boom\tfailed\t-\n")  # even when the baseline says so
+    assert main(["check", "--only", "eq1.boom", "--out", str(tmp_path), "--no-progress",
+                 "--baseline", base, "--no-cache"]) == 1
+
+
+def test_baseline_compare_and_update(tmp_path):
+    from paper_checks import baseline
+    from paper_checks.registry import CheckResult
+
+    def row(i, st):
+        return CheckResult(id=i, paper_ref="", kind="claim", cost="fast", status=Status(st),
+                           claim="", observed="", tolerance="", message="", artefacts=(),
+                           source="t")
+
+    path = tmp_path / "b.tsv"
+    path.write_text("# comment\neq1\tverified\tverified\neq2\tdefinition\t-\n"
+                    "fig3.x\t-\treproduced\n")
+    rows = [row("eq1", "verified"), row("eq3", "erratum")]
+    diffs = {d.id: d for d in baseline.compare(rows, "fast", complete=True, path=path)}
+    assert set(diffs) == {"eq2", "eq3"}  # eq2 expected but missing, eq3 new; fig3.x full-only
+    assert diffs["eq2"].got is None and diffs["eq3"].expected is None
+    assert baseline.compare(rows, "fast", complete=False, path=path)[0].id == "eq3"
+    assert baseline.update(rows, "fast", complete=True, path=path) == 2
+    assert baseline.load(path) == {"eq1": {"fast": "verified", "full": "verified"},
+                                   "eq3": {"fast": "erratum", "full": "-"},
+                                   "fig3.x": {"fast": "-", "full": "reproduced"}}
+    assert baseline.compare(rows, "fast", complete=True, path=path) == []
+    path.write_text("eq1 verified\n")
+    with pytest.raises(ValueError, match="id<TAB>fast<TAB>full"):
+        baseline.load(path)
+
+
+def test_uncovered_item_is_a_failed_row(monkeypatch):
+    from paper_checks import items
+    from paper_checks.items import Item
+
+    fake = dict(items.ITEMS)
+    fake["eq99"] = Item("eq99", "Eq. (99)", "equation", "nothing covers this")
+    monkeypatch.setattr(runner, "ITEMS", fake)
+    rows = runner._uncovered_rows(None)
+    assert [(r.id, r.status) for r in rows] == [("eq99", Status.FAILED)]
+
+
+def test_summary_counts_definition_extraction_and_extensions_apart():
+    from paper_checks.registry import CheckResult
+    from paper_checks.report import split_summary, summary_line
+
+    def row(i, st, kind="equation"):
+        return CheckResult(id=i, paper_ref="", kind=kind, cost="fast", status=Status(st),
+                           claim="", observed="", tolerance="", message="", artefacts=(),
+                           source="t")
+
+    rows = [row("eq1", "verified"), row("eq4", "definition"), row("eq11", "extraction"),
+            row("eq2", "verified", "extension")]
+    paper, ext = split_summary(rows)
+    assert paper == {"verified": 1, "extraction": 1, "definition": 1}
+    assert ext == {"verified": 1}
+    line = summary_line(rows)
+    assert "paper's items (3 rows)" in line and "extensions beyond the paper (1 rows)" in line
 
 
 def test_exception_is_marked_as_raised(tmp_path):
