@@ -79,9 +79,10 @@ def eq30_running_rule(ctx):
         observed=f"learn_map, sigma = 0, x0 = 0.5, 60/eps steps, c0 in {{0.8, 1.6}}: "
                  f"max |c_final - {c_star:.8f}|: {rows}",
         tolerance="1e-4 for every eps", artefacts=(rel,),
-        message="Without noise the joint fixed point of (x, c) is the stationary point for any "
-                "eps, so the running rule reaches it to machine precision once it has "
-                "converged; eps sets the learning time only (x-axis eps t).",
+        message=("Without noise the joint fixed point of (x, c) is the stationary point for "
+                 "any eps: the running rule "
+                 + ("reaches it within 1e-4 at every eps" if ok else "does NOT reach it")
+                 + "; eps sets the learning time only (x-axis eps t)."),
         values={"eps": d["eps"].tolist(), "max_err": err.max(axis=1).tolist()})
 
 
