@@ -147,8 +147,7 @@ def size_text(ctx, d) -> str:
     n_steps = size(ctx)["n_steps"]
     g, r = d["mi"].shape[:2]
     text = f"{g} gains x {r} robots x {n_steps} steps"
-    return text + (" (paper size)" if ctx.full else " (fast reduced sweep; --full: paper's "
-                   "600 000-step runs, 20 gains x 5 robots)")
+    return text + (" (paper size)" if ctx.full else " (fast; --full: 600 000 steps)")
 
 
 def interp(c, gains, y) -> float:
