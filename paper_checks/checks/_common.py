@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["argmax_refined", "largest_below", "smallest_above", "seeds"]
+from paper_checks.registry import Status
+
+__all__ = ["argmax_refined", "largest_below", "smallest_above", "seeds", "judged"]
 
 
 def argmax_refined(x, y) -> float:
@@ -49,3 +51,8 @@ def smallest_above(grid, err, tol) -> float | None:
 def seeds(ctx, check_id: str, n: int):
     """``n`` independent child SeedSequences of a check's stream (one per route / run)."""
     return np.random.SeedSequence(ctx.rng(check_id).integers(2**63, size=4)).spawn(n)
+
+
+def judged(ok: bool) -> Status:
+    """The status of a claim of the paper judged against a stated criterion."""
+    return Status.REPRODUCED if ok else Status.NOT_REPRODUCED

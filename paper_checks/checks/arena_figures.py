@@ -17,6 +17,7 @@ import numpy as np
 
 from paper_checks import Outcome, Status, check
 from paper_checks.checks import _arena_sweep as S
+from paper_checks.checks._common import judged as _judged
 from paper_checks.plotting import (
     draw_arena,
     draw_grid,
@@ -29,10 +30,6 @@ from paper_checks.plotting import (
 ROUNDING = 0.005  # the paper prints c = 1.07: two decimals
 AGREE_BIT = 0.05  # "nice agreement": |experiment - model| below the peak, plus 3 SE
 SHARP_BIT = 0.5  # a "sharp" maximum rises this much above both ends of [0.7, 1.4]
-
-
-def _judged(ok: bool) -> Status:
-    return Status.REPRODUCED if ok else Status.NOT_REPRODUCED
 
 
 # ------------------------------------------------------------------------------ Fig. 2

@@ -10,16 +10,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from paper_checks import Outcome, Status, check
+from paper_checks import Outcome, check
 from paper_checks.checks import _arena_sweep as S
+from paper_checks.checks._common import judged as _judged
 from paper_checks.checks.learning_loop import GAP, SIGMA_PAPER
 
 H_FRACTION = 0.8  # exploration "near its best": spatial entropy >= this x its maximum
 DEADLOCK = 0.2  # ... and deadlocked less than this fraction of the time
-
-
-def _judged(ok: bool) -> Status:
-    return Status.REPRODUCED if ok else Status.NOT_REPRODUCED
 
 
 # ----------------------------------------------------------------------------- arena

@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from paper_checks import Outcome, Status, check
+from paper_checks.checks._common import judged as _judged
 from paper_checks.checks._common import smallest_above
 from paper_checks.plotting import pyplot, savefig
 
@@ -24,10 +25,6 @@ MODERATE = 0.2  # "moderate noise": sigma up to a fifth of the sensor range's ha
 
 def _plt():
     return pyplot()
-
-
-def _judged(ok: bool) -> Status:
-    return Status.REPRODUCED if ok else Status.NOT_REPRODUCED
 
 
 # ------------------------------------------------------------------------- eq30 running

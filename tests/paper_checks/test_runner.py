@@ -175,3 +175,20 @@ def test_exception_is_marked_as_raised(tmp_path):
     row = runner.run_one(CheckSpec("eq1.boom", "Eq. (1)", "equation", "fast", boom, "t"),
                          CheckContext(out_dir=tmp_path))
     assert row.values["raised"] == "ZeroDivisionError"
+
+
+def test_findings_block_is_written_between_the_markers(tmp_path):
+    from paper_checks.cli import main
+
+    out = tmp_path / "out"
+    runner.run_checks(only=["eq1", "fig2"], out_dir=out, progress=False)
+    readme = tmp_path / "README.md"
+    readme.write_text("# x\n<!-- findings:start -->\nold\n<!-- findings:end -->\ntail\n")
+    assert main(["findings", "--results", str(out / "results.json"),
+                 "--write", str(readme)]) == 0
+    text = readme.read_text()
+    assert "old" not in text and text.endswith("<!-- findings:end -->\ntail\n")
+    assert "| `fig2.arena` |" in text and "| `definition` |" in text
+    readme.write_text("no markers")
+    assert main(["findings", "--results", str(out / "results.json"),
+                 "--write", str(readme)]) == 2
