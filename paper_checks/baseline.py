@@ -16,7 +16,7 @@ from pathlib import Path
 
 from .paths import BASELINE
 
-__all__ = ["Difference", "load", "compare", "update", "render_differences"]
+__all__ = ["Difference", "load", "recorded", "compare", "update", "render_differences"]
 
 MODES = ("fast", "full")
 HEADER = "# id\tfast\tfull  (expected status per mode; '-': not run in that mode)"
@@ -53,6 +53,11 @@ def load(path: Path | str = BASELINE) -> dict[str, dict[str, str]]:
             raise ValueError(f"{path}:{n}: expected 'id<TAB>fast<TAB>full', got {line!r}")
         out[parts[0]] = dict(zip(MODES, (p.strip() for p in parts[1:]), strict=True))
     return out
+
+
+def recorded(mode: str, path: Path | str = BASELINE) -> bool:
+    """Whether the baseline holds any status for ``mode`` (a column of only ``-`` does not)."""
+    return any(e.get(mode, "-") != "-" for e in load(path).values())
 
 
 def compare(rows: Iterable, mode: str, *, complete: bool,
@@ -105,10 +110,16 @@ def update(rows: Iterable, mode: str, *, complete: bool, path: Path | str = BASE
     return sum(before.get(k) != base.get(k) for k in keys)
 
 
-def render_differences(diffs: list[Difference], mode: str) -> str:
+def render_differences(diffs: list[Difference], mode: str, *,
+                       path: Path | str = BASELINE) -> str:
     """Text for the terminal: one line per difference, and how to accept them."""
     if not diffs:
         return f"baseline ({mode}): every status as committed"
+    if not recorded(mode, path):
+        flag = " --full" if mode == "full" else ""
+        return (f"baseline ({mode}): no {mode}-mode findings recorded in {Path(path).name} "
+                f"yet ({len(diffs)} rows unreviewed); record them with predinfo check{flag} "
+                "--update-baseline and review the diff")
     lines = [f"baseline ({mode}): {len(diffs)} status(es) differ from "
              f"{BASELINE.name}:"]
     lines += [f"  {d}" for d in diffs]

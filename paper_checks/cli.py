@@ -59,7 +59,7 @@ def _cmd_check(args) -> int:
         print(f"baseline ({mode}): {n} entr{'y' if n == 1 else 'ies'} changed in {path}")
         return 1 if failed else 0
     diffs = baseline.compare(rows, mode, complete=complete, path=path)
-    print(baseline.render_differences(diffs, mode))
+    print(baseline.render_differences(diffs, mode, path=path))
     return 1 if failed or diffs else 0
 
 

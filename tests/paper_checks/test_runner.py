@@ -192,3 +192,18 @@ def test_findings_block_is_written_between_the_markers(tmp_path):
     readme.write_text("no markers")
     assert main(["findings", "--results", str(out / "results.json"),
                  "--write", str(readme)]) == 2
+
+
+def test_unrecorded_mode_is_reported_once(tmp_path):
+    from paper_checks import baseline
+    from paper_checks.registry import CheckResult
+
+    path = tmp_path / "b.tsv"
+    path.write_text("eq1\tverified\t-\n")
+    r = CheckResult(id="eq1", paper_ref="", kind="equation", cost="fast",
+                    status=Status.VERIFIED, claim="", observed="", tolerance="", message="",
+                    artefacts=(), source="t")
+    diffs = baseline.compare([r], "full", complete=True, path=path)
+    assert len(diffs) == 1 and not baseline.recorded("full", path)
+    assert "no full-mode findings recorded" in baseline.render_differences(diffs, "full",
+                                                                            path=path)
