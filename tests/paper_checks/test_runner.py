@@ -76,9 +76,9 @@ def test_cli_exit_code_follows_the_baseline(tmp_path, capsys):
     from paper_checks.cli import main
 
     out = str(tmp_path / "out")
-    base = _baseline(tmp_path, "")
+    base = _baseline(tmp_path, "eq2\tverified\t-\n")
     args = ["check", "--only", "eq1", "--out", out, "--no-progress", "--baseline", base]
-    assert main(args) == 1  # eq1 is not in the (empty) baseline: a new row is a difference
+    assert main(args) == 1  # eq1 is not in the baseline: a new row is a difference
     assert "eq1: new row" in capsys.readouterr().out
     assert main([*args, "--update-baseline"]) == 0
     got = (tmp_path / "baseline.tsv").read_text().splitlines()
