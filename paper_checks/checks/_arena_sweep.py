@@ -50,7 +50,7 @@ def gain_block_task(gains, n_steps, n_robots, sigma, decimate, rng=None) -> dict
     """
     from predinfo_theory.arena import run
 
-    r = run(np.asarray(gains, float), n_steps, n_robots=n_robots, sigma=sigma, rng=rng,
+    r = run(np.asarray(gains, float), sigma, n_steps, n_chains=n_robots, rng=rng,
             decimate=decimate, record_sensors=False, progress=False)
     values = dict(mi=r.mutual_information(), h=r.entropy(), hc=r.conditional_entropy(),
                   mi_clean=r.mutual_information(source="clean"),
@@ -107,7 +107,7 @@ def sweep(ctx) -> dict:
         for k, c in enumerate(FIG4_GAINS):
             out[f"track{k}"] = track[int(np.argmin(np.abs(gains - c)))]
         model = map_statistics(gains, SIGMA, n_steps, n_chains=n_robots, track_every=None,
-                               rng=seed + 1)
+                               rng=seed + 1, progress=False)
         out["model_mi"] = model.mi_chains
         out["model_h"] = model.entropy_chains
         out["model_hc"] = model.conditional_entropy_chains
@@ -119,12 +119,12 @@ def sweep(ctx) -> dict:
 
 def exact_curves(gains) -> dict:
     """Exact stationary MI of the model on a fine grid: differential and 30-bin limit."""
-    from predinfo_theory import exact_mutual_information
-    from predinfo_theory.transfer import binned_quantities
+    from predinfo_theory import binned_quantities, exact_mutual_information
 
     fine = np.linspace(gains.min(), gains.max(), 36)
     return dict(c=fine, mi=np.array([exact_mutual_information(c, SIGMA) for c in fine]),
-                mi_bin=np.array([binned_quantities(c, SIGMA, bins=30, range=(-1.0, 1.0)).mi
+                mi_bin=np.array([binned_quantities(c, SIGMA, bins=30,
+                                                   value_range=(-1.0, 1.0)).mi
                                  for c in fine]))
 
 

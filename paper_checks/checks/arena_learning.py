@@ -27,8 +27,8 @@ def _learned(ctx):
     n_learn, n_eval, n_rob = (100_000, 100_000, 2) if ctx.full else (3000, 3000, 1)
 
     def compute():
-        r = learn_arena(1.0, n_learn, eps=3e-3, n_robots=n_rob, sigma=SIGMA_PAPER,
-                        rng=ctx.rng("arena"), entropy_steps=n_eval)
+        r = learn_arena(1.0, SIGMA_PAPER, n_learn, eps=3e-3, n_chains=n_rob,
+                        rng=ctx.rng("arena"), entropy_steps=n_eval, progress=False)
         return dict(t=r.t, c=r.c_trace, c_final=r.c_final, c_mean=r.c_mean,
                     h=r.spatial_entropy, contact=r.contact_fraction)
 

@@ -58,8 +58,8 @@ def mass_task(mass_factor, gains, n_steps, n_robots, noise_seed, rng=None) -> di
     from predinfo_theory.arena import RobotParams, run
 
     params = RobotParams(body_mass=RobotParams().body_mass * mass_factor)
-    r = run(np.asarray(gains, float), n_steps, n_robots=n_robots, sigma=S.SIGMA,
-            rng=noise_seed, params=params, decimate=DECIMATE, record_poses=False)
+    r = run(np.asarray(gains, float), S.SIGMA, n_steps, n_chains=n_robots, rng=noise_seed,
+            params=params, decimate=DECIMATE, record_poses=False, progress=False)
     frac, mean_s, cens = rotation_spells(r.sensors, r.dt * r.decimate)
     return dict(mi=r.mutual_information().mean(axis=-1), rot_frac=frac, rot_s=mean_s,
                 censored=cens, deadlock=r.deadlock_fraction())

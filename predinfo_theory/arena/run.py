@@ -18,17 +18,20 @@ import dataclasses
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from .._validation import as_finite_array, as_rng, check_int, check_positive
+from .._progress import progress_bar
+from .._rng import robot_streams
+from .._validation import as_finite_array, check_int, check_positive
 from ..information import StreamingBinnedMI
 from . import measures
 from .geometry import Arena
-from .world import World
+from .world import World, check_headings
 
 __all__ = ["run", "ArenaRun"]
 
 
-@dataclasses.dataclass
+@dataclasses.dataclass(frozen=True)
 class ArenaRun:
     """Result of :func:`run`.  Array axes: ``(*gain_shape, n_robots, ...)``.
 
@@ -45,6 +48,17 @@ class ArenaRun:
         Body-centre x, y, heading after step t = k * decimate.
     contact : ndarray (n_rec, *gain_shape, n_robots) bool or None
         Contact flags every ``decimate`` steps (recorded with the poses).
+    mi_counts, mi_counts_clean : StreamingBinnedMI
+        The streamed 30-bin counts of the noisy / noiseless sensor series (every step).
+    visits : ndarray (*gain_shape, n_robots, FINE_BINS**2) int
+        Steps spent in each cell of the fine floor grid (:mod:`.measures`).
+    path_length, contact_steps, blocked_steps, deadlock_steps : ndarray
+        Shape (*gain_shape, n_robots): path length of the body centre; steps in contact,
+        blocked, in a long blocked spell.
+    longest_blocked_steps, max_penetration_depth : ndarray (*gain_shape, n_robots)
+        Longest blocked spell (steps) and largest penetration into a wall or an obstacle.
+
+    The methods below derive the paper's measures from these fields.
     """
 
     c: np.ndarray
@@ -58,21 +72,21 @@ class ArenaRun:
     sensors: np.ndarray | None
     poses: np.ndarray | None
     contact: np.ndarray | None
-    _mi: StreamingBinnedMI
-    _mi_clean: StreamingBinnedMI
-    _visits: np.ndarray
-    _distance: np.ndarray
-    _contact_steps: np.ndarray
-    _blocked_steps: np.ndarray
-    _deadlock_steps: np.ndarray
-    _longest_blocked: np.ndarray
-    _max_penetration: np.ndarray
+    mi_counts: StreamingBinnedMI
+    mi_counts_clean: StreamingBinnedMI
+    visits: np.ndarray
+    path_length: np.ndarray
+    contact_steps: np.ndarray
+    blocked_steps: np.ndarray
+    deadlock_steps: np.ndarray
+    longest_blocked_steps: np.ndarray
+    max_penetration_depth: np.ndarray
 
     def _acc(self, source):
         if source == "noisy":
-            return self._mi
+            return self.mi_counts
         if source == "clean":
-            return self._mi_clean
+            return self.mi_counts_clean
         raise ValueError(f"source must be 'noisy' or 'clean', got {source!r}")
 
     def mutual_information(self, *, source="noisy", base=2):
@@ -90,47 +104,47 @@ class ArenaRun:
 
     def visit_counts(self, bins=10) -> np.ndarray:
         """Steps spent in each floor cell (*gain_shape, n_robots, bins, bins)."""
-        return measures.coarsen_counts(self._visits, bins)
+        return measures.coarsen_counts(self.visits, bins)
 
-    def spatial_entropy(self, bins=10, *, base=2):
-        """Entropy of the visited cells on a bins x bins floor grid (*gain_shape, n_robots)."""
-        return measures.spatial_entropy(self._visits, bins, base=base)
+    def spatial_entropy(self, cells=10, *, base=2):
+        """Entropy of the visited cells on a cells x cells floor grid (*gain_shape, n_chains)."""
+        return measures.spatial_entropy(self.visits, cells, base=base)
 
-    def cells_visited(self, bins=10):
-        """Number of floor cells visited at least once (*gain_shape, n_robots)."""
-        return measures.cells_visited(self._visits, bins)
+    def cells_visited(self, cells=10):
+        """Number of floor cells visited at least once (*gain_shape, n_chains)."""
+        return measures.cells_visited(self.visits, cells)
 
     def radius_of_gyration(self):
         """RMS distance of the visited positions from their mean (*gain_shape, n_robots),
         from the visit counts on the fine grid (resolution 0.3 for the paper's arena)."""
-        return measures.radius_of_gyration(self._visits, self.arena.half_width,
+        return measures.radius_of_gyration(self.visits, self.arena.half_width,
                                            self.arena.half_height)
 
     def distance(self):
         """Path length of the body centre (*gain_shape, n_robots)."""
-        return self._distance.copy()
+        return self.path_length.copy()
 
     def contact_fraction(self):
         """Fraction of steps touching a wall or an obstacle (*gain_shape, n_robots)."""
-        return self._contact_steps / self.n_steps
+        return self.contact_steps / self.n_steps
 
     def blocked_fraction(self):
         """Fraction of steps blocked: in contact, body (nearly) still, a wheel turning
         (thresholds :data:`measures.BLOCK_SPEED` etc.) (*gain_shape, n_robots)."""
-        return self._blocked_steps / self.n_steps
+        return self.blocked_steps / self.n_steps
 
     def deadlock_fraction(self):
         """Fraction of steps spent in a blocked spell that has lasted at least
         :data:`measures.DEADLOCK_STEPS` steps (*gain_shape, n_robots)."""
-        return self._deadlock_steps / self.n_steps
+        return self.deadlock_steps / self.n_steps
 
     def longest_blocked(self):
         """Longest blocked spell, in steps (*gain_shape, n_robots)."""
-        return self._longest_blocked.copy()
+        return self.longest_blocked_steps.copy()
 
     def max_penetration(self):
         """Largest penetration depth into a wall or obstacle (*gain_shape, n_robots)."""
-        return self._max_penetration.copy()
+        return self.max_penetration_depth.copy()
 
 
 def _rebase(base):
@@ -139,7 +153,7 @@ def _rebase(base):
     return to_base(1.0, base)
 
 
-def _gains(c, C):
+def _gains(c: ArrayLike, C: ArrayLike | None):
     if C is None:
         if c is None:
             raise ValueError("c must be given (a gain or an array of gains) when C is None")
@@ -154,20 +168,21 @@ def _gains(c, C):
     return np.full(Cm.shape[:-2], np.nan), Cm
 
 
-def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, decimate=None,
-        record_sensors=True, record_poses=True, progress=False, chunk_steps=None,
-        params=None, start=None, heading=None, dt=0.01, bins=30):
-    """Run the closed loop y = tanh(C (x + sigma xi)) of ``n_robots`` robots per gain.
+def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, C=None, rng=None,
+        decimate=None, record_sensors=True, record_poses=True, progress=True, chunk_steps=None,
+        params=None, start=None, heading=None, dt=0.01, bins=30) -> ArenaRun:
+    """Run the closed loop y = tanh(C (x + sigma xi)) of ``n_chains`` robots per gain.
 
     Parameters
     ----------
     c : float or array_like
         Gain(s) c of C = c I (eq. 3); pass ``c=None`` with a matrix ``C`` instead.
-    n_steps : int >= 2
-    n_robots : int >= 1
-        Robots per gain (independent experiments).
     sigma : float > 0
         Sensor noise seen by the controller (paper: 0.06).
+    n_steps : int >= 2
+    n_chains : int >= 1, optional
+        Robots per gain (independent experiments; one chain = one robot, as in
+        :func:`predinfo_theory.learn_arena`); default 1.
     arena : Arena, optional
         Default :meth:`Arena.paper`.
     C : array_like (2, 2) or (..., 2, 2), optional
@@ -178,8 +193,8 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
         100 000 rows are kept).  The streamed measures use every step.
     record_sensors, record_poses : bool
         Keep the decimated noisy sensor series / poses and contact flags.
-    progress : bool
-        tqdm progress bar over the chunks.
+    progress : bool, default True
+        tqdm progress bar over the chunks, shown once the call has run a few seconds.
     chunk_steps : int, optional
         Steps per streamed chunk (default: about 2^20 values per buffer).
     params, start, heading, dt
@@ -198,7 +213,7 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
 
     Examples
     --------
-    >>> r = run(0.5, 400, n_robots=2, rng=3)
+    >>> r = run(0.5, 0.06, 400, n_chains=2, rng=3)
     >>> r.mutual_information().shape, r.sensors.shape, r.poses.shape
     ((2, 2), (400, 2, 2), (400, 2, 3))
     >>> bool(np.all(r.distance() < 5.0))   # at c = 0.5 the robot stays near its start
@@ -206,7 +221,7 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
     """
     c_arr, Cm = _gains(c, C)
     n_steps = check_int("n_steps", n_steps, minimum=2)
-    n_robots = check_int("n_robots", n_robots, minimum=1)
+    n_robots = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
     sigma = check_positive("sigma", sigma)
     bins = check_int("bins", bins, minimum=2)
     G = c_arr.shape
@@ -219,14 +234,10 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
         chunk_steps = int(np.clip((1 << 20) // (N * 2), 64, 20_000))
     chunk_steps = check_int("chunk_steps", chunk_steps, minimum=1)
 
-    children = as_rng(rng).spawn(n_robots)
+    children = robot_streams(rng, n_robots)
     th0 = np.array([g.uniform(-np.pi, np.pi) for g in children])
     if heading is not None:
-        h = as_finite_array("heading", heading)
-        if h.ndim > 1 or (h.ndim == 1 and len(h) != n_robots):
-            raise ValueError(f"heading must be a scalar or of shape ({n_robots},), got shape "
-                             f"{h.shape}")
-        th0 = np.broadcast_to(h, (n_robots,)).astype(float)
+        th0 = check_headings(heading, n_robots)
     if start is not None:
         s = as_finite_array("start", start)
         if s.ndim == 2 and s.shape[0] != n_robots:
@@ -275,11 +286,7 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
     buf_c = np.empty((m, N), dtype=bool)
     buf_b = np.empty((m, N), dtype=bool)
     prev = np.stack([st.x - off * np.cos(st.theta), st.y - off * np.sin(st.theta)], axis=1)
-    bar = None
-    if progress:
-        from tqdm.auto import tqdm
-
-        bar = tqdm(total=n_steps, desc=f"arena run ({N} robots)", unit="step", leave=False)
+    bar = progress_bar(progress, n_steps, f"arena run ({N} robots)")
     t0 = 0
     while t0 < n_steps:
         k = min(m, n_steps - t0)
@@ -333,10 +340,8 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
             rec_p[ri, :, 2] = np.angle(np.exp(1j * buf_th[:k][sel]))
             rec_c[ri] = buf_c[:k][sel]
         t0 += k
-        if bar is not None:
-            bar.update(k)
-    if bar is not None:
-        bar.close()
+        bar.update(k)
+    bar.close()
 
     def shaped(a, tail=()):
         return a.reshape(*shape, *tail)
@@ -346,8 +351,8 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
 
     return ArenaRun(c=c_arr, C=Cm, n_steps=n_steps, n_robots=n_robots, sigma=sigma,
                     dt=world.dt, decimate=decimate, arena=arena, sensors=rec(rec_s),
-                    poses=rec(rec_p), contact=rec(rec_c), _mi=mi, _mi_clean=mi_clean,
-                    _visits=shaped(visits, (nf,)), _distance=shaped(dist),
-                    _contact_steps=shaped(contact_steps), _blocked_steps=shaped(blocked_steps),
-                    _deadlock_steps=shaped(deadlock_steps), _longest_blocked=shaped(longest),
-                    _max_penetration=shaped(max_pen))
+                    poses=rec(rec_p), contact=rec(rec_c), mi_counts=mi,
+                    mi_counts_clean=mi_clean, visits=shaped(visits, (nf,)),
+                    path_length=shaped(dist), contact_steps=shaped(contact_steps),
+                    blocked_steps=shaped(blocked_steps), deadlock_steps=shaped(deadlock_steps),
+                    longest_blocked_steps=shaped(longest), max_penetration_depth=shaped(max_pen))

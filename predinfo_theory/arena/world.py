@@ -9,16 +9,20 @@ The stepping contract (used by :func:`predinfo_theory.learn_arena` and by :func:
     world.in_contact         # (n_robots,) bool: touched a wall or an obstacle this step
 
 Robots do not collide with each other (each is its own experiment).  Robot ``i`` draws its
-random initial heading from its own child stream ``as_rng(rng).spawn(n_robots)[i]``, so it
-is the same whatever ``n_robots``; the child streams stay available as
-:attr:`World.robot_rngs` (``run`` draws the sensor noise of robot i from them).
+random initial heading from its own child stream
+(:func:`predinfo_theory._rng.robot_streams`, ``as_rng(rng).spawn(n_robots)[i]``), so it is
+the same whatever ``n_robots``.  A World draws no noise: :func:`~predinfo_theory.arena.run`
+and :func:`~predinfo_theory.learn_arena` take the same per-robot streams themselves (heading
+first, then the sensor noise) and pass the headings in with ``heading=``; the World's own
+streams are kept as :attr:`World.robot_rngs`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .._validation import as_finite_array, as_rng, check_int, check_positive
+from .._rng import robot_streams
+from .._validation import as_finite_array, check_int, check_positive
 from .contacts import detect
 from .geometry import Arena
 from .physics import Constants, State, step
@@ -35,6 +39,15 @@ def _as_params(params) -> RobotParams:
     if isinstance(params, dict):
         return RobotParams(**params)
     raise ValueError(f"params must be a RobotParams, a dict or None, got {params!r}")
+
+
+def check_headings(heading, n_robots: int) -> np.ndarray:
+    """``heading`` (a scalar or ``(n_robots,)``) as a float array of shape ``(n_robots,)``."""
+    h = as_finite_array("heading", heading)
+    if h.ndim > 1 or (h.ndim == 1 and len(h) != n_robots):
+        raise ValueError(f"heading must be a scalar or of shape ({n_robots},), got shape "
+                         f"{h.shape}")
+    return np.broadcast_to(h, (n_robots,)).astype(float)
 
 
 class World:
@@ -83,16 +96,12 @@ class World:
         self.n_robots = check_int("n_robots", n_robots, minimum=1)
         self.dt = check_positive("dt", dt)
         self.params = _as_params(params)
-        self.robot_rngs = as_rng(rng).spawn(self.n_robots)
+        self.robot_rngs = robot_streams(rng, self.n_robots)
         n = self.n_robots
         random_heading = np.array([g.uniform(-np.pi, np.pi) for g in self.robot_rngs])
         pos, th = self._start(start, random_heading)
         if heading is not None:
-            h = as_finite_array("heading", heading)
-            if h.ndim > 1 or (h.ndim == 1 and len(h) != n):
-                raise ValueError(f"heading must be a scalar or of shape ({n},), got shape "
-                                 f"{h.shape}")
-            th = np.broadcast_to(h, (n,)).astype(float)
+            th = check_headings(heading, n)
         off = self.params.com_offset
         self._K = Constants(self.params, self.dt)
         self.state = State(pos[:, 0] + off * np.cos(th), pos[:, 1] + off * np.sin(th), th)

@@ -1,17 +1,19 @@
-"""The stepping engine behind :mod:`predinfo_theory.simulate` (private).
+"""The stepping engine behind :mod:`predinfo_theory.simulate`.
 
 :class:`_Engine` advances ``x_{t+1} = f(x_t) + sigma xi_{t+1}`` for many chains block by
 block, with the per-chain noise and state streams of the determinism rule in
-:mod:`predinfo_theory.simulate`'s docstring; the ``_map_engine`` / ``_collect`` /
-``_chunks`` helpers build and drive it for the public simulators and for
-:mod:`predinfo_theory.simulate_stats`.
+:mod:`.simulators`' docstring; the ``_map_engine`` / ``_collect`` / ``_chunks`` helpers
+build and drive it for the public simulators and for :mod:`.statistics`.
+
+May import: numpy, :mod:`predinfo_theory._rng`, :mod:`predinfo_theory._validation`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_finite_array, as_rng, check_int, check_positive
+from .._rng import chain_streams
+from .._validation import as_finite_array, check_int, check_positive
 
 #: noise values drawn per block (all chains), and chains per tile of the noise transpose
 _BLOCK_VALUES = 1 << 21
@@ -21,7 +23,7 @@ _TILE = 64
 def _validate_common(sigma, n_steps, n_chains, burn_in, chunk_steps=1):
     sigma = check_positive("sigma", sigma, allow_zero=True)
     n_steps = check_int("n_steps", n_steps, minimum=1)
-    n_chains = check_int("n_chains", n_chains, minimum=1)
+    n_chains = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
     burn_in = check_int("burn_in", burn_in, minimum=0)
     chunk_steps = check_int("chunk_steps", chunk_steps, minimum=1)
     return sigma, n_steps, n_chains, burn_in, chunk_steps
@@ -29,16 +31,7 @@ def _validate_common(sigma, n_steps, n_chains, burn_in, chunk_steps=1):
 
 def _chain_streams(rng, n_chains):
     """(noise generators, state generators), one of each per chain (module docstring)."""
-    seq = as_rng(rng).bit_generator.seed_seq
-    if not hasattr(seq, "spawn"):
-        raise ValueError(f"rng must carry a SeedSequence (spawnable), got {rng!r}")
-    call = seq.spawn(1)[0]
-    noise, state = [], []
-    for child in call.spawn(n_chains):
-        a, b = child.spawn(2)
-        noise.append(np.random.Generator(np.random.PCG64(a)))
-        state.append(np.random.Generator(np.random.PCG64(b)))
-    return noise, state
+    return chain_streams(rng, n_chains)
 
 
 class _Engine:
@@ -48,12 +41,15 @@ class _Engine:
     ``dim`` values per step, laid out in the trailing axes (``trail == (dim,)`` if dim > 1).
     ``kind`` selects f: ``"tanh"`` f(x) = tanh(gain x), ``"linear"`` f(x) = gain x,
     ``"matrix"`` f(x) = tanh(x @ gain) (gain = C^T).  ``draw_state(gen, k)`` returns k
-    random states of one chain, shape (k, dim).
+    random states of one chain, shape (k, dim).  ``c`` (the gains as given) is kept for
+    the callers' records; ``x0_scale`` multiplies the random initial states.  Every
+    attribute is set here; the stepping methods only advance the state.
     """
 
     def __init__(self, shape, n_lead, dim, sigma, kind, gain, x0, draw_state, rng,
-                 restart_every=None):
+                 restart_every=None, *, c=None, x0_scale=None):
         self.shape, self.dim, self.sigma, self.kind = shape, dim, sigma, kind
+        self.c = c  # the gains as given (for the callers' records)
         self.gain = gain
         self.n_chains = shape[n_lead]
         self.bshape = (1,) * n_lead + (self.n_chains,) + ((dim,) if dim > 1 else ())
@@ -66,6 +62,8 @@ class _Engine:
         self.buf = None
         if x0 is None:
             self.x0 = self._states(1)[0]
+            if x0_scale is not None:  # e.g. the stationary sd of the linear channel
+                self.x0 = self.x0 * x0_scale
         else:
             try:
                 self.x0 = np.broadcast_to(x0, shape)
@@ -180,8 +178,7 @@ def _map_engine(c, sigma, n_steps, n_chains, x0, burn_in, restart_every, restart
         sigma, n_steps, n_chains, burn_in, chunk_steps)
     restart_every, scale = _restart_args(restart_every, restart_scale)
     eng = _Engine(c.shape + (n_chains,), c.ndim, 1, sigma, "tanh", _gain(c), _x0(x0),
-                  lambda g, k: g.uniform(-scale, scale, size=(k, 1)), rng, restart_every)
-    eng.c = c
+                  lambda g, k: g.uniform(-scale, scale, size=(k, 1)), rng, restart_every, c=c)
     return eng, n_steps, burn_in, chunk_steps
 
 
