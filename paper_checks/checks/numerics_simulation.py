@@ -377,7 +377,9 @@ def sec42_convergence(ctx):
                   "as the paper's own caveat for large c)",
         message=f"Model tanh map, sigma = 0.06, 30 bins on [-1, 1], {n_chains} independent "
                 f"runs of {n_steps} steps per c, estimate recorded every {every} steps.  "
-                "Convergence slows as the mode-switching time grows with c.",
+                "Median steps to converge by c: "
+                + ", ".join(f"{c}: {m:.3g}" for c, m in zip(gains, med_limit, strict=True))
+                + "; mixing time from " + f"{min(taus):.3g} to {max(taus):.3g} steps.",
         values={"gains": list(gains), "judged": fast_mixing.tolist(),
                 "median_steps_to_final": med_final.tolist(),
                 "median_steps_to_limit": med_limit.tolist(), "mixing_time": taus})
