@@ -1,8 +1,8 @@
 """Write the documentation page of the latest ``predinfo check`` report.
 
 The page formats ``results.json`` (it computes nothing, like the report itself): which run
-it shows (mode, complete or partial, when), the status legend (taken from the docstring of
-:mod:`paper_checks.registry`, the one place the statuses are defined), the summary, one
+it shows (mode, complete or partial, when), the status legend
+(:data:`paper_checks.registry.LEGEND`, the one place the statuses are defined), the summary, one
 table row per check and the figures the checks wrote.
 
 Where the report comes from: ``$PREDINFO_DOCS_REPORT`` (a directory holding
@@ -52,18 +52,10 @@ def _rst_inline(text: str) -> str:
 
 
 def status_legend() -> dict[str, str]:
-    """``{status: definition}`` parsed from the ``Statuses`` section of the registry."""
-    from paper_checks import registry
+    """``{status: meaning}`` from :data:`paper_checks.registry.LEGEND` (the one definition)."""
+    from paper_checks.registry import LEGEND, Status
 
-    doc = registry.__doc__.split("Statuses\n--------\n", 1)[1]
-    legend, term = {}, None
-    for line in doc.splitlines():
-        if line and not line.startswith(" "):
-            term = line.strip()
-            legend[term] = ""
-        elif term and line.strip():
-            legend[term] = (legend[term] + " " + line.strip()).strip()
-    return legend
+    return {s.value: LEGEND[s] for s in Status}
 
 
 @contextlib.contextmanager
