@@ -1,10 +1,11 @@
 """Gauss-Seidel levels of the contact solver (used by :func:`.physics.step`).
 
-The contacts of one step are solved by projected Gauss-Seidel sweeps in levels: level k
-holds the k-th deepest contact of every robot that has more than k contacts, so a level
-updates distinct robots and is one vectorised update.  The robots are reordered so that
-every level acts on a prefix of them (:func:`level_plan`): the sweeps then work on slices
-of the (3, n) velocity array, without gathering and scattering rows.  The arithmetic is
+The contacts of one step are solved by projected Gauss-Seidel sweeps in levels
+(:func:`.solver.sweep_rows`): level k holds the k-th deepest contact of every robot that
+has more than k contacts, so a level updates distinct robots and is one vectorised update.
+The robots are reordered so that every level acts on a prefix of them (:func:`level_plan`):
+the sweeps then work on slices of the (3, n) velocity array, without gathering and
+scattering rows.  The arithmetic is
 that of the row-per-robot form, operation for operation (the dot products are summed in
 the order of ``einsum("ij,ij->i")``), so the results are the same bit for bit.
 """
@@ -13,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["dot3", "level_plan", "level_views", "sweep"]
+__all__ = ["dot3", "level_plan", "level_views"]
 
 
 def level_plan(robot, gap, one_robot=False):
@@ -80,21 +81,3 @@ def dot3(A, B):
     d = p[0] + p[2]
     d += p[1]
     return d
-
-
-def sweep(X, levels) -> None:
-    """One projected Gauss-Seidel sweep over contact levels (distinct robots per level):
-    accumulated impulses lam >= 0 pushing J X up to the targets.  ``X`` (3, n) holds the
-    robots in the order of :func:`level_plan` (level k acts on ``X[:, :m_k]``).  A fixed
-    number of sweeps (no global convergence test), so robot i's result does not depend
-    on the other robots."""
-    for m, Jl, Jml, ikl, tl, lam in levels:
-        Xl = X[:, :m]
-        d = dot3(Xl, Jl)
-        d -= tl
-        d *= ikl
-        np.subtract(lam, d, out=d)
-        np.maximum(d, 0.0, out=d)
-        d -= lam
-        Xl += d * Jml
-        lam += d

@@ -30,11 +30,13 @@ dropped first.  Sweep counts are fixed, so robot i's result never depends on the
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
 from .contacts import Grid, detect
-from .levels import dot3, level_plan, level_views, sweep
-from .single import solve_one, sweep_one
+from .levels import dot3, level_plan, level_views
+from .solver import ARRAY_OPS, FLOAT_OPS, WheelRoot, solve, spin_after, sweep_floats, sweep_rows
 
 __all__ = ["State", "step"]
 
@@ -81,7 +83,6 @@ class Constants:
         self.R = p.wheel_radius
         self.s = p.half_track
         self.a = p.axle_x
-        self.S = np.array([p.half_track, -p.half_track])  # lateral position of wheels
         self.k_wheel = 1.0 / self.M + self.s ** 2 / self.I  # own forward inverse mass
         self.k_lat = 1.0 / self.M + self.a ** 2 / self.I
         self.ik_lat = 1.0 / self.k_lat
@@ -89,7 +90,6 @@ class Constants:
         self.Tm = p.max_torque * dt  # servo impulse cap
         self.Pm = p.mu * p.wheel_normal_force * dt  # traction impulse cap per wheel
         self.Qm = 2 * self.Pm  # lateral impulse cap (both wheels)
-        self.R2_Iw = self.R ** 2 / self.Iw
         self.minv = np.array([1.0 / self.M, 1.0 / self.M, 1.0 / self.I])
         self.iM, self.iI = 1.0 / self.M, 1.0 / self.I
         self.pts, self.radii = p.points()
@@ -110,72 +110,12 @@ class Constants:
         self.dv_factor = 2.0 * (1.0 + self.e)
 
 
-def _wheel_solve(g0, spin0, target, K, Tm, Iw, R, R2_Iw, Pm):
-    """Traction impulse P and new spin of each wheel, exactly, other impulses fixed.
-
-    slip(P) = g0 + K P - R spin'(P) = 0 with spin'(P) = clip(target, spin0 - (Tm + R P)/Iw,
-    spin0 + (Tm - R P)/Iw) (the servo reaches the target unless its impulse cap binds);
-    slip is increasing in P, so the root is found piece by piece and clipped at +-Pm.
-    (Reference form; :func:`step` uses the equivalent closed form of :class:`_WheelRoot`.)
-    """
-    base = Iw * (spin0 - target)
-    P_lo = (base - Tm) / R  # below: servo saturated at -Tm
-    P_hi = (base + Tm) / R  # above: servo saturated at +Tm
-    free = g0 - R * target  # slip in the unsaturated piece at P = 0
-    P_A = -free / K
-    kk = K + R2_Iw
-    P_B = (R * spin0 + R * Tm / Iw - g0) / kk
-    P_C = (R * spin0 - R * Tm / Iw - g0) / kk
-    P = np.where(free + K * P_lo > 0, P_C, np.where(free + K * P_hi < 0, P_B, P_A))
-    P = np.minimum(np.maximum(P, -Pm), Pm)
-    return P, spin_after(P, spin0, target, Tm, Iw, R)
-
-
-def spin_after(P, spin0, target, Tm, Iw, R):
-    """Wheel rate after the step given its traction impulse P (servo capped at Tm)."""
-    mid = spin0 - (R / Iw) * P
-    return np.minimum(np.maximum(target, mid - Tm / Iw), mid + Tm / Iw)
-
-
-class _WheelRoot:
-    """The root of :func:`_wheel_solve` as one clipped linear form in the current slip.
-
-    With delta = target - spin0, e = g0 - R spin0 and z = e - delta (R + K Iw / R):
-    P = (R delta - delta (R + K Iw/R) - clip(z, -t, t)) / K - (z - clip(z, -t, t)) / kk,
-    t = K Tm / R, kk = K + R^2/Iw (the three pieces: servo free, saturated up or down),
-    then clipped at +-Pm.  The delta terms are fixed within a step.
-    """
-
-    def __init__(self, spin0, target, K, Tm, Iw, R):
-        delta = target - spin0
-        h = delta * (R + K * Iw / R)
-        self.Rspin0 = R * spin0
-        self.h = h
-        self.a = (R * delta - h) / K
-        self.t = K * Tm / R
-        self.iK = 1.0 / K
-        self.ikk = 1.0 / (K + R * R / Iw)
-
-    def __call__(self, g0, Pm):
-        z = g0 - self.Rspin0 - self.h
-        zc = np.minimum(np.maximum(z, -self.t), self.t)
-        P = self.a - zc * self.iK - (z - zc) * self.ikk
-        return np.minimum(np.maximum(P, -Pm), Pm)
-
-
 class _Work:
-    """Preallocated work arrays of the wheel iterations for ``n`` robots."""
+    """Preallocated work array of the body-frame velocities for ``n`` robots."""
 
     def __init__(self, n):
         self.n = n
-        self.g = np.empty((2, n))
-        self.zc = np.empty((2, n))
-        self.tmp = np.empty((2, n))
-        self.d = np.empty((3, n))
-        self.PQ = np.empty((3, n))
-        self.new = np.empty((3, n))
         self.x = np.empty(n)
-        self.y = np.empty(n)
 
 
 def step(st: State, target, K: Constants, arena) -> None:
@@ -245,68 +185,25 @@ def step(st: State, target, K: Constants, arena) -> None:
         V = V.take(perm, axis=1)
         spin0 = st.spin.take(perm, axis=0).T
         target = target.T.take(perm, axis=0).T
-    # wheel root (see _WheelRoot), constants of the step
-    Kw = K.k_wheel + K.gamma
-    delta = target - spin0
-    h = delta * (K.R + Kw * K.Iw / K.R)
-    Rspin0 = K.R * spin0
-    ra = (K.R * delta - h) / Kw
-    tcap, iK, ikk = Kw * K.Tm / K.R, 1.0 / Kw, 1.0 / (Kw + K.R * K.R / K.Iw)
-    PQ, new, g, zc, tmp, d, x = W.PQ, W.new, W.g, W.zc, W.tmp, W.d, W.x
-    PQ.fill(0.0)  # accumulated impulses: traction left, right, lateral
-    S = K.S[:, None]
-    one = n == 1  # the same operations on Python floats (see .single)
+    # the velocity solver (see .solver): numpy rows, or Python floats for a lone robot
+    root = WheelRoot(spin0, target, K.k_wheel + K.gamma, K.Tm, K.Iw, K.R)
+    one = n == 1
     if one:
         cl = list(zip(*J.tolist(), *Jm.tolist(), ikl.tolist(), tgt.tolist(), strict=True)) \
             if nc else []
         ll = [0.0] * nc
         X1 = V[:, 0].tolist()
-        PQ[:, 0] = solve_one(X1, (Rspin0[:, 0].tolist(), h[:, 0].tolist(), ra[:, 0].tolist(),
-                                  (tcap, iK, ikk)), K, cl, ll)
+        P0, P1, _ = solve(X1, root.first_robot(), K, FLOAT_OPS,
+                          partial(sweep_floats, contacts=cl, lam=ll) if nc else None)
         V[:, 0] = X1
+        P = np.array([[P0], [P1]])
         if nc:
             lam[:] = ll
-    for _ in range(0 if one else K.iterations):
-        # wheels and lateral friction, Jacobi (weakly coupled), each solved exactly
-        np.multiply(S, V[2], out=g)
-        np.subtract(V[0], g, out=g)
-        g -= np.multiply(K.k_wheel, PQ[:2], out=tmp)  # slip g0 of each wheel
-        g -= Rspin0
-        g -= h
-        np.maximum(g, -tcap, out=zc)
-        np.minimum(zc, tcap, out=zc)
-        P = new[:2]
-        np.subtract(ra, np.multiply(zc, iK, out=tmp), out=P)
-        np.subtract(g, zc, out=tmp)
-        tmp *= ikk
-        P -= tmp
-        np.maximum(P, -K.Pm, out=P)
-        np.minimum(P, K.Pm, out=P)
-        q = new[2]
-        np.multiply(K.a, V[2], out=x)
-        np.add(V[1], x, out=x)  # lateral slip of the axle
-        x *= K.ik_lat
-        np.subtract(PQ[2], x, out=q)
-        np.maximum(q, -K.Qm, out=q)
-        np.minimum(q, K.Qm, out=q)
-        np.subtract(new, PQ, out=d)
-        np.add(d[0], d[1], out=x)
-        x *= K.iM
-        V[0] += x
-        V[1] += np.multiply(d[2], K.iM, out=x)
-        np.subtract(d[1], d[0], out=x)
-        x *= K.s
-        x += np.multiply(K.a, d[2], out=W.y)
-        x *= K.iI
-        V[2] += x
-        PQ, new = new, PQ
-        if nc:
-            sweep(V, levels)
-    W.PQ, W.new = PQ, new
-    if nc and not one:
-        for _ in range(K.contact_sweeps):  # contacts have the last word (no penetration)
-            sweep(V, levels)
-    spin = spin_after(PQ[:2], spin0, target, K.Tm, K.Iw, K.R)
+    else:
+        P0, P1, _ = solve(V, root, K, ARRAY_OPS,
+                          partial(sweep_rows, levels=levels) if nc else None)
+        P = np.stack((P0, P1))
+    spin = spin_after(P, spin0, target, K.Tm, K.Iw, K.R)
     if nc:  # back to the robots' order
         Vp, V = V, V.take(iperm, axis=1)
         st.spin = spin.T.take(iperm, axis=0)
@@ -331,16 +228,17 @@ def step(st: State, target, K: Constants, arena) -> None:
         need = K.beta * np.maximum(-K.slop - gap_after, 0.0)
         if (need > 0).any():
             if one:
-                X1, ll = [0.0, 0.0, 0.0], [0.0] * nc
+                X = [0.0, 0.0, 0.0]
                 cl = [(*c[:7], t) for c, t in zip(cl, need.tolist(), strict=True)]
-                for _ in range(K.position_sweeps):
-                    sweep_one(X1, cl, ll)
-                X = np.array(X1)[:, None]
+                psweep = partial(sweep_floats, contacts=cl, lam=[0.0] * nc)
             else:
                 X = np.zeros((3, m))
-                plev = level_views(sizes, J, Jm, ikl, need, np.zeros(nc))
-                for _ in range(K.position_sweeps):
-                    sweep(X, plev)
+                psweep = partial(sweep_rows,
+                                 levels=level_views(sizes, J, Jm, ikl, need, np.zeros(nc)))
+            for _ in range(K.position_sweeps):
+                psweep(X)
+            if one:
+                X = np.array(X)[:, None]
             cu, su = c.take(ur), s.take(ur)
             st.x[ur] += X[0] * cu - X[1] * su
             st.y[ur] += X[0] * su + X[1] * cu

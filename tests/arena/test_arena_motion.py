@@ -128,7 +128,7 @@ def test_world_bad_input():
 
 
 def test_closed_form_wheel_root_equals_the_piecewise_solve():
-    from predinfo_theory.arena.physics import _wheel_solve, _WheelRoot
+    from predinfo_theory.arena.solver import WheelRoot, _wheel_solve
 
     g = np.random.default_rng(0)
     g0, spin0 = g.normal(0, 3, 20_000), g.normal(0, 8, 20_000)
@@ -137,10 +137,10 @@ def test_closed_form_wheel_root_equals_the_piecewise_solve():
     K = 1 / P.mass + P.half_track ** 2 / P.inertia
     Tm, Pm = P.max_torque * dt, P.mu * P.wheel_normal_force * dt
     P_ref, _ = _wheel_solve(g0, spin0, target, K, Tm, Iw, R, R * R / Iw, Pm)
-    P_new = _WheelRoot(spin0, target, K, Tm, Iw, R)(g0, Pm)
+    P_new = WheelRoot(spin0, target, K, Tm, Iw, R)(g0, Pm)
     assert np.abs(P_new - P_ref).max() < 1e-12
     # and the root is a root: zero slip unless the friction bound is reached
-    from predinfo_theory.arena.physics import spin_after
+    from predinfo_theory.arena.solver import spin_after
 
     slip = g0 + K * P_ref - R * spin_after(P_ref, spin0, target, Tm, Iw, R)
     free = np.abs(P_ref) < Pm * (1 - 1e-12)
