@@ -80,8 +80,11 @@ def _gain(name: str, value) -> np.ndarray:
     return arr
 
 
-def _out(arr):
-    return arr.item() if np.ndim(arr) == 0 else arr
+def _mi(entry: str, name: str, gain, base: float):
+    """``SOURCES[entry]`` (in bits) at the validated ``gain`` (|gain| < 1), in ``base``:
+    a float for a scalar gain, else an array of the gain's shape."""
+    arr = to_base(np.asarray(numeric(entry)(_gain(name, gain)), dtype=float), base)
+    return arr.item() if arr.ndim == 0 else arr
 
 
 def mi_gaussian(c, *, base=2):
@@ -113,8 +116,7 @@ def mi_gaussian(c, *, base=2):
     >>> bool(abs(mi_gaussian(0.5) - (-0.5 * np.log2(0.75))) < 1e-12)
     True
     """
-    cc = _gain("c", c)
-    return _out(to_base(np.asarray(numeric("eq17")(cc), dtype=float), base))
+    return _mi("eq17", "c", c, base)
 
 
 def mi_unimodal(L, *, base=2):
@@ -144,8 +146,7 @@ def mi_unimodal(L, *, base=2):
     >>> bool(abs(mi_unimodal(0.5) - (-0.5 * np.log2(1 - 0.25))) < 1e-12)
     True
     """
-    LL = _gain("L", L)
-    return _out(to_base(np.asarray(numeric("eq25")(LL), dtype=float), base))
+    return _mi("eq25", "L", L, base)
 
 
 def mi_bimodal(L, *, base=2):
@@ -175,5 +176,4 @@ def mi_bimodal(L, *, base=2):
     >>> bool(abs(mi_bimodal(0.0) - 1.0) < 1e-12)
     True
     """
-    LL = _gain("L", L)
-    return _out(to_base(np.asarray(numeric("eq26")(LL), dtype=float), base))
+    return _mi("eq26", "L", L, base)

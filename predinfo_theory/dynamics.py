@@ -118,12 +118,15 @@ def _stable_scalar(c: float) -> float:
     return 0.0 if c <= 1.0 else _positive_root(c)
 
 
-def _check_no_stable(cc: np.ndarray) -> None:
+def _gain_with_fixed_point(c) -> np.ndarray:
+    """``c`` as a finite float array with ``c >= -1`` (a stable fixed point exists)."""
+    cc = as_finite_array("c", c)
     if np.any(cc < -1):
         bad = cc[cc < -1].ravel()[0]
         raise ValueError(
             f"c must be >= -1 (for c < -1 the fixed point 0 of x -> tanh(cx) is unstable and "
             f"the attractor is a 2-cycle), got {bad!r}")
+    return cc
 
 
 def _out(arr):
@@ -159,8 +162,7 @@ def stable_fixed_point(c):
     >>> stable_fixed_point([0.5, 2.0]).round(6)
     array([0.      , 0.957504])
     """
-    cc = as_finite_array("c", c)
-    _check_no_stable(cc)
+    cc = _gain_with_fixed_point(c)
     flat = np.array([_stable_scalar(float(v)) for v in cc.ravel()])
     return _out(flat.reshape(cc.shape))
 
@@ -177,7 +179,7 @@ def linear_gain(c):
     Parameters
     ----------
     c : float or array_like
-        Gain, finite, ``c >= -1``.
+        Gain, finite, ``c >= -1``; x* is :func:`stable_fixed_point` of ``c``.
 
     Returns
     -------
@@ -203,8 +205,7 @@ def linear_gain(c):
     >>> bool(abs(L - 2.0 * (1 - np.tanh(2.0 * stable_fixed_point(2.0)) ** 2)) < 1e-15)
     True
     """
-    cc = as_finite_array("c", c)
-    _check_no_stable(cc)
+    cc = _gain_with_fixed_point(c)
     x = np.asarray(stable_fixed_point(cc), dtype=float)
     return _out(cc * _sech2(cc * x))
 

@@ -181,19 +181,14 @@ def detect(x, y, cos, sin, pts, radii, arena, margin, bounding_radius, grid=None
     wr = ((np.abs(x) > hw - reach) | (np.abs(y) > hh - reach)).nonzero()[0]
     if len(wr):
         qx, qy = _points(x, y, cos, sin, pts, wr)
-        gaps = np.empty((len(wr), 4, 4))  # (n_near, 4 points, 4 walls)
-        g = gaps[..., 0]
-        np.subtract(hw, qx, out=g)
-        g -= radii
-        g = gaps[..., 1]
-        np.subtract(qx, radii, out=g)
-        g += hw
-        g = gaps[..., 2]
-        np.subtract(hh, qy, out=g)
-        g -= radii
-        g = gaps[..., 3]
-        np.subtract(qy, radii, out=g)
-        g += hh
+        gaps = np.empty((len(wr), 4, 4))  # (n_near, 4 points, 4 walls of _WALL_N)
+        for k, (q, h) in enumerate(((qx, hw), (qy, hh))):
+            g = gaps[..., 2 * k]  # the wall at +h
+            np.subtract(h, q, out=g)
+            g -= radii
+            g = gaps[..., 2 * k + 1]  # the wall at -h
+            np.subtract(q, radii, out=g)
+            g += h
         k, pi, wi = (gaps < margin).nonzero()
         if len(k):
             ri = wr[k]

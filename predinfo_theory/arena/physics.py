@@ -71,18 +71,23 @@ class State:
         return s
 
 
+#: attributes of :class:`Constants` copied from :class:`.robot.RobotParams` as they are
+_COPIED = {"M": "mass", "I": "inertia", "Iw": "wheel_inertia", "R": "wheel_radius",
+           "s": "half_track", "a": "axle_x", "bounding": "bounding_radius",
+           "e": "restitution", "v_bounce": "bounce_threshold", "margin": "contact_margin",
+           "slop": "slop", "beta": "correction", "iterations": "iterations",
+           "contact_sweeps": "contact_sweeps", "position_sweeps": "position_sweeps"}
+
+
 class Constants:
-    """Per-parameter constants of the step (computed once per World)."""
+    """Per-parameter constants of the step (computed once per World): the fields of
+    :data:`_COPIED` under their short names, and the derived quantities below."""
 
     def __init__(self, params, dt):
         p = params
         self.dt = dt
-        self.M = p.mass
-        self.I = p.inertia
-        self.Iw = p.wheel_inertia
-        self.R = p.wheel_radius
-        self.s = p.half_track
-        self.a = p.axle_x
+        for name, field in _COPIED.items():
+            setattr(self, name, getattr(p, field))
         self.k_wheel = 1.0 / self.M + self.s ** 2 / self.I  # own forward inverse mass
         self.k_lat = 1.0 / self.M + self.a ** 2 / self.I
         self.ik_lat = 1.0 / self.k_lat
@@ -93,15 +98,6 @@ class Constants:
         self.minv = np.array([1.0 / self.M, 1.0 / self.M, 1.0 / self.I])
         self.iM, self.iI = 1.0 / self.M, 1.0 / self.I
         self.pts, self.radii = p.points()
-        self.bounding = p.bounding_radius
-        self.e = p.restitution
-        self.v_bounce = p.bounce_threshold
-        self.margin = p.contact_margin
-        self.slop = p.slop
-        self.beta = p.correction
-        self.iterations = p.iterations
-        self.contact_sweeps = p.contact_sweeps
-        self.position_sweeps = p.position_sweeps
         self.grid = None
         self.work = None
         # bound of the change of a contact point's normal speed by traction in one step
