@@ -6,10 +6,10 @@ the servos with target rate y * max rate, advance the physics by dt.  The measur
 series is the noisy one the controller sees (as the lpzrobots controller measured it);
 the noiseless one is accumulated too (``source="clean"``).
 
-Randomness: robot ``i`` owns the child stream ``as_rng(rng).spawn(n_robots)[i]`` (the same
+Randomness: robot ``i`` owns the child stream ``as_rng(rng).spawn(n_chains)[i]`` (the same
 as :class:`World`'s): first its initial heading, then its noise in consecutive blocks.
 Robot ``i`` has the same start and noise at every gain of a call (common random numbers),
-and its run does not depend on ``n_robots``, the other gains or ``chunk_steps``.
+and its run does not depend on ``n_chains``, the other gains or ``chunk_steps``.
 """
 
 from __future__ import annotations
@@ -33,29 +33,29 @@ __all__ = ["run", "ArenaRun"]
 
 @dataclasses.dataclass(frozen=True)
 class ArenaRun:
-    """Result of :func:`run`.  Array axes: ``(*gain_shape, n_robots, ...)``.
+    """Result of :func:`run`.  Array axes: ``(*gain_shape, n_chains, ...)``.
 
     Attributes
     ----------
     c : ndarray (*gain_shape)
         Gains (NaN where a general ``C`` was given).
     C : ndarray (*gain_shape, 2, 2)
-    n_steps, n_robots, sigma, dt, decimate : run settings.
-    sensors : ndarray (n_rec, *gain_shape, n_robots, 2) or None
+    n_steps, n_chains, sigma, dt, decimate : run settings.
+    sensors : ndarray (n_rec, *gain_shape, n_chains, 2) or None
         Noisy sensor values every ``decimate`` steps: row k holds the value the
         controller used at step t = k * decimate (t = 0 is the first step).
-    poses : ndarray (n_rec, *gain_shape, n_robots, 3) or None
+    poses : ndarray (n_rec, *gain_shape, n_chains, 3) or None
         Body-centre x, y, heading after step t = k * decimate.
-    contact : ndarray (n_rec, *gain_shape, n_robots) bool or None
+    contact : ndarray (n_rec, *gain_shape, n_chains) bool or None
         Contact flags every ``decimate`` steps (recorded with the poses).
     mi_counts, mi_counts_clean : StreamingBinnedMI
         The streamed 30-bin counts of the noisy / noiseless sensor series (every step).
-    visits : ndarray (*gain_shape, n_robots, FINE_BINS**2) int
+    visits : ndarray (*gain_shape, n_chains, FINE_BINS**2) int
         Steps spent in each cell of the fine floor grid (:mod:`.measures`).
     path_length, contact_steps, blocked_steps, deadlock_steps : ndarray
-        Shape (*gain_shape, n_robots): path length of the body centre; steps in contact,
+        Shape (*gain_shape, n_chains): path length of the body centre; steps in contact,
         blocked, in a long blocked spell.
-    longest_blocked_steps, max_penetration_depth : ndarray (*gain_shape, n_robots)
+    longest_blocked_steps, max_penetration_depth : ndarray (*gain_shape, n_chains)
         Longest blocked spell (steps) and largest penetration into a wall or an obstacle.
 
     The methods below derive the paper's measures from these fields.
@@ -64,7 +64,7 @@ class ArenaRun:
     c: np.ndarray
     C: np.ndarray
     n_steps: int
-    n_robots: int
+    n_chains: int
     sigma: float
     dt: float
     decimate: int
@@ -90,20 +90,20 @@ class ArenaRun:
         raise ValueError(f"source must be 'noisy' or 'clean', got {source!r}")
 
     def mutual_information(self, *, source="noisy", base=2):
-        """One-step MI I(X_{t+1}; X_t) per robot and channel (*gain_shape, n_robots, 2):
+        """One-step MI I(X_{t+1}; X_t) per robot and channel (*gain_shape, n_chains, 2):
         30 bins on [-1, 1], edge-clamped (Sec. 4.2), bits unless ``base``."""
         return self._acc(source).value() * _rebase(base)
 
     def entropy(self, *, source="noisy", base=2):
-        """H(X_t) of each sensor channel (*gain_shape, n_robots, 2), same binning."""
+        """H(X_t) of each sensor channel (*gain_shape, n_chains, 2), same binning."""
         return self._acc(source).entropy() * _rebase(base)
 
     def conditional_entropy(self, *, source="noisy", base=2):
-        """H(X_{t+1} | X_t) of each sensor channel (*gain_shape, n_robots, 2)."""
+        """H(X_{t+1} | X_t) of each sensor channel (*gain_shape, n_chains, 2)."""
         return self._acc(source).conditional_entropy() * _rebase(base)
 
     def visit_counts(self, bins=10) -> np.ndarray:
-        """Steps spent in each floor cell (*gain_shape, n_robots, bins, bins)."""
+        """Steps spent in each floor cell (*gain_shape, n_chains, bins, bins)."""
         return measures.coarsen_counts(self.visits, bins)
 
     def spatial_entropy(self, cells=10, *, base=2):
@@ -115,35 +115,35 @@ class ArenaRun:
         return measures.cells_visited(self.visits, cells)
 
     def radius_of_gyration(self):
-        """RMS distance of the visited positions from their mean (*gain_shape, n_robots),
+        """RMS distance of the visited positions from their mean (*gain_shape, n_chains),
         from the visit counts on the fine grid (resolution 0.3 for the paper's arena)."""
         return measures.radius_of_gyration(self.visits, self.arena.half_width,
                                            self.arena.half_height)
 
     def distance(self):
-        """Path length of the body centre (*gain_shape, n_robots)."""
+        """Path length of the body centre (*gain_shape, n_chains)."""
         return self.path_length.copy()
 
     def contact_fraction(self):
-        """Fraction of steps touching a wall or an obstacle (*gain_shape, n_robots)."""
+        """Fraction of steps touching a wall or an obstacle (*gain_shape, n_chains)."""
         return self.contact_steps / self.n_steps
 
     def blocked_fraction(self):
         """Fraction of steps blocked: in contact, body (nearly) still, a wheel turning
-        (thresholds :data:`measures.BLOCK_SPEED` etc.) (*gain_shape, n_robots)."""
+        (thresholds :data:`measures.BLOCK_SPEED` etc.) (*gain_shape, n_chains)."""
         return self.blocked_steps / self.n_steps
 
     def deadlock_fraction(self):
         """Fraction of steps spent in a blocked spell that has lasted at least
-        :data:`measures.DEADLOCK_STEPS` steps (*gain_shape, n_robots)."""
+        :data:`measures.DEADLOCK_STEPS` steps (*gain_shape, n_chains)."""
         return self.deadlock_steps / self.n_steps
 
     def longest_blocked(self):
-        """Longest blocked spell, in steps (*gain_shape, n_robots)."""
+        """Longest blocked spell, in steps (*gain_shape, n_chains)."""
         return self.longest_blocked_steps.copy()
 
     def max_penetration(self):
-        """Largest penetration depth into a wall or obstacle (*gain_shape, n_robots)."""
+        """Largest penetration depth into a wall or obstacle (*gain_shape, n_chains)."""
         return self.max_penetration_depth.copy()
 
 
@@ -349,7 +349,7 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     def rec(a):
         return None if a is None else a.reshape(a.shape[0], *shape, *a.shape[2:])
 
-    return ArenaRun(c=c_arr, C=Cm, n_steps=n_steps, n_robots=n_robots, sigma=sigma,
+    return ArenaRun(c=c_arr, C=Cm, n_steps=n_steps, n_chains=n_robots, sigma=sigma,
                     dt=world.dt, decimate=decimate, arena=arena, sensors=rec(rec_s),
                     poses=rec(rec_p), contact=rec(rec_c), mi_counts=mi,
                     mi_counts_clean=mi_clean, visits=shaped(visits, (nf,)),

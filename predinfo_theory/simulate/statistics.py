@@ -13,7 +13,7 @@ May import: numpy, tqdm, :mod:`predinfo_theory._validation`, :mod:`predinfo_theo
 
 from __future__ import annotations
 
-from typing import NamedTuple
+import dataclasses
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -25,17 +25,35 @@ from .engine import _chunks, _map_engine
 __all__ = ["map_statistics", "MapStatistics", "binned_run_task"]
 
 
-class MapStatistics(NamedTuple):
+@dataclasses.dataclass(frozen=True, eq=False)
+class MapStatistics:
     """Streamed statistics of :func:`map_statistics` (information in units of ``base``).
 
-    ``mi``, ``entropy``, ``conditional_entropy`` have shape ``np.shape(c)``: plug-in binned
-    I(X_{t+1}; X_t), H(X_t), H(X_{t+1} | X_t) of each gain with the joint counts summed over
-    its chains; the ``*_chains`` fields (shape ``(*np.shape(c), n_chains)``) are the same per
-    chain, as are ``mean``, ``var`` (time averages) and ``autocorr`` (lag-1 sample
-    autocorrelation).  ``history_n[k]`` pairs per chain had been counted when the pooled
-    MI was ``history_mi[k]`` (shape ``(m, *np.shape(c))``) and the per-chain MI
-    ``history_mi_chains[k]`` (shape ``(m, *np.shape(c), n_chains)``).  Count-based fields
-    do not depend on the chunking; the moments are float sums, equal to round-off.
+    Count-based fields do not depend on the chunking; the moments are float sums, equal to
+    round-off.
+
+    Attributes
+    ----------
+    c : ndarray
+        The gains, shape ``np.shape(c)``.
+    mi, entropy, conditional_entropy : ndarray (shape of ``c``)
+        Plug-in binned I(X_{t+1}; X_t), H(X_t), H(X_{t+1} | X_t) of each gain, eqs. (3)-(5),
+        with the joint counts summed over its chains.
+    mi_chains, entropy_chains, conditional_entropy_chains : ndarray (*np.shape(c), n_chains)
+        The same per chain.
+    mean, var, autocorr : ndarray (*np.shape(c), n_chains)
+        Time averages of x_t and (x_t - mean)^2 per chain, and the lag-1 sample
+        autocorrelation.
+    n_pairs : int
+        Pairs (X_t, X_{t+1}) counted per chain.
+    history_n : ndarray (m,) int
+        ``history_n[k]`` pairs per chain had been counted at record k.
+    history_mi : ndarray (m, *np.shape(c))
+        The pooled MI at record k.
+    history_mi_chains : ndarray (m, *np.shape(c), n_chains)
+        The per-chain MI at record k.
+    base : float
+        Logarithm base of the information fields.
     """
 
     c: np.ndarray

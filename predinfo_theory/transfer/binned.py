@@ -11,8 +11,8 @@ May import: numpy, scipy.special, :mod:`predinfo_theory._validation`, :mod:`.ope
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from typing import NamedTuple
 
 import numpy as np
 
@@ -22,13 +22,27 @@ from .operator import _check_n, _check_sigma, stationary_density
 __all__ = ["binned_quantities", "BinnedQuantities"]
 
 
-class BinnedQuantities(NamedTuple):
-    """Exact infinite-sample limit of the binned plug-in estimates (units of ``base``)."""
+@dataclasses.dataclass(frozen=True, eq=False)
+class BinnedQuantities:
+    """Exact infinite-sample limit of the binned plug-in estimates (units of ``base``).
+
+    Attributes
+    ----------
+    mi : float
+        Binned ``I(A; B) = H(A) + H(B) - H(A, B)`` of the bin indices A = bin(X_t),
+        B = bin(X_{t+1}) (the limit of the 30-bin MI estimate of Fig. 3).
+    entropy : float
+        ``H(A)``, the discrete entropy of the stationary bin probabilities.
+    conditional_entropy : float
+        ``H(B | A) = H(A, B) - H(A)``.
+    joint : ndarray (bins, bins)
+        ``joint[i, j] = P(X_t in bin i, X_{t+1} in bin j)``.
+    """
 
     mi: float
     entropy: float
     conditional_entropy: float
-    joint: np.ndarray  # joint[i, j] = P(X_t in bin i, X_{t+1} in bin j)
+    joint: np.ndarray
 
 
 def _plogp(q: np.ndarray) -> float:

@@ -12,8 +12,8 @@ May import: numpy, scipy.optimize, :mod:`predinfo_theory._validation`, :mod:`.op
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from typing import NamedTuple
 
 import numpy as np
 
@@ -23,8 +23,18 @@ from .operator import _check_n, _check_sigma, _full, _gauss, _solve_tanh, exact_
 __all__ = ["mi_maximum", "bimodal_onset", "MIMaximum"]
 
 
-class MIMaximum(NamedTuple):
-    """Location and value of the maximum of the exact MI over c."""
+@dataclasses.dataclass(frozen=True)
+class MIMaximum:
+    """Location and value of the maximum of the exact MI over c (:func:`mi_maximum`).
+
+    Attributes
+    ----------
+    c : float
+        The maximising gain (to the optimiser's ``xatol``; an end of ``c_range`` if the
+        maximum lies there).
+    mi : float
+        The exact ``I(X_{t+1}; X_t)`` at ``c``, eq. (5), in units of ``base``.
+    """
 
     c: float
     mi: float
