@@ -22,11 +22,16 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["as_rng", "chain_seeds", "chain_streams", "generator", "learning_streams",
+__all__ = ["RngLike", "as_rng", "chain_seeds", "chain_streams", "generator", "learning_streams",
            "robot_streams", "root_seed", "task_seed"]
 
 
-def as_rng(rng) -> np.random.Generator:
+#: What an ``rng`` keyword accepts (:func:`as_rng`): None, an int seed, a SeedSequence or a
+#: Generator.
+RngLike = int | np.random.SeedSequence | np.random.Generator | None
+
+
+def as_rng(rng: RngLike) -> np.random.Generator:
     """Normalise an ``rng`` keyword (None, int seed, SeedSequence or Generator), SPEC 7.
 
     A Generator is returned as it is (so successive calls with it give fresh numbers); an

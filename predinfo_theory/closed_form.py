@@ -10,9 +10,11 @@ The tests evaluate every entry against an independent numpy route on drawn input
 from __future__ import annotations
 
 import importlib
+from collections.abc import Callable
 from functools import cache
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validation import as_finite_array, to_base
 
@@ -54,7 +56,7 @@ SOURCES: dict[str, tuple[str, str, tuple[str, ...]]] = {
 
 
 @cache
-def numeric(name: str):
+def numeric(name: str) -> Callable[..., np.ndarray]:
     """The lambdified numpy function of ``SOURCES[name]`` (positional args in order)."""
     import sympy as sp
 
@@ -87,7 +89,7 @@ def _mi(entry: str, name: str, gain, base: float):
     return arr.item() if arr.ndim == 0 else arr
 
 
-def mi_gaussian(c, *, base=2):
+def mi_gaussian(c: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     """One-step MI of the linear Gaussian channel x' = c x + N(0, sigma^2), eq. (17).
 
     Parameters
@@ -119,7 +121,7 @@ def mi_gaussian(c, *, base=2):
     return _mi("eq17", "c", c, base)
 
 
-def mi_unimodal(L, *, base=2):
+def mi_unimodal(L: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     """Unimodal MI ``-1/2 log(1 - L^2)`` of the linearised channel, eq. (25).
 
     Parameters
@@ -149,7 +151,7 @@ def mi_unimodal(L, *, base=2):
     return _mi("eq25", "L", L, base)
 
 
-def mi_bimodal(L, *, base=2):
+def mi_bimodal(L: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     """Bimodal MI ``1 - 1/2 log2(1 - L^2)`` (two equal, well-separated modes), eq. (26).
 
     Parameters

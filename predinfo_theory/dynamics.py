@@ -29,6 +29,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validation import as_finite_array, check_finite
 
@@ -72,7 +73,7 @@ def _positive_root(c: float) -> float:
                   maxiter=500)
 
 
-def fixed_points(c) -> np.ndarray:
+def fixed_points(c: float) -> np.ndarray:
     """All real solutions of the fixed-point equation x = tanh(cx), eq. (9).
 
     Parameters
@@ -133,7 +134,7 @@ def _out(arr):
     return arr.item() if np.ndim(arr) == 0 else arr
 
 
-def stable_fixed_point(c):
+def stable_fixed_point(c: ArrayLike) -> float | np.ndarray:
     """The non-negative stable fixed point of x -> tanh(cx), eq. (9).
 
     Parameters
@@ -173,7 +174,7 @@ def _sech2(z):
     return 4.0 * e / (1.0 + e) ** 2
 
 
-def linear_gain(c):
+def linear_gain(c: ArrayLike) -> float | np.ndarray:
     """Linear gain L = c g'(c x*) = c (1 - tanh(c x*)^2) at the stable fixed point, eq. (24).
 
     Parameters
@@ -210,7 +211,7 @@ def linear_gain(c):
     return _out(cc * _sech2(cc * x))
 
 
-def jacobian(C, x):
+def jacobian(C: ArrayLike, x: ArrayLike) -> np.ndarray:
     """Jacobian of the loop map psi(x) = G(Cx) = tanh(Cx), eqs. (7)-(8).
 
     Parameters
@@ -250,7 +251,7 @@ def jacobian(C, x):
     return _sech2(zz)[..., :, None] * CC
 
 
-def is_stable(c, x, *, atol=1e-9):
+def is_stable(c: ArrayLike, x: ArrayLike, *, atol: float = 1e-9) -> bool | np.ndarray:
     """Whether the fixed point x of x -> tanh(cx) is linearly stable, |c g'(cx)| < 1.
 
     Parameters
@@ -292,7 +293,7 @@ def is_stable(c, x, *, atol=1e-9):
     return _out(np.abs(cc * _sech2(cc * xx)) < 1.0)
 
 
-def eq10_fixed_point(c):
+def eq10_fixed_point(c: ArrayLike) -> float | np.ndarray:
     """The small-u approximation x* = sqrt(3 (c - 1) / c^3) of eq. (10) (positive branch).
 
     Parameters
@@ -337,7 +338,7 @@ class Eq10Error(NamedTuple):
     rel_error: np.ndarray
 
 
-def eq10_error(c) -> Eq10Error:
+def eq10_error(c: ArrayLike) -> Eq10Error:
     """Error of the small-u fixed point (eq. 10) against the exact root of eq. (9).
 
     Parameters

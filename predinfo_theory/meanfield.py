@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validation import as_finite_array, check_finite, check_positive, to_base
 
@@ -39,7 +40,7 @@ def _gamma(z: np.ndarray) -> np.ndarray:
     return out
 
 
-def gamma_mean(v) -> float:
+def gamma_mean(v: float) -> float:
     """``G(v) = E[tanh(sqrt(v) Z) / (sqrt(v) Z)]`` for ``Z ~ N(0, 1)`` (``G(0) = 1``).
 
     Computed as ``2 int_0^inf gamma(z) phi(z / s) / s dz`` (``s = sqrt(v)``) by 16-point
@@ -77,7 +78,7 @@ def _residual(k: float, c: float, sigma: float) -> float:
     return c * gamma_mean(c * c * sigma * sigma / (1.0 - k * k)) - k
 
 
-def meanfield_solutions(c, sigma) -> np.ndarray:
+def meanfield_solutions(c: float, sigma: float) -> np.ndarray:
     """All solutions ``c_eff`` of the self-consistency equation (eq. 27 with eq. 13).
 
     Scans ``f(k) = c G(c^2 sigma^2/(1 - k^2)) - k`` on 200 points of ``[0, 1)`` (``(-1, 0]``
@@ -120,7 +121,7 @@ def _effective_scalar(c: float, sigma: float) -> float:
     return math.copysign(k, c)
 
 
-def effective_gain(c, sigma):
+def effective_gain(c: ArrayLike, sigma: ArrayLike) -> float | np.ndarray:
     """The self-consistent mean-field gain ``c_eff(c, sigma)`` (eq. 27), the unique root.
 
     Parameters
@@ -147,7 +148,7 @@ def effective_gain(c, sigma):
     return float(out) if out.ndim == 0 else out
 
 
-def mi_meanfield(c, sigma, *, base=2):
+def mi_meanfield(c: ArrayLike, sigma: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     """Mean-field MI ``-1/2 log2(1 - c_eff^2)`` (eq. 28), in units of ``base``.
 
     Examples

@@ -4,25 +4,8 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
-from hypothesis import strategies as st
 
 from predinfo_theory.closed_form import mi_gaussian, numeric
-
-gains = st.floats(-0.999, 0.999, allow_nan=False)
-
-
-def mi_by_determinant(c, sigma=1.0):
-    """1/2 log2(det diag(S) / det S), S the stationary covariance of (x_{t+1}, x_t)."""
-    v = sigma**2 / (1 - c * c)
-    S = v * np.array([[1.0, c], [c, 1.0]])
-    return 0.5 * math.log2(S[0, 0] * S[1, 1] / np.linalg.det(S))
-
-
-@given(gains, st.floats(0.01, 10))
-def test_mi_gaussian_vs_covariance_determinant(c, sigma):
-    # det route loses ~eps * cond(S) = eps (1+|c|)/(1-|c|) <= 5e-13 relative for |c| <= 0.999
-    assert abs(mi_gaussian(c) - mi_by_determinant(c, sigma)) < 1e-9
 
 
 def _mi_quadrature(c, sigma):

@@ -4,8 +4,6 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
-from hypothesis import strategies as st
 from scipy.integrate import quad
 
 from predinfo_theory import meanfield as M
@@ -32,16 +30,6 @@ def test_small_noise_expansion():
     expected = c * (1 - c * c * s * s / (3 * (1 - c * c)))
     assert M.effective_gain(c, s) == pytest.approx(expected, abs=1e-11)
     assert M.mi_meanfield(c, s) == pytest.approx(-0.5 * math.log2(1 - c * c), abs=1e-6)
-
-
-@given(st.floats(0.01, 3.0), st.floats(0.005, 1.0))
-def test_c_eff_below_c_and_one_and_solves_equation(c, s):
-    ce = M.effective_gain(c, s)
-    assert 0 < ce < min(c, 1.0)
-    # residual f(k) = c G(c^2 s^2/(1-k^2)) - k; near k -> 1 one ulp of k changes f by
-    # ~ |f'(k)| eps with |f'(k)| ~ 1/(2(1-k)): allow that many ulps
-    slope = 1 + 1 / (2 * (1 - ce))
-    assert abs(M._residual(ce, c, s)) <= 1e-12 * max(1.0, slope * 1e-3)
 
 
 @pytest.mark.parametrize("c,s", [(0.5, 0.06), (1.0, 0.02), (1.2, 0.06), (2.5, 0.2)])

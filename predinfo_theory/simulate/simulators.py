@@ -22,14 +22,18 @@ of the full run with x_0 the initial state, after discarding ``burn_in`` rows.
 
 The stepping engine lives in :mod:`.engine`; the streamed statistics in :mod:`.statistics`.
 
-May import: numpy, :mod:`predinfo_theory._validation`, :mod:`.engine`.
+May import: numpy, :mod:`predinfo_theory._rng` (types), :mod:`predinfo_theory._validation`,
+:mod:`.engine`.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .._rng import RngLike
 from .._validation import as_finite_array
 from .engine import (
     _chunks,
@@ -44,8 +48,10 @@ from .engine import (
 __all__ = ["simulate_map", "stream_map", "simulate_loop", "simulate_linear"]
 
 
-def stream_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
-               restart_every=None, restart_scale=None, rng=None, chunk_steps=65536):
+def stream_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None = None,
+               x0: ArrayLike | None = None, burn_in: int = 0,
+               restart_every: int | None = None, restart_scale: float | None = None,
+               rng: RngLike = None, chunk_steps: int = 65536) -> Iterator[np.ndarray]:
     """Simulate the noisy tanh map chunk by chunk (a generator), eqs (6)-(9).
 
     Same arguments and result as :func:`simulate_map`, plus ``chunk_steps``: the run is
@@ -70,8 +76,10 @@ def stream_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=No
     return _chunks(eng, n_steps, burn_in, chunk_steps)
 
 
-def simulate_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
-                 restart_every=None, restart_scale=None, rng=None):
+def simulate_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None = None,
+                 x0: ArrayLike | None = None, burn_in: int = 0,
+                 restart_every: int | None = None, restart_scale: float | None = None,
+                 rng: RngLike = None) -> np.ndarray:
     """Simulate x_{t+1} = tanh(c x_t) + sigma xi_{t+1}, the one-channel model, eqs (6)-(9).
 
     Parameters
@@ -139,8 +147,9 @@ def simulate_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=
     return _collect(eng, n_steps, burn_in)
 
 
-def simulate_linear(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
-                    rng=None):
+def simulate_linear(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None = None,
+                    x0: ArrayLike | None = None, burn_in: int = 0,
+                    rng: RngLike = None) -> np.ndarray:
     """Simulate the linear Gaussian channel x_{t+1} = c x_t + sigma xi_{t+1}, eqs (11)-(14).
 
     Parameters
@@ -183,8 +192,9 @@ def simulate_linear(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, 
     return _collect(eng, n_steps, burn_in)
 
 
-def simulate_loop(C: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
-                  rng=None):
+def simulate_loop(C: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None = None,
+                  x0: ArrayLike | None = None, burn_in: int = 0,
+                  rng: RngLike = None) -> np.ndarray:
     """Simulate the two-channel loop x_{t+1} = tanh(C x_t) + sigma xi_{t+1}, eqs (2)-(8).
 
     Parameters

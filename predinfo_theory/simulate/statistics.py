@@ -7,8 +7,8 @@ measurement (Sec. 4.2, Fig. 3).  :func:`binned_run_task` is the same measurement
 picklable :func:`predinfo_theory.sweeps.sweep` task.  The public names are re-exported by
 :mod:`predinfo_theory.simulate`.
 
-May import: numpy, tqdm, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory.information`,
-:mod:`.engine`.
+May import: numpy, tqdm, :mod:`predinfo_theory._rng` (types), :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory.information`, :mod:`.engine`.
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._progress import progress_bar
+from .._rng import RngLike
 from .._validation import check_int
 from .engine import _chunks, _map_engine
 
@@ -101,10 +102,13 @@ class _Moments:
         return self.k + m, var, r1
 
 
-def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, bins=30,
-                   value_range=(-1.0, 1.0), x0=None, burn_in=0, restart_every=None,
-                   restart_scale=None, track_every="auto", chunk_steps=None, rng=None, base=2,
-                   progress=True):
+def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None = None,
+                   bins: int = 30, value_range: tuple[float, float] = (-1.0, 1.0),
+                   x0: ArrayLike | None = None, burn_in: int = 0,
+                   restart_every: int | None = None, restart_scale: float | None = None,
+                   track_every: int | str | None = "auto", chunk_steps: int | None = None,
+                   rng: RngLike = None, base: float = 2, progress: bool = True
+                   ) -> MapStatistics:
     """Binned MI, entropies and moments of long runs of the noisy tanh map, streamed.
 
     Simulates like :func:`simulate_map` (same arguments and streams: the numbers are those
@@ -194,9 +198,11 @@ def _ranges(r0, r1, every):
     return [p + 1 for p in range(first, r1, every)]
 
 
-def binned_run_task(c: ArrayLike, sigma: float, n_steps: int, *, restart_every=None,
-                    restart_scale=None, burn_in=0, bins=30, value_range=(-1.0, 1.0), base=2,
-                    rng=None) -> dict:
+def binned_run_task(c: ArrayLike, sigma: float, n_steps: int, *,
+                    restart_every: int | None = None, restart_scale: float | None = None,
+                    burn_in: int = 0, bins: int = 30,
+                    value_range: tuple[float, float] = (-1.0, 1.0), base: float = 2,
+                    rng: RngLike = None) -> dict[str, np.ndarray]:
     """One run per gain reduced to its binned statistics, as a task of :func:`~.sweep.sweep`.
 
     :func:`map_statistics` with ``n_chains=1`` and ``track_every=None``, returned as a

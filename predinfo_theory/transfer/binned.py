@@ -50,8 +50,9 @@ def _plogp(q: np.ndarray) -> float:
     return float(-np.sum(q * np.log2(q)))
 
 
-def binned_quantities(c: float, sigma: float, *, bins=30, value_range=(-1.0, 1.0), base=2,
-                      nodes=None) -> BinnedQuantities:
+def binned_quantities(c: float, sigma: float, *, bins: int = 30,
+                      value_range: tuple[float, float] = (-1.0, 1.0), base: float = 2,
+                      nodes: int | None = None) -> BinnedQuantities:
     """Exact binned MI, H and H_cond of the stationary process (the paper's estimator limit).
 
     The simulated 30-bin estimates of Fig. 3 (bins on ``value_range``, values outside clamped to

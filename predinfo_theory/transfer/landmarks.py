@@ -40,7 +40,8 @@ class MIMaximum:
     mi: float
 
 
-def mi_maximum(sigma: float, *, c_range=(0.5, 2.0), base=2, xatol=1e-7) -> MIMaximum:
+def mi_maximum(sigma: float, *, c_range: tuple[float, float] = (0.5, 2.0), base: float = 2,
+               xatol: float = 1e-7) -> MIMaximum:
     """Maximum over c of the exact MI at noise ``sigma`` (compare Fig. 3, c ~ 1.07).
 
     A scan over 41 values of c in ``c_range`` brackets the largest value, then a bounded
@@ -88,7 +89,7 @@ def _curvature_at_zero(c: float, sigma: float, n: int) -> float:
     return float(np.sum(wf * pf * k * ((m / sigma) ** 2 - 1.0))) * sigma
 
 
-def bimodal_onset(sigma: float, *, c_max=5.0, xtol=1e-10) -> float:
+def bimodal_onset(sigma: float, *, c_max: float = 5.0, xtol: float = 1e-10) -> float:
     """The gain c at which the stationary density turns bimodal (``p''(0) = 0``).
 
     Below it ``x = 0`` is the maximum of the density; above it a local minimum.  For

@@ -200,8 +200,8 @@ def _full(x: ArrayLike, w, p):
     return np.concatenate([-x[:0:-1], x]), wf, np.concatenate([p[:0:-1], p])
 
 
-def nystrom_entropy(drift: Callable[[np.ndarray], np.ndarray], sigma: float, *, half_width, nodes,
-                    base=2) -> float:
+def nystrom_entropy(drift: Callable[[np.ndarray], np.ndarray], sigma: float, *,
+                    half_width: float, nodes: int, base: float = 2) -> float:
     """Differential entropy of the stationary density of ``x' = drift(x) + N(0, sigma^2)``.
 
     The same folded Nystrom solver as for the tanh map, for any *odd* vectorised
@@ -223,7 +223,8 @@ def nystrom_entropy(drift: Callable[[np.ndarray], np.ndarray], sigma: float, *, 
     return float(to_base(_entropy_nats(p, w) / math.log(2), base))
 
 
-def stationary_density(c: float, sigma: float, *, nodes=None, refine=True) -> StationaryDensity:
+def stationary_density(c: float, sigma: float, *, nodes: int | None = None,
+                       refine: bool = True) -> StationaryDensity:
     """Stationary density of the noisy tanh map ``x' = tanh(c x) + N(0, sigma^2)``.
 
     Parameters
@@ -276,7 +277,7 @@ def stationary_density(c: float, sigma: float, *, nodes=None, refine=True) -> St
     return StationaryDensity(c, sigma, xf, wf, pf, h / math.log(2), err, derr)
 
 
-def exact_entropy(c: float, sigma: float, *, base=2, nodes=None) -> float:
+def exact_entropy(c: float, sigma: float, *, base: float = 2, nodes: int | None = None) -> float:
     """Differential entropy ``H(X)`` of the stationary density (eq. 18 for the tanh map).
 
     Examples
@@ -291,7 +292,7 @@ def exact_entropy(c: float, sigma: float, *, base=2, nodes=None) -> float:
     return float(to_base(_solve_tanh(c, sigma, n)[3] / math.log(2), base))
 
 
-def exact_conditional_entropy(c: float, sigma: float, *, base=2) -> float:
+def exact_conditional_entropy(c: float, sigma: float, *, base: float = 2) -> float:
     """``H(X_{t+1} | X_t) = 1/2 log2(2 pi e sigma^2)`` (eq. 19; independent of c).
 
     Examples
@@ -304,7 +305,8 @@ def exact_conditional_entropy(c: float, sigma: float, *, base=2) -> float:
     return float(to_base(0.5 * math.log2(2 * math.pi * math.e * sigma * sigma), base))
 
 
-def exact_mutual_information(c: float, sigma: float, *, base=2, nodes=None) -> float:
+def exact_mutual_information(c: float, sigma: float, *, base: float = 2,
+                             nodes: int | None = None) -> float:
     """Exact ``I(X_{t+1}; X_t)`` of the stationary noisy tanh map (eqs. 16, 21).
 
     ``I = H(X) - 1/2 log2(2 pi e sigma^2)``; compare eq. 25 (``-1/2 log2(1 - c^2)``, small

@@ -103,7 +103,7 @@ def _log_gap(c: float, sigma: float, n: int) -> float:
     return _log_gap_flux(c, x, w, m, sigma, phi)
 
 
-def mixing_time(c: float, sigma: float, *, nodes=None) -> float:
+def mixing_time(c: float, sigma: float, *, nodes: int | None = None) -> float:
     """Mode-switching (relaxation) time ``1 / (1 - lambda_2)`` in steps.
 
     ``lambda_2`` is the leading eigenvalue of the transfer operator on odd functions (the
@@ -148,7 +148,7 @@ def mixing_time(c: float, sigma: float, *, nodes=None) -> float:
     return math.exp(-lg) if -lg < 709.0 else math.inf
 
 
-def log_mixing_time(c: float, sigma: float, *, nodes=None) -> float:
+def log_mixing_time(c: float, sigma: float, *, nodes: int | None = None) -> float:
     """Natural log of :func:`mixing_time` (finite even where the time overflows)."""
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)

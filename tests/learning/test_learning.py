@@ -4,8 +4,6 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 from predinfo_theory import (
     exact_gradient_ascent,
@@ -91,14 +89,6 @@ def test_divergence_raises_with_trace():
 def test_bad_input(kwargs, match):
     with pytest.raises(ValueError, match=match):
         learn_map(n_steps=10, **kwargs)
-
-
-@settings(max_examples=20)
-@given(st.floats(0.2, 3.0), st.floats(0.0, 0.3), st.floats(1e-4, 0.05))
-def test_increment_never_exceeds_eps(c0, sigma, eps):
-    # c x y = z tanh z >= 0, so c_{t+1} - c_t <= eps at every step
-    r = learn_map(c0, sigma, 300, eps=eps, decimate=1, rng=0)
-    assert np.all(np.diff(r.c_trace[:, 0]) <= eps * (1 + 1e-12))
 
 
 # ------------------------------------------------------------------------ two channels

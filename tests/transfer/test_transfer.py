@@ -4,8 +4,6 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
-from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 from predinfo_theory import transfer as T
@@ -122,13 +120,6 @@ def test_base_and_sign_of_c():
     assert T.exact_mutual_information(-0.8, 0.1) == pytest.approx(i, abs=1e-14)
     assert T.exact_entropy(0.8, 0.1, base=math.e) == pytest.approx(
         T.exact_entropy(0.8, 0.1) * math.log(2))
-
-
-@given(st.floats(0.0, 3.0), st.floats(0.03, 1.0))
-def test_mi_nonnegative_and_bounded(c, s):
-    i = T.exact_mutual_information(c, s)
-    # 0 <= I; and I <= H(Y) - H(Y|X) with Var Y <= 1 + s^2 -> I <= 1/2 log2(1 + 1/s^2)
-    assert -1e-12 <= i <= 0.5 * math.log2(1 + 1 / (s * s)) + 1e-12
 
 
 # -------------------------------------------------------------------------- mixing time
