@@ -26,6 +26,8 @@ Everything is vectorised over robots.  Contacts are processed in Gauss-Seidel le
 level k holds the k-th deepest contact of every robot that has one, so a level updates
 distinct robots in parallel.  Speculative contacts that cannot close within the step are
 dropped first.  Sweep counts are fixed, so robot i's result never depends on the others.
+The velocity solver is written once in :mod:`.solver` and run on numpy rows, or on Python
+floats for a lone robot (the same operations, bit for bit).
 """
 
 from __future__ import annotations
