@@ -1,0 +1,374 @@
+"""The transfer operator of the two-channel loop on a 2-D grid, and its stationary density.
+
+The loop of eqs. (2), (7)-(8) with a general 2x2 controller is
+``x_{t+1} = tanh(C x_t) + sigma xi_{t+1}``, ``xi ~ N(0, 1_2)``.  Its kernel is a product of
+two 1-D Gaussians, ``K(x'|x) = N(x'_1; m_1(x), sigma^2) N(x'_2; m_2(x), sigma^2)`` with
+``m = tanh(C x)``.  On a tensor trapezoid grid ``x_j`` (n nodes per axis, N = n^2 source
+points ``s = (j, k)``) the Nystrom operator is applied as
+
+    p'(a, b) = sum_s A[a, s] B[b, s] w_s p_s,   A[a, s] = N(x_a; m_1(s)),  B[b, s] = N(x_b; m_2(s)),
+
+one matrix product of the ``n x N`` factor ``A`` and the ``N x n`` factor ``diag(w p) B^T``:
+``O(n^4)`` work and ``O(n^3)`` memory, never the dense ``n^2 x n^2`` matrix.
+
+Symmetries.  A signed permutation T (a reflection or a quarter turn of the square)
+commutes with tanh, so it commutes with the loop whenever ``T C T^T = C``; the stationary
+density is then T-invariant.  :func:`symmetry_group` finds that subgroup (always ``x -> -x``;
+all eight for ``C = c 1``; the swap ``x_1 <-> x_2`` for ``[[c, d], [d, c]]``; the quarter
+turn for ``[[c, d], [-d, c]]``) and the Krylov solver works on the invariant subspace: the
+operator is followed by the projection onto it, so modes related by a symmetry carry equal
+weight however rarely the loop switches between them (the 1-D code's even subspace, in 2-D).
+
+Grid.  The box is ``[-X, X]^2`` with ``X = tanh(g X) + TAIL sigma`` (the invariant box of the
+map plus TAIL noise widths; ``g`` the largest absolute row sum of C), the spacing
+``min(sigma, 0.5) / (RESOLUTION max(1, g))`` (the narrowest width of the kernel as a function
+of the source point).  The refinement grid has REFINE times as many nodes per axis; the
+difference of the two results is the error estimate reported with every value.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import math
+from functools import lru_cache
+
+import numpy as np
+
+from .._validation import as_finite_array, check_positive
+
+__all__ = ["LoopDensity", "loop_stationary_density", "loop_grid_size", "symmetry_group",
+           "TAIL", "RESOLUTION", "REFINE", "MAX_BYTES"]
+
+#: the box reaches TAIL noise widths beyond the map's invariant box (mass outside ~1e-15)
+TAIL = 8.0
+#: nodes per narrowest kernel width sigma / max(1, g)
+RESOLUTION = 1.25
+#: node-count ratio of the refinement grid
+REFINE = 1.5
+#: largest memory (bytes) the operator of the finest grid may take: two n x n^2 float64
+#: factors and one product temporary, 24 n^3 bytes
+MAX_BYTES = 2.0e9
+
+_SIGNED_PERMUTATIONS = tuple(
+    np.array(t, dtype=float) for t in (
+        [[1, 0], [0, 1]], [[-1, 0], [0, -1]], [[-1, 0], [0, 1]], [[1, 0], [0, -1]],
+        [[0, 1], [1, 0]], [[0, -1], [-1, 0]], [[0, -1], [1, 0]], [[0, 1], [-1, 0]]))
+_NAMES = ("identity", "x->-x", "x1->-x1", "x2->-x2", "x1<->x2", "x1<->-x2",
+          "quarter turn", "quarter turn back")
+
+
+def as_controller(C) -> np.ndarray:
+    """Validate a finite 2x2 controller matrix (eq. 2) and return it as a float array."""
+    C = as_finite_array("C", C)
+    if C.shape != (2, 2):
+        raise ValueError(f"C must be a 2x2 matrix, got shape {C.shape}")
+    return C
+
+
+def symmetry_group(C) -> tuple[str, ...]:
+    """Names of the signed permutations T with ``T C T^T = C`` (they commute with the loop).
+
+    Examples
+    --------
+    >>> symmetry_group([[1.1, 0.2], [0.2, 1.1]])
+    ('identity', 'x->-x', 'x1<->x2', 'x1<->-x2')
+    >>> len(symmetry_group(np.eye(2)))
+    8
+    """
+    return tuple(_NAMES[i] for i in _group_indices(as_controller(C)))
+
+
+def _group_indices(C: np.ndarray) -> tuple[int, ...]:
+    tol = 1e-13 * (1.0 + float(np.max(np.abs(C))))
+    return tuple(i for i, T in enumerate(_SIGNED_PERMUTATIONS)
+                 if np.max(np.abs(T @ C @ T.T - C)) <= tol)
+
+
+def _gain(C: np.ndarray) -> float:
+    return float(np.max(np.sum(np.abs(C), axis=1)))
+
+
+def _half_width(C: np.ndarray, sigma: float) -> float:
+    """Largest root of ``X = tanh(g X) + TAIL sigma`` (unique on X > 0: the rhs is concave)."""
+    from scipy.optimize import brentq
+
+    g, t = _gain(C), TAIL * sigma
+    if g == 0.0:
+        return t
+    return float(brentq(lambda X: math.tanh(g * X) + t - X, 0.0, 1.0 + t + 1e-12, xtol=1e-14))
+
+
+def _spacing(C: np.ndarray, sigma: float, resolution: float) -> float:
+    return min(sigma, 0.5) / (resolution * max(1.0, _gain(C)))
+
+
+def loop_grid_size(C, sigma, *, refine: bool = True) -> dict:
+    """Nodes per axis and memory of the grid(s) :func:`loop_stationary_density` would use.
+
+    Returns a dict with ``n`` (nodes per axis), ``n_refined`` (0 without ``refine``),
+    ``half_width`` X of the box ``[-X, X]^2`` and ``bytes`` (operator memory of the finest
+    grid, 24 n^3).  Raises ValueError if that exceeds :data:`MAX_BYTES`.
+
+    Examples
+    --------
+    >>> loop_grid_size(np.diag([1.1, 1.1]), 0.1)["n"]
+    77
+    """
+    C = as_controller(C)
+    sigma = check_positive("sigma", sigma)
+    X = _half_width(C, sigma)
+    n = 2 * int(math.ceil(X / _spacing(C, sigma, RESOLUTION))) + 1
+    n = max(n, 21)
+    nr = (2 * int(math.ceil(REFINE * (n - 1) / 2)) + 1) if refine else 0
+    need = 24.0 * max(n, nr) ** 3
+    if need > MAX_BYTES:
+        raise ValueError(
+            f"sigma={sigma!r} is too small for C={C.tolist()}: the grid needs {max(n, nr)} "
+            f"nodes per axis ({max(n, nr) ** 2} points, spacing sigma/({RESOLUTION:g} "
+            f"max(1, g)) with g = {_gain(C):.3g} on [-{X:.3g}, {X:.3g}]^2) and "
+            f"{need / 1e9:.2f} GB of operator memory > MAX_BYTES = {MAX_BYTES / 1e9:.2f} GB")
+    return {"n": n, "n_refined": nr, "half_width": X, "bytes": need}
+
+
+def _grid(X: float, n: int):
+    x = np.linspace(-X, X, n)
+    w = np.full(n, x[1] - x[0])
+    w[0] *= 0.5
+    w[-1] *= 0.5
+    return x, w
+
+
+def _gauss(d: np.ndarray, sigma: float) -> np.ndarray:
+    """N(d; 0, sigma^2) for ``d`` already divided by sigma."""
+    return np.exp(-0.5 * d * d) / (sigma * math.sqrt(2.0 * math.pi))
+
+
+def _means(C, x):
+    """m = tanh(C x) at the N = n^2 source points s = (j, k), j the x_1 index: (2, N)."""
+    x1, x2 = np.meshgrid(x, x, indexing="ij")
+    return np.tanh(C @ np.stack([x1.ravel(), x2.ravel()]))
+
+
+class _Operator:
+    """The product-structure Nystrom operator of one grid (module docstring)."""
+
+    def __init__(self, C, sigma, X, n):
+        self.C, self.sigma, self.n = C, sigma, n
+        self.x, self.w = _grid(X, n)
+        self.W = np.outer(self.w, self.w).ravel()
+        m = _means(C, self.x)
+        self.m = m
+        self.A = _gauss((self.x[:, None] - m[0][None, :]) / sigma, sigma)   # (n, N)
+        self.Bt = np.ascontiguousarray(
+            _gauss((self.x[:, None] - m[1][None, :]) / sigma, sigma).T)     # (N, n)
+        self.perms = [_permutation(T, n) for T in _SIGNED_PERMUTATIONS]
+
+    def apply(self, p: np.ndarray) -> np.ndarray:
+        """K p for p of shape (N,) (values at the nodes, x_1 index first)."""
+        return (self.A @ ((self.W * p)[:, None] * self.Bt)).ravel()
+
+    def project(self, p: np.ndarray, group) -> np.ndarray:
+        """Average of p over the symmetry group (projection onto the invariant subspace)."""
+        if len(group) == 1:
+            return p
+        return sum(p[self.perms[i]] for i in group) / len(group)
+
+
+def _permutation(T: np.ndarray, n: int) -> np.ndarray:
+    """Flat index map: (p o T)[j, k] = p at the node T (x_j, x_k) (signed permutation)."""
+    j, k = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
+    src = [j, k]
+    idx = []
+    for row in T:
+        axis = int(np.nonzero(row)[0][0])
+        i = src[axis]
+        idx.append(i if row[axis] > 0 else n - 1 - i)
+    return (idx[0] * n + idx[1]).ravel()
+
+
+def one_thread():
+    """BLAS limited to one thread (threadpoolctl): on the shared 2-core machines the
+    threaded GEMM of these small factors is up to 50x slower than the serial one."""
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:  # pragma: no cover - optional
+        return contextlib.nullcontext()
+    return threadpool_limits(limits=1, user_api="blas")
+
+
+def _krylov_stationary(op: _Operator, group, v0: np.ndarray):
+    """Leading eigenvector of (projection o K) by ARPACK: the stationary density."""
+    from scipy.sparse.linalg import LinearOperator, eigs
+
+    N = op.n * op.n
+    lin = LinearOperator((N, N), matvec=lambda v: op.project(op.apply(v.ravel()), group),
+                         dtype=float)
+    v0 = op.project(v0, group)
+    vals, vecs = eigs(lin, k=1, which="LR", v0=v0, tol=1e-14, ncv=min(N - 2, 24),
+                      maxiter=20 * N)
+    lam = complex(vals[0])
+    p = vecs[:, 0].real
+    p = p * np.sign(op.W @ p)
+    p = op.project(op.apply(p), group)  # Nystrom polishing step, as in 1-D
+    p = np.maximum(p, 0.0)
+    return p / (op.W @ p), lam
+
+
+def _entropy(p: np.ndarray, weights: np.ndarray) -> float:
+    """-sum weights p ln p (nats) over positive values."""
+    pos = p > 0
+    return float(-np.sum(weights[pos] * p[pos] * np.log(p[pos])))
+
+
+def _wheel_joints(op: _Operator, p: np.ndarray):
+    """Joint densities of (x_i', x_i) on the grid for i = 1, 2: two (n, n) arrays."""
+    n = op.n
+    P = p.reshape(n, n)
+    A3 = op.A.reshape(n, n, n)          # A[a, j, k]
+    B3 = op.Bt.T.reshape(n, n, n)       # B[b, j, k]
+    J1 = np.einsum("ajk,jk->aj", A3, P * op.w[None, :])
+    J2 = np.einsum("bjk,jk->bk", B3, P * op.w[:, None])
+    return J1, J2
+
+
+def _summary(op: _Operator, p: np.ndarray, lam: complex) -> dict:
+    """Entropies (nats) of the stationary density and of the per-wheel joints."""
+    w2 = np.outer(op.w, op.w)
+    out = {"x": op.x, "w": op.w, "p": p.reshape(op.n, op.n), "eigenvalue": lam,
+           "H": _entropy(p, op.W)}
+    for i, J in enumerate(_wheel_joints(op, p), start=1):
+        now = np.sum(J * op.w[:, None], axis=0)                     # marginal of x_i
+        nxt = np.sum(J * op.w[None, :], axis=1)                     # marginal of x_i'
+        out[f"H{i}"] = _entropy(now, op.w)
+        out[f"H{i}_next"] = _entropy(nxt, op.w)
+        out[f"H{i}_joint"] = _entropy(J.ravel(), w2.ravel())
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = J / np.outer(nxt, now)
+            lr = np.where(J > 0, np.log(np.where(J > 0, ratio, 1.0)), 0.0)
+        out[f"I{i}"] = float(np.sum(w2 * J * lr))
+    for v in out.values():
+        if isinstance(v, np.ndarray):
+            v.setflags(write=False)
+    return out
+
+
+@lru_cache(maxsize=64)
+def _solve(Ckey: tuple, sigma: float, X: float, n: int, start_n: int = 0) -> dict:
+    """Stationary density and entropies on the n-node grid (cached by C, sigma, X, n).
+
+    ``start_n``: a coarser grid whose solution, interpolated by the Nystrom formula, is
+    the Krylov start vector (the refinement solve then needs few iterations)."""
+    C = np.array(Ckey, dtype=float).reshape(2, 2)
+    group = _group_indices(C)
+    op = _Operator(C, sigma, X, n)
+    if start_n:
+        coarse = _solve(Ckey, sigma, X, start_n)
+        xc, wc = coarse["x"], coarse["w"]
+        mc = _means(C, xc)
+        qc = (np.outer(wc, wc) * coarse["p"]).ravel()
+        Ac = _gauss((op.x[:, None] - mc[0][None, :]) / sigma, sigma)
+        Bc = _gauss((op.x[:, None] - mc[1][None, :]) / sigma, sigma)
+        v0 = (Ac @ (qc[:, None] * Bc.T)).ravel()
+    else:
+        v0 = np.exp(-0.5 * (op.x[:, None] ** 2 + op.x[None, :] ** 2)).ravel()
+    with one_thread():
+        p, lam = _krylov_stationary(op, group, v0)
+        return _summary(op, p, lam)
+
+
+def _solutions(C: np.ndarray, sigma: float, refine: bool):
+    """(coarse, refined or None, grid info) for a validated C and sigma."""
+    info = loop_grid_size(C, sigma, refine=refine)
+    key = tuple(float(v) for v in C.ravel())
+    coarse = _solve(key, sigma, info["half_width"], info["n"])
+    fine = (_solve(key, sigma, info["half_width"], info["n_refined"], info["n"])
+            if refine else None)
+    return coarse, fine, info
+
+
+@dataclasses.dataclass(frozen=True)
+class LoopDensity:
+    """Stationary density of the loop ``x' = tanh(C x) + N(0, sigma^2 1)`` on a grid.
+
+    Attributes
+    ----------
+    C : ndarray (2, 2)
+    sigma : float
+    nodes, weights : ndarray (n,)
+        Trapezoid nodes and weights of each axis of ``[-X, X]^2``.
+    values : ndarray (n, n)
+        ``p(x_1 = nodes[j], x_2 = nodes[k])`` at ``[j, k]``; ``weights @ values @ weights``
+        is 1.
+    entropy_bits : float
+        Differential entropy H(X_1, X_2) in bits.
+    error : float
+        ``|H_n - H_{n'}|`` in bits against the refinement grid (n' = REFINE n nodes per
+        axis; ``nan`` without refinement).
+    symmetries : tuple of str
+        The symmetry group used (:func:`symmetry_group`).
+    eigenvalue : complex
+        The Krylov eigenvalue (1 up to the mass leaving the box, ~1e-15).
+    """
+
+    C: np.ndarray
+    sigma: float
+    nodes: np.ndarray
+    weights: np.ndarray
+    values: np.ndarray
+    entropy_bits: float
+    error: float
+    symmetries: tuple
+    eigenvalue: complex
+
+    def marginal(self, wheel: int) -> np.ndarray:
+        """Marginal density of wheel 1 or 2 at the nodes, shape (n,)."""
+        axis = {1: 1, 2: 0}[wheel]
+        return np.sum(self.values * (self.weights[None, :] if axis == 1
+                                     else self.weights[:, None]), axis=axis)
+
+
+def loop_stationary_density(C, sigma, *, refine: bool = True) -> LoopDensity:
+    """Stationary density of the two-channel loop ``x_{t+1} = tanh(C x_t) + sigma xi_{t+1}``.
+
+    Parameters
+    ----------
+    C : array_like, shape (2, 2)
+        Controller matrix of eq. (2) (eq. 3: ``C = diag(c, c)``), finite.
+    sigma : float
+        Noise standard deviation per channel, > 0.
+    refine : bool
+        Also solve on the refinement grid and report the difference as ``error``.
+
+    Returns
+    -------
+    LoopDensity
+
+    Raises
+    ------
+    ValueError
+        ``C`` not a finite 2x2 matrix, ``sigma <= 0``, or sigma so small that the grid
+        needs more than :data:`MAX_BYTES` of memory (the message gives nodes and bytes).
+
+    Notes
+    -----
+    The 2-D analogue of eq. (15)'s marginal: the leading eigenvector (eigenvalue 1) of the
+    Nystrom operator (module docstring) on the subspace invariant under the symmetries of
+    C, found by ARPACK (``scipy.sparse.linalg.eigs`` on a ``LinearOperator``).
+
+    Examples
+    --------
+    >>> d = loop_stationary_density(np.diag([0.5, 0.5]), 0.2)
+    >>> round(float(d.weights @ d.values @ d.weights), 12)
+    1.0
+    >>> d.error < 1e-8
+    True
+    """
+    C = as_controller(C)
+    sigma = check_positive("sigma", sigma)
+    coarse, fine, _ = _solutions(C, sigma, refine)
+    err = abs(fine["H"] - coarse["H"]) / math.log(2) if fine is not None else math.nan
+    return LoopDensity(C.copy(), sigma, coarse["x"], coarse["w"], coarse["p"],
+                       coarse["H"] / math.log(2), err,
+                       tuple(_NAMES[i] for i in _group_indices(C)), coarse["eigenvalue"])
+
