@@ -25,11 +25,23 @@ from .information import (
     loop_transfer_entropy,
     loop_wheel_mutual_information,
 )
+from .maximum import (
+    LoopAscentResult,
+    LoopMIMaximum,
+    controller_distance,
+    loop_controller,
+    loop_gradient_ascent,
+    loop_mi_family,
+    loop_mi_maximum,
+)
 from .operator import LoopDensity, loop_grid_size, loop_stationary_density, symmetry_group
+from .rules import GROUND_TRUTH_CONTROLLERS, loop_ground_truth, loop_rule_endpoints
 
 __all__ = [
     "LoopDensity", "LoopValue", "loop_stationary_density", "loop_grid_size",
     "symmetry_group", "loop_entropy", "loop_mutual_information",
     "loop_wheel_mutual_information", "loop_transfer_entropy", "loop_mixing_time",
-    "loop_gaussian_information",
+    "loop_gaussian_information", "loop_controller", "loop_mi_family", "LoopMIMaximum",
+    "loop_mi_maximum", "loop_gradient_ascent", "LoopAscentResult", "controller_distance",
+    "loop_rule_endpoints", "loop_ground_truth", "GROUND_TRUTH_CONTROLLERS",
 ]

@@ -253,7 +253,7 @@ def _summary(op: _Operator, p: np.ndarray, lam: complex) -> dict:
     return out
 
 
-@lru_cache(maxsize=64)
+@lru_cache(maxsize=256)
 def _solve(Ckey: tuple, sigma: float, X: float, n: int, start_n: int = 0) -> dict:
     """Stationary density and entropies on the n-node grid (cached by C, sigma, X, n).
 

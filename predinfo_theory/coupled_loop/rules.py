@@ -1,0 +1,153 @@
+"""Judging the online multichannel rules against the exact MI of the loop; ground truth.
+
+:func:`loop_rule_endpoints` runs :func:`predinfo_theory.learn_loop` with each rule
+(``"local"``, ``"diagonal"``, ``"lyapunov"``; App. A.4 and the multichannel rule of
+:mod:`predinfo_theory.learning_arena`) from several starts and evaluates the exact 2-D MI
+where each run ends (mean C over the last half of the run): the gap in C to an exact
+maximiser (modulo the symmetries of the MI, :func:`~.maximum.controller_distance`) and the
+MI lost.  :func:`loop_ground_truth` lists exact per-wheel MI and transfer-entropy values of
+coupled loops: reference values for estimators of nonlinear, non-Gaussian processes.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+
+from .._validation import as_rng, check_int, check_positive
+from .information import (
+    loop_mutual_information,
+    loop_transfer_entropy,
+    loop_wheel_mutual_information,
+)
+from .maximum import controller_distance
+from .operator import as_controller
+
+__all__ = ["loop_rule_endpoints", "loop_ground_truth", "GROUND_TRUTH_CONTROLLERS"]
+
+RULES = ("local", "diagonal", "lyapunov")
+
+
+def loop_rule_endpoints(sigma, starts, *, C_star, mi_star, rules=RULES, n_steps=20000,
+                        eps=3e-3, rng=None) -> list[dict]:
+    """Where each online rule ends from each start, against the exact maximum.
+
+    Parameters
+    ----------
+    sigma : float, > 0
+    starts : array_like, shape (n_starts, 2, 2)
+        Initial controllers.
+    C_star : array_like (2, 2)
+        An exact maximiser of the 2-D MI (e.g. from :func:`~.maximum.loop_gradient_ascent`).
+    mi_star : float
+        The maximum (bits).
+    rules : sequence of {"local", "diagonal", "lyapunov"}
+    n_steps : int
+        Steps per run; the end point is the mean C over the last half.
+    eps : float
+        Learning rate.
+    rng : seed or Generator
+        One child stream per (rule, start), so a run does not depend on the others.
+
+    Returns
+    -------
+    list of dict
+        One per (rule, start): ``rule``, ``start`` (index), ``C0``, ``C_end`` (2, 2; NaN if
+        the run failed), ``mi_end`` and ``wheel_mi_end`` (bits, default grid without
+        refinement), ``gap_C`` (Frobenius, modulo symmetries), ``mi_lost`` (bits) and
+        ``failure`` (``""`` or why the run or its evaluation stopped: a diverged or NaN C,
+        or a grid too large for C).
+    """
+    from .. import learn_loop
+
+    sigma = check_positive("sigma", sigma)
+    starts = np.asarray(starts, dtype=float).reshape(-1, 2, 2)
+    C_star = as_controller(C_star)
+    n_steps = check_int("n_steps", n_steps, minimum=2)
+    for r in rules:
+        if r not in RULES:
+            raise ValueError(f"rules must be a subset of {RULES}, got {r!r}")
+    streams = as_rng(rng).bit_generator.seed_seq.spawn(len(rules) * len(starts))
+    rows = []
+    for ir, rule in enumerate(rules):
+        for k, C0 in enumerate(starts):
+            row = {"rule": rule, "start": k, "C0": C0.copy(), "C_end": np.full((2, 2), np.nan),
+                   "mi_end": math.nan, "wheel_mi_end": math.nan, "gap_C": math.nan,
+                   "mi_lost": math.nan, "failure": ""}
+            try:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", RuntimeWarning)
+                    res = learn_loop(C0, sigma, n_steps, eps=eps, rule=rule,
+                                     rng=np.random.default_rng(streams[ir * len(starts) + k]))
+                C_end = res.C_mean[0]
+                row["C_end"] = C_end
+                mi = loop_mutual_information(C_end, sigma, refine=False).value
+                row["mi_end"] = mi
+                row["wheel_mi_end"] = loop_wheel_mutual_information(C_end, sigma,
+                                                                    refine=False).value
+                row["gap_C"] = controller_distance(C_end, C_star)
+                row["mi_lost"] = float(mi_star) - mi
+            except ValueError as exc:   # LearningDiverged, NaN in C, or a too-large grid
+                row["failure"] = f"{type(exc).__name__}: {str(exc).splitlines()[0][:120]}"
+            rows.append(row)
+    return rows
+
+
+#: coupled controllers of the ground-truth cases: one-way drive, mutual excitation,
+#: rotation (all with a stationary density the default grids resolve for sigma >= 0.1)
+GROUND_TRUTH_CONTROLLERS = {
+    "one_way": ((0.6, 0.5), (0.0, 0.6)),
+    "mutual": ((0.9, 0.3), (0.3, 0.9)),
+    "rotation": ((1.0, 0.4), (-0.4, 1.0)),
+}
+
+
+def loop_ground_truth(sigma=0.2, *, names=None, base=2) -> list[dict]:
+    """Exact per-wheel MI and transfer entropies of coupled loops, for estimator tests.
+
+    Parameters
+    ----------
+    sigma : float, > 0
+    names : sequence of str, optional
+        Keys of :data:`GROUND_TRUTH_CONTROLLERS` (default all).
+    base : float
+
+    Returns
+    -------
+    list of dict
+        One per (controller, quantity): ``name``, ``C``, ``sigma``, ``quantity``
+        (``"wheel_mi_1"``, ``"wheel_mi_2"``, ``"te_2->1"``, ``"te_1->2"``), ``value``,
+        ``error`` (grid refinement) and the estimator's inputs, described in ``pairs``:
+        for ``x = simulate_loop(C, sigma, n)[:, 0, :]``, wheel MI i is
+        ``I(x[1:, i-1]; x[:-1, i-1])`` and ``te_j->i`` is
+        ``I(x[1:, i-1]; x[:-1, :]) - I(x[1:, i-1]; x[:-1, i-1])`` (chain rule).
+
+    Examples
+    --------
+    >>> cases = loop_ground_truth(0.2, names=["one_way"])
+    >>> [c["quantity"] for c in cases]
+    ['wheel_mi_1', 'wheel_mi_2', 'te_2->1', 'te_1->2']
+    >>> bool(abs(cases[3]["value"]) < 1e-10)     # nothing flows from wheel 1 to wheel 2
+    True
+    """
+    sigma = check_positive("sigma", sigma)
+    names = list(GROUND_TRUTH_CONTROLLERS) if names is None else list(names)
+    out = []
+    for name in names:
+        if name not in GROUND_TRUTH_CONTROLLERS:
+            raise ValueError(f"names must be among {sorted(GROUND_TRUTH_CONTROLLERS)}, "
+                             f"got {name!r}")
+        C = np.array(GROUND_TRUTH_CONTROLLERS[name], dtype=float)
+        vals = {
+            "wheel_mi_1": loop_wheel_mutual_information(C, sigma, 1, base=base),
+            "wheel_mi_2": loop_wheel_mutual_information(C, sigma, 2, base=base),
+            "te_2->1": loop_transfer_entropy(C, sigma, 2, 1, base=base),
+            "te_1->2": loop_transfer_entropy(C, sigma, 1, 2, base=base),
+        }
+        for q, v in vals.items():
+            out.append({"name": name, "C": C, "sigma": sigma, "quantity": q,
+                        "value": v.value, "error": v.error, "unit": v.unit,
+                        "pairs": "see docstring"})
+    return out
