@@ -1,0 +1,335 @@
+"""Beyond the paper: exact numerics of the two-wheel loop with a coupled 2x2 controller.
+
+The paper's controller (eqs. 2, 7, 8) is a general 2x2 C, but its results are for
+``C = diag(c, c)``.  These rows (kind ``extension``, filed under eq. 8, the loop
+``x' = G(C x) + xi``) check the 2-D transfer-operator numerics of
+:mod:`predinfo_theory.coupled_loop` against the one-channel code and the linear-Gaussian
+closed forms, locate the MI maximum over the symmetric and antisymmetric families of C,
+judge where the online multichannel rules of ``learn_loop`` end relative to it, and give
+an estimator ground truth (KSG transfer entropy on a simulated coupled loop).
+
+Fast mode uses sigma = 0.25 and small scans; ``--full`` sigma = 0.06, 0.1, 0.2 (cached).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from paper_checks import Outcome, Status, check
+
+_REF = "Eqs. (2), (7)-(8) with a general C; Sec. 5, App. A.4 (beyond the paper)"
+_FAMILIES = ("symmetric", "antisymmetric")
+_STARTS = np.array([[[0.8, 0.0], [0.0, 0.8]], [[1.0, 0.3], [0.3, 1.0]],
+                    [[1.0, 0.3], [-0.3, 1.0]], [[1.3, 0.2], [0.0, 0.9]]])
+
+
+def _sigmas(ctx):
+    return (0.06, 0.1, 0.2) if ctx.full else (0.25,)
+
+
+@check("eq8.coupled.diagonal_identity", paper_ref=_REF, kind="extension",
+       title="2-D loop at diagonal C = two one-channel maps (MI, per-wheel MI, TE, mixing)")
+def diagonal_identity(ctx):
+    from predinfo_theory import exact_mutual_information, mixing_time
+    from predinfo_theory.coupled_loop import (
+        loop_mixing_time,
+        loop_mutual_information,
+        loop_transfer_entropy,
+        loop_wheel_mutual_information,
+    )
+
+    sigma = 0.1 if ctx.full else 0.2
+    cases = [(0.6, 0.9), (0.8, 1.3), (1.2, 1.2)]
+    err = {"mi": 0.0, "wheel": 0.0, "te": 0.0, "mixing_rel": 0.0, "grid": 0.0}
+    for c1, c2 in cases:
+        C = np.diag([c1, c2])
+        i1, i2 = exact_mutual_information(c1, sigma), exact_mutual_information(c2, sigma)
+        mi = loop_mutual_information(C, sigma)
+        err["mi"] = max(err["mi"], abs(mi.value - i1 - i2))
+        err["grid"] = max(err["grid"], mi.error)
+        for w, ref in ((1, i1), (2, i2)):
+            err["wheel"] = max(err["wheel"],
+                               abs(loop_wheel_mutual_information(C, sigma, w).value - ref))
+        for s, t in ((1, 2), (2, 1)):
+            err["te"] = max(err["te"], abs(loop_transfer_entropy(C, sigma, s, t).value))
+        if c2 < 1.2:
+            ref = max(mixing_time(c1, sigma), mixing_time(c2, sigma))
+            err["mixing_rel"] = max(err["mixing_rel"],
+                                    abs(loop_mixing_time(C, sigma).value / ref - 1))
+    ok = max(err["mi"], err["wheel"], err["te"]) < 1e-8 and err["mixing_rel"] < 1e-6
+    return Outcome(
+        Status.VERIFIED if ok else Status.FAILED,
+        claim="for C = diag(c1, c2) the loop is two independent one-channel maps: 2-D MI = "
+              "I(c1) + I(c2), per-wheel MI = I(c_i), transfer entropy 0, mixing time = the "
+              "slower channel's (library identity)",
+        observed=f"sigma = {sigma}, (c1, c2) in {cases}: max |2-D MI - sum| = "
+                 f"{err['mi']:.1e} bit, max |wheel - 1-D| = {err['wheel']:.1e}, max |TE| = "
+                 f"{err['te']:.1e}, max relative mixing-time error {err['mixing_rel']:.1e}; "
+                 f"largest 2-D refinement error {err['grid']:.1e} bit",
+        tolerance="1e-8 bit (values), 1e-6 relative (mixing time)",
+        message="Product structure: the 2-D grid, operator and Krylov solver reproduce the "
+                "1-D Nystrom numerics, including the bimodal (1.3) and four-modal (1.2, 1.2) "
+                "regimes through the symmetry projection.",
+        values=err,
+    )
+
+
+@check("eq8.coupled.linear_limit", paper_ref=_REF, kind="extension",
+       title="small-gain coupled loop vs the linear-Gaussian log-determinants")
+def linear_limit(ctx):
+    from predinfo_theory.coupled_loop import (
+        loop_gaussian_information,
+        loop_mutual_information,
+        loop_transfer_entropy,
+        loop_wheel_mutual_information,
+    )
+
+    C = np.array([[0.3, 0.2], [-0.1, 0.25]])
+    g = loop_gaussian_information(C)
+    exact_g = np.array([g["mi"], g["wheel_mi"][0], g["te"]["2->1"], g["te"]["1->2"]])
+
+    def errs(s):
+        return np.array([loop_mutual_information(C, s).value,
+                         loop_wheel_mutual_information(C, s, 1).value,
+                         loop_transfer_entropy(C, s, 2, 1).value,
+                         loop_transfer_entropy(C, s, 1, 2).value]) - exact_g
+
+    e1, e2 = errs(0.1), errs(0.05)
+    ratio = e1 / e2
+    ok = bool(np.all(np.abs(e1) < 1e-3) and np.all((ratio > 3.5) & (ratio < 4.5)))
+    return Outcome(
+        Status.VERIFIED if ok else Status.FAILED,
+        claim="for small gains tanh(Cx) ~ Cx: MI = 1/2 log2 det(S), S = C S C^T + 1; per-wheel "
+              "MI and transfer entropies from S (log-determinants)",
+        observed=f"C = {C.tolist()}: exact - Gaussian at sigma = 0.1: "
+                 + ", ".join(f"{v:+.2e}" for v in e1)
+                 + " bit (MI, wheel-1 MI, T_2->1, T_1->2); ratio to sigma = 0.05: "
+                 + ", ".join(f"{r:.3f}" for r in ratio),
+        tolerance="|error| < 1e-3 bit at sigma = 0.1 and O(sigma^2) (ratio in [3.5, 4.5])",
+        message="The nonlinearity -(Cx)^3/3 perturbs the drift by a relative O(sigma^2); the "
+                "exact values approach the closed forms at that rate.",
+        values={"errors_sigma_0.1": e1, "ratio": ratio, "gaussian": exact_g},
+    )
+
+
+def _maximum_data(ctx, sigma):
+    from predinfo_theory.coupled_loop import loop_mi_family, loop_mi_maximum
+
+    cr, dr = (0.6, 1.8), (0.0, 1.2)
+    n_scan = (7, 7) if ctx.full else (5, 5)
+
+    def compute():
+        out = {}
+        for fam in _FAMILIES:
+            scan = loop_mi_family(fam, np.linspace(*cr, n_scan[0]),
+                                  np.linspace(*dr, n_scan[1]), sigma)
+            out[f"{fam}_c"], out[f"{fam}_d"] = scan["c"], scan["d"]
+            out[f"{fam}_mi"], out[f"{fam}_wheel"] = scan["mi"], scan["wheel_mi"]
+            for q in ("mi", "wheel"):
+                m = loop_mi_maximum(sigma, family=fam, quantity=q, c_range=cr, d_range=dr,
+                                    n_scan=n_scan, xatol=1e-3)
+                out[f"{fam}_{q}_max"] = np.array([m.c, m.d, m.mi, m.mi_total, m.wheel_mi,
+                                                  m.error])
+        return out
+
+    return ctx.cached("eq8.coupled.maximum", compute, sigma=sigma, cr=cr, dr=dr,
+                      n_scan=n_scan)
+
+
+def _figure(ctx, data):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    path, rel = ctx.figure_path("extension_coupled_loop_mi.png")
+    sigmas = sorted(data)
+    fig, axes = plt.subplots(len(sigmas), 4, figsize=(15, 3.4 * len(sigmas)), squeeze=False)
+    for row, s in zip(axes, sigmas, strict=True):
+        d = data[s]
+        for k, (fam, q) in enumerate([(f, q) for f in _FAMILIES for q in ("mi", "wheel")]):
+            ax = row[k]
+            z = d[f"{fam}_{'mi' if q == 'mi' else 'wheel'}"]
+            im = ax.pcolormesh(d[f"{fam}_d"], d[f"{fam}_c"], z, shading="nearest")
+            fig.colorbar(im, ax=ax, label="bit")
+            c, dd = d[f"{fam}_{q}_max"][:2]
+            ax.plot([dd], [c], "r*", ms=12)
+            what = "I(X';X)" if q == "mi" else "wheel I"
+            ax.set_title(f"sigma={s}: {fam}, {what}", fontsize=9)
+            ax.set_xlabel("d (coupling)")
+            ax.set_ylabel("c")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return rel
+
+
+@check("eq8.coupled.mi_maximum", paper_ref=_REF, kind="extension",
+       title="maximum of the exact MI over [[c, d], [d, c]] and [[c, d], [-d, c]]")
+def mi_maximum_families(ctx):
+    from predinfo_theory import mi_maximum
+
+    data = {s: _maximum_data(ctx, s) for s in _sigmas(ctx)}
+    table, vals, ok = [], {}, True
+    for s, d in data.items():
+        diag = mi_maximum(s, c_range=(0.5, 2.5))
+        vals[str(s)] = {"diagonal_c": diag.c, "diagonal_total": 2 * diag.mi,
+                        "diagonal_wheel": diag.mi}
+        parts = [f"sigma={s}: diagonal optimum c*={diag.c:.4f}, total {2 * diag.mi:.4f}, "
+                 f"wheel {diag.mi:.4f}"]
+        for fam in _FAMILIES:
+            c, dd, _, tot, _, err = d[f"{fam}_mi_max"]
+            wc, wd, wv, _, _, _ = d[f"{fam}_wheel_max"]
+            ok &= err < 1e-6
+            edge = " (at the range edge)" if (c >= 1.8 - 1e-3 or dd >= 1.2 - 1e-3) else ""
+            parts.append(f"{fam}: total max {tot:.4f} at (c, d) = ({c:.3f}, {dd:.3f}){edge} "
+                         f"[{tot - 2 * diag.mi:+.4f} vs diagonal], wheel max {wv:.4f} at "
+                         f"({wc:.3f}, {wd:.3f}) [{wv - diag.mi:+.4f}]")
+            vals[str(s)][fam] = {"total_max": tot, "c": c, "d": dd, "grid_error": err,
+                                 "wheel_max": wv, "wheel_c": wc, "wheel_d": wd}
+        table.append("; ".join(parts))
+    rel = _figure(ctx, data)
+    return Outcome(
+        Status.VERIFIED if ok else Status.FAILED,
+        claim="(beyond the paper) does coupling the wheels raise the exact MI above the "
+              "diagonal optimum C = c* 1?",
+        observed=" | ".join(table),
+        tolerance="maximum located by a 7x7 (fast: 5x5) scan of c in [0.6, 1.8], d in "
+                  "[0, 1.2] and Nelder-Mead (xatol 1e-3); refinement error of the total MI "
+                  "at each maximiser < 1e-6 bit",
+        message="Total = I(X_{t+1}; X_t) of the 2-D process, wheel = I(X_{1,t+1}; X_{1,t}) "
+                "(both wheels alike in these families). Values at the maximisers come from "
+                "the default grids with refinement.",
+        artefacts=(rel,),
+        values=vals,
+    )
+
+
+def _rules_data(ctx, sigma, C_star, mi_star):
+    from predinfo_theory.coupled_loop import loop_rule_endpoints
+
+    n_steps = 40000 if ctx.full else 10000
+    starts = _STARTS if ctx.full else _STARTS[:3]
+
+    def compute():
+        out = {}
+        for rule in ("local", "diagonal", "lyapunov"):
+            st = starts if (ctx.full or rule != "lyapunov") else starts[:1]
+            ns = n_steps if rule != "lyapunov" else n_steps // 2
+            rows = loop_rule_endpoints(sigma, st, C_star=C_star, mi_star=mi_star,
+                                       rules=(rule,), n_steps=ns, eps=2e-3,
+                                       rng=ctx.rng(f"eq8.coupled.rules.{rule}.{sigma}"))
+            out[f"{rule}_C_end"] = np.array([r["C_end"] for r in rows])
+            out[f"{rule}_mi_end"] = np.array([r["mi_end"] for r in rows])
+            out[f"{rule}_gap"] = np.array([r["gap_C"] for r in rows])
+            out[f"{rule}_lost"] = np.array([r["mi_lost"] for r in rows])
+            out[f"{rule}_failed"] = np.array([bool(r["failure"]) for r in rows])
+        return out
+
+    return ctx.cached("eq8.coupled.rules", compute, sigma=sigma, n_steps=n_steps,
+                      C_star=np.asarray(C_star).tolist(), n_starts=len(starts))
+
+
+def _ascent(ctx, sigma):
+    from predinfo_theory.coupled_loop import loop_gradient_ascent
+
+    starts = _STARTS[1:3] if ctx.full else _STARTS[2:3]
+
+    def compute():
+        res = [loop_gradient_ascent(C0, sigma, max_iter=30 if ctx.full else 8)
+               for C0 in starts]
+        return {"C": np.array([r.C_final for r in res]),
+                "mi": np.array([r.mi_final for r in res]),
+                "at_bound": np.array([r.settings["at_bound"] for r in res])}
+
+    return ctx.cached("eq8.coupled.ascent", compute, sigma=sigma, n=len(starts))
+
+
+@check("eq8.coupled.rules", paper_ref=_REF, kind="extension",
+       title="where the multichannel rules end relative to the exact 2-D MI maximum")
+def rules_vs_maximum(ctx):
+    sigma = 0.1 if ctx.full else 0.25
+    asc = _ascent(ctx, sigma)
+    fam = _maximum_data(ctx, sigma)
+    cands = [(float(m), C) for m, C in zip(asc["mi"], asc["C"], strict=True)]
+    for f in _FAMILIES:
+        c, d, _, tot, _, _ = fam[f"{f}_mi_max"]
+        from predinfo_theory.coupled_loop import loop_controller
+
+        cands.append((float(tot), loop_controller(f, c, d)))
+    mi_star, C_star = max(cands, key=lambda t: t[0])
+    from predinfo_theory import mi_maximum
+
+    diag = mi_maximum(sigma, c_range=(0.5, 2.5))
+    data = _rules_data(ctx, sigma, C_star, mi_star)
+    parts, vals, all_ok = [], {}, True
+    for rule in ("local", "diagonal", "lyapunov"):
+        failed = data[f"{rule}_failed"]
+        lost, gap = data[f"{rule}_lost"], data[f"{rule}_gap"]
+        good = ~failed
+        med_lost = float(np.median(lost[good])) if good.any() else math.nan
+        med_gap = float(np.median(gap[good])) if good.any() else math.nan
+        ok = bool(good.all() and np.all(lost[good] <= 0.05))
+        all_ok &= ok
+        vals[rule] = {"mi_lost": lost, "gap_C": gap, "failed": failed, "climbs": ok,
+                      "C_end": data[f"{rule}_C_end"]}
+        below_diag = 2 * diag.mi - (mi_star - med_lost)
+        c_med = (np.round(np.median(data[f"{rule}_C_end"][good], axis=0), 3).tolist()
+                 if good.any() else None)
+        parts.append(f"{rule}: {int(failed.sum())}/{failed.size} runs diverged or NaN; "
+                     f"median end C {c_med}, "
+                     f"{below_diag:+.3f} bit below the diagonal optimum; "
+                     f"MI lost median {med_lost:.3f} bit (max "
+                     f"{np.max(lost[good]) if good.any() else math.nan:.3f}), gap in C median "
+                     f"{med_gap:.3f} -> {'within' if ok else 'NOT within'} 0.05 bit")
+    return Outcome(
+        Status.VERIFIED if all_ok else Status.NOT_REPRODUCED,
+        claim="(Sec. 5 carried to two channels) the online rules climb the exact MI of the "
+              "loop: learn_loop with 'local', 'diagonal', 'lyapunov' ends near its maximum",
+        observed=f"sigma = {sigma}; exact maximum {mi_star:.4f} bit at C* = "
+                 f"{np.round(C_star, 3).tolist()} (best of exact gradient ascents "
+                 f"{np.round(asc['mi'], 4).tolist()} (at the |C_ij| <= 1.5 box: "
+                 f"{asc['at_bound'].tolist()}) and the family maxima); diagonal optimum "
+                 f"c* = {diag.c:.4f}, {2 * diag.mi:.4f} bit; " + "; ".join(parts),
+        tolerance="a rule climbs if every run from the starts ends (mean C over the last "
+                  "half) with MI lost <= 0.05 bit and none diverges; gap in C is the "
+                  "Frobenius distance modulo the symmetries of the MI",
+        message="not-reproduced here is a finding about the rules (their fixed points are "
+                "not the exact maximiser of the nonlinear loop), not a library failure.",
+        values={"sigma": sigma, "mi_star": mi_star, "C_star": C_star, "rules": vals},
+    )
+
+
+@check("eq8.coupled.estimator_ground_truth", paper_ref=_REF, kind="extension",
+       title="KSG transfer entropy and per-wheel MI on a simulated coupled loop vs exact")
+def estimator_ground_truth(ctx):
+    from predinfo_theory import KSG, simulate_loop
+    from predinfo_theory.coupled_loop import loop_ground_truth
+
+    sigma = 0.2
+    truth = {c["quantity"]: c["value"] for c in loop_ground_truth(sigma, names=["one_way"])}
+    C = np.array([[0.6, 0.5], [0.0, 0.6]])
+    lengths = (2000, 10000, 50000) if ctx.full else (2000, 20000)
+    k = KSG(k=4)
+    rows = []
+    for n in lengths:
+        x = simulate_loop(C, sigma, n + 1, burn_in=500, rng=ctx.rng(f"gt{n}"))[:, 0, :]
+        mi = k.estimate(x[1:, 0], x[:-1, 0])
+        te = k.estimate(x[1:, :1], x[:-1]) - mi
+        rows.append((n, mi - truth["wheel_mi_1"], te - truth["te_2->1"]))
+    last = rows[-1]
+    ok = abs(last[1]) < 0.02 and abs(last[2]) < 0.02
+    return Outcome(
+        Status.VERIFIED if ok else Status.FAILED,
+        claim="exact per-wheel MI and transfer entropy are ground truth for estimators: KSG "
+              "estimates from simulate_loop converge to them",
+        observed=f"C = {C.tolist()}, sigma = {sigma}: exact wheel MI "
+                 f"{truth['wheel_mi_1']:.4f}, T_2->1 {truth['te_2->1']:.4f} bit; KSG (k=4, "
+                 "chain rule for T) errors " + ", ".join(
+                     f"n={n}: {a:+.4f} / {b:+.4f}" for n, a, b in rows),
+        tolerance="|error| < 0.02 bit at the longest run (KSG sd ~0.005 bit there)",
+        message="Cases from predinfo_theory.coupled_loop.loop_ground_truth.",
+        values={"truth": truth, "errors": rows},
+    )
