@@ -325,7 +325,7 @@ def loop_gaussian_information(C, sigma=1.0, *, base=2) -> dict:
     Examples
     --------
     >>> g = loop_gaussian_information(np.diag([0.6, 0.0]))
-    >>> round(g["mi"], 12) == round(-0.5 * np.log2(1 - 0.36), 12), abs(g["te"]["2->1"])
+    >>> bool(abs(g["mi"] + 0.5 * np.log2(1 - 0.36)) < 1e-12), abs(g["te"]["2->1"])
     (True, 0.0)
     """
     C = as_controller(C)

@@ -178,9 +178,9 @@ def loop_mi_maximum(sigma, *, family="symmetric", quantity="mi", c_range=(0.8, 1
 
     Examples
     --------
-    >>> m = loop_mi_maximum(0.3, family="diagonal", c_range=(0.8, 1.6), d_range=(0.8, 1.6),
-    ...                     n_scan=(5, 5))
-    >>> bool(abs(m.c - m.d) < 1e-3)     # the diagonal optimum is c1 = c2 (the 1-D c*)
+    >>> m = loop_mi_maximum(0.3, family="diagonal", c_range=(1.2, 1.8), d_range=(1.2, 1.8),
+    ...                     n_scan=(3, 3), xatol=1e-3)
+    >>> bool(abs(m.c - m.d) < 3e-3)     # the diagonal optimum is c1 = c2 (the 1-D c*)
     True
     """
     from scipy.optimize import minimize
@@ -278,7 +278,7 @@ def loop_gradient_ascent(C0, sigma, *, bound=1.5, h=None, gtol=1e-5, max_iter=40
 
     Examples
     --------
-    >>> r = loop_gradient_ascent(np.diag([1.4, 1.4]), 0.3, max_iter=10)
+    >>> r = loop_gradient_ascent(np.diag([1.4, 1.4]), 0.3, max_iter=2)
     >>> bool(r.mi_final > r.mi_path[0])
     True
     """

@@ -112,8 +112,9 @@ def loop_grid_size(C, sigma, *, refine: bool = True) -> dict:
 
     Examples
     --------
-    >>> loop_grid_size(np.diag([1.1, 1.1]), 0.1)["n"]
-    77
+    >>> g = loop_grid_size(np.diag([1.1, 1.1]), 0.1)   # spacing 0.1 / (1.25 * 1.1)
+    >>> g["n"], g["n_refined"], round(g["half_width"], 3)
+    (51, 77, 1.759)
     """
     C = as_controller(C)
     sigma = check_positive("sigma", sigma)
