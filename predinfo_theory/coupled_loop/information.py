@@ -28,6 +28,7 @@ import dataclasses
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validation import check_base, check_int, check_positive, to_base
 from .operator import (
@@ -95,7 +96,8 @@ def _noise_nats(sigma: float) -> float:
     return 0.5 * math.log(2 * math.pi * math.e * sigma * sigma)
 
 
-def loop_entropy(C, sigma, *, base=2, refine=True) -> LoopValue:
+def loop_entropy(C: ArrayLike, sigma: float, *, base: float = 2,
+                 refine: bool = True) -> LoopValue:
     """Differential entropy ``H(X_1, X_2)`` of the stationary loop (2-D eq. 18).
 
     Examples
@@ -108,7 +110,8 @@ def loop_entropy(C, sigma, *, base=2, refine=True) -> LoopValue:
     return _value(lambda r, s: r["H"], C, sigma, base, refine)
 
 
-def loop_mutual_information(C, sigma, *, base=2, refine=True) -> LoopValue:
+def loop_mutual_information(C: ArrayLike, sigma: float, *, base: float = 2,
+                            refine: bool = True) -> LoopValue:
     """Exact ``I(X_{t+1}; X_t)`` of the two-channel loop ``x' = tanh(C x) + sigma xi``.
 
     Parameters
@@ -155,8 +158,8 @@ def _check_wheel(wheel) -> int:
     return wheel
 
 
-def loop_wheel_mutual_information(C, sigma, wheel=1, *, base=2,
-                                  refine=True) -> LoopValue:
+def loop_wheel_mutual_information(C: ArrayLike, sigma: float, wheel: int = 1, *,
+                                  base: float = 2, refine: bool = True) -> LoopValue:
     """Exact per-wheel ``I(X_{i,t+1}; X_{i,t})`` of the loop (one sensor's MI, Sec. 4).
 
     Parameters
@@ -187,8 +190,8 @@ def loop_wheel_mutual_information(C, sigma, wheel=1, *, base=2,
     return _value(lambda r, s: r[f"I{wheel}"], C, sigma, base, refine)
 
 
-def loop_transfer_entropy(C, sigma, source=2, target=1, *, base=2,
-                          refine=True) -> LoopValue:
+def loop_transfer_entropy(C: ArrayLike, sigma: float, source: int = 2, target: int = 1, *,
+                          base: float = 2, refine: bool = True) -> LoopValue:
     """Exact transfer entropy ``T_{source -> target}`` between the wheels, one-step histories.
 
     Parameters
@@ -247,7 +250,7 @@ def _second_eigenvalue(C, sigma, X, n) -> complex:
     return complex(vals[np.argmax(np.abs(vals))])
 
 
-def loop_mixing_time(C, sigma, *, refine=True) -> LoopValue:
+def loop_mixing_time(C: ArrayLike, sigma: float, *, refine: bool = True) -> LoopValue:
     """Relaxation time ``1 / (1 - |lambda_2|)`` of the loop, in steps.
 
     ``lambda_2`` is the second-largest eigenvalue (in modulus) of the transfer operator
@@ -298,7 +301,7 @@ def _lyapunov(J: np.ndarray, Q: np.ndarray) -> np.ndarray:
     return S.reshape(2, 2)
 
 
-def loop_gaussian_information(C, sigma=1.0, *, base=2) -> dict:
+def loop_gaussian_information(C: ArrayLike, sigma: float = 1.0, *, base: float = 2) -> dict:
     """Closed forms for the linear loop ``x' = C x + sigma xi`` (small-gain limit of tanh).
 
     Parameters

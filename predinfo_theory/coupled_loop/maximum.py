@@ -22,6 +22,7 @@ import dataclasses
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validation import as_finite_array, check_int, check_positive, to_base
 from .operator import (
@@ -93,7 +94,8 @@ def _row_sum(C) -> float:
     return float(np.max(np.sum(np.abs(C), axis=1)))
 
 
-def loop_mi_family(family: str, c, d, sigma, *, base=2) -> dict:
+def loop_mi_family(family: str, c: ArrayLike, d: ArrayLike, sigma: float, *,
+                   base: float = 2) -> dict:
     """Exact 2-D MI and per-wheel MI over a grid of a family of C.
 
     Parameters
@@ -151,8 +153,10 @@ class LoopMIMaximum:
     quantity: str
 
 
-def loop_mi_maximum(sigma, *, family="symmetric", quantity="mi", c_range=(0.8, 1.4),
-                    d_range=(0.0, 0.6), n_scan=(7, 7), base=2, xatol=1e-4) -> LoopMIMaximum:
+def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = "mi",
+                    c_range: tuple = (0.8, 1.4), d_range: tuple = (0.0, 0.6),
+                    n_scan: tuple = (7, 7), base: float = 2,
+                    xatol: float = 1e-4) -> LoopMIMaximum:
     """Maximise the exact MI of the loop over a family of C (Sec. 5's target, in 2-D).
 
     A scan over ``n_scan`` values of (c, d) in the ranges brackets the largest value; a
@@ -220,7 +224,7 @@ def loop_mi_maximum(sigma, *, family="symmetric", quantity="mi", c_range=(0.8, 1
                          float(to_base(ref.error, base)), ref.nodes, _unit(base), quantity)
 
 
-def controller_distance(C, C_star) -> float:
+def controller_distance(C: ArrayLike, C_star: ArrayLike) -> float:
     """Frobenius distance from C to the nearest of ``+-T C_star T^T`` (T signed
     permutations): the gap in C modulo the symmetries of the MI.
 
@@ -250,8 +254,9 @@ class LoopAscentResult:
     settings: dict
 
 
-def loop_gradient_ascent(C0, sigma, *, bound=1.5, h=None, gtol=1e-5, max_iter=40,
-                         base=2) -> LoopAscentResult:
+def loop_gradient_ascent(C0: ArrayLike, sigma: float, *, bound: float = 1.5,
+                         h: float | None = None, gtol: float = 1e-5, max_iter: int = 40,
+                         base: float = 2) -> LoopAscentResult:
     """Exact gradient ascent of eq. (29) on the 2-D MI over the four entries of C.
 
     ``dI/dC`` by central differences (step ``h``, default ``min(1e-3, 0.02 sigma)``) of

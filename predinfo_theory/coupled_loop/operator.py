@@ -34,6 +34,7 @@ import math
 from functools import lru_cache
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validation import as_finite_array, check_positive
 
@@ -46,6 +47,8 @@ TAIL = 8.0
 RESOLUTION = 1.25
 #: node-count ratio of the refinement grid
 REFINE = 1.5
+#: smallest sigma accepted at all (the density values, ~1/sigma^2, stay finite)
+SIGMA_MIN = 1e-100
 #: largest memory (bytes) the operator of the finest grid may take: two n x n^2 float64
 #: factors and one product temporary, 24 n^3 bytes
 MAX_BYTES = 2.0e9
@@ -58,7 +61,7 @@ _NAMES = ("identity", "x->-x", "x1->-x1", "x2->-x2", "x1<->x2", "x1<->-x2",
           "quarter turn", "quarter turn back")
 
 
-def as_controller(C) -> np.ndarray:
+def as_controller(C: ArrayLike) -> np.ndarray:
     """Validate a finite 2x2 controller matrix (eq. 2) and return it as a float array."""
     C = as_finite_array("C", C)
     if C.shape != (2, 2):
@@ -66,7 +69,7 @@ def as_controller(C) -> np.ndarray:
     return C
 
 
-def symmetry_group(C) -> tuple[str, ...]:
+def symmetry_group(C: ArrayLike) -> tuple[str, ...]:
     """Names of the signed permutations T with ``T C T^T = C`` (they commute with the loop).
 
     Examples
@@ -96,14 +99,21 @@ def _half_width(C: np.ndarray, sigma: float) -> float:
     g, t = _gain(C), TAIL * sigma
     if g == 0.0:
         return t
-    return float(brentq(lambda X: math.tanh(g * X) + t - X, 0.0, 1.0 + t + 1e-12, xtol=1e-14))
+
+    def f(X):
+        return math.tanh(g * X) + t - X
+
+    b = 1.0 + t + 1e-12
+    if f(b) >= 0.0:   # rounding at huge sigma: the root is 1 + t to double precision
+        return b
+    return float(brentq(f, 0.0, b, xtol=1e-13 * t))
 
 
 def _spacing(C: np.ndarray, sigma: float, resolution: float) -> float:
     return min(sigma, 0.5) / (resolution * max(1.0, _gain(C)))
 
 
-def loop_grid_size(C, sigma, *, refine: bool = True) -> dict:
+def loop_grid_size(C: ArrayLike, sigma: float, *, refine: bool = True) -> dict:
     """Nodes per axis and memory of the grid(s) :func:`loop_stationary_density` would use.
 
     Returns a dict with ``n`` (nodes per axis), ``n_refined`` (0 without ``refine``),
@@ -118,17 +128,23 @@ def loop_grid_size(C, sigma, *, refine: bool = True) -> dict:
     """
     C = as_controller(C)
     sigma = check_positive("sigma", sigma)
+    if sigma < SIGMA_MIN:
+        raise ValueError(f"sigma must be >= {SIGMA_MIN:g} (density values ~1/sigma^2 would "
+                         f"overflow), got {sigma!r}")
     X = _half_width(C, sigma)
-    n = 2 * int(math.ceil(X / _spacing(C, sigma, RESOLUTION))) + 1
-    n = max(n, 21)
+    per_axis = 2.0 * math.ceil(X / _spacing(C, sigma, RESOLUTION)) + 1.0   # float: no overflow
+    finest = per_axis * (REFINE if refine else 1.0)
+    need = 24.0 * min(finest, 1e100) ** 3
+    if not need <= MAX_BYTES:
+        raise ValueError(
+            f"sigma={sigma!r} with C={C.tolist()} is outside what the grid resolves: it "
+            f"needs ~{finest:.3g} nodes per axis (spacing min(sigma, 0.5)/({RESOLUTION:g} "
+            f"max(1, g)) with g = {_gain(C):.3g} on [-{X:.3g}, {X:.3g}]^2) and "
+            f"{need / 1e9:.3g} GB of operator memory > MAX_BYTES = {MAX_BYTES / 1e9:.2f} GB "
+            "(sigma too small for the gain)")
+    n = max(int(per_axis), 21)
     nr = (2 * int(math.ceil(REFINE * (n - 1) / 2)) + 1) if refine else 0
     need = 24.0 * max(n, nr) ** 3
-    if need > MAX_BYTES:
-        raise ValueError(
-            f"sigma={sigma!r} is too small for C={C.tolist()}: the grid needs {max(n, nr)} "
-            f"nodes per axis ({max(n, nr) ** 2} points, spacing sigma/({RESOLUTION:g} "
-            f"max(1, g)) with g = {_gain(C):.3g} on [-{X:.3g}, {X:.3g}]^2) and "
-            f"{need / 1e9:.2f} GB of operator memory > MAX_BYTES = {MAX_BYTES / 1e9:.2f} GB")
     return {"n": n, "n_refined": nr, "half_width": X, "bytes": need}
 
 
@@ -200,15 +216,22 @@ def one_thread():
 
 def _krylov_stationary(op: _Operator, group, v0: np.ndarray):
     """Leading eigenvector of (projection o K) by ARPACK: the stationary density."""
-    from scipy.sparse.linalg import LinearOperator, eigs
+    from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, LinearOperator, eigs
 
     N = op.n * op.n
     lin = LinearOperator((N, N), matvec=lambda v: op.project(op.apply(v.ravel()), group),
                          dtype=float)
     v0 = op.project(v0, group)
-    vals, vecs = eigs(lin, k=1, which="LR", v0=v0, tol=1e-14, ncv=min(N - 2, 24),
-                      maxiter=20 * N)
+    try:
+        vals, vecs = eigs(lin, k=1, which="LR", v0=v0, tol=1e-14, ncv=min(N - 2, 24),
+                          maxiter=20 * N)
+    except (ArpackNoConvergence, ArpackError) as exc:
+        raise RuntimeError(f"ARPACK found no stationary density for C={op.C.tolist()}, "
+                           f"sigma={op.sigma!r} on {op.n}^2 nodes: {exc}") from None
     lam = complex(vals[0])
+    if abs(lam - 1.0) > 1e-4:   # coarse scan grids: quadrature of the mass ~1e-6
+        raise RuntimeError(f"leading eigenvalue {lam} is not 1 for C={op.C.tolist()}, "
+                           f"sigma={op.sigma!r} on {op.n}^2 nodes: mass leaves the box")
     p = vecs[:, 0].real
     p = p * np.sign(op.W @ p)
     p = op.project(op.apply(p), group)  # Nystrom polishing step, as in 1-D
@@ -329,7 +352,8 @@ class LoopDensity:
                                      else self.weights[:, None]), axis=axis)
 
 
-def loop_stationary_density(C, sigma, *, refine: bool = True) -> LoopDensity:
+def loop_stationary_density(C: ArrayLike, sigma: float, *,
+                            refine: bool = True) -> LoopDensity:
     """Stationary density of the two-channel loop ``x_{t+1} = tanh(C x_t) + sigma xi_{t+1}``.
 
     Parameters
@@ -350,6 +374,8 @@ def loop_stationary_density(C, sigma, *, refine: bool = True) -> LoopDensity:
     ValueError
         ``C`` not a finite 2x2 matrix, ``sigma <= 0``, or sigma so small that the grid
         needs more than :data:`MAX_BYTES` of memory (the message gives nodes and bytes).
+    RuntimeError
+        If ARPACK does not converge or its eigenvalue is not 1 (never seen in tests).
 
     Notes
     -----

@@ -15,6 +15,7 @@ import math
 import warnings
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validation import as_rng, check_int, check_positive
 from .information import (
@@ -30,8 +31,9 @@ __all__ = ["loop_rule_endpoints", "loop_ground_truth", "GROUND_TRUTH_CONTROLLERS
 RULES = ("local", "diagonal", "lyapunov")
 
 
-def loop_rule_endpoints(sigma, starts, *, C_star, mi_star, rules=RULES, n_steps=20000,
-                        eps=3e-3, rng=None) -> list[dict]:
+def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
+                        mi_star: float, rules=RULES, n_steps: int = 20000, eps: float = 3e-3,
+                        rng=None) -> list[dict]:
     """Where each online rule ends from each start, against the exact maximum.
 
     Parameters
@@ -104,7 +106,7 @@ GROUND_TRUTH_CONTROLLERS = {
 }
 
 
-def loop_ground_truth(sigma=0.2, *, names=None, base=2) -> list[dict]:
+def loop_ground_truth(sigma: float = 0.2, *, names=None, base: float = 2) -> list[dict]:
     """Exact per-wheel MI and transfer entropies of coupled loops, for estimator tests.
 
     Parameters
