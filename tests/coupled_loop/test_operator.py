@@ -62,7 +62,7 @@ def test_four_modal_regime_keeps_all_modes_however_rare_the_switching():
 
 
 def test_too_small_sigma_raises_with_the_numbers():
-    with pytest.raises(ValueError, match="too small.*nodes per axis.*GB.*MAX_BYTES"):
+    with pytest.raises(ValueError, match="nodes per axis.*GB.*MAX_BYTES.*sigma too small"):
         loop_grid_size(np.diag([1.1, 1.1]), 0.003)
     info = loop_grid_size(np.diag([1.1, 1.1]), 0.1)
     assert info["bytes"] <= MAX_BYTES and info["n_refined"] > info["n"]
@@ -80,3 +80,11 @@ def test_bad_controller_raises(bad):
 def test_bad_sigma_raises():
     with pytest.raises(ValueError, match="sigma must be > 0, got -0.1"):
         loop_stationary_density(np.eye(2), -0.1)
+
+
+@pytest.mark.parametrize("C, sigma", [(np.eye(2) * 1e300, 0.1), (np.eye(2), 1e300),
+                                      (np.eye(2), 1e-300)])
+def test_extreme_arguments_raise_clear_errors(C, sigma):
+    # refused up front from the node/memory estimate (no overflow, no hang)
+    with pytest.raises(ValueError, match="sigma"):
+        loop_mutual_information(C, sigma)
