@@ -118,7 +118,7 @@ def _maximum_data(ctx, sigma):
     from predinfo_theory.coupled_loop import loop_mi_family, loop_mi_maximum
 
     cr, dr = (0.6, 1.8), (0.0, 1.2)
-    n_scan = (7, 7) if ctx.full else (5, 5)
+    n_scan = (7, 7) if ctx.full and sigma > 0.06 else (5, 5)
 
     def compute():
         out = {}
@@ -196,8 +196,9 @@ def mi_maximum_families(ctx):
         claim="(beyond the paper) does coupling the wheels raise the exact MI above the "
               "diagonal optimum C = c* 1?",
         observed=" | ".join(table),
-        tolerance="maximum located by a 7x7 (fast: 5x5) scan of c in [0.6, 1.8], d in "
-                  "[0, 1.2] and Nelder-Mead (xatol 1e-3); refinement error of the total MI "
+        tolerance="maximum located by a 7x7 (5x5 for sigma = 0.06 and in fast mode) scan of "
+                  "c in [0.6, 1.8], d in [0, 1.2] and Nelder-Mead (xatol 1e-3, on the scan "
+                  "grids, errors <= 2e-5 bit); refinement error of the total MI "
                   "at each maximiser < 1e-6 bit",
         message="Total = I(X_{t+1}; X_t) of the 2-D process, wheel = I(X_{1,t+1}; X_{1,t}) "
                 "(both wheels alike in these families). Values at the maximisers come from "

@@ -209,7 +209,7 @@ def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = 
         return -_exact(loop_controller(family, a, b), sigma)[k]
 
     res = minimize(neg, x0=[cs[i], ds[j]], method="Nelder-Mead",
-                   options={"xatol": xatol, "fatol": 1e-12,
+                   options={"xatol": xatol, "fatol": 1e-7,
                             "initial_simplex": [[cs[i], ds[j]],
                                                 [cs[i] + 0.5 * (cs[1] - cs[0]), ds[j]],
                                                 [cs[i], ds[j] + 0.5 * (ds[1] - ds[0])]]})

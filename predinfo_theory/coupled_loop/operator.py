@@ -185,6 +185,17 @@ class _Operator:
         """K p for p of shape (N,) (values at the nodes, x_1 index first)."""
         return (self.A @ ((self.W * p)[:, None] * self.Bt)).ravel()
 
+    def apply_even(self, p: np.ndarray) -> np.ndarray:
+        """K p for p symmetrised under x -> -x first: half the work (K commutes with the
+        reflection, so (K p)(-x) = (K p)(x) and only the rows x_1 >= 0 are computed)."""
+        n, mid = self.n, (self.n - 1) // 2
+        pe = 0.5 * (p + p[::-1])                       # the flat reversal is x -> -x
+        half = self.A[mid:] @ ((self.W * pe)[:, None] * self.Bt)   # rows x_1 >= 0
+        out = np.empty((n, n))
+        out[mid:] = half
+        out[:mid] = half[:0:-1, ::-1]
+        return out.ravel()
+
     def project(self, p: np.ndarray, group) -> np.ndarray:
         """Average of p over the symmetry group (projection onto the invariant subspace)."""
         if len(group) == 1:
@@ -219,7 +230,8 @@ def _krylov_stationary(op: _Operator, group, v0: np.ndarray):
     from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, LinearOperator, eigs
 
     N = op.n * op.n
-    lin = LinearOperator((N, N), matvec=lambda v: op.project(op.apply(v.ravel()), group),
+    # x -> -x is in every group: projection o K = projection o K o (even part)
+    lin = LinearOperator((N, N), matvec=lambda v: op.project(op.apply_even(v.ravel()), group),
                          dtype=float)
     v0 = op.project(v0, group)
     try:
