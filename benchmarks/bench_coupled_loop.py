@@ -28,6 +28,14 @@ C = np.array([[1.0, 0.3], [-0.3, 1.0]])
 SIGMA = 0.06
 
 
+def timed(fn):
+    """(wall seconds, CPU seconds of this process, result): on a shared machine the CPU
+    time is the fairer measure of the work."""
+    w0, c0 = time.perf_counter(), time.process_time()
+    out = fn()
+    return time.perf_counter() - w0, time.process_time() - c0, out
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="10^5 simulated steps")
@@ -35,39 +43,33 @@ def main(argv=None):
     steps = 100_000 if args.quick else 1_000_000
 
     _op._solve.cache_clear()
-    t0 = time.perf_counter()
-    exact = loop_mutual_information(C, SIGMA)
-    t_exact = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    wheel = loop_wheel_mutual_information(C, SIGMA, 1)   # same grids (cached density)
-    t_wheel = time.perf_counter() - t0
-
-    t0 = time.perf_counter()
-    x = simulate_loop(C, SIGMA, steps + 1, burn_in=1000, rng=20080329)[:, 0, :]
-    t_sim = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    est2 = mutual_information(x[1:], x[:-1], Binned(bins=16))
-    t_bin2 = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    est1 = mutual_information(x[1:, 0], x[:-1, 0], Binned(bins=30))
-    t_bin1 = time.perf_counter() - t0
+    t_exact, c_exact, exact = timed(lambda: loop_mutual_information(C, SIGMA))
+    # same grids (cached density)
+    t_wheel, c_wheel, wheel = timed(lambda: loop_wheel_mutual_information(C, SIGMA, 1))
+    t_sim, c_sim, x = timed(
+        lambda: simulate_loop(C, SIGMA, steps + 1, burn_in=1000, rng=20080329)[:, 0, :])
+    t_bin2, c_bin2, est2 = timed(lambda: mutual_information(x[1:], x[:-1], Binned(bins=16)))
+    t_bin1, c_bin1, est1 = timed(
+        lambda: mutual_information(x[1:, 0], x[:-1, 0], Binned(bins=30)))
 
     rows = [
         (f"exact 2-D MI, C={C.tolist()}, sigma={SIGMA} (n={exact.nodes}^2 refined)",
-         t_exact, f"{exact.value:.8f} bit, refinement error {exact.error:.1e}"),
-        ("exact per-wheel MI (same grids)", t_wheel,
+         t_exact, c_exact, f"{exact.value:.8f} bit, refinement error {exact.error:.1e}"),
+        ("exact per-wheel MI (same grids)", t_wheel, c_wheel,
          f"{wheel.value:.8f} bit, refinement error {wheel.error:.1e}"),
-        (f"simulate_loop {steps} steps", t_sim, ""),
-        ("binned 2-D MI (16 bins/coordinate)", t_bin2,
+        (f"simulate_loop {steps} steps", t_sim, c_sim, ""),
+        ("binned 2-D MI (16 bins/coordinate)", t_bin2, c_bin2,
          f"{est2:.4f} bit, off by {est2 - exact.value:+.4f}"),
-        ("binned per-wheel MI (30 bins)", t_bin1,
+        ("binned per-wheel MI (30 bins)", t_bin1, c_bin1,
          f"{est1:.4f} bit, off by {est1 - wheel.value:+.4f}"),
     ]
     width = max(len(r[0]) for r in rows)
-    for name, t, val in rows:
-        print(f"{name:<{width}}  {t * 1e3:10.1f} ms  {val}")
-    route = t_sim + t_bin2
-    print(f"ratio (simulation + binned 2-D estimate) / exact = {route / t_exact:.2f}; "
+    print(f"{'':<{width}}  {'wall':>10}     {'CPU':>10}")
+    for name, t, c, val in rows:
+        print(f"{name:<{width}}  {t * 1e3:10.1f} ms  {c * 1e3:10.1f} ms  {val}")
+    route, route_cpu = t_sim + t_bin2, c_sim + c_bin2
+    print(f"ratio (simulation + binned 2-D estimate) / exact = {route / t_exact:.2f} wall, "
+          f"{route_cpu / c_exact:.2f} CPU; "
           f"accuracy: exact {exact.error:.1e} bit vs simulation "
           f"{abs(est2 - exact.value):.2e} bit (2-D), {abs(est1 - wheel.value):.2e} (wheel)")
 
