@@ -98,3 +98,14 @@ def test_bad_wheels_raise():
         loop_wheel_mutual_information(np.eye(2), 0.2, 3)
     with pytest.raises(ValueError, match="source and target must differ"):
         loop_transfer_entropy(np.eye(2), 0.2, 1, 1)
+
+
+def test_mixing_time_of_the_linear_regime_and_of_a_rotation():
+    # the linear loop's operator has the eigenvalues of C (and their products): lambda_2 =
+    # the spectral radius, complex for a rotation; tanh's cubic term shifts it by O(sigma^2)
+    # (relative error 7.0e-3 at sigma = 0.1, 1.8e-3 at 0.05 for the rotation: ratio ~4)
+    C = np.array([[0.5, 0.3], [-0.3, 0.5]])
+    lin = 1.0 / (1.0 - max(abs(np.linalg.eigvals(C))))
+    e1 = loop_mixing_time(C, 0.1).value / lin - 1
+    e2 = loop_mixing_time(C, 0.05).value / lin - 1
+    assert abs(e1) < 0.01 and 3.5 < e1 / e2 < 4.5
