@@ -14,6 +14,8 @@ one-channel code of :mod:`predinfo_theory.transfer` covers).  By concept:
 
 Every value comes as a :class:`LoopValue` (value, grid-refinement error, grid size, unit),
 in bits unless ``base=`` says otherwise.
+
+May import: its own modules.
 """
 
 from .information import (

@@ -20,6 +20,9 @@ diagonal C the loop is two independent one-channel maps, and every quantity redu
 the one-channel exact numerics (:func:`predinfo_theory.exact_mutual_information`, ...).
 :func:`loop_gaussian_information` gives the closed forms of the linearised loop
 (log-determinants), the small-gain limit of the same quantities.
+
+May import: numpy, scipy.sparse.linalg, :mod:`.operator`,
+:mod:`predinfo_theory._validation`.
 """
 
 from __future__ import annotations

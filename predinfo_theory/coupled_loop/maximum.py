@@ -14,6 +14,9 @@ gap in C to the nearest member of the orbit.
 Scans evaluate every C on its own coarse grid (:data:`SCAN_RESOLUTION`); the maximiser is
 re-evaluated with the default grids and refinement.  The gradient ascent uses one grid
 fixed for the whole call, so that the MI is a smooth function of the entries there.
+
+May import: numpy, scipy.optimize, :mod:`.operator`, :mod:`.information`,
+:mod:`predinfo_theory._validation`.
 """
 
 from __future__ import annotations

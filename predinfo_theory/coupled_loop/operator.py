@@ -24,6 +24,9 @@ map plus TAIL noise widths; ``g`` the largest absolute row sum of C), the spacin
 ``min(sigma, 0.5) / (RESOLUTION max(1, g))`` (the narrowest width of the kernel as a function
 of the source point).  The refinement grid has REFINE times as many nodes per axis; the
 difference of the two results is the error estimate reported with every value.
+
+May import: numpy, scipy (optimize, sparse.linalg), threadpoolctl,
+:mod:`predinfo_theory._validation`.
 """
 
 from __future__ import annotations

@@ -7,6 +7,9 @@ where each run ends (mean C over the last half of the run): the gap in C to an e
 maximiser (modulo the symmetries of the MI, :func:`~.maximum.controller_distance`) and the
 MI lost.  :func:`loop_ground_truth` lists exact per-wheel MI and transfer-entropy values of
 coupled loops: reference values for estimators of nonlinear, non-Gaussian processes.
+
+May import: numpy, :mod:`.operator`, :mod:`.information`, :mod:`.maximum`,
+:func:`predinfo_theory.learn_loop`, :mod:`predinfo_theory._validation`.
 """
 
 from __future__ import annotations
