@@ -22,7 +22,7 @@ from predinfo_theory.coupled_loop import (
     loop_mutual_information,
     loop_wheel_mutual_information,
 )
-from predinfo_theory.coupled_loop import operator as _op
+from predinfo_theory.coupled_loop import solver as _solver
 
 C = np.array([[1.0, 0.3], [-0.3, 1.0]])
 SIGMA = 0.06
@@ -42,7 +42,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     steps = 100_000 if args.quick else 1_000_000
 
-    _op._solve.cache_clear()
+    _solver._solve.cache_clear()
     t_exact, c_exact, exact = timed(lambda: loop_mutual_information(C, SIGMA))
     # same grids (cached density)
     t_wheel, c_wheel, wheel = timed(lambda: loop_wheel_mutual_information(C, SIGMA, 1))

@@ -4,8 +4,10 @@ The loop of eqs. (2), (7)-(8), ``x_{t+1} = tanh(C x_t) + sigma xi_{t+1}`` with
 ``xi ~ N(0, 1_2)``, for any 2x2 C (the paper's eq. 3, ``C = diag(c, c)``, is the case the
 one-channel code of :mod:`predinfo_theory.transfer` covers).  By concept:
 
-* :mod:`.operator` — the 2-D grid, the product-structure Nystrom operator, the Krylov
-  solver on the symmetry-invariant subspace, the stationary density;
+* :mod:`.operator` — the 2-D grid, the symmetries of C, the product-structure Nystrom
+  operator;
+* :mod:`.solver` — the Krylov solver on the symmetry-invariant subspace, the stationary
+  density and its entropies (cached);
 * :mod:`.information` — exact MI of the 2-D process, per-wheel MI, transfer entropy
   between the wheels, mixing time, and the linear-Gaussian closed forms;
 * :mod:`.maximum` — the MI over families of C, its maximum, exact gradient ascent;
@@ -36,8 +38,9 @@ from .maximum import (
     loop_mi_family,
     loop_mi_maximum,
 )
-from .operator import LoopDensity, loop_grid_size, loop_stationary_density, symmetry_group
+from .operator import loop_grid_size, symmetry_group
 from .rules import GROUND_TRUTH_CONTROLLERS, loop_ground_truth, loop_rule_endpoints
+from .solver import LoopDensity, loop_stationary_density
 
 __all__ = [
     "LoopDensity", "LoopValue", "loop_stationary_density", "loop_grid_size",

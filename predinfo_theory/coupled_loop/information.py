@@ -21,7 +21,7 @@ the one-channel exact numerics (:func:`predinfo_theory.exact_mutual_information`
 :func:`loop_gaussian_information` gives the closed forms of the linearised loop
 (log-determinants), the small-gain limit of the same quantities.
 
-May import: numpy, scipy.sparse.linalg, :mod:`.operator`,
+May import: numpy, scipy.sparse.linalg, :mod:`.operator`, :mod:`.solver`,
 :mod:`predinfo_theory._validation`.
 """
 
@@ -34,13 +34,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._validation import check_base, check_int, check_positive, to_base
-from .operator import (
-    _Operator,
-    _solutions,
-    as_controller,
-    loop_grid_size,
-    one_thread,
-)
+from .operator import _Operator, as_controller, loop_grid_size
+from .solver import _solutions, one_thread
 
 __all__ = ["LoopValue", "loop_mutual_information", "loop_wheel_mutual_information",
            "loop_transfer_entropy", "loop_mixing_time", "loop_entropy",
@@ -239,7 +234,7 @@ def _second_eigenvalue(C, sigma, X, n) -> complex:
     """lambda_2 of the Nystrom operator, by ARPACK on the deflated operator K - p 1^T W."""
     from scipy.sparse.linalg import LinearOperator, eigs
 
-    from .operator import _solve
+    from .solver import _solve
 
     p = np.asarray(_solve(tuple(float(v) for v in C.ravel()), sigma, X, n)["p"]).ravel()
     op = _Operator(C, sigma, X, n)

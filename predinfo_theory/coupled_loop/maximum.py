@@ -15,7 +15,7 @@ Scans evaluate every C on its own coarse grid (:data:`SCAN_RESOLUTION`); the max
 re-evaluated with the default grids and refinement.  The gradient ascent uses one grid
 fixed for the whole call, so that the MI is a smooth function of the entries there.
 
-May import: numpy, scipy.optimize, :mod:`.operator`, :mod:`.information`,
+May import: numpy, scipy.optimize, :mod:`.operator`, :mod:`.solver`, :mod:`.information`,
 :mod:`predinfo_theory._validation`.
 """
 
@@ -33,9 +33,9 @@ from .operator import (
     TAIL,
     _gain,
     _half_width,
-    _solve,
     as_controller,
 )
+from .solver import _solve
 
 __all__ = ["FAMILIES", "loop_controller", "loop_mi_family", "LoopMIMaximum",
            "loop_mi_maximum", "loop_gradient_ascent", "controller_distance",

@@ -9,7 +9,8 @@ MI lost.  :func:`loop_ground_truth` lists exact per-wheel MI and transfer-entrop
 coupled loops: reference values for estimators of nonlinear, non-Gaussian processes.
 
 May import: numpy, :mod:`.operator`, :mod:`.information`, :mod:`.maximum`,
-:func:`predinfo_theory.learn_loop`, :mod:`predinfo_theory._validation`.
+:func:`predinfo_theory.learn_loop`, :mod:`predinfo_theory._rng`,
+:mod:`predinfo_theory._validation`.
 """
 
 from __future__ import annotations
@@ -20,7 +21,8 @@ import warnings
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validation import as_rng, check_int, check_positive
+from .._rng import chain_seeds
+from .._validation import check_int, check_positive
 from .information import (
     loop_mutual_information,
     loop_transfer_entropy,
@@ -65,7 +67,7 @@ def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
         ``failure`` (``""`` or why the run or its evaluation stopped: a diverged or NaN C,
         or a grid too large for C).
     """
-    from .. import learn_loop
+    from ..learning import learn_loop
 
     sigma = check_positive("sigma", sigma)
     starts = np.asarray(starts, dtype=float).reshape(-1, 2, 2)
@@ -74,7 +76,7 @@ def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
     for r in rules:
         if r not in RULES:
             raise ValueError(f"rules must be a subset of {RULES}, got {r!r}")
-    streams = as_rng(rng).bit_generator.seed_seq.spawn(len(rules) * len(starts))
+    streams = chain_seeds(rng, len(rules) * len(starts))
     rows = []
     for ir, rule in enumerate(rules):
         for k, C0 in enumerate(starts):
@@ -85,7 +87,7 @@ def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore", RuntimeWarning)
                     res = learn_loop(C0, sigma, n_steps, eps=eps, rule=rule,
-                                     rng=np.random.default_rng(streams[ir * len(starts) + k]))
+                                     rng=streams[ir * len(starts) + k])
                 C_end = res.C_mean[0]
                 row["C_end"] = C_end
                 mi = loop_mutual_information(C_end, sigma, refine=False).value

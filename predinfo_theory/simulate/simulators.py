@@ -20,15 +20,18 @@ from, so successive calls with it give fresh numbers (numpy's SPEC 7 semantics).
 Array convention: time first, ``(n_steps, *np.shape(c), n_chains)``; row ``t`` holds x_t
 of the full run with x_0 the initial state, after discarding ``burn_in`` rows.
 
-The stepping engine lives in :mod:`._simulate_engine`; the streamed statistics
-(:func:`map_statistics`, :class:`MapStatistics`) in :mod:`.simulate_stats`, re-exported here.
+The stepping engine lives in :mod:`.engine`; the streamed statistics in :mod:`.statistics`.
+
+May import: numpy, :mod:`predinfo_theory._validation`, :mod:`.engine`.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from ._simulate_engine import (
+from .._validation import as_finite_array
+from .engine import (
     _chunks,
     _collect,
     _Engine,
@@ -37,15 +40,12 @@ from ._simulate_engine import (
     _validate_common,
     _x0,
 )
-from ._validation import as_finite_array
-from .simulate_stats import MapStatistics, map_statistics
 
-__all__ = ["simulate_map", "stream_map", "simulate_loop", "simulate_linear", "map_statistics",
-           "MapStatistics"]
+__all__ = ["simulate_map", "stream_map", "simulate_loop", "simulate_linear"]
 
 
-def stream_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_every=None,
-               restart_scale=None, rng=None, chunk_steps=65536):
+def stream_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
+               restart_every=None, restart_scale=None, rng=None, chunk_steps=65536):
     """Simulate the noisy tanh map chunk by chunk (a generator), eqs (6)-(9).
 
     Same arguments and result as :func:`simulate_map`, plus ``chunk_steps``: the run is
@@ -70,8 +70,8 @@ def stream_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_eve
     return _chunks(eng, n_steps, burn_in, chunk_steps)
 
 
-def simulate_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_every=None,
-                 restart_scale=None, rng=None):
+def simulate_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
+                 restart_every=None, restart_scale=None, rng=None):
     """Simulate x_{t+1} = tanh(c x_t) + sigma xi_{t+1}, the one-channel model, eqs (6)-(9).
 
     Parameters
@@ -83,8 +83,8 @@ def simulate_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_e
         Noise amplitude, ``>= 0``; ``0`` is the deterministic map of eq. (9).
     n_steps : int
         Rows returned, ``>= 1`` (estimators need at least 2; they check that themselves).
-    n_chains : int, default 1
-        Independent chains per gain, ``>= 1``.
+    n_chains : int, optional
+        Independent chains per gain, ``>= 1``; default (None) 1.
     x0 : float or array_like, optional
         Initial state x_0, broadcastable to ``(*np.shape(c), n_chains)``.  Default: drawn
         per chain uniformly on ``[-restart_scale, restart_scale]`` (``[-1, 1]``), i.e. the
@@ -139,7 +139,8 @@ def simulate_map(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, restart_e
     return _collect(eng, n_steps, burn_in)
 
 
-def simulate_linear(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, rng=None):
+def simulate_linear(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
+                    rng=None):
     """Simulate the linear Gaussian channel x_{t+1} = c x_t + sigma xi_{t+1}, eqs (11)-(14).
 
     Parameters
@@ -177,13 +178,13 @@ def simulate_linear(c, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, rng=No
         raise ValueError(f"c must satisfy |c| < 1 for the stationary default x0, got {bad}")
     cb = c[..., None]
     eng = _Engine(c.shape + (n_chains,), c.ndim, 1, sigma, "linear", _gain(c), x0,
-                  lambda g, k: g.standard_normal(size=(k, 1)), rng)
-    if x0 is None:
-        eng.x0 = eng.x0 * (sigma / np.sqrt(1.0 - cb**2))
+                  lambda g, k: g.standard_normal(size=(k, 1)), rng,
+                  x0_scale=None if x0 is not None else sigma / np.sqrt(1.0 - cb**2))
     return _collect(eng, n_steps, burn_in)
 
 
-def simulate_loop(C, sigma, n_steps, *, n_chains=1, x0=None, burn_in=0, rng=None):
+def simulate_loop(C: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, x0=None, burn_in=0,
+                  rng=None):
     """Simulate the two-channel loop x_{t+1} = tanh(C x_t) + sigma xi_{t+1}, eqs (2)-(8).
 
     Parameters
