@@ -117,12 +117,12 @@ def linear_limit(ctx):
 def _maximum_data(ctx, sigma):
     from predinfo_theory.coupled_loop import loop_mi_family, loop_mi_maximum
 
-    cr, dr = (0.6, 1.8), (0.0, 1.2)
     n_scan = (7, 7) if ctx.full and sigma > 0.06 else (5, 5)
 
     def compute():
         out = {}
         for fam in _FAMILIES:
+            cr, dr = _ranges(ctx, fam)
             scan = loop_mi_family(fam, np.linspace(*cr, n_scan[0]),
                                   np.linspace(*dr, n_scan[1]), sigma)
             out[f"{fam}_c"], out[f"{fam}_d"] = scan["c"], scan["d"]
@@ -134,8 +134,16 @@ def _maximum_data(ctx, sigma):
                                                   m.error])
         return out
 
-    return ctx.cached("eq8.coupled.maximum", compute, sigma=sigma, cr=cr, dr=dr,
-                      n_scan=n_scan)
+    return ctx.cached("eq8.coupled.maximum", compute, sigma=sigma, n_scan=n_scan,
+                      ranges=[_ranges(ctx, f) for f in _FAMILIES])
+
+
+def _ranges(ctx, family):
+    """Scan ranges of (c, d): the rotations' MI keeps rising to d ~ 1.5 (measured at sigma =
+    0.2), so --full scans them further."""
+    if family == "antisymmetric" and ctx.full:
+        return (0.6, 2.2), (0.0, 2.0)
+    return (0.6, 1.8), (0.0, 1.2)
 
 
 def _figure(ctx, data):
@@ -183,7 +191,8 @@ def mi_maximum_families(ctx):
             c, dd, _, tot, _, err = d[f"{fam}_mi_max"]
             wc, wd, wv, _, _, _ = d[f"{fam}_wheel_max"]
             ok &= err < 1e-6
-            edge = " (at the range edge)" if (c >= 1.8 - 1e-3 or dd >= 1.2 - 1e-3) else ""
+            (_, c_hi), (_, d_hi) = _ranges(ctx, fam)
+            edge = " (at the range edge)" if (c >= c_hi - 1e-3 or dd >= d_hi - 1e-3) else ""
             parts.append(f"{fam}: total max {tot:.4f} at (c, d) = ({c:.3f}, {dd:.3f}){edge} "
                          f"[{tot - 2 * diag.mi:+.4f} vs diagonal], wheel max {wv:.4f} at "
                          f"({wc:.3f}, {wd:.3f}) [{wv - diag.mi:+.4f}]")
@@ -197,7 +206,8 @@ def mi_maximum_families(ctx):
               "diagonal optimum C = c* 1?",
         observed=" | ".join(table),
         tolerance="maximum located by a 7x7 (5x5 for sigma = 0.06 and in fast mode) scan of "
-                  "c in [0.6, 1.8], d in [0, 1.2] and Nelder-Mead (xatol 1e-3, on the scan "
+                  "c in [0.6, 1.8], d in [0, 1.2] (antisymmetric with --full: c in [0.6, 2.2],"
+                  " d in [0, 2]) and Nelder-Mead (xatol 1e-3, on the scan "
                   "grids, errors <= 2e-5 bit); refinement error of the total MI "
                   "at each maximiser < 1e-6 bit",
         message="Total = I(X_{t+1}; X_t) of the 2-D process, wheel = I(X_{1,t+1}; X_{1,t}) "
@@ -276,12 +286,12 @@ def rules_vs_maximum(ctx):
         all_ok &= ok
         vals[rule] = {"mi_lost": lost, "gap_C": gap, "failed": failed, "climbs": ok,
                       "C_end": data[f"{rule}_C_end"]}
-        below_diag = 2 * diag.mi - (mi_star - med_lost)
+        vs_diag = (mi_star - med_lost) - 2 * diag.mi
         c_med = (np.round(np.median(data[f"{rule}_C_end"][good], axis=0), 3).tolist()
                  if good.any() else None)
         parts.append(f"{rule}: {int(failed.sum())}/{failed.size} runs diverged or NaN; "
                      f"median end C {c_med}, "
-                     f"{below_diag:+.3f} bit below the diagonal optimum; "
+                     f"{vs_diag:+.3f} bit vs the diagonal optimum; "
                      f"MI lost median {med_lost:.3f} bit (max "
                      f"{np.max(lost[good]) if good.any() else math.nan:.3f}), gap in C median "
                      f"{med_gap:.3f} -> {'within' if ok else 'NOT within'} 0.05 bit")
