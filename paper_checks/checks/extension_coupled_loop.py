@@ -289,7 +289,8 @@ def rules_vs_maximum(ctx):
         vs_diag = (mi_star - med_lost) - 2 * diag.mi
         c_med = (np.round(np.median(data[f"{rule}_C_end"][good], axis=0), 3).tolist()
                  if good.any() else None)
-        parts.append(f"{rule}: {int(failed.sum())}/{failed.size} runs diverged or NaN; "
+        parts.append(f"{rule}: {int(failed.sum())}/{failed.size} runs failed (C diverged or "
+                     "NaN, or beyond what the grid resolves); "
                      f"median end C {c_med}, "
                      f"{vs_diag:+.3f} bit vs the diagonal optimum; "
                      f"MI lost median {med_lost:.3f} bit (max "
