@@ -187,3 +187,9 @@ def _builtins() -> None:
         kind = embedding_of(d)[0]
         _REGISTRY[f"gaussian/{name}"] = ExactCase(f"gaussian/{name}", proc, d,
                                                   ("gaussian", kind))
+    # the coupled loop's exact transfer entropies (nonlinear, non-Gaussian; values computed
+    # on first use by the 2-D transfer operator of predinfo_theory.coupled_loop)
+    from ..coupled_loop.cases import builtin_cases
+
+    for name, proc, d, tags in builtin_cases():
+        _REGISTRY[name] = ExactCase(name, proc, d, tags)

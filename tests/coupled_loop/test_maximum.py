@@ -85,3 +85,17 @@ def test_ground_truth_cases():
     assert all(c["error"] < 1e-8 for c in cases)
     with pytest.raises(ValueError, match="names must be among"):
         loop_ground_truth(0.2, names=["nope"])
+
+
+def test_conformance_kit_uses_the_exact_transfer_entropy():
+    # the kit registers the coupled loop's exact TE cases; KSG (Frenzel-Pompe CMI) on
+    # simulated series must be within the kit's 0.05-bit tolerance at n = 4000 (measured
+    # |bias| <= 0.007 bit, sd 0.009) on the one-way drive, both directions
+    from predinfo_theory.information import KSG
+    from predinfo_theory.testing import check_estimator, exact_cases
+
+    cases = exact_cases(tags="coupled-loop")
+    assert len(cases) == 6 and all(c.kind == "cmi" for c in cases)
+    rep = check_estimator(KSG(k=4), cases[:2], lengths=(1000, 4000), n_repeats=3)
+    assert rep.passed, rep.table()
+    assert abs(cases[1].exact_bits) < 1e-10          # one way: nothing flows 1 -> 2
