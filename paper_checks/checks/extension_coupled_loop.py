@@ -147,11 +147,9 @@ def _ranges(ctx, family):
 
 
 def _figure(ctx, data):
-    import matplotlib
+    from paper_checks.plotting import pyplot, savefig
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     path, rel = ctx.figure_path("extension_coupled_loop_mi.png")
     sigmas = sorted(data)
     fig, axes = plt.subplots(len(sigmas), 4, figsize=(15, 3.4 * len(sigmas)), squeeze=False)
@@ -168,9 +166,7 @@ def _figure(ctx, data):
             ax.set_title(f"sigma={s}: {fam}, {what}", fontsize=9)
             ax.set_xlabel("d (coupling)")
             ax.set_ylabel("c")
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    savefig(fig, path, dpi=100)
     return rel
 
 
