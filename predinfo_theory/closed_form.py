@@ -10,9 +10,11 @@ The tests evaluate every entry against an independent numpy route on drawn input
 from __future__ import annotations
 
 import importlib
+from collections.abc import Callable
 from functools import cache
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validation import as_finite_array, to_base
 
@@ -54,7 +56,7 @@ SOURCES: dict[str, tuple[str, str, tuple[str, ...]]] = {
 
 
 @cache
-def numeric(name: str):
+def numeric(name: str) -> Callable[..., np.ndarray]:
     """The lambdified numpy function of ``SOURCES[name]`` (positional args in order)."""
     import sympy as sp
 
@@ -80,11 +82,14 @@ def _gain(name: str, value) -> np.ndarray:
     return arr
 
 
-def _out(arr):
-    return arr.item() if np.ndim(arr) == 0 else arr
+def _mi(entry: str, name: str, gain, base: float):
+    """``SOURCES[entry]`` (in bits) at the validated ``gain`` (|gain| < 1), in ``base``:
+    a float for a scalar gain, else an array of the gain's shape."""
+    arr = to_base(np.asarray(numeric(entry)(_gain(name, gain)), dtype=float), base)
+    return arr.item() if arr.ndim == 0 else arr
 
 
-def mi_gaussian(c, *, base=2):
+def mi_gaussian(c: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     """One-step MI of the linear Gaussian channel x' = c x + N(0, sigma^2), eq. (17).
 
     Parameters
@@ -113,11 +118,10 @@ def mi_gaussian(c, *, base=2):
     >>> bool(abs(mi_gaussian(0.5) - (-0.5 * np.log2(0.75))) < 1e-12)
     True
     """
-    cc = _gain("c", c)
-    return _out(to_base(np.asarray(numeric("eq17")(cc), dtype=float), base))
+    return _mi("eq17", "c", c, base)
 
 
-def mi_unimodal(L, *, base=2):
+def mi_unimodal(L: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     """Unimodal MI ``-1/2 log(1 - L^2)`` of the linearised channel, eq. (25).
 
     Parameters
@@ -144,11 +148,10 @@ def mi_unimodal(L, *, base=2):
     >>> bool(abs(mi_unimodal(0.5) - (-0.5 * np.log2(1 - 0.25))) < 1e-12)
     True
     """
-    LL = _gain("L", L)
-    return _out(to_base(np.asarray(numeric("eq25")(LL), dtype=float), base))
+    return _mi("eq25", "L", L, base)
 
 
-def mi_bimodal(L, *, base=2):
+def mi_bimodal(L: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     """Bimodal MI ``1 - 1/2 log2(1 - L^2)`` (two equal, well-separated modes), eq. (26).
 
     Parameters
@@ -175,5 +178,4 @@ def mi_bimodal(L, *, base=2):
     >>> bool(abs(mi_bimodal(0.0) - 1.0) < 1e-12)
     True
     """
-    LL = _gain("L", L)
-    return _out(to_base(np.asarray(numeric("eq26")(LL), dtype=float), base))
+    return _mi("eq26", "L", L, base)
