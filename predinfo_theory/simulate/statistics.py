@@ -40,18 +40,18 @@ class MapStatistics:
     mi, entropy, conditional_entropy : ndarray (shape of ``c``)
         Plug-in binned I(X_{t+1}; X_t), H(X_t), H(X_{t+1} | X_t) of each gain, eqs. (3)-(5),
         with the joint counts summed over its chains.
-    mi_chains, entropy_chains, conditional_entropy_chains : ndarray (*np.shape(c), n_chains)
+    mi_chains, entropy_chains, conditional_entropy_chains : ndarray ``(*np.shape(c), n_chains)``
         The same per chain.
-    mean, var, autocorr : ndarray (*np.shape(c), n_chains)
+    mean, var, autocorr : ndarray ``(*np.shape(c), n_chains)``
         Time averages of x_t and (x_t - mean)^2 per chain, and the lag-1 sample
         autocorrelation.
     n_pairs : int
         Pairs (X_t, X_{t+1}) counted per chain.
     history_n : ndarray (m,) int
         ``history_n[k]`` pairs per chain had been counted at record k.
-    history_mi : ndarray (m, *np.shape(c))
+    history_mi : ndarray ``(m, *np.shape(c))``
         The pooled MI at record k.
-    history_mi_chains : ndarray (m, *np.shape(c), n_chains)
+    history_mi_chains : ndarray ``(m, *np.shape(c), n_chains)``
         The per-chain MI at record k.
     base : float
         Logarithm base of the information fields.
