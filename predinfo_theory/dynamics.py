@@ -252,7 +252,7 @@ def jacobian(C: ArrayLike, x: ArrayLike) -> np.ndarray:
 
 
 def is_stable(c: ArrayLike, x: ArrayLike, *, atol: float = 1e-9) -> bool | np.ndarray:
-    """Whether the fixed point x of x -> tanh(cx) is linearly stable, |c g'(cx)| < 1.
+    """Whether the fixed point x of x -> tanh(cx) is linearly stable, ``|c g'(cx)| < 1``.
 
     Parameters
     ----------

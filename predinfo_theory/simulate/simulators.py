@@ -116,7 +116,7 @@ def simulate_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | No
 
     Returns
     -------
-    ndarray of shape (n_steps, *np.shape(c), n_chains)
+    ndarray of shape ``(n_steps, *np.shape(c), n_chains)``
         x_t for t = burn_in, ..., burn_in + n_steps - 1 (time first).
 
     Raises
@@ -165,7 +165,7 @@ def simulate_linear(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int |
 
     Returns
     -------
-    ndarray of shape (n_steps, *np.shape(c), n_chains)
+    ndarray of shape ``(n_steps, *np.shape(c), n_chains)``
 
     Raises
     ------

@@ -4,6 +4,7 @@
 - :mod:`.executors`: which executor, per-task seeds, submission;
 - :mod:`.store`: one pickle per finished task, written atomically;
 - :mod:`.result`: :class:`SweepResult` and :class:`SweepTaskWarning`;
+- :mod:`.labelled`: the result as xarray / pandas objects (``SweepResult.to_xarray``, ...);
 - :mod:`.tasks`: example tasks (:func:`demo_task`).
 
 Re-exports the public names only.  May import: numpy, tqdm, :mod:`predinfo_theory._validation`,
