@@ -24,9 +24,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 
-import nbclient  # noqa: E402,F401
-
 import build  # noqa: E402,F401  (test dependencies: the builder and the notebook runner)
+import nbclient  # noqa: E402,F401
 
 
 def _run(cmd, **kw):
