@@ -42,3 +42,22 @@ l = sp.Symbol("l", integer=True, positive=True)
 
 #: the paper's sigmoid g = tanh (eq. 2)
 g = sp.tanh
+
+# -- symbols of single statements (kept here so every module uses the same objects) ------
+#: components of the 2-D sensor vector (eq. 2); not x1, which is x_{t+1}
+x_1, x_2 = sp.symbols("x_1 x_2", real=True)
+#: entries of a generic controller matrix C (eq. 2)
+C11, C12, C21, C22 = sp.symbols("C11 C12 C21 C22", real=True)
+#: a fixed point x* of eq. (9), any real value, and the deviations from it (eq. 23)
+xstar = sp.Symbol("x_star", real=True)
+dx = sp.Symbol("delta_x", real=True)
+dx1 = sp.Symbol("delta_x1", real=True)
+#: the extra bit theta (0 below, 1 above the bifurcation point) and I~ of App. A.4
+theta = sp.Symbol("theta", real=True)
+Itilde = sp.Symbol("Itilde", real=True)
+#: J = int p+ log2 p+ dx, the integral of App. A.3 (second line)
+J = sp.Symbol("J", real=True)
+#: undefined functions of the printed text: the sigmoid g, the model F and the controller K
+g_f = sp.Function("g")
+F_f = sp.Function("F")
+K_f = sp.Function("K")

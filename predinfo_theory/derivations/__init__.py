@@ -2,9 +2,12 @@
 
 Each submodule holds the derivations of one part of the paper and exposes a dict
 ``STATEMENTS`` mapping paper ids (``"eq10"``, ``"eq10.intermediate"``, ``"A.3"``, ...)
-to functions that take no argument and return a :class:`Derivation`.  A derivation
-*derives* its result with sympy (``integrate``, ``series``, ``diff``, ``solve``) and
-compares it with the statement as printed; restating a formula is not a derivation.
+to functions ``fn(printed) -> Derivation``.  A derivation *derives* its result with sympy
+(``integrate``, ``series``, ``diff``, ``solve``) and compares it with ``printed``, the
+statement as printed: a dict ``{key: sympy object or raw text}`` of transcriptions of the
+paper's text, which a derivation never builds from its own expressions.  The one table of
+transcriptions is :mod:`paper_checks.transcriptions` (it ships with this package);
+:func:`derive` takes the printed forms from it unless they are given.
 
 Submodules: :mod:`.loop` (eqs 1-10), :mod:`.gaussian` (eqs 11-22, 31-32, A.1, A.2; its
 sympy model in :mod:`.gaussian_model`, eqs 31-32 and A.1 derived in :mod:`.markov`, whose
@@ -44,7 +47,9 @@ class Derivation:
     steps : dict
         Named intermediate results, in order, so a reader (or a notebook) can follow.
     corrected : sympy expression, optional
-        For a printed form shown wrong: the verified correct form.
+        For a printed form shown wrong: the correct form.
+    erratum : bool
+        The printed form is shown wrong *and* ``corrected`` is verified (derived).
     note : str
         How the comparison was made and what it means.
     """
@@ -56,6 +61,11 @@ class Derivation:
     steps: dict = dataclasses.field(default_factory=dict)
     corrected: object = None
     note: str = ""
+    erratum: bool = False
+
+    def __post_init__(self):
+        if self.erratum and (self.agrees or self.corrected is None):
+            raise ValueError(f"{self.id}: an erratum needs agrees=False and a corrected form")
 
     def latex(self) -> str:
         return sp.latex(self.derived)
@@ -87,12 +97,7 @@ def statements() -> dict[str, Callable[[], Derivation]]:
     """All derivations of all submodules present, keyed by paper id."""
     out: dict[str, Callable[[], Derivation]] = {}
     for name in SUBMODULES:
-        try:
-            mod = importlib.import_module(f"{__name__}.{name}")
-        except ModuleNotFoundError as exc:
-            if exc.name == f"{__name__}.{name}":
-                continue
-            raise
+        mod = importlib.import_module(f"{__name__}.{name}")
         for key, fn in mod.STATEMENTS.items():
             if key in out:
                 raise ValueError(f"derivation id {key!r} defined twice")
@@ -100,9 +105,18 @@ def statements() -> dict[str, Callable[[], Derivation]]:
     return out
 
 
-def derive(paper_id: str) -> Derivation:
-    """Run the derivation of ``paper_id`` (e.g. ``derive("eq17")``)."""
+def derive(paper_id: str, printed: dict | None = None) -> Derivation:
+    """Run the derivation of ``paper_id`` (e.g. ``derive("eq17")``).
+
+    ``printed`` maps transcription keys to the printed forms to compare with; by default
+    the entries of :mod:`paper_checks.transcriptions` for ``paper_id`` (imported here, at
+    call time: the table depends on :mod:`predinfo_theory.symbols` only).
+    """
     table = statements()
     if paper_id not in table:
         raise ValueError(f"paper_id must be one of {sorted(table)}, got {paper_id!r}")
-    return table[paper_id]()
+    if printed is None:
+        from paper_checks.transcriptions import printed_for
+
+        printed = printed_for(paper_id)
+    return table[paper_id](printed)

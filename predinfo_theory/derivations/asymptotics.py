@@ -23,6 +23,7 @@ import sympy as sp
 
 from ..symbols import L, c, delta, u, x, z
 from . import Derivation
+from ._exact import zero
 
 __all__ = [
     "STATEMENTS",
@@ -41,9 +42,7 @@ LN2 = sp.log(2)
 q = sp.Symbol("q", positive=True)
 
 
-def _zero(expr) -> bool:
-    e = sp.simplify(expr)
-    return e == 0 or sp.simplify(sp.expand(e.rewrite(sp.exp))) == 0
+_zero = zero
 
 
 def _truncate(expr, var, order):
@@ -113,19 +112,18 @@ def near_bp_mi_expr():
     return -sp.log(delta) / (2 * LN2) + _near_bp_mi_series().subs(delta, 0)
 
 
-def eq33_gain():
+def eq33_gain(printed):
     w, gp, gain = _near_bp_gains()
-    eq10 = 3 * (c - 1) / c**3
+    eq10 = printed["eq10"] ** 2                              # "using equation (10)"
     eq10_w = sp.series(eq10.subs(c, 1 + delta), delta, 0, 3).removeO()
     gp_series = sp.series(1 - sp.tanh(z) ** 2, z, 0, 8).removeO()
     gp_direct = _truncate(gp_series.subs(z, sp.sqrt((1 + delta) ** 2 * w)), delta, 3)
-    printed = {"g'": 1 - 3 * delta, "L": 1 - 2 * delta}
-    ok = (_zero(_truncate(gp, delta, 1) - printed["g'"])
-          and _zero(_truncate(gain, delta, 1) - printed["L"])
+    ok = (_zero(_truncate(gp, delta, 1) - printed["eq33.gprime"])
+          and _zero(_truncate(gain, delta, 1) - printed["eq33.gain"])
           and _zero(_truncate(eq10_w - w, delta, 1))
           and _zero(gp_direct - _truncate(gp, delta, 3)))
     return Derivation(
-        "eq33.gain", sp.Eq(L, printed["L"] + sp.O(delta**2)), sp.Eq(L, gain + sp.O(delta**4)),
+        "eq33.gain", printed, sp.Eq(L, gain + sp.O(delta**4)),
         ok, steps={"x*^2": w, "x*^2 from eq. 10": eq10_w, "g'(z*)": gp,
                    "g'(z*) from the tanh series": gp_direct, "L": gain},
         note="g'(z*) = 1 - x*^2 = 1 - 3 delta + 27/5 delta^2 and L = (1 + delta) g'(z*) = "
@@ -133,13 +131,12 @@ def eq33_gain():
              "right leading order but the wrong delta^2 term (-9 instead of -27/5).")
 
 
-def eq33():
+def eq33(printed):
     from .bimodal import mi_bimodal_expr
 
     ser = _near_bp_mi_series()
     derived = -sp.log(delta) / (2 * LN2) + ser
-    printed = -sp.log(delta) / (2 * sp.log(2)) + sp.O(delta)
-    ok = _zero(ser.subs(delta, 0)) and _zero(near_bp_mi_expr() + sp.log(delta) / (2 * LN2))
+    ok = _zero(ser.subs(delta, 0)) and _zero(near_bp_mi_expr() - printed["eq33"])
     return Derivation(
         "eq33", printed, derived + sp.O(delta**2), ok,
         steps={"eq26": mi_bimodal_expr(), "1-L^2": sp.expand(1 - _near_bp_gains(3)[2] ** 2),
@@ -195,7 +192,7 @@ def large_c_mi_expr():
     return 1 + large_c_excess_expr()
 
 
-def large_c_gain():
+def large_c_gain(printed):
     eta, gain, _ = large_c_series()
     zp = sp.Symbol("z_pos", positive=True)
     sech2 = 1 - sp.tanh(zp) ** 2
@@ -205,9 +202,10 @@ def large_c_gain():
     via_sech = _truncate(sp.series(c * 4 * big_e / (1 + big_e) ** 2, q, 0, 3).removeO(), q, 2)
     rel = sp.expand(sp.cancel(gain / (4 * c * q) - 1))
     zstar = sp.expand(c * (1 - eta))
+    lead_gp = sp.limit(exact_form / printed["A.3.large_c_gprime"].subs(z, zp), zp, sp.oo)
+    lead_gain = (gain.coeff(q, 1) * q).subs(q, sp.exp(-2 * c))
     ok = (_zero(sech2 - exact_form) and tanh_form and _zero(via_sech - gain)
-          and _zero(gain.coeff(q, 1) - 4 * c))
-    printed = sp.Eq(L, 4 * c * sp.exp(-2 * c))
+          and lead_gp == 1 and _zero(lead_gain - printed["A.3.large_c_gain"]))
     return Derivation(
         "A.3.large_c_gain", printed, sp.Eq(L, gain.subs(q, sp.exp(-2 * c))), ok,
         steps={"g'(z) exact": exact_form, "g'/(4e^{-2z}) - 1 in t = e^{-2z}": sp.series(
@@ -218,18 +216,19 @@ def large_c_gain():
              "L = 4c e^{-2c} [1 + (4c - 2) e^{-2c} + O(c^2 e^{-4c})].")
 
 
-def large_c_mi():
+def large_c_mi(printed):
     _, gain, excess = large_c_series()
     from .bimodal import mi_bimodal_expr
 
     step1 = sp.series(mi_bimodal_expr() - 1, L, 0, 3).removeO()
-    printed1 = L**2 / (2 * sp.log(2))
-    printed2 = 8 * c**2 * sp.exp(-4 * c) / sp.log(2)
+    printed1 = printed["A.3.large_c_mi"] - 1
+    printed2 = printed["A.3.large_c_mi.c"] - 1
     algebra = _zero(printed1.subs(L, 4 * c * sp.exp(-2 * c)) - printed2)
     rel = sp.expand(sp.cancel(excess / excess.coeff(q, 2) / q**2 - 1))
-    ok = _zero(step1 - printed1) and algebra and _zero(excess.coeff(q, 2) * sp.log(2) - 8 * c**2)
+    lead = (excess.coeff(q, 2) * q**2).subs(q, sp.exp(-2 * c))
+    ok = _zero(step1 - printed1) and algebra and _zero(lead - printed2)
     return Derivation(
-        "A.3.large_c_mi", sp.Eq(sp.Symbol("I"), 1 + printed2),
+        "A.3.large_c_mi", printed,
         sp.Eq(sp.Symbol("I"), 1 + excess.subs(q, sp.exp(-2 * c))), ok,
         steps={"I - 1 in L": step1, "L^2/(2 ln 2) at L = 4c e^{-2c}": sp.simplify(
             printed1.subs(L, 4 * c * sp.exp(-2 * c))), "relative correction": rel},
@@ -251,7 +250,7 @@ def gain_slope_expr():
     return sp.factor(sp.simplify(slope.subs(sp.tanh(c * u), u)))
 
 
-def monotone():
+def monotone(printed):
     below = sp.simplify(sp.diff(-sp.log(1 - c**2) / (2 * LN2), c))
     below_set = sp.solveset(below > 0, c, sp.Interval.open(0, 1))
     from .bimodal import mi_bimodal_expr
@@ -267,7 +266,7 @@ def monotone():
     ok = (below_set == sp.Interval.open(0, 1) and dI_dL_pos == sp.Interval.open(0, 1)
           and _zero(slope - target) and bool(numer_neg.is_negative) and h2 == 0)
     return Derivation(
-        "A.3.monotone", "I increases when approaching the BP from below and from above",
+        "A.3.monotone", printed,
         sp.And(sp.Gt(below, 0), sp.Lt(sp.Symbol("dL/dc"), 0)), ok,
         steps={"dI25/dc (L = c)": below, "dI26/dL": dI_dL, "dL/dc": slope,
                "1 - c - c u^2 at c = 1 + d": numer_neg,

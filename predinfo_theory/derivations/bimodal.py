@@ -21,8 +21,10 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..symbols import L, c, c_eff, s, sigma, u, var, x, xi, z
+from ..symbols import J, L, c, c_eff, dx, dx1, g_f, s, sigma, u, var, x, xi, xstar, z
 from . import Derivation
+from ._exact import with_g
+from ._exact import zero as _zero
 from .bimodal_model import (
     LN2,
     _as_log,
@@ -35,7 +37,6 @@ from .bimodal_model import (
     _q_plus,
     _to_L,
     _y,
-    _zero,
     a,
     gaussian_entropy_expr,
     joint_separation_expr,
@@ -60,44 +61,37 @@ __all__ = [
     "joint_separation_expr",
 ]
 
-#: deviations from the fixed point, delta x_t and delta x_{t+1} (eq. 23)
-dx = sp.Symbol("delta_x", real=True)
-dx1 = sp.Symbol("delta_x1", real=True)
-#: a fixed point x* of eq. (9), any real value
-xstar = sp.Symbol("x_star", real=True)
 _t = sp.Symbol("t", nonnegative=True)
 
 
-def _printed_p(sign):
-    """p+- of App. A.3 as printed (sign=+1: p+, with (x + |x*|))."""
-    return (sp.sqrt((1 - L**2) / (2 * sp.pi * sigma**2))
-            * sp.exp(-((x + sign * u) ** 2 / (2 * sigma**2) * (1 - L**2))))
-
+def _printed_p(printed, sign):
+    """p+- of App. A.3 as printed (sign=+1: p+, with (x + |x*|)), from the transcription."""
+    return printed["A.3.density"].subs(u, sign * u)
 
 
 # ------------------------------------------------------------------ eqs 23-25
-def eq23():
+def eq23(printed):
     rhs = sp.tanh(c * (xstar + dx)) + xi
     ser = sp.series(rhs, dx, 0, 3).removeO()
     const = ser.coeff(dx, 0).subs(sp.tanh(c * xstar), xstar)   # fixed point tanh(cx*) = x*
     lin = sp.expand(const - xstar + ser.coeff(dx, 1) * dx)       # delta x_{t+1}
     gain = c * sp.diff(sp.tanh(z), z).subs(z, c * xstar)
-    printed = sp.Eq(dx1, L * dx + xi)
     derived = sp.Eq(dx1, lin)
+    reading = printed["eq23"].subs(L, gain)
     return Derivation(
-        "eq23", printed, derived, _zero(lin - (gain * dx + xi)),
+        "eq23", printed, derived, _zero(lin - reading),
         steps={"series": ser, "fixed_point": sp.Eq(sp.tanh(c * xstar), xstar),
                "neglected_second_order": sp.simplify(ser.coeff(dx, 2)) * dx**2},
         note="Lost in the text; reconstruction dx' = L dx + xi (L as in eq. 24) compared with "
              "the first-order series of tanh(c(x*+dx)) + xi about the fixed point.")
 
 
-def eq24():
-    d = eq23()
-    gain = sp.expand(d.derived.rhs - xi).coeff(dx)
-    printed = sp.Eq(L, c * sp.Subs(sp.diff(sp.tanh(z), z), z, c * xstar))
+def eq24(printed):
+    rhs = sp.tanh(c * (xstar + dx)) + xi
+    gain = sp.series(rhs, dx, 0, 2).removeO().coeff(dx, 1)
+    reading = with_g(printed["eq24"], sp.tanh(z), g_f, z)
     at_fp = sp.simplify(gain.subs(sp.tanh(c * xstar), xstar))
-    ok = (_zero(gain - c * (1 - sp.tanh(c * xstar) ** 2)) and gain.subs(xstar, 0) == c
+    ok = (_zero(gain - reading) and gain.subs(xstar, 0) == c
           and _zero(gain.subs(xstar, -xstar) - gain))
     return Derivation(
         "eq24", printed, sp.Eq(L, gain), ok,
@@ -107,12 +101,12 @@ def eq24():
              "L = c(1 - x*^2), equal at +-x*, and L = c at x* = 0.")
 
 
-def eq25():
+def eq25(printed):
     derived = mi_unimodal_expr()
-    printed = -sp.log(1 - L**2, 2) / 2
-    gain0 = eq24().derived.rhs.subs(xstar, 0)
+    gain0 = (c * sp.diff(sp.tanh(z), z).subs(z, c * xstar)).subs(xstar, 0)
     return Derivation(
-        "eq25", printed, derived, _zero(derived - printed) and gain0 == c,
+        "eq25", printed, derived,
+        _zero(derived - printed["eq25"]) and _zero(gain0 - printed["eq25.gain"]),
         steps={"gaussian_mi": derived.subs(L, c), "L_below_bp": sp.Eq(L, gain0)},
         note="MI is invariant under the shift x -> x - x*, so the linearised channel "
              "dx' = L dx + xi has the Gaussian-channel MI (eq. 17) with c -> L; at x* = 0 "
@@ -120,11 +114,11 @@ def eq25():
 
 
 # ------------------------------------------------------------------ App. A.3 and eq 26
-def a3_density():
+def a3_density(printed):
     v = _mode_var_omega()
     out, ok = {}, True
     for name, sign in (("p+", 1), ("p-", -1)):
-        p = _printed_p(sign).subs(L, sp.sqrt(1 - omega))
+        p = _printed_p(printed, sign).subs(L, sp.sqrt(1 - omega))
         norm = sp.simplify(sp.integrate(p, (x, -sp.oo, sp.oo)))
         mean = sp.simplify(sp.integrate(x * p, (x, -sp.oo, sp.oo)))
         var_ = sp.simplify(sp.integrate((x - mean) ** 2 * p, (x, -sp.oo, sp.oo)))
@@ -132,13 +126,13 @@ def a3_density():
         ok = ok and norm == 1 and _zero(mean + sign * u) and _zero(var_ - v) and same
         out[name] = {"norm": norm, "mean": mean, "variance": _to_L(var_)}
     return Derivation(
-        "A.3.density", _printed_p(1), _normal(x, -u, mode_variance_expr()), ok, steps=out,
+        "A.3.density", printed, _normal(x, -u, mode_variance_expr()), ok, steps=out,
         note="Printed p+- are normalised Gaussians with variance sigma^2/(1-L^2) (the solved "
              "stationary variance of the linearised channel); p+ is centred at -|x*| (it has "
              "(x + |x*|)), a harmless labelling.")
 
 
-def mixture_entropy():
+def mixture_entropy(printed):
     v = _mode_var_omega()
     p_r, p_l = _normal(x, u, v), _normal(x, -u, v)
     p = (p_r + p_l) / 2
@@ -157,8 +151,7 @@ def mixture_entropy():
     ok = identity and split and standard and lim == 0 and _zero(line1 - (1 + hp))
     hx = sp.Symbol("H_X")
     return Derivation(
-        "A.3.mixture_entropy",
-        sp.Eq(hx, -2 * sp.Integral(p_l / 2 * sp.log(p_l / 2, 2), (x, -sp.oo, sp.oo))),
+        "A.3.mixture_entropy", printed,
         sp.Eq(hx, _to_L(1 + hp) - mixture_gap_integral(a) / LN2), ok,
         steps={"ratio_p-_over_p+": ratio, "symmetric": True,
                "ln_p": "ln p_+ - ln 2 + ln(1 + e^{-2ux/v})", "a": _to_L(a_of),
@@ -170,45 +163,47 @@ def mixture_entropy():
              "limit of negligible overlap.")
 
 
-def a3_line2():
-    p = _printed_p(1).subs(L, sp.sqrt(1 - omega))
+def a3_line2(printed):
+    p = _printed_p(printed, 1).subs(L, sp.sqrt(1 - omega))
     v = _mode_var_omega()
     if not _zero(p - _normal(x, -u, v)):                     # A.3.density
         raise ArithmeticError("printed p+ is not N(-|x*|, sigma^2/(1-L^2))")
     ip = _expect(_ln(p), -u, v) / LN2                           # int p+ log2 p+
     lhs = sp.simplify(-2 * _expect(_ln(p / 2) / 2, -u, v) / LN2)
-    printed = 1 + ip
+    line = printed["A.3.line2"].subs(J, ip)           # J = int p+ log2 p+
     corrected = 1 - ip
+    agrees, corrected_ok = _zero(lhs - line), _zero(lhs - corrected)
     return Derivation(
-        "A.3.line2", _to_L(printed), _to_L(lhs), _zero(lhs - printed),
+        "A.3.line2", printed, _to_L(lhs), agrees,
         steps={"int_p_log2_p": _to_L(sp.simplify(ip)),
-               "printed_minus_derived": _to_L(sp.simplify(printed - lhs))},
-        corrected=_to_L(sp.simplify(corrected)) if _zero(lhs - corrected) else None,
+               "printed_minus_derived": _to_L(sp.simplify(line - lhs))},
+        corrected=_to_L(sp.simplify(corrected)), erratum=not agrees and corrected_ok,
         note="-2 int (p+/2) log2(p+/2) = 1 - int p+ log2 p+: the printed '1 + int p+ log2 p+' "
              "has the sign of the integral wrong (the next line uses the right sign).")
 
 
-def a3_line3():
+def a3_line3(printed):
     hp = gaussian_entropy_expr().subs(var, _mode_var_omega())
     derived = sp.expand(_to_L(1 + hp))
-    printed = 1 + sp.Rational(1, 2) + sp.log(2 * sp.pi * sigma**2 / (1 - L**2), 2) / 2
+    line = printed["A.3.line3"]
     corrected = 1 + sp.log(2 * sp.pi * sp.E * sigma**2 / (1 - L**2), 2) / 2
-    # A.2 as printed: H(X,S) = log2(2 pi sigma^2) - 1/2 log2(1 - c^2) + 1 (same slip)
-    a2_joint = 1 + sp.log(2 * sp.pi * sigma**2, 2) - sp.log(1 - L**2, 2) / 2 + 1
-    i_printed_consts = sp.expand(sp.expand_log(2 * printed - a2_joint, force=True))
+    # A.2 as printed: H(X,S) = log2(2 pi sigma^2) - 1/2 log2(1 - c^2) + 1 (same slip), + 1 bit
+    a2_joint = 1 + printed["A.2.joint_entropy"].subs(c, L)
+    i_printed_consts = sp.expand(sp.expand_log(2 * line - a2_joint, force=True))
+    agrees, corrected_ok = _zero(derived - line), _zero(derived - corrected)
     return Derivation(
-        "A.3.line3", printed, derived, _zero(derived - printed),
-        corrected=corrected if _zero(derived - corrected) else None,
-        steps={"printed_minus_derived": sp.simplify(sp.expand_log(printed - derived,
+        "A.3.line3", printed, derived, agrees, corrected=corrected,
+        erratum=not agrees and corrected_ok,
+        steps={"printed_minus_derived": sp.simplify(sp.expand_log(line - derived,
                                                                   force=True)),
-               "offset_bits": float(sp.expand_log(derived - printed, force=True)),
+               "offset_bits": float(sp.expand_log(derived - line, force=True)),
                "I_with_printed_constants": i_printed_consts},
         note="In bits the Gaussian entropy is 1/2 log2(2 pi e v): the printed '1/2' should be "
              "1/(2 ln 2) = log2(e)/2 (0.221 bits more).  The same slip in A.2's H(X,S) "
              "('+1' for log2 e) cancels in 2H(X) - H(X,S), so eq. 26 is unaffected.")
 
 
-def a3_joint():
+def a3_joint(printed):
     hq = _joint_mode_entropy()
     v = _mode_var_omega()
     qp = _q_plus(1)
@@ -220,7 +215,7 @@ def a3_joint():
     ok = marg_var == 0 and sym and _zero(d2 - 2 * u**2 * (1 - L) / sigma**2)
     hxs = sp.Symbol("H_XS")
     return Derivation(
-        "A.3.joint", "(not printed) H(X_{t+1}, X_t) = 1 + H(q+) for persisting modes",
+        "A.3.joint", printed,
         sp.Eq(hxs, 1 + _to_L(hq) - mixture_gap_integral(sp.sqrt(d2)) / LN2), ok,
         steps={"q+": qp, "H(q+)": _to_L(hq), "marginal_variance_residual": marg_var,
                "q-(x,s)=q+(-x,-s)": sym, "d2": d2, "a2": sp.simplify(a2),
@@ -230,17 +225,12 @@ def a3_joint():
              "Delta(d)/ln 2 with d^2 = 2u^2(1-L)/sigma^2 >= a^2; Delta(d) -> 0.")
 
 
-def eq26():
+def eq26(printed):
     hp, hq, h_x, h_xs = _bimodal_parts()
     derived = mi_bimodal_expr()
-    printed = 1 - sp.log(1 - L**2, 2) / 2
-    extra = None
-    try:
-        extra = sp.simplify(sp.expand_log(derived - _as_log(mi_unimodal_expr()), force=True))
-    except ImportError:  # eq. 17's module not available: skip the comparison step
-        pass
+    extra = sp.simplify(sp.expand_log(derived - _as_log(mi_unimodal_expr()), force=True))
     return Derivation(
-        "eq26", printed, derived, _zero(derived - printed) and extra in (None, 1),
+        "eq26", printed, derived, _zero(derived - printed["eq26"]) and extra == 1,
         steps={"H(X)": _to_L(h_x), "H(X_{t+1},X_t)": _to_L(h_xs), "minus_eq25": extra,
                "finite_overlap": "I_model = eq26 - (2 Delta(a) - Delta(d)) / ln 2"},
         note="I = 2H(X) - H(X_{t+1},X_t) with both entropies in the negligible-overlap limit; "
@@ -248,8 +238,8 @@ def eq26():
 
 
 # ------------------------------------------------------------------ eqs 27-28
-def eq27():
-    gam = sp.tanh(z) / z
+def eq27(printed):
+    gam = printed["eq27"]
     zp = sp.Symbol("z_pos", positive=True)
     identity = _zero(gam.subs(z, c * x) * c * x - sp.tanh(c * x))
     even = _zero(gam.subs(z, -z) - gam)
@@ -261,7 +251,7 @@ def eq27():
     ok = (identity and even and lim0 == 1 and deriv == 0 and zeros == sp.FiniteSet(0)
           and bool(positive))
     return Derivation(
-        "eq27", "gamma(z) = tanh(z)/z is positive, even, < 1; c_eff = <gamma(cx)> c < c",
+        "eq27", printed,
         sp.And(sp.Lt(gam.subs(z, zp), 1), sp.Gt(gam.subs(z, zp), 0)), ok,
         steps={"tanh(cx) = gamma(cx) c x": identity, "even": even, "gamma(0)": lim0,
                "series": ser, "d/dz(z - tanh z) - tanh^2 z": deriv, "zeros_of_tanh^2": zeros},
@@ -271,13 +261,12 @@ def eq27():
              "'c_eff = gamma(x) c': the average brackets and the argument cx are lost).")
 
 
-def eq28():
+def eq28(printed):
     from .gaussian import mi_expr
 
     derived = sp.simplify(mi_expr().subs(c, c_eff))
-    printed = -sp.log(1 - c_eff**2, 2) / 2
     return Derivation(
-        "eq28", printed, derived, _zero(derived - printed),
+        "eq28", printed, derived, _zero(derived - printed["eq28"]),
         steps={"eq17": mi_expr()},
         note="Eq. 17 with c -> c_eff (real only for c_eff < 1); its error against the exact "
              "MI is measured elsewhere (eq28.meanfield_error).")

@@ -20,6 +20,7 @@ from functools import cache
 import sympy as sp
 
 from ..symbols import L, c, s, sigma, u, var, x
+from ._exact import as_log, zero
 
 __all__ = [
     "mi_unimodal_expr",
@@ -59,16 +60,8 @@ def _expect(expr, mean, variance, arg=x):
     return sp.integrate(sp.expand(_normal(_y, 0, 1) * g), (_y, -sp.oo, sp.oo))
 
 
-def _as_log(expr):
-    """Rewrite ``log1p(t)`` (numerically stable forms from other modules) as ``log(1 + t)``."""
-    from sympy.codegen.cfunctions import log1p
-
-    return expr.replace(lambda e: isinstance(e, log1p), lambda e: sp.log(1 + e.args[0]))
-
-
-def _zero(expr) -> bool:
-    e = sp.simplify(sp.expand_log(_as_log(expr), force=True))
-    return e == 0 or sp.simplify(sp.expand(e.rewrite(sp.exp))) == 0
+_as_log = as_log
+_zero = zero
 
 
 def _to_L(expr):

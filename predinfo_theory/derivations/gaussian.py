@@ -17,9 +17,9 @@ from functools import cache
 import sympy as sp
 
 from ..symbols import c, s, sigma, x, x1, xi
+from ._exact import zero
 from .gaussian_model import (
     _D,
-    _TWO_PI_E,
     LOG2,
     OO,
     _log2,
@@ -37,40 +37,38 @@ from .gaussian_model import (
     p13,
     p14,
     p15,
-    p15_printed,
     stationary_variance,
     w,
 )
 from .markov import STATEMENTS as _MARKOV_STATEMENTS
 from .markov import _markov_mi, autocovariance, block_mi_ratio  # noqa: F401  (re-exported)
 
-__all__ = ["STATEMENTS", "mi_expr", "w", "gauss", "p13", "p14", "p15", "p15_printed",
+__all__ = ["STATEMENTS", "mi_expr", "w", "gauss", "p13", "p14", "p15",
            "stationary_variance", "joint_moment", "expect_joint", "expect13",
            "autocovariance", "block_mi_ratio"]
 
 
 # -- eqs 11-15: the channel and its densities ------------------------------------------
 
-def eq11():
+def eq11(printed):
     lin = sp.series(sp.tanh(c * x), x, 0, 3).removeO()
-    return _D("eq11", "(lost) x_{t+1} = c x_t + xi_{t+1}", sp.Eq(x1, lin + xi),
-              sp.simplify(lin - c * x) == 0, {"tanh(cx) to first order": lin},
+    return _D("eq11", printed, sp.Eq(x1, lin + xi),
+              zero(lin + xi - printed["eq11"]), {"tanh(cx) to first order": lin},
               note="Eq. (8) for one channel linearised at x = 0: tanh(cx) = cx + O(x^3).")
 
 
-def eq12():
-    p = gauss(xi, 0, sigma**2)
+def eq12(printed):
+    p = printed["eq12"]
     m = [sp.integrate(xi**n * p, (xi, -OO, OO)) for n in range(3)]
     ok = m[0] == 1 and m[1] == 0 and sp.simplify(m[2] - sigma**2) == 0
-    return _D("eq12", "(lost) xi ~ N(0, sigma^2), white", p, ok,
+    return _D("eq12", printed, p, ok,
               {"int p": m[0], "E xi": m[1], "E xi^2": m[2]},
               note="The noise density is normalised with mean 0 and variance sigma^2.")
 
 
-def eq13():
+def eq13(printed):
     v = stationary_variance()
-    printed = sp.sqrt((1 - c**2) / (2 * sp.pi * sigma**2)) * sp.exp(-(1 - c**2) * x**2
-                                                                   / (2 * sigma**2))
+    p = printed["eq13"]
     derived = gauss(x, 0, v)
     norm = moment13(0)
     var13 = moment13(2)
@@ -78,36 +76,35 @@ def eq13():
     kernel = gauss(x1, c * s, sigma**2) * p13(s)
     pushed = sp.integrate(kernel, (s, -OO, OO), conds="none")
     invariant = sp.simplify(_to_w(pushed) - p13(x1)) == 0
-    ok = (_same(derived, printed) and norm == 1 and _same(var13, v) and invariant
+    ok = (_same(derived, p) and norm == 1 and _same(var13, v) and invariant
           and sp.simplify(v - sigma**2 / (1 - c**2)) == 0)
-    return _D("eq13", "(lost) p(x) = sqrt((1-c^2)/(2 pi sigma^2)) exp(-(1-c^2) x^2/(2 sigma^2))",
-              derived, ok,
+    return _D("eq13", printed, derived, ok,
               {"v = c^2 v + sigma^2 solved": v, "int p": norm, "E x^2": var13,
                "int p(x1|s) p(s) ds": sp.simplify(_to_w(pushed)), "invariant": invariant},
               note="Variance sigma^2/(1-c^2) from the recursion; the density is normalised, "
                    "has that variance and is invariant under the kernel (14) (0 < c < 1).")
 
 
-def eq14():
+def eq14(printed):
     pxi = gauss(xi, 0, sigma**2)
     jac = sp.diff(x1 - c * x, x1)  # xi = x1 - c x, |d xi / d x1| = 1
     derived = pxi.subs(xi, x1 - c * x) * jac
     norm = sp.integrate(derived, (x1, -OO, OO))
     mean = sp.simplify(sp.integrate(x1 * derived, (x1, -OO, OO)))
-    ok = sp.simplify(derived - p14()) == 0 and norm == 1 and sp.simplify(mean - c * x) == 0
-    return _D("eq14", "(lost) p(x_{t+1} | x_t) = N(c x_t, sigma^2)", derived, ok,
+    ok = (zero(derived - printed["eq14"]) and zero(derived - p14()) and norm == 1
+          and zero(mean - c * x))
+    return _D("eq14", printed, derived, ok,
               {"change of variables xi = x1 - c x": jac, "int dx1": norm, "mean": mean},
               note="Density of x1 = c x + xi given x, by change of variables (Jacobian 1).")
 
 
-def eq15():
+def eq15(printed):
     derived = p15()
-    printed = p15_printed()
-    ratio = sp.simplify(_to_w(printed / derived))
+    ratio = sp.simplify(_to_w(printed["eq15"] / derived))
     norm = joint_moment(0, 0)
     alt = sp.sqrt((1 - c**2) / (2 * sigma**2 * sp.pi)) * sp.exp(
         -((x1 - c * x) ** 2 + (1 - c**2) * x**2) / (2 * sigma**2))
-    alt_ratio = sp.simplify(_to_w(alt / derived))
+    alt_ratio = sp.simplify(_to_w(alt / derived))  # negative control: another reading
     return _D("eq15", printed, derived, ratio == 1 and norm == 1,
               {"printed / (p14 p13)": ratio, "int int p": norm,
                "other reading sqrt((1-c^2)/(2 sigma^2 pi)) / product": alt_ratio},
@@ -118,24 +115,22 @@ def eq15():
 
 # -- eqs 16-22: mutual information and entropies -----------------------------------------
 
-def eq16():
+def eq16(printed):
     first = _log2(p15()) - _log2(p13(x1)) - _log2(p13(x))
     second = _log2(p14()) - _log2(p13(x1))
     forms_equal = _same(first, second)
     i_first = expect_joint(first)
     i_second = _mi_w()
-    return _D("eq16", "I = <log2 p(x1,x)/(p(x1)p(x))> = <log2 p(x1|x)/p(x1)> = int int ...",
-              i_second, forms_equal and _same(i_first, i_second),
+    return _D("eq16", printed, i_second, forms_equal and _same(i_first, i_second),
               {"integrands equal": forms_equal, "<log2 p/(p p)>": i_first,
                "int int p log2 p(x|s)/p(x)": i_second},
               note="Both integrands are equal (p15 = p14 p13) and both double integrals give "
                    "-log2(w)/2 with w = 1 - c^2; sigma drops out.")
 
 
-def eq17():
-    printed = -_log2(1 - c**2) / 2
+def eq17(printed):
     derived = mi_expr().rewrite(sp.log)
-    return _D("eq17", printed, derived, _same(derived, printed),
+    return _D("eq17", printed, derived, _same(derived, printed["eq17"]),
               {"double integral (w = 1-c^2)": _mi_w()},
               note="(lost, reconstructed) I(X_{t+1};X_t) = -1/2 log2(1 - c^2), from eq. (16).")
 
@@ -153,98 +148,88 @@ def entropies():
             "p(x1) = p13(x1)": marg_ok}
 
 
-def _entropy(pid, key, printed, claim, note):
+def _entropy(pid, key, printed, note):
     h = entropies()[key]
-    return _D(pid, claim, _nice(h), _same(h, printed), {"-int p log2 p": h}, note=note)
+    return _D(pid, printed, _nice(h), _same(h, printed[pid]), {"-int p log2 p": h},
+              note=note)
 
 
-def eq18():
-    return _entropy("eq18", "H(X)", _log2(_TWO_PI_E * sigma**2 / (1 - c**2)) / 2,
-                    "(lost) H(X) = 1/2 log2(2 pi e sigma^2/(1-c^2))", "By integrating (13).")
+def eq18(printed):
+    return _entropy("eq18", "H(X)", printed, "By integrating (13).")
 
 
-def eq19():
-    return _entropy("eq19", "H(X1|X)", _log2(_TWO_PI_E * sigma**2) / 2,
-                    "(lost) H(X_{t+1}|X_t) = 1/2 log2(2 pi e sigma^2)",
+def eq19(printed):
+    return _entropy("eq19", "H(X1|X)", printed,
                     "-int int p log2 p(x1|x) over (15); independent of c.")
 
 
-def eq20():
-    return _entropy("eq20", "H(X1,X)", _log2(_TWO_PI_E * sigma**2) - _log2(1 - c**2) / 2,
-                    "(lost) H(X_{t+1},X_t) = log2(2 pi e sigma^2) - 1/2 log2(1-c^2)",
-                    "By integrating -p log2 p over (15).")
+def eq20(printed):
+    return _entropy("eq20", "H(X1,X)", printed, "By integrating -p log2 p over (15).")
 
 
-def eq21():
+def eq21(printed):
     e = entropies()
     i = e["H(X1)"] - e["H(X1|X)"]
-    return _D("eq21", "(lost) I = H(X_{t+1}) - H(X_{t+1}|X_t)", _nice(i),
+    return _D("eq21", printed, _nice(i),
               e["p(x1) = p13(x1)"] and _same(i, _mi_w()),
               {"H(X1)": e["H(X1)"], "p(x1) from the joint is (13)": e["p(x1) = p13(x1)"]},
               note="The marginal of x1 integrated from (15) is (13); the difference equals (17).")
 
 
-def eq22():
+def eq22(printed):
     e = entropies()
     i = 2 * e["H(X)"] - e["H(X1,X)"]
-    return _D("eq22", "(lost) I = 2 H(X) - H(X_{t+1}, X_t) (stationary)", _nice(i),
+    return _D("eq22", printed, _nice(i),
               _same(i, _mi_w()), {"2H(X) - H(X1,X)": i},
               note="Stationarity gives H(X_{t+1}) = H(X_t); the result equals (17).")
 
 
 # -- App. A.2 ------------------------------------------------------------------------------
 
-def A2():
-    return _D("A.2", "(lost start of A.2) H(X) of the stationary density (13)",
-              _nice(entropies()["H(X)"]), eq18().agrees, {"H(X)": entropies()["H(X)"]},
+def A2(printed):
+    h = entropies()["H(X)"]
+    return _D("A.2", printed, _nice(h), _same(h, printed["eq18"]), {"H(X)": h},
               note="H(X) = 1/2 log2(2 pi e sigma^2/(1-c^2)) by integration (same as eq. 18).")
 
 
-def A2_quadratic_form():
-    q = ((x1 - c * x) ** 2 + (1 - c**2) * x**2) / sigma**2 / 2
-    val = expect_joint(q)
-    return _D("A.2.quadratic_form", "1/2 int int p(x,s) ((x-cs)^2 + (1-c^2)s^2)/sigma^2 = 1",
-              val, sp.simplify(val - 1) == 0, {"value": val},
+def A2_quadratic_form(printed):
+    val = expect_joint(printed["A.2.quadratic_form"])
+    return _D("A.2.quadratic_form", printed, val, zero(val - 1), {"value": val},
               note="E(x-cs)^2 = sigma^2 and (1-c^2) E s^2 = sigma^2: half their sum over sigma^2.")
 
 
-def A2_inner_integral():
+def A2_inner_integral(printed):
     inner = sp.integrate(p14() * (x1 - c * x) ** 2 / sigma**2, (x1, -OO, OO), conds="none")
     integrand = p13(x) * (inner + (1 - c**2) * x**2 / sigma**2) / 2
-    printed = (sp.sqrt(1 - c**2) / sp.sqrt(2 * sigma**2 * sp.pi)
-               * sp.exp(-(1 - c**2) * x**2 / (2 * sigma**2))
-               * (1 + (1 - c**2) * x**2 / sigma**2) / 2)
     val = sp.simplify(_to_w(sp.integrate(sp.expand(_to_w(integrand)), (x, -OO, OO),
                                          conds="none")))
-    return _D("A.2.inner_integral",
-              "1/2 int ds sqrt(1-c^2)/sqrt(2 sigma^2 pi) exp(-(1-c^2)s^2/2sigma^2)"
-              "(1 + (1-c^2)s^2/sigma^2) = 1", val,
-              _same(integrand, printed) and val == 1,
+    return _D("A.2.inner_integral", printed, val,
+              _same(integrand, printed["A.2.inner_integral"]) and val == 1,
               {"int dx p(x|s)(x-cs)^2/sigma^2": sp.simplify(inner), "value": val},
               note="After the x-integration the printed single integral is exact and equals 1.")
 
 
-def A2_joint_entropy():
+def A2_joint_entropy(printed):
     h = entropies()["H(X1,X)"]
-    printed = _log2(2 * sp.pi * sigma**2) - _log2(1 - c**2) / 2 + 1
+    p = printed["A.2.joint_entropy"]
     corrected = _log2(2 * sp.pi * sigma**2) - _log2(1 - c**2) / 2 + _log2(sp.E)
     nats = sp.log(2 * sp.pi * sigma**2) - sp.log(1 - c**2) / 2 + 1
     nats_ok = _same(h * LOG2, nats)
-    return _D("A.2.joint_entropy", "H(X,S) = log2(2 pi sigma^2) - 1/2 log2(1-c^2) + 1",
-              _nice(h), _same(h, printed), corrected=corrected,
-              steps={"H(X,S) bits": h, "corrected verified": _same(h, corrected),
+    agrees, corrected_ok = _same(h, p), _same(h, corrected)
+    return _D("A.2.joint_entropy", printed, _nice(h), agrees, corrected=corrected,
+              erratum=not agrees and corrected_ok,
+              steps={"H(X,S) bits": h, "corrected verified": corrected_ok,
                      "printed form right in nats (ln, +1)": nats_ok,
-                     "printed - derived (bits)": sp.simplify(_to_w(printed - h))},
+                     "printed - derived (bits)": sp.simplify(_to_w(p - h))},
               note="-int p log2 p = log2(2 pi sigma^2/sqrt(1-c^2)) + log2(e) x (quadratic-form "
                    "value 1): the last term is log2(e), not 1 (the +1 holds only in nats).")
 
 
-def A2_mi():
+def A2_mi(printed):
     e = entropies()
     i = 2 * e["H(X)"] - e["H(X1,X)"]
-    printed = -_log2(1 - c**2) / 2
-    with_printed_h = 2 * e["H(X)"] - (_log2(2 * sp.pi * sigma**2) - _log2(1 - c**2) / 2 + 1)
-    return _D("A.2.mi", "I = 2H(X) - H(X,S) = -1/2 log2(1 - c^2)", _nice(i), _same(i, printed),
+    with_printed_h = 2 * e["H(X)"] - printed["A.2.joint_entropy"]
+    return _D("A.2.mi", printed, _nice(i), _same(i, printed["A.2.mi"]),
               {"2H(X) - H(X,S)": i,
                "with the printed H(X,S)": _nice(with_printed_h),
                "offset from the printed H(X,S)": _nice(with_printed_h - i)},

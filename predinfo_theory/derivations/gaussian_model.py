@@ -23,8 +23,9 @@ import sympy as sp
 
 from ..symbols import c, sigma, var, x, x1
 from . import Derivation
+from ._exact import zero
 
-__all__ = ["mi_expr", "w", "gauss", "p13", "p14", "p15", "p15_printed",
+__all__ = ["mi_expr", "w", "gauss", "p13", "p14", "p15",
            "stationary_variance", "joint_moment", "moment13", "expect_joint", "expect13"]
 
 #: restricted symbol: w = 1 - c^2 > 0, i.e. 0 < c < 1 (substituted, see module notes)
@@ -48,8 +49,7 @@ def _nice(expr_w):
 
 def _same(a, b) -> bool:
     """Exact equality in the restricted domain 0 < c < 1 (logs expanded, args positive)."""
-    d = sp.expand_log(sp.expand(_to_w(sp.sympify(a) - sp.sympify(b))), force=True)
-    return sp.simplify(d) == 0
+    return zero(sp.expand_log(sp.expand(_to_w(sp.sympify(a) - sp.sympify(b))), force=True))
 
 
 def gauss(q, mean, variance):
@@ -77,12 +77,6 @@ def p14():
 def p15():
     """Joint stationary density p(x1, x) = p(x1 | x) p(x), eq. (15)."""
     return p14() * p13(x)
-
-
-def p15_printed():
-    """Eq. (15) as printed: sqrt(1 - c^2)/(2 sigma^2 pi) exp(-((x1-cx)^2 + (1-c^2)x^2)/2sigma^2)."""
-    return (sp.sqrt(1 - c**2) / (2 * sigma**2 * sp.pi)
-            * sp.exp(-((x1 - c * x) ** 2 + (1 - c**2) * x**2) / (2 * sigma**2)))
 
 
 @cache
@@ -119,8 +113,9 @@ def _log2(e):
     return sp.log(e) / LOG2
 
 
-def _D(id_, printed, derived, agrees, steps=None, corrected=None, note=""):
-    return Derivation(id_, printed, derived, bool(agrees), steps or {}, corrected, note)
+def _D(id_, printed, derived, agrees, steps=None, corrected=None, note="", erratum=False):
+    return Derivation(id_, printed, derived, bool(agrees), steps or {}, corrected, note,
+                      bool(erratum))
 
 
 _TWO_PI_E = 2 * sp.pi * sp.E

@@ -18,8 +18,9 @@ from functools import lru_cache
 
 import sympy as sp
 
-from ..symbols import L, c, eps, eps0, x, y, z
+from ..symbols import Itilde, L, c, eps, eps0, g_f, theta, x, y, z
 from . import Derivation
+from ._exact import as_log, with_g, zero
 
 __all__ = [
     "STATEMENTS",
@@ -37,7 +38,7 @@ __all__ = [
 ]
 
 LN2 = sp.log(2)
-_theta = sp.Symbol("theta", real=True)
+_theta = theta
 _t = sp.Symbol("t", positive=True)  # t = tanh(z) on the stable branch, z > 0
 
 
@@ -49,22 +50,7 @@ def _gp(arg):
     return 1 - sp.tanh(arg) ** 2
 
 
-def _zero(expr) -> bool:
-    """Exact zero test.
-
-    First every ``tanh(.)`` atom is replaced by an independent symbol and the result is
-    cancelled as a rational function (zero there implies zero for the tanh values too);
-    only if that fails, ``simplify`` (also after rewriting tanh as exp) decides.
-    """
-    expr = sp.sympify(expr)
-    atoms = sorted(expr.atoms(sp.tanh), key=sp.default_sort_key)
-    repl = {a: sp.Symbol(f"_t{i}") for i, a in enumerate(atoms)}
-    if sp.cancel(sp.together(expr.xreplace(repl))) == 0:
-        return True
-    e = sp.simplify(expr)
-    if e == 0:
-        return True
-    return sp.simplify(sp.expand(e.rewrite(sp.exp))) == 0
+_zero = zero
 
 
 def _rsimp(expr):
@@ -78,8 +64,11 @@ def _rsimp(expr):
 
 # --------------------------------------------------------------- expressions (numeric twins)
 def mi_tilde_expr():
-    """``I~(L) = -1/2 log2(1 - L^2)`` (eq. 25; eq. 26 without the extra bit), bits."""
-    return -sp.log(1 - L**2) / (2 * LN2)
+    """``I~(L) = -1/2 log2(1 - L^2)`` (eq. 25; eq. 26 without the extra bit), bits: the
+    Gaussian-channel MI *derived* by integration (:func:`.bimodal_model.mi_unimodal_expr`)."""
+    from .bimodal_model import mi_unimodal_expr
+
+    return as_log(mi_unimodal_expr())
 
 
 def _L_of_cx():
@@ -227,88 +216,102 @@ def channel_gradient_at_diagonal():
 
 
 # ----------------------------------------------------------------------------- statements
-def _A4_dI_dL() -> Derivation:
+def _p(printed, key):
+    """A printed form with g = tanh (line 156), I~ = the derived MI, L = c g'(c x), z = c x."""
+    e = with_g(printed[key], printed["eq2.g"], g_f, z)
+    return e.subs({Itilde: mi_tilde_expr(), L: _L_of_cx()}).subs(z, c * x)
+
+
+def _A4_dI_dL(printed) -> Derivation:
     derived = dI_dL_expr()
-    printed = L / ((1 - L**2) * LN2)
     itilde = mi_tilde_expr()
+    first = printed["A.4.dI_dL"]
+    second = printed["A.4.dI_dL.exp"].subs(Itilde, itilde)
     exp_form = sp.simplify(sp.exp(2 * LN2 * itilde))
-    printed_exp = sp.exp(2 * LN2 * itilde) * L / LN2
-    ok = _zero(derived - printed) and _zero(exp_form - 1 / (1 - L**2)) \
-        and _zero(printed_exp - printed)
+    ok = _zero(derived - first) and _zero(derived - second)
     return Derivation(
-        "A.4.dI_dL", printed=sp.Eq(sp.Symbol("dI/dL"), printed), derived=derived, agrees=ok,
+        "A.4.dI_dL", printed=printed, derived=derived, agrees=ok,
         steps={"I": _theta + itilde, "dI/dL (diff; theta constant)": derived,
-               "e^{2 ln2 I~}": exp_form, "(1/ln2) e^{2 ln2 I~} L": sp.simplify(printed_exp)},
-        note="diff of theta - 1/2 log2(1-L^2); e^{(2 ln 2) I~} = 1/(1-L^2) derived, so the "
-             "printed second form equals the first.")
+               "e^{2 ln2 I~}": exp_form, "second printed form": sp.simplify(second)},
+        note="diff of theta + I~ with I~ derived by integration; e^{(2 ln 2) I~} = "
+             "1/(1-L^2), so both printed forms equal the derivative.")
 
 
-def _A4_dL_dc() -> Derivation:
+def _A4_dL_dc(printed) -> Derivation:
     derived = sp.expand(dL_dc_expr())
-    gpp = sp.diff(_gp(z), z)
-    printed1 = (_gp(z) + c * x * gpp).subs(z, c * x)
-    printed2 = ((1 - 2 * z * _g(z)) * _gp(z)).subs(z, c * x)
-    ok_gp = _zero(sp.diff(_g(z), z) - (1 - _g(z) ** 2))
-    ok_gpp = _zero(gpp - (-2 * _g(z) * _gp(z)))
-    ok = ok_gp and ok_gpp and _zero(derived - printed1) and _zero(derived - printed2)
+    g = printed["eq2.g"]
+    gp_d, gpp_d = sp.diff(g, z), sp.diff(g, z, 2)
+    line1 = _p(printed, "A.4.dL_dc")
+    line2 = _p(printed, "A.4.dL_dc.line2")
+    ok_gp = _zero(gp_d - with_g(printed["A.4.g_prime"], g, g_f, z))
+    ok_gpp = _zero(gpp_d - with_g(printed["A.4.g_second"], g, g_f, z))
+    ok = ok_gp and ok_gpp and _zero(derived - line1) and _zero(derived - line2)
     return Derivation(
-        "A.4.dL_dc", printed="dL/dc = g'(z) + c x g''(z) = (1 - 2 z g(z)) g'(z)",
-        derived=derived, agrees=ok,
-        steps={"L": _L_of_cx(), "g'": sp.diff(_g(z), z), "g''": gpp,
-               "g' = 1 - g^2": ok_gp, "g'' = -2 g g'": ok_gpp,
-               "line 1 (g' + c x g'')": printed1, "line 2 ((1-2zg) g')": printed2},
-        note="diff of c g'(c x) in c at fixed x; both printed lines equal the derivative.")
+        "A.4.dL_dc", printed=printed, derived=derived, agrees=ok,
+        steps={"L": _L_of_cx(), "g'": gp_d, "g''": gpp_d,
+               "printed g' = 1 - g^2": ok_gp, "printed g'' = -2 g g'": ok_gpp,
+               "line 1 (g' + c x g'')": line1, "line 2 ((1-2zg) g')": line2},
+        note="diff of c g'(c x) in c at fixed x; both printed lines and the printed "
+             "identities for g = tanh equal the derivatives.")
 
 
-def _A4_dI_dc() -> Derivation:
+def _A4_dI_dc(printed) -> Derivation:
     derived = dI_dc_expr()
-    itilde = mi_tilde_expr().subs(L, _L_of_cx())
-    Lcx = _L_of_cx()
-    printed = Lcx * _gp(c * x) / LN2 * sp.exp(2 * LN2 * itilde) * (1 - 2 * c * x * _g(c * x))
-    ok = _zero(derived - printed)
+    product = _p(printed, "A.4.dI_dc")
+    ok = _zero(derived - product)
     return Derivation(
-        "A.4.dI_dc", printed="dI/dc = L g'(z)/ln2 e^{(2 ln 2) I~} (1 - 2 z g(z))",
-        derived=derived, agrees=ok, steps={"chain rule dI/dL * dL/dc": derived},
+        "A.4.dI_dc", printed=printed, derived=derived, agrees=ok,
+        steps={"chain rule dI/dL * dL/dc": derived, "printed product": product},
         note="chain rule of the derived dI/dL and dL/dc, compared with the printed product.")
 
 
-def _A4() -> Derivation:
-    """End to end: diff of theta - 1/2 log2(1 - c^2 g'(cx)^2) in c equals the printed dI/dc."""
-    full = _theta + mi_tilde_expr().subs(L, _L_of_cx())
+def _A4(printed) -> Derivation:
+    """End to end: diff of the printed I = theta + I~(L(c, x)) in c equals the printed dI/dc."""
+    full = printed["A.4"].subs(L, _L_of_cx())
     derived = sp.diff(full, c)
-    chain = dI_dc_expr()
-    ok = _zero(derived - chain) and _A4_dI_dc().agrees
+    product = _p(printed, "A.4.dI_dc")
+    ok = _zero(derived - product) and _zero(full - _theta - mi_tilde_expr().subs(
+        L, _L_of_cx()))
     return Derivation(
-        "A.4", printed="dI/dc via dI/dL and dL/dc (App. A.4)", derived=derived, agrees=ok,
+        "A.4", printed=printed, derived=derived, agrees=ok,
         steps={"I(c) at fixed x": full, "d/dc directly": derived},
-        note="direct diff of I(c, x) at fixed x equals the chain-rule product of App. A.4.")
+        note="direct diff in c of the printed I at fixed x equals the printed chain-rule "
+             "product of App. A.4; the printed I~ equals the derived MI.")
 
 
-def _eq34() -> Derivation:
-    grad = eps0 * dI_dc_expr()
-    target = eps_expr() * (1 - 2 * c * x * _g(c * x))
-    ratio = sp.simplify(grad / target)
-    absorbed = ratio
-    ok = sp.simplify(absorbed - 1 / LN2) == 0
-    Lg = sp.simplify(_L_of_cx() * _gp(c * x) - c * (1 - _g(c * x) ** 2) ** 2)
+def _learning_step():
+    """eps0 dI/dc at fixed x, dI/dc derived by diff of I = theta + I~(c g'(c x))."""
+    full = _theta + mi_tilde_expr().subs(L, _L_of_cx())
+    return eps0 * sp.diff(full, c)
+
+
+def _eq34(printed) -> Derivation:
+    grad = _learning_step()
+    eps_printed = _p(printed, "eq34")
+    ratio = _rsimp(grad / (eps_printed * (1 - 2 * c * x * sp.tanh(c * x))))
+    ok = _zero(ratio - 1 / LN2)
     return Derivation(
-        "eq34", printed=sp.Eq(sp.Symbol("epsilon"), eps_expr()), derived=ratio, agrees=ok,
-        steps={"eps0 dI/dc": grad, "eps(1 - 2 c x g(cx)) with printed eps": target,
-               "ratio (the absorbed constant)": ratio, "L g' - c (1-g^2)^2": Lg},
-        note="eps0 dI/dc = (1/ln 2) * eps_printed * (1 - 2cxg(cx)) exactly: the printed eps "
-             "holds with the constant 1/ln 2 absorbed into eps0 (L g'(z) = c (1-g^2)^2).")
+        "eq34", printed=printed, derived=ratio, agrees=ok,
+        steps={"eps0 dI/dc": grad, "printed eps": eps_printed,
+               "ratio (the absorbed constant)": ratio},
+        note="eps0 dI/dc (diff of the derived I) = (1/ln 2) * eps_printed * (1 - 2cxg(cx)) "
+             "exactly: the printed eps holds with the constant 1/ln 2 absorbed into eps0.")
 
 
-def _eq35() -> Derivation:
-    derived = sp.expand(eps * (1 - 2 * z * _g(z)).subs(z, c * x))
-    ok = _zero(derived - rule_expr()) and _eq34().agrees
+def _eq35(printed) -> Derivation:
+    step = _learning_step()
+    eps_printed = _p(printed, "eq34")
+    derived = sp.expand(_rsimp(step * LN2 / eps_printed) * eps)  # eq 29 in units of eps
+    rule = _p(printed, "eq35")
+    ok = _zero(derived - rule)
     return Derivation(
-        "eq35", printed=sp.Eq(sp.Symbol("Delta c"), rule_expr()), derived=derived, agrees=ok,
-        steps={"eps0 dI/dc / (eps of eq 34)": 1 - 2 * c * x * _g(c * x)},
-        note="eq (29) with the derived dI/dc and eps of eq (34) gives eps - 2 eps c x g(cx).")
+        "eq35", printed=printed, derived=derived, agrees=ok,
+        steps={"eps0 dI/dc": step, "eps0 dI/dc * ln 2 / eps_printed": derived / eps},
+        note="eq (29) with dI/dc derived by diff, written with the printed eps of eq (34) "
+             "(1/ln 2 absorbed), is eps - 2 eps c x g(cx).")
 
 
-def _eq29() -> Derivation:
+def _eq29(printed) -> Derivation:
     h = sp.Symbol("h", positive=True)  # stands for eps0
     G = sp.Symbol("G", real=True)  # the gradient, a constant during the step
     full = mi_tilde_expr().subs(L, _L_of_cx())
@@ -317,37 +320,44 @@ def _eq29() -> Derivation:
     ok = _zero(first - grad**2)
     step = h * _rsimp(first)
     return Derivation(
-        "eq29", printed="Delta c = eps0 dI(X_{t+1}; X_t)/dc", derived=step, agrees=ok,
+        "eq29", printed=printed, derived=step, agrees=ok,
         steps={"dI/dc": grad, "I(c + eps0 dI/dc) - I(c) to O(eps0)": step},
-        note="gradient ascent: to first order in eps0 the step raises I by eps0 (dI/dc)^2 >= 0 "
-             "(h stands for eps0).")
+        note="eq. (29) defines the rule; to first order in eps0 a step raises I by "
+             "eps0 (dI/dc)^2 >= 0 (h stands for eps0).")
 
 
-def _eq30() -> Derivation:
+def _eq30(printed) -> Derivation:
     xt, yt = sp.symbols("x_t y_t", real=True)
-    online = rule_expr().subs(_g(c * x), yt).subs(x, xt)
-    printed = online_rule_expr().subs({x: xt, y: yt})
-    ok = _zero(online - printed)
+    d35 = _eq35(printed)
+    online = d35.derived.subs(sp.tanh(c * x), yt).subs(x, xt)
+    rule30 = printed["eq30"].subs({x: xt, y: yt})
+    ok = _zero(online - rule30)
     return Derivation(
-        "eq30", printed=sp.Eq(sp.Symbol("Delta c"), printed), derived=online, agrees=ok,
-        steps={"rule 35": rule_expr(), "x -> x_t, g(cx) -> y_t": online},
-        note="eq (35) with the fixed point replaced by the current sensor value x_t and "
-             "g(cx) by the motor value y_t = g(c x_t).")
+        "eq30", printed=printed, derived=online, agrees=ok and d35.agrees,
+        steps={"rule 35 (derived)": d35.derived, "x -> x_t, g(cx) -> y_t": online},
+        note="the derived rule (35) with the fixed point replaced by the current sensor value "
+             "x_t and g(cx) by the motor value y_t = g(c x_t).")
 
 
-def _eq30_stationary() -> Derivation:
+def _eq30_stationary(printed) -> Derivation:
     cs, xs = rule_stationary_point(prec=40)
-    stationary = sp.solve(sp.Eq(online_rule_expr().subs(y, x), 0), c)[0]
-    # 1.191 is the correct rounding iff |c - 1.191| <= 5e-4
-    ok = _zero(stationary - 1 / (2 * x**2)) and abs(cs - sp.Rational(1191, 1000)) <= 5e-4
+    rule30 = printed["eq30"]
+    stationary = sp.solve(sp.Eq(rule30.subs(y, x), 0), c)[0]
+    printed_cond = sp.solve(sp.Eq(printed["eq30.stationary"], 1), c)[0]
+    value = printed["eq30.value"]
+    digits = len(str(value).rstrip("0").split(".")[1]) if "." in str(value) else 0
+    half_ulp = sp.Rational(1, 2 * 10**digits)
+    ok = (_zero(stationary - printed_cond) and abs(cs - value) <= half_ulp
+          and abs(2 * cs * xs**2 - 1) < 1e-30 and abs(xs - sp.tanh(cs * xs)) < 1e-30)
     return Derivation(
-        "eq30.stationary", printed="1 = 2cxy = 2cx^2, x = tanh(cx)  =>  c = 1.191",
-        derived=sp.Eq(c, cs), agrees=bool(ok),
-        steps={"Delta c = 0 at y = x": sp.Eq(c, stationary), "c": cs, "x": xs},
-        note="nsolve at 40 digits; the printed 1.191 is the correct 4-digit rounding.")
+        "eq30.stationary", printed=printed, derived=sp.Eq(c, cs), agrees=bool(ok),
+        steps={"Delta c = 0 at y = x": sp.Eq(c, stationary), "c": cs, "x": xs,
+               "printed value": value, "rounding half-width": half_ulp},
+        note=f"nsolve at 40 digits; the printed {value} is the correct {digits}-decimal "
+             "rounding iff |c - printed| <= half a unit of its last digit.")
 
 
-def _eq30_anti_hebbian() -> Derivation:
+def _eq30_anti_hebbian(printed) -> Derivation:
     xy = sp.Symbol("xy", real=True)
     rule = eps - 2 * eps * c * xy
     slope = sp.diff(rule, xy)
@@ -358,15 +368,14 @@ def _eq30_anti_hebbian() -> Derivation:
     positive = bool((w * sp.tanh(w)).is_positive)
     ok = sp.simplify(slope + 2 * eps * c) == 0 and even and positive
     return Derivation(
-        "eq30.anti_hebbian", printed="besides the constant driving term it has an anti-Hebbian "
-        "structure", derived=slope, agrees=ok,
+        "eq30.anti_hebbian", printed=printed, derived=slope, agrees=ok,
         steps={"d(Delta c)/d(x_t y_t)": slope, "c x_t y_t with y_t = g(c x_t)": term,
                "even in z": even, "positive for z > 0": positive},
         note="the increment falls with the pre x post product x_t y_t (slope -2 eps c < 0 for "
              "c > 0): anti-Hebbian; and c x_t y_t = z tanh z >= 0, so Delta c <= eps always.")
 
 
-def _A4_total_derivative() -> Derivation:
+def _A4_total_derivative(printed) -> Derivation:
     total, dxdc = _total_dL_dc_general()
     reduced = total_dL_dc_expr()
     t = sp.tanh(z)
@@ -382,7 +391,7 @@ def _A4_total_derivative() -> Derivation:
     ok = ok_closed and ok_num and ok_den and ok_link and ok_dx
     return Derivation(
         "A.4.total_derivative",
-        printed="including the dependence of x on c the gradient drives c to the BP at c = 1",
+        printed=printed,
         derived=reduced, agrees=ok,
         steps={"dx*/dc (implicit)": dxdc, "dL/dc total": total,
                "on the branch, z = c x*": closed,
@@ -394,14 +403,14 @@ def _A4_total_derivative() -> Derivation:
              "sides (the text's 'gradient descent' means ascent of I).")
 
 
-def _mc_lyapunov() -> Derivation:
+def _mc_lyapunov(printed) -> Derivation:
     K, Kadj, J = lyapunov_gradient()
     diffs = [sp.cancel(sp.together((K[i, j] - Kadj[i, j]) * LN2))
              for i in range(2) for j in range(2)]
     ok = all(dd == 0 for dd in diffs)
     return Derivation(
         "eq35.multichannel.lyapunov",
-        printed="(not in the paper) 2-D loop: I = 1/2 log2 det(Sigma / sigma^2)",
+        printed={"(not in the paper)": "2-D loop: I = 1/2 log2 det(Sigma / sigma^2)"},
         derived=Kadj, agrees=ok,
         steps={"S = J S J^T + 1 solved": True, "dI/dJ = M J S / ln 2": Kadj},
         note="exact for the linearised 2-D loop with isotropic white noise: "
@@ -409,12 +418,12 @@ def _mc_lyapunov() -> Derivation:
              "diff of 1/2 log2 det S(J) for a general 2x2 J (rational identity).")
 
 
-def _mc_gradient() -> Derivation:
+def _mc_gradient(printed) -> Derivation:
     grad, expected, _ = channel_gradient_at_diagonal()
     ok = all(_zero(grad[i, j] - expected[i, j]) for i in range(2) for j in range(2))
     return Derivation(
         "eq35.multichannel.gradient",
-        printed="(not in the paper) dI/dC for J = diag(g'(Cx)) C, x held fixed",
+        printed={"(not in the paper)": "dI/dC for J = diag(g'(Cx)) C, x held fixed"},
         derived=grad, agrees=ok,
         steps={"at C = diag(c1, c2)": expected},
         note="dI/dC_kl = g'(z_k) kappa_k (delta_kl - 2 c_k y_k x_l) at diagonal C: with the "
@@ -422,7 +431,7 @@ def _mc_gradient() -> Derivation:
              "Delta C = eps (1 - 2 diag(C) y_t x_t^T).")
 
 
-def _mc_reduction() -> Derivation:
+def _mc_reduction(printed) -> Derivation:
     grad, _, (c1, c2, x1, x2) = channel_gradient_at_diagonal()
     sub = {c1: c, c2: c, x1: x, x2: x}
     diag_rule = _rsimp(eps0 * grad[0, 0].subs(sub))
@@ -432,7 +441,8 @@ def _mc_reduction() -> Derivation:
         eps0 * grad[0, 0].subs(sub) - eps_expr() * (1 - 2 * c * x * _g(c * x)) / LN2)
     return Derivation(
         "eq35.multichannel.reduction",
-        printed="C = diag(c, c): rule (35) per channel", derived=diag_rule, agrees=ok,
+        printed={"(not in the paper)": "C = diag(c, c): rule (35) per channel"},
+        derived=diag_rule, agrees=ok,
         steps={"eps0 dI/dC_11": diag_rule, "eps0 dI/dc (1-D)": one_d,
                "dI/dC_12 / dI/dC_11": off},
         note="for C = diag(c, c) (both channels at the same fixed point) the diagonal "

@@ -16,9 +16,9 @@ from functools import cache
 import sympy as sp
 
 from ..symbols import c, sigma, var, x
+from ._exact import zero
 from .gaussian_model import (
     _D,
-    _TWO_PI_E,
     OO,
     _log2,
     _mi_w,
@@ -50,11 +50,11 @@ def _markov_mi(n: int, A, B):
     return H(tuple(A)) + H(tuple(B)) - H(tuple(A) + tuple(B))
 
 
-def eq31():
+def eq31(printed):
     one_step = _markov_mi(2, (0,), (1,))
     i23 = sp.expand(_markov_mi(5, (0, 1), (2, 3, 4)) - one_step)
     gap = sp.expand(_markov_mi(3, (0,), (2,)) - one_step)  # negative control: I(X_{t-1};X_{t+1})
-    return _D("eq31", "(lost) Markov chain: I(past; future) = I(X_{t+1}; X_t)",
+    return _D("eq31", printed,
               sp.Eq(sp.Symbol("I(X_{t-1},X_t; X_{t+1..t+3}) - I(X_t;X_{t+1})"), i23),
               i23 == 0 and gap != 0,
               {"two-state chain, past 2, future 3, minus one-step MI": i23,
@@ -64,14 +64,13 @@ def eq31():
                    "a = alpha/(1+alpha), b = beta/(1+beta)); a gap of two steps differs.")
 
 
-def eq32():
+def eq32(printed):
     m = sp.Symbol("m", real=True)
     p = gauss(x, m, var)
 
     h = _poly_expect(-_log2(p), (x,),
                      lambda n: sp.integrate(x**n * p, (x, -OO, OO), conds="none"))
-    printed = _log2(_TWO_PI_E * var) / 2
-    return _D("eq32", "(lost) H(N(m, v)) = 1/2 log2(2 pi e v)", h, _same(h, printed),
+    return _D("eq32", printed, h, _same(h, printed["eq32"]),
               {"-int p log2 p": h}, note="Differential entropy of a Gaussian, by integration.")
 
 
@@ -95,7 +94,7 @@ def block_mi_ratio(k: int, l: int):
     return sp.factor(sp.simplify(_cov(k).det() * _cov(l).det() / _cov(k + l).det()))
 
 
-def A1():
+def A1(printed):
     gam, sol = autocovariance(4)
     # Schur complement: Var(x_n | x_1..x_{n-1}) = sigma^2 for n = 2..4 (Markov)
     schur = []
@@ -103,20 +102,20 @@ def A1():
         S = _cov(n)
         b = S[: n - 1, n - 1]
         schur.append(sp.simplify(S[n - 1, n - 1] - (b.T * S[: n - 1, : n - 1].inv() * b)[0]))
-    ok = all(sp.simplify(q - sigma**2) == 0 for q in schur) and _same(
+    ok = all(zero(q - sigma**2) for q in schur) and _same(
         _log2(block_mi_ratio(1, 1)) / 2, _mi_w())
-    return _D("A.1", "full predictive information = one-step MI (Markov chain)",
+    return _D("A.1", printed,
               sp.Eq(sp.Symbol("gamma(k)"), sol), ok,
               {"autocovariance": gam, "Var(x_n | past)": schur},
               note="gamma(k) = c^k sigma^2/(1-c^2); the conditional variance of x_n given all "
                    "earlier values is sigma^2 (Markov), so det S_n = v sigma^(2(n-1)).")
 
 
-def A1_symbolic(kmax: int = 3):
+def A1_symbolic(printed, kmax: int = 3):
     ratios = {(k, l): block_mi_ratio(k, l) for k in range(1, kmax + 1)
               for l in range(1, kmax + 1)}
-    ok = all(sp.simplify(r - 1 / (1 - c**2)) == 0 for r in ratios.values())
-    return _D("A.1.symbolic", "I(past_k; future_l) = I(X_{t+1}; X_t) for all k, l",
+    ok = all(zero(r - 1 / (1 - c**2)) for r in ratios.values())
+    return _D("A.1.symbolic", printed,
               ratios, ok, {"det ratios": ratios},
               note=f"1/2 log2(det S_past det S_future / det S_joint) with S_ij = v c^|i-j|: "
                    f"the ratio is 1/(1-c^2) exactly for k, l <= {kmax}.")
