@@ -1,28 +1,90 @@
-"""Shared by the symbolic check modules: the status of a Derivation and its report row."""
+"""Shared by the symbolic check modules: a Derivation against the transcriptions, as a row.
+
+The printed side of every comparison comes from :mod:`paper_checks.transcriptions`; the
+status follows the evidence:
+
+* ``erratum`` -- the derivation shows the printed form wrong and derives the corrected one;
+* ``extraction`` -- a transcription used is a *reconstruction* (lost or garbled text): the
+  row shows the reading and why it is the likely one, and claims nothing about the paper;
+* ``definition`` -- the statement is a modelling choice and the row checked the code;
+* ``verified`` -- derived independently of the transcription and equal to it;
+* ``failed`` -- anything else (the derivation disagrees, or a numeric route does).
+
+``observed`` is always computed from the derivation and the transcriptions.
+"""
 
 from __future__ import annotations
 
 from paper_checks import Outcome, Status
+from paper_checks import transcriptions as T
 
-EXACT = "exact (sympy simplify)"
+EXACT = "exact (sympy)"
 
 
-def status_of(d, extra_ok: bool = True) -> Status:
-    """``verified`` if the derivation agrees with the printed form (and ``extra_ok``);
-    ``erratum`` if it does not but a corrected form is verified; else ``failed``."""
-    if d.agrees and extra_ok:
-        return Status.VERIFIED
-    if (not d.agrees and d.corrected is not None and d.steps.get("corrected verified")
-            and extra_ok):
+def derive(pid):
+    """Run the derivation ``pid`` against its transcriptions."""
+    return T.derive(pid)
+
+
+def is_reconstruction(pid) -> bool:
+    """Whether the printed side of ``pid`` rests on a reconstructed (lost/garbled) text."""
+    return any(T.TABLE[k].kind == "reconstruction"
+               for k in T.USES.get(pid, (pid,) if pid in T.TABLE else ()))
+
+
+def status_of(d, extra_ok: bool = True, *, definition: bool = False) -> Status:
+    """The row status of Derivation ``d`` (see the module notes)."""
+    if not extra_ok:
+        return Status.FAILED
+    if d.erratum:
         return Status.ERRATUM
-    return Status.FAILED
+    if not d.agrees:
+        return Status.FAILED
+    if is_reconstruction(d.id):
+        return Status.EXTRACTION
+    return Status.DEFINITION if definition else Status.VERIFIED
 
 
-def derivation_row(d, claim, *, extra_ok=True, observed=None, tolerance=EXACT, message="",
-                   values=None) -> Outcome:
-    """The report row of one Derivation ``d``: its status, the printed claim, what was
-    derived (``observed`` overrides the sympy form), and the derivation's note."""
-    return Outcome(status_of(d, extra_ok), claim=claim,
-                   observed=observed if observed is not None else str(d.derived),
+def _short(obj, n=160) -> str:
+    s = " ".join(str(obj).split())
+    return s if len(s) <= n else s[: n - 3] + "..."
+
+
+def printed_text(pid) -> str:
+    """The transcriptions of ``pid``: reading (or first raw line) with its line number."""
+    parts = []
+    for k in T.USES.get(pid, (pid,) if pid in T.TABLE else ()):
+        t = T.TABLE[k]
+        shown = T.parse(k) if t.reading is not None else t.raw.split("\n")[0]
+        tag = "reconstruction" if t.kind == "reconstruction" else "printed"
+        parts.append(f"{k} ({tag}, line {t.line}): {_short(shown, 120)}")
+    return "; ".join(parts)
+
+
+def observed_of(d, extra: str = "") -> str:
+    """What the derivation found, against which transcription, and whether they agree."""
+    verdict = ("printed form shown wrong, corrected form derived" if d.erratum else
+               f"agrees with the transcription: {d.agrees}")
+    out = f"derived {_short(d.derived)}; {verdict} [{printed_text(d.id)}]"
+    if d.erratum:
+        out += f"; corrected: {_short(d.corrected)}"
+    if is_reconstruction(d.id):
+        notes = [T.TABLE[k].note for k in T.USES.get(d.id, (d.id,)) if T.TABLE[k].note
+                 and T.TABLE[k].kind == "reconstruction"]
+        out += "; why this reading: " + " ".join(notes) if notes else ""
+    return out + (f"; {extra}" if extra else "")
+
+
+def derivation_row(d, claim, *, extra_ok=True, extra="", tolerance=EXACT, message="",
+                   values=None, definition=False) -> Outcome:
+    """The report row of one Derivation ``d``: status, the printed claim, the computed
+    observation (``extra`` appends measured evidence) and the derivation's note."""
+    status = status_of(d, extra_ok, definition=definition)
+    vals = dict(values or {})
+    vals.setdefault("agrees", bool(d.agrees))
+    vals.setdefault("erratum", bool(d.erratum))
+    if not extra_ok:
+        message = f"{message} A numeric or code route disagrees (see observed).".strip()
+    return Outcome(status, claim=claim, observed=observed_of(d, extra),
                    tolerance=tolerance, message=(f"{message or ''} {d.note}").strip(),
-                   values=values or {})
+                   values=vals)

@@ -1,108 +1,256 @@
-"""Checks of the sensorimotor loop, eqs (1)-(10): sympy derivations plus numeric routes.
+"""Checks of the sensorimotor loop, eqs (1)-(10): sympy derivations, code and numeric routes.
 
-Every row runs a derivation of :mod:`predinfo_theory.derivations.loop`; rows about fixed
-points also measure with :mod:`predinfo_theory.dynamics` (bracketing root finding).
+Every row runs a derivation of :mod:`predinfo_theory.derivations.loop` against the
+transcriptions of :mod:`paper_checks.transcriptions`.  Eqs 1-8 are modelling choices
+(``definition``): their rows check that *the code implements them* -- one step of
+:func:`~predinfo_theory.simulate_map` / :func:`~predinfo_theory.simulate_loop` is the printed
+K or G(Cx) plus sigma xi for the same xi, and the arena's controller is the printed K.
+Rows about fixed points also measure with :mod:`predinfo_theory.dynamics`.
 """
 
 from __future__ import annotations
 
 import numpy as np
+import sympy as sp
 
 from paper_checks import Outcome, Status, check
-from paper_checks.checks._derived import EXACT, derivation_row, status_of
+from paper_checks import transcriptions as T
+from paper_checks.checks._derived import EXACT, derivation_row, derive, observed_of, status_of
+from predinfo_theory import symbols as S
 
 
-def _derive(pid):
-    """Run this module's derivation directly (independent of the other derivation modules)."""
-    from predinfo_theory.derivations import loop
+def _printed_K_numeric(C, xv):
+    """The printed controller (eq. 2 with g of line 156) at numbers, by sympy evalf."""
+    K = T.parse("eq2").replace(S.g_f, sp.Lambda(S.z, T.parse("eq2.g"))).doit()
+    subs = {S.C11: C[0, 0], S.C12: C[0, 1], S.C21: C[1, 0], S.C22: C[1, 1],
+            S.x_1: xv[0], S.x_2: xv[1]}
+    return np.array(K.subs(subs).evalf(20), dtype=float).ravel()
 
-    return loop.STATEMENTS[pid]()
+
+def _cases(ctx, pid, n=5):
+    rng = ctx.rng(pid)
+    return [(rng.normal(size=(2, 2)) * 2, rng.uniform(-1.5, 1.5, 2)) for _ in range(n)]
+
+
+def _loop_step(C, x0, sigma, seed):
+    from predinfo_theory import simulate_loop
+
+    return simulate_loop(C, sigma, 2, x0=x0, rng=seed)[1, 0]
+
+
+def _same_xi(step, sigma):
+    """One step at noise 0, sigma, 2 sigma with one seed: the noiseless part and whether the
+    noise enters additively as sigma * (the same xi)."""
+    x0_, x1_, x2_ = step(0.0), step(sigma), step(2 * sigma)
+    xi = (x1_ - x0_) / sigma
+    return x0_, xi, float(np.max(np.abs((x2_ - x0_) - 2 * sigma * xi)))
 
 
 def _row(pid, claim, **kw):
-    return derivation_row(_derive(pid), claim, **kw)
+    return derivation_row(derive(pid), claim, **kw)
 
 
 @check("eq1", paper_ref="Eq. (1), Sec. 2.1")
 def eq1(ctx):
-    return _row("eq1", "y = K(x), K: R^n -> R^m, bounded and symmetric under x -> -x",
-                observed="K(x) = tanh(Cx): R^2 -> R^2, K(-x) = -K(x) for every real C, "
-                         "|K_i| < 1, strictly increasing in its argument")
+    from predinfo_theory import simulate_map
+
+    errs, odd = [], []
+    for C, xv in _cases(ctx, "eq1"):
+        k_code = _loop_step(C, xv, 0.0, 0)
+        errs.append(float(np.max(np.abs(k_code - _printed_K_numeric(C, xv)))))
+        odd.append(float(np.max(np.abs(_loop_step(C, -xv, 0.0, 0) + k_code))))
+    big = np.abs(_loop_step(np.eye(2) * 50, np.array([40.0, -40.0]), 0.0, 0))
+    grid = np.linspace(-2, 2, 401)
+    ymap = simulate_map(1.3, 0.0, 2, n_chains=len(grid), x0=grid)[1]
+    mono = bool(np.all(np.diff(ymap) > 0))
+    err, oddv = max(errs), max(odd)
+    ok = err < 1e-12 and oddv < 1e-15 and bool(np.all(big <= 1.0)) and mono
+    return _row("eq1", "y = K(x), K: R^n -> R^m; outputs limited, invariant under inverting "
+                "input and output", extra_ok=ok, definition=True,
+                extra=f"code: one noiseless step of simulate_loop vs the printed K at 5 random "
+                      f"(C, x): max |diff| {err:.1e}; |K(-x) + K(x)| <= {oddv:.1e}; "
+                      f"|K| <= {big.max():.6f} at |Cx| = 2000; simulate_map's y increasing "
+                      f"in x on [-2, 2]: {mono}",
+                tolerance="exact (sympy); code vs printed 1e-12",
+                values={"code_vs_printed": err, "odd_residual": oddv, "monotone": mono})
 
 
 @check("eq2", paper_ref="Eq. (2), Sec. 2.1")
 def eq2(ctx):
+    from predinfo_theory import arena
+    from predinfo_theory.arena.robot import RobotParams
+    from predinfo_theory.arena.world import World
+
+    targets, orig = [], World._advance
+
+    def spy(self, target):  # record the controller's motor commands, then step as usual
+        targets.append(np.array(target, copy=True))
+        return orig(self, target)
+
+    World._advance = spy
+    try:
+        runs = [(cv, arena.run(cv, 60, n_robots=nr, rng=ctx.rng(f"eq2-{nr}"), decimate=1))
+                for cv, nr in ((1.07, 2), (0.8, 1))]
+    finally:
+        World._advance = orig
+    worst, k = 0.0, 0
+    for cv, r in runs:
+        xs = r.sensors.reshape(r.sensors.shape[0], -1, 2)
+        got = np.stack(targets[k:k + len(xs)]) if len(targets) >= k + len(xs) else None
+        k += len(xs)
+        if got is None or got.shape != xs.shape:  # not one command per sensor value
+            worst = np.inf
+            break
+        want = np.array([[_printed_K_numeric(np.diag([cv, cv]), xv) for xv in row]
+                         for row in xs])
+        worst = max(worst, float(np.max(np.abs(got / RobotParams().max_rate - want))))
+    ok = worst < 1e-12
     return _row("eq2", "y_i = g(C_i1 x_1 + C_i2 x_2); g monotonic, antisymmetric; g = tanh",
-                observed="(G(Cx))_i = tanh(C_i1 x_1 + C_i2 x_2); tanh(-z) = -tanh(z); "
-                         "g' = sech^2 > 0; a logistic g would break K(-x) = -K(x)")
+                extra_ok=ok, definition=True,
+                extra=f"code: the arena's motor commands / max rate vs the printed K at the "
+                      f"noisy sensor values the controller saw (60 steps, c = 1.07 with 2 "
+                      f"robots, c = 0.8 with 1): max |diff| {worst:.1e}",
+                tolerance="exact (sympy); arena controller vs printed K 1e-12",
+                values={"arena_vs_printed": worst})
 
 
 @check("eq3", paper_ref="Eq. (3), Sec. 2.1")
 def eq3(ctx):
-    return _row("eq3", "C = diag(c, c): no cross couplings, one parameter c",
-                observed="Jacobian of tanh(Cx) = diag(c(1 - tanh(c x_1)^2), c(1 - tanh(c x_2)^2)), "
-                         "psi_i = tanh(c x_i): two copies of eq. (9); generic off-diagonals "
-                         "C12 g'(z_1), C21 g'(z_2)")
+    from predinfo_theory import arena, simulate_loop, simulate_map
+
+    rng = ctx.rng("eq3")
+    worst = 0.0
+    for cv in (0.8, 1.07, 1.5):
+        x0 = rng.uniform(-1, 1, 2)
+        loop = simulate_loop(np.diag([cv, cv]), 0.0, 50, x0=x0)[:, 0]
+        one = simulate_map(cv, 0.0, 50, n_chains=2, x0=x0)
+        worst = max(worst, float(np.max(np.abs(loop - one))))
+    Cp = np.array(T.parse("eq3").subs(S.c, 1.07), dtype=float)
+    C_arena = np.asarray(arena.run(1.07, 2, rng=0).C, dtype=float).reshape(2, 2)
+    arena_ok = bool(np.array_equal(C_arena, Cp))
+    ok = worst < 1e-15 and arena_ok
+    return _row("eq3", "C = diag(c, c): no cross couplings, one parameter c", extra_ok=ok,
+                definition=True,
+                extra=f"code: simulate_loop with C = diag(c, c) equals two simulate_map "
+                      f"channels to {worst:.1e} (50 steps, c = 0.8, 1.07, 1.5); the arena "
+                      f"run with scalar c uses C = {C_arena.tolist()} (printed: equal "
+                      f"{arena_ok})", values={"loop_vs_map": worst, "arena_C_ok": arena_ok})
+
+
+def _map_error(ctx, pid, c=1.07, sigma=0.06, n=40_000):
+    """The model's error xi_t = x_{t+1} - y_t of simulate_map: mean, sd/sigma, lag-1 corr,
+    corr with x_t (the noise is white, zero mean, sd sigma and independent of the state)."""
+    from predinfo_theory import simulate_map
+
+    xs = simulate_map(c, sigma, n, rng=ctx.rng(pid))[:, 0]
+    e = xs[1:] - np.tanh(c * xs[:-1])
+    return (float(e.mean() / sigma), float(e.std() / sigma),
+            float(np.corrcoef(e[1:], e[:-1])[0, 1]), float(np.corrcoef(e, xs[:-1])[0, 1]),
+            len(e))
 
 
 @check("eq4", paper_ref="Eq. (4), Sec. 2.2")
 def eq4(ctx):
-    return _row("eq4", "x_{t+1} = F(x_t, y_t) + xi_{t+1}",
-                observed="xi = x_{t+1} - F(x_t, y_t); with F = A y, A = a I: x_{t+1} = a y_t + xi")
+    m, sd, r1, rx, n = _map_error(ctx, "eq4")
+    tol = 5 / np.sqrt(n)  # 5 standard errors of a mean / correlation of n white values
+    ok = abs(m) < tol and abs(sd - 1) < tol and abs(r1) < tol and abs(rx) < tol
+    return _row("eq4", "x_{t+1} = F(x_t, y_t) + xi_{t+1}", extra_ok=ok, definition=True,
+                extra=f"code: the model's error x_{{t+1}} - F(x_t, y_t) (F = y) of simulate_map "
+                      f"(c = 1.07, sigma = 0.06, {n} steps): mean/sigma {m:+.4f}, sd/sigma "
+                      f"{sd:.4f}, lag-1 corr {r1:+.4f}, corr with x_t {rx:+.4f}",
+                tolerance=f"5 standard errors ({tol:.3f}) of n = {n}",
+                values={"mean_over_sigma": m, "sd_over_sigma": sd, "lag1": r1, "corr_x": rx})
 
 
 @check("eq5", paper_ref="Eq. (5), Sec. 2.2")
 def eq5(ctx):
-    return _row("eq5", "x_{t+1} = y_t + xi_{t+1}", observed="eq. (4) with F = a y, a = 1")
+    from predinfo_theory import simulate_map
+
+    xs = simulate_map(1.3, 0.0, 200, x0=0.3)[:, 0]
+    worst = float(np.max(np.abs(xs[1:] - np.tanh(1.3 * xs[:-1]))))
+    return _row("eq5", "x_{t+1} = y_t + xi_{t+1} (A = a 1, a = 1)", extra_ok=worst == 0.0,
+                definition=True,
+                extra=f"code: noiseless simulate_map has x_{{t+1}} = y_t = tanh(c x_t) to "
+                      f"{worst:.1e} over 200 steps (a = 1)", values={"max_abs": worst})
 
 
 @check("eq6", paper_ref="Eq. (6), Sec. 2.2")
 def eq6(ctx):
-    return _row("eq6", "x_{t+1} = psi(x_t) + xi_{t+1}, psi(x) = F(x, K(x))",
-                observed="eq. (4) with y_t = K(x_t): x_{t+1} = F(x_t, K(x_t)) + xi")
+    from predinfo_theory import simulate_map
+
+    worst_psi, worst_xi = 0.0, 0.0
+    for k, (cv, x0) in enumerate(((0.9, 0.4), (1.07, -0.8), (2.0, 0.05))):
+        def step(sg, cv=cv, x0=x0, k=k):
+            return float(simulate_map(cv, sg, 2, x0=x0, rng=k)[1, 0])
+        psi, _, lin = _same_xi(step, 0.06)
+        worst_psi = max(worst_psi, abs(psi - float(np.tanh(cv * x0))))
+        worst_xi = max(worst_xi, lin)
+    ok = worst_psi < 1e-15 and worst_xi < 1e-12
+    return _row("eq6", "x_{t+1} = psi(x_t) + xi_{t+1}, psi(x) = F(x, K(x))", extra_ok=ok,
+                definition=True,
+                extra=f"code: one step of simulate_map at sigma = 0, 0.06, 0.12 with one seed: "
+                      f"noiseless part - tanh(c x_t) {worst_psi:.1e}, noise additive as sigma "
+                      f"times the same xi to {worst_xi:.1e}",
+                values={"psi_err": worst_psi, "xi_linearity": worst_xi})
 
 
 @check("eq7", paper_ref="Eq. (7), Sec. 2.2")
 def eq7(ctx):
-    return _row("eq7", "psi(x) = G(Cx), G_i(z) = tanh(z_i)",
-                observed="F(x, K(x)) with F = y, K = G(C.) is (tanh(C11 x_1 + C12 x_2), "
-                         "tanh(C21 x_1 + C22 x_2))")
+    Gp = T.parse("eq7")
+    worst = 0.0
+    for C, xv in _cases(ctx, "eq7"):
+        subs = {S.C11: C[0, 0], S.C12: C[0, 1], S.C21: C[1, 0], S.C22: C[1, 1],
+                S.x_1: xv[0], S.x_2: xv[1]}
+        want = np.array(Gp.subs(subs).evalf(20), dtype=float).ravel()
+        worst = max(worst, float(np.max(np.abs(_loop_step(C, xv, 0.0, 0) - want))))
+    return _row("eq7", "psi(x) = G(Cx), G_i(z) = tanh(z_i)", extra_ok=worst < 1e-12,
+                definition=True,
+                extra=f"code: noiseless simulate_loop step vs the printed G(Cx) at 5 random "
+                      f"(C, x): max |diff| {worst:.1e}", values={"max_abs": worst})
 
 
 @check("eq8", paper_ref="Eq. (8), Sec. 2.2")
 def eq8(ctx):
-    return _row("eq8", "x_{t+1} = G(C x_t) + xi_{t+1}",
-                observed="eq. (6) with psi of eq. (7), exact")
+    worst_g, worst_xi = 0.0, 0.0
+    for k, (C, xv) in enumerate(_cases(ctx, "eq8")):
+        g0, _, lin = _same_xi(lambda sg, C=C, xv=xv, k=k: _loop_step(C, xv, sg, k), 0.06)
+        worst_g = max(worst_g, float(np.max(np.abs(g0 - _printed_K_numeric(C, xv)))))
+        worst_xi = max(worst_xi, lin)
+    ok = worst_g < 1e-12 and worst_xi < 1e-12
+    return _row("eq8", "x_{t+1} = G(C x_t) + xi_{t+1}", extra_ok=ok, definition=True,
+                extra=f"code: one step of simulate_loop at sigma = 0, 0.06, 0.12 with one seed "
+                      f"at 5 random (C, x): noiseless part - printed G(Cx) {worst_g:.1e}; "
+                      f"noise additive as sigma times the same xi to {worst_xi:.1e}",
+                values={"G_err": worst_g, "xi_linearity": worst_xi})
 
 
 @check("eq8.jacobian", paper_ref="Eqs. (7)-(8), Sec. 2.2")
 def eq8_jacobian(ctx):
-    import sympy as sp
-
-    from predinfo_theory.derivations import loop
     from predinfo_theory.dynamics import jacobian
 
-    d = _derive("eq8.jacobian")
-    rng = ctx.rng("eq8.jacobian")
+    d = derive("eq8.jacobian")
     worst = 0.0
-    for _ in range(5):
-        C = rng.normal(size=(2, 2)) * 2
-        xv = rng.normal(size=2)
-        subs = {loop.C11: C[0, 0], loop.C12: C[0, 1], loop.C21: C[1, 0], loop.C22: C[1, 1],
-                loop.xa: xv[0], loop.xb: xv[1]}
+    for C, xv in _cases(ctx, "eq8.jacobian"):
+        subs = {S.C11: C[0, 0], S.C12: C[0, 1], S.C21: C[1, 0], S.C22: C[1, 1],
+                S.x_1: xv[0], S.x_2: xv[1]}
         Js = np.array(sp.Matrix(d.derived).subs(subs).evalf(20), dtype=float)
         worst = max(worst, float(np.max(np.abs(Js - jacobian(C, xv)))))
-    ok = worst < 1e-12
-    return Outcome(status_of(d, ok), claim="D psi(x) = diag(g'(Cx)) C",
-                   observed=f"sympy Jacobian {d.derived}; dynamics.jacobian agrees to {worst:.1e}",
-                   tolerance="exact (sympy); numeric twin 1e-12 at 5 random (C, x)",
-                   message=d.note, values={"max_abs_diff": worst})
+    return derivation_row(d, "D psi(x) = diag(g'(Cx)) C", extra_ok=worst < 1e-12,
+                          extra=f"dynamics.jacobian agrees to {worst:.1e} at 5 random (C, x)",
+                          tolerance="exact (sympy); numeric twin 1e-12",
+                          values={"max_abs_diff": worst})
 
 
 @check("eq8.symmetry", paper_ref="Eq. (8), Sec. 2.1-2.2")
 def eq8_symmetry(ctx):
+    worst = 0.0
+    for C, xv in _cases(ctx, "eq8.symmetry"):
+        worst = max(worst, float(np.max(np.abs(_loop_step(C, -xv, 0.0, 0)
+                                               + _loop_step(C, xv, 0.0, 0)))))
     return _row("eq8.symmetry", "controller invariant under inverting inputs and outputs",
-                observed="psi(-x) = -psi(x) for every C; Gaussian kernel p(-x'|-x) = p(x'|x)")
+                extra_ok=worst < 1e-15,
+                extra=f"code: simulate_loop's noiseless step is odd to {worst:.1e}",
+                values={"odd_residual": worst})
 
 
 def _grid():
@@ -113,68 +261,63 @@ def _grid():
 def eq9(ctx):
     from predinfo_theory.dynamics import fixed_points
 
-    d = _derive("eq9")
     cs = _grid()
     counts_ok, worst = True, 0.0
     for cv in cs:
         fp = fixed_points(cv)
         counts_ok &= len(fp) == (3 if cv > 1 else 1)
         worst = max(worst, float(np.max(np.abs(np.tanh(cv * fp) - fp))))
-    ok = counts_ok and worst <= 1e-12
-    return Outcome(status_of(d, ok), claim="x = tanh(cx)",
-                   observed=f"x_i = tanh(c x_i) for each channel; roots: 1 for c <= 1, "
-                            f"3 for c > 1 on {len(cs)} values of c in [-3, 5]; "
-                            f"max residual {worst:.1e}",
-                   tolerance="exact (sympy); residual <= 1e-12",
-                   message=d.note, values={"max_residual": worst, "n_c": len(cs)})
+    ok = bool(counts_ok) and worst <= 1e-12
+    return _row("eq9", "x = tanh(cx)", extra_ok=ok,
+                extra=f"dynamics.fixed_points: 1 root for c <= 1, 3 for c > 1 on {len(cs)} "
+                      f"values of c in [-3, 5]: {bool(counts_ok)}; max residual {worst:.1e}",
+                tolerance="exact (sympy); residual <= 1e-12",
+                values={"max_residual": worst, "n_c": len(cs)})
 
 
 @check("eq9.stability", paper_ref="Eq. (9), Sec. 2.3")
 def eq9_stability(ctx):
     from predinfo_theory.dynamics import fixed_points, is_stable, linear_gain
 
-    d = _derive("eq9.stability")
     below = np.linspace(0.01, 0.99, 50)
     above = 1 + np.geomspace(1e-6, 9, 50)
     zero_ok = bool(np.all(is_stable(below, 0.0))) and not bool(np.any(is_stable(above, 0.0)))
     u_ok = all(bool(np.all(is_stable(cv, fixed_points(cv)[[0, 2]]))) for cv in above)
     L = np.asarray(linear_gain(above))
     gain_ok = bool(np.all((L > 0) & (L < 1)))
-    ok = zero_ok and u_ok and gain_ok
-    return Outcome(status_of(d, ok), claim="x*=0 stable for 0<c<1; for c>1 unstable, +-u stable",
-                   observed=f"L(0) = c; L(+-u) = 2z/sinh(2z) in (0,1), z = cu; numerically "
-                            f"0 stable on (0,1) and unstable above 1, +-u stable for "
-                            f"c in (1, 10]; L(u) in [{L.min():.2e}, {L.max():.6f}]",
-                   tolerance="exact (sympy) + classification on 100 values of c",
-                   message=d.note, values={"L_min": float(L.min()), "L_max": float(L.max())})
+    return _row("eq9.stability", "x*=0 stable for 0<c<1; for c>1 unstable, +-u stable",
+                extra_ok=zero_ok and u_ok and gain_ok,
+                extra=f"numerically 0 stable on (0,1) and unstable above 1: {zero_ok}; +-u "
+                      f"stable for c in (1, 10]: {u_ok}; L(u) in [{L.min():.2e}, "
+                      f"{L.max():.6f}]",
+                tolerance="exact (sympy) + classification on 100 values of c",
+                values={"L_min": float(L.min()), "L_max": float(L.max())})
 
 
 @check("eq10", paper_ref="Eq. (10), Sec. 2.3")
 def eq10(ctx):
     from predinfo_theory.dynamics import eq10_error
 
-    d = _derive("eq10")
-    e = eq10_error(np.array([1 + 1e-8, 1 + 1e-6, 1 + 1e-4]))
-    ok = bool(np.all(np.asarray(e.rel_error) < 1e-3))
-    return Outcome(status_of(d, ok), claim="x* = +-sqrt(3 (c-1)/c^3) (leading order)",
-                   observed=f"x* = +-{d.derived} from x = cx - (cx)^3/3; relative error vs the "
-                            f"exact root {np.asarray(e.rel_error).max():.1e} at c = 1 + 1e-4",
-                   tolerance="exact (sympy) for the leading-order solution",
-                   message=d.note + " Its accuracy away from c = 1 is row eq10.error.",
-                   values={"rel_error_1e-4": float(np.asarray(e.rel_error)[-1])})
+    e = np.asarray(eq10_error(np.array([1 + 1e-8, 1 + 1e-6, 1 + 1e-4])).rel_error)
+    ok = bool(np.all(e < 1e-3))
+    return _row("eq10", "x* = +-sqrt(3 (c-1)/c^3) (leading order)", extra_ok=ok,
+                extra=f"relative error vs the exact root {e.max():.1e} at c = 1 + 1e-4",
+                message="Its accuracy away from c = 1 is row eq10.error.",
+                values={"rel_error_1e-4": float(e[-1])})
 
 
 @check("eq10.intermediate", paper_ref="Eq. (10), Sec. 2.3 (text before it)")
 def eq10_intermediate(ctx):
-    d = _derive("eq10.intermediate")
+    d = derive("eq10.intermediate")
+    root = d.steps["positive root of the literal reading"]
     return Outcome(status_of(d), claim="x = cx - (cx/3)^3 (as extracted: 'x = cx− (cx/3)3')",
-                   observed=f"derived {d.derived}, i.e. x = cx - (cx)^3/3; the printed form's "
-                            f"root would be {d.steps['positive root of the printed form']}",
+                   observed=observed_of(d, f"the literal reading's root would be {root}"),
                    tolerance=EXACT,
-                   message="The printed/extracted intermediate is wrong as read; the corrected "
-                           "form x = cx - (cx)^3/3 is the series truncation and gives the "
-                           "printed solution (10), so this is probably a PDF-extraction artefact "
-                           "of (cx)^3/3.")
+                   message="Extraction: the row shows which reading of the garbled text is "
+                           "consistent with the Taylor expansion and eq. (10); it claims "
+                           "nothing about the printed paper. " + d.note,
+                   values={"literal_gives_eq10": bool(d.steps["literal reading gives eq. 10"]),
+                           "alt_gives_eq10": bool(d.steps["reading (cx)^3/3 gives eq. 10"])})
 
 
 @check("eq10.error", paper_ref="Eq. (10), Sec. 2.3")
@@ -183,7 +326,7 @@ def eq10_error_row(ctx):
 
     from predinfo_theory.dynamics import eq10_error
 
-    d = _derive("eq10.error")
+    d = derive("eq10.error")
     cs = 1 + np.concatenate([np.geomspace(1e-8, 1e-2, 60), np.linspace(1e-2, 0.5, 200)[1:]])
     e = eq10_error(cs)
     rel, ab = np.asarray(e.rel_error), np.asarray(e.abs_error)

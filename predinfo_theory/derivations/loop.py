@@ -77,7 +77,7 @@ def eq1(printed) -> Derivation:
     shape = K.shape == (2, 1)
     ok = same and odd and props["bounded"] and props["monotone"] and shape
     return Derivation(
-        "eq1", printed=printed, derived=sp.Eq(sp.Symbol("y"), K.T), agrees=ok,
+        "eq1", printed=printed, derived=K, agrees=ok,
         steps={"K(x) = G(Cx)": K, "K(x) as printed (eqs 2, line 156)": Kp,
                "K equals the printed K": same, "K(-x) + K(x)": sp.simplify(
                    _psi(CGEN, -XV) + K), "odd": odd, **props, "n = m = 2": shape},
