@@ -282,7 +282,6 @@ USES: dict[str, tuple[str, ...]] = {
     "A.2.mi": ("A.2.mi", "A.2.joint_entropy"),
     "A.3.line3": ("A.3.line3", "A.2.joint_entropy"),
     "A.3.joint": ("eq26",),
-    "eq28": ("eq28", "eq17"),
 }
 
 

@@ -15,15 +15,10 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
-from paper_checks.checks._derived import EXACT, derivation_row
+from paper_checks.checks._derived import EXACT, derivation_row, observed_of, status_of
+from paper_checks.checks._derived import derive as _derive
 
 LN2 = math.log(2.0)
-
-
-def _derive(pid):
-    from predinfo_theory.derivations import asymptotics, bimodal
-
-    return {**bimodal.STATEMENTS, **asymptotics.STATEMENTS}[pid]()
 
 
 def _numeric(name):
@@ -37,49 +32,28 @@ def _symbolic_row(pid, claim, **kw):
 
 
 # ------------------------------------------------------------------ numeric routes
-def _phi(y):
-    return np.exp(-0.5 * y * y) / math.sqrt(2 * math.pi)
-
-
 def gap_lemma(a):
-    """Delta(a) = E_{Y~N(a,1)} ln(1 + e^{-2aY}) (nats), trapezoid on a 20-sd grid."""
-    y = np.linspace(a - 20.0, a + 20.0, 8001)
-    return float(np.trapezoid(_phi(y - a) * np.logaddexp(0.0, -2.0 * a * y), y))
+    from predinfo_theory.quadrature import mixture_gap
+
+    return mixture_gap(a)
 
 
 def gap_bound(a):
-    """B(a) >= Delta(a), the closed form of derivations.bimodal.mixture_gap_bound."""
-    from scipy.special import erfc
+    from predinfo_theory.quadrature import mixture_gap_bound
 
-    e = erfc(a / math.sqrt(2))
-    return float(-a * a * e + math.sqrt(2 / math.pi) * a * math.exp(-a * a / 2)
-                 + (LN2 + 1) * e / 2)
+    return mixture_gap_bound(a)
 
 
 def gap_direct(a):
-    """ln 2 + H(N(0,1)) - H((N(a,1) + N(-a,1))/2) (nats), direct quadrature of -p ln p."""
-    y = np.linspace(-a - 20.0, a + 20.0, 16001)
-    logp = np.logaddexp(-0.5 * (y - a) ** 2, -0.5 * (y + a) ** 2) - math.log(
-        2 * math.sqrt(2 * math.pi))
-    h = -np.trapezoid(np.exp(logp) * logp, y)
-    return LN2 + 0.5 * math.log(2 * math.pi * math.e) - float(h)
+    from predinfo_theory.quadrature import mixture_gap_direct
+
+    return mixture_gap_direct(a)
 
 
 def joint_gap_direct(u, gain, n=801):
-    """ln 2 + H(q+) - H((q+ + q-)/2) of the persisting-mode joint (sigma = 1), 2-D grid."""
-    v = 1.0 / (1.0 - gain * gain)
-    half = u + 12.0 * math.sqrt(v)
-    g = np.linspace(-half, half, n)
-    xx, ss = np.meshgrid(g, g, indexing="ij")
+    from predinfo_theory.quadrature import joint_gap_direct as f
 
-    def logq(m):
-        return (-0.5 * (ss - m) ** 2 / v - 0.5 * (xx - m - gain * (ss - m)) ** 2
-                - math.log(2 * math.pi * math.sqrt(v)))
-
-    logmix = np.logaddexp(logq(u), logq(-u)) - LN2
-    h = -np.trapezoid(np.trapezoid(np.exp(logmix) * logmix, g, axis=1), g)
-    hq = math.log(2 * math.pi * math.e) + 0.5 * math.log(v)
-    return LN2 + hq - float(h)
+    return f(u, gain, n)
 
 
 def _largest_below(grid, err, tol):
@@ -116,8 +90,7 @@ def eq24(ctx):
     err = float(np.max(np.abs(np.asarray(linear_gain(cs)) - cs * (1 - xs**2))))
     return _symbolic_row(
         "eq24", "(lost) L = c g'(c x*)", extra_ok=err < 1e-12,
-        observed=f"L = c(1 - tanh^2(c x*)) = c(1 - x*^2) at a fixed point; L = c at x* = 0; "
-                 f"dynamics.linear_gain equals c(1 - x*^2) to {err:.1e} on c in [0.05, 6]",
+        extra=f"dynamics.linear_gain equals c(1 - x*^2) to {err:.1e} on c in [0.05, 6]",
         values={"max_abs_diff_linear_gain": err})
 
 
@@ -132,8 +105,8 @@ def a3_density(ctx):
     return _symbolic_row(
         "A.3.density", "p(x) = (p+ + p-)/2, p+-(x) = sqrt((1-L^2)/(2 pi sigma^2)) "
                        "exp(-(x +- |x*|)^2 (1-L^2)/(2 sigma^2)), normalised",
-        observed="int p+- = 1, mean -+|x*|, variance sigma^2/(1-L^2) (= solved stationary "
-                 "variance of dx' = L dx + xi)")
+        extra="; ".join(f"{k}: " + ", ".join(f"{n} {v}" for n, v in m.items())
+                        for k, m in _derive("A.3.density").steps.items()))
 
 
 @check("A.3.mixture_entropy", paper_ref="App. A.3")
@@ -165,35 +138,25 @@ def a3_mixture_entropy(ctx):
 
 
 def _line_numbers(gain=0.5, sigma=0.06):
-    """Quadrature of the three sides of A.3's lines 1-3 at one (L, sigma)."""
-    v = sigma**2 / (1 - gain**2)
-    x = np.linspace(-20 * math.sqrt(v), 20 * math.sqrt(v), 8001)
-    p = np.exp(-0.5 * x * x / v) / math.sqrt(2 * math.pi * v)        # p+ (shift-invariant)
-    ip = float(np.trapezoid(p * np.log2(p, where=p > 0, out=np.zeros_like(p)), x))
-    lhs = float(-2 * np.trapezoid(p / 2 * np.log2(p / 2, where=p > 0,
-                                                   out=np.full_like(p, -1.0)), x))
-    return v, ip, lhs
+    from predinfo_theory.quadrature import mode_entropy_lines
+
+    return mode_entropy_lines(gain, sigma)
 
 
 @check("A.3.line2", paper_ref="App. A.3")
 def a3_line2(ctx):
     d = _derive("A.3.line2")
     v, ip, lhs = _line_numbers()
-    num_ok = abs(lhs - (1 - ip)) < 1e-9 and abs(lhs - (1 + ip)) > 0.1
-    if d.agrees:
-        status = Status.VERIFIED
-    elif d.corrected is not None and num_ok:
-        status = Status.ERRATUM
-    else:
-        status = Status.FAILED
+    size = (1 + ip) - lhs
+    num_ok = abs(lhs - (1 - ip)) < 1e-9 and abs(size) > 0.1
     return Outcome(
-        status, claim="-2 int (p+/2) log2(p+/2) = 1 + int p+ log2 p+",
-        observed=f"= 1 - int p+ log2 p+ (sympy: printed - derived = "
-                 f"{d.steps['printed_minus_derived']} = 2 int p+ log2 p+ != 0); quadrature "
-                 f"at L = 0.5, sigma = 0.06: lhs = {lhs:.6f}, 1 - int = {1 - ip:.6f}, "
-                 f"printed 1 + int = {1 + ip:.6f}",
+        status_of(d, num_ok), claim="-2 int (p+/2) log2(p+/2) = 1 + int p+ log2 p+",
+        observed=observed_of(d, f"quadrature at L = 0.5, sigma = 0.06: lhs = {lhs:.6f}, "
+                                f"1 - int = {1 - ip:.6f}, printed 1 + int = {1 + ip:.6f}: "
+                                f"the printed line is off by {size:+.4f} bit there (2 int p+ "
+                                f"log2 p+ = -2 H(p+), depends on sigma and L)"),
         tolerance=EXACT + "; quadrature 1e-9", message=d.note,
-        values={"lhs": lhs, "one_minus_int": 1 - ip, "printed": 1 + ip})
+        values={"lhs": lhs, "one_minus_int": 1 - ip, "printed": 1 + ip, "error_bits": size})
 
 
 @check("A.3.line3", paper_ref="App. A.3")
@@ -205,22 +168,17 @@ def a3_line3(ctx):
     corrected = float(1 + 0.5 * math.log2(2 * math.pi * math.e * v))
     num_ok = abs(lhs - corrected) < 1e-9 and abs(lhs - printed) > 0.1
     i_ok = _zero_str(d.steps["I_with_printed_constants"], "1 - log(1 - L**2)/(2*log(2))")
-    if d.agrees:
-        status = Status.VERIFIED
-    elif d.corrected is not None and num_ok:
-        status = Status.ERRATUM
-    else:
-        status = Status.FAILED
     return Outcome(
-        status, claim="H(X) = 1 + 1/2 + 1/2 log2(2 pi sigma^2/(1 - L^2))",
-        observed=f"H(X) = 1 + 1/2 log2(2 pi e sigma^2/(1 - L^2)) = 1 + log2(e)/2 + ... "
-                 f"(offset {d.steps['offset_bits']:.4f} bit); quadrature at L = 0.5, "
-                 f"sigma = 0.06: {lhs:.6f} vs corrected {corrected:.6f}, printed {printed:.6f}."
-                 f" With the printed constants in A.2's H(X,S) as well, 2H(X) - H(X,S) = "
-                 f"{d.steps['I_with_printed_constants']} (cancels: {i_ok})",
+        status_of(d, num_ok), claim="H(X) = 1 + 1/2 + 1/2 log2(2 pi sigma^2/(1 - L^2))",
+        observed=observed_of(
+            d, f"the printed form is off by {-d.steps['offset_bits']:+.4f} bit at every L, "
+               f"sigma (1/2 for log2(e)/2); quadrature at L = 0.5, sigma = 0.06: {lhs:.6f} vs "
+               f"corrected {corrected:.6f}, printed {printed:.6f}. With the printed constants "
+               f"in A.2's H(X,S) as well, 2H(X) - H(X,S) = "
+               f"{d.steps['I_with_printed_constants']} (cancels: {i_ok})"),
         tolerance=EXACT + "; quadrature 1e-9", message=d.note,
         values={"quadrature": lhs, "corrected": corrected, "printed": printed,
-                "offset_bits": d.steps["offset_bits"]})
+                "error_bits": -d.steps["offset_bits"]})
 
 
 def _zero_str(expr, target):
@@ -269,7 +227,7 @@ def eq26(ctx):
     model = np.asarray(mi_bimodal(ls)) - corr
     return _symbolic_row(
         "eq26", "I = 1 - 1/2 log2(1 - L^2) (two equal Gaussians, negligible overlap)",
-        observed=f"{d.derived}; minus eq. 25 = {d.steps['minus_eq25']}",
+        extra=f"minus eq. 25 = {d.steps['minus_eq25']}",
         message=(f"Two-Gaussian model at sigma = 0.06 with exact x*, L: I_model = eq26 - "
                  f"(2 Delta(a) - Delta(d))/ln 2 is within 0.01 bit of eq. 26 for c >= {c001:.4g}"
                  " (model only; the real dynamics' mode switching is checked by "
@@ -331,9 +289,8 @@ def eq33_gain(ctx):
     return _symbolic_row(
         "eq33.gain", "g'(z*) = 1 - 3 delta + O(delta^2), L = 1 - 2 delta + O(delta^2)",
         extra_ok=bool(np.all(np.abs(c2 - pred) < 50 * ds**2)),
-        observed=f"{_derive('eq33.gain').derived}; (L_exact - (1 - 2 delta))/delta^2 at "
-                 f"delta = {ds.tolist()}: " + ", ".join(f"{v:.5f}" for v in c2)
-                 + " (series 12/5 - 432/175 delta)",
+        extra=f"(L_exact - (1 - 2 delta))/delta^2 at delta = {ds.tolist()}: "
+              + ", ".join(f"{v:.5f}" for v in c2) + " (series 12/5 - 432/175 delta)",
         values={"delta": ds, "second_coefficient_measured": c2, "remainder_scale": err})
 
 
@@ -436,8 +393,7 @@ def eq27(ctx):
     return _symbolic_row(
         "eq27", "x_{t+1} = gamma(cx) c x + xi, gamma(z) = tanh(z)/z positive, even, < 1; "
                 "c_eff = <gamma> c < c", extra_ok=ok,
-        observed=f"0 < gamma(z) < 1 for z != 0, gamma(0) = 1 (limit), even; grid check "
-                 f"on 1e-6 <= |z| <= 100: {ok}")
+        extra=f"grid check 0 < gamma < 1 on 1e-6 <= |z| <= 100: {ok}")
 
 
 @check("eq28", paper_ref="Eq. (28), Sec. 3.3")

@@ -15,48 +15,54 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
+from paper_checks import transcriptions as T
 from paper_checks.checks._derived import derivation_row
+from paper_checks.checks._derived import derive as _tderive
 
 EXACT = "exact (sympy: rational cancel / simplify)"
-C_PRINTED = 1.191
+C_PRINTED = float(T.parse("eq30.value"))
 
 
 def _derive(pid):
-    from predinfo_theory.derivations import learning_rule
-
-    return learning_rule.STATEMENTS[pid]()
+    return _tderive(pid)
 
 
 def _row(pid, claim, tolerance=EXACT, **kw):
     return derivation_row(_derive(pid), claim, tolerance=tolerance, **kw)
 
 
+def _printed_numeric(key, **vals):
+    """A transcription at numbers (g = tanh, I~ given), by sympy evalf (not a twin)."""
+    import sympy as sp
+
+    from predinfo_theory import symbols as S
+
+    e = T.parse(key).replace(S.g_f, sp.Lambda(S.z, T.parse("eq2.g"))).doit()
+    names = {"c": S.c, "x": S.x, "y": S.y, "z": S.z, "Itilde": S.Itilde, "eps": S.eps,
+             "eps0": S.eps0, "L": S.L}
+    return float(e.subs({names[k]: v for k, v in vals.items()}).evalf(30))
+
+
 @check("A.4", paper_ref="App. A.4", kind="equation")
 def a4(ctx):
     return _row("A.4", "dI/dc via the chain rule dI/dL * dL/dc, x at the fixed point held "
-                "fixed; I = theta - 1/2 log2(1 - L^2)",
-                observed="direct d/dc of theta - 1/2 log2(1 - c^2 g'(cx)^2) equals the "
-                "chain-rule product")
+                "fixed; I = theta - 1/2 log2(1 - L^2)")
 
 
 @check("A.4.dI_dL", paper_ref="App. A.4", kind="equation")
 def a4_di_dl(ctx):
-    return _row("A.4.dI_dL", "dI/dL = dI~/dL = L/((1 - L^2) ln 2) = (1/ln 2) e^{(2 ln 2) I~} L",
-                observed="dI/dL = L/((1 - L^2) ln 2); e^{(2 ln 2) I~} = 1/(1 - L^2)")
+    return _row("A.4.dI_dL", "dI/dL = dI~/dL = L/((1 - L^2) ln 2) = (1/ln 2) e^{(2 ln 2) I~} L")
 
 
 @check("A.4.dL_dc", paper_ref="App. A.4", kind="equation")
 def a4_dl_dc(ctx):
     return _row("A.4.dL_dc", "dL/dc = g'(z) + c x g''(z); g' = 1 - g^2, g'' = -2 g g'; "
-                "dL/dc = (1 - 2 z g(z)) g'(z)",
-                observed="both printed lines equal d/dc [c g'(cx)] at fixed x; g' = 1 - g^2 "
-                "and g'' = -2 g g' derived for g = tanh")
+                "dL/dc = (1 - 2 z g(z)) g'(z)")
 
 
 @check("A.4.dI_dc", paper_ref="App. A.4", kind="equation")
 def a4_di_dc(ctx):
-    return _row("A.4.dI_dc", "dI/dc = L g'(z)/ln2 e^{(2 ln 2) I~} (1 - 2 z g(z))",
-                observed="equal to the product of the derived dI/dL and dL/dc")
+    return _row("A.4.dI_dc", "dI/dc = L g'(z)/ln2 e^{(2 ln 2) I~} (1 - 2 z g(z))")
 
 
 @check("A.4.total_derivative", paper_ref="App. A.4", kind="claim")
@@ -105,43 +111,77 @@ def a4_total(ctx):
 
 @check("eq29", paper_ref="Eq. (29), Sec. 5", kind="equation")
 def eq29(ctx):
+    from predinfo_theory import exact_mutual_information
+    from predinfo_theory.learning import exact_gradient_ascent
+
+    rows, worst = [], 0.0
+    for c0, sigma, eps0 in ((1.3, 0.1, 0.01), (0.8, 0.1, 0.005)):
+        r = exact_gradient_ascent(c0, sigma, step=eps0, max_iter=1)
+        n, h = r.settings["n"], 1e-3
+        grad = (exact_mutual_information(c0 + h, sigma, n=n)
+                - exact_mutual_information(c0 - h, sigma, n=n)) / (2 * h)
+        step = float(r.path[1] - r.path[0])
+        worst = max(worst, abs(step - eps0 * grad) / abs(eps0 * grad))
+        rows.append(f"c0 = {c0}: step {step:+.6f} vs eps0 dI/dc {eps0 * grad:+.6f}")
     return _row("eq29", "Delta c = eps0 dI(X_{t+1}; X_t)/dc (gradient ascent)",
-                observed="I(c + eps0 dI/dc) - I(c) = eps0 (dI/dc)^2 + O(eps0^2) (derived)")
+                extra_ok=worst < 1e-6, definition=True,
+                extra="code: one step of exact_gradient_ascent(step=eps0) vs eps0 times a "
+                      "central difference of exact_mutual_information (sigma = 0.1): "
+                      + "; ".join(rows) + f" (max rel. diff {worst:.1e})",
+                tolerance="first-order increase exact (sympy); code step 1e-6 relative",
+                values={"code_rel_diff": worst})
 
 
 @check("eq34", paper_ref="Eq. (34), App. A.4", kind="equation")
 def eq34(ctx):
-    from predinfo_theory.closed_form import numeric
+    from predinfo_theory.quadrature import block_mi
 
     d = _derive("eq34")
-    # numeric: eps0 dI/dc / (eps_printed (1 - 2 c x g)) on random points = 1/ln 2
+    # independent numeric route: I(c) = MI of the AR(1) with gain L(c, x) = c(1 - tanh^2(cx))
+    # from block-covariance log-determinants, dI/dc by central differences, against the
+    # printed eps (sympy evalf of the transcription) times (1 - 2cx tanh(cx)) / ln 2
     rng = ctx.rng("eq34")
-    c = rng.uniform(0.2, 3.0, 200)
-    x = rng.uniform(-1.0, 1.0, 200)
-    L = c * (1 - np.tanh(c * x) ** 2)
-    keep = np.abs(L) < 0.99
-    c, x = c[keep], x[keep]
-    ratio = numeric("A.4.dI_dc")(c, x) / (numeric("eq34")(1.0, c, x)
-                                          * (1 - 2 * c * x * np.tanh(c * x)))
-    err = float(np.max(np.abs(ratio * math.log(2) - 1)))
+    pts = []
+    while len(pts) < 25:
+        c, x = rng.uniform(0.2, 3.0), rng.uniform(-1.0, 1.0)
+        if abs(c * (1 - math.tanh(c * x) ** 2)) < 0.95:
+            pts.append((c, x))
+    h, worst = 1e-5, 0.0
+    for c, x in pts:
+        def mi(cc, x=x):
+            return block_mi(cc * (1 - math.tanh(cc * x) ** 2), 1, 1)
+        grad = (mi(c + h) - mi(c - h)) / (2 * h)
+        eps = _printed_numeric("eq34", c=c, x=x, z=c * x, Itilde=mi(c), eps0=1.0)
+        pred = eps * (1 - 2 * c * x * math.tanh(c * x)) / math.log(2)
+        worst = max(worst, abs(grad - pred) / max(abs(grad), 1e-3))
     return _row("eq34", "eps = eps0 e^{(2 ln 2) I~} (1 - g^2(z))^2 c (absorbing constants "
-                "into eps0)", extra_ok=err < 1e-9,
-                observed=f"eps0 dI/dc = (1/ln 2) eps (1 - 2 c x g(cx)) exactly (derived ratio "
-                         f"{d.derived}); absorbed constant 1/ln 2; numeric max |ratio ln2 - 1| "
-                         f"= {err:.1e} on {keep.sum()} points",
-                values={"absorbed_constant": 1 / math.log(2), "numeric_err": err})
+                "into eps0)", extra_ok=worst < 1e-6,
+                extra=f"absorbed constant 1/ln 2 (derived ratio {d.derived}); numeric: "
+                      f"finite differences of the block-covariance MI vs printed eps "
+                      f"(1 - 2cx tanh cx)/ln 2 on {len(pts)} random (c, x): max rel. diff "
+                      f"{worst:.1e}",
+                tolerance=EXACT + "; numeric 1e-6 relative",
+                values={"absorbed_constant": 1 / math.log(2), "numeric_err": worst})
 
 
 @check("eq35", paper_ref="Eq. (35), App. A.4", kind="equation")
 def eq35(ctx):
-    return _row("eq35", "Delta c = eps - 2 eps c x g(cx)",
-                observed="eq (29) with the derived dI/dc and eps of eq (34) (1/ln 2 absorbed)")
+    return _row("eq35", "Delta c = eps - 2 eps c x g(cx)")
 
 
 @check("eq30", paper_ref="Eq. (30), Sec. 5", kind="equation")
 def eq30(ctx):
-    return _row("eq30", "Delta c = eps - 2 eps c x_t y_t",
-                observed="eq (35) with x -> x_t and g(cx) -> y_t = g(c x_t)")
+    from predinfo_theory import learn_map
+
+    worst = 0.0
+    for c0, x0, eps in ((1.2, 0.5, 0.01), (0.7, -0.9, 0.003), (2.5, 0.1, 0.02)):
+        r = learn_map(c0, 0.0, 1, eps=eps, x0=x0)
+        want = c0 + _printed_numeric("eq30", eps=eps, c=c0, x=x0, y=math.tanh(c0 * x0))
+        worst = max(worst, abs(float(r.c_final[0]) - want))
+    return _row("eq30", "Delta c = eps - 2 eps c x_t y_t", extra_ok=worst < 1e-14,
+                extra=f"code: one step of learn_map vs c + the printed rule at (c, x_t, "
+                      f"y_t = tanh(c x_t)): max |diff| {worst:.1e}",
+                tolerance=EXACT + "; code 1e-14", values={"code_diff": worst})
 
 
 @check("eq30.stationary", paper_ref="Eq. (30), Sec. 5", kind="equation")
@@ -161,15 +201,16 @@ def eq30_stationary(ctx):
                  [1.2, 0.65], xtol=1e-15)
     c_pkg, _ = learning_rule_fixed_point()
     d_sc, d_pkg = abs(sol[0] - c_sym), abs(c_pkg - c_sym)
-    rounding_ok = abs(c_sym - C_PRINTED) <= 5e-4
+    rounding_ok = abs(c_sym - C_PRINTED) <= 5e-4 and d.agrees
     ok = d.agrees and rounding_ok and diff_mp < 1e-30 and d_sc < 1e-12 and d_pkg < 1e-14
     return Outcome(
         Status.VERIFIED if ok else Status.FAILED,
         claim="1 = 2cxy = 2cx^2 and x = tanh(cx): numerical solution c = 1.191",
         observed=f"c = {mp.nstr(d.steps['c'], 20)}, x = {mp.nstr(d.steps['x'], 20)} "
                  f"(sympy nsolve, 40 digits; mpmath findroot differs by {diff_mp:.0e}, scipy "
-                 f"fsolve by {d_sc:.1e}, learning_rule_fixed_point by {d_pkg:.1e}); 1.191 is "
-                 f"the correct rounding",
+                 f"fsolve by {d_sc:.1e}, learning_rule_fixed_point by {d_pkg:.1e}); printed "
+                 f"{C_PRINTED} (line {T.TABLE['eq30.value'].line}) is the correct rounding: "
+                 f"{rounding_ok} (|c - printed| = {abs(c_sym - C_PRINTED):.1e})",
         tolerance="printed value = correct 4-digit rounding; routes agree to 1e-12",
         message=d.note, values={"c": c_sym, "x": float(d.steps["x"]),
                                 "scipy_diff": float(d_sc), "package_diff": float(d_pkg)})
@@ -201,10 +242,10 @@ def eq30_anti_hebbian(ctx):
                     for c, k, t, s in rows)
     return _row("eq30.anti_hebbian", "besides the constant driving term it has an "
                 "anti-Hebbian structure", extra_ok=ok_num,
-                observed=f"d(Delta c)/d(x_t y_t) = {d.derived}; c x_t y_t = z tanh z >= 0, so "
-                         f"Delta c <= eps at every step; noisy map (sigma = 0.1, 20000 steps): "
-                         f"{obs}; learning from c0 = 3 lowers c to {r.c_final[0]:.3f} in 2000 "
-                         f"steps", tolerance=EXACT + "; slope to 1e-12",
+                extra=f"c x_t y_t = z tanh z even and >= 0: "
+                      f"{d.steps['even in z'] and d.steps['positive for z > 0']}; noisy map "
+                      f"(sigma = 0.1, 20000 steps): {obs}; learning from c0 = 3 lowers c to "
+                      f"{r.c_final[0]:.3f} in 2000 steps", tolerance=EXACT + "; slope to 1e-12",
                 values={"rows": [list(v) for v in rows]})
 
 
@@ -230,9 +271,8 @@ def mc_lyapunov(ctx):
     return _row("eq35.multichannel.lyapunov", "(generalisation, not printed) 2-D loop: "
                 "I = 1/2 log2 det(Sigma/sigma^2), Sigma = J Sigma J^T + sigma^2 1",
                 extra_ok=err < 1e-6,
-                observed=f"dI/dJ = M J S / ln 2 with M = J^T M J + S^-1 (identity for a "
-                         f"general 2x2 J); numpy loop_mi_gradient vs finite differences on "
-                         f"20 random (C, x): max err {err:.1e}",
+                extra=f"numpy loop_mi_gradient vs finite differences on 20 random (C, x): "
+                      f"max err {err:.1e}",
                 tolerance=EXACT + "; finite differences 1e-6", values={"fd_err": err})
 
 
@@ -240,10 +280,7 @@ def mc_lyapunov(ctx):
        kind="equation")
 def mc_gradient(ctx):
     return _row("eq35.multichannel.gradient", "(generalisation) dI/dC for J = diag(g'(Cx)) C "
-                "at diagonal C, x held fixed",
-                observed="dI/dC_kl = g'(z_k) kappa_k (delta_kl - 2 c_k y_k x_l), "
-                         "kappa_k = L_k/((1 - L_k^2) ln 2); online rule "
-                         "Delta C = eps (1 - 2 diag(C) y_t x_t^T)")
+                "at diagonal C, x held fixed")
 
 
 @check("eq35.multichannel.reduction", paper_ref="Eq. (35), App. A.4 (generalised)",
@@ -260,8 +297,7 @@ def mc_reduction(ctx):
     off = float(np.max(np.abs(rn.C_mean[:, [0, 1], [1, 0]])))
     return _row("eq35.multichannel.reduction", "C = diag(c, c): rule (35) per channel",
                 extra_ok=err_diag < 1e-8 and off < 0.05,
-                observed=f"symbolic: eps0 dI/dC_kk = eps0 dI/dc of App. A.4 (same eps as eq 34);"
-                         f" learn_loop(rule='diagonal', sigma=0) reaches c* per channel to "
+                extra=f"learn_loop(rule='diagonal', sigma=0) reaches c* per channel to "
                          f"{err_diag:.1e}; rule 'local' at sigma = 0.06 keeps the mean "
                          f"off-diagonals at max {off:.3f} (decorrelation), diagonal "
                          f"{np.diagonal(rn.C_mean, axis1=1, axis2=2).mean():.3f}",
