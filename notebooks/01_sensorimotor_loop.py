@@ -126,8 +126,9 @@ plt.tight_layout()
 #
 # The paper truncates $\tanh z \approx z - z^3/3$ and solves the cubic.  The derivation
 # confirms the printed solution (eq. 10) but finds the intermediate equation printed as
-# $x = cx - (cx/3)^3$, which would give $\sqrt{27(c-1)/c^3}$: a typo for
-# $x = cx - (cx)^3/3$ (an **erratum** of the intermediate line only).
+# $x = cx - (cx/3)^3$, which would give $\sqrt{27(c-1)/c^3}$: the likely reading is
+# $x = cx - (cx)^3/3$, a flattened superscript (an **extraction** artefact, not a
+# claim about the paper).
 
 # %%
 d10 = derive("eq10")
@@ -266,7 +267,7 @@ assert np.all(np.abs(rel / (0.6 * small) - 1) <= 2 * small), rel
 
 assert d9.agrees and d9s.agrees
 assert d10.agrees and d_err.agrees
-assert not d_int.agrees and d_int.corrected is not None  # printed (cx/3)^3 is a typo
+assert d_int.agrees and not d_int.erratum  # extraction: (cx/3)3 is read as (cx)^3/3
 
 u15 = fixed_points(1.5)[-1]
 assert abs(x_det[-1, list(gains).index(1.5)] - u15) < 1e-12

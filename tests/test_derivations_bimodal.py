@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
+from paper_checks.transcriptions import derive
 from predinfo_theory.derivations import Derivation
 from predinfo_theory.derivations import asymptotics as asy
 from predinfo_theory.derivations import bimodal as bi
@@ -21,7 +22,7 @@ def _zero(e):
 
 @pytest.mark.parametrize("pid", sorted(STATEMENTS))
 def test_statements_agree_or_are_errata(pid):
-    d = STATEMENTS[pid]()
+    d = derive(pid)
     assert isinstance(d, Derivation) and d.id == pid
     if pid in ERRATA:
         assert not d.agrees and d.corrected is not None
@@ -50,18 +51,18 @@ def test_gaussian_entropy_and_mode_variance():
 
 
 def test_eq24_gain_at_fixed_point():
-    d = bi.eq24()
+    d = derive("eq24")
     assert sp.simplify(d.steps["at_fixed_point"].rhs - c * (1 - bi.xstar**2)) == 0
     assert d.derived.rhs.subs(bi.xstar, 0) == c
 
 
 def test_printed_lines_exact_offsets():
-    d2 = bi.a3_line2()
+    d2 = derive("A.3.line2")
     # printed (1 + int p log2 p) - derived (1 - int p log2 p) = 2 int p log2 p = -2 H(p+)
     h = sp.log(2 * sp.pi * sp.E * sigma**2 / (1 - L**2), 2) / 2
     assert _zero(d2.steps["printed_minus_derived"] + 2 * h)
-    d3 = bi.a3_line3()
-    assert _zero(d3.derived - d3.printed - (1 / (2 * sp.log(2)) - sp.Rational(1, 2)))
+    d3 = derive("A.3.line3")
+    assert _zero(d3.derived - d3.printed["A.3.line3"] - (1 / (2 * sp.log(2)) - sp.Rational(1, 2)))
     assert _zero(d3.corrected - d3.derived)
     assert _zero(d3.steps["I_with_printed_constants"] - bi.mi_bimodal_expr())
 
@@ -97,9 +98,9 @@ def test_near_bp_fixed_point_series_solves_eq9():
 
 
 def test_eq33_coefficients():
-    d = asy.eq33()
+    d = derive("eq33")
     assert sp.simplify(d.steps["next_coefficient"] - sp.Rational(11, 10) / sp.log(2)) == 0
-    gain = asy.eq33_gain().steps["L"]
+    gain = derive("eq33.gain").steps["L"]
     assert gain.coeff(delta, 1) == -2 and gain.coeff(delta, 2) == sp.Rational(12, 5)
     assert _zero(asy.near_bp_mi_expr() + sp.log(delta) / (2 * sp.log(2)))
 
@@ -146,7 +147,8 @@ def test_checks_report_expected_statuses(tmp_path):
     ctx = CheckContext(out_dir=tmp_path, progress=False)
     want = {"A.3.line2": "erratum", "A.3.line3": "erratum", "A.3.mixture_entropy":
             "approximation", "A.3.joint": "approximation", "eq33.error": "approximation",
-            "A.3.large_c_gain": "approximation", "A.3.large_c_mi": "approximation"}
+            "A.3.large_c_gain": "approximation", "A.3.large_c_mi": "approximation",
+            "eq23": "extraction", "eq24": "extraction"}  # eqs 23-24 are lost in the text
     got = {s.id: runner.run_one(s, ctx) for s in REGISTRY
            if s.source.endswith("symbolic_bimodal.py")}
     assert set(STATEMENTS) | {"eq33.error"} == set(got)

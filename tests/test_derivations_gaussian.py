@@ -3,6 +3,7 @@
 import pytest
 import sympy as sp
 
+from paper_checks.transcriptions import derive
 from predinfo_theory.derivations import Derivation, gaussian
 from predinfo_theory.derivations.gaussian import w
 from predinfo_theory.symbols import c, sigma, x, x1
@@ -14,7 +15,7 @@ LOG2 = sp.log(2)
 
 @pytest.mark.parametrize("pid", AGREEING)
 def test_statement_derived_and_agrees(pid):
-    d = gaussian.STATEMENTS[pid]()
+    d = derive(pid)
     assert isinstance(d, Derivation) and d.id == pid
     assert d.agrees, d.note
 
@@ -46,10 +47,12 @@ def test_joint_moments():
 
 
 def test_eq15_printed_equals_product():
-    ratio = sp.simplify(gaussian._to_w(gaussian.p15_printed() / gaussian.p15()))
+    from paper_checks.transcriptions import parse
+
+    ratio = sp.simplify(gaussian._to_w(parse("eq15") / gaussian.p15()))
     assert ratio == 1
     # the wrong reading (root over the whole fraction) is not the product
-    d = gaussian.STATEMENTS["eq15"]()
+    d = derive("eq15")
     assert d.steps["other reading sqrt((1-c^2)/(2 sigma^2 pi)) / product"] != 1
 
 
@@ -70,7 +73,7 @@ def test_same_detects_wrong_formulas():
 
 
 def test_a2_joint_entropy_erratum():
-    d = gaussian.STATEMENTS["A.2.joint_entropy"]()
+    d = derive("A.2.joint_entropy")
     assert not d.agrees
     assert d.steps["corrected verified"]
     assert d.steps["printed form right in nats (ln, +1)"]
@@ -79,7 +82,7 @@ def test_a2_joint_entropy_erratum():
 
 
 def test_a2_mi_offset_with_printed_line():
-    d = gaussian.STATEMENTS["A.2.mi"]()
+    d = derive("A.2.mi")
     assert sp.simplify(d.steps["offset from the printed H(X,S)"] - (1 / LOG2 - 1)) == 0
 
 

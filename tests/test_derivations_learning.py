@@ -8,9 +8,10 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
+from paper_checks.transcriptions import derive
 from predinfo_theory import closed_form
-from predinfo_theory.derivations import derive, statements
 from predinfo_theory.derivations import learning_rule as lr
+from predinfo_theory.derivations import statements
 from predinfo_theory.symbols import L, c, eps, eps0, x
 
 FAST_IDS = [k for k in lr.STATEMENTS if not k.startswith("eq35.multichannel")]
@@ -18,7 +19,7 @@ FAST_IDS = [k for k in lr.STATEMENTS if not k.startswith("eq35.multichannel")]
 
 @pytest.mark.parametrize("pid", FAST_IDS)
 def test_statement_agrees(pid):
-    d = lr.STATEMENTS[pid]()
+    d = derive(pid)
     assert d.id == pid
     assert d.agrees, d.note
 
@@ -26,7 +27,7 @@ def test_statement_agrees(pid):
 def test_multichannel_statements_agree():
     for pid in ("eq35.multichannel.lyapunov", "eq35.multichannel.gradient",
                 "eq35.multichannel.reduction"):
-        assert lr.STATEMENTS[pid]().agrees, pid
+        assert derive(pid).agrees, pid
 
 
 def test_registered_in_package_table():

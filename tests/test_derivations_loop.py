@@ -3,6 +3,7 @@
 import pytest
 import sympy as sp
 
+from paper_checks.transcriptions import derive
 from predinfo_theory.derivations import Derivation, loop
 from predinfo_theory.symbols import c, delta, x
 
@@ -11,7 +12,7 @@ AGREEING = [k for k in loop.STATEMENTS if k != "eq10.intermediate"]
 
 @pytest.mark.parametrize("pid", AGREEING)
 def test_statement_derived_and_agrees(pid):
-    d = loop.STATEMENTS[pid]()
+    d = derive(pid)
     assert isinstance(d, Derivation) and d.id == pid
     assert d.agrees, d.note
     assert d.steps
@@ -29,15 +30,30 @@ def test_eq10_solution_exact():
     assert sp.simplify(expr - (c * expr - (c * expr) ** 3 / 3)) == 0
 
 
-def test_eq10_intermediate_is_an_erratum():
-    d = loop.STATEMENTS["eq10.intermediate"]()
-    assert not d.agrees
-    assert sp.simplify(d.corrected.rhs - (c * x - (c * x) ** 3 / 3)) == 0
-    assert d.steps["corrected verified"]
-    # the printed (cx/3)^3 would give sqrt(27 (c-1)/c^3), inconsistent with eq. 10
-    root = d.steps["positive root of the printed form"]
+def test_eq10_intermediate_is_an_extraction():
+    d = derive("eq10.intermediate")
+    # the likely reading (cx)^3/3 is the series and gives eq. 10; the literal one does not
+    assert d.agrees and not d.erratum
+    assert sp.simplify(d.derived.rhs - (c * x - (c * x) ** 3 / 3)) == 0
+    assert d.steps["reading (cx)^3/3 gives eq. 10"]
+    # the literal (cx/3)^3 would give sqrt(27 (c-1)/c^3), inconsistent with eq. 10
+    root = d.steps["positive root of the literal reading"]
     assert sp.simplify(root - sp.sqrt(27 * (c - 1) / c**3)) == 0
-    assert not d.steps["printed form consistent with printed solution"]
+    assert not d.steps["literal reading gives eq. 10"]
+
+
+def test_eq10_intermediate_fails_if_the_literal_reading_gave_eq10():
+    from paper_checks.transcriptions import printed_for
+
+    printed = printed_for("eq10.intermediate")
+    printed["eq10"] = sp.sqrt(27 * (c - 1) / c**3)  # a paper whose eq. 10 matched (cx/3)^3
+    assert not loop.STATEMENTS["eq10.intermediate"](printed).agrees
+
+
+def test_tanh_replaced_by_sin_breaks_the_loop_definitions(monkeypatch):
+    monkeypatch.setattr(loop, "_G", lambda vec: vec.applyfunc(sp.sin))
+    for pid in ("eq1", "eq2", "eq7", "eq8"):
+        assert not derive(pid).agrees, pid
 
 
 def test_eq10_series_coefficients():
@@ -50,12 +66,12 @@ def test_eq10_series_coefficients():
 
 
 def test_eq10_error_leading_term():
-    d = loop.STATEMENTS["eq10.error"]()
+    d = derive("eq10.error")
     assert sp.expand(d.derived - (-sp.Rational(3, 5) * delta + sp.Rational(3, 7) * delta**2)) == 0
 
 
 def test_stability_closed_form():
-    d = loop.STATEMENTS["eq9.stability"]()
+    d = derive("eq9.stability")
     assert d.derived["L(0)"] == c
     zz = sp.Symbol("zz", positive=True)
     L = d.derived["L(u)"].subs(sp.Symbol("z", real=True), zz)
@@ -67,8 +83,10 @@ def test_check_rows_statuses(tmp_path):
     from paper_checks.registry import CheckContext, Status
 
     ctx = CheckContext(out_dir=tmp_path, progress=False, use_cache=False)
-    assert rows.eq10_intermediate(ctx).status is Status.ERRATUM
+    assert rows.eq10_intermediate(ctx).status is Status.EXTRACTION
     assert rows.eq9(ctx).status is Status.VERIFIED
+    for fn in (rows.eq1, rows.eq3, rows.eq5, rows.eq6, rows.eq8):
+        assert fn(ctx).status is Status.DEFINITION, fn.__name__
     out = rows.eq10_error_row(ctx)
     assert out.status is Status.APPROXIMATION
     # rel. error 3 delta/5 reaches 1% near delta = 0.0167 (measured 1.0169)
