@@ -71,8 +71,14 @@ def test_bad_key_and_kind_raise():
 
 def test_derivations_do_not_type_printed_forms():
     # a statement function receives the printed forms; it never assigns its own
-    from predinfo_theory.derivations import (asymptotics, bimodal, gaussian, learning_rule,
-                                             loop, markov)
+    from predinfo_theory.derivations import (
+        asymptotics,
+        bimodal,
+        gaussian,
+        learning_rule,
+        loop,
+        markov,
+    )
 
     for mod in (asymptotics, bimodal, gaussian, learning_rule, loop, markov):
         for pid, fn in mod.STATEMENTS.items():
