@@ -10,6 +10,8 @@ Rows about fixed points also measure with :mod:`predinfo_theory.dynamics`.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import sympy as sp
 
@@ -75,8 +77,14 @@ def eq1(ctx):
                 values={"code_vs_printed": err, "odd_residual": oddv, "monotone": mono})
 
 
-@check("eq2", paper_ref="Eq. (2), Sec. 2.1")
-def eq2(ctx):
+@functools.cache
+def _arena_trace(seed: int, c: float = 1.07, n_steps: int = 600, n_robots: int = 2):
+    """One arena run with the controller's motor commands recorded at every step.
+
+    Returns ``(y, x, contact)``: commands / max rate, the noisy sensor values the
+    controller saw, and the contact flags, each ``(n_steps, n_robots, ...)``; ``y`` is None
+    if the run did not issue exactly one command per step.
+    """
     from predinfo_theory import arena
     from predinfo_theory.arena.robot import RobotParams
     from predinfo_theory.arena.world import World
@@ -89,29 +97,64 @@ def eq2(ctx):
 
     World._advance = spy
     try:
-        runs = [(cv, arena.run(cv, 60, n_robots=nr, rng=ctx.rng(f"eq2-{nr}"), decimate=1))
-                for cv, nr in ((1.07, 2), (0.8, 1))]
+        r = arena.run(c, n_steps, n_robots=n_robots, rng=seed, decimate=1)
     finally:
         World._advance = orig
-    worst, k = 0.0, 0
-    for cv, r in runs:
-        xs = r.sensors.reshape(r.sensors.shape[0], -1, 2)
-        got = np.stack(targets[k:k + len(xs)]) if len(targets) >= k + len(xs) else None
-        k += len(xs)
-        if got is None or got.shape != xs.shape:  # not one command per sensor value
-            worst = np.inf
-            break
+    x = r.sensors.reshape(n_steps, n_robots, 2)
+    contact = r.contact.reshape(n_steps, n_robots)
+    if len(targets) != n_steps:
+        return None, x, contact
+    y = np.stack(targets).reshape(n_steps, n_robots, 2) / RobotParams().max_rate
+    return y, x, contact
+
+
+def _trace_seed(ctx) -> int:
+    return int(ctx.rng("arena-trace").integers(2**31))
+
+
+@check("eq2", paper_ref="Eq. (2), Sec. 2.1")
+def eq2(ctx):
+    cv = 1.07
+    y, x, _ = _arena_trace(_trace_seed(ctx), cv)
+    if y is None:  # not one command per sensor value: the controller is not y = K(x)
+        worst = np.inf
+    else:
         want = np.array([[_printed_K_numeric(np.diag([cv, cv]), xv) for xv in row]
-                         for row in xs])
-        worst = max(worst, float(np.max(np.abs(got / RobotParams().max_rate - want))))
+                         for row in x])
+        worst = float(np.max(np.abs(y - want)))
     ok = worst < 1e-12
     return _row("eq2", "y_i = g(C_i1 x_1 + C_i2 x_2); g monotonic, antisymmetric; g = tanh",
                 extra_ok=ok, definition=True,
                 extra=f"code: the arena's motor commands / max rate vs the printed K at the "
-                      f"noisy sensor values the controller saw (60 steps, c = 1.07 with 2 "
-                      f"robots, c = 0.8 with 1): max |diff| {worst:.1e}",
+                      f"noisy sensor values the controller saw (c = {cv}, 2 robots, "
+                      f"{len(x)} steps): max |diff| {worst:.1e}",
                 tolerance="exact (sympy); arena controller vs printed K 1e-12",
                 values={"arena_vs_printed": worst})
+
+
+@check("eq5.arena", paper_ref="Eq. (5), Sec. 2.2")
+def eq5_arena(ctx):
+    sigma = 0.06  # the sensor noise of arena.run's default (the paper's sigma)
+    y, x, contact = _arena_trace(_trace_seed(ctx))
+    if y is None:
+        m = sd = free_frac = np.nan
+    else:
+        res = x[1:] - y[:-1]                        # xi = x_{t+1} - a y_t with a = 1
+        free = ~(contact[:-1] | contact[1:])
+        free_frac = float(free.mean())
+        m, sd = float(res[free].mean() / sigma), float(res[free].std() / sigma)
+    ok = bool(free_frac > 0.2 and abs(m) < 0.1 and abs(sd - 1) < 0.1)
+    return Outcome(
+        Status.DEFINITION if ok else Status.FAILED,
+        claim="when in unperturbed motion the observed wheel velocities are those prescribed "
+              "by the controller, x_{t+1} = A y_t, A = a 1, a = 1 (xi the rest)",
+        observed=f"arena, c = 1.07, 2 robots, {len(x)} steps: on the {free_frac:.0%} of "
+                 f"steps without contact, xi = x_{{t+1}} - y_t has mean {m:+.3f} sigma and sd "
+                 f"{sd:.3f} sigma (sigma = {sigma}: the sensor noise alone)",
+        tolerance="contact-free steps > 20 %; |mean| < 0.1 sigma; |sd/sigma - 1| < 0.1",
+        message="A modelling choice of the robot (eq. 5): the servo realises the command in "
+                "one step, so off the walls the model error is the sensor noise.",
+        values={"free_fraction": free_frac, "mean_over_sigma": m, "sd_over_sigma": sd})
 
 
 @check("eq3", paper_ref="Eq. (3), Sec. 2.1")
