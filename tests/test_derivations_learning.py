@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 from paper_checks.transcriptions import derive
 from predinfo_theory import closed_form
 from predinfo_theory.derivations import learning_rule as lr
+from predinfo_theory.derivations import multichannel as mc
 from predinfo_theory.derivations import statements
 from predinfo_theory.symbols import L, c, eps, eps0, x
 
@@ -109,7 +110,7 @@ def test_dI_dc_twin_matches_numpy(cc, xx):
 def test_lyapunov_gradient_numeric_vs_symbolic():
     from predinfo_theory.learning import loop_mi_gradient
 
-    K, Kadj, J = lr.lyapunov_gradient()
+    K, Kadj, J = mc.lyapunov_gradient()
     Jv = np.array([[0.3, -0.2], [0.25, 0.4]])
     sub = {J[i, j]: sp.Rational(str(Jv[i, j])) for i in range(2) for j in range(2)}
     Ks = np.array(K.subs(sub).evalf(20), dtype=float)

@@ -2,9 +2,10 @@
 
 Every row runs a derivation of :mod:`predinfo_theory.derivations.bimodal` (or its
 :mod:`.asymptotics`) and, where the paper states an approximation, measures its error:
-mixture entropies by quadrature (trapezoid grids, exponentially accurate for these smooth
-rapidly decaying integrands), the asymptotic lines against eq. 26 evaluated at the exact
-linear gain :func:`predinfo_theory.dynamics.linear_gain`.
+mixture entropies by the quadrature of :mod:`predinfo_theory.quadrature` (trapezoid grids,
+exponentially accurate for these smooth rapidly decaying integrands), the asymptotic
+lines against eq. 26 evaluated at the exact linear gain
+:func:`predinfo_theory.dynamics.linear_gain`.
 """
 
 from __future__ import annotations
@@ -17,6 +18,11 @@ import numpy as np
 from paper_checks import Outcome, Status, check
 from paper_checks.checks._derived import EXACT, derivation_row, observed_of, status_of
 from paper_checks.checks._derived import derive as _derive
+from predinfo_theory.quadrature import joint_gap_direct
+from predinfo_theory.quadrature import mixture_gap as gap_lemma
+from predinfo_theory.quadrature import mixture_gap_bound as gap_bound
+from predinfo_theory.quadrature import mixture_gap_direct as gap_direct
+from predinfo_theory.quadrature import mode_entropy_lines as _line_numbers
 
 LN2 = math.log(2.0)
 
@@ -29,31 +35,6 @@ def _numeric(name):
 
 def _symbolic_row(pid, claim, **kw):
     return derivation_row(_derive(pid), claim, **kw)
-
-
-# ------------------------------------------------------------------ numeric routes
-def gap_lemma(a):
-    from predinfo_theory.quadrature import mixture_gap
-
-    return mixture_gap(a)
-
-
-def gap_bound(a):
-    from predinfo_theory.quadrature import mixture_gap_bound
-
-    return mixture_gap_bound(a)
-
-
-def gap_direct(a):
-    from predinfo_theory.quadrature import mixture_gap_direct
-
-    return mixture_gap_direct(a)
-
-
-def joint_gap_direct(u, gain, n=801):
-    from predinfo_theory.quadrature import joint_gap_direct as f
-
-    return f(u, gain, n)
 
 
 def _largest_below(grid, err, tol):
@@ -135,12 +116,6 @@ def a3_mixture_entropy(ctx):
                 f"(max diff {np.max(np.abs(direct - lemma)):.1e} bit). " + d.note,
         values={"separation_over_sd": seps, "gap_bits": lemma, "gap_direct_bits": direct,
                 "bound_bits": bound, "sep_gap_below_0.01": r01, "sep_gap_below_0.001": r001})
-
-
-def _line_numbers(gain=0.5, sigma=0.06):
-    from predinfo_theory.quadrature import mode_entropy_lines
-
-    return mode_entropy_lines(gain, sigma)
 
 
 @check("A.3.line2", paper_ref="App. A.3")

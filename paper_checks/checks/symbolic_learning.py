@@ -250,7 +250,7 @@ def eq30_anti_hebbian(ctx):
 
 
 @check("eq35.multichannel.lyapunov", paper_ref="Eq. (35), App. A.4 (generalised)",
-       kind="equation")
+       kind="extension")
 def mc_lyapunov(ctx):
     from predinfo_theory.learning import loop_mi_gradient
 
@@ -277,14 +277,14 @@ def mc_lyapunov(ctx):
 
 
 @check("eq35.multichannel.gradient", paper_ref="Eq. (35), App. A.4 (generalised)",
-       kind="equation")
+       kind="extension")
 def mc_gradient(ctx):
     return _row("eq35.multichannel.gradient", "(generalisation) dI/dC for J = diag(g'(Cx)) C "
                 "at diagonal C, x held fixed")
 
 
 @check("eq35.multichannel.reduction", paper_ref="Eq. (35), App. A.4 (generalised)",
-       kind="equation")
+       kind="extension")
 def mc_reduction(ctx):
     from predinfo_theory.learning import learn_loop, learning_rule_fixed_point
 

@@ -77,6 +77,10 @@ def eq1(ctx):
                 values={"code_vs_printed": err, "odd_residual": oddv, "monotone": mono})
 
 
+def _SEED(ctx):
+    return int(ctx.rng("arena-trace").integers(2**31))
+
+
 @functools.cache
 def _arena_trace(seed: int, c: float = 1.07, n_steps: int = 600, n_robots: int = 2):
     """One arena run with the controller's motor commands recorded at every step.
@@ -108,14 +112,10 @@ def _arena_trace(seed: int, c: float = 1.07, n_steps: int = 600, n_robots: int =
     return y, x, contact
 
 
-def _trace_seed(ctx) -> int:
-    return int(ctx.rng("arena-trace").integers(2**31))
-
-
 @check("eq2", paper_ref="Eq. (2), Sec. 2.1")
 def eq2(ctx):
     cv = 1.07
-    y, x, _ = _arena_trace(_trace_seed(ctx), cv)
+    y, x, _ = _arena_trace(_SEED(ctx), cv)
     if y is None:  # not one command per sensor value: the controller is not y = K(x)
         worst = np.inf
     else:
@@ -135,7 +135,7 @@ def eq2(ctx):
 @check("eq5.arena", paper_ref="Eq. (5), Sec. 2.2")
 def eq5_arena(ctx):
     sigma = 0.06  # the sensor noise of arena.run's default (the paper's sigma)
-    y, x, contact = _arena_trace(_trace_seed(ctx))
+    y, x, contact = _arena_trace(_SEED(ctx))
     if y is None:
         m = sd = free_frac = np.nan
     else:

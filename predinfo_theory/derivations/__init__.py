@@ -13,7 +13,9 @@ Submodules: :mod:`.loop` (eqs 1-10), :mod:`.gaussian` (eqs 11-22, 31-32, A.1, A.
 sympy model in :mod:`.gaussian_model`, eqs 31-32 and A.1 derived in :mod:`.markov`, whose
 ``STATEMENTS`` are merged into gaussian's: so markov is not listed in ``SUBMODULES``),
 :mod:`.bimodal` (eqs 23-28, A.3; building blocks in :mod:`.bimodal_model`),
-:mod:`.asymptotics` (eq 33, large c), :mod:`.learning_rule` (eqs 29-30, 34-35, A.4).
+:mod:`.asymptotics` (eq 33, large c), :mod:`.learning_rule` (eqs 29-30, 34-35, A.4),
+:mod:`.multichannel` (the 2-D generalisation of rule 35, beyond the paper).  The exact-zero
+test of every module is :func:`._exact.zero`.
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ import sympy as sp
 
 __all__ = ["Derivation", "statements", "derive", "SUBMODULES"]
 
-SUBMODULES = ("loop", "gaussian", "bimodal", "asymptotics", "learning_rule")
+SUBMODULES = ("loop", "gaussian", "bimodal", "asymptotics", "learning_rule", "multichannel")
 
 
 @dataclasses.dataclass(frozen=True)
