@@ -1,11 +1,11 @@
 """Checks of the sensorimotor loop, eqs (1)-(10): sympy derivations, code and numeric routes.
 
 Every row runs a derivation of :mod:`predinfo_theory.derivations.loop` against the
-transcriptions of :mod:`paper_checks.transcriptions`.  Eqs 1-8 are modelling choices
-(``definition``): their rows check that *the code implements them* -- one step of
+transcriptions.  Eqs 1-8 are modelling choices (``definition``): their rows check that
+*the code implements them* -- one step of
 :func:`~predinfo_theory.simulate_map` / :func:`~predinfo_theory.simulate_loop` is the printed
-K or G(Cx) plus sigma xi for the same xi, and the arena's controller is the printed K.
-Rows about fixed points also measure with :mod:`predinfo_theory.dynamics`.
+K or G(Cx) plus sigma xi for the same xi, the arena's controller is the printed K (and off the
+walls realises eq. 5).  Rows about fixed points also measure with the dynamics module.
 """
 
 from __future__ import annotations
