@@ -2,8 +2,7 @@
 
 Every row runs a derivation of :mod:`predinfo_theory.derivations.loop` against the
 transcriptions.  Eqs 1-8 are modelling choices (``definition``): their rows check that
-*the code implements them* -- one step of
-:func:`~predinfo_theory.simulate_map` / :func:`~predinfo_theory.simulate_loop` is the printed
+*the code implements them* -- one step of ``simulate_map`` / ``simulate_loop`` is the printed
 K or G(Cx) plus sigma xi for the same xi, the arena's controller is the printed K (and off the
 walls realises eq. 5).  Rows about fixed points also measure with the dynamics module.
 """
