@@ -17,10 +17,24 @@ def _add_check(sub):
     p.add_argument("--no-cache", action="store_true", help="recompute every check")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--seed", type=int, default=20080329, help="root seed of every check")
+    p.add_argument("--mutations", action="store_true",
+                   help="instead of the report, plant the curated faults of "
+                        "paper_checks.mutations and print the score (caught/planted)")
     p.set_defaults(func=_cmd_check)
 
 
+def _cmd_mutations(args) -> int:
+    from .mutations import run_suite, write_score
+
+    suite = run_suite()
+    print(suite.summary())
+    print(f"\nscore: {write_score(suite, Path(args.out))}")
+    return 0 if suite.caught == suite.planted else 1
+
+
 def _cmd_check(args) -> int:
+    if args.mutations:
+        return _cmd_mutations(args)
     from .report import render_table
     from .runner import run_checks
 
