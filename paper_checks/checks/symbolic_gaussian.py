@@ -75,6 +75,28 @@ def eq16(ctx):
                         "= int int p(x,s) log2 p(x|s)/p(x) dx ds")
 
 
+@check("eq16.binned", paper_ref="Eq. (16) and Sec. 4.2")
+def eq16_binned(ctx):
+    from predinfo_theory import simulate_map
+    from predinfo_theory.information import Binned
+    from predinfo_theory.transfer import binned_quantities
+
+    c, sigma, n = 0.8, 0.1, 200_000
+    x = simulate_map(c, sigma, n, burn_in=1000, rng=ctx.rng("eq16.binned"))[:, 0]
+    est = Binned(bins=30, range=(-1.0, 1.0)).estimate(x[:-1], x[1:])
+    exact = binned_quantities(c, sigma).mi
+    # measured over 6 seeds: bias +0.0034 bit, sd 0.0018 bit at this size; 0.015 bit is
+    # the bias plus more than 6 sd
+    err = est - exact
+    return _row("eq16", "the integral in eq. (16) replaced by the Riemann sum over 30 bins "
+                "(Sec. 4.2)", extra_ok=abs(err) < 0.015,
+                extra=f"the binned plug-in estimator on a simulated run (c = {c}, sigma = "
+                      f"{sigma}, {n} steps) gives {est:.4f} bit, the exact 30-bin limit of the "
+                      f"same process (transfer operator) {exact:.4f} bit: difference "
+                      f"{err:+.4f} bit", tolerance="|difference| < 0.015 bit (bias + 6 sd)",
+                values={"binned_estimate": est, "exact_binned": exact, "diff": err})
+
+
 @check("eq17", paper_ref="Eq. (17), Sec. 3.2 (lost)")
 def eq17(ctx):
     from predinfo_theory.closed_form import mi_gaussian
