@@ -6,8 +6,9 @@ are exponentially accurate for these smooth, rapidly decaying integrands) and
 log-determinants of block covariances.  No sympy, no lambdified expressions: every
 integrand is written out in numpy from the model's definition.
 
-It may import numpy and scipy only.  Entropies and informations are in bits unless a
-docstring says nats.
+Entropies and informations are in bits unless a docstring says nats.
+
+May import: numpy, scipy, :mod:`predinfo_theory._validation`.
 """
 
 from __future__ import annotations

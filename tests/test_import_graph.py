@@ -113,9 +113,8 @@ def test_no_module_reexports_private_names(name):
         assert "__getattr__" not in defined, f"{name} has a hand-written __getattr__ table"
 
 
-#: over 400 lines and owned by the helper that restructures the derivations (issue 10);
-#: the entry goes when that split lands
-TOO_LONG_ELSEWHERE = {"predinfo_theory.derivations.learning_rule"}
+#: modules allowed over 400 lines (none: the derivations split landed with issue 9)
+TOO_LONG_ELSEWHERE: set[str] = set()
 
 
 @pytest.mark.parametrize("name", sorted(MODULES))

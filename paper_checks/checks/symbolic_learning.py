@@ -117,9 +117,9 @@ def eq29(ctx):
     rows, worst = [], 0.0
     for c0, sigma, eps0 in ((1.3, 0.1, 0.01), (0.8, 0.1, 0.005)):
         r = exact_gradient_ascent(c0, sigma, step=eps0, max_iter=1)
-        n, h = r.settings["n"], 1e-3
-        grad = (exact_mutual_information(c0 + h, sigma, n=n)
-                - exact_mutual_information(c0 - h, sigma, n=n)) / (2 * h)
+        n, h = r.settings["nodes"], 1e-3
+        grad = (exact_mutual_information(c0 + h, sigma, nodes=n)
+                - exact_mutual_information(c0 - h, sigma, nodes=n)) / (2 * h)
         step = float(r.path[1] - r.path[0])
         worst = max(worst, abs(step - eps0 * grad) / abs(eps0 * grad))
         rows.append(f"c0 = {c0}: step {step:+.6f} vs eps0 dI/dc {eps0 * grad:+.6f}")
@@ -175,7 +175,7 @@ def eq30(ctx):
 
     worst = 0.0
     for c0, x0, eps in ((1.2, 0.5, 0.01), (0.7, -0.9, 0.003), (2.5, 0.1, 0.02)):
-        r = learn_map(c0, 0.0, 1, eps=eps, x0=x0)
+        r = learn_map(c0, 0.0, 1, eps=eps, x0=x0, progress=False)
         want = c0 + _printed_numeric("eq30", eps=eps, c=c0, x=x0, y=math.tanh(c0 * x0))
         worst = max(worst, abs(float(r.c_final[0]) - want))
     return _row("eq30", "Delta c = eps - 2 eps c x_t y_t", extra_ok=worst < 1e-14,

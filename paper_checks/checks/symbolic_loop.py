@@ -100,7 +100,8 @@ def _arena_trace(seed: int, c: float = 1.07, n_steps: int = 600, n_robots: int =
 
     World._advance = spy
     try:
-        r = arena.run(c, n_steps, n_robots=n_robots, rng=seed, decimate=1)
+        r = arena.run(c, 0.06, n_steps, n_chains=n_robots, rng=seed, decimate=1,
+                      progress=False)
     finally:
         World._advance = orig
     x = r.sensors.reshape(n_steps, n_robots, 2)
@@ -133,7 +134,7 @@ def eq2(ctx):
 
 @check("eq5.arena", paper_ref="Eq. (5), Sec. 2.2")
 def eq5_arena(ctx):
-    sigma = 0.06  # the sensor noise of arena.run's default (the paper's sigma)
+    sigma = 0.06  # the sensor noise of the recorded run (the paper's sigma)
     y, x, contact = _arena_trace(_SEED(ctx))
     if y is None:
         m = sd = free_frac = np.nan
@@ -168,7 +169,8 @@ def eq3(ctx):
         one = simulate_map(cv, 0.0, 50, n_chains=2, x0=x0)
         worst = max(worst, float(np.max(np.abs(loop - one))))
     Cp = np.array(T.parse("eq3").subs(S.c, 1.07), dtype=float)
-    C_arena = np.asarray(arena.run(1.07, 2, rng=0).C, dtype=float).reshape(2, 2)
+    C_arena = np.asarray(arena.run(1.07, 0.06, 2, rng=0, progress=False).C,
+                         dtype=float).reshape(2, 2)
     arena_ok = bool(np.array_equal(C_arena, Cp))
     ok = worst < 1e-15 and arena_ok
     return _row("eq3", "C = diag(c, c): no cross couplings, one parameter c", extra_ok=ok,
