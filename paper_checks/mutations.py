@@ -303,7 +303,7 @@ FAULTS: tuple[Fault, ...] = (
     _f("mean field: variance / (1 - k^2)^2", "mean field", "predinfo_theory/meanfield.py",
        "return c * gamma_mean(c * c * sigma * sigma / (1.0 - k * k)) - k",
        "return c * gamma_mean(c * c * sigma * sigma / (1.0 - k * k) ** 2) - k",
-       "eq28.meanfield_error"),
+       "eq27.meanfield", "eq28.meanfield_error"),
     # -- the simulator ----------------------------------------------------------------------
     _f("simulator: sin map", "simulator", "predinfo_theory/simulate/engine.py",
        'if self.kind == "tanh":\n            for t in range(a, b):\n                row = out[t]'
@@ -315,9 +315,8 @@ FAULTS: tuple[Fault, ...] = (
     # -- the estimators ---------------------------------------------------------------------
     _f("estimator: binned in log2 of nats", "estimator: binned",
        "predinfo_theory/information/binned.py",
-       "mi = float(np.sum(nxy * np.log(nxy * n / (cx[lx[first]] * cy[ly[first]])))) / n",
-       "mi = float(np.sum(nxy * np.log2(nxy * n / (cx[lx[first]] * cy[ly[first]])))) / n",
-       "eq16.binned"),
+       "return float(_mi_bits(joint, n, miller_madow)) * math.log(2)",
+       "return float(_mi_bits(joint, n, miller_madow)) / math.log(2)", "eq16.binned"),
     _f("estimator: Gaussian logdet scaled", "estimator: Gaussian",
        "predinfo_theory/information/gaussian.py", "return float(np.sum(np.log(ev)))",
        "return float(np.sum(np.log(ev))) * 0.9", "eq17.simulation"),
@@ -336,5 +335,5 @@ FAULTS: tuple[Fault, ...] = (
     _f("learning rule: eps c x y", "learning rule", "predinfo_theory/learning/rule.py",
        "z *= two_eps", "z *= ee", "eq30"),
     _f("sweep: every task the same seed", "sweep: seeding", "predinfo_theory/_rng.py",
-       "spawn_key=(*root.spawn_key, flat)", "spawn_key=(*root.spawn_key, 0)", "fig3.model"),
+       "spawn_key=(*root.spawn_key, flat)", "spawn_key=(*root.spawn_key, 0)", "eq16.binned"),
 )

@@ -4,8 +4,7 @@ Every row runs a derivation of :mod:`predinfo_theory.derivations.bimodal` (or it
 :mod:`.asymptotics`) and, where the paper states an approximation, measures its error:
 mixture entropies by the quadrature of :mod:`predinfo_theory.quadrature` (trapezoid grids,
 exponentially accurate for these smooth rapidly decaying integrands), the asymptotic
-lines against eq. 26 evaluated at the exact linear gain
-:func:`predinfo_theory.dynamics.linear_gain`.
+lines against eq. 26 at the exact linear gain; eq27.meanfield checks the mean-field code.
 """
 
 from __future__ import annotations
@@ -369,6 +368,31 @@ def eq27(ctx):
         "eq27", "x_{t+1} = gamma(cx) c x + xi, gamma(z) = tanh(z)/z positive, even, < 1; "
                 "c_eff = <gamma> c < c", extra_ok=ok,
         extra=f"grid check 0 < gamma < 1 on 1e-6 <= |z| <= 100: {ok}")
+
+
+@check("eq27.meanfield", paper_ref="Eq. (27), Sec. 3.3")
+def eq27_meanfield(ctx):
+    from numpy.polynomial.hermite_e import hermegauss
+
+    from predinfo_theory import effective_gain
+
+    # c_eff = c <gamma(c x)>, x ~ p of eq. 13 at c_eff: N(0, sigma^2/(1 - c_eff^2)); the
+    # average by 80-node Gauss-Hermite quadrature (converged to ~1e-15 for these c sigma)
+    y, w = hermegauss(80)
+    w = w / w.sum()
+    rows, worst = [], 0.0
+    for c, s in ((0.5, 0.06), (0.9, 0.06), (1.0, 0.06), (1.1, 0.06), (0.9, 0.3)):
+        k = float(effective_gain(c, s))
+        z = c * s / math.sqrt(1 - k * k) * y
+        resid = abs(c * float(np.sum(w * np.tanh(z) / z)) - k)
+        worst = max(worst, resid)
+        rows.append(f"c = {c}, sigma = {s}: c_eff = {k:.6f}")
+    return _symbolic_row(
+        "eq27", "c_eff from the self-consistent mean field: p(x) of eq. (13) with c replaced "
+                "by c_eff (lines 383-386)", extra_ok=worst < 1e-10, definition=True,
+        extra="code: meanfield.effective_gain " + "; ".join(rows)
+              + f"; |c <gamma(c x)> - c_eff| under N(0, sigma^2/(1 - c_eff^2)) <= {worst:.1e}",
+        tolerance="Gauss-Hermite quadrature 1e-10", values={"max_residual": worst})
 
 
 @check("eq28", paper_ref="Eq. (28), Sec. 3.3")

@@ -79,22 +79,36 @@ def eq16(ctx):
 def eq16_binned(ctx):
     from predinfo_theory import simulate_map
     from predinfo_theory.information import Binned
+    from predinfo_theory.simulate import binned_run_task
+    from predinfo_theory.sweeps import sweep
     from predinfo_theory.transfer import binned_quantities
 
-    c, sigma, n = 0.8, 0.1, 200_000
-    x = simulate_map(c, sigma, n, burn_in=1000, rng=ctx.rng("eq16.binned"))[:, 0]
-    est = Binned(bins=30, range=(-1.0, 1.0)).estimate(x[:-1], x[1:])
+    c, sigma, n = 0.8, 0.1, 100_000
     exact = binned_quantities(c, sigma).mi
-    # measured over 6 seeds: bias +0.0034 bit, sd 0.0018 bit at this size; 0.015 bit is
-    # the bias plus more than 6 sd
-    err = est - exact
+    # four independent runs as sweep replicates (streamed 30-bin estimator), and the
+    # Binned estimator on one run twice as long; measured over 13 seeds: |bias| < 0.005
+    # bit, sd ~0.004 bit per 1e5-step run (heavy tails from sparsely filled edge bins), so
+    # 0.02 bit is the bias plus more than 3.5 sd
+    grid = {"c": [c], "sigma": [sigma], "n_steps": [n], "burn_in": [1000], "seed": range(4)}
+    res = sweep(binned_run_task, grid, executor="serial", progress=False,
+                rng=int(ctx.rng("eq16.binned-sweep").integers(2**31)))
+    reps = np.asarray(res.to_array("mi"), dtype=float).ravel()
+    independent = len(set(reps.tolist())) == len(reps)
+    x = simulate_map(c, sigma, 2 * n, burn_in=1000, rng=ctx.rng("eq16.binned"))[:, 0]
+    est = Binned(bins=30, range=(-1.0, 1.0)).estimate(x[:-1], x[1:])
+    errs = np.append(reps - exact, est - exact)
+    ok = independent and bool(np.all(np.abs(errs) < 0.02))
     return _row("eq16", "the integral in eq. (16) replaced by the Riemann sum over 30 bins "
-                "(Sec. 4.2)", extra_ok=abs(err) < 0.015,
-                extra=f"the binned plug-in estimator on a simulated run (c = {c}, sigma = "
-                      f"{sigma}, {n} steps) gives {est:.4f} bit, the exact 30-bin limit of the "
-                      f"same process (transfer operator) {exact:.4f} bit: difference "
-                      f"{err:+.4f} bit", tolerance="|difference| < 0.015 bit (bias + 6 sd)",
-                values={"binned_estimate": est, "exact_binned": exact, "diff": err})
+                "(Sec. 4.2)", extra_ok=ok,
+                extra=f"the exact 30-bin limit of x' = tanh(cx) + xi (transfer operator, c = "
+                      f"{c}, sigma = {sigma}) is {exact:.4f} bit; 4 sweep replicates of "
+                      f"{n} steps (streamed estimator) differ from it by "
+                      + ", ".join(f"{e:+.4f}" for e in errs[:-1])
+                      + f" bit (replicates independent: {independent}); the Binned estimator "
+                        f"on a run of {2 * n} steps by {errs[-1]:+.4f} bit",
+                tolerance="each |difference| < 0.02 bit; replicates pairwise different",
+                values={"exact_binned": exact, "replicate_errors": errs[:-1].tolist(),
+                        "binned_error": float(errs[-1]), "independent": independent})
 
 
 @check("eq17", paper_ref="Eq. (17), Sec. 3.2 (lost)")
