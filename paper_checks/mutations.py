@@ -313,7 +313,7 @@ FAULTS: tuple[Fault, ...] = (
     _f("simulator: loop uses C^T", "simulator", "predinfo_theory/simulate/simulators.py",
        "CT = np.ascontiguousarray(C.T)", "CT = np.ascontiguousarray(C)", "eq7"),
     # -- the estimators ---------------------------------------------------------------------
-    _f("estimator: binned in log2 of nats", "estimator: binned",
+    _f("estimator: binned bits-to-nats inverted", "estimator: binned",
        "predinfo_theory/information/binned.py",
        "return float(_mi_bits(joint, n, miller_madow)) * math.log(2)",
        "return float(_mi_bits(joint, n, miller_madow)) / math.log(2)", "eq16.binned"),

@@ -148,10 +148,11 @@ def test_checks_report_expected_statuses(tmp_path):
     want = {"A.3.line2": "erratum", "A.3.line3": "erratum", "A.3.mixture_entropy":
             "approximation", "A.3.joint": "approximation", "eq33.error": "approximation",
             "A.3.large_c_gain": "approximation", "A.3.large_c_mi": "approximation",
-            "eq23": "extraction", "eq24": "extraction"}  # eqs 23-24 are lost in the text
+            "eq23": "extraction", "eq24": "extraction",  # eqs 23-24 are lost in the text
+            "eq27.meanfield": "definition"}
     got = {s.id: runner.run_one(s, ctx) for s in REGISTRY
            if s.source.endswith("symbolic_bimodal.py")}
-    assert set(STATEMENTS) | {"eq33.error"} == set(got)
+    assert set(STATEMENTS) | {"eq33.error", "eq27.meanfield"} == set(got)
     for cid, row in got.items():
         assert row.status.value == want.get(cid, "verified"), (cid, row.observed, row.message)
     assert 0.005 < got["eq33.error"].values["delta_err_below_0.01"] < 0.008
