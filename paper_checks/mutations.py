@@ -321,8 +321,8 @@ FAULTS: tuple[Fault, ...] = (
        "predinfo_theory/information/gaussian.py", "return float(np.sum(np.log(ev)))",
        "return float(np.sum(np.log(ev))) * 0.9", "eq17.simulation"),
     _f("estimator: KSG psi(k + 1)", "estimator: KSG", "predinfo_theory/information/ksg.py",
-       "return (digamma(self.k) + digamma(n)) - table[nx] - table[ny]",
-       "return (digamma(self.k + 1) + digamma(n)) - table[nx] - table[ny]",
+       "            return (digamma(k) + digamma(n)) - table[nx] - table[ny]",
+       "            return (digamma(k + 1) + digamma(n)) - table[nx] - table[ny]",
        "eq17.simulation"),
     # -- the arena: physics and sensors ------------------------------------------------------
     _f("arena: torque cap / 10", "arena: physics", "predinfo_theory/arena/robot.py",
