@@ -15,6 +15,8 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
+from paper_checks.checks._common import largest_below as _largest_below
+from paper_checks.checks._common import smallest_above as _smallest_above
 from paper_checks.checks._derived import EXACT, derivation_row, observed_of, status_of
 from paper_checks.checks._derived import derive as _derive
 from predinfo_theory.quadrature import joint_gap_direct
@@ -34,24 +36,6 @@ def _numeric(name):
 
 def _symbolic_row(pid, claim, **kw):
     return derivation_row(_derive(pid), claim, **kw)
-
-
-def _largest_below(grid, err, tol):
-    """Largest grid value g such that |err| < tol on all grid values <= g (None if none)."""
-    ok = np.abs(err) < tol
-    if not ok[0]:
-        return None
-    bad = np.flatnonzero(~ok)
-    return float(grid[-1] if bad.size == 0 else grid[bad[0] - 1])
-
-
-def _smallest_above(grid, err, tol):
-    """Smallest grid value g such that |err| < tol on all grid values >= g (None if none)."""
-    ok = np.abs(err) < tol
-    if not ok[-1]:
-        return None
-    bad = np.flatnonzero(~ok)
-    return float(grid[0] if bad.size == 0 else grid[bad[-1] + 1])
 
 
 # ------------------------------------------------------------------ eqs 23-25
