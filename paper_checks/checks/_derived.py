@@ -72,7 +72,7 @@ def observed_of(d, extra: str = "") -> str:
         notes = [T.TABLE[k].note for k in T.USES.get(d.id, (d.id,)) if T.TABLE[k].note
                  and T.TABLE[k].kind == "reconstruction"]
         out += "; why this reading: " + " ".join(notes) if notes else ""
-    return out + (f"; {extra}" if extra else "")
+    return f"{extra}; {out}" if extra else out  # the measured evidence first
 
 
 def derivation_row(d, claim, *, extra_ok=True, extra="", tolerance=EXACT, message="",

@@ -109,10 +109,10 @@ def a3_line2(ctx):
     num_ok = abs(lhs - (1 - ip)) < 1e-9 and abs(size) > 0.1
     return Outcome(
         status_of(d, num_ok), claim="-2 int (p+/2) log2(p+/2) = 1 + int p+ log2 p+",
-        observed=observed_of(d, f"quadrature at L = 0.5, sigma = 0.06: lhs = {lhs:.6f}, "
-                                f"1 - int = {1 - ip:.6f}, printed 1 + int = {1 + ip:.6f}: "
-                                f"the printed line is off by {size:+.4f} bit there (2 int p+ "
-                                f"log2 p+ = -2 H(p+), depends on sigma and L)"),
+        observed=observed_of(d, f"the printed line is off by {size:+.4f} bit at L = 0.5, "
+                                f"sigma = 0.06 (2 int p+ log2 p+ = -2 H(p+): depends on sigma "
+                                f"and L); quadrature there: lhs = {lhs:.6f}, 1 - int = "
+                                f"{1 - ip:.6f}, printed 1 + int = {1 + ip:.6f}"),
         tolerance=EXACT + "; quadrature 1e-9", message=d.note,
         values={"lhs": lhs, "one_minus_int": 1 - ip, "printed": 1 + ip, "error_bits": size})
 

@@ -261,9 +261,9 @@ def a2_joint(ctx):
     ok = abs(num - corrected) < 1e-8 and abs(size) > 1e-3
     return derivation_row(
         d, "H(X,S) = log2(2 pi sigma^2) - 1/2 log2(1-c^2) + 1", extra_ok=ok,
-        extra=f"at c = 0.5, sigma = 1: quadrature {num:.10f}, printed {printed:.10f}, "
-              f"corrected {corrected:.10f} bits: the printed form is off by {size:+.4f} bit "
-              f"(1 - log2 e = {1 - LOG2E:+.4f}, at every c and sigma)",
+        extra=f"the printed form is off by {size:+.4f} bit (1 - log2 e = {1 - LOG2E:+.4f}, "
+              f"at every c and sigma); at c = 0.5, sigma = 1: quadrature {num:.10f}, printed "
+              f"{printed:.10f}, corrected {corrected:.10f} bits",
         tolerance="exact (sympy); numeric 1e-8 bits",
         message="The quadratic-form term (= 1) enters as log2(e) * 1 in bits; the printed +1 "
                 "is right only in nats (with ln everywhere).",
