@@ -122,9 +122,8 @@ def eq2(ctx):
         want = np.array([[_printed_K_numeric(np.diag([cv, cv]), xv) for xv in row]
                          for row in x])
         worst = float(np.max(np.abs(y - want)))
-    ok = worst < 1e-12
     return _row("eq2", "y_i = g(C_i1 x_1 + C_i2 x_2); g monotonic, antisymmetric; g = tanh",
-                extra_ok=ok, definition=True,
+                extra_ok=worst < 1e-12, definition=True,
                 extra=f"code: the arena's motor commands / max rate vs the printed K at the "
                       f"noisy sensor values the controller saw (c = {cv}, 2 robots, "
                       f"{len(x)} steps): max |diff| {worst:.1e}",
@@ -134,8 +133,7 @@ def eq2(ctx):
 
 @check("eq5.arena", paper_ref="Eq. (5), Sec. 2.2")
 def eq5_arena(ctx):
-    sigma = 0.06  # the sensor noise of the recorded run (the paper's sigma)
-    y, x, contact = _arena_trace(_SEED(ctx))
+    sigma, (y, x, contact) = 0.06, _arena_trace(_SEED(ctx))  # the run's sensor noise
     if y is None:
         m = sd = free_frac = np.nan
     else:
