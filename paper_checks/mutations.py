@@ -293,7 +293,7 @@ FAULTS: tuple[Fault, ...] = (
        "A.3.mixture_entropy"),
     # -- closed forms, fixed points, transfer operator, mean field -------------------------
     _f("closed form: eq. 17 at 0.99 c", "closed form", "predinfo_theory/closed_form.py",
-       'numeric("eq17")(cc)', 'numeric("eq17")(0.99 * cc)', "eq17"),
+       'return _mi("eq17", "c", c, base)', 'return _mi("eq17", "c", 0.99 * c, base)', "eq17"),
     _f("fixed points: artanh(x)/x - 1.001", "fixed points", "predinfo_theory/dynamics.py",
        "return math.atanh(x) / x - 1.0", "return math.atanh(x) / x - 1.001", "eq9", "eq24"),
     _f("transfer: kernel 20% too wide", "transfer operator",

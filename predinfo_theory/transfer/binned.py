@@ -11,8 +11,8 @@ May import: numpy, scipy.special, :mod:`predinfo_theory._validation`, :mod:`.ope
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from typing import NamedTuple
 
 import numpy as np
 
@@ -22,13 +22,27 @@ from .operator import _check_n, _check_sigma, stationary_density
 __all__ = ["binned_quantities", "BinnedQuantities"]
 
 
-class BinnedQuantities(NamedTuple):
-    """Exact infinite-sample limit of the binned plug-in estimates (units of ``base``)."""
+@dataclasses.dataclass(frozen=True, eq=False)
+class BinnedQuantities:
+    """Exact infinite-sample limit of the binned plug-in estimates (units of ``base``).
+
+    Attributes
+    ----------
+    mi : float
+        Binned ``I(A; B) = H(A) + H(B) - H(A, B)`` of the bin indices A = bin(X_t),
+        B = bin(X_{t+1}) (the limit of the 30-bin MI estimate of Fig. 3).
+    entropy : float
+        ``H(A)``, the discrete entropy of the stationary bin probabilities.
+    conditional_entropy : float
+        ``H(B | A) = H(A, B) - H(A)``.
+    joint : ndarray (bins, bins)
+        ``joint[i, j] = P(X_t in bin i, X_{t+1} in bin j)``.
+    """
 
     mi: float
     entropy: float
     conditional_entropy: float
-    joint: np.ndarray  # joint[i, j] = P(X_t in bin i, X_{t+1} in bin j)
+    joint: np.ndarray
 
 
 def _plogp(q: np.ndarray) -> float:
@@ -36,8 +50,9 @@ def _plogp(q: np.ndarray) -> float:
     return float(-np.sum(q * np.log2(q)))
 
 
-def binned_quantities(c: float, sigma: float, *, bins=30, value_range=(-1.0, 1.0), base=2,
-                      nodes=None) -> BinnedQuantities:
+def binned_quantities(c: float, sigma: float, *, bins: int = 30,
+                      value_range: tuple[float, float] = (-1.0, 1.0), base: float = 2,
+                      nodes: int | None = None) -> BinnedQuantities:
     """Exact binned MI, H and H_cond of the stationary process (the paper's estimator limit).
 
     The simulated 30-bin estimates of Fig. 3 (bins on ``value_range``, values outside clamped to

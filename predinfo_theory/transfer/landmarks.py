@@ -12,8 +12,8 @@ May import: numpy, scipy.optimize, :mod:`predinfo_theory._validation`, :mod:`.op
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from typing import NamedTuple
 
 import numpy as np
 
@@ -23,14 +23,25 @@ from .operator import _check_n, _check_sigma, _full, _gauss, _solve_tanh, exact_
 __all__ = ["mi_maximum", "bimodal_onset", "MIMaximum"]
 
 
-class MIMaximum(NamedTuple):
-    """Location and value of the maximum of the exact MI over c."""
+@dataclasses.dataclass(frozen=True)
+class MIMaximum:
+    """Location and value of the maximum of the exact MI over c (:func:`mi_maximum`).
+
+    Attributes
+    ----------
+    c : float
+        The maximising gain (to the optimiser's ``xatol``; an end of ``c_range`` if the
+        maximum lies there).
+    mi : float
+        The exact ``I(X_{t+1}; X_t)`` at ``c``, eq. (5), in units of ``base``.
+    """
 
     c: float
     mi: float
 
 
-def mi_maximum(sigma: float, *, c_range=(0.5, 2.0), base=2, xatol=1e-7) -> MIMaximum:
+def mi_maximum(sigma: float, *, c_range: tuple[float, float] = (0.5, 2.0), base: float = 2,
+               xatol: float = 1e-7) -> MIMaximum:
     """Maximum over c of the exact MI at noise ``sigma`` (compare Fig. 3, c ~ 1.07).
 
     A scan over 41 values of c in ``c_range`` brackets the largest value, then a bounded
@@ -78,7 +89,7 @@ def _curvature_at_zero(c: float, sigma: float, n: int) -> float:
     return float(np.sum(wf * pf * k * ((m / sigma) ** 2 - 1.0))) * sigma
 
 
-def bimodal_onset(sigma: float, *, c_max=5.0, xtol=1e-10) -> float:
+def bimodal_onset(sigma: float, *, c_max: float = 5.0, xtol: float = 1e-10) -> float:
     """The gain c at which the stationary density turns bimodal (``p''(0) = 0``).
 
     Below it ``x = 0`` is the maximum of the density; above it a local minimum.  For
