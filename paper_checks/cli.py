@@ -28,10 +28,24 @@ def _add_check(sub):
     p.add_argument("--update-baseline", action="store_true",
                    help="write the statuses of this run into the baseline (the column of "
                    "this mode) instead of failing on differences; review with git diff")
+    p.add_argument("--mutations", action="store_true",
+                   help="instead of the report, plant the curated faults of "
+                        "paper_checks.mutations and print the score (caught/planted)")
     p.set_defaults(func=_cmd_check)
 
 
+def _cmd_mutations(args) -> int:
+    from .mutations import run_suite, write_score
+
+    suite = run_suite()
+    print(suite.summary())
+    print(f"\nscore: {write_score(suite, Path(args.out))}")
+    return 0 if suite.caught == suite.planted else 1
+
+
 def _cmd_check(args) -> int:
+    if args.mutations:
+        return _cmd_mutations(args)
     from .report import render_table
     from .runner import run_checks
 

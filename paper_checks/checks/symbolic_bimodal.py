@@ -2,9 +2,9 @@
 
 Every row runs a derivation of :mod:`predinfo_theory.derivations.bimodal` (or its
 :mod:`.asymptotics`) and, where the paper states an approximation, measures its error:
-mixture entropies by quadrature (trapezoid grids, exponentially accurate for these smooth
-rapidly decaying integrands), the asymptotic lines against eq. 26 evaluated at the exact
-linear gain :func:`predinfo_theory.dynamics.linear_gain`.
+mixture entropies by the quadrature of :mod:`predinfo_theory.quadrature` (trapezoid grids,
+exponentially accurate for these smooth rapidly decaying integrands), the asymptotic
+lines against eq. 26 at the exact linear gain; eq27.meanfield checks the mean-field code.
 """
 
 from __future__ import annotations
@@ -15,15 +15,17 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
-from paper_checks.checks._derived import EXACT, derivation_row
+from paper_checks.checks._common import largest_below as _largest_below
+from paper_checks.checks._common import smallest_above as _smallest_above
+from paper_checks.checks._derived import EXACT, derivation_row, observed_of, status_of
+from paper_checks.checks._derived import derive as _derive
+from predinfo_theory.quadrature import joint_gap_direct
+from predinfo_theory.quadrature import mixture_gap as gap_lemma
+from predinfo_theory.quadrature import mixture_gap_bound as gap_bound
+from predinfo_theory.quadrature import mixture_gap_direct as gap_direct
+from predinfo_theory.quadrature import mode_entropy_lines as _line_numbers
 
 LN2 = math.log(2.0)
-
-
-def _derive(pid):
-    from predinfo_theory.derivations import asymptotics, bimodal
-
-    return {**bimodal.STATEMENTS, **asymptotics.STATEMENTS}[pid]()
 
 
 def _numeric(name):
@@ -34,70 +36,6 @@ def _numeric(name):
 
 def _symbolic_row(pid, claim, **kw):
     return derivation_row(_derive(pid), claim, **kw)
-
-
-# ------------------------------------------------------------------ numeric routes
-def _phi(y):
-    return np.exp(-0.5 * y * y) / math.sqrt(2 * math.pi)
-
-
-def gap_lemma(a):
-    """Delta(a) = E_{Y~N(a,1)} ln(1 + e^{-2aY}) (nats), trapezoid on a 20-sd grid."""
-    y = np.linspace(a - 20.0, a + 20.0, 8001)
-    return float(np.trapezoid(_phi(y - a) * np.logaddexp(0.0, -2.0 * a * y), y))
-
-
-def gap_bound(a):
-    """B(a) >= Delta(a), the closed form of derivations.bimodal.mixture_gap_bound."""
-    from scipy.special import erfc
-
-    e = erfc(a / math.sqrt(2))
-    return float(-a * a * e + math.sqrt(2 / math.pi) * a * math.exp(-a * a / 2)
-                 + (LN2 + 1) * e / 2)
-
-
-def gap_direct(a):
-    """ln 2 + H(N(0,1)) - H((N(a,1) + N(-a,1))/2) (nats), direct quadrature of -p ln p."""
-    y = np.linspace(-a - 20.0, a + 20.0, 16001)
-    logp = np.logaddexp(-0.5 * (y - a) ** 2, -0.5 * (y + a) ** 2) - math.log(
-        2 * math.sqrt(2 * math.pi))
-    h = -np.trapezoid(np.exp(logp) * logp, y)
-    return LN2 + 0.5 * math.log(2 * math.pi * math.e) - float(h)
-
-
-def joint_gap_direct(u, gain, n=801):
-    """ln 2 + H(q+) - H((q+ + q-)/2) of the persisting-mode joint (sigma = 1), 2-D grid."""
-    v = 1.0 / (1.0 - gain * gain)
-    half = u + 12.0 * math.sqrt(v)
-    g = np.linspace(-half, half, n)
-    xx, ss = np.meshgrid(g, g, indexing="ij")
-
-    def logq(m):
-        return (-0.5 * (ss - m) ** 2 / v - 0.5 * (xx - m - gain * (ss - m)) ** 2
-                - math.log(2 * math.pi * math.sqrt(v)))
-
-    logmix = np.logaddexp(logq(u), logq(-u)) - LN2
-    h = -np.trapezoid(np.trapezoid(np.exp(logmix) * logmix, g, axis=1), g)
-    hq = math.log(2 * math.pi * math.e) + 0.5 * math.log(v)
-    return LN2 + hq - float(h)
-
-
-def _largest_below(grid, err, tol):
-    """Largest grid value g such that |err| < tol on all grid values <= g (None if none)."""
-    ok = np.abs(err) < tol
-    if not ok[0]:
-        return None
-    bad = np.flatnonzero(~ok)
-    return float(grid[-1] if bad.size == 0 else grid[bad[0] - 1])
-
-
-def _smallest_above(grid, err, tol):
-    """Smallest grid value g such that |err| < tol on all grid values >= g (None if none)."""
-    ok = np.abs(err) < tol
-    if not ok[-1]:
-        return None
-    bad = np.flatnonzero(~ok)
-    return float(grid[0] if bad.size == 0 else grid[bad[-1] + 1])
 
 
 # ------------------------------------------------------------------ eqs 23-25
@@ -116,8 +54,7 @@ def eq24(ctx):
     err = float(np.max(np.abs(np.asarray(linear_gain(cs)) - cs * (1 - xs**2))))
     return _symbolic_row(
         "eq24", "(lost) L = c g'(c x*)", extra_ok=err < 1e-12,
-        observed=f"L = c(1 - tanh^2(c x*)) = c(1 - x*^2) at a fixed point; L = c at x* = 0; "
-                 f"dynamics.linear_gain equals c(1 - x*^2) to {err:.1e} on c in [0.05, 6]",
+        extra=f"dynamics.linear_gain equals c(1 - x*^2) to {err:.1e} on c in [0.05, 6]",
         values={"max_abs_diff_linear_gain": err})
 
 
@@ -132,8 +69,8 @@ def a3_density(ctx):
     return _symbolic_row(
         "A.3.density", "p(x) = (p+ + p-)/2, p+-(x) = sqrt((1-L^2)/(2 pi sigma^2)) "
                        "exp(-(x +- |x*|)^2 (1-L^2)/(2 sigma^2)), normalised",
-        observed="int p+- = 1, mean -+|x*|, variance sigma^2/(1-L^2) (= solved stationary "
-                 "variance of dx' = L dx + xi)")
+        extra="; ".join(f"{k}: " + ", ".join(f"{n} {v}" for n, v in m.items())
+                        for k, m in _derive("A.3.density").steps.items()))
 
 
 @check("A.3.mixture_entropy", paper_ref="App. A.3")
@@ -164,36 +101,20 @@ def a3_mixture_entropy(ctx):
                 "bound_bits": bound, "sep_gap_below_0.01": r01, "sep_gap_below_0.001": r001})
 
 
-def _line_numbers(gain=0.5, sigma=0.06):
-    """Quadrature of the three sides of A.3's lines 1-3 at one (L, sigma)."""
-    v = sigma**2 / (1 - gain**2)
-    x = np.linspace(-20 * math.sqrt(v), 20 * math.sqrt(v), 8001)
-    p = np.exp(-0.5 * x * x / v) / math.sqrt(2 * math.pi * v)        # p+ (shift-invariant)
-    ip = float(np.trapezoid(p * np.log2(p, where=p > 0, out=np.zeros_like(p)), x))
-    lhs = float(-2 * np.trapezoid(p / 2 * np.log2(p / 2, where=p > 0,
-                                                   out=np.full_like(p, -1.0)), x))
-    return v, ip, lhs
-
-
 @check("A.3.line2", paper_ref="App. A.3")
 def a3_line2(ctx):
     d = _derive("A.3.line2")
     v, ip, lhs = _line_numbers()
-    num_ok = abs(lhs - (1 - ip)) < 1e-9 and abs(lhs - (1 + ip)) > 0.1
-    if d.agrees:
-        status = Status.VERIFIED
-    elif d.corrected is not None and num_ok:
-        status = Status.ERRATUM
-    else:
-        status = Status.FAILED
+    size = (1 + ip) - lhs
+    num_ok = abs(lhs - (1 - ip)) < 1e-9 and abs(size) > 0.1
     return Outcome(
-        status, claim="-2 int (p+/2) log2(p+/2) = 1 + int p+ log2 p+",
-        observed=f"= 1 - int p+ log2 p+ (sympy: printed - derived = "
-                 f"{d.steps['printed_minus_derived']} = 2 int p+ log2 p+ != 0); quadrature "
-                 f"at L = 0.5, sigma = 0.06: lhs = {lhs:.6f}, 1 - int = {1 - ip:.6f}, "
-                 f"printed 1 + int = {1 + ip:.6f}",
+        status_of(d, num_ok), claim="-2 int (p+/2) log2(p+/2) = 1 + int p+ log2 p+",
+        observed=observed_of(d, f"the printed line is off by {size:+.4f} bit at L = 0.5, "
+                                f"sigma = 0.06 (2 int p+ log2 p+ = -2 H(p+): depends on sigma "
+                                f"and L); quadrature there: lhs = {lhs:.6f}, 1 - int = "
+                                f"{1 - ip:.6f}, printed 1 + int = {1 + ip:.6f}"),
         tolerance=EXACT + "; quadrature 1e-9", message=d.note,
-        values={"lhs": lhs, "one_minus_int": 1 - ip, "printed": 1 + ip})
+        values={"lhs": lhs, "one_minus_int": 1 - ip, "printed": 1 + ip, "error_bits": size})
 
 
 @check("A.3.line3", paper_ref="App. A.3")
@@ -205,22 +126,17 @@ def a3_line3(ctx):
     corrected = float(1 + 0.5 * math.log2(2 * math.pi * math.e * v))
     num_ok = abs(lhs - corrected) < 1e-9 and abs(lhs - printed) > 0.1
     i_ok = _zero_str(d.steps["I_with_printed_constants"], "1 - log(1 - L**2)/(2*log(2))")
-    if d.agrees:
-        status = Status.VERIFIED
-    elif d.corrected is not None and num_ok:
-        status = Status.ERRATUM
-    else:
-        status = Status.FAILED
     return Outcome(
-        status, claim="H(X) = 1 + 1/2 + 1/2 log2(2 pi sigma^2/(1 - L^2))",
-        observed=f"H(X) = 1 + 1/2 log2(2 pi e sigma^2/(1 - L^2)) = 1 + log2(e)/2 + ... "
-                 f"(offset {d.steps['offset_bits']:.4f} bit); quadrature at L = 0.5, "
-                 f"sigma = 0.06: {lhs:.6f} vs corrected {corrected:.6f}, printed {printed:.6f}."
-                 f" With the printed constants in A.2's H(X,S) as well, 2H(X) - H(X,S) = "
-                 f"{d.steps['I_with_printed_constants']} (cancels: {i_ok})",
+        status_of(d, num_ok), claim="H(X) = 1 + 1/2 + 1/2 log2(2 pi sigma^2/(1 - L^2))",
+        observed=observed_of(
+            d, f"the printed form is off by {-d.steps['offset_bits']:+.4f} bit at every L, "
+               f"sigma (1/2 for log2(e)/2); quadrature at L = 0.5, sigma = 0.06: {lhs:.6f} vs "
+               f"corrected {corrected:.6f}, printed {printed:.6f}. With the printed constants "
+               f"in A.2's H(X,S) as well, 2H(X) - H(X,S) = "
+               f"{d.steps['I_with_printed_constants']} (cancels: {i_ok})"),
         tolerance=EXACT + "; quadrature 1e-9", message=d.note,
         values={"quadrature": lhs, "corrected": corrected, "printed": printed,
-                "offset_bits": d.steps["offset_bits"]})
+                "error_bits": -d.steps["offset_bits"]})
 
 
 def _zero_str(expr, target):
@@ -269,7 +185,7 @@ def eq26(ctx):
     model = np.asarray(mi_bimodal(ls)) - corr
     return _symbolic_row(
         "eq26", "I = 1 - 1/2 log2(1 - L^2) (two equal Gaussians, negligible overlap)",
-        observed=f"{d.derived}; minus eq. 25 = {d.steps['minus_eq25']}",
+        extra=f"minus eq. 25 = {d.steps['minus_eq25']}",
         message=(f"Two-Gaussian model at sigma = 0.06 with exact x*, L: I_model = eq26 - "
                  f"(2 Delta(a) - Delta(d))/ln 2 is within 0.01 bit of eq. 26 for c >= {c001:.4g}"
                  " (model only; the real dynamics' mode switching is checked by "
@@ -331,9 +247,8 @@ def eq33_gain(ctx):
     return _symbolic_row(
         "eq33.gain", "g'(z*) = 1 - 3 delta + O(delta^2), L = 1 - 2 delta + O(delta^2)",
         extra_ok=bool(np.all(np.abs(c2 - pred) < 50 * ds**2)),
-        observed=f"{_derive('eq33.gain').derived}; (L_exact - (1 - 2 delta))/delta^2 at "
-                 f"delta = {ds.tolist()}: " + ", ".join(f"{v:.5f}" for v in c2)
-                 + " (series 12/5 - 432/175 delta)",
+        extra=f"(L_exact - (1 - 2 delta))/delta^2 at delta = {ds.tolist()}: "
+              + ", ".join(f"{v:.5f}" for v in c2) + " (series 12/5 - 432/175 delta)",
         values={"delta": ds, "second_coefficient_measured": c2, "remainder_scale": err})
 
 
@@ -436,8 +351,32 @@ def eq27(ctx):
     return _symbolic_row(
         "eq27", "x_{t+1} = gamma(cx) c x + xi, gamma(z) = tanh(z)/z positive, even, < 1; "
                 "c_eff = <gamma> c < c", extra_ok=ok,
-        observed=f"0 < gamma(z) < 1 for z != 0, gamma(0) = 1 (limit), even; grid check "
-                 f"on 1e-6 <= |z| <= 100: {ok}")
+        extra=f"grid check 0 < gamma < 1 on 1e-6 <= |z| <= 100: {ok}")
+
+
+@check("eq27.meanfield", paper_ref="Eq. (27), Sec. 3.3")
+def eq27_meanfield(ctx):
+    from numpy.polynomial.hermite_e import hermegauss
+
+    from predinfo_theory import effective_gain
+
+    # c_eff = c <gamma(c x)>, x ~ p of eq. 13 at c_eff: N(0, sigma^2/(1 - c_eff^2)); the
+    # average by 80-node Gauss-Hermite quadrature (converged to ~1e-15 for these c sigma)
+    y, w = hermegauss(80)
+    w = w / w.sum()
+    rows, worst = [], 0.0
+    for c, s in ((0.5, 0.06), (0.9, 0.06), (1.0, 0.06), (1.1, 0.06), (0.9, 0.3)):
+        k = float(effective_gain(c, s))
+        z = c * s / math.sqrt(1 - k * k) * y
+        resid = abs(c * float(np.sum(w * np.tanh(z) / z)) - k)
+        worst = max(worst, resid)
+        rows.append(f"c = {c}, sigma = {s}: c_eff = {k:.6f}")
+    return _symbolic_row(
+        "eq27", "c_eff from the self-consistent mean field: p(x) of eq. (13) with c replaced "
+                "by c_eff (lines 383-386)", extra_ok=worst < 1e-10, definition=True,
+        extra="code: meanfield.effective_gain " + "; ".join(rows)
+              + f"; |c <gamma(c x)> - c_eff| under N(0, sigma^2/(1 - c_eff^2)) <= {worst:.1e}",
+        tolerance="Gauss-Hermite quadrature 1e-10", values={"max_residual": worst})
 
 
 @check("eq28", paper_ref="Eq. (28), Sec. 3.3")
