@@ -69,8 +69,12 @@ def render_table(rows: list[CheckResult], width: int = 60) -> str:
 
 
 def render_markdown(rows: list[CheckResult], *, full: bool, partial: bool = False,
-                    skipped: list[str] | None = None) -> str:
-    """The report for people: summary, one table row per check, then details."""
+                    skipped: list[str] | None = None, mutations: dict | None = None) -> str:
+    """The report for people: summary, one table row per check, then details.
+
+    ``mutations`` is the score of the planted-fault suite (``{"caught", "planted",
+    "missed"}``, from ``predinfo check --mutations``), shown under the summary when given.
+    """
     out = ["# Paper checks: Ay et al. (2008), Eur. Phys. J. B 63, 329", ""]
     if partial:
         out += ["> **Partial report**: the run is still going or was interrupted.", ""]
@@ -79,6 +83,11 @@ def render_markdown(rows: list[CheckResult], *, full: bool, partial: bool = Fals
     out += ["", "Statuses: every status but `failed` is a finding about the paper; `failed` "
             "means the library contradicts itself. Rows of kind `extension` go beyond the "
             "paper and are counted apart.", ""]
+    if mutations is not None:
+        missed = mutations.get("missed") or []
+        out += [f"Planted faults (`predinfo check --mutations`): **{mutations['caught']}/"
+                f"{mutations['planted']} caught**"
+                + (f"; missed: {', '.join(missed)}." if missed else "."), ""]
     out += legend_markdown()
     if skipped:
         out += ["", f"Checks run only with `--full`: {', '.join(skipped)}."]

@@ -160,6 +160,18 @@ def run_checks(*, full: bool = False, only: Iterable[str] | None = None,
     return sorted(results + pending, key=lambda r: sort_key(r.id))
 
 
+def _mutation_score(out_dir) -> dict | None:
+    """The score of the last ``--mutations`` run written into ``out_dir``, if any and
+    readable (a damaged file is ignored: the report must not fail on it)."""
+    path = Path(out_dir) / "mutations.json"
+    try:
+        doc = json.loads(path.read_text())
+        return {"caught": int(doc["caught"]), "planted": int(doc["planted"]),
+                "missed": [f["name"] for f in doc.get("faults", []) if not f.get("caught")]}
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
 def _write(out_dir, results, pending, skipped, full, *, partial):
     from .report import render_markdown
 
@@ -172,5 +184,6 @@ def _write(out_dir, results, pending, skipped, full, *, partial):
         "checks": [r.to_json() for r in rows],
     }
     atomic_write_bytes(out_dir / "results.json", json.dumps(doc, indent=1).encode())
-    md = render_markdown(rows, full=full, partial=partial, skipped=[s.id for s in skipped])
+    md = render_markdown(rows, full=full, partial=partial, skipped=[s.id for s in skipped],
+                         mutations=_mutation_score(out_dir))
     atomic_write_bytes(out_dir / "report.md", md.encode())

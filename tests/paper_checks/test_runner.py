@@ -207,3 +207,20 @@ def test_unrecorded_mode_is_reported_once(tmp_path):
     assert len(diffs) == 1 and not baseline.recorded("full", path)
     assert "no full-mode findings recorded" in baseline.render_differences(diffs, "full",
                                                                             path=path)
+
+
+def test_report_shows_the_planted_fault_score_and_ignores_a_damaged_score_file(tmp_path):
+    from paper_checks.report import render_markdown
+    from paper_checks.runner import _mutation_score
+
+    assert _mutation_score(tmp_path) is None  # no suite run yet: no line in the report
+    (tmp_path / "mutations.json").write_text('{"caught": 26, "planted": 27, "faults": '
+                                             '[{"name": "a", "caught": true}, '
+                                             '{"name": "b", "caught": false}]}')
+    score = _mutation_score(tmp_path)
+    assert score == {"caught": 26, "planted": 27, "missed": ["b"]}
+    md = render_markdown([], full=False, mutations=score)
+    assert "**26/27 caught**; missed: b." in md
+    assert "Planted faults" not in render_markdown([], full=False)
+    (tmp_path / "mutations.json").write_text('{"caught": 2')  # truncated
+    assert _mutation_score(tmp_path) is None
