@@ -1,11 +1,19 @@
-"""Cache of intermediate arrays of the checks, keyed by inputs and source (habit 10)."""
+"""Cache of intermediate arrays of the checks, keyed by inputs and source (habit 10).
+
+The cache heals: a damaged entry (an empty or malformed row file, a truncated or
+corrupted ``.npz``) is reported once as a :class:`CacheWarning` naming the file, moved
+aside to ``<name>.corrupt`` (kept for inspection, never read again) and recomputed.
+"""
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
 import tempfile
+import warnings
+import zipfile
 from functools import lru_cache
 from pathlib import Path
 
@@ -48,12 +56,73 @@ def atomic_write_bytes(path: Path, data: bytes) -> None:
         raise
 
 
+class CacheWarning(UserWarning):
+    """A damaged cache entry was found, moved aside and will be recomputed."""
+
+
+def quarantine(path: Path, problem: str) -> Path:
+    """Move a damaged cache file aside to ``<name>.corrupt`` and warn once, naming it."""
+    path = Path(path)
+    aside = path.with_name(path.name + ".corrupt")
+    try:
+        os.replace(path, aside)
+        where = f"moved aside to {aside.name}"
+    except OSError as exc:  # cannot move it: delete it so that it is not read again
+        with contextlib.suppress(OSError):
+            path.unlink()
+        where = f"removed (could not move it aside: {exc.strerror})"
+    warnings.warn(f"damaged cache file {path} ({problem}); {where}; recomputing",
+                  CacheWarning, stacklevel=3)
+    return aside
+
+
+def load_json(path: Path, parse=None):
+    """The JSON document at ``path`` (``parse``-d), or None if absent or damaged.
+
+    A damaged file (not UTF-8, not JSON, or rejected by ``parse`` with ValueError,
+    KeyError or TypeError) is quarantined with :func:`quarantine` and None returned, so
+    the caller recomputes it.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        return None
+    except UnicodeDecodeError:
+        quarantine(path, "not UTF-8 text")
+        return None
+    try:
+        doc = json.loads(text)
+        return parse(doc) if parse is not None else doc
+    except (ValueError, KeyError, TypeError, AttributeError) as exc:
+        what = "empty file" if not text.strip() else f"{type(exc).__name__}: {exc}"
+        quarantine(path, what[:120])
+        return None
+
+
+def _load_npz(path: Path) -> dict | None:
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            out = {k: z[k] for k in z.files}
+    except FileNotFoundError:
+        return None
+    except (zipfile.BadZipFile, ValueError, OSError, EOFError, KeyError) as exc:
+        quarantine(path, f"{type(exc).__name__}: {exc}"[:120])
+        return None
+    if not out:
+        quarantine(path, "no arrays in the archive")
+        return None
+    return out
+
+
 def cached(ctx, key: str, compute, **params) -> dict:
+    """``compute()`` (a dict of arrays), cached under ``key`` and ``params`` (healing)."""
     safe = "".join(ch if ch.isalnum() or ch in "._-" else "_" for ch in key)
     path = ctx.cache_dir / f"{safe}-{_key(key, params)}.npz"
-    if ctx.use_cache and path.exists():
-        with np.load(path, allow_pickle=False) as z:
-            return {k: z[k] for k in z.files}
+    if ctx.use_cache:
+        hit = _load_npz(path)
+        if hit is not None:
+            return hit
     result = compute()
     if not isinstance(result, dict):
         raise TypeError(f"cached compute for {key!r} must return a dict of arrays")

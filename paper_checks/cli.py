@@ -6,6 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from ._cli_checks import check_out_dir, fs_error_line, seed_type
+
 
 def _add_check(sub):
     p = sub.add_parser("check", help="run the paper checks and write the report",
@@ -16,7 +18,8 @@ def _add_check(sub):
     p.add_argument("--out", default="build/paper_checks", help="output directory")
     p.add_argument("--no-cache", action="store_true", help="recompute every check")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.add_argument("--seed", type=int, default=20080329, help="root seed of every check")
+    p.add_argument("--seed", type=seed_type, default=20080329,
+                   help="root seed of every check, an integer in [0, 2**63 - 1]")
     p.set_defaults(func=_cmd_check)
 
 
@@ -25,12 +28,19 @@ def _cmd_check(args) -> int:
     from .runner import run_checks
 
     only = [s for s in args.only.split(",") if s.strip()] or None
+    problem = check_out_dir(args.out)
+    if problem:
+        print(f"predinfo check: error: {problem}", file=sys.stderr)
+        return 2
     try:
         rows = run_checks(full=args.full, only=only, out_dir=Path(args.out),
                           progress=not args.no_progress, use_cache=not args.no_cache,
                           seed=args.seed)
     except ValueError as exc:
         print(f"predinfo check: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # a file-system error is exit 2; 1 means "a check failed"
+        print(fs_error_line("predinfo check", exc), file=sys.stderr)
         return 2
     print(render_table(rows))
     print(f"\nreport: {Path(args.out) / 'report.md'}")

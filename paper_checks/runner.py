@@ -18,7 +18,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from . import checks as _checks_pkg
-from .cache import atomic_write_bytes, source_hash
+from .cache import atomic_write_bytes, load_json, source_hash
 from .items import EXPECTED, ITEMS, item_of
 from .registry import REGISTRY, CheckContext, CheckResult, CheckSpec, Outcome, Status
 
@@ -151,9 +151,8 @@ def run_checks(*, full: bool = False, only: Iterable[str] | None = None,
             if bar is not None:
                 bar.set_postfix_str(spec.id)
             cache_file = _row_cache(ctx, spec)
-            if use_cache and cache_file.exists():
-                row = CheckResult.from_json(json.loads(cache_file.read_text()))
-            else:
+            row = load_json(cache_file, CheckResult.from_json) if use_cache else None
+            if row is None:
                 row = run_one(spec, ctx)
                 if row.status is not Status.FAILED:
                     atomic_write_bytes(cache_file, json.dumps(row.to_json()).encode())

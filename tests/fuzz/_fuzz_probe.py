@@ -1,0 +1,220 @@
+"""The probe engine of the fuzz test: each call runs in a worker under a time and memory cap.
+
+Workers are forked from the test process (warm imports), cap their address space with
+``resource.setrlimit(RLIMIT_AS)`` (a blow-up becomes a MemoryError, reported as such)
+and time each call with ``signal.setitimer``: at the soft limit a :class:`ProbeTimeout`
+(a ``BaseException``, like ``KeyboardInterrupt``) is raised inside the call.  A call that
+then stops cleanly was interruptible; one that does not answer by the hard limit is
+killed and reported as a hang, and its worker is replaced.
+
+Outcomes: ``clean`` (ValueError/TypeError naming the argument), ``sensible`` (a finite
+result that passes the entry's check), ``interrupted`` (a huge size ran until the soft
+limit and stopped cleanly: the streaming promise), and the failures ``unclear`` (an
+error that does not name the argument), ``crash`` (any other exception, numpy's
+RuntimeWarnings included), ``blowup`` (MemoryError), ``nonsense`` (a value that must be
+refused was accepted), ``garbage`` (a non-finite or impossible result), ``hang``, ``died``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import math
+import multiprocessing as mp
+import os
+import resource
+import signal
+import time
+import warnings
+from multiprocessing.connection import wait
+
+import numpy as np
+
+OK = ("clean", "sensible", "interrupted")
+SOFT_S, HARD_S = 2.0, 6.0
+MEMORY_HEADROOM = 3 * 2**30
+
+
+class ProbeTimeout(BaseException):
+    """Raised inside a probe at the soft time limit (stands in for Ctrl-C)."""
+
+
+def _finite(obj, depth=0) -> bool:
+    """True when every number reachable in ``obj`` is finite."""
+    if depth > 4 or obj is None or isinstance(obj, (str, bytes, bool, np.bool_)):
+        return True
+    if isinstance(obj, (int, np.integer)):
+        return True
+    if isinstance(obj, (float, np.floating, complex, np.complexfloating)):
+        return math.isfinite(abs(obj))
+    if isinstance(obj, np.ndarray):
+        if obj.dtype.kind in "fc":
+            return bool(np.all(np.isfinite(obj)))
+        if obj.dtype.kind == "O":
+            return all(_finite(v, depth + 1) for v in obj.ravel()[:50])
+        return True
+    if isinstance(obj, dict):
+        return all(_finite(v, depth + 1) for v in obj.values())
+    if isinstance(obj, (list, tuple)):
+        return all(_finite(v, depth + 1) for v in obj[:200])
+    if dataclasses.is_dataclass(obj):
+        return all(_finite(getattr(obj, f.name), depth + 1) for f in dataclasses.fields(obj))
+    if type(obj).__module__.startswith("predinfo_theory") and hasattr(obj, "__dict__"):
+        return all(_finite(v, depth + 1) for k, v in vars(obj).items())
+    return True
+
+
+def _first(result):
+    """A generator's first item (a lazy call's work happens there)."""
+    if hasattr(result, "__next__") and hasattr(result, "close"):
+        try:
+            return next(result)
+        except StopIteration:
+            return None
+        finally:
+            result.close()
+    return result
+
+
+def run_one(entry_id, param, value, verdict, env) -> tuple[str, str]:
+    """Run one probe in this process; return (outcome, detail)."""
+    entries, receivers, baselines, checks = env
+    from _fuzz_table import Lazy, resolve
+
+    kwargs = {k: (v.build() if isinstance(v, Lazy) else v)
+              for k, v in baselines[entry_id].items()}
+    if param is not None:
+        kwargs[param] = value
+    signal.signal(signal.SIGALRM, _alarm)
+    started = time.monotonic()
+    try:
+        fn = resolve(entry_id, entries, receivers)
+        signal.setitimer(signal.ITIMER_REAL, SOFT_S)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", RuntimeWarning)
+            result = _first(fn(**kwargs))
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            check = checks.get(entry_id)
+            ok = _finite(result) and (check is None or check(kwargs, result, fn))
+    except ProbeTimeout:
+        huge = isinstance(value, (int, np.integer)) and abs(int(value)) >= 10**9
+        stopped = time.monotonic() - started
+        return ("interrupted" if huge else "hang",
+                f"ran past {SOFT_S:.0f} s, stopped {stopped - SOFT_S:.2f} s after the alarm")
+    except (ValueError, TypeError) as exc:  # WorkTooLargeError (also a MemoryError) too
+        msg = str(exc)
+        if param is None:
+            return "crash", f"baseline raised {type(exc).__name__}: {msg}"[:300]
+        named = param in msg
+        return ("clean" if named else "unclear"), f"{type(exc).__name__}: {msg}"[:300]
+    except MemoryError as exc:
+        return "blowup", f"MemoryError: {exc}"[:300]
+    except Exception as exc:  # any other exception is the finding
+        return "crash", f"{type(exc).__name__}: {exc}"[:300]
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+    if not ok:
+        return "garbage", f"returned {_short(result)}"
+    if verdict == "refuse":
+        return "nonsense", f"accepted, returned {_short(result)}"
+    return "sensible", ""
+
+
+def _alarm(signum, frame):
+    raise ProbeTimeout
+
+
+def _short(obj) -> str:
+    text = repr(obj)
+    return text if len(text) < 160 else text[:157] + "..."
+
+
+def _worker(conn, env):
+    soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+    with open("/proc/self/statm") as fh:
+        vm = int(fh.read().split()[0]) * resource.getpagesize()
+    cap = vm + MEMORY_HEADROOM
+    with contextlib.suppress(ValueError, OSError):
+        resource.setrlimit(resource.RLIMIT_AS, (cap if hard < 0 else min(cap, hard), hard))
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, 1)
+    os.dup2(devnull, 2)
+    while True:
+        try:
+            job = conn.recv()
+        except EOFError:
+            return
+        if job is None:
+            return
+        index, probe = job
+        conn.send((index, run_one(*probe, env)))
+
+
+def warm_up(probes, env) -> list[tuple[str, str]]:
+    """Run the baseline probes here, before forking, so workers inherit warm caches
+    (lambdified closed forms, transfer grids); returns their outcomes."""
+    import io
+    from contextlib import redirect_stderr, redirect_stdout
+
+    with redirect_stdout(io.StringIO()), redirect_stderr(io.StringIO()):
+        return [run_one(*p, env) for p in probes if p[1] is None]
+
+
+def run_probes(probes, env, *, workers=2) -> list[tuple[str, str]]:
+    """Run ``probes`` ((entry, param, value, verdict) tuples) on ``workers`` processes."""
+    ctx = mp.get_context("fork")
+    results: list = [None] * len(probes)
+    pending = list(range(len(probes)))[::-1]
+    pool: dict = {}
+
+    def spawn():
+        parent, child = ctx.Pipe()
+        proc = ctx.Process(target=_worker, args=(child, env), daemon=True)
+        proc.start()
+        child.close()
+        pool[parent] = [proc, None, 0.0]
+
+    for _ in range(workers):
+        spawn()
+    for conn in list(pool):
+        _feed(conn, pool, pending, probes)
+    try:
+        while any(slot[1] is not None for slot in pool.values()):
+            ready = wait([c for c, s in pool.items() if s[1] is not None], timeout=0.5)
+            for conn in ready:
+                proc, index, _ = pool[conn]
+                try:
+                    got_index, outcome = conn.recv()
+                    results[got_index] = outcome
+                    _feed(conn, pool, pending, probes)
+                except (EOFError, OSError):
+                    results[index] = ("died", f"worker exit code {proc.exitcode}")
+                    del pool[conn]
+                    spawn()
+                    _feed(list(pool)[-1], pool, pending, probes)
+            now = time.monotonic()
+            for conn, (proc, index, since) in list(pool.items()):
+                if index is not None and now - since > HARD_S:
+                    proc.kill()
+                    proc.join()
+                    results[index] = ("hang", f"no answer after {HARD_S:.0f} s; killed")
+                    del pool[conn]
+                    spawn()
+                    _feed(list(pool)[-1], pool, pending, probes)
+    finally:
+        for conn, (proc, _, _) in pool.items():
+            with contextlib.suppress(OSError):
+                conn.send(None)
+            proc.join(timeout=2)
+            if proc.is_alive():
+                proc.kill()
+    return results
+
+
+def _feed(conn, pool, pending, probes):
+    if not pending:
+        pool[conn][1] = None
+        return
+    index = pending.pop()
+    pool[conn][1], pool[conn][2] = index, time.monotonic()
+    conn.send((index, probes[index]))

@@ -1,0 +1,263 @@
+"""The fuzz table: every public callable, a valid baseline call, and each parameter's kind.
+
+*Every public callable* is every callable name in the ``__all__`` of the public modules
+(:data:`PUBLIC_MODULES`), plus the public methods (classmethods included) of every class
+among them.  Each needs a line in :data:`BASELINES` (the valid values of its required
+arguments, chosen small so a probe is cheap) or in :data:`EXEMPT` (with the reason), and
+every parameter must be classifiable by :func:`_fuzz_kinds.classify` (or be listed in
+:data:`KIND_OVERRIDES`): a new public function therefore fails ``test_table_is_complete``
+until it is described, and is fuzzed from then on.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+from dataclasses import dataclass
+
+import numpy as np
+from _fuzz_kinds import Kind, classify
+
+PUBLIC_MODULES = ("predinfo_theory", "predinfo_theory.arena", "predinfo_theory.information",
+                  "predinfo_theory.sweeps", "predinfo_theory.derivations")
+
+_rs = np.random.default_rng(20080)
+X = _rs.normal(size=300)
+Y = X + 0.5 * _rs.normal(size=300)
+AR = np.zeros(300)
+for _t in range(1, 300):
+    AR[_t] = 0.8 * AR[_t - 1] + _rs.normal()
+C2 = [[0.9, 0.0], [0.0, 0.9]]
+SMALL_GRID = {"c": [0.5], "sigma": [0.1], "n_steps": [50]}
+
+
+@dataclass(frozen=True)
+class Lazy:
+    """A baseline value built in the probe worker (``factory`` names a function here)."""
+
+    factory: str
+
+    def build(self):
+        return globals()[self.factory]()
+
+
+def _demo():
+    from predinfo_theory.sweeps import demo_task
+    return demo_task
+
+
+def _streaming():
+    import predinfo_theory as P
+
+    s = P.StreamingBinnedMI()
+    s.update(np.tanh(AR[:, None] / 3))
+    return s
+
+
+#: entry id -> valid values of the required (and speed-relevant) arguments
+BASELINES: dict[str, dict] = {
+    "bimodal_onset": {"sigma": 0.06},
+    "binned_quantities": {"c": 0.9, "sigma": 0.06},
+    "effective_gain": {"c": 1.2, "sigma": 0.06},
+    "entropy_from_counts": {"counts": np.array([3.0, 1.0, 0.0, 4.0])},
+    "exact_conditional_entropy": {"c": 0.9, "sigma": 0.06},
+    "exact_entropy": {"c": 0.9, "sigma": 0.06},
+    "exact_gradient_ascent": {"c0": 0.9, "sigma": 0.06},
+    "exact_mutual_information": {"c": 0.9, "sigma": 0.06},
+    "fixed_points": {"c": 1.5},
+    "learn_arena": {"c0": 0.9, "n_steps": 40, "eps": 0.01, "rng": 1},
+    "learn_loop": {"C0": C2, "sigma": 0.06, "n_steps": 50, "eps": 0.01, "rng": 1},
+    "learn_map": {"c0": 0.9, "sigma": 0.06, "n_steps": 50, "eps": 0.01, "rng": 1},
+    "learning_rule_fixed_point": {},
+    "linear_gain": {"c": 1.5},
+    "log_mixing_time": {"c": 0.9, "sigma": 0.06},
+    "map_statistics": {"c": 0.9, "sigma": 0.06, "n_steps": 200, "rng": 1},
+    "meanfield_solutions": {"c": 1.2, "sigma": 0.06},
+    "mi_bimodal": {"L": 0.5},
+    "mi_from_counts": {"joint": np.array([[3.0, 1.0], [1.0, 3.0]])},
+    "mi_gaussian": {"c": 0.5},
+    "mi_maximum": {"sigma": 0.06},
+    "mi_meanfield": {"c": 1.2, "sigma": 0.06},
+    "mi_unimodal": {"L": 0.5},
+    "mixing_time": {"c": 0.9, "sigma": 0.06},
+    "mutual_information": {"x": X, "y": Y},
+    "permutation_test": {"x": X, "y": Y, "n_permutations": 20, "rng": 1},
+    "predictive_information": {"series": AR},
+    "rule_adiabatic_point": {"sigma": 0.06},
+    "rule_mean_drift": {"c": 0.9, "sigma": 0.06},
+    "simulate_linear": {"c": 0.5, "sigma": 0.06, "n_steps": 50, "rng": 1},
+    "simulate_loop": {"C": C2, "sigma": 0.06, "n_steps": 50, "rng": 1},
+    "simulate_map": {"c": 0.9, "sigma": 0.06, "n_steps": 50, "rng": 1},
+    "stable_fixed_point": {"c": 1.5},
+    "stationary_density": {"c": 0.9, "sigma": 0.06},
+    "stream_map": {"c": 0.9, "sigma": 0.06, "n_steps": 50, "chunk_steps": 16, "rng": 1},
+    "sweep": {"fn": Lazy("_demo"), "grid": SMALL_GRID, "executor": "serial", "progress": False},
+    "demo_task": {"c": 0.5, "sigma": 0.1, "n_steps": 50, "rng": 1},
+    "derive": {"paper_id": "eq9"},
+    "statements": {},
+    "Binned": {}, "KSG": {}, "Gaussian": {}, "MutualInformation": {},
+    "PredictiveInformation": {}, "StreamingBinnedMI": {}, "Arena": {}, "RobotParams": {},
+    "World": {"rng": 1},
+    "run": {"c": 0.9, "n_steps": 50, "rng": 1},
+    "delay_embed": {"series": AR[:, None], "past": 1, "future": 1},
+    "resolve_estimator": {"estimator": "binned"},
+    # methods
+    "Binned.digits": {"a": X[:, None]}, "Binned.codes": {"digits": np.array([[0, 1], [2, 3]])},
+    "Binned.shuffle_bias": {"x": X, "y": Y, "n_shuffles": 3, "rng": 1},
+    "Binned.estimate": {"x": X, "y": Y}, "Binned.local": {"x": X, "y": Y},
+    "KSG.estimate": {"x": X, "y": Y}, "KSG.local": {"x": X, "y": Y},
+    "Gaussian.estimate": {"x": X, "y": Y}, "Gaussian.local": {"x": X, "y": Y},
+    "MutualInformation.estimate": {"x": X, "y": Y}, "MutualInformation.local": {"x": X, "y": Y},
+    "PredictiveInformation.embed": {"series": AR},
+    "PredictiveInformation.estimate": {"series": AR},
+    "PredictiveInformation.local": {"series": AR},
+    "StreamingBinnedMI.update": {"chunk": np.tanh(AR[:, None] / 3)},
+    "StreamingBinnedMI.merge": {"other": Lazy("_streaming")},
+    "StreamingBinnedMI.value": {}, "StreamingBinnedMI.entropy": {},
+    "StreamingBinnedMI.joint_entropy": {}, "StreamingBinnedMI.conditional_entropy": {},
+    "Arena.paper": {}, "Arena.empty": {}, "Arena.mirrored": {},
+    "Arena.obstacle_distance": {"x": 0.5, "y": 0.5}, "Arena.clearance": {"x": 0.5, "y": 0.5},
+    "Arena.obstacle_at": {"x": 0.5, "y": 0.5}, "Arena.free_fraction": {"resolution": 41},
+    "Arena.cell_index": {"x": 0.5, "y": 0.5},
+    "RobotParams.points": {}, "RobotParams.describe": {},
+    "World.sense": {}, "World.step": {"y": np.array([[0.1, 0.1]])}, "World.outline": {},
+    "ArenaRun.mutual_information": {}, "ArenaRun.entropy": {},
+    "ArenaRun.conditional_entropy": {}, "ArenaRun.visit_counts": {},
+    "ArenaRun.spatial_entropy": {}, "ArenaRun.cells_visited": {},
+    "ArenaRun.radius_of_gyration": {}, "ArenaRun.distance": {},
+    "ArenaRun.contact_fraction": {}, "ArenaRun.blocked_fraction": {},
+    "ArenaRun.deadlock_fraction": {}, "ArenaRun.longest_blocked": {},
+    "ArenaRun.max_penetration": {},
+    "SweepResult.params": {"index": 0}, "SweepResult.to_array": {},
+    "SweepResult.stack": {}, "SweepResult.to_dict": {},
+    "Derivation.latex": {}, "Derivation.show": {},
+}
+
+#: entry id -> why it is not an entry point for user-supplied values
+EXEMPT: dict[str, str] = {
+    "ShortSeriesWarning": "a warning class raised by the estimators, not called by users",
+    "SweepTaskWarning": "a warning class raised by sweep, not called by users",
+    "SweepResult": "a result record built by sweep (its methods are fuzzed)",
+    "ArenaRun": "a result record built by arena.run (its methods are fuzzed)",
+    "PermutationResult": "a result record built by permutation_test",
+    "ConvergenceTrace": "a result namedtuple of StreamingBinnedMI",
+    "Derivation": "a result record built by derive (its methods are fuzzed)",
+    "Estimator": "the abstract estimator base (its methods are fuzzed on each estimator)",
+    "Estimator.estimate": "abstract; fuzzed on Binned, Gaussian and KSG",
+    "Estimator.local": "abstract; fuzzed on Binned, Gaussian and KSG",
+}
+
+#: (entry id, parameter) -> kind, where the docstring does not say enough
+KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
+    ("sweep", "fn"): Kind("object"),
+    ("sweep", "grid"): Kind("object"),
+    ("sweep", "executor"): Kind("object", optional=True),
+    ("sweep", "store"): Kind("object", optional=True),
+    ("derive", "paper_id"): Kind("text"),
+    ("StreamingBinnedMI.merge", "other"): Kind("object"),
+    ("Binned.digits", "name"): Kind("text"),
+    ("SweepResult.params", "index"): Kind("int", low=0),
+    ("SweepResult.to_array", "key"): Kind("object", optional=True),
+}
+
+
+def _receivers():
+    """Factories of the instance each method entry is called on (cheap, deterministic)."""
+    import predinfo_theory as P
+    from predinfo_theory import arena
+    from predinfo_theory.derivations import derive
+
+    return {
+        "Binned": P.Binned, "KSG": P.KSG, "Gaussian": P.Gaussian,
+        "MutualInformation": P.MutualInformation,
+        "PredictiveInformation": P.PredictiveInformation,
+        "StreamingBinnedMI": _streaming,
+        "Arena": arena.Arena.paper, "RobotParams": arena.RobotParams,
+        "World": lambda: arena.World(rng=1),
+        "ArenaRun": lambda: arena.run(0.9, 50, rng=1),
+        "SweepResult": lambda: P.sweep(_demo(), SMALL_GRID, executor="serial",
+                                       progress=False),
+        "Derivation": lambda: derive("eq9"),
+    }
+
+
+@dataclass
+class Entry:
+    """One public callable: ``id`` is ``name`` or ``Class.method``."""
+
+    id: str
+    obj: object
+    owner: str | None  # class name for a method entry
+
+
+def public_entries() -> dict[str, Entry]:
+    """Every public callable of :data:`PUBLIC_MODULES` and the public methods of classes."""
+    out: dict[str, Entry] = {}
+    for modname in PUBLIC_MODULES:
+        mod = importlib.import_module(modname)
+        for name in mod.__all__:
+            obj = getattr(mod, name)
+            if not callable(obj) or inspect.ismodule(obj):
+                continue
+            out.setdefault(name, Entry(name, obj, None))
+            if inspect.isclass(obj):
+                for mname, member in inspect.getmembers(obj):
+                    if mname.startswith("_") or not callable(member):
+                        continue
+                    if not getattr(member, "__module__", "").startswith("predinfo_theory"):
+                        continue
+                    mid = f"{name}.{mname}"
+                    out.setdefault(mid, Entry(mid, member, name))
+    return out
+
+
+def _doc_params(obj) -> dict[str, tuple[str, str]]:
+    from numpydoc.docscrape import ClassDoc, FunctionDoc
+
+    try:
+        doc = ClassDoc(obj) if inspect.isclass(obj) else FunctionDoc(obj)
+    except Exception:  # a docstring numpydoc cannot parse: no hints
+        return {}
+    table = {}
+    for p in doc["Parameters"]:
+        for name in p.name.replace("*", "").split(","):
+            table[name.strip()] = (p.type, " ".join(p.desc))
+    return table
+
+
+def parameters(entry: Entry) -> dict[str, Kind | None]:
+    """Each parameter of ``entry`` with its kind (None: could not be classified)."""
+    try:
+        sig = inspect.signature(entry.obj)
+    except (TypeError, ValueError):
+        return {}
+    docs = _doc_params(entry.obj)
+    out = {}
+    for name, p in sig.parameters.items():
+        if name in ("self", "cls") or p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD):
+            continue
+        if name.startswith("_"):
+            continue
+        override = KIND_OVERRIDES.get((entry.id, name))
+        if override is not None:
+            out[name] = override
+            continue
+        doc_type, doc_desc = docs.get(name, ("", ""))
+        ann = p.annotation if p.annotation is not p.empty else ""
+        ann = ann if isinstance(ann, str) else getattr(ann, "__name__", str(ann))
+        has_default = p.default is not p.empty
+        out[name] = classify(name, doc_type, doc_desc, ann,
+                             p.default if has_default else None, has_default)
+    return out
+
+
+def resolve(entry_id: str, entries: dict[str, Entry], receivers: dict):
+    """The bound callable of ``entry_id`` (instances built fresh by the receiver factory)."""
+    entry = entries[entry_id]
+    if entry.owner is None:
+        return entry.obj
+    method = entry_id.split(".", 1)[1]
+    attr = inspect.getattr_static(entries[entry.owner].obj, method)
+    if isinstance(attr, (classmethod, staticmethod)):
+        return getattr(entries[entry.owner].obj, method)
+    return getattr(receivers[entry.owner](), method)

@@ -1,0 +1,112 @@
+"""Fuzz every public callable with bad arguments, one argument at a time (issue 11).
+
+Each probe replaces one argument of a valid, cheap baseline call by a bad value (the
+canonical list of :mod:`_fuzz_kinds` plus values drawn by hypothesis) and must end in a
+clear error naming the argument (``ValueError``/``TypeError``) or, where the value may be
+acceptable, a finite, sensible result, within the time and memory caps of
+:mod:`_fuzz_probe`.  The counts are printed in the test summary (``fuzz:`` line).
+"""
+
+from __future__ import annotations
+
+import collections
+import json
+import os
+
+import pytest
+from _fuzz_checks import CHECKS
+from _fuzz_probe import OK, run_probes, warm_up
+from _fuzz_table import (
+    BASELINES,
+    EXEMPT,
+    _receivers,
+    parameters,
+    public_entries,
+)
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
+
+#: hypothesis batches: each draws one more bad value for every fuzzed parameter
+N_DRAWN = int(os.environ.get("FUZZ_EXAMPLES", "2"))
+
+
+def _fuzzed():
+    entries = public_entries()
+    table = {eid: parameters(e) for eid, e in entries.items() if eid not in EXEMPT}
+    return entries, table
+
+
+def test_table_is_complete():
+    """Every public callable has a baseline (or a stated exemption) and classified args."""
+    entries, table = _fuzzed()
+    missing = sorted(e for e in entries if e not in BASELINES and e not in EXEMPT)
+    assert not missing, f"public callables without a fuzz-table entry: {missing}"
+    stale = sorted(set(BASELINES) - set(entries))
+    assert not stale, f"fuzz-table entries that are no longer public: {stale}"
+    unclassified = sorted(f"{eid}({p})" for eid, ps in table.items()
+                          for p, kind in ps.items() if kind is None)
+    assert not unclassified, f"parameters the fuzz table cannot classify: {unclassified}"
+    for eid, base in BASELINES.items():
+        if eid in table:
+            unknown = set(base) - set(table[eid])
+            assert not unknown, f"{eid}: baseline names unknown parameters {unknown}"
+
+
+def _drawn(keys, kinds) -> list[list]:
+    """``N_DRAWN`` batches of hypothesis values, one per (entry, parameter) key."""
+    out: list[list] = []
+
+    @settings(max_examples=N_DRAWN, phases=[Phase.explicit, Phase.generate], database=None,
+              deadline=None, suppress_health_check=list(HealthCheck))
+    @given(st.data())
+    def collect(data):
+        out.append([data.draw(kinds[k].strategy(), label=f"{k[0]}({k[1]})") for k in keys])
+
+    collect()
+    return out[:N_DRAWN]
+
+
+def build_probes(table):
+    probes = [(eid, None, None, "valid") for eid in sorted(table)]
+    keys, kinds = [], {}
+    for eid in sorted(table):
+        for pname, kind in table[eid].items():
+            keys.append((eid, pname))
+            kinds[(eid, pname)] = kind
+            for value in kind.canonical():
+                verdict = kind.verdict(value)
+                if verdict != "valid":
+                    probes.append((eid, pname, value, verdict))
+    for batch in _drawn(keys, kinds):
+        for key, value in zip(keys, batch, strict=True):
+            verdict = kinds[key].verdict(value)
+            if verdict != "valid":
+                probes.append((*key, value, verdict))
+    return probes
+
+
+@pytest.mark.slow
+def test_fuzz_public_api(record_property):
+    entries, table = _fuzzed()
+    env = (entries, _receivers(), BASELINES, CHECKS)
+    probes = build_probes(table)
+    warm_up(probes, env)
+    outcomes = run_probes(probes, env, workers=2)
+    counts = collections.Counter(o for o, _ in outcomes)
+    summary = (f"fuzz: {len(probes)} probes of {len(table)} public callables: "
+               f"{counts['clean']} clean errors, {counts['sensible']} sensible results, "
+               f"{counts['interrupted']} interruptible long runs; failures: "
+               + (", ".join(f"{counts[k]} {k}" for k in sorted(counts) if k not in OK)
+                  or "none"))
+    record_property("fuzz_summary", summary)
+    print(summary)
+    failures = [(p, o) for p, o in zip(probes, outcomes, strict=True) if o[0] not in OK]
+    if os.environ.get("FUZZ_REPORT"):
+        with open(os.environ["FUZZ_REPORT"], "w") as fh:
+            json.dump([{"entry": p[0], "param": p[1], "value": repr(p[2])[:80],
+                        "verdict": p[3], "outcome": o[0], "detail": o[1]}
+                       for p, o in zip(probes, outcomes, strict=True)], fh, indent=1)
+    baseline_bad = [(p[0], o) for p, o in failures if p[1] is None]
+    assert not baseline_bad, f"baseline calls that are not sensible: {baseline_bad}"
+    lines = [f"  {o[0]:8s} {p[0]}({p[1]}={p[2]!r:.60}): {o[1]}" for p, o in failures[:80]]
+    assert not failures, summary + "\n" + "\n".join(lines)
