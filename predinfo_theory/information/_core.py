@@ -16,7 +16,7 @@ import warnings
 
 import numpy as np
 
-from .._validation import check_base, to_base
+from .._validation import check_base, check_int, to_base
 
 __all__ = ["Estimator", "ShortSeriesWarning", "as_samples", "as_pair", "unit_name", "delay_embed"]
 
@@ -64,8 +64,11 @@ def as_samples(name: str, value) -> np.ndarray:
     """Validate samples: shape (n,) or (n, d) of finite numbers -> float array (n, d)."""
     if isinstance(value, (str, bytes)) or value is None:
         raise ValueError(f"{name} must be a numeric array of shape (n,) or (n, d), got {value!r}")
+    raw = np.asarray(value) if not isinstance(value, np.ndarray) else value
+    if raw.dtype.kind == "c":  # never truncate to the real part
+        raise ValueError(f"{name} must be real, got complex values (dtype {raw.dtype})")
     try:
-        arr = np.asarray(value, dtype=float)
+        arr = np.asarray(raw, dtype=float)
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be numeric, got {type(value).__name__}") from None
     if arr.ndim == 1:
@@ -96,7 +99,36 @@ def delay_embed(series: np.ndarray, past: int, future: int) -> tuple[np.ndarray,
     Row t (t = 0..n-past-future) of ``past_block`` is (x_t, ..., x_{t+past-1}) and of
     ``future_block`` is (x_{t+past}, ..., x_{t+past+future-1}), each flattened to
     (past*d,) and (future*d,): the pair (X_{s-k+1..s}, X_{s+1..s+l}) with s = t+past-1.
+
+    Parameters
+    ----------
+    series : array_like of shape (n,) or (n, d)
+        Finite real samples, time first (a 1-D series is one channel).
+    past, future : int
+        Block lengths k >= 1 and l >= 1, with k + l <= n.
+
+    Returns
+    -------
+    (past_block, future_block) : ndarrays of shape (n - k - l + 1, k d), (..., l d)
+
+    Raises
+    ------
+    ValueError
+        Non-finite, complex or empty ``series``; ``past`` or ``future`` not an int >= 1;
+        ``past + future > n``.
     """
+    past = check_int("past", past, minimum=1)
+    future = check_int("future", future, minimum=1)
+    series = as_samples("series", series)
+    n, d = series.shape
+    if past + future > n:
+        raise ValueError(f"past + future must be <= the series length n = {n}, got "
+                         f"past = {past}, future = {future}")
+    return _embed(series, past, future)
+
+
+def _embed(series: np.ndarray, past: int, future: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`delay_embed` of an already validated (n, d) array (any dtype)."""
     n, d = series.shape
     m = n - past - future + 1
     pb = np.empty((m, past * d), dtype=series.dtype)
@@ -145,7 +177,7 @@ class Estimator:
 
     def _pi_nats(self, series: np.ndarray, past: int, future: int) -> tuple[float, int, int, int]:
         """Predictive information of a validated (n, d) series: (nats, n_used, dx, dy)."""
-        pb, fb = delay_embed(series, past, future)
+        pb, fb = _embed(series, past, future)
         self._check_n(pb.shape[0])
         return self._mi_nats(pb, fb), pb.shape[0], pb.shape[1], fb.shape[1]
 

@@ -11,7 +11,7 @@ import math
 import numpy as np
 
 from .._validation import as_rng, check_int, to_base
-from ._core import Estimator, as_pair, delay_embed
+from ._core import Estimator, _embed, as_pair, as_samples
 from .counts import _mi_bits
 from .streaming import _check_range
 
@@ -79,7 +79,10 @@ class Binned(Estimator):
 
     # ------------------------------------------------------------------ binning
     def digits(self, a: np.ndarray, name: str = "x") -> np.ndarray:
-        """Bin numbers (n, d) in 0..bins-1 of validated samples (n, d)."""
+        """Bin numbers (n, d) in 0..bins-1 of samples (n,) or (n, d) (validated here)."""
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"name must be a non-empty string, got {name!r}")
+        a = as_samples(name, a)
         b = self.bins
         if self.range is None and a.shape[1] == 1:  # fast path: scalar range of one column
             col = a[:, 0]
@@ -116,6 +119,14 @@ class Binned(Estimator):
 
     def codes(self, digits: np.ndarray) -> tuple[np.ndarray, int]:
         """One label per sample from its digits: (labels (n,), number of labels)."""
+        digits = np.asarray(digits) if not isinstance(digits, (str, bytes)) else digits
+        if (not isinstance(digits, np.ndarray) or digits.dtype.kind not in "iu"
+                or digits.ndim != 2 or digits.shape[1] == 0):
+            raise ValueError("digits must be an integer array of shape (n, d) (from "
+                             f"Binned.digits), got {digits!r:.80}")
+        if digits.size and (digits.min() < 0 or digits.max() >= self.bins):
+            raise ValueError(f"digits must lie in [0, {self.bins - 1}], got values in "
+                             f"[{digits.min()}, {digits.max()}]")
         n, d = digits.shape
         b = self.bins
         if d == 1:
@@ -188,7 +199,7 @@ class Binned(Estimator):
     def _pi_nats(self, series, past, future):
         # bin the whole series once (range of the whole series), then embed the bin numbers
         dig = self.digits(series, "series")
-        pb, fb = delay_embed(dig, past, future)
+        pb, fb = _embed(dig, past, future)
         lx, nx = self.codes(pb)
         ly, ny = self.codes(fb)
         return (self._mi_labels(lx, nx, ly, ny, self.miller_madow), pb.shape[0],

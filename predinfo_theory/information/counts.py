@@ -21,7 +21,7 @@ import numbers
 
 import numpy as np
 
-from .._validation import as_finite_array, check_base, to_base
+from .._validation import as_finite_array, check_base, check_flag, to_base
 
 __all__ = ["entropy_from_counts", "mi_from_counts"]
 
@@ -34,6 +34,27 @@ def _as_counts(name: str, counts) -> np.ndarray:
         bad = c[c < 0].ravel()[0]
         raise ValueError(f"{name} must be >= 0, got an array containing {bad}")
     return c
+
+
+def _normalised(c: np.ndarray, axes) -> tuple[np.ndarray, np.ndarray]:
+    """Counts scaled per histogram by the power of two at their largest entry (so huge or
+    denormal counts sum without overflow or underflow; a power of two scales exactly, so
+    ordinary counts give bit-identical results) and the true totals N (inf on overflow)."""
+    top = np.max(c, axis=axes, keepdims=True) if c.size else np.ones(c.shape)
+    _, exponent = np.frexp(np.where(top > 0, top, 1.0))
+    scale = np.ldexp(1.0, exponent - 1)  # cs in [1, 2): no overflow at 1e308
+    cs = c / scale
+    with np.errstate(over="ignore"):
+        n = np.sum(cs, axis=axes) * np.squeeze(scale, axis=axes)
+    return cs, n
+
+
+def _check_integer_counts(name: str, c: np.ndarray) -> None:
+    """Miller-Madow counts occupied bins and totals: it needs integer counts."""
+    frac = c != np.floor(c)
+    if np.any(frac):
+        raise ValueError(f"{name} must be integer counts for miller_madow=True, got an "
+                         f"array containing {c[frac].ravel()[0]!r}")
 
 
 def _plogq_sum(p: np.ndarray, q: np.ndarray, axes) -> np.ndarray:
@@ -74,7 +95,12 @@ def entropy_from_counts(counts, *, axis=-1, base=2, miller_madow=False):
     ------
     ValueError
         Non-finite or negative counts, an empty histogram (no bins or total 0), a bad axis
-        or base.
+        or base, a non-bool ``miller_madow``, non-integer counts with ``miller_madow``.
+
+    Notes
+    -----
+    Each histogram is divided by its largest count before summing, so counts near the
+    float limits (``[1e308, 1e308]``) or denormal counts give the right value (1 bit).
 
     Examples
     --------
@@ -85,16 +111,19 @@ def entropy_from_counts(counts, *, axis=-1, base=2, miller_madow=False):
     """
     c = _as_counts("counts", counts)
     check_base(base)
+    miller_madow = check_flag("miller_madow", miller_madow)
     if isinstance(axis, bool) or not isinstance(axis, numbers.Integral):
         raise ValueError(f"axis must be an integer, got {axis!r}")
     if not -c.ndim <= axis < c.ndim:
         raise ValueError(f"axis must be in [{-c.ndim}, {c.ndim - 1}], got {axis!r}")
     c = np.moveaxis(c, axis, -1)
-    n = c.sum(axis=-1)
+    if miller_madow:
+        _check_integer_counts("counts", c)
+    cs, n = _normalised(c, -1) if c.shape[-1] else (c, np.zeros(c.shape[:-1]))
     if c.shape[-1] == 0 or np.any(n <= 0):
         raise ValueError("counts must hold a non-empty histogram (total > 0) along axis "
                          f"{axis}, got totals {np.asarray(n).ravel()[:6].tolist()}")
-    p = c / n[..., None]
+    p = cs / np.sum(cs, axis=-1)[..., None]
     h_bits = np.maximum(-_plogq_sum(p, p, -1), 0.0)  # -0.0 and round-off: H >= 0
     if miller_madow:
         occupied = np.count_nonzero(c, axis=-1)
@@ -125,7 +154,8 @@ def mi_from_counts(joint, *, base=2, miller_madow=False):
     Raises
     ------
     ValueError
-        Fewer than 2 dimensions, non-finite or negative counts, an empty histogram.
+        Fewer than 2 dimensions, non-finite or negative counts, an empty histogram,
+        a non-bool ``miller_madow``, non-integer counts with ``miller_madow``.
 
     Examples
     --------
@@ -136,13 +166,29 @@ def mi_from_counts(joint, *, base=2, miller_madow=False):
     """
     c = _as_counts("joint", joint)
     check_base(base)
+    miller_madow = check_flag("miller_madow", miller_madow)
     if c.ndim < 2:
         raise ValueError(f"joint must have shape (..., nx, ny), got shape {c.shape}")
-    n = c.sum(axis=(-2, -1))
-    if c.shape[-1] == 0 or c.shape[-2] == 0 or np.any(n <= 0):
+    if miller_madow:
+        _check_integer_counts("joint", c)
+    if c.shape[-1] == 0 or c.shape[-2] == 0:
+        raise ValueError(f"joint must hold non-empty histograms, got shape {c.shape}")
+    cs, n = _normalised(c, (-2, -1))
+    if np.any(n <= 0):
         raise ValueError("joint must hold non-empty histograms (total > 0), got totals "
                          f"{np.asarray(n).ravel()[:6].tolist()}")
-    return _finish(_mi_bits(c, n, miller_madow), base)
+    mi = _mi_bits(cs, np.sum(cs, axis=(-2, -1)), False)
+    if miller_madow:
+        mi = mi + _miller_madow_mi_bits(c, n)
+    return _finish(mi, base)
+
+
+def _miller_madow_mi_bits(c: np.ndarray, n) -> np.ndarray:
+    """Miller-Madow correction of the plug-in MI, (m_x + m_y − m_xy − 1)/(2N ln 2) bits."""
+    mx = np.count_nonzero(c.sum(axis=-1), axis=-1)
+    my = np.count_nonzero(c.sum(axis=-2), axis=-1)
+    mxy = np.count_nonzero(c, axis=(-2, -1))
+    return ((mx - 1) + (my - 1) - (mxy - 1)) / (2.0 * n * math.log(2))
 
 
 def _mi_bits(c: np.ndarray, n, miller_madow: bool):

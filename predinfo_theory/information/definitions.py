@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validation import check_base, check_int
-from ._core import Estimator, as_samples, delay_embed, unit_name
+from ._core import Estimator, _embed, as_samples, unit_name
 from .binned import Binned
 from .gaussian import Gaussian
 from .ksg import KSG
@@ -130,7 +130,7 @@ class PredictiveInformation:
 
     def embed(self, series) -> tuple[np.ndarray, np.ndarray]:
         """(past block (m, k*d), future block (m, l*d)) with m = n - k - l + 1."""
-        return delay_embed(self._series(series), self.past, self.future)
+        return _embed(self._series(series), self.past, self.future)
 
     def estimate(self, series, estimator="binned") -> float:
         """Estimate the predictive information of a time-first series (n,) or (n, d)."""

@@ -39,8 +39,8 @@ class Gaussian(Estimator):
     ML covariance the quadratic forms average to d_xy − d_x − d_y = 0, so the mean of the
     locals is the estimate.  A singular joint covariance with regular marginals (an exact
     linear relation, smallest eigenvalue of the correlation matrix <= 1e-12 times the largest)
-    gives +inf; a constant dimension or linearly dependent dimensions within x or y raise
-    ValueError.
+    raises ValueError (the MI is infinite); a constant dimension or linearly dependent
+    dimensions within x or y raise ValueError.
 
     Examples
     --------
@@ -59,6 +59,8 @@ class Gaussian(Estimator):
 
     def _parts(self, x, y):
         z = np.hstack([x, y])
+        top = np.max(np.abs(z), axis=0)
+        z = z / np.where(top > 0, top, 1.0)  # MI is scale-free; no overflow near 1e308
         z = z - z.mean(axis=0)
         dx = x.shape[1]
         sd = np.sqrt(np.mean(z * z, axis=0))
@@ -79,7 +81,8 @@ class Gaussian(Estimator):
                              "linearly dependent)")
         lxy = _logdet(s)
         if not math.isfinite(lxy):
-            return math.inf
+            raise ValueError("x and y are linearly dependent (singular joint covariance): "
+                             "their Gaussian MI is infinite")
         return max(0.5 * (lx + ly - lxy), 0.0)
 
     def _mi_nats(self, x, y) -> float:

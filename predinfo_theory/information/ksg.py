@@ -18,6 +18,11 @@ from ._core import Estimator, _user_stacklevel
 __all__ = ["KSG"]
 
 
+#: largest fraction of samples with a zero k-th neighbour distance KSG accepts (with a
+#: warning); more raises ValueError, since each adds about psi(N) - psi(k) nats of bias
+_MAX_TIED = 0.01
+
+
 def _fix_prefix(pred, n: int, idx: np.ndarray) -> np.ndarray:
     """Move idx to the length of the true prefix of a monotone predicate pred(j, rows)."""
     rows = np.arange(idx.size)
@@ -151,8 +156,15 @@ class KSG(Estimator):
 
     def _local_nats(self, x, y) -> np.ndarray:
         n = x.shape[0]
+        if np.all(x == x[0]) or np.all(y == y[0]):  # a constant variable: I = 0 exactly
+            return np.zeros(n)
         eps = self._eps(np.hstack([x, y]))
         n_zero = int(np.count_nonzero(eps == 0))
+        if n_zero > _MAX_TIED * n:  # each such sample adds about psi(N) - psi(k): garbage
+            raise ValueError(f"x and y are too heavily tied for KSG: {n_zero} of {n} samples "
+                             f"have more than k = {self.k} exact duplicates (k-th neighbour "
+                             "distance 0); KSG needs continuous data: add tiny noise or use "
+                             "Binned")
         if n_zero:
             warnings.warn(f"KSG: {n_zero} of {n} samples have more than k = {self.k} exact "
                           "duplicates (k-th neighbour distance 0); KSG assumes continuous "

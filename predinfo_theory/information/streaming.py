@@ -218,8 +218,10 @@ class StreamingBinnedMI:
         c = self._counts.reshape(*self._series_shape, self.bins, self.bins)
         if axis is None:
             return c
-        axes = (axis,) if np.ndim(axis) == 0 else tuple(axis)
+        axes = (axis,) if np.ndim(axis) == 0 else tuple(np.ravel(axis))
         nd = len(self._series_shape)
+        if not axes:
+            raise ValueError(f"axis must be None, an int or a non-empty tuple, got {axis!r}")
         for a in axes:
             if isinstance(a, bool) or not isinstance(a, (int, np.integer)) or not -nd <= a < nd:
                 raise ValueError(f"axis must name series axes in [{-nd}, {nd - 1}], got {axis!r}")

@@ -212,17 +212,33 @@ def test_gaussian_multivariate_truth():
 
 def test_gaussian_degenerate_inputs():
     x, _ = _pair(100, 13)
-    assert Gaussian().estimate(x, 2 * x + 1) == math.inf
+    with pytest.raises(ValueError, match="linearly dependent"):  # the MI is infinite
+        Gaussian().estimate(x, 2 * x + 1)
     with pytest.raises(ValueError, match="x must not be constant"):
         Gaussian().estimate(np.ones(100), x)
     with pytest.raises(ValueError, match="y must have a non-singular covariance"):
         Gaussian().estimate(x, np.column_stack([x, 2 * x]))
 
 
-def test_ksg_warns_on_duplicated_samples():
+def test_ksg_refuses_heavily_tied_samples():
     x = np.repeat(np.arange(20.0), 10)  # each value 10 times > k = 4: distance 0
-    with pytest.warns(UserWarning, match="exact duplicates"):
+    with pytest.raises(ValueError, match="too heavily tied.*200 of 200"):
         KSG(4).estimate(x, x)
+
+
+def test_ksg_warns_on_a_few_duplicated_samples():
+    x, y = _pair(1000, 14)
+    x[:6], y[:6] = x[0], y[0]   # 6 copies of one sample > k = 4: 6 of 1000 tied (< 1 %)
+    with pytest.warns(UserWarning, match="exact duplicates"):
+        KSG(4).estimate(x, y)
+
+
+def test_ksg_of_a_constant_is_exactly_zero():
+    # I(X; c) = 0 for a constant c; without the special case every eps_i is 0 and the
+    # estimate is psi(k) + psi(N) - 2 psi(1), about 12 bits at N = 500
+    assert KSG().estimate(np.ones(500), np.ones(500)) == 0.0
+    x, _ = _pair(500, 15)
+    assert KSG().estimate(x, np.ones(500)) == 0.0
 
 
 def test_binned_rejects_unbinnable_range():
