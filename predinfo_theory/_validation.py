@@ -83,7 +83,8 @@ def as_finite_array(name: str, value, *, dtype=float, ndim=None, min_size: int =
                          f"got shape {arr.shape}")
     if arr.dtype.kind in "fc" and not np.all(np.isfinite(arr)):
         bad = arr[~np.isfinite(arr)].ravel()[0]
-        raise ValueError(f"{name} must be finite, got {_show(value)} (contains {bad})")
+        where = f" in {_show(value)}" if arr.ndim else ""
+        raise ValueError(f"{name} must be finite, got {bad}{where}")
     return arr
 
 
@@ -106,13 +107,21 @@ def check_finite(name: str, value) -> float:
     return x
 
 
-def check_positive(name: str, value, *, allow_zero: bool = False) -> float:
-    """Validate a finite scalar ``> 0`` (or ``>= 0`` with ``allow_zero``)."""
+def check_positive(name: str, value, *, allow_zero: bool = False, minimum=None,
+                   maximum=None) -> float:
+    """Validate a finite scalar ``> 0`` (or ``>= 0`` with ``allow_zero``), optionally
+    within the sensible range ``[minimum, maximum]`` (physical or numerical limits)."""
     x = check_finite(name, value)
     if allow_zero and x < 0:
         raise ValueError(f"{name} must be >= 0, got {value!r}")
     if not allow_zero and x <= 0:
         raise ValueError(f"{name} must be > 0, got {value!r}")
+    if minimum is not None and x < minimum:
+        raise ValueError(f"{name} must be >= {minimum:g} (sensible range "
+                         f"[{minimum:g}, {maximum if maximum is not None else math.inf:g}]), "
+                         f"got {value!r}")
+    if maximum is not None and x > maximum:
+        raise ValueError(f"{name} must be <= {maximum:g} (sensible range), got {value!r}")
     return x
 
 

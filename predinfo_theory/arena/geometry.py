@@ -19,9 +19,19 @@ import dataclasses
 
 import numpy as np
 
-from .._validation import as_finite_array, check_positive
+from .._validation import (
+    as_finite_array,
+    check_finite,
+    check_int,
+    check_memory,
+    check_positive,
+)
 
 __all__ = ["Arena", "box_signed_distance"]
+
+#: largest floor half side and wall thickness accepted (lengths in metres; beyond this the
+#: grid arithmetic of free_fraction and cell_index loses all precision)
+MAX_SIZE = 1e6
 
 
 def box_signed_distance(px, py, boxes):
@@ -62,9 +72,9 @@ def box_signed_distance(px, py, boxes):
 
 
 def _rows(name, value, k):
-    if np.size(value) == 0:
-        return np.zeros((0, k))
     arr = as_finite_array(name, value)
+    if arr.size == 0 and arr.ndim <= 1:  # [] or None-like: no obstacles of this kind
+        return np.zeros((0, k))
     if arr.ndim != 2 or arr.shape[1] != k:
         raise ValueError(f"{name} must have shape (m, {k}), got shape {arr.shape}")
     return arr.copy()
@@ -111,9 +121,9 @@ class Arena:
     wall_thickness: float = 0.2
 
     def __post_init__(self):
-        hw = check_positive("half_width", self.half_width)
-        hh = check_positive("half_height", self.half_height)
-        wt = check_positive("wall_thickness", self.wall_thickness)
+        hw = _size("half_width", self.half_width)
+        hh = _size("half_height", self.half_height)
+        wt = _size("wall_thickness", self.wall_thickness)
         boxes = _rows("boxes", self.boxes, 4)
         discs = _rows("discs", self.discs, 3)
         bad = boxes[:, 2:].min(axis=1) <= 0
@@ -122,8 +132,8 @@ class Arena:
         bad = discs[:, 2] <= 0
         if np.any(bad):
             raise ValueError(f"discs must have radius > 0, got disc {discs[bad][0]}")
-        start = as_finite_array("start", self.start)
-        if start.shape != (2,):
+        start = as_finite_array("start", self.start) if np.ndim(self.start) else None
+        if start is None or start.shape != (2,):
             raise ValueError(f"start must be a point (x, y), got {self.start!r}")
         for name, v in (("half_width", hw), ("half_height", hh), ("wall_thickness", wt)):
             object.__setattr__(self, name, v)
@@ -155,6 +165,7 @@ class Arena:
     @classmethod
     def empty(cls, half_side: float = 9.0, start=(0.0, 0.0)) -> Arena:
         """A walled square floor without obstacles."""
+        half_side = _size("half_side", half_side)
         return cls(half_side, half_side, np.zeros((0, 4)), np.zeros((0, 3)), start)
 
     def mirrored(self) -> Arena:
@@ -177,8 +188,8 @@ class Arena:
         ``x``, ``y`` broadcast together; returns an array of their shape (inf-free: the walls
         bound it).
         """
-        x = np.asarray(x, dtype=float)
-        y = np.asarray(y, dtype=float)
+        x = as_finite_array("x", x)
+        y = as_finite_array("y", y)
         d = np.minimum(np.minimum(self.half_width - x, self.half_width + x),
                        np.minimum(self.half_height - y, self.half_height + y))
         if len(self.boxes):
@@ -192,10 +203,11 @@ class Arena:
 
     def clearance(self, x: float, y: float) -> float:
         """Distance of the point (x, y) to the nearest obstacle or wall (negative inside)."""
-        return float(self.obstacle_distance(x, y))
+        return float(self.obstacle_distance(check_finite("x", x), check_finite("y", y)))
 
     def obstacle_at(self, x: float, y: float) -> str | None:
         """Name of the obstacle containing the point (``"box 3 at (-6, 3)"``) or None."""
+        x, y = check_finite("x", x), check_finite("y", y)
         if len(self.boxes):
             db, _, _ = box_signed_distance(float(x), float(y), self.boxes)
             i = int(np.argmin(db))
@@ -213,6 +225,11 @@ class Arena:
     def free_fraction(self, clearance: float = 0.0, resolution: int = 181) -> float:
         """Fraction of the floor (on a ``resolution`` x ``resolution`` grid of cell centres)
         farther than ``clearance`` from every obstacle and wall."""
+        clearance = check_finite("clearance", clearance)
+        resolution = check_int("resolution", resolution, minimum=1)
+        # obstacle_distance holds a few (resolution**2, obstacles) float temporaries
+        check_memory("resolution**2", 8.0 * 6 * resolution**2 * (self.n_obstacles + 1),
+                     alternative="a smaller resolution")
         gx = (np.arange(resolution) + 0.5) / resolution * 2 * self.half_width - self.half_width
         gy = (np.arange(resolution) + 0.5) / resolution * 2 * self.half_height - self.half_height
         X, Y = np.meshgrid(gx, gy, indexing="ij")
@@ -221,6 +238,8 @@ class Arena:
     def cell_index(self, x, y, bins: int = 10):
         """Flat index ``ix * bins + iy`` of the ``bins`` x ``bins`` floor cell of each point
         (edge-clamped), as used by the spatial entropy of Fig. 3."""
+        x, y = as_finite_array("x", x), as_finite_array("y", y)
+        bins = check_int("bins", bins, minimum=1, maximum=2**31)  # bins**2 fits in int64
         ix = np.floor((np.asarray(x) + self.half_width) * (bins / (2 * self.half_width)))
         iy = np.floor((np.asarray(y) + self.half_height) * (bins / (2 * self.half_height)))
         ix = np.clip(ix, 0, bins - 1).astype(np.int64)
@@ -230,3 +249,8 @@ class Arena:
     def __repr__(self) -> str:
         return (f"Arena(half_width={self.half_width:g}, half_height={self.half_height:g}, "
                 f"{len(self.boxes)} boxes, {len(self.discs)} discs, start={self.start})")
+
+
+def _size(name: str, value) -> float:
+    """A floor size or wall thickness: finite, > 0 and at most :data:`MAX_SIZE`."""
+    return check_positive(name, value, maximum=MAX_SIZE)

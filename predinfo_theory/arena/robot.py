@@ -27,6 +27,21 @@ from .._validation import check_int, check_positive, check_range
 __all__ = ["RobotParams"]
 
 
+#: physically sensible ranges (SI units; lower bound 0: just "> 0", or ">= 0" for those in
+#: ``_NONNEGATIVE``).
+#: The solver (dt = 0.01 s, contact margins of centimetres) is built for a robot of about
+#: a metre and a few kilograms; far outside these ranges its state overflows or stalls
+#: (a denormal wheel mass turned the pose into NaN), so such values are refused up front.
+_BOUNDS = {
+    "body_length": (1e-3, 100.0), "body_width": (1e-3, 100.0), "body_mass": (1e-3, 1e4),
+    "wheel_radius": (1e-3, 100.0), "half_track": (1e-3, 100.0), "wheel_mass": (1e-3, 1e4),
+    "max_rate": (0.0, 1e4), "max_torque": (0.0, 1e6), "mu": (0.0, 100.0),
+    "gravity": (0.0, 1e3), "contact_margin": (0.0, 1.0), "wheel_slip": (0.0, 1e3),
+    "bounce_threshold": (0.0, 1e3), "slop": (0.0, 1.0),
+}
+_NONNEGATIVE = ("wheel_slip", "bounce_threshold", "slop")
+
+
 @dataclasses.dataclass(frozen=True)
 class RobotParams:
     """Physical and numerical parameters of the robot (defaults: NOTES.md, lpzrobots).
@@ -64,6 +79,7 @@ class RobotParams:
         Projected Gauss-Seidel sweeps over traction, lateral friction and contacts.
     contact_sweeps : int >= 0
         Extra sweeps over the contacts alone after those (contacts get the last word).
+        (``iterations`` and the sweeps are at most 1000.)
     position_sweeps : int >= 0
         Sweeps of the pseudo-velocity (split impulse) projection of the penetration.
     contact_margin : float > 0
@@ -73,6 +89,13 @@ class RobotParams:
         Penetration left uncorrected by the position projection.
     correction : float in (0, 1]
         Fraction of the excess penetration removed per step.
+
+    Raises
+    ------
+    ValueError
+        A value outside its physically sensible range (sizes in [1e-3, 100] m, masses in
+        [1e-3, 1e4] kg, ``mu`` in (0, 100], ``gravity`` in (0, 1000], ...: see
+        ``_BOUNDS``), naming the parameter and the range.
     """
 
     body_length: float = 2.13
@@ -98,25 +121,25 @@ class RobotParams:
     correction: float = 0.8
 
     def __post_init__(self):
-        for name in ("body_length", "body_width", "body_mass", "wheel_radius", "half_track",
-                     "wheel_mass", "max_rate", "max_torque", "mu", "gravity",
-                     "contact_margin"):
-            object.__setattr__(self, name, check_positive(name, getattr(self, name)))
-        object.__setattr__(self, "axle_offset",
-                           check_range("axle_offset", self.axle_offset,
-                                       -self.body_length / 2, self.body_length / 2))
-        for name in ("wheel_slip", "bounce_threshold", "slop"):
-            object.__setattr__(self, name,
-                               check_positive(name, getattr(self, name), allow_zero=True))
+        for name, (lo, hi) in _BOUNDS.items():
+            object.__setattr__(self, name, check_positive(
+                name, getattr(self, name), allow_zero=name in _NONNEGATIVE,
+                minimum=lo or None, maximum=hi))
+        half = self.body_length / 2
+        if not -half <= check_range("axle_offset", self.axle_offset) <= half:
+            raise ValueError(f"axle_offset must be in [-body_length/2, body_length/2] = "
+                             f"[{-half:g}, {half:g}], got {self.axle_offset!r}")
+        object.__setattr__(self, "axle_offset", float(self.axle_offset))
         object.__setattr__(self, "restitution",
                            check_range("restitution", self.restitution, 0.0, 1.0))
         object.__setattr__(self, "correction",
                            check_range("correction", self.correction, 0.0, 1.0,
                                        closed=(False, True)))
         object.__setattr__(self, "iterations", check_int("iterations", self.iterations,
-                                                         minimum=1))
+                                                         minimum=1, maximum=1000))
         for name in ("contact_sweeps", "position_sweeps"):
-            object.__setattr__(self, name, check_int(name, getattr(self, name), minimum=0))
+            object.__setattr__(self, name, check_int(name, getattr(self, name), minimum=0,
+                                                     maximum=1000))
         if self.body_width > self.body_length:
             raise ValueError(f"body_width must be <= body_length, got {self.body_width} > "
                              f"{self.body_length}")

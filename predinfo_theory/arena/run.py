@@ -19,11 +19,22 @@ import math
 
 import numpy as np
 
-from .._validation import as_finite_array, as_rng, check_int, check_positive
+from .._validation import (
+    as_finite_array,
+    as_rng,
+    check_flag,
+    check_int,
+    check_memory,
+    check_positive,
+)
 from ..information import StreamingBinnedMI
 from . import measures
 from .geometry import Arena
 from .world import World
+
+#: largest sensor noise accepted: the sensors are O(1), tanh saturates beyond a few units
+#: and sigma * xi must stay far from overflow
+MAX_SIGMA = 1e6
 
 __all__ = ["run", "ArenaRun"]
 
@@ -207,10 +218,16 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
     c_arr, Cm = _gains(c, C)
     n_steps = check_int("n_steps", n_steps, minimum=2)
     n_robots = check_int("n_robots", n_robots, minimum=1)
-    sigma = check_positive("sigma", sigma)
+    sigma = check_positive("sigma", sigma, maximum=MAX_SIGMA)
     bins = check_int("bins", bins, minimum=2)
+    record_sensors = check_flag("record_sensors", record_sensors)
+    record_poses = check_flag("record_poses", record_poses)
+    progress = check_flag("progress", progress)
     G = c_arr.shape
     n_gain = int(np.prod(G, dtype=np.int64))
+    if n_gain == 0:
+        name = "c" if C is None else "C"
+        raise ValueError(f"{name} must hold at least one gain, got shape {np.shape(c_arr)}")
     N = n_gain * n_robots
     if decimate is None:
         decimate = max(1, math.ceil(n_steps / 100_000))
@@ -218,6 +235,14 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
     if chunk_steps is None:
         chunk_steps = int(np.clip((1 << 20) // (N * 2), 64, 20_000))
     chunk_steps = check_int("chunk_steps", chunk_steps, minimum=1)
+    n_rec = (n_steps + decimate - 1) // decimate
+    per_robot = (8 * measures.FINE_BINS ** 2 + 8 * (2 * bins * bins)
+                 + n_rec * 8 * (2 * record_sensors + 3 * record_poses)
+                 + min(chunk_steps, n_steps) * 8 * 8)
+    check_memory("n_steps * n_robots * gains (recorded series, buffers, histograms)",
+                 4096.0 * N + float(N) * per_robot,
+                 alternative="record_sensors=False, record_poses=False, a larger decimate "
+                             "or fewer robots per call")
 
     children = as_rng(rng).spawn(n_robots)
     th0 = np.array([g.uniform(-np.pi, np.pi) for g in children])
@@ -229,6 +254,9 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
         th0 = np.broadcast_to(h, (n_robots,)).astype(float)
     if start is not None:
         s = as_finite_array("start", start)
+        if s.ndim not in (1, 2):
+            raise ValueError(f"start must have shape (2,), (3,), ({n_robots}, 2) or "
+                             f"({n_robots}, 3), got {start!r}")
         if s.ndim == 2 and s.shape[0] != n_robots:
             raise ValueError(f"start must have shape (2,), (3,), ({n_robots}, 2) or "
                              f"({n_robots}, 3), got shape {s.shape}")
@@ -256,7 +284,6 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
     longest = np.zeros(N, dtype=np.int64)
     long_spell = measures.DEADLOCK_STEPS
     max_pen = np.zeros(N)
-    n_rec = (n_steps + decimate - 1) // decimate
     rec_s = np.empty((n_rec, N, 2)) if record_sensors else None
     rec_p = np.empty((n_rec, N, 3)) if record_poses else None
     rec_c = np.empty((n_rec, N), dtype=bool) if record_poses else None
@@ -312,6 +339,7 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
             deadlock_steps += streak >= long_spell
             np.maximum(longest, streak, out=longest)
             np.maximum(max_pen, st.penetration, out=max_pen)
+        world._check_finite()  # a non-finite state stops the run, naming the robot
         # ---- stream the chunk into the measures
         mi.update(buf_xn[:k].reshape(k, *shape, 2))
         mi_clean.update(buf_x[:k].reshape(k, *shape, 2))

@@ -18,13 +18,25 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import as_finite_array, as_rng, check_int, check_positive
+from .._validation import (
+    as_finite_array,
+    as_rng,
+    check_int,
+    check_memory,
+    check_positive,
+)
 from .contacts import detect
 from .geometry import Arena
 from .physics import Constants, State, step
 from .robot import RobotParams
 
 __all__ = ["World"]
+
+#: largest time step accepted (s); the paper's is 0.01 and the solver is tested there
+MAX_DT = 1.0
+#: memory per robot of the state, the contact buffers and the solver's work arrays (bytes,
+#: a generous bound) for the up-front size check
+_BYTES_PER_ROBOT = 4096
 
 
 def _as_params(params) -> RobotParams:
@@ -81,7 +93,9 @@ class World:
         if not isinstance(self.arena, Arena):
             raise ValueError(f"arena must be an Arena or None, got {arena!r}")
         self.n_robots = check_int("n_robots", n_robots, minimum=1)
-        self.dt = check_positive("dt", dt)
+        check_memory("n_robots", _BYTES_PER_ROBOT * self.n_robots,
+                     alternative="fewer robots per World (several runs)")
+        self.dt = check_positive("dt", dt, maximum=MAX_DT)
         self.params = _as_params(params)
         self.robot_rngs = as_rng(rng).spawn(self.n_robots)
         n = self.n_robots
@@ -104,6 +118,9 @@ class World:
         if start is None:
             return np.tile(np.asarray(self.arena.start, float), (n, 1)), random_heading
         s = as_finite_array("start", start)
+        if s.ndim == 0:
+            raise ValueError(f"start must be a position (2,) or pose (3,) per robot, got "
+                             f"{start!r}")
         if s.ndim == 1:
             s = np.tile(s, (n, 1))
         if s.ndim != 2 or s.shape[0] != n or s.shape[1] not in (2, 3):
@@ -149,17 +166,38 @@ class World:
 
     def step(self, y) -> None:
         """Apply motor values ``y`` (n_robots, 2) in [-1, 1] and advance one dt."""
-        y = np.asarray(y, dtype=float)
+        y = as_finite_array("y", y)
         if y.shape != (self.n_robots, 2):
             raise ValueError(f"y must have shape ({self.n_robots}, 2), got {y.shape}")
         if not (np.abs(y) <= 1.0).all():  # also catches NaN
             bad = y[~(np.abs(y) <= 1.0)][0]
             raise ValueError(f"y must hold motor values in [-1, 1], got {bad}")
         self._advance(y * self.params.max_rate)
+        self._check_finite()
 
     def _advance(self, target) -> None:
         step(self.state, target, self._K, self.arena)
         self.time += 1
+
+    def _check_finite(self) -> None:
+        """Raise ValueError naming the first robot whose state is no longer finite.
+
+        The physics never produces NaN or inf for parameters in their documented ranges;
+        if it does (an extreme combination), continuing would silently fill every
+        measure with NaN, so :meth:`step` and :func:`run` stop here instead.
+        """
+        st = self.state
+        parts = (st.x, st.y, st.theta, st.vx, st.vy, st.omega, st.spin)
+        if all(np.isfinite(a).all() for a in parts):
+            return
+        bad = ~np.logical_and.reduce([np.isfinite(a).reshape(self.n_robots, -1).all(axis=1)
+                                      for a in parts])
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"robot {i}: its state became non-finite by step {self.time} "
+                         f"(x={st.x[i]:.4g}, y={st.y[i]:.4g}, vx={st.vx[i]:.4g}, "
+                         f"vy={st.vy[i]:.4g}, omega={st.omega[i]:.4g}); params = "
+                         f"{self.params}, dt = {self.dt}: the parameters are outside what "
+                         "the solver can integrate")
 
     @property
     def pose(self) -> np.ndarray:
@@ -190,6 +228,7 @@ class World:
     def outline(self, i: int = 0):
         """World outline of robot ``i`` for drawing: (body corners (4, 2), wheel centres
         (2, 2), wheel radius)."""
+        i = check_int("i", i, minimum=-self.n_robots, maximum=self.n_robots - 1)
         p = self.params
         x, y, th = self.pose[i]
         c, s = np.cos(th), np.sin(th)

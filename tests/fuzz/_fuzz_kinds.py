@@ -52,6 +52,8 @@ class Kind:
     vector: bool = False         # arrays are valid (vectorised)
     choices: tuple = ()
     extra: tuple = field(default=())   # additional canonical values
+    empty_ok: bool = False       # an empty array is a valid value ("no obstacles")
+    accept: tuple = ()           # object kinds: values that are valid (e.g. executor=1)
 
     # ------------------------------------------------------------------ values
     def canonical(self) -> list:
@@ -70,6 +72,9 @@ class Kind:
             vals = ["not-a-choice", 1, NAN, None, True, ""]
         elif n == "rng":
             vals = ["x", 1.5, -1, True, NAN, 1 + 1j, 10**12]
+        elif n == "point":
+            vals = [(NAN, 1.0), (INF, 0.0), (0.0,), (0.0, 1.0, 2.0), "x", None, 1.0,
+                    (True, False), (1 + 1j, 2.0), (1e308, 1e308)]
         elif n == "pair":
             vals = [(NAN, 1.0), (1.0, 0.0), (0.5, 0.5), (0.0,), (0.0, 1.0, 2.0), "x", None,
                     1.0, (-INF, INF), (0.0, 1e308), (True, False), (1 + 1j, 2.0)]
@@ -103,7 +108,7 @@ class Kind:
             return st.text(max_size=5) | ints
         if self.name == "rng":
             return floats | st.integers(max_value=-1) | st.booleans()
-        if self.name == "pair":
+        if self.name in ("pair", "point"):
             return st.tuples(floats, floats) | st.tuples(floats)
         if self.name in ("array", "counts"):
             return st.lists(floats, min_size=0, max_size=40).map(np.array)
@@ -137,10 +142,17 @@ class Kind:
             return "refuse" if v < 0 else "valid"
         if n == "pair":
             return self._pair_verdict(v)
+        if n == "point":
+            if not isinstance(v, (tuple, list)) or len(v) != 2:
+                return "refuse"
+            ok = all(_is_real_scalar(t) and math.isfinite(float(t)) for t in v)
+            return "either" if ok else "refuse"
         if n == "array":
             return self._array_verdict(v)
         if n == "counts":
             return self._counts_verdict(v)
+        if any(type(v) is type(a) and v == a for a in self.accept):
+            return "valid"
         return "refuse"  # object kinds: none of the values is an object of the right type
 
     def _scalar_verdict(self, v) -> str:
@@ -168,7 +180,9 @@ class Kind:
 
     def _array_verdict(self, v) -> str:
         a = np.asarray(v)
-        if a.dtype.kind not in "iufb" or a.size == 0 or (a.dtype.kind == "f" and _nonfinite(a)):
+        if a.size == 0:
+            return "either" if self.empty_ok else "refuse"
+        if a.dtype.kind not in "iufb" or (a.dtype.kind == "f" and _nonfinite(a)):
             return "refuse"
         return "either"
 
@@ -244,6 +258,9 @@ def classify(pname: str, doc_type: str, doc_desc: str, annotation: str, default,
     if tl.startswith("{"):
         choices = tuple(re.findall(r"[\"']([^\"']+)[\"']", doc_type))
         return Kind("choice", choices=choices, optional=optional)
+    if pname in ("start", "point", "xy") and (re.match(r"\(float, float\)", tl)
+                                              or "tuple[float, float]" in tl):
+        return Kind("point", optional=optional)
     if (pname == "range" or pname.endswith(("_range", "_bounds"))
             or re.match(r"\(float, float\)", tl) or "tuple[float, float]" in tl):
         return Kind("pair", optional=optional)

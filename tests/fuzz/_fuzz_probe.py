@@ -8,9 +8,9 @@ then stops cleanly was interruptible; one that does not answer by the hard limit
 killed and reported as a hang, and its worker is replaced.
 
 Outcomes: ``clean`` (ValueError/TypeError naming the argument), ``sensible`` (a finite
-result that passes the entry's check), ``interrupted`` (a huge size ran until the soft
-limit and stopped cleanly: the streaming promise), and the failures ``unclear`` (an
-error that does not name the argument), ``crash`` (any other exception, numpy's
+result that passes the entry's check), ``interrupted`` (a large size, an int >= 1000, ran
+until the soft limit and stopped within 1 s: the streaming promise), and the failures
+``unclear`` (an error that does not name the argument), ``crash`` (any other exception, numpy's
 RuntimeWarnings included), ``blowup`` (MemoryError), ``nonsense`` (a value that must be
 refused was accepted), ``garbage`` (a non-finite or impossible result), ``hang``, ``died``.
 """
@@ -24,6 +24,7 @@ import multiprocessing as mp
 import os
 import resource
 import signal
+import tempfile
 import time
 import warnings
 from multiprocessing.connection import wait
@@ -83,7 +84,9 @@ def run_one(entry_id, param, value, verdict, env) -> tuple[str, str]:
 
     kwargs = {k: (v.build() if isinstance(v, Lazy) else v)
               for k, v in baselines[entry_id].items()}
-    if param is not None:
+    if isinstance(param, tuple):  # a multi-argument probe: param names, value a dict
+        kwargs.update(value)
+    elif param is not None:
         kwargs[param] = value
     signal.signal(signal.SIGALRM, _alarm)
     started = time.monotonic()
@@ -94,18 +97,21 @@ def run_one(entry_id, param, value, verdict, env) -> tuple[str, str]:
             warnings.simplefilter("error", RuntimeWarning)
             result = _first(fn(**kwargs))
             signal.setitimer(signal.ITIMER_REAL, 0)
-            check = checks.get(entry_id)
+        check = checks.get(entry_id)
+        try:
             ok = _finite(result) and (check is None or check(kwargs, result, fn))
+        except ValueError as exc:  # accepted, then refused clearly where it is used
+            return ("clean" if verdict == "either" else "nonsense",
+                    f"accepted, then {type(exc).__name__}: {exc}"[:300])
     except ProbeTimeout:
-        huge = isinstance(value, (int, np.integer)) and abs(int(value)) >= 10**9
-        stopped = time.monotonic() - started
-        return ("interrupted" if huge else "hang",
-                f"ran past {SOFT_S:.0f} s, stopped {stopped - SOFT_S:.2f} s after the alarm")
+        stopped = time.monotonic() - started - SOFT_S
+        return ("interrupted" if _large_work(value) and stopped < 1.0 else "hang",
+                f"ran past {SOFT_S:.0f} s, stopped {stopped:.2f} s after the alarm")
     except (ValueError, TypeError) as exc:  # WorkTooLargeError (also a MemoryError) too
         msg = str(exc)
         if param is None:
             return "crash", f"baseline raised {type(exc).__name__}: {msg}"[:300]
-        named = param in msg
+        named = any(p in msg for p in (param if isinstance(param, tuple) else (param,)))
         return ("clean" if named else "unclear"), f"{type(exc).__name__}: {msg}"[:300]
     except MemoryError as exc:
         return "blowup", f"MemoryError: {exc}"[:300]
@@ -118,6 +124,14 @@ def run_one(entry_id, param, value, verdict, env) -> tuple[str, str]:
     if verdict == "refuse":
         return "nonsense", f"accepted, returned {_short(result)}"
     return "sensible", ""
+
+
+def _large_work(value) -> bool:
+    """A size that may legitimately take long: an int >= 1000 (alone or in a probe dict)."""
+    if isinstance(value, dict):
+        return any(_large_work(v) for v in value.values())
+    return (isinstance(value, (int, np.integer)) and not isinstance(value, bool)
+            and abs(int(value)) >= 1000)
 
 
 def _alarm(signum, frame):
@@ -136,6 +150,9 @@ def _worker(conn, env):
     cap = vm + MEMORY_HEADROOM
     with contextlib.suppress(ValueError, OSError):
         resource.setrlimit(resource.RLIMIT_AS, (cap if hard < 0 else min(cap, hard), hard))
+    os.chdir(tempfile.mkdtemp(prefix="predinfo-fuzz-"))  # stores and paths land here
+    with open("a_file", "w") as fh:  # a path that exists and is a file (store=, out=)
+        fh.write("not a directory\n")
     devnull = os.open(os.devnull, os.O_WRONLY)
     os.dup2(devnull, 1)
     os.dup2(devnull, 2)
@@ -169,7 +186,7 @@ def run_probes(probes, env, *, workers=2) -> list[tuple[str, str]]:
 
     def spawn():
         parent, child = ctx.Pipe()
-        proc = ctx.Process(target=_worker, args=(child, env), daemon=True)
+        proc = ctx.Process(target=_worker, args=(child, env), daemon=False)
         proc.start()
         child.close()
         pool[parent] = [proc, None, 0.0]

@@ -133,6 +133,30 @@ BASELINES: dict[str, dict] = {
     "Derivation.latex": {}, "Derivation.show": {},
 }
 
+#: multi-argument probes: the examples of issue 11, pinned (entry, kwargs, verdict)
+EXTRA_PROBES = [
+    ("mutual_information", {"x": np.ones(500), "y": np.ones(500), "estimator": "ksg"},
+     "either"),
+    ("mutual_information", {"x": X, "y": 2 * X + 1, "estimator": "gaussian"}, "either"),
+    ("mutual_information", {"x": np.repeat(np.arange(20.0), 15),
+                            "y": np.repeat(np.arange(20.0), 15), "estimator": "ksg"},
+     "either"),
+    ("entropy_from_counts", {"counts": np.array([1e308, 1e308])}, "either"),
+    ("entropy_from_counts", {"counts": np.array([1.5, 2.5]), "miller_madow": True},
+     "refuse"),
+    ("mi_from_counts", {"joint": np.array([[0.5, 1.5], [1.0, 1.0]]), "miller_madow": True},
+     "refuse"),
+    ("exact_mutual_information", {"c": 1.07, "sigma": 1e-320}, "either"),
+    ("Arena.cell_index", {"x": float("nan"), "y": float("nan")}, "refuse"),
+    ("run", {"c": [], "n_steps": 100}, "either"),
+    ("simulate_map", {"c": 0.9, "sigma": 0.06, "n_steps": 100, "n_chains": 10**12},
+     "either"),
+    ("simulate_map", {"c": 0.9, "sigma": 0.06, "n_steps": 10**12}, "either"),
+    ("mi_maximum", {"sigma": 0.06, "xatol": float("nan")}, "refuse"),
+    ("RobotParams", {"wheel_mass": 5e-324}, "either"),
+    ("RobotParams", {"body_mass": 5e-324}, "either"),
+]
+
 #: entry id -> why it is not an entry point for user-supplied values
 EXEMPT: dict[str, str] = {
     "ShortSeriesWarning": "a warning class raised by the estimators, not called by users",
@@ -151,8 +175,15 @@ EXEMPT: dict[str, str] = {
 KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     ("sweep", "fn"): Kind("object"),
     ("sweep", "grid"): Kind("object"),
-    ("sweep", "executor"): Kind("object", optional=True),
-    ("sweep", "store"): Kind("object", optional=True),
+    ("sweep", "executor"): Kind("object", optional=True, accept=(1, "serial", "local"),
+                                extra=(0, -1, 1.5, True, "threads")),
+    ("sweep", "store"): Kind("text", optional=True, extra=("a_file",)),
+    ("Arena", "boxes"): Kind("array", optional=True, empty_ok=True),
+    ("Arena", "discs"): Kind("array", optional=True, empty_ok=True),
+    ("Arena.cell_index", "x"): Kind("real", vector=True),
+    ("Arena.cell_index", "y"): Kind("real", vector=True),
+    ("Arena.obstacle_distance", "x"): Kind("real", vector=True),
+    ("Arena.obstacle_distance", "y"): Kind("real", vector=True),
     ("derive", "paper_id"): Kind("text"),
     ("StreamingBinnedMI.merge", "other"): Kind("object"),
     ("Binned.digits", "name"): Kind("text"),

@@ -19,6 +19,7 @@ from _fuzz_probe import OK, run_probes, warm_up
 from _fuzz_table import (
     BASELINES,
     EXEMPT,
+    EXTRA_PROBES,
     _receivers,
     parameters,
     public_entries,
@@ -77,6 +78,9 @@ def build_probes(table):
                 verdict = kind.verdict(value)
                 if verdict != "valid":
                     probes.append((eid, pname, value, verdict))
+    for eid, kwargs, verdict in EXTRA_PROBES:
+        if eid in table:
+            probes.append((eid, tuple(kwargs), kwargs, verdict))
     for batch in _drawn(keys, kinds):
         for key, value in zip(keys, batch, strict=True):
             verdict = kinds[key].verdict(value)
