@@ -167,7 +167,8 @@ def stable_fixed_point(c):
 
 def _sech2(z):
     """1 - tanh(z)^2 = 4 e^{-2|z|} / (1 + e^{-2|z|})^2, without overflow."""
-    e = np.exp(-2.0 * np.abs(z))
+    with np.errstate(over="ignore"):  # |z| near 1e308: -2|z| = -inf, exp(-inf) = 0 exactly
+        e = np.exp(-2.0 * np.abs(z))
     return 4.0 * e / (1.0 + e) ** 2
 
 

@@ -73,6 +73,24 @@ def gamma_mean(v) -> float:
     return float(2.0 * np.sum(w * _gamma(z) * dens))
 
 
+#: largest |c| sigma for which the variance c^2 sigma^2 / (1 - k^2) of eq. (27) stays finite
+_MAX_C_SIGMA = 1e100
+_K_TOP = 1.0 - 1e-15
+
+
+def _check_resolvable(c: float, sigma: float) -> None:
+    """ValueError (naming c and sigma) where eq. (27) cannot be solved in floating point."""
+    if abs(c) * sigma > _MAX_C_SIGMA:
+        raise ValueError(f"|c| * sigma must be <= {_MAX_C_SIGMA:g} for the mean-field "
+                         f"variance c^2 sigma^2 / (1 - c_eff^2) to be finite, got c = {c!r}, "
+                         f"sigma = {sigma!r}")
+    if c != 0.0 and _residual(_K_TOP, abs(c), sigma) > 0:
+        raise ValueError(f"sigma = {sigma!r} is too small to resolve c_eff at c = {c!r}: the "
+                         f"root of eq. (27) lies within 1e-15 of 1 (below about sigma = 1e-7 "
+                         f"for |c| > 1); use a larger sigma or the noiseless limit "
+                         f"c_eff = min(|c|, 1)")
+
+
 def _residual(k: float, c: float, sigma: float) -> float:
     return c * gamma_mean(c * c * sigma * sigma / (1.0 - k * k)) - k
 
@@ -97,6 +115,7 @@ def meanfield_solutions(c, sigma) -> np.ndarray:
 
     c = check_finite("c", c)
     sigma = check_positive("sigma", sigma)
+    _check_resolvable(c, sigma)
     if c == 0.0:
         return np.array([0.0])
     a = abs(c)
@@ -134,6 +153,13 @@ def effective_gain(c, sigma):
     float or ndarray
         ``|c_eff| < min(|c|, 1)``; same shape as ``c``.
 
+    Raises
+    ------
+    ValueError
+        Non-finite or boolean ``c``, ``sigma <= 0``, ``|c| sigma > 1e100`` (the variance
+        of eq. 27 overflows), or a ``sigma`` so small (about 1e-7 for ``|c| > 1``) that
+        ``c_eff`` lies within 1e-15 of 1 and cannot be resolved.
+
     Examples
     --------
     >>> round(effective_gain(0.5, 1e-3), 6)   # small noise: c_eff -> c
@@ -143,6 +169,8 @@ def effective_gain(c, sigma):
     """
     cc = as_finite_array("c", c)
     sigma = check_positive("sigma", sigma)
+    for x in cc.ravel():
+        _check_resolvable(float(x), sigma)
     out = np.array([_effective_scalar(float(x), sigma) for x in cc.ravel()]).reshape(cc.shape)
     return float(out) if out.ndim == 0 else out
 
