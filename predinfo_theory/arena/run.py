@@ -239,7 +239,7 @@ def run(c, n_steps, *, n_robots=1, sigma=0.06, arena=None, C=None, rng=None, dec
     per_robot = (8 * measures.FINE_BINS ** 2 + 8 * (2 * bins * bins)
                  + n_rec * 8 * (2 * record_sensors + 3 * record_poses)
                  + min(chunk_steps, n_steps) * 8 * 8)
-    check_memory("n_steps * n_robots * gains (recorded series, buffers, histograms)",
+    check_memory("n_steps * n_robots * gains (recorded series, buffers) and bins**2",
                  4096.0 * N + float(N) * per_robot,
                  alternative="record_sensors=False, record_poses=False, a larger decimate "
                              "or fewer robots per call")
