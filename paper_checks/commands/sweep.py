@@ -74,9 +74,16 @@ def register(sub) -> None:
     p.add_argument("--store", default=None, metavar="DIR",
                    help="resumable store: finished tasks are kept, a rerun resumes")
     p.add_argument("--out", default=None, metavar="FILE.json", help="write the results here")
-    p.add_argument("--root-seed", type=int, default=20080329, help="root seed of the sweep")
+    p.add_argument("--root-seed", type=_seed_type(), default=20080329,
+                   help="root seed of the sweep, an integer in [0, 2**63 - 1]")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_sweep)
+
+
+def _seed_type():
+    from .._cli_checks import seed_type
+
+    return seed_type
 
 
 def _raw():
@@ -151,6 +158,7 @@ def render(result, max_rows: int = 40) -> str:
 def _cmd_sweep(args) -> int:
     from predinfo_theory.sweeps import sweep
 
+    from .._cli_checks import check_out_dir, check_out_file, fs_error_line
     from ..cache import atomic_write_bytes
 
     try:
@@ -166,11 +174,18 @@ def _cmd_sweep(args) -> int:
             raise ValueError(f"--workers must be >= 1, got {args.workers}")
         if args.scheduler and args.executor != "dask":
             raise ValueError("--scheduler needs --executor dask")
+        problem = (check_out_file(args.out) if args.out else None) or (
+            check_out_dir(args.store, option="--store") if args.store else None)
+        if problem:  # found before any task runs
+            raise ValueError(problem)
         with _executor(args) as ex:
             result = sweep(TASKS[args.task], grid, executor=ex, rng=args.root_seed,
                            store=args.store, progress=not args.no_progress)
     except ValueError as exc:
         print(f"predinfo sweep: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # file-system errors: exit 2 (1 means "a task failed")
+        print(fs_error_line("predinfo sweep", exc), file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         kept = f"; finished tasks are kept in {args.store}" if args.store else ""
@@ -183,7 +198,11 @@ def _cmd_sweep(args) -> int:
         print(err.splitlines()[0], file=sys.stderr)
     if args.out:
         doc = {"task": args.task, "root_seed": args.root_seed, **result.to_dict()}
-        atomic_write_bytes(Path(args.out), json.dumps(doc, indent=1).encode())
+        try:
+            atomic_write_bytes(Path(args.out), json.dumps(doc, indent=1).encode())
+        except OSError as exc:
+            print(fs_error_line("predinfo sweep", exc), file=sys.stderr)
+            return 2
         print(f"results: {args.out}")
     return 1 if result.errors else 0
 

@@ -107,3 +107,30 @@ def test_bad_seed_is_refused(tmp_path, capsys, seed):
         main(["check", "--only", "eq1", "--out", str(tmp_path), "--seed", seed])
     assert exc.value.code == 2
     assert "--seed" in capsys.readouterr().err
+
+
+def test_sweep_out_directory_exits_2_before_any_task(tmp_path, capsys, monkeypatch):
+    import predinfo_theory.sweeps as sweeps
+
+    monkeypatch.setattr(sweeps, "sweep", lambda *a, **k: pytest.fail("work started"))
+    code = main(["sweep", "--task", "demo", "--grid", "c=0.5", "--executor", "serial",
+                 "--no-progress", "--out", str(tmp_path)])
+    assert code == 2
+    assert "is a directory" in _one_line_error(capsys)
+
+
+def test_sweep_store_on_a_file_exits_2_before_any_task(tmp_path, capsys, monkeypatch):
+    import predinfo_theory.sweeps as sweeps
+
+    (tmp_path / "f").write_text("x")
+    monkeypatch.setattr(sweeps, "sweep", lambda *a, **k: pytest.fail("work started"))
+    code = main(["sweep", "--task", "demo", "--grid", "c=0.5", "--executor", "serial",
+                 "--no-progress", "--store", str(tmp_path / "f")])
+    assert code == 2
+    assert "--store" in _one_line_error(capsys)
+
+
+def test_sweep_bad_root_seed_is_refused(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["sweep", "--task", "demo", "--grid", "c=0.5", "--root-seed", "-1"])
+    assert exc.value.code == 2 and "--root-seed" in capsys.readouterr().err
