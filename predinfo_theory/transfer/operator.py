@@ -1,4 +1,4 @@
-"""Exact numerics of the stationary noisy tanh map by a discretised transfer operator.
+"""The transfer operator of the noisy tanh map, its stationary density, entropies and MI.
 
 The process of eqs. (6)-(8) for one channel is ``x' = tanh(c x) + xi``, ``xi ~ N(0, sigma^2)``.
 Its stationary density solves ``p(x') = int K(x'|x) p(x) dx`` with the Gaussian kernel
@@ -7,60 +7,36 @@ It is computed by the Nystrom method on a uniform (trapezoid) grid covering
 ``[-1 - 10 sigma, 1 + 10 sigma]``, exploiting the symmetry ``x -> -x``: the map is odd, so
 the operator splits into an even part (which carries the stationary density and has a
 *simple* eigenvalue 1 however high the barrier between the two modes is) and an odd part
-(whose leading eigenvalue lambda_2 gives the mode-switching time).
+(whose leading eigenvalue lambda_2 gives the mode-switching time, :mod:`.spectral`).
+
+Accuracy: the trapezoid rule is spectrally accurate for smooth integrands that decay at the
+ends; the node spacing is ``min(sigma, 0.5) / (2 max(1, |c|))`` (half the narrowest
+width of the kernel in x), for which the refinement error (``StationaryDensity.error``)
+is below 2e-12 bits for c in [0, 8] and sigma in [0.003, 3] (measured; see the tests).
 
 With additive Gaussian noise ``H(X_{t+1} | X_t) = 1/2 log2(2 pi e sigma^2)`` exactly, so
 ``I(X_{t+1}; X_t) = H(X) - 1/2 log2(2 pi e sigma^2)`` (eq. 21) with ``H(X)`` the
 differential entropy of the stationary density.  The paper's simulated estimates use 30
-bins instead; :func:`binned_quantities` gives the exact infinite-sample limit of those
-plug-in estimates.
+bins instead; :func:`~predinfo_theory.transfer.binned_quantities` gives the exact
+infinite-sample limit of those plug-in estimates.
 
-Accuracy: the trapezoid rule is spectrally accurate for smooth integrands that decay at the
-ends; the node spacing is ``min(sigma, 0.5) / (2 max(1, |c|))`` (half the narrowest
-width of the kernel in x), for which the refinement error (:attr:`StationaryDensity.error`)
-is below 2e-12 bits for c in [0, 8] and sigma in [0.003, 3] (measured; see the tests).
+The grid, kernel and solver helpers (``_half_grid``, ``_gauss``, ``_solve_tanh``, ...) are
+private to :mod:`predinfo_theory.transfer` and imported by its other modules.
 
-This module holds the solver and the public entry points for the density, entropies and
-MI; by concept, :mod:`.transfer_spectral` holds the mixing time, :mod:`.transfer_landmarks`
-the MI maximum and the onset of bimodality, :mod:`.transfer_binned` the binned limit.
-Their names are importable from here too (``from predinfo_theory.transfer import
-binned_quantities``), loaded on first use: those modules import this one.
+May import: numpy, scipy.linalg, threadpoolctl, :mod:`predinfo_theory._validation`.
 """
 
 from __future__ import annotations
 
 import contextlib
 import dataclasses
-import importlib
 import math
 from functools import lru_cache
 
 import numpy as np
 import scipy.linalg
 
-from ._validation import check_finite, check_int, check_positive, to_base
-
-#: names defined in the concept modules, re-exported here and loaded on first use (importing
-#: them at the top would be circular: those modules import this one)
-_MOVED = {
-    "mixing_time": "transfer_spectral", "log_mixing_time": "transfer_spectral",
-    "_log_gap": "transfer_spectral", "_log_gap_flux": "transfer_spectral",
-    "mi_maximum": "transfer_landmarks", "bimodal_onset": "transfer_landmarks",
-    "MIMaximum": "transfer_landmarks", "_curvature_at_zero": "transfer_landmarks",
-    "binned_quantities": "transfer_binned", "BinnedQuantities": "transfer_binned",
-}
-
-__all__ = [
-    "StationaryDensity",
-    "stationary_density",
-    "exact_entropy",
-    "exact_conditional_entropy",
-    "exact_mutual_information",
-    "auto_nodes",
-    "nystrom_entropy",
-    "MAX_NODES",
-    *(name for name in _MOVED if not name.startswith("_")),
-]
+from .._validation import check_finite, check_int, check_positive, to_base
 
 #: interval half-width is 1 + TAIL * sigma (mass outside ~ exp(-TAIL^2/2) ~ 2e-22)
 TAIL = 10.0
@@ -109,25 +85,26 @@ def auto_nodes(c: float, sigma: float) -> int:
 
 
 def _check_n(n, c: float, sigma: float) -> int:
+    """Validate the ``nodes`` argument of the public functions (None: :func:`auto_nodes`)."""
     if n is None:
         n = auto_nodes(c, sigma)
         if n > MAX_NODES:
             raise ValueError(
-                f"sigma={sigma!r} with c={c!r} needs n={n} nodes (spacing "
+                f"sigma={sigma!r} with c={c!r} needs nodes={n} (spacing "
                 f"sigma/(2 max(1,|c|)) on [0, 1+{TAIL:g} sigma]) > MAX_NODES={MAX_NODES}: too "
                 "small a noise to resolve with the dense transfer operator"
             )
         return n
-    n = check_int("n", n, minimum=9)
+    n = check_int("nodes", n, minimum=9)
     h = (1.0 + TAIL * sigma) / (n - 1)
     if h > _width(c, sigma):
         raise ValueError(
-            f"n={n} too small: node spacing {h:.3g} exceeds the kernel width "
-            f"min(sigma, 0.5)/max(1,|c|) = {_width(c, sigma):.3g} (need n >= "
+            f"nodes={n} too small: node spacing {h:.3g} exceeds the kernel width "
+            f"min(sigma, 0.5)/max(1,|c|) = {_width(c, sigma):.3g} (need nodes >= "
             f"{int(math.ceil((1 + TAIL * sigma) / _width(c, sigma))) + 1})"
         )
     if n > MAX_NODES:
-        raise ValueError(f"n must be <= MAX_NODES={MAX_NODES}, got {n}")
+        raise ValueError(f"nodes must be <= MAX_NODES={MAX_NODES}, got {n}")
     return n
 
 
@@ -221,7 +198,7 @@ def _full(x, w, p):
     return np.concatenate([-x[:0:-1], x]), wf, np.concatenate([p[:0:-1], p])
 
 
-def nystrom_entropy(drift, sigma, *, half_width, n, base=2) -> float:
+def nystrom_entropy(drift, sigma, *, half_width, nodes, base=2) -> float:
     """Differential entropy of the stationary density of ``x' = drift(x) + N(0, sigma^2)``.
 
     The same folded Nystrom solver as for the tanh map, for any *odd* vectorised
@@ -231,19 +208,19 @@ def nystrom_entropy(drift, sigma, *, half_width, n, base=2) -> float:
     Examples
     --------
     >>> s, c = 0.1, 0.6
-    >>> h = nystrom_entropy(lambda x: c * x, s, half_width=12 * s / 0.8, n=200)
+    >>> h = nystrom_entropy(lambda x: c * x, s, half_width=12 * s / 0.8, nodes=200)
     >>> bool(abs(h - 0.5 * np.log2(2 * np.pi * np.e * s * s / (1 - c * c))) < 1e-10)
     True
     """
     sigma = _check_sigma(sigma)
     half_width = check_positive("half_width", half_width)
-    n = check_int("n", n, minimum=9)
+    n = check_int("nodes", nodes, minimum=9)
     x, w = _half_grid(sigma, n, half_width)
     p, _ = _solve_even(x, w, np.asarray(drift(x), dtype=float), sigma)
     return float(to_base(_entropy_nats(p, w) / math.log(2), base))
 
 
-def stationary_density(c, sigma, *, n=None, refine=True) -> StationaryDensity:
+def stationary_density(c, sigma, *, nodes=None, refine=True) -> StationaryDensity:
     """Stationary density of the noisy tanh map ``x' = tanh(c x) + N(0, sigma^2)``.
 
     Parameters
@@ -252,7 +229,7 @@ def stationary_density(c, sigma, *, n=None, refine=True) -> StationaryDensity:
         Gain (any finite real; the density depends on ``|c|`` only).
     sigma : float
         Noise standard deviation, > 0.
-    n : int, optional
+    nodes : int, optional
         Nodes on the half-line ``[0, 1 + 10 sigma]`` (the full grid has ``2n - 1``);
         default :func:`auto_nodes`.  The node spacing must resolve the kernel width
         ``sigma / max(1, |c|)``.
@@ -267,7 +244,7 @@ def stationary_density(c, sigma, *, n=None, refine=True) -> StationaryDensity:
     Raises
     ------
     ValueError
-        ``sigma <= 0``, non-finite ``c``, ``n`` too small or too large.
+        ``sigma <= 0``, non-finite ``c``, ``nodes`` too small or too large.
 
     Notes
     -----
@@ -285,7 +262,7 @@ def stationary_density(c, sigma, *, n=None, refine=True) -> StationaryDensity:
     """
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
+    n = _check_n(nodes, c, sigma)
     x, w, p, h = _solve_tanh(c, sigma, n)
     err = derr = math.nan
     if refine and 2 * n - 1 <= MAX_NODES:
@@ -296,7 +273,7 @@ def stationary_density(c, sigma, *, n=None, refine=True) -> StationaryDensity:
     return StationaryDensity(c, sigma, xf, wf, pf, h / math.log(2), err, derr)
 
 
-def exact_entropy(c, sigma, *, base=2, n=None) -> float:
+def exact_entropy(c, sigma, *, base=2, nodes=None) -> float:
     """Differential entropy ``H(X)`` of the stationary density (eq. 18 for the tanh map).
 
     Examples
@@ -307,7 +284,7 @@ def exact_entropy(c, sigma, *, base=2, n=None) -> float:
     """
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
+    n = _check_n(nodes, c, sigma)
     return float(to_base(_solve_tanh(c, sigma, n)[3] / math.log(2), base))
 
 
@@ -324,7 +301,7 @@ def exact_conditional_entropy(c, sigma, *, base=2) -> float:
     return float(to_base(0.5 * math.log2(2 * math.pi * math.e * sigma * sigma), base))
 
 
-def exact_mutual_information(c, sigma, *, base=2, n=None) -> float:
+def exact_mutual_information(c, sigma, *, base=2, nodes=None) -> float:
     """Exact ``I(X_{t+1}; X_t)`` of the stationary noisy tanh map (eqs. 16, 21).
 
     ``I = H(X) - 1/2 log2(2 pi e sigma^2)``; compare eq. 25 (``-1/2 log2(1 - c^2)``, small
@@ -336,7 +313,7 @@ def exact_mutual_information(c, sigma, *, base=2, n=None) -> float:
     sigma : float, > 0
     base : float
         Logarithm base of the result (2: bits).
-    n : int, optional
+    nodes : int, optional
         Half-grid nodes (see :func:`stationary_density`).
 
     Returns
@@ -353,22 +330,7 @@ def exact_mutual_information(c, sigma, *, base=2, n=None) -> float:
     """
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
-    n = _check_n(n, c, sigma)
+    n = _check_n(nodes, c, sigma)
     h = _solve_tanh(c, sigma, n)[3]
     i_nats = h - 0.5 * math.log(2 * math.pi * math.e * sigma * sigma)
     return float(to_base(i_nats / math.log(2), base))
-
-
-def __getattr__(name: str):
-    """The names of the concept modules (:data:`_MOVED`), imported on first use."""
-    try:
-        module = _MOVED[name]
-    except KeyError:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
-    value = getattr(importlib.import_module(f".{module}", __package__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted([*globals(), *_MOVED])

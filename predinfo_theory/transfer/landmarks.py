@@ -3,8 +3,11 @@
 :func:`mi_maximum` locates the maximum of the exact ``I(X_{t+1}; X_t)`` over the gain
 (compare Fig. 3, c ~ 1.07); :func:`bimodal_onset` the gain at which the stationary density
 turns bimodal (the "effective bifurcation point" of Sec. 3.3).  Both work on one fixed
-transfer-operator grid of :mod:`predinfo_theory.transfer` so that the curves are smooth in
-c.  The names are re-exported by :mod:`predinfo_theory.transfer`.
+transfer-operator grid of :mod:`.operator` so that the curves are smooth in
+c.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
+
+May import: numpy, scipy.optimize, :mod:`predinfo_theory._validation`, :mod:`.operator`,
+:mod:`.density`.
 """
 
 from __future__ import annotations
@@ -14,8 +17,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._validation import check_finite, check_range, to_base
-from .transfer import _check_n, _check_sigma, _full, _gauss, _solve_tanh, exact_mutual_information
+from .._validation import check_finite, check_range, to_base
+from .operator import _check_n, _check_sigma, _full, _gauss, _solve_tanh, exact_mutual_information
 
 __all__ = ["mi_maximum", "bimodal_onset", "MIMaximum"]
 
@@ -54,7 +57,7 @@ def mi_maximum(sigma, *, c_range=(0.5, 2.0), base=2, xatol=1e-7) -> MIMaximum:
     n = _check_n(None, max(abs(lo), abs(hi)), sigma)
 
     def mi(c):
-        return exact_mutual_information(c, sigma, n=n)
+        return exact_mutual_information(c, sigma, nodes=n)
 
     grid = np.linspace(lo, hi, 41)
     vals = np.array([mi(c) for c in grid])

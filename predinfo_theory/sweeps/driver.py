@@ -15,9 +15,11 @@ it).  An interrupted or killed sweep resumes without recomputing finished tasks.
 tasks are reported with their parameters (``SweepResult.errors`` and a
 :class:`SweepTaskWarning`), never stored, and retried by a rerun.
 
-By concept: :mod:`._sweep_result` (:class:`SweepResult`, :class:`SweepTaskWarning`, both
-re-exported here), :mod:`._sweep_store` (the store) and :mod:`._sweep_exec` (executors,
-per-task seeds, submission).
+By concept: :mod:`.result` (:class:`~.result.SweepResult`, :class:`~.result.SweepTaskWarning`),
+:mod:`.store` (the store) and :mod:`.executors` (executors, per-task seeds, submission).
+
+May import: numpy, tqdm, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory._rng`,
+:mod:`.executors`, :mod:`.result`, :mod:`.store`.
 """
 
 from __future__ import annotations
@@ -30,55 +32,13 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from ._sweep_exec import _check_executor, _drive, _resolve_executor, _run_task, _task_seed
-from ._sweep_result import SweepResult, SweepTaskWarning
-from ._sweep_store import _Store
-from ._validation import check_finite, check_int, check_positive
+from .._rng import root_seed, task_seed
+from .._validation import check_int
+from .executors import _check_executor, _drive, _resolve_executor, _run_task
+from .result import SweepResult, SweepTaskWarning
+from .store import _Store
 
-__all__ = ["sweep", "SweepResult", "SweepTaskWarning", "demo_task"]
-
-
-def demo_task(c, sigma, n_steps=1000, rng=None) -> float:
-    r"""Sample variance of a simulated linear channel :math:`x_{t+1} = c x_t + \xi_{t+1}`.
-
-    A small, real sweep task (the linearised channel of eqs 11-14, lost in the text):
-    ``n_steps`` steps of the AR(1) process with Gaussian noise :math:`\xi \sim N(0,
-    \sigma^2)`, started in its stationary law when :math:`|c| < 1`, else at 0.
-
-    Parameters
-    ----------
-    c : float
-        Gain, finite.  For :math:`|c| < 1` the process is stationary.
-    sigma : float
-        Noise standard deviation, ``> 0``.
-    n_steps : int, default 1000
-        Length of the run, ``>= 2``.
-    rng : None, int, SeedSequence or Generator
-        Randomness (a sweep passes each task its own child generator).
-
-    Returns
-    -------
-    float
-        The sample variance of the run; for :math:`|c| < 1` it estimates the stationary
-        variance :math:`\sigma^2 / (1 - c^2)` (eq. 13).
-
-    Examples
-    --------
-    >>> v = demo_task(0.5, 1.0, n_steps=20000, rng=1)
-    >>> abs(v / (1 / (1 - 0.5**2)) - 1) < 0.07   # relative sd ~ 1.3 % at this length
-    True
-    """
-    c = check_finite("c", c)
-    sigma = check_positive("sigma", sigma)
-    n_steps = check_int("n_steps", n_steps, minimum=2)
-    gen = np.random.default_rng(rng)
-    noise = (sigma * gen.standard_normal(n_steps)).tolist()
-    x = noise[0] / np.sqrt(1 - c * c) if abs(c) < 1 else 0.0
-    xs = [0.0] * n_steps
-    for t in range(n_steps):
-        x = c * x + noise[t]
-        xs[t] = x
-    return float(np.var(xs))
+__all__ = ["sweep"]
 
 
 # --------------------------------------------------------------------------- helpers
@@ -132,25 +92,6 @@ def _check_fn(fn, axes) -> frozenset:
             err = exc
     raise ValueError(f"fn {_fn_name(fn)}{sig} cannot be called as fn(**params, rng=...) "
                      f"with the grid's parameters {list(axes)}: {err}")
-
-
-def _root_seed(rng) -> np.random.SeedSequence:
-    if isinstance(rng, np.random.SeedSequence):
-        return rng
-    if isinstance(rng, (np.random.Generator, np.random.BitGenerator)):
-        bg = rng.bit_generator if isinstance(rng, np.random.Generator) else rng
-        seq = getattr(bg, "seed_seq", None) or bg._seed_seq
-        if not isinstance(seq, np.random.SeedSequence):
-            raise ValueError(f"rng's bit generator has no SeedSequence, got {rng!r}")
-        return seq.spawn(1)[0]
-    bad = ValueError(f"rng must be None, an int >= 0, a SeedSequence or a Generator, "
-                     f"got {rng!r}")
-    if isinstance(rng, (bool, float, str, bytes)):
-        raise bad
-    try:
-        return np.random.SeedSequence(rng)
-    except (TypeError, ValueError):
-        raise bad from None
 
 
 def _show(params) -> str:
@@ -226,6 +167,7 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
 
     Examples
     --------
+    >>> from predinfo_theory.sweeps import demo_task
     >>> res = sweep(demo_task, {"c": [0.0, 0.5], "sigma": [1.0], "n_steps": [100]},
     ...             executor="serial", rng=7, progress=False)
     >>> res.axes, res.shape
@@ -236,7 +178,7 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
     """
     axes, coords = _normalise_grid(grid)
     drop = _check_fn(fn, axes)
-    root = _root_seed(rng)
+    root = root_seed(rng)
     _check_executor(executor)
     if max_pending is not None:
         max_pending = check_int("max_pending", max_pending, minimum=1)
@@ -294,7 +236,7 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
     try:
         if ex is None:
             for flat in todo:
-                finish(flat, *_run_task(fn, call_params(flat), _task_seed(root, flat)))
+                finish(flat, *_run_task(fn, call_params(flat), task_seed(root, flat)))
                 bar.update()
         else:
             if isinstance(ex, cf.ProcessPoolExecutor):
