@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from .._validation import as_finite_array, check_finite, check_int, check_range
+from .._validation import as_finite_array, check_finite, check_int, check_memory, check_range
 
 __all__ = ["BLOCK", "LearningDiverged"]
 
@@ -40,11 +40,21 @@ def _per_chain(name, value, n_chains):
     return np.broadcast_to(arr.reshape(-1) if arr.ndim else arr, (n_chains,)).copy()
 
 
+#: largest learning rate and noise accepted (eps * gradient and sigma * xi stay finite)
+MAX_RATE = 1e100
+#: bytes per chain: two random streams (~1.4 KB each) and the noise/record blocks
+_CHAIN_BYTES = 4096 + 8 * 4 * BLOCK
+
+
 def _infer_chains(n_chains, *values):
     if n_chains is not None:
-        return check_int("n_chains", n_chains, minimum=1)
-    sizes = {np.size(v) for v in values if np.ndim(v) == 1}
-    return max(sizes | {1})
+        n = check_int("n_chains", n_chains, minimum=1)
+    else:
+        sizes = {np.size(v) for v in values if np.ndim(v) == 1}
+        n = max(sizes | {1})
+    check_memory("n_chains", float(n) * _CHAIN_BYTES,
+                 alternative="fewer chains per call (chains are independent)")
+    return n
 
 
 def _mean_std(s1, s2, n_avg):

@@ -62,9 +62,10 @@ def exact_gradient_ascent(c0, sigma, *, step=None, h=None, tol=1e-7, max_iter=20
     step : float, optional
         Constant eps0 of eq. (29); None for the adaptive rate.
     h : float, optional
-        Difference step; default ``min(1e-3, 0.01 sigma)``.  With the transfer-operator
-        accuracy delta ~ 1e-8 bits (documented bound; tested far lower) the gradient error
-        is ``~ delta/h + h^2 |I'''| / 6``, and the peak width ~ sigma sets |I'''|.
+        Difference step in [1e-8, 0.1]; default ``min(1e-3, 0.01 sigma)``.  With the
+        transfer-operator accuracy delta ~ 1e-8 bits (documented bound; tested far lower)
+        the gradient error is ``~ delta/h + h^2 |I'''| / 6``, and the peak width ~ sigma
+        sets |I'''|.
     tol, max_iter, max_move : float, int, float
         Stop when ``|Delta c| < tol`` or after ``max_iter``; largest move per iteration.
     base : float
@@ -92,8 +93,7 @@ def exact_gradient_ascent(c0, sigma, *, step=None, h=None, tol=1e-7, max_iter=20
     sigma = check_range("sigma", sigma, 0.0, math.inf, closed=(False, False))
     if step is not None:
         step = check_range("step", step, 0.0, math.inf, closed=(False, False))
-    h = min(1e-3, 0.01 * sigma) if h is None else check_range("h", h, 0.0, 0.1,
-                                                               closed=(False, True))
+    h = min(1e-3, 0.01 * sigma) if h is None else check_range("h", h, 1e-8, 0.1)
     tol = check_range("tol", tol, 0.0, math.inf, closed=(False, False))
     max_iter = check_int("max_iter", max_iter, minimum=1)
     max_move = check_range("max_move", max_move, 0.0, math.inf, closed=(False, False))

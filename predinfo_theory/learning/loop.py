@@ -38,8 +38,10 @@ from .._rng import learning_streams
 from .._validation import as_finite_array, check_int, check_positive, check_range
 from .common import (
     BLOCK,
+    MAX_RATE,
     LearningDiverged,
     _check_bounds,
+    _infer_chains,
 )
 
 __all__ = ["LoopLearningResult", "loop_mi_gradient", "learn_loop"]
@@ -168,10 +170,10 @@ def learn_loop(C0, sigma, n_steps, *, eps, rule="local", n_chains=None, x0=None,
         raise ValueError(f"rule must be one of {RULES}, got {rule!r}")
     if n_chains is None:
         n_chains = np.shape(C0)[0] if np.ndim(C0) == 3 else 1
-    n_chains = check_int("n_chains", n_chains, minimum=1)
+    n_chains = _infer_chains(check_int("n_chains", n_chains, minimum=1))
     C = _per_chain_matrix(C0, n_chains)
-    sigma = check_positive("sigma", sigma, allow_zero=True)
-    eps = check_positive("eps", eps)
+    sigma = check_positive("sigma", sigma, allow_zero=True, maximum=MAX_RATE)
+    eps = check_positive("eps", eps, maximum=MAX_RATE)
     n_steps = check_int("n_steps", n_steps, minimum=1)
     gens, state = learning_streams(rng, n_chains)
     if x0 is None:  # uniform on [-1, 1]^2, the same x_0 as simulate_loop for this rng
@@ -224,7 +226,8 @@ def learn_loop(C0, sigma, n_steps, *, eps, rule="local", n_chains=None, x0=None,
             rec_t.append(steps[keep])
             rec_C.append(buf[keep])
             raise LearningDiverged(
-                f"C left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain}",
+                f"C left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
+                f"(eps = {eps!r}, sigma = {sigma!r}, rule = {rule!r}); eps may be too large",
                 t=np.concatenate(rec_t), trace=np.concatenate(rec_C), step=int(steps[row]),
                 chain=int(chain), value=float(np.abs(buf[row, chain]).max()))
         rec_t.append(steps[keep])

@@ -13,7 +13,15 @@ import numpy as np
 from .._progress import progress_bar
 from .._rng import robot_streams
 from .._validation import check_int, check_positive, check_range
-from .common import BLOCK, LearningDiverged, _check_bounds, _infer_chains, _mean_std, _per_chain
+from .common import (
+    BLOCK,
+    MAX_RATE,
+    LearningDiverged,
+    _check_bounds,
+    _infer_chains,
+    _mean_std,
+    _per_chain,
+)
 
 __all__ = ["ArenaLearningResult", "learn_arena"]
 
@@ -118,8 +126,8 @@ def learn_arena(c0, sigma, n_steps, *, eps, n_chains=None, rng=None, channels="s
         raise ValueError(f"channels must be 'shared' or 'separate', got {channels!r}")
     n_robots = _infer_chains(n_chains, c0)
     c = _per_chain("c0", c0, n_robots)
-    eps = check_positive("eps", eps)
-    sigma = check_positive("sigma", sigma)
+    eps = check_positive("eps", eps, maximum=MAX_RATE)
+    sigma = check_positive("sigma", sigma, maximum=1e6)
     n_steps = check_int("n_steps", n_steps, minimum=1)
     decimate = max(1, n_steps // 1000) if decimate is None else decimate
     decimate = check_int("decimate", decimate, minimum=1)
@@ -157,7 +165,8 @@ def learn_arena(c0, sigma, n_steps, *, eps, n_chains=None, rng=None, channels="s
                 chain = int(np.argwhere(~((cc >= lo) & (cc <= hi)).all(axis=1))[0, 0])
                 bar.close()
                 raise LearningDiverged(
-                    f"c left c_bounds [{lo}, {hi}] at step {step} in robot {chain}",
+                    f"c left c_bounds [{lo}, {hi}] at step {step} in robot {chain} "
+                    f"(eps = {eps!r}, sigma = {sigma!r}); eps may be too large",
                     t=np.array(rec_t), trace=np.array(rec_c), step=step, chain=chain,
                     value=float(cc[chain, 0]))
             if step > avg_from:

@@ -32,6 +32,7 @@ from .._validation import (
 )
 from .common import (
     BLOCK,
+    MAX_RATE,
     LearningDiverged,
     _check_bounds,
     _infer_chains,
@@ -210,11 +211,11 @@ def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=None, decimate=None,
     n_chains = _infer_chains(n_chains, c0, sigma, eps, x0)
     c = _per_chain("c0", c0, n_chains)
     sig = _per_chain("sigma", sigma, n_chains)
-    if np.any(sig < 0):
-        raise ValueError(f"sigma must be >= 0, got {sigma!r}")
+    if np.any(sig < 0) or np.any(sig > MAX_RATE):
+        raise ValueError(f"sigma must be >= 0 and <= {MAX_RATE:g}, got {sigma!r}")
     ee = _per_chain("eps", eps, n_chains)
-    if np.any(ee <= 0):
-        raise ValueError(f"eps must be > 0, got {eps!r}")
+    if np.any(ee <= 0) or np.any(ee > MAX_RATE):
+        raise ValueError(f"eps must be > 0 and <= {MAX_RATE:g}, got {eps!r}")
     gens, state = learning_streams(rng, n_chains)
     x = (np.array([g.uniform(-1.0, 1.0) for g in state]) if x0 is None
          else _per_chain("x0", x0, n_chains))
@@ -265,7 +266,8 @@ def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=None, decimate=None,
             bar.close()
             raise LearningDiverged(
                 f"c left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
-                f"(c = {cbuf[row, chain]!r}); eps = {ee[chain]!r} may be too large",
+                f"(c = {cbuf[row, chain]!r}); eps = {ee[chain]!r} may be too large "
+                f"(sigma = {sig[chain]!r}, x0 = {settings['x0'][chain]!r})",
                 t=np.concatenate(rec_t), trace=np.concatenate(rec_c), step=int(steps[row]),
                 chain=int(chain), value=float(cbuf[row, chain]))
         rec_t.append(steps[keep])

@@ -13,15 +13,22 @@ from __future__ import annotations
 import numpy as np
 
 from .._rng import chain_streams
-from .._validation import as_finite_array, check_int, check_positive
+from .._validation import as_finite_array, check_int, check_memory, check_positive
 
 #: noise values drawn per block (all chains), and chains per tile of the noise transpose
 _BLOCK_VALUES = 1 << 21
 _TILE = 64
+#: bytes per chain of its two random streams (Generator + PCG64 + SeedSequence, measured
+#: ~1.4 KB each), for the up-front size check
+_STREAM_BYTES = 4096
+#: largest noise amplitude and restart half-width accepted (sigma * xi must not overflow)
+MAX_SIGMA = 1e100
+STREAMING = ("stream_map (yields chunks) or map_statistics (streamed MI, entropies), or "
+             "fewer chains per call")
 
 
 def _validate_common(sigma, n_steps, n_chains, burn_in, chunk_steps=1):
-    sigma = check_positive("sigma", sigma, allow_zero=True)
+    sigma = check_positive("sigma", sigma, allow_zero=True, maximum=MAX_SIGMA)
     n_steps = check_int("n_steps", n_steps, minimum=1)
     n_chains = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
     burn_in = check_int("burn_in", burn_in, minimum=0)
@@ -53,6 +60,11 @@ class _Engine:
         self.gain = gain
         self.n_chains = shape[n_lead]
         self.bshape = (1,) * n_lead + (self.n_chains,) + ((dim,) if dim > 1 else ())
+        n_state = float(np.prod(shape, dtype=float))
+        check_memory("n_chains (times the number of gains)",
+                     _STREAM_BYTES * float(self.n_chains) + 8.0 * 4 * n_state,
+                     alternative="fewer chains per call (chains are independent: split "
+                                 "them over several calls, or use map_statistics)")
         self.noise, self.states = _chain_streams(rng, self.n_chains)
         self.draw_state, self.restart_every = draw_state, restart_every
         self.t = 0  # global index of the next row
@@ -158,7 +170,8 @@ class _Engine:
 def _restart_args(restart_every, restart_scale):
     if restart_every is not None:
         restart_every = check_int("restart_every", restart_every, minimum=1)
-    scale = 1.0 if restart_scale is None else check_positive("restart_scale", restart_scale)
+    scale = 1.0 if restart_scale is None else check_positive("restart_scale", restart_scale,
+                                                             maximum=MAX_SIGMA)
     return restart_every, scale
 
 
@@ -184,6 +197,8 @@ def _map_engine(c, sigma, n_steps, n_chains, x0, burn_in, restart_every, restart
 
 def _collect(eng, n_steps, burn_in):
     """The whole run as one array (filled in place, block by block)."""
+    check_memory("n_steps * n_chains (times the number of gains)",
+                 8.0 * n_steps * float(np.prod(eng.shape, dtype=float)), alternative=STREAMING)
     eng.skip(burn_in)
     out = np.empty((n_steps,) + eng.shape)
     for s in range(0, n_steps, 65536):
@@ -192,6 +207,14 @@ def _collect(eng, n_steps, burn_in):
 
 
 def _chunks(eng, n_steps, burn_in, chunk_steps):
+    """The run as a generator of chunks (the chunk size is checked now, not lazily)."""
+    check_memory("chunk_steps * n_chains (times the number of gains)",
+                 8.0 * min(chunk_steps, n_steps) * float(np.prod(eng.shape, dtype=float)),
+                 alternative="a smaller chunk_steps")
+    return _chunk_gen(eng, n_steps, burn_in, chunk_steps)
+
+
+def _chunk_gen(eng, n_steps, burn_in, chunk_steps):
     eng.skip(burn_in)
     done = 0
     while done < n_steps:

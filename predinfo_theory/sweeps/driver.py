@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import inspect
+import os
 import pickle
 import warnings
 from collections.abc import Mapping
@@ -34,7 +35,7 @@ import numpy as np
 
 from .._rng import root_seed, task_seed
 from .._validation import check_int
-from .executors import _check_executor, _drive, _resolve_executor, _run_task
+from .executors import _check_executor, _drive, _resolve_executor, _run_task, _stop_pool
 from .result import SweepResult, SweepTaskWarning
 from .store import _Store
 
@@ -61,12 +62,34 @@ def _normalise_grid(grid) -> tuple[tuple, dict]:
         vals = [v.item() if isinstance(v, np.generic) else v for v in vals]
         if not vals:
             raise ValueError(f"grid[{name!r}] must not be empty")
-        reprs = [repr(v) for v in vals]
-        dup = next((r for i, r in enumerate(reprs) if r in reprs[:i]), None)
-        if dup is not None:
-            raise ValueError(f"grid[{name!r}] has the duplicate value {dup}")
+        seen = set()  # linear in the axis length (a list scan was quadratic)
+        for v in vals:
+            r = repr(v)
+            if r in seen:
+                raise ValueError(f"grid[{name!r}] has the duplicate value {r}")
+            seen.add(r)
         coords[name] = vals
     return tuple(coords), coords
+
+
+def _check_store(store):
+    """The store directory as a Path; refused before any work if it cannot be one."""
+    from pathlib import Path
+
+    if isinstance(store, bool) or not isinstance(store, (str, os.PathLike)) or store == "":
+        raise ValueError(f"store must be a directory path or None, got {store!r}")
+    path = Path(store)
+    if path.exists() and not path.is_dir():
+        raise ValueError(f"store {str(path)!r} exists and is not a directory")
+    for parent in path.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise ValueError(f"store {str(path)!r}: {str(parent)!r} is not a directory")
+            if not os.access(parent, os.W_OK | os.X_OK):
+                raise ValueError(f"store {str(path)!r}: cannot create it in {str(parent)!r} "
+                                 "(not writable)")
+            break
+    return path
 
 
 def _fn_name(fn) -> str:
@@ -184,6 +207,8 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
         max_pending = check_int("max_pending", max_pending, minimum=1)
     if not isinstance(progress, bool):
         raise ValueError(f"progress must be True or False, got {progress!r}")
+    if store is not None:
+        store = _check_store(store)
     shape = tuple(len(coords[a]) for a in axes)
     n_tasks = int(np.prod(shape))
 
@@ -247,8 +272,8 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
                                      f"a process pool, got {fn!r}: {exc}") from None
             _drive(ex, todo, fn, call_params, root, finish, bar, max_pending)
     except BaseException:
-        if owned:
-            ex.shutdown(wait=False, cancel_futures=True)
+        if owned:  # Ctrl-C or an error: cancel what is queued, stop the running workers
+            _stop_pool(ex)
             owned = False
         raise
     finally:

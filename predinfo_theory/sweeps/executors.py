@@ -61,7 +61,69 @@ def _resolve_executor(executor, n_todo):
         return executor.get_executor(), False
     n = int(executor) if _is_int(executor) else _n_cores()
     return cf.ProcessPoolExecutor(max_workers=min(n, n_todo),
-                                  mp_context=multiprocessing.get_context("spawn")), True
+                                  mp_context=multiprocessing.get_context("spawn"),
+                                  initializer=_watch_parent, initargs=(os.getpid(),)), True
+
+
+#: seconds between two checks of a worker that its parent is still alive
+_WATCH_INTERVAL = 0.5
+
+
+def _watch_parent(parent_pid: int) -> None:
+    """Worker initializer: exit at once when the sweep's process dies (even by SIGKILL).
+
+    On Linux the kernel sends SIGKILL to the worker when its parent dies
+    (``prctl(PR_SET_PDEATHSIG)``); everywhere a daemon thread also polls the parent pid
+    every 0.5 s, so an orphaned worker never runs on for minutes with a long task.
+    """
+    import sys
+    import threading
+
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+            import signal
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(1, signal.SIGKILL, 0, 0, 0)  # PR_SET_PDEATHSIG = 1
+        except (OSError, AttributeError):  # pragma: no cover - no libc / prctl
+            pass
+    if os.getppid() != parent_pid:  # died before the prctl took effect
+        os._exit(1)
+    import signal
+
+    # Ctrl-C in a terminal reaches the whole process group: the parent handles it (and
+    # terminates the workers), the workers must not die with a traceback each
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+    def watch():
+        import time
+
+        while True:
+            time.sleep(_WATCH_INTERVAL)
+            if os.getppid() != parent_pid:
+                os._exit(1)
+
+    threading.Thread(target=watch, name="predinfo-parent-watch", daemon=True).start()
+
+
+def _stop_pool(ex) -> None:
+    """Stop an owned process pool now: cancel queued tasks, terminate running workers.
+
+    ``shutdown(cancel_futures=True)`` alone waits for the running tasks (and the
+    interpreter waits for the pool at exit), so Ctrl-C would hang until every running
+    task finished; the workers are terminated instead (their results are lost anyway).
+    """
+    procs = list((getattr(ex, "_processes", None) or {}).values())
+    for proc in procs:
+        if proc.is_alive():
+            proc.terminate()
+    ex.shutdown(wait=False, cancel_futures=True)
+    for proc in procs:
+        proc.join(timeout=2.0)
+        if proc.is_alive():  # pragma: no cover - terminate was ignored
+            proc.kill()
+            proc.join(timeout=2.0)
 
 
 def _drive(ex, todo, fn, call_params, root, finish, bar, max_pending) -> None:

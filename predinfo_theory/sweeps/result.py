@@ -56,6 +56,10 @@ class SweepResult:
             if not 0 <= index < self.values.size:
                 raise ValueError(f"index must be in [0, {self.values.size}), got {index!r}")
             index = np.unravel_index(int(index), self.shape)
+        if isinstance(index, (str, bytes)) or not isinstance(index, (tuple, list)) or not all(
+                isinstance(i, (int, np.integer)) and not isinstance(i, bool) for i in index):
+            raise ValueError(f"index must be a flat position (int) or a tuple of ints, got "
+                             f"{index!r}")
         index = tuple(int(i) for i in index)
         if len(index) != len(self.axes) or not all(0 <= i < n for i, n in
                                                    zip(index, self.shape, strict=True)):

@@ -2,7 +2,13 @@
 
 ``DIR/sweep-<id>/`` holds ``manifest.json`` (the sweep's identity, hashed into ``<id>``)
 and ``task-<k>-<hash of params>.pkl`` files, each written atomically (temporary file, then
-:func:`os.replace`).
+:func:`os.replace`).  A task file is ``MAGIC``, the SHA-256 of the pickled record, then
+the pickle, so a file changed after it was written (bit rot, an edit, a truncation) is
+detected.  The store heals: a damaged or changed task file, or a damaged manifest, is
+reported once (a :class:`SweepTaskWarning` naming the file), moved aside to
+``<name>.corrupt`` and recomputed (the manifest rewritten: the directory name already
+hashes the sweep's identity).  Files of the previous format (a bare pickle, no checksum)
+are still read.
 
 May import: the standard library, :mod:`.result`.
 """
@@ -19,20 +25,47 @@ from pathlib import Path
 
 from .result import SweepTaskWarning
 
+#: first bytes of a checksummed task file (then 32 bytes of SHA-256, then the pickle)
+MAGIC = b"predinfo-sweep-task/1\n"
 
-def _atomic_pickle(path: Path, obj) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".pkl")
+
+def _atomic_write(path: Path, data: bytes, suffix: str) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=suffix)
     try:
         with os.fdopen(fd, "wb") as fh:
-            pickle.dump(obj, fh, protocol=pickle.HIGHEST_PROTOCOL)
+            fh.write(data)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
 
 
+def _quarantine(path: Path, problem: str, stacklevel: int = 4) -> None:
+    """Move a damaged store file aside (``<name>.corrupt``) and warn once, naming it."""
+    aside = path.with_name(path.name + ".corrupt")
+    try:
+        os.replace(path, aside)
+        where = f"moved aside to {aside.name}"
+    except OSError as exc:
+        path.unlink(missing_ok=True)
+        where = f"removed ({exc.strerror})"
+    warnings.warn(f"sweep store: damaged or unreadable file {path} ({problem}); {where}; "
+                  "it is recomputed", SweepTaskWarning, stacklevel=stacklevel)
+
+
+def _decode(data: bytes):
+    """The task record of a file's bytes; ValueError if the checksum does not match."""
+    if not data.startswith(MAGIC):
+        return pickle.loads(data)  # previous format: a bare pickle
+    body = data[len(MAGIC):]
+    digest, payload = body[:32], body[32:]
+    if len(digest) != 32 or hashlib.sha256(payload).digest() != digest:
+        raise ValueError("checksum mismatch: the file changed after it was written")
+    return pickle.loads(payload)
+
+
 class _Store:
-    """One directory per sweep identity; one pickle per finished task."""
+    """One directory per sweep identity; one checksummed pickle per finished task."""
 
     def __init__(self, root, identity: dict):
         blob = json.dumps(identity, sort_keys=True).encode()
@@ -40,15 +73,19 @@ class _Store:
         self.dir.mkdir(parents=True, exist_ok=True)
         manifest = self.dir / "manifest.json"
         if manifest.exists():
-            if json.loads(manifest.read_text()).get("identity") != identity:
+            try:
+                found = json.loads(manifest.read_text(encoding="utf-8")).get("identity")
+            except (ValueError, UnicodeDecodeError, AttributeError) as exc:
+                _quarantine(manifest, f"{type(exc).__name__}: {exc}"[:120])
+                found = None
+            if found is not None and found != identity:
                 raise ValueError(f"store {self.dir} holds a different sweep (manifest "
                                  f"mismatch); use another store directory")
-        else:
-            fd, tmp = tempfile.mkstemp(dir=self.dir, prefix=".tmp-", suffix=".json")
-            with os.fdopen(fd, "w") as fh:
-                json.dump({"identity": identity, "format": "one pickle per task: "
-                           "{'index', 'params', 'result'}"}, fh, indent=1)
-            os.replace(tmp, manifest)
+            if found is not None:
+                return
+        doc = {"identity": identity, "format": "one file per task: MAGIC, sha256, pickle of "
+               "{'index', 'params', 'result'}"}
+        _atomic_write(manifest, json.dumps(doc, indent=1).encode(), ".json")
 
     def _path(self, flat: int, params: dict) -> Path:
         h = hashlib.sha256(repr(sorted(params.items())).encode()).hexdigest()[:10]
@@ -58,18 +95,18 @@ class _Store:
         done = {}
         for path in sorted(self.dir.glob("task-*.pkl")):
             try:
-                with path.open("rb") as fh:
-                    rec = pickle.load(fh)
+                rec = _decode(path.read_bytes())
                 flat = rec["index"]
                 ok = repr(rec["params"]) == repr(params_of(flat))
-            except Exception as exc:  # unreadable file: recompute that task
-                warnings.warn(f"sweep store: ignoring unreadable {path.name}: {exc}",
-                              SweepTaskWarning, stacklevel=3)
+            except Exception as exc:  # damaged or changed: set aside, recompute that task
+                _quarantine(path, f"{type(exc).__name__}: {exc}"[:160])
                 continue
             if ok:
                 done[flat] = rec["result"]
         return done
 
     def save(self, flat: int, params: dict, result) -> None:
-        _atomic_pickle(self._path(flat, params),
-                       {"index": flat, "params": params, "result": result})
+        payload = pickle.dumps({"index": flat, "params": params, "result": result},
+                               protocol=pickle.HIGHEST_PROTOCOL)
+        data = MAGIC + hashlib.sha256(payload).digest() + payload
+        _atomic_write(self._path(flat, params), data, ".pkl")

@@ -16,7 +16,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import check_finite, check_int, check_range, to_base
+from .._validation import check_finite, check_int, check_memory, check_pair, to_base
 from .operator import _check_n, _check_sigma, stationary_density
 
 __all__ = ["binned_quantities", "BinnedQuantities"]
@@ -72,8 +72,10 @@ def binned_quantities(c, sigma, *, bins=30, value_range=(-1.0, 1.0), base=2,
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
     bins = check_int("bins", bins, minimum=2)
-    lo = check_finite("value_range[0]", value_range[0])
-    hi = check_range("value_range[1]", value_range[1], lo, math.inf, closed=(False, True))
+    lo, hi = check_pair("value_range", value_range)
+    to_base(1.0, base)  # validates base before any work
+    # the quadrature holds (points, bins) arrays, points >= 12 per bin
+    check_memory("bins**2", 8.0 * 3 * 12 * bins * bins, alternative="fewer bins")
     d = stationary_density(c, sigma, nodes=_check_n(nodes, c, sigma), refine=False)
     edges = np.linspace(lo, hi, bins + 1)
     big = d.nodes[-1]

@@ -17,7 +17,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import check_finite, check_range, to_base
+from .._validation import check_pair, check_range, check_tolerance, to_base
 from .operator import _check_n, _check_sigma, _full, _gauss, _solve_tanh, exact_mutual_information
 
 __all__ = ["mi_maximum", "bimodal_onset", "MIMaximum"]
@@ -52,8 +52,9 @@ def mi_maximum(sigma, *, c_range=(0.5, 2.0), base=2, xatol=1e-7) -> MIMaximum:
     from scipy.optimize import minimize_scalar
 
     sigma = _check_sigma(sigma)
-    lo = check_finite("c_range[0]", c_range[0])
-    hi = check_range("c_range[1]", c_range[1], lo, math.inf, closed=(False, True))
+    lo, hi = check_pair("c_range", c_range)
+    xatol = check_tolerance("xatol", xatol)
+    to_base(1.0, base)  # validates base before any work
     n = _check_n(None, max(abs(lo), abs(hi)), sigma)
 
     def mi(c):
@@ -104,11 +105,17 @@ def bimodal_onset(sigma, *, c_max=5.0, xtol=1e-10) -> float:
 
     sigma = _check_sigma(sigma)
     c_max = check_range("c_max", c_max, 1.0, math.inf, closed=(False, True))
-    c_prev = 1.0
-    for c in np.arange(1.05, c_max + 1e-12, 0.05):
-        if _curvature_at_zero(float(c), sigma, _check_n(None, c, sigma)) > 0:
+    xtol = check_tolerance("xtol", xtol)
+    c_prev, k = 1.0, 1
+    while 1.0 + 0.05 * k <= c_max + 1e-12:
+        c = 1.0 + 0.05 * k
+        try:
             n = _check_n(None, c, sigma)
-            return float(brentq(_curvature_at_zero, c_prev, float(c), args=(sigma, n),
-                                xtol=xtol))
-        c_prev = float(c)
+        except ValueError as exc:
+            raise ValueError(f"the density is still unimodal at c = {c_prev:.4g}, the "
+                             f"largest gain resolvable below c_max = {c_max!r} ({exc})"
+                             ) from None
+        if _curvature_at_zero(c, sigma, n) > 0:
+            return float(brentq(_curvature_at_zero, c_prev, c, args=(sigma, n), xtol=xtol))
+        c_prev, k = c, k + 1
     raise ValueError(f"the density is still unimodal at c_max={c_max!r} for sigma={sigma!r}")

@@ -36,7 +36,7 @@ from functools import lru_cache
 import numpy as np
 import scipy.linalg
 
-from .._validation import check_finite, check_int, check_positive, to_base
+from .._validation import check_finite, check_flag, check_int, check_positive, to_base
 
 #: interval half-width is 1 + TAIL * sigma (mass outside ~ exp(-TAIL^2/2) ~ 2e-22)
 TAIL = 10.0
@@ -76,12 +76,50 @@ def _width(c: float, sigma: float) -> float:
     return min(sigma, 0.5) / max(1.0, abs(c))
 
 
+def _nodes_needed(c: float, sigma: float) -> float:
+    """The node count :func:`auto_nodes` asks for, as a float (inf where it overflows)."""
+    with np.errstate(over="ignore"):
+        half_width = 1.0 + TAIL * sigma
+        h = _width(c, sigma) / RESOLUTION
+        need = half_width / h if h > 0 else math.inf
+    return need + 1.0 if math.isfinite(need) else math.inf
+
+
+def resolvable_range(c: float, sigma: float) -> str:
+    """In words: which |c| the grid resolves at this sigma, which sigma at this c.
+
+    The dense operator holds at most ``MAX_NODES`` nodes of spacing
+    ``min(sigma, 0.5) / (2 max(1, |c|))`` on ``[0, 1 + TAIL sigma]``, so
+    ``max(1, |c|) <= (MAX_NODES - 1) min(sigma, 0.5) / (2 (1 + TAIL sigma))`` and, for
+    ``m = max(1, |c|)``, ``2 m / (MAX_NODES - 1 - 2 TAIL m) <= sigma <=
+    ((MAX_NODES - 1) / (4 m) - 1) / TAIL``.
+    """
+    big = MAX_NODES - 1
+    cmax = big * min(sigma, 0.5) / (RESOLUTION * (1.0 + TAIL * sigma))
+    at_sigma = (f"at sigma = {sigma:g} it resolves |c| <= {cmax:.4g}" if cmax >= 1 else
+                f"at sigma = {sigma:g} it resolves no c at all")
+    m = max(1.0, abs(c)) if math.isfinite(c) else math.inf
+    lo = RESOLUTION * m / (big - RESOLUTION * TAIL * m) if big > RESOLUTION * TAIL * m else None
+    hi = (big / (2 * RESOLUTION * m) - 1.0) / TAIL
+    if lo is None or hi < lo:
+        at_c = f"at c = {c:g} no sigma is resolvable"
+    else:
+        at_c = f"at c = {c:g} it resolves sigma in [{lo:.3g}, {hi:.3g}]"
+    return f"{at_sigma}; {at_c}"
+
+
 def auto_nodes(c: float, sigma: float) -> int:
     """Default half-grid size: spacing ``min(sigma, 0.5) / (2 max(1, |c|))`` on
-    ``[0, 1 + TAIL * sigma]``."""
-    half_width = 1.0 + TAIL * sigma
-    h = _width(c, sigma) / RESOLUTION
-    return max(33, int(math.ceil(half_width / h)) + 1)
+    ``[0, 1 + TAIL * sigma]``.
+
+    Raises ValueError (naming the resolvable range of c and sigma) when the count is
+    beyond any dense grid (more than 10**9 nodes, or an overflow)."""
+    need = _nodes_needed(c, sigma)
+    if need > 1e9:
+        raise ValueError(f"c = {c!r}, sigma = {sigma!r} cannot be resolved by the dense "
+                         f"transfer operator (it would need about {need:.3g} nodes > "
+                         f"MAX_NODES = {MAX_NODES}); {resolvable_range(c, sigma)}")
+    return max(33, int(math.ceil(need)))
 
 
 def _check_n(n, c: float, sigma: float) -> int:
@@ -91,20 +129,24 @@ def _check_n(n, c: float, sigma: float) -> int:
         if n > MAX_NODES:
             raise ValueError(
                 f"sigma={sigma!r} with c={c!r} needs nodes={n} (spacing "
-                f"sigma/(2 max(1,|c|)) on [0, 1+{TAIL:g} sigma]) > MAX_NODES={MAX_NODES}: too "
-                "small a noise to resolve with the dense transfer operator"
+                f"sigma/(2 max(1,|c|)) on [0, 1+{TAIL:g} sigma]) > MAX_NODES={MAX_NODES}: "
+                f"too small a noise (or too large a gain) for the dense transfer operator; "
+                f"{resolvable_range(c, sigma)}"
             )
         return n
     n = check_int("nodes", n, minimum=9)
+    if n > MAX_NODES:
+        raise ValueError(f"nodes must be <= MAX_NODES={MAX_NODES}, got {n}")
     h = (1.0 + TAIL * sigma) / (n - 1)
     if h > _width(c, sigma):
+        if _nodes_needed(c, sigma) > MAX_NODES:
+            raise ValueError(f"c = {c!r}, sigma = {sigma!r} cannot be resolved with nodes = "
+                             f"{n} <= MAX_NODES = {MAX_NODES}; {resolvable_range(c, sigma)}")
         raise ValueError(
             f"nodes={n} too small: node spacing {h:.3g} exceeds the kernel width "
             f"min(sigma, 0.5)/max(1,|c|) = {_width(c, sigma):.3g} (need nodes >= "
             f"{int(math.ceil((1 + TAIL * sigma) / _width(c, sigma))) + 1})"
         )
-    if n > MAX_NODES:
-        raise ValueError(f"nodes must be <= MAX_NODES={MAX_NODES}, got {n}")
     return n
 
 
@@ -262,6 +304,7 @@ def stationary_density(c, sigma, *, nodes=None, refine=True) -> StationaryDensit
     """
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
+    refine = check_flag("refine", refine)
     n = _check_n(nodes, c, sigma)
     x, w, p, h = _solve_tanh(c, sigma, n)
     err = derr = math.nan

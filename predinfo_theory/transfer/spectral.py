@@ -84,19 +84,36 @@ def _log_gap_flux(c, x, w, m, sigma, phi0, *, maxit=3000, rtol=1e-11):
     raise RuntimeError(f"flux iteration did not converge in {maxit} iterations")
 
 
+def _leading_odd(o: np.ndarray, c: float, sigma: float) -> tuple[float, np.ndarray]:
+    """Leading eigenvalue and |eigenvector| of the odd operator: ARPACK, then dense LAPACK
+    if ARPACK fails (e.g. a zero operator at c ~ 0: its start vector is annihilated)."""
+    from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, eigs
+
+    with _one_thread(o.shape[0]):
+        try:
+            vals, vecs = eigs(o, k=1, which="LR", v0=np.ones(o.shape[0]), tol=0.0)
+            return float(vals[0].real), np.abs(vecs[:, 0].real)
+        except (ArpackError, ArpackNoConvergence) as exc:
+            arpack = exc
+        try:
+            vals, vecs = np.linalg.eig(o)
+        except np.linalg.LinAlgError as exc:
+            raise ValueError(f"the odd transfer operator at c = {c!r}, sigma = {sigma!r} has "
+                             f"no computable leading eigenvalue (ARPACK: {arpack}; LAPACK: "
+                             f"{exc})") from None
+    k = int(np.argmax(vals.real))
+    return float(vals[k].real), np.abs(vecs[:, k].real)
+
+
 @lru_cache(maxsize=256)
 def _log_gap(c: float, sigma: float, n: int) -> float:
-    from scipy.sparse.linalg import eigs
 
     x, w = _half_grid(sigma, n)
     m = np.tanh(c * x)
     xi, mi = x[1:], m[1:]
     o = (_gauss((xi[:, None] - mi[None, :]) / sigma, sigma)
          - _gauss((xi[:, None] + mi[None, :]) / sigma, sigma)) * w[1:][None, :]
-    with _one_thread(xi.size):
-        vals, vecs = eigs(o, k=1, which="LR", v0=np.ones(xi.size), tol=0.0)
-    lam = float(vals[0].real)
-    phi = np.abs(vecs[:, 0].real)
+    lam, phi = _leading_odd(o, c, sigma)
     if 1.0 - lam > _FLUX_REGIME:
         return math.log(1.0 - lam)
     return _log_gap_flux(c, x, w, m, sigma, phi)

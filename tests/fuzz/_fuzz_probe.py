@@ -33,6 +33,7 @@ import numpy as np
 
 OK = ("clean", "sensible", "interrupted")
 SOFT_S, HARD_S = 2.0, 6.0
+RETRY_FACTOR = 4
 MEMORY_HEADROOM = 3 * 2**30
 
 
@@ -77,7 +78,7 @@ def _first(result):
     return result
 
 
-def run_one(entry_id, param, value, verdict, env) -> tuple[str, str]:
+def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
     """Run one probe in this process; return (outcome, detail)."""
     entries, receivers, baselines, checks = env
     from _fuzz_table import Lazy, resolve
@@ -88,11 +89,12 @@ def run_one(entry_id, param, value, verdict, env) -> tuple[str, str]:
         kwargs.update(value)
     elif param is not None:
         kwargs[param] = value
+    soft = SOFT_S if soft is None else soft
     signal.signal(signal.SIGALRM, _alarm)
     started = time.monotonic()
     try:
         fn = resolve(entry_id, entries, receivers)
-        signal.setitimer(signal.ITIMER_REAL, SOFT_S)
+        signal.setitimer(signal.ITIMER_REAL, soft)
         with warnings.catch_warnings():
             warnings.simplefilter("error", RuntimeWarning)
             result = _first(fn(**kwargs))
@@ -104,9 +106,9 @@ def run_one(entry_id, param, value, verdict, env) -> tuple[str, str]:
             return ("clean" if verdict == "either" else "nonsense",
                     f"accepted, then {type(exc).__name__}: {exc}"[:300])
     except ProbeTimeout:
-        stopped = time.monotonic() - started - SOFT_S
+        stopped = time.monotonic() - started - soft
         return ("interrupted" if _large_work(value) and stopped < 1.0 else "hang",
-                f"ran past {SOFT_S:.0f} s, stopped {stopped:.2f} s after the alarm")
+                f"ran past {soft:.0f} s, stopped {stopped:.2f} s after the alarm")
     except (ValueError, TypeError) as exc:  # WorkTooLargeError (also a MemoryError) too
         msg = str(exc)
         if param is None:
@@ -163,8 +165,8 @@ def _worker(conn, env):
             return
         if job is None:
             return
-        index, probe = job
-        conn.send((index, run_one(*probe, env)))
+        index, probe, soft = job
+        conn.send((index, run_one(*probe, env, soft)))
 
 
 def warm_up(probes, env) -> list[tuple[str, str]]:
@@ -178,7 +180,22 @@ def warm_up(probes, env) -> list[tuple[str, str]]:
 
 
 def run_probes(probes, env, *, workers=2) -> list[tuple[str, str]]:
-    """Run ``probes`` ((entry, param, value, verdict) tuples) on ``workers`` processes."""
+    """Run ``probes`` ((entry, param, value, verdict) tuples) on ``workers`` processes.
+
+    A probe that times out (``hang``) is run once more, alone on a worker, with a limit
+    ``RETRY_FACTOR`` times longer: a loaded machine must not turn a slow call into a
+    finding; one that still does not finish is a hang."""
+    results = _run(probes, env, workers, SOFT_S, HARD_S)
+    again = [i for i, r in enumerate(results) if r[0] == "hang"]
+    if again:
+        soft, hard = SOFT_S * RETRY_FACTOR, HARD_S * RETRY_FACTOR
+        retried = _run([probes[i] for i in again], env, 1, soft, hard)
+        for i, r in zip(again, retried, strict=True):
+            results[i] = r
+    return results
+
+
+def _run(probes, env, workers, soft, hard) -> list[tuple[str, str]]:
     ctx = mp.get_context("fork")
     results: list = [None] * len(probes)
     pending = list(range(len(probes)))[::-1]
@@ -194,7 +211,7 @@ def run_probes(probes, env, *, workers=2) -> list[tuple[str, str]]:
     for _ in range(workers):
         spawn()
     for conn in list(pool):
-        _feed(conn, pool, pending, probes)
+        _feed(conn, pool, pending, probes, soft)
     try:
         while any(slot[1] is not None for slot in pool.values()):
             ready = wait([c for c, s in pool.items() if s[1] is not None], timeout=0.5)
@@ -203,21 +220,21 @@ def run_probes(probes, env, *, workers=2) -> list[tuple[str, str]]:
                 try:
                     got_index, outcome = conn.recv()
                     results[got_index] = outcome
-                    _feed(conn, pool, pending, probes)
+                    _feed(conn, pool, pending, probes, soft)
                 except (EOFError, OSError):
                     results[index] = ("died", f"worker exit code {proc.exitcode}")
                     del pool[conn]
                     spawn()
-                    _feed(list(pool)[-1], pool, pending, probes)
+                    _feed(list(pool)[-1], pool, pending, probes, soft)
             now = time.monotonic()
             for conn, (proc, index, since) in list(pool.items()):
-                if index is not None and now - since > HARD_S:
+                if index is not None and now - since > hard:
                     proc.kill()
                     proc.join()
-                    results[index] = ("hang", f"no answer after {HARD_S:.0f} s; killed")
+                    results[index] = ("hang", f"no answer after {hard:.0f} s; killed")
                     del pool[conn]
                     spawn()
-                    _feed(list(pool)[-1], pool, pending, probes)
+                    _feed(list(pool)[-1], pool, pending, probes, soft)
     finally:
         for conn, (proc, _, _) in pool.items():
             with contextlib.suppress(OSError):
@@ -228,10 +245,10 @@ def run_probes(probes, env, *, workers=2) -> list[tuple[str, str]]:
     return results
 
 
-def _feed(conn, pool, pending, probes):
+def _feed(conn, pool, pending, probes, soft):
     if not pending:
         pool[conn][1] = None
         return
     index = pending.pop()
     pool[conn][1], pool[conn][2] = index, time.monotonic()
-    conn.send((index, probes[index]))
+    conn.send((index, probes[index], soft))

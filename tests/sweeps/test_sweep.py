@@ -3,7 +3,6 @@
 import concurrent.futures as cf
 import json
 import os
-import pickle
 import signal
 import subprocess
 import sys
@@ -233,8 +232,9 @@ def test_unreadable_store_file_is_recomputed(tmp_path):
         r2 = sweep(demo_task, g, executor="serial", rng=1, store=tmp_path, progress=False)
     assert (r2.n_loaded, r2.n_computed) == (1, 1)
     np.testing.assert_array_equal(r.to_array(), r2.to_array())
-    assert pickle.loads(victim.read_bytes())["params"] == {"c": 0.1, "sigma": 1.0,
-                                                            "n_steps": 20}
+    from predinfo_theory.sweeps.store import _decode
+
+    assert _decode(victim.read_bytes())["params"] == {"c": 0.1, "sigma": 1.0, "n_steps": 20}
 
 
 def test_store_without_seed_warns(tmp_path):
