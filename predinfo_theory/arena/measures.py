@@ -26,20 +26,20 @@ BLOCK_WHEEL = 0.2
 DEADLOCK_STEPS = 300
 
 
-def coarsen_counts(fine, bins: int) -> np.ndarray:
+def coarsen_counts(fine, bins: int, *, name: str = "bins") -> np.ndarray:
     """Visit counts (..., FINE_BINS**2) on the fine grid summed to (..., bins, bins).
 
     ``bins`` must divide :data:`FINE_BINS` (1, 2, 3, 4, 5, 6, 10, 12, 15, 20, 30, 60).
     """
-    bins = check_int("bins", bins, minimum=1)
+    bins = check_int(name, bins, minimum=1)
     if FINE_BINS % bins:
-        raise ValueError(f"bins must divide {FINE_BINS}, got {bins}")
+        raise ValueError(f"{name} must divide {FINE_BINS}, got {bins}")
     f = np.asarray(fine).reshape(*np.shape(fine)[:-1], FINE_BINS, FINE_BINS)
     k = FINE_BINS // bins
     return f.reshape(*f.shape[:-2], bins, k, bins, k).sum(axis=(-3, -1))
 
 
-def spatial_entropy(fine_counts, bins: int = 10, *, base=2):
+def spatial_entropy(fine_counts, bins: int = 10, *, base=2, name: str = "bins"):
     """Shannon entropy of the visited-cell distribution on a ``bins`` x ``bins`` floor grid.
 
     Parameters
@@ -55,13 +55,13 @@ def spatial_entropy(fine_counts, bins: int = 10, *, base=2):
     float or ndarray (...)
     """
     check_base(base)
-    c = coarsen_counts(fine_counts, bins)
+    c = coarsen_counts(fine_counts, bins, name=name)
     return entropy_from_counts(c.reshape(*c.shape[:-2], -1), base=base)
 
 
-def cells_visited(fine_counts, bins: int = 10):
+def cells_visited(fine_counts, bins: int = 10, *, name: str = "bins"):
     """Number of ``bins`` x ``bins`` cells with at least one visit (int array (...))."""
-    c = coarsen_counts(fine_counts, bins)
+    c = coarsen_counts(fine_counts, bins, name=name)
     return (c > 0).sum(axis=(-2, -1))
 
 

@@ -117,11 +117,11 @@ class ArenaRun:
 
     def spatial_entropy(self, cells=10, *, base=2):
         """Entropy of the visited cells on a cells x cells floor grid (*gain_shape, n_chains)."""
-        return measures.spatial_entropy(self.visits, cells, base=base)
+        return measures.spatial_entropy(self.visits, cells, base=base, name="cells")
 
     def cells_visited(self, cells=10):
         """Number of floor cells visited at least once (*gain_shape, n_chains)."""
-        return measures.cells_visited(self.visits, cells)
+        return measures.cells_visited(self.visits, cells, name="cells")
 
     def radius_of_gyration(self):
         """RMS distance of the visited positions from their mean (*gain_shape, n_robots),

@@ -14,7 +14,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import as_finite_array, check_base, check_int
+from .._validation import as_finite_array, check_base, check_int, check_memory
 from ._core import unit_name
 from .counts import entropy_from_counts, mi_from_counts
 
@@ -120,6 +120,9 @@ class StreamingBinnedMI:
     def _init_shape(self, shape: tuple[int, ...]) -> None:
         self._series_shape = shape
         n_series = int(np.prod(shape, dtype=np.int64))
+        check_memory("bins**2 * number of series", 8.0 * n_series * self.bins ** 2,
+                     alternative="fewer bins, or several accumulators over parts of the "
+                                 "series (merge them)")
         self._counts = np.zeros(n_series * self.bins * self.bins, dtype=np.int64)
         self._tail = np.empty((0, n_series), dtype=np.int64)
 

@@ -201,22 +201,24 @@ def learn_loop(C0, sigma, n_steps, *, eps, rule="local", n_chains=None, x0=None,
         else:
             noise = np.zeros((nb, n_chains, 2))
         buf = np.empty((nb, n_chains, 2, 2))
-        for i in range(nb):
-            z = np.einsum("nij,nj->ni", C, x)
-            y = np.tanh(z)
-            if rule == "lyapunov":
-                _, grad, K = loop_mi_gradient(C, x)
-                nu = 0.5 * np.einsum("ni,nii->n", 1.0 - y * y, K)
-                dC = grad / nu[:, None, None]
-            else:
-                dC = -2.0 * (np.diagonal(C, axis1=1, axis2=2) * y)[:, :, None] * x[:, None, :]
-                dC[:, 0, 0] += 1.0
-                dC[:, 1, 1] += 1.0
-                if rule == "diagonal":
-                    dC[:, 0, 1] = dC[:, 1, 0] = 0.0
-            C = C + eps * dC
-            x = y + noise[i]
-            buf[i] = C
+        # a diverging gain overflows within the block; the check after it reports it
+        with np.errstate(over="ignore", invalid="ignore"):
+            for i in range(nb):
+                z = np.einsum("nij,nj->ni", C, x)
+                y = np.tanh(z)
+                if rule == "lyapunov":
+                    _, grad, K = loop_mi_gradient(C, x)
+                    nu = 0.5 * np.einsum("ni,nii->n", 1.0 - y * y, K)
+                    dC = grad / nu[:, None, None]
+                else:
+                    dC = -2.0 * (np.diagonal(C, axis1=1, axis2=2) * y)[:, :, None] * x[:, None, :]
+                    dC[:, 0, 0] += 1.0
+                    dC[:, 1, 1] += 1.0
+                    if rule == "diagonal":
+                        dC[:, 0, 1] = dC[:, 1, 0] = 0.0
+                C = C + eps * dC
+                x = y + noise[i]
+                buf[i] = C
         steps = np.arange(done + 1, done + nb + 1)
         bad = ~((buf >= lo) & (buf <= hi)).all(axis=(2, 3))
         keep = steps % decimate == 0

@@ -134,6 +134,11 @@ def learn_arena(c0, sigma, n_steps, *, eps, n_chains=None, rng=None, channels="s
     average_last = check_range("average_last", average_last, 0.0, 1.0, closed=(False, True))
     entropy_steps = n_steps if entropy_steps is None else entropy_steps
     entropy_steps = check_int("entropy_steps", entropy_steps, minimum=0)
+    from ..arena.measures import FINE_BINS
+
+    cells = check_int("cells", cells, minimum=1)
+    if FINE_BINS % cells:  # checked before the run, not after it
+        raise ValueError(f"cells must divide {FINE_BINS}, got {cells}")
     lo, hi = _check_bounds(c_bounds, c)
     gens = robot_streams(rng, n_robots)
     heading = np.array([g.uniform(-np.pi, np.pi) for g in gens])

@@ -246,15 +246,17 @@ def learn_map(c0, sigma, n_steps, *, eps, n_chains=None, x0=None, decimate=None,
         else:
             noise = np.zeros((nb, n_chains))
         cbuf = np.empty((nb, n_chains))
-        for i in range(nb):
-            np.multiply(c, x, out=z)
-            np.tanh(z, out=y)
-            z *= y
-            z *= two_eps
-            c += ee
-            c -= z
-            np.add(y, noise[i], out=x)
-            cbuf[i] = c
+        # a diverging gain overflows within the block; the check after it reports it
+        with np.errstate(over="ignore", invalid="ignore"):
+            for i in range(nb):
+                np.multiply(c, x, out=z)
+                np.tanh(z, out=y)
+                z *= y
+                z *= two_eps
+                c += ee
+                c -= z
+                np.add(y, noise[i], out=x)
+                cbuf[i] = c
         steps = np.arange(done + 1, done + nb + 1)
         bad = ~((cbuf >= lo) & (cbuf <= hi))
         keep = steps % decimate == 0

@@ -181,7 +181,12 @@ def _gain(c):
 
 
 def _x0(x0):
-    return None if x0 is None else as_finite_array("x0", x0)
+    if x0 is None:
+        return None
+    x = as_finite_array("x0", x0)
+    if x.size and np.max(np.abs(x)) > MAX_SIGMA:  # its moments must stay finite
+        raise ValueError(f"x0 must lie within [-{MAX_SIGMA:g}, {MAX_SIGMA:g}], got {x0!r}")
+    return x
 
 
 def _map_engine(c, sigma, n_steps, n_chains, x0, burn_in, restart_every, restart_scale, rng,

@@ -18,7 +18,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .._progress import progress_bar
-from .._validation import check_int
+from .._validation import check_int, check_memory, check_pair
 from .engine import _chunks, _map_engine
 
 __all__ = ["map_statistics", "MapStatistics", "binned_run_task"]
@@ -125,6 +125,10 @@ def map_statistics(c, sigma, n_steps, *, n_chains=None, bins=30, value_range=(-1
     from ..information import StreamingBinnedMI
 
     n_steps = check_int("n_steps", n_steps, minimum=2)
+    if np.size(c) == 0 and not isinstance(c, (str, bytes)):
+        raise ValueError(f"c must hold at least one gain, got {c!r}")
+    value_range = check_pair("value_range", value_range)
+    bins = check_int("bins", bins, minimum=2)
     eng, n_steps, burn_in, _ = _map_engine(
         c, sigma, n_steps, n_chains, x0, burn_in, restart_every, restart_scale, rng)
     size = int(np.prod(eng.shape))
@@ -135,6 +139,8 @@ def map_statistics(c, sigma, n_steps, *, n_chains=None, bins=30, value_range=(-1
         track_every = max(1, (n_steps - 1) // 100)
     elif track_every is not None:
         track_every = check_int("track_every", track_every, minimum=1)
+    check_memory("bins**2 * n_chains (times the number of gains)",
+                 8.0 * bins * bins * size, alternative="fewer bins or fewer chains per call")
     acc = StreamingBinnedMI(bins=bins, range=value_range, base=base)
     mom = _Moments()
     hist_n, hist_v, hist_c = [], [], []

@@ -9,10 +9,12 @@ May import: numpy, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory._rn
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .._rng import as_rng
-from .._validation import check_finite, check_int, check_positive
+from .._validation import check_finite, check_int, check_memory, check_positive
 
 __all__ = ["demo_task"]
 
@@ -27,7 +29,8 @@ def demo_task(c, sigma, n_steps=1000, rng=None) -> float:
     Parameters
     ----------
     c : float
-        Gain, finite.  For :math:`|c| < 1` the process is stationary.
+        Gain, finite.  For :math:`|c| < 1` the process is stationary; for :math:`|c| > 1`
+        it grows like :math:`\sigma |c|^n`, and a run that would overflow is refused.
     sigma : float
         Noise standard deviation, ``> 0``.
     n_steps : int, default 1000
@@ -48,8 +51,16 @@ def demo_task(c, sigma, n_steps=1000, rng=None) -> float:
     True
     """
     c = check_finite("c", c)
-    sigma = check_positive("sigma", sigma)
+    sigma = check_positive("sigma", sigma, maximum=1e100)
     n_steps = check_int("n_steps", n_steps, minimum=2)
+    # for |c| > 1 the run grows like sigma |c|^n: refuse what would overflow (variance of
+    # values up to ~1e150 still fits in a float)
+    if abs(c) > 1 and n_steps * math.log(abs(c)) + math.log(sigma) > 340:
+        raise ValueError(f"c = {c!r} with n_steps = {n_steps} and sigma = {sigma!r} grows "
+                         f"like sigma |c|^n_steps beyond the float range; use |c| <= 1 or "
+                         f"fewer steps")
+    check_memory("n_steps", 64.0 * n_steps, alternative="fewer steps (a sweep of shorter "
+                 "runs with a seed axis)")
     gen = as_rng(rng)
     noise = (sigma * gen.standard_normal(n_steps)).tolist()
     x = noise[0] / np.sqrt(1 - c * c) if abs(c) < 1 else 0.0

@@ -72,7 +72,7 @@ def binned_quantities(c, sigma, *, bins=30, value_range=(-1.0, 1.0), base=2,
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
     bins = check_int("bins", bins, minimum=2)
-    lo, hi = check_pair("value_range", value_range)
+    lo, hi = check_pair("value_range", value_range, low=-1e100, high=1e100)
     to_base(1.0, base)  # validates base before any work
     # the quadrature holds (points, bins) arrays, points >= 12 per bin
     check_memory("bins**2", 8.0 * 3 * 12 * bins * bins, alternative="fewer bins")

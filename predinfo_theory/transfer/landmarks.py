@@ -55,7 +55,11 @@ def mi_maximum(sigma, *, c_range=(0.5, 2.0), base=2, xatol=1e-7) -> MIMaximum:
     lo, hi = check_pair("c_range", c_range)
     xatol = check_tolerance("xatol", xatol)
     to_base(1.0, base)  # validates base before any work
-    n = _check_n(None, max(abs(lo), abs(hi)), sigma)
+    try:
+        n = _check_n(None, max(abs(lo), abs(hi)), sigma)
+    except ValueError as exc:
+        raise ValueError(f"c_range = {c_range!r} reaches beyond the resolvable gains: "
+                         f"{exc}") from None
 
     def mi(c):
         return exact_mutual_information(c, sigma, nodes=n)

@@ -341,7 +341,9 @@ def exact_conditional_entropy(c, sigma, *, base=2) -> float:
     """
     check_finite("c", c)
     sigma = _check_sigma(sigma)
-    return float(to_base(0.5 * math.log2(2 * math.pi * math.e * sigma * sigma), base))
+    # log2(sigma) + 1/2 log2(2 pi e): finite for every sigma > 0 (sigma^2 over- or
+    # underflows near 1e308 and 5e-324)
+    return float(to_base(math.log2(sigma) + 0.5 * math.log2(2 * math.pi * math.e), base))
 
 
 def exact_mutual_information(c, sigma, *, base=2, nodes=None) -> float:

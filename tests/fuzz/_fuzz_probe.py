@@ -37,6 +37,13 @@ RETRY_FACTOR = 4
 MEMORY_HEADROOM = 3 * 2**30
 
 
+#: result fields whose NaN is documented to mean "not measured", not a failed computation:
+#: learn_arena's spatial entropy with entropy_steps < 2, stationary_density's refinement
+#: error when the refined grid would exceed MAX_NODES
+NAN_DOCUMENTED = {("ArenaLearningResult", "spatial_entropy"), ("StationaryDensity", "error"),
+                  ("StationaryDensity", "density_error")}
+
+
 class ProbeTimeout(BaseException):
     """Raised inside a probe at the soft time limit (stands in for Ctrl-C)."""
 
@@ -60,7 +67,9 @@ def _finite(obj, depth=0) -> bool:
     if isinstance(obj, (list, tuple)):
         return all(_finite(v, depth + 1) for v in obj[:200])
     if dataclasses.is_dataclass(obj):
-        return all(_finite(getattr(obj, f.name), depth + 1) for f in dataclasses.fields(obj))
+        kind = type(obj).__name__
+        return all(_finite(getattr(obj, f.name), depth + 1) for f in dataclasses.fields(obj)
+                   if (kind, f.name) not in NAN_DOCUMENTED)
     if type(obj).__module__.startswith("predinfo_theory") and hasattr(obj, "__dict__"):
         return all(_finite(v, depth + 1) for k, v in vars(obj).items())
     return True
