@@ -115,10 +115,21 @@ def rule_mean_drift(c: float, sigma: float, *, nodes: int | None = None) -> floa
     """
     c = check_finite("c", c)
     sigma = check_positive("sigma", sigma)
-    n = transfer.auto_nodes(3.0, sigma) if nodes is None else nodes
+    n = _default_nodes(sigma) if nodes is None else nodes
     d = transfer.stationary_density(c, sigma, nodes=n, refine=False)
     x = d.nodes
     return 1.0 - 2.0 * c * float(np.sum(d.weights * d.values * x * np.tanh(c * x)))
+
+
+def _default_nodes(sigma: float) -> int:
+    """The grid for gains up to 3 (the rule's root lies in [0.5, 3]), or a ValueError
+    naming sigma and the range the transfer operator resolves."""
+    n = transfer.auto_nodes(3.0, sigma)
+    if n > transfer.MAX_NODES:
+        raise ValueError(f"sigma = {sigma!r} needs {n} nodes > MAX_NODES = "
+                         f"{transfer.MAX_NODES} on the grid for gains up to 3; "
+                         f"{transfer.resolvable_range(3.0, sigma)}")
+    return n
 
 
 def rule_adiabatic_point(sigma: float, *, nodes: int | None = None) -> float:
@@ -142,7 +153,7 @@ def rule_adiabatic_point(sigma: float, *, nodes: int | None = None) -> float:
     sigma = check_range("sigma", sigma, 0.0, math.inf)
     if sigma == 0:
         return learning_rule_fixed_point()[0]
-    n = transfer.auto_nodes(3.0, sigma) if nodes is None else nodes
+    n = _default_nodes(sigma) if nodes is None else nodes
     return float(brentq(lambda c: -rule_mean_drift(c, sigma, nodes=n), 0.5, 3.0, xtol=1e-13,
                         rtol=4 * np.finfo(float).eps))
 

@@ -19,7 +19,10 @@ import numpy as np
 from _fuzz_kinds import Kind, classify
 
 PUBLIC_MODULES = ("predinfo_theory", "predinfo_theory.arena", "predinfo_theory.information",
-                  "predinfo_theory.sweeps", "predinfo_theory.derivations")
+                  "predinfo_theory.sweeps", "predinfo_theory.derivations",
+                  "predinfo_theory.transfer", "predinfo_theory.simulate",
+                  "predinfo_theory.learning", "predinfo_theory.dynamics",
+                  "predinfo_theory.meanfield", "predinfo_theory.closed_form")
 
 _rs = np.random.default_rng(20080)
 X = _rs.normal(size=300)
@@ -44,6 +47,10 @@ class Lazy:
 def _demo():
     from predinfo_theory.sweeps import demo_task
     return demo_task
+
+
+def _linear_drift():
+    return lambda x: 0.6 * x
 
 
 def _streaming():
@@ -94,6 +101,16 @@ BASELINES: dict[str, dict] = {
     "sweep": {"fn": Lazy("_demo"), "grid": SMALL_GRID, "executor": "serial", "progress": False},
     "demo_task": {"c": 0.5, "sigma": 0.1, "n_steps": 50, "rng": 1},
     "derive": {"paper_id": "eq9"},
+    "auto_nodes": {"c": 0.9, "sigma": 0.06},
+    "nystrom_entropy": {"drift": Lazy("_linear_drift"), "sigma": 0.1, "half_width": 1.5,
+                        "nodes": 200},
+    "binned_run_task": {"c": 0.9, "sigma": 0.06, "n_steps": 200, "rng": 1},
+    "loop_mi_gradient": {"C": C2, "x": np.array([0.1, 0.2])},
+    "jacobian": {"C": C2, "x": np.array([0.1, 0.2])},
+    "is_stable": {"c": 1.5, "x": 0.0},
+    "eq10_fixed_point": {"c": 1.1}, "eq10_error": {"c": 1.1},
+    "gamma_mean": {"v": 0.5},
+    "numeric": {"name": "eq17"},
     "statements": {},
     "Binned": {}, "KSG": {}, "Gaussian": {}, "MutualInformation": {},
     "PredictiveInformation": {}, "StreamingBinnedMI": {}, "Arena": {}, "RobotParams": {},
@@ -166,6 +183,16 @@ EXEMPT: dict[str, str] = {
     "PermutationResult": "a result record built by permutation_test",
     "ConvergenceTrace": "a result namedtuple of StreamingBinnedMI",
     "Derivation": "a result record built by derive (its methods are fuzzed)",
+    "ArenaLearningResult": "a result record built by learn_arena",
+    "BinnedQuantities": "a result record built by binned_quantities",
+    "Eq10Error": "a result record built by eq10_error",
+    "GradientAscentResult": "a result record built by exact_gradient_ascent",
+    "LearningResult": "a result record built by learn_map",
+    "LoopLearningResult": "a result record built by learn_loop",
+    "MIMaximum": "a result namedtuple built by mi_maximum",
+    "MapStatistics": "a result record built by map_statistics",
+    "StationaryDensity": "a result record built by stationary_density",
+    "LearningDiverged": "an exception raised by the learning rules, not called by users",
     "Estimator": "the abstract estimator base (its methods are fuzzed on each estimator)",
     "Estimator.estimate": "abstract; fuzzed on Binned, Gaussian and KSG",
     "Estimator.local": "abstract; fuzzed on Binned, Gaussian and KSG",
@@ -185,6 +212,11 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     ("Arena.obstacle_distance", "x"): Kind("real", vector=True),
     ("Arena.obstacle_distance", "y"): Kind("real", vector=True),
     ("derive", "paper_id"): Kind("text"),
+    ("numeric", "name"): Kind("text"),
+    ("nystrom_entropy", "drift"): Kind("object"),
+    ("nystrom_entropy", "half_width"): Kind("positive", low=0.0, closed=(False, True)),
+    ("is_stable", "x"): Kind("real", vector=True),
+    ("gamma_mean", "v"): Kind("interval", low=0.0),
     ("StreamingBinnedMI.merge", "other"): Kind("object"),
     ("Binned.digits", "name"): Kind("text"),
     ("SweepResult.params", "index"): Kind("int", low=0),
