@@ -30,7 +30,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._validation import as_finite_array, check_finite
+from ._validation import as_finite_array, check_finite, check_tolerance
 
 __all__ = [
     "fixed_points",
@@ -283,8 +283,10 @@ def is_stable(c, x, *, atol=1e-9):
     >>> bool(is_stable(2.0, fixed_points(2.0)[2]))
     True
     """
+    atol = check_tolerance("atol", atol)
     cc, xx = np.broadcast_arrays(as_finite_array("c", c), as_finite_array("x", x))
-    res = np.abs(np.tanh(cc * xx) - xx)
+    with np.errstate(over="ignore"):  # tanh(+-inf) = +-1 exactly
+        res = np.abs(np.tanh(cc * xx) - xx)
     if np.any(res > atol):
         i = np.flatnonzero(res.ravel() > atol)[0]
         raise ValueError(f"x must be a fixed point of x = tanh(cx), got x={xx.ravel()[i]!r} "
@@ -325,6 +327,8 @@ def eq10_fixed_point(c):
     if np.any(cc < 1):
         raise ValueError(f"c must be >= 1 (eq. 10 holds above the bifurcation), "
                          f"got {cc[cc < 1].ravel()[0]!r}")
+    if np.any(cc > 1e100):  # c**1.5 overflows near 1e205; eq. (10) is a near-c=1 expansion
+        raise ValueError(f"c must be <= 1e100 for eq. (10), got {cc[cc > 1e100].ravel()[0]!r}")
     return _out(np.asarray(numeric("eq10")(cc), dtype=float))
 
 

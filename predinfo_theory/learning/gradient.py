@@ -12,6 +12,7 @@ import numpy as np
 
 from .. import transfer
 from .._validation import check_int, check_range, to_base
+from ..transfer.operator import resolvable_range
 
 __all__ = ["GradientAscentResult", "exact_gradient_ascent"]
 
@@ -99,6 +100,10 @@ def exact_gradient_ascent(c0: float, sigma: float, *, step=None, h=None, tol=1e-
     max_move = check_range("max_move", max_move, 0.0, math.inf, closed=(False, False))
     c_cap = max(2.0, 2.0 * c)
     n = transfer.auto_nodes(c_cap, sigma) if nodes is None else nodes
+    if nodes is None and n > transfer.MAX_NODES:
+        raise ValueError(f"sigma = {sigma!r} needs {n} nodes > MAX_NODES = "
+                         f"{transfer.MAX_NODES} on the grid for gains up to {c_cap:g}; "
+                         f"{resolvable_range(c_cap, sigma)}")
 
     def mi(cc):
         return transfer.exact_mutual_information(cc, sigma, nodes=n)

@@ -31,6 +31,7 @@ from .._validation import (
     check_positive,
     check_range,
 )
+from ..transfer.operator import resolvable_range
 from .common import (
     BLOCK,
     MAX_RATE,
@@ -129,7 +130,7 @@ def _default_nodes(sigma: float) -> int:
     if n > transfer.MAX_NODES:
         raise ValueError(f"sigma = {sigma!r} needs {n} nodes > MAX_NODES = "
                          f"{transfer.MAX_NODES} on the grid for gains up to 3; "
-                         f"{transfer.resolvable_range(3.0, sigma)}")
+                         f"{resolvable_range(3.0, sigma)}")
     return n
 
 

@@ -38,7 +38,14 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike
 
-from .._validation import check_finite, check_flag, check_int, check_positive, to_base
+from .._validation import (
+    as_finite_array,
+    check_finite,
+    check_flag,
+    check_int,
+    check_positive,
+    to_base,
+)
 
 #: interval half-width is 1 + TAIL * sigma (mass outside ~ exp(-TAIL^2/2) ~ 2e-22)
 TAIL = 10.0
@@ -81,9 +88,8 @@ def _width(c: float, sigma: float) -> float:
 def _nodes_needed(c: float, sigma: float) -> float:
     """The node count :func:`auto_nodes` asks for, as a float (inf where it overflows)."""
     with np.errstate(over="ignore"):
-        half_width = 1.0 + TAIL * sigma
         h = _width(c, sigma) / RESOLUTION
-        need = half_width / h if h > 0 else math.inf
+        need = (1.0 + TAIL * sigma) / h if h > 0 else math.inf
     return need + 1.0 if math.isfinite(need) else math.inf
 
 
@@ -103,10 +109,8 @@ def resolvable_range(c: float, sigma: float) -> str:
     m = max(1.0, abs(c)) if math.isfinite(c) else math.inf
     lo = RESOLUTION * m / (big - RESOLUTION * TAIL * m) if big > RESOLUTION * TAIL * m else None
     hi = (big / (2 * RESOLUTION * m) - 1.0) / TAIL
-    if lo is None or hi < lo:
-        at_c = f"at c = {c:g} no sigma is resolvable"
-    else:
-        at_c = f"at c = {c:g} it resolves sigma in [{lo:.3g}, {hi:.3g}]"
+    at_c = (f"at c = {c:g} no sigma is resolvable" if lo is None or hi < lo else
+            f"at c = {c:g} it resolves sigma in [{lo:.3g}, {hi:.3g}]")
     return f"{at_sigma}; {at_c}"
 
 
@@ -116,6 +120,8 @@ def auto_nodes(c: float, sigma: float) -> int:
 
     Raises ValueError (naming the resolvable range of c and sigma) when the count is
     beyond any dense grid (more than 10**9 nodes, or an overflow)."""
+    c = check_finite("c", c)
+    sigma = _check_sigma(sigma)
     need = _nodes_needed(c, sigma)
     if need > 1e9:
         raise ValueError(f"c = {c!r}, sigma = {sigma!r} cannot be resolved by the dense "
@@ -257,11 +263,20 @@ def nystrom_entropy(drift: Callable[[np.ndarray], np.ndarray], sigma: float, *, 
     >>> bool(abs(h - 0.5 * np.log2(2 * np.pi * np.e * s * s / (1 - c * c))) < 1e-10)
     True
     """
-    sigma = _check_sigma(sigma)
-    half_width = check_positive("half_width", half_width)
-    n = check_int("nodes", nodes, minimum=9)
+    if not callable(drift):
+        raise ValueError(f"drift must be a callable drift(x) -> array, got {drift!r}")
+    sigma = check_positive("sigma", sigma, minimum=1e-6, maximum=1e6)
+    half_width = check_positive("half_width", half_width, minimum=1e-6, maximum=1e6)
+    n = check_int("nodes", nodes, minimum=9, maximum=MAX_NODES)
+    if half_width / (n - 1) > sigma:
+        raise ValueError(f"nodes = {n} too small: the spacing half_width / (nodes - 1) = "
+                         f"{half_width / (n - 1):.3g} exceeds sigma = {sigma:g}")
     x, w = _half_grid(sigma, n, half_width)
-    p, _ = _solve_even(x, w, np.asarray(drift(x), dtype=float), sigma)
+    m = as_finite_array("drift(x)", drift(x))
+    if m.shape != x.shape:
+        raise ValueError(f"drift(x) must return an array of the shape of x {x.shape}, got "
+                         f"shape {m.shape}")
+    p, _ = _solve_even(x, w, m, sigma)
     return float(to_base(_entropy_nats(p, w) / math.log(2), base))
 
 

@@ -293,7 +293,7 @@ def classify(pname: str, doc_type: str, doc_desc: str, annotation: str, default,
         name = "positive" if (low == 0 and not closed[0] and high == math.inf) else (
             "interval" if (low, high) != (-math.inf, math.inf) else "real")
         return Kind(name, low=low, high=high, closed=closed, optional=optional,
-                    vector="array_like" in words)
+                    vector="array_like" in words or "sequence" in tl)
     if "str" in words:
         return Kind("text", optional=optional)
     if "callable" in words or re.search(r"\b(arena|robotparams|executor|path|mapping|"
