@@ -68,6 +68,9 @@ def _drawn(keys, kinds) -> list[list]:
 
 
 def build_probes(table):
+    # an entry without a baseline cannot be probed: test_table_is_complete reports it
+    table = {eid: ps for eid, ps in table.items() if eid in BASELINES
+             and all(kind is not None for kind in ps.values())}
     probes = [(eid, None, None, "valid") for eid in sorted(table)]
     keys, kinds = [], {}
     for eid in sorted(table):
@@ -97,7 +100,8 @@ def test_fuzz_public_api(record_property):
     warm_up(probes, env)
     outcomes = run_probes(probes, env, workers=2)
     counts = collections.Counter(o for o, _ in outcomes)
-    summary = (f"fuzz: {len(probes)} probes of {len(table)} public callables: "
+    summary = (f"fuzz: {len(probes)} probes of {len({p[0] for p in probes})} public "
+               f"callables (of {len(table)}): "
                f"{counts['clean']} clean errors, {counts['sensible']} sensible results, "
                f"{counts['interrupted']} interruptible long runs; failures: "
                + (", ".join(f"{counts[k]} {k}" for k in sorted(counts) if k not in OK)
