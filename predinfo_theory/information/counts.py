@@ -36,6 +36,14 @@ def _as_counts(name: str, counts) -> np.ndarray:
     return c
 
 
+def _check_mm_counts(name: str, c: np.ndarray) -> None:
+    """Miller-Madow needs a sample size N: refuse non-integer counts (weights, probabilities)."""
+    if c.size and np.any(c != np.round(c)):
+        bad = c[c != np.round(c)].ravel()[0]
+        raise ValueError(f"{name} must be integer counts for miller_madow=True (the correction "
+                         f"(m - 1)/(2N) needs a sample size N), got {bad!r}")
+
+
 def _normalised(c: np.ndarray, axes) -> tuple[np.ndarray, np.ndarray]:
     """Counts scaled per histogram by the power of two at their largest entry (so huge or
     denormal counts sum without overflow or underflow; a power of two scales exactly, so
@@ -47,14 +55,6 @@ def _normalised(c: np.ndarray, axes) -> tuple[np.ndarray, np.ndarray]:
     with np.errstate(over="ignore"):
         n = np.sum(cs, axis=axes) * np.squeeze(scale, axis=axes)
     return cs, n
-
-
-def _check_integer_counts(name: str, c: np.ndarray) -> None:
-    """Miller-Madow counts occupied bins and totals: it needs integer counts."""
-    frac = c != np.floor(c)
-    if np.any(frac):
-        raise ValueError(f"{name} must be integer counts for miller_madow=True, got an "
-                         f"array containing {c[frac].ravel()[0]!r}")
 
 
 def _plogq_sum(p: np.ndarray, q: np.ndarray, axes) -> np.ndarray:
@@ -84,7 +84,8 @@ def entropy_from_counts(counts, *, axis=-1, base=2, miller_madow=False):
         Logarithm base of the result (2: bits, ``math.e``: nats).
     miller_madow : bool, default False
         Add the Miller-Madow correction (m_occ − 1)/(2N) nats, m_occ the number of
-        occupied bins and N the total count of each histogram.
+        occupied bins and N the total count of each histogram; the counts must then be
+        integers (ValueError otherwise: N is a sample size).
 
     Returns
     -------
@@ -95,12 +96,7 @@ def entropy_from_counts(counts, *, axis=-1, base=2, miller_madow=False):
     ------
     ValueError
         Non-finite or negative counts, an empty histogram (no bins or total 0), a bad axis
-        or base, a non-bool ``miller_madow``, non-integer counts with ``miller_madow``.
-
-    Notes
-    -----
-    Each histogram is divided by its largest count before summing, so counts near the
-    float limits (``[1e308, 1e308]``) or denormal counts give the right value (1 bit).
+        or base.
 
     Examples
     --------
@@ -116,14 +112,14 @@ def entropy_from_counts(counts, *, axis=-1, base=2, miller_madow=False):
         raise ValueError(f"axis must be an integer, got {axis!r}")
     if not -c.ndim <= axis < c.ndim:
         raise ValueError(f"axis must be in [{-c.ndim}, {c.ndim - 1}], got {axis!r}")
-    c = np.moveaxis(c, axis, -1)
     if miller_madow:
-        _check_integer_counts("counts", c)
+        _check_mm_counts("counts", c)
+    c = np.moveaxis(c, axis, -1)
     cs, n = _normalised(c, -1) if c.shape[-1] else (c, np.zeros(c.shape[:-1]))
     if c.shape[-1] == 0 or np.any(n <= 0):
         raise ValueError("counts must hold a non-empty histogram (total > 0) along axis "
                          f"{axis}, got totals {np.asarray(n).ravel()[:6].tolist()}")
-    p = cs / np.sum(cs, axis=-1)[..., None]
+    p = cs / np.sum(cs, axis=-1)[..., None]  # scaled first: [1e308, 1e308] is 1 bit
     h_bits = np.maximum(-_plogq_sum(p, p, -1), 0.0)  # -0.0 and round-off: H >= 0
     if miller_madow:
         occupied = np.count_nonzero(c, axis=-1)
@@ -154,8 +150,7 @@ def mi_from_counts(joint, *, base=2, miller_madow=False):
     Raises
     ------
     ValueError
-        Fewer than 2 dimensions, non-finite or negative counts, an empty histogram,
-        a non-bool ``miller_madow``, non-integer counts with ``miller_madow``.
+        Fewer than 2 dimensions, non-finite or negative counts, an empty histogram.
 
     Examples
     --------
@@ -170,25 +165,20 @@ def mi_from_counts(joint, *, base=2, miller_madow=False):
     if c.ndim < 2:
         raise ValueError(f"joint must have shape (..., nx, ny), got shape {c.shape}")
     if miller_madow:
-        _check_integer_counts("joint", c)
+        _check_mm_counts("joint", c)
     if c.shape[-1] == 0 or c.shape[-2] == 0:
         raise ValueError(f"joint must hold non-empty histograms, got shape {c.shape}")
-    cs, n = _normalised(c, (-2, -1))
+    cs, n = _normalised(c, (-2, -1))  # scaled first: huge or denormal counts sum exactly
     if np.any(n <= 0):
         raise ValueError("joint must hold non-empty histograms (total > 0), got totals "
                          f"{np.asarray(n).ravel()[:6].tolist()}")
     mi = _mi_bits(cs, np.sum(cs, axis=(-2, -1)), False)
-    if miller_madow:
-        mi = mi + _miller_madow_mi_bits(c, n)
+    if miller_madow:  # the correction needs the true counts and total
+        mx = np.count_nonzero(c.sum(axis=-1), axis=-1)
+        my = np.count_nonzero(c.sum(axis=-2), axis=-1)
+        mxy = np.count_nonzero(c, axis=(-2, -1))
+        mi = mi + ((mx - 1) + (my - 1) - (mxy - 1)) / (2.0 * n * math.log(2))
     return _finish(mi, base)
-
-
-def _miller_madow_mi_bits(c: np.ndarray, n) -> np.ndarray:
-    """Miller-Madow correction of the plug-in MI, (m_x + m_y − m_xy − 1)/(2N ln 2) bits."""
-    mx = np.count_nonzero(c.sum(axis=-1), axis=-1)
-    my = np.count_nonzero(c.sum(axis=-2), axis=-1)
-    mxy = np.count_nonzero(c, axis=(-2, -1))
-    return ((mx - 1) + (my - 1) - (mxy - 1)) / (2.0 * n * math.log(2))
 
 
 def _mi_bits(c: np.ndarray, n, miller_madow: bool):

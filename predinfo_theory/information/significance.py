@@ -1,44 +1,18 @@
-"""Significance of an MI estimate by a permutation (shuffle) test."""
+"""Significance of an information estimate by a permutation (shuffle) test.
+
+Every definition's ``significance`` method and :func:`permutation_test` (MI) run
+:func:`permutation_null`: the rows of one block are permuted (the source history for
+transfer entropy, the past for AIS and the entropy rate, y for MI), which destroys the
+dependence the measure is about and keeps the marginals.
+"""
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
+from .._validation import check_base, check_int
+from ._permutation import PermutationResult, permutation_null
+from ._resolve import resolve_estimator
 
-import numpy as np
-
-from .._rng import as_rng
-from .._validation import check_base, check_int, to_base
-from ._core import as_pair, unit_name
-from .definitions import resolve_estimator
-
-__all__ = ["PermutationResult", "permutation_test"]
-
-
-@dataclass(frozen=True)
-class PermutationResult:
-    """Result of :func:`permutation_test`.
-
-    Attributes
-    ----------
-    estimate : float
-        The estimate on the original pairing, in ``unit``.
-    p_value : float
-        (1 + #{null >= estimate}) / (1 + n_permutations), in (0, 1].
-    null_distribution : ndarray of shape (n_permutations,)
-        Estimates with y permuted, in ``unit``.
-    unit : str
-        "bits" unless another base was asked for.
-    """
-
-    estimate: float
-    p_value: float
-    null_distribution: np.ndarray
-    unit: str
-
-    @property
-    def n_permutations(self) -> int:
-        return int(self.null_distribution.size)
+__all__ = ["PermutationResult", "permutation_test", "permutation_null"]
 
 
 def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, base=2):
@@ -77,17 +51,9 @@ def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, 
     (0.01, (99,), 'bits')
     """
     est = resolve_estimator(estimator)
+    est._check_kind("mi")
     n_permutations = check_int("n_permutations", n_permutations, minimum=1)
     check_base(base)
-    gen = as_rng(rng)
-    xa, ya = as_pair(x, y)
-    est._check_n(xa.shape[0])
-    value = est.estimate(xa, ya, base=base)  # warns once if the series is short
-    perms = [gen.permutation(xa.shape[0]) for _ in range(n_permutations)]
-    if hasattr(est, "_null_nats"):
-        null_nats = est._null_nats(xa, ya, perms)
-    else:
-        null_nats = np.array([est._mi_nats(xa, ya[p]) for p in perms])
-    null = np.asarray(to_base(np.asarray(null_nats, dtype=float) / math.log(2), base))
-    p = (1 + int(np.count_nonzero(null >= value))) / (1 + n_permutations)
-    return PermutationResult(value, p, null, unit_name(base))
+    xa, ya = est._pair(x, y)
+    return permutation_null(est, "mi", (xa, ya), 1, n_permutations, rng, base, "upper",
+                            "mutual information")

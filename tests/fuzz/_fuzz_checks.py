@@ -34,9 +34,22 @@ def _constant(kwargs) -> bool:
     return False
 
 
+def _linear_relation(kwargs) -> bool:
+    """x and y exactly linearly related (the Gaussian MI is then exactly +inf)."""
+    try:
+        z = np.column_stack([np.asarray(kwargs["x"], float), np.asarray(kwargs["y"], float)])
+    except (KeyError, TypeError, ValueError):
+        return False
+    z = z - z.mean(axis=0)
+    return bool(np.linalg.matrix_rank(z, tol=1e-9 * max(np.abs(z).max(), 1e-300)) < z.shape[1])
+
+
 def mi_value(kwargs, result, fn) -> bool:
-    """An MI estimate in bits: within [-1, log2 n + 1]; 0 (to 1e-6) for constant data."""
+    """An MI estimate in bits: within [-1, log2 n + 1]; 0 (to 1e-6) for constant data;
+    +inf only for an exact linear relation (the Gaussian estimator's exact answer)."""
     r = float(getattr(result, "estimate", result))
+    if r == math.inf:
+        return _linear_relation(kwargs)
     if _constant(kwargs):
         return abs(r) <= 1e-6
     return -1.0 <= r <= math.log2(_n_samples(kwargs)) + 1.0
@@ -92,6 +105,9 @@ def probability(kwargs, result, fn) -> bool:
     """A permutation test's p-value is in (0, 1]."""
     return 0 < result.p_value <= 1 and mi_value(kwargs, result, fn)
 
+
+#: entries whose result may be +inf when their check says it is exact
+INF_EXACT = {"mutual_information", "MutualInformation.estimate", "Gaussian.estimate"}
 
 CHECKS = {
     "mutual_information": mi_value,

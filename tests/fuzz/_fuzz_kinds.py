@@ -195,8 +195,8 @@ class Kind:
 
 # ---------------------------------------------------------------- classification
 TOLERANCES = {"xatol", "xtol", "tol", "atol", "rtol", "ftol"}
-ARRAYS = {"x", "y", "series", "chunk", "a", "digits", "C", "C0", "boxes", "discs", "start",
-          "y_motor", "samples", "data"}
+ARRAYS = {"x", "y", "z", "series", "chunk", "a", "digits", "C", "C0", "boxes", "discs",
+          "start", "y_motor", "samples", "data", "source", "target", "cov"}
 COUNTS = {"counts", "joint"}
 _INTERVAL = re.compile(r"in\s*([\[(])\s*([-+\d.e]+)\s*,\s*([-+\d.e]+|inf)\s*([\])])")
 _BOUND = re.compile(r"(>=|>|<=|<)\s*(-?[\d.]+(?:e-?\d+)?)")
@@ -218,7 +218,6 @@ BY_NAME = {
     "params": Kind("object", optional=True), "axis": Kind("int", optional=True),
     "dt": Kind("positive", low=0.0, closed=(False, True)),
     "eps": Kind("positive", low=0.0, closed=(False, True)),
-    "source": Kind("choice", choices=("noisy", "clean")),
     "estimator": Kind("choice", choices=("binned", "gaussian", "ksg")),
 }
 

@@ -91,6 +91,7 @@ def _first(result):
 def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
     """Run one probe in this process; return (outcome, detail)."""
     entries, receivers, baselines, checks = env
+    from _fuzz_checks import INF_EXACT as inf_exact
     from _fuzz_table import Lazy, resolve
 
     kwargs = {k: (v.build() if isinstance(v, Lazy) else v)
@@ -111,7 +112,8 @@ def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
             signal.setitimer(signal.ITIMER_REAL, 0)
         check = checks.get(entry_id)
         try:
-            ok = _finite(result) and (check is None or check(kwargs, result, fn))
+            finite = _finite(result) or (entry_id in inf_exact and check is not None)
+            ok = finite and (check is None or check(kwargs, result, fn))
         except ValueError as exc:  # accepted, then refused clearly where it is used
             return ("clean" if verdict == "either" else "nonsense",
                     f"accepted, then {type(exc).__name__}: {exc}"[:300])

@@ -31,6 +31,10 @@ AR = np.zeros(300)
 for _t in range(1, 300):
     AR[_t] = 0.8 * AR[_t - 1] + _rs.normal()
 C2 = [[0.9, 0.0], [0.0, 0.9]]
+Z = _rs.normal(size=300)
+XD = _rs.integers(0, 3, size=300)                 # discrete samples for the plug-in kinds
+YD = (XD + _rs.integers(0, 2, size=300)) % 3
+COV = np.array([[1.0, 0.5], [0.5, 1.0]])
 SMALL_GRID = {"c": [0.5], "sigma": [0.1], "n_steps": [50]}
 
 
@@ -47,6 +51,12 @@ class Lazy:
 def _demo():
     from predinfo_theory.sweeps import demo_task
     return demo_task
+
+
+def _binned():
+    import predinfo_theory as P
+
+    return P.Binned()
 
 
 def _linear_drift():
@@ -118,6 +128,43 @@ BASELINES: dict[str, dict] = {
     "run": {"c": 0.9, "sigma": 0.06, "n_steps": 50, "rng": 1},
     "delay_embed": {"series": AR[:, None], "past": 1, "future": 1},
     "resolve_estimator": {"estimator": "binned"},
+    # information dynamics (issue 13) and the estimator conformance harness
+    "ActiveInformationStorage": {}, "ActiveInformationStorage.embedding_spec": {},
+    "ActiveInformationStorage.estimate": {"series": AR},
+    "ActiveInformationStorage.local": {"series": AR},
+    "ActiveInformationStorage.significance": {"series": AR, "n_permutations": 5, "rng": 1},
+    "EntropyRate": {}, "EntropyRate.embedding_spec": {}, "EntropyRate.estimate": {"series": AR},
+    "EntropyRate.local": {"series": AR},
+    "EntropyRate.significance": {"series": AR, "n_permutations": 5, "rng": 1},
+    "ConditionalEntropy": {}, "ConditionalEntropy.estimate": {"x": XD, "y": YD},
+    "ConditionalEntropy.local": {"x": XD, "y": YD},
+    "ConditionalEntropy.significance": {"x": XD, "y": YD, "n_permutations": 5, "rng": 1},
+    "ConditionalMutualInformation": {},
+    "ConditionalMutualInformation.estimate": {"x": X, "y": Y, "z": Z},
+    "ConditionalMutualInformation.local": {"x": X, "y": Y, "z": Z},
+    "ConditionalMutualInformation.significance": {"x": X, "y": Y, "z": Z,
+                                                  "n_permutations": 5, "rng": 1},
+    "Discrete": {}, "Discrete.entropy": {"x": XD}, "Discrete.estimate": {"x": XD, "y": YD},
+    "Discrete.local": {"x": XD, "y": YD},
+    "Entropy": {}, "Entropy.estimate": {"x": XD}, "Entropy.local": {"x": XD},
+    "Gaussian.entropy_from_covariance": {"cov": COV},
+    "Gaussian.mi_from_covariance": {"cov": COV, "x": [0], "y": [1]},
+    "KozachenkoLeonenko": {}, "KozachenkoLeonenko.estimate": {"x": X, "y": Y},
+    "KozachenkoLeonenko.local": {"x": X, "y": Y},
+    "MutualInformation.significance": {"x": X, "y": Y, "n_permutations": 5, "rng": 1},
+    "PredictiveInformation.embedding_spec": {},
+    "PredictiveInformation.significance": {"series": AR, "n_permutations": 5, "rng": 1},
+    "TransferEntropy": {}, "TransferEntropy.embedding_spec": {},
+    "TransferEntropy.estimate": {"source": X, "target": Y},
+    "TransferEntropy.local": {"source": X, "target": Y},
+    "TransferEntropy.significance": {"source": X, "target": Y, "n_permutations": 5,
+                                     "rng": 1},
+    "active_information_storage": {"series": AR},
+    "conditional_entropy": {"x": XD, "y": YD},
+    "conditional_mutual_information": {"x": X, "y": Y, "z": Z},
+    "entropy": {"x": XD}, "entropy_rate": {"series": AR},
+    "transfer_entropy": {"source": X, "target": Y},
+    "check_estimator": {"estimator": Lazy("_binned"), "lengths": (100, 200), "n_repeats": 2},
     # methods
     "Binned.digits": {"a": X[:, None]}, "Binned.codes": {"digits": np.array([[0, 1], [2, 3]])},
     "Binned.shuffle_bias": {"x": X, "y": Y, "n_shuffles": 3, "rng": 1},
@@ -195,6 +242,10 @@ EXEMPT: dict[str, str] = {
     "LearningDiverged": "an exception raised by the learning rules, not called by users",
     "Estimator": "the abstract estimator base (its methods are fuzzed on each estimator)",
     "Estimator.estimate": "abstract; fuzzed on Binned, Gaussian and KSG",
+    **{f"{est}.{m}": "the estimator protocol on blocks prepared by the definitions "
+       "(TransferEntropy, ...), fuzzed through them"
+       for est in ("Estimator", "Binned", "Discrete", "Gaussian", "KSG", "KozachenkoLeonenko")
+       for m in ("query", "local_query")},
     "Estimator.local": "abstract; fuzzed on Binned, Gaussian and KSG",
 }
 
@@ -213,6 +264,17 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     ("Arena.obstacle_distance", "y"): Kind("real", vector=True),
     ("derive", "paper_id"): Kind("text"),
     ("numeric", "name"): Kind("text"),
+    **{(f"ArenaRun.{m}", "source"): Kind("choice", choices=("noisy", "clean"))
+       for m in ("mutual_information", "entropy", "conditional_entropy")},
+    ("Gaussian.entropy_from_covariance", "given"): Kind("object", optional=True),
+    ("Gaussian.mi_from_covariance", "z"): Kind("object", optional=True),
+    ("Gaussian.entropy_from_covariance", "x"): Kind("object", optional=True),
+    ("Gaussian.mi_from_covariance", "x"): Kind("object"),
+    ("Gaussian.mi_from_covariance", "y"): Kind("object"),
+    ("check_estimator", "estimator"): Kind("object"),
+    ("check_estimator", "cases"): Kind("object", optional=True),
+    ("check_estimator", "lengths"): Kind("object"),
+    ("check_estimator", "kinds"): Kind("object"),
     ("nystrom_entropy", "drift"): Kind("object"),
     ("nystrom_entropy", "half_width"): Kind("positive", low=0.0, closed=(False, True)),
     ("is_stable", "x"): Kind("real", vector=True),

@@ -55,9 +55,19 @@ def test_complex_series_are_refused_not_truncated():
         pt.simulate_map(np.array([0.5 + 1j]), 0.06, 10)
 
 
-def test_gaussian_estimator_says_when_x_and_y_are_linearly_dependent():
-    with pytest.raises(ValueError, match="linearly dependent"):
-        pt.mutual_information(X, 2 * X + 1, estimator="gaussian")
+def test_gaussian_estimator_on_an_exact_linear_relation_is_infinite():
+    # Y = 2X + 1 with X continuous: I(X; Y) = +inf exactly (H(Y | X) = -inf); the
+    # estimator says so with inf (the information helpers' choice, issue 13), not a
+    # large finite number from a nearly singular determinant
+    assert pt.mutual_information(X, 2 * X + 1, estimator="gaussian") == math.inf
+
+
+def test_gaussian_estimator_has_no_overflow_near_the_float_limit():
+    # MI is scale-free: the same samples times 1e300 give the same value
+    y = X + 0.5 * RNG.standard_normal(500)
+    ref = pt.mutual_information(X, y, estimator="gaussian")
+    assert pt.mutual_information(1e300 * X, 1e300 * y, estimator="gaussian") == \
+        pytest.approx(ref, rel=1e-9)  # round-off of the rescaled moments only
 
 
 def test_cell_index_of_nan_is_an_error_not_a_huge_negative_index():
