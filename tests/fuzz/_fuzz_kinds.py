@@ -54,6 +54,7 @@ class Kind:
     extra: tuple = field(default=())   # additional canonical values
     empty_ok: bool = False       # an empty array is a valid value ("no obstacles")
     accept: tuple = ()           # object kinds: values that are valid (e.g. executor=1)
+    labels: bool = False         # arrays of any hashable labels (strings too) are valid
 
     # ------------------------------------------------------------------ values
     def canonical(self) -> list:
@@ -182,6 +183,8 @@ class Kind:
         a = np.asarray(v)
         if a.size == 0:
             return "either" if self.empty_ok else "refuse"
+        if self.labels and a.dtype.kind == "U":
+            return "either"
         if a.dtype.kind not in "iufb" or (a.dtype.kind == "f" and _nonfinite(a)):
             return "refuse"
         return "either"

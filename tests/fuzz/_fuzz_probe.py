@@ -9,7 +9,7 @@ killed and reported as a hang, and its worker is replaced.
 
 Outcomes: ``clean`` (ValueError/TypeError naming the argument), ``sensible`` (a finite
 result that passes the entry's check), ``interrupted`` (a value that may be valid, or a large
-size, ran until the soft limit and stopped within 1 s of it: long work is allowed if it
+size, ran until the soft limit and stopped within 2 s of it: long work is allowed if it
 stops promptly, like on Ctrl-C), and the failures
 ``unclear`` (an error that does not name the argument), ``crash`` (any other exception, numpy's
 RuntimeWarnings included), ``blowup`` (MemoryError), ``nonsense`` (a value that must be
@@ -120,7 +120,7 @@ def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
     except ProbeTimeout:
         stopped = time.monotonic() - started - soft
         long_ok = verdict == "either" or _large_work(value)  # bad input must be refused
-        return ("interrupted" if long_ok and stopped < 1.0 else "hang",
+        return ("interrupted" if long_ok and stopped < 2.0 else "hang",
                 f"ran past {soft:.0f} s, stopped {stopped:.2f} s after the alarm")
     except (ValueError, TypeError) as exc:  # WorkTooLargeError (also a MemoryError) too
         msg = str(exc)

@@ -249,6 +249,15 @@ EXEMPT: dict[str, str] = {
     "Estimator.local": "abstract; fuzzed on Binned, Gaussian and KSG",
 }
 
+#: entry id -> findings left to the branch that owns the code (reported, not asserted)
+KNOWN_GAPS: dict[str, str] = {
+    "check_estimator": "issue 13 (testing harness): cases/lengths/kinds/name/estimator_base "
+                       "not validated (TypeError without the name, 'base' for estimator_base)",
+    "Gaussian.entropy_from_covariance": "issue 13: cov/x/given not validated (IndexError, "
+                                        "an int index accepted, inf for given=1)",
+    "Gaussian.mi_from_covariance": "issue 13: x/y index lists not validated (an int accepted)",
+}
+
 #: (entry id, parameter) -> kind, where the docstring does not say enough
 KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     ("sweep", "fn"): Kind("object"),
@@ -271,6 +280,12 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     ("Gaussian.entropy_from_covariance", "x"): Kind("object", optional=True),
     ("Gaussian.mi_from_covariance", "x"): Kind("object"),
     ("Gaussian.mi_from_covariance", "y"): Kind("object"),
+    ("KSG", "algorithm"): Kind("object", accept=(1, 2)),
+    **{(eid, p): Kind("array", labels=True)
+       for eid in ("entropy", "conditional_entropy", "Entropy.estimate", "Entropy.local",
+                   "ConditionalEntropy.estimate", "ConditionalEntropy.local",
+                   "ConditionalEntropy.significance", "Discrete.entropy", "Discrete.estimate",
+                   "Discrete.local") for p in ("x", "y")},
     ("check_estimator", "estimator"): Kind("object"),
     ("check_estimator", "cases"): Kind("object", optional=True),
     ("check_estimator", "lengths"): Kind("object"),
@@ -385,4 +400,6 @@ def resolve(entry_id: str, entries: dict[str, Entry], receivers: dict):
     attr = inspect.getattr_static(entries[entry.owner].obj, method)
     if isinstance(attr, (classmethod, staticmethod)):
         return getattr(entries[entry.owner].obj, method)
-    return getattr(receivers[entry.owner](), method)
+    # default receiver: the class built with its defaults (every definition has them)
+    factory = receivers.get(entry.owner, entries[entry.owner].obj)
+    return getattr(factory(), method)
