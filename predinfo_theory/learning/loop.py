@@ -230,7 +230,8 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
             rec_C.append(buf[keep])
             raise LearningDiverged(
                 f"C left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
-                f"(eps = {eps!r}, sigma = {sigma!r}, rule = {rule!r}); eps may be too large",
+                f"(eps = {eps!r}, sigma = {sigma!r}, rule = {rule!r}, x0 = "
+                f"{settings['x0'][chain].tolist()}); eps may be too large",
                 t=np.concatenate(rec_t), trace=np.concatenate(rec_C), step=int(steps[row]),
                 chain=int(chain), value=float(np.abs(buf[row, chain]).max()))
         rec_t.append(steps[keep])

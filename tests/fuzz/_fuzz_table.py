@@ -242,6 +242,9 @@ EXEMPT: dict[str, str] = {
     "LearningDiverged": "an exception raised by the learning rules, not called by users",
     "Estimator": "the abstract estimator base (its methods are fuzzed on each estimator)",
     "Estimator.estimate": "abstract; fuzzed on Binned, Gaussian and KSG",
+    "KozachenkoLeonenko.estimate": "an entropy estimator: the inherited MI methods always "
+                                   "refuse (does not estimate mutual information)",
+    "KozachenkoLeonenko.local": "an entropy estimator: the inherited MI methods always refuse",
     **{f"{est}.{m}": "the estimator protocol on blocks prepared by the definitions "
        "(TransferEntropy, ...), fuzzed through them"
        for est in ("Estimator", "Binned", "Discrete", "Gaussian", "KSG", "KozachenkoLeonenko")
