@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .registry import ROOT
+from .paths import ROOT
 
 
 @lru_cache(maxsize=1)
