@@ -188,7 +188,9 @@ def warm_up(probes, env) -> list[tuple[str, str]]:
     import io
     from contextlib import redirect_stderr, redirect_stdout
 
-    with redirect_stdout(io.StringIO()), redirect_stderr(io.StringIO()):
+    with redirect_stdout(io.StringIO()), redirect_stderr(io.StringIO()), \
+            warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the baselines' ShortSeriesWarnings are expected
         return [run_one(*p, env) for p in probes if p[1] is None]
 
 
