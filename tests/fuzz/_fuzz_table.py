@@ -300,6 +300,7 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     ("Gaussian.mi_from_covariance", "x"): Kind("object"),
     ("Gaussian.mi_from_covariance", "y"): Kind("object"),
     ("KSG", "algorithm"): Kind("object", accept=(1, 2)),
+    ("controller_distance", "C_star"): Kind("array"),
     **{(eid, p): Kind("array", labels=True)
        for eid in ("entropy", "conditional_entropy", "Entropy.estimate", "Entropy.local",
                    "ConditionalEntropy.estimate", "ConditionalEntropy.local",
