@@ -27,7 +27,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validation import as_finite_array, check_int, check_positive, to_base
+from .._validation import as_finite_array, check_finite, check_int, check_positive, to_base
 from .operator import (
     _SIGNED_PERMUTATIONS,
     TAIL,
@@ -54,6 +54,7 @@ def loop_controller(family: str, c: float, d: float = 0.0) -> np.ndarray:
     >>> loop_controller("antisymmetric", 1.0, 0.2).tolist()
     [[1.0, 0.2], [-0.2, 1.0]]
     """
+    c, d = check_finite("c", c), check_finite("d", d)
     if family == "symmetric":
         return np.array([[c, d], [d, c]], dtype=float)
     if family == "antisymmetric":
@@ -236,7 +237,7 @@ def controller_distance(C: ArrayLike, C_star: ArrayLike) -> float:
     >>> controller_distance([[1.0, 0.2], [0.2, 1.0]], [[1.0, -0.2], [-0.2, 1.0]])
     0.0
     """
-    C, S = as_controller(C), as_controller(C_star)
+    C, S = as_controller(C), as_controller(C_star, "C_star")
     return float(min(np.linalg.norm(C - s * T @ S @ T.T)
                      for T in _SIGNED_PERMUTATIONS for s in (1.0, -1.0)))
 

@@ -62,11 +62,11 @@ _NAMES = ("identity", "x->-x", "x1->-x1", "x2->-x2", "x1<->x2", "x1<->-x2",
           "quarter turn", "quarter turn back")
 
 
-def as_controller(C: ArrayLike) -> np.ndarray:
+def as_controller(C: ArrayLike, name: str = "C") -> np.ndarray:
     """Validate a finite 2x2 controller matrix (eq. 2) and return it as a float array."""
-    C = as_finite_array("C", C)
+    C = as_finite_array(name, C)
     if C.shape != (2, 2):
-        raise ValueError(f"C must be a 2x2 matrix, got shape {C.shape}")
+        raise ValueError(f"{name} must be a 2x2 matrix, got shape {C.shape}")
     return C
 
 
