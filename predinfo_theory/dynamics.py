@@ -29,6 +29,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._validation import as_finite_array, check_finite, check_tolerance
 
@@ -72,7 +73,7 @@ def _positive_root(c: float) -> float:
                   maxiter=500)
 
 
-def fixed_points(c) -> np.ndarray:
+def fixed_points(c: float) -> np.ndarray:
     """All real solutions of the fixed-point equation x = tanh(cx), eq. (9).
 
     Parameters
@@ -118,19 +119,22 @@ def _stable_scalar(c: float) -> float:
     return 0.0 if c <= 1.0 else _positive_root(c)
 
 
-def _check_no_stable(cc: np.ndarray) -> None:
+def _gain_with_fixed_point(c) -> np.ndarray:
+    """``c`` as a finite float array with ``c >= -1`` (a stable fixed point exists)."""
+    cc = as_finite_array("c", c)
     if np.any(cc < -1):
         bad = cc[cc < -1].ravel()[0]
         raise ValueError(
             f"c must be >= -1 (for c < -1 the fixed point 0 of x -> tanh(cx) is unstable and "
             f"the attractor is a 2-cycle), got {bad!r}")
+    return cc
 
 
 def _out(arr):
     return arr.item() if np.ndim(arr) == 0 else arr
 
 
-def stable_fixed_point(c):
+def stable_fixed_point(c: ArrayLike) -> float | np.ndarray:
     """The non-negative stable fixed point of x -> tanh(cx), eq. (9).
 
     Parameters
@@ -159,8 +163,7 @@ def stable_fixed_point(c):
     >>> stable_fixed_point([0.5, 2.0]).round(6)
     array([0.      , 0.957504])
     """
-    cc = as_finite_array("c", c)
-    _check_no_stable(cc)
+    cc = _gain_with_fixed_point(c)
     flat = np.array([_stable_scalar(float(v)) for v in cc.ravel()])
     return _out(flat.reshape(cc.shape))
 
@@ -172,13 +175,13 @@ def _sech2(z):
     return 4.0 * e / (1.0 + e) ** 2
 
 
-def linear_gain(c):
+def linear_gain(c: ArrayLike) -> float | np.ndarray:
     """Linear gain L = c g'(c x*) = c (1 - tanh(c x*)^2) at the stable fixed point, eq. (24).
 
     Parameters
     ----------
     c : float or array_like
-        Gain, finite, ``c >= -1``.
+        Gain, finite, ``c >= -1``; x* is :func:`stable_fixed_point` of ``c``.
 
     Returns
     -------
@@ -204,13 +207,12 @@ def linear_gain(c):
     >>> bool(abs(L - 2.0 * (1 - np.tanh(2.0 * stable_fixed_point(2.0)) ** 2)) < 1e-15)
     True
     """
-    cc = as_finite_array("c", c)
-    _check_no_stable(cc)
+    cc = _gain_with_fixed_point(c)
     x = np.asarray(stable_fixed_point(cc), dtype=float)
     return _out(cc * _sech2(cc * x))
 
 
-def jacobian(C, x):
+def jacobian(C: ArrayLike, x: ArrayLike) -> np.ndarray:
     """Jacobian of the loop map psi(x) = G(Cx) = tanh(Cx), eqs. (7)-(8).
 
     Parameters
@@ -250,7 +252,7 @@ def jacobian(C, x):
     return _sech2(zz)[..., :, None] * CC
 
 
-def is_stable(c, x, *, atol=1e-9):
+def is_stable(c: ArrayLike, x: ArrayLike, *, atol: float = 1e-9) -> bool | np.ndarray:
     """Whether the fixed point x of x -> tanh(cx) is linearly stable, |c g'(cx)| < 1.
 
     Parameters
@@ -294,7 +296,7 @@ def is_stable(c, x, *, atol=1e-9):
     return _out(np.abs(cc * _sech2(cc * xx)) < 1.0)
 
 
-def eq10_fixed_point(c):
+def eq10_fixed_point(c: ArrayLike) -> float | np.ndarray:
     """The small-u approximation x* = sqrt(3 (c - 1) / c^3) of eq. (10) (positive branch).
 
     Parameters
@@ -341,7 +343,7 @@ class Eq10Error(NamedTuple):
     rel_error: np.ndarray
 
 
-def eq10_error(c) -> Eq10Error:
+def eq10_error(c: ArrayLike) -> Eq10Error:
     """Error of the small-u fixed point (eq. 10) against the exact root of eq. (9).
 
     Parameters

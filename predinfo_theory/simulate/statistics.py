@@ -7,35 +7,54 @@ measurement (Sec. 4.2, Fig. 3).  :func:`binned_run_task` is the same measurement
 picklable :func:`predinfo_theory.sweeps.sweep` task.  The public names are re-exported by
 :mod:`predinfo_theory.simulate`.
 
-May import: numpy, tqdm, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory.information`,
-:mod:`.engine`.
+May import: numpy, tqdm, :mod:`predinfo_theory._rng` (types), :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory.information`, :mod:`.engine`.
 """
 
 from __future__ import annotations
 
-from typing import NamedTuple
+import dataclasses
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .._progress import progress_bar
+from .._rng import RngLike
 from .._validation import check_int, check_memory, check_pair
 from .engine import _chunks, _map_engine
 
 __all__ = ["map_statistics", "MapStatistics", "binned_run_task"]
 
 
-class MapStatistics(NamedTuple):
+@dataclasses.dataclass(frozen=True, eq=False)
+class MapStatistics:
     """Streamed statistics of :func:`map_statistics` (information in units of ``base``).
 
-    ``mi``, ``entropy``, ``conditional_entropy`` have shape ``np.shape(c)``: plug-in binned
-    I(X_{t+1}; X_t), H(X_t), H(X_{t+1} | X_t) of each gain with the joint counts summed over
-    its chains; the ``*_chains`` fields (shape ``(*np.shape(c), n_chains)``) are the same per
-    chain, as are ``mean``, ``var`` (time averages) and ``autocorr`` (lag-1 sample
-    autocorrelation).  ``history_n[k]`` pairs per chain had been counted when the pooled
-    MI was ``history_mi[k]`` (shape ``(m, *np.shape(c))``) and the per-chain MI
-    ``history_mi_chains[k]`` (shape ``(m, *np.shape(c), n_chains)``).  Count-based fields
-    do not depend on the chunking; the moments are float sums, equal to round-off.
+    Count-based fields do not depend on the chunking; the moments are float sums, equal to
+    round-off.
+
+    Attributes
+    ----------
+    c : ndarray
+        The gains, shape ``np.shape(c)``.
+    mi, entropy, conditional_entropy : ndarray (shape of ``c``)
+        Plug-in binned I(X_{t+1}; X_t), H(X_t), H(X_{t+1} | X_t) of each gain, eqs. (3)-(5),
+        with the joint counts summed over its chains.
+    mi_chains, entropy_chains, conditional_entropy_chains : ndarray (*np.shape(c), n_chains)
+        The same per chain.
+    mean, var, autocorr : ndarray (*np.shape(c), n_chains)
+        Time averages of x_t and (x_t - mean)^2 per chain, and the lag-1 sample
+        autocorrelation.
+    n_pairs : int
+        Pairs (X_t, X_{t+1}) counted per chain.
+    history_n : ndarray (m,) int
+        ``history_n[k]`` pairs per chain had been counted at record k.
+    history_mi : ndarray (m, *np.shape(c))
+        The pooled MI at record k.
+    history_mi_chains : ndarray (m, *np.shape(c), n_chains)
+        The per-chain MI at record k.
+    base : float
+        Logarithm base of the information fields.
     """
 
     c: np.ndarray
@@ -83,10 +102,13 @@ class _Moments:
         return self.k + m, var, r1
 
 
-def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, bins=30,
-                   value_range=(-1.0, 1.0), x0=None, burn_in=0, restart_every=None,
-                   restart_scale=None, track_every="auto", chunk_steps=None, rng=None, base=2,
-                   progress=True):
+def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None = None,
+                   bins: int = 30, value_range: tuple[float, float] = (-1.0, 1.0),
+                   x0: ArrayLike | None = None, burn_in: int = 0,
+                   restart_every: int | None = None, restart_scale: float | None = None,
+                   track_every: int | str | None = "auto", chunk_steps: int | None = None,
+                   rng: RngLike = None, base: float = 2, progress: bool = True
+                   ) -> MapStatistics:
     """Binned MI, entropies and moments of long runs of the noisy tanh map, streamed.
 
     Simulates like :func:`simulate_map` (same arguments and streams: the numbers are those
@@ -182,9 +204,11 @@ def _ranges(r0, r1, every):
     return [p + 1 for p in range(first, r1, every)]
 
 
-def binned_run_task(c: ArrayLike, sigma: float, n_steps: int, *, restart_every=None,
-                    restart_scale=None, burn_in=0, bins=30, value_range=(-1.0, 1.0), base=2,
-                    rng=None) -> dict:
+def binned_run_task(c: ArrayLike, sigma: float, n_steps: int, *,
+                    restart_every: int | None = None, restart_scale: float | None = None,
+                    burn_in: int = 0, bins: int = 30,
+                    value_range: tuple[float, float] = (-1.0, 1.0), base: float = 2,
+                    rng: RngLike = None) -> dict[str, np.ndarray]:
     """One run per gain reduced to its binned statistics, as a task of :func:`~.sweep.sweep`.
 
     :func:`map_statistics` with ``n_chains=1`` and ``track_every=None``, returned as a
