@@ -96,12 +96,9 @@ def _nodes_needed(c: float, sigma: float) -> float:
 def resolvable_range(c: float, sigma: float) -> str:
     """In words: which |c| the grid resolves at this sigma, which sigma at this c.
 
-    The dense operator holds at most ``MAX_NODES`` nodes of spacing
-    ``min(sigma, 0.5) / (2 max(1, |c|))`` on ``[0, 1 + TAIL sigma]``, so
-    ``max(1, |c|) <= (MAX_NODES - 1) min(sigma, 0.5) / (2 (1 + TAIL sigma))`` and, for
-    ``m = max(1, |c|)``, ``2 m / (MAX_NODES - 1 - 2 TAIL m) <= sigma <=
-    ((MAX_NODES - 1) / (4 m) - 1) / TAIL``.
-    """
+    At most N = MAX_NODES nodes of spacing min(sigma, 0.5) / (2 m), m = max(1, |c|), on
+    [0, 1 + TAIL sigma]: m <= (N - 1) min(sigma, 0.5) / (2 (1 + TAIL sigma)) and
+    2 m / (N - 1 - 2 TAIL m) <= sigma <= ((N - 1) / (4 m) - 1) / TAIL."""
     big = MAX_NODES - 1
     cmax = big * min(sigma, 0.5) / (RESOLUTION * (1.0 + TAIL * sigma))
     at_sigma = (f"at sigma = {sigma:g} it resolves |c| <= {cmax:.4g}" if cmax >= 1 else
