@@ -120,7 +120,8 @@ class StreamingBinnedMI:
     def _init_shape(self, shape: tuple[int, ...]) -> None:
         self._series_shape = shape
         n_series = int(np.prod(shape, dtype=np.int64))
-        check_memory("bins**2 * number of series", 8.0 * n_series * self.bins ** 2,
+        # the counts, the bincount of a chunk and the pooled copy of value(): 3 arrays
+        check_memory("bins**2 * number of series", 3 * 8.0 * n_series * self.bins ** 2,
                      alternative="fewer bins, or several accumulators over parts of the "
                                  "series (merge them)")
         self._counts = np.zeros(n_series * self.bins * self.bins, dtype=np.int64)

@@ -164,7 +164,8 @@ def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | 
     elif track_every is not None:
         track_every = check_int("track_every", track_every, minimum=1)
     check_memory("bins**2 * n_chains (times the number of gains)",
-                 8.0 * bins * bins * size, alternative="fewer bins or fewer chains per call")
+                 3 * 8.0 * bins * bins * size,  # the counts and two temporaries of their size
+                 alternative="fewer bins or fewer chains per call")
     acc = StreamingBinnedMI(bins=bins, range=value_range, base=base)
     mom = _Moments()
     hist_n, hist_v, hist_c = [], [], []
