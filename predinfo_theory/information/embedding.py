@@ -91,7 +91,8 @@ def embed_trials(variables: dict[str, list[np.ndarray]],
         if m < 1:
             where = f" (trial {t})" if n_trials > 1 else ""
             raise ValueError(f"series must have more than {span} steps for this embedding "
-                             f"(history and lags span {span + 1} steps), got {n}{where}")
+                             f"(the histories k, l and the lags tau, lag span {span + 1} "
+                             f"steps), got {n}{where}")
         for b, (nm, offs) in enumerate(spec):
             s = variables[nm][t]
             start = -lo
