@@ -31,7 +31,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._validation import as_finite_array, check_finite
+from ._validation import as_finite_array, check_finite, check_tolerance
 
 __all__ = [
     "fixed_points",
@@ -170,7 +170,8 @@ def stable_fixed_point(c: ArrayLike) -> float | np.ndarray:
 
 def _sech2(z):
     """1 - tanh(z)^2 = 4 e^{-2|z|} / (1 + e^{-2|z|})^2, without overflow."""
-    e = np.exp(-2.0 * np.abs(z))
+    with np.errstate(over="ignore"):  # |z| near 1e308: -2|z| = -inf, exp(-inf) = 0 exactly
+        e = np.exp(-2.0 * np.abs(z))
     return 4.0 * e / (1.0 + e) ** 2
 
 
@@ -284,8 +285,10 @@ def is_stable(c: ArrayLike, x: ArrayLike, *, atol: float = 1e-9) -> bool | np.nd
     >>> bool(is_stable(2.0, fixed_points(2.0)[2]))
     True
     """
+    atol = check_tolerance("atol", atol)
     cc, xx = np.broadcast_arrays(as_finite_array("c", c), as_finite_array("x", x))
-    res = np.abs(np.tanh(cc * xx) - xx)
+    with np.errstate(over="ignore"):  # tanh(+-inf) = +-1 exactly
+        res = np.abs(np.tanh(cc * xx) - xx)
     if np.any(res > atol):
         i = np.flatnonzero(res.ravel() > atol)[0]
         raise ValueError(f"x must be a fixed point of x = tanh(cx), got x={xx.ravel()[i]!r} "
@@ -326,6 +329,8 @@ def eq10_fixed_point(c: ArrayLike) -> float | np.ndarray:
     if np.any(cc < 1):
         raise ValueError(f"c must be >= 1 (eq. 10 holds above the bifurcation), "
                          f"got {cc[cc < 1].ravel()[0]!r}")
+    if np.any(cc > 1e100):  # c**1.5 overflows near 1e205; eq. (10) is a near-c=1 expansion
+        raise ValueError(f"c must be <= 1e100 for eq. (10), got {cc[cc > 1e100].ravel()[0]!r}")
     return _out(np.asarray(numeric("eq10")(cc), dtype=float))
 
 

@@ -30,3 +30,13 @@ def pytest_collection_modifyitems(config, items):
     runs = [k for k, i in enumerate(rest) if i.name.startswith("test_notebook_executes")]
     at = runs[-1] + 1 if runs else len(rest)
     items[:] = rest[:at] + docs + rest[at:]
+
+
+def pytest_terminal_summary(terminalreporter):
+    """Print the fuzz test's counts (issue 11), recorded as a user property by
+    tests/fuzz/test_fuzz_api.py (also under pytest-xdist, whose reports carry them)."""
+    for key in ("passed", "failed"):
+        for rep in terminalreporter.stats.get(key, []):
+            for name, value in getattr(rep, "user_properties", ()):
+                if name == "fuzz_summary":
+                    terminalreporter.write_line(value)

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import dataclasses
 import importlib
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 
 import sympy as sp
 
@@ -121,4 +121,14 @@ def derive(paper_id: str, printed: dict | None = None) -> Derivation:
         from paper_checks.transcriptions import printed_for
 
         printed = printed_for(paper_id)
+    elif not isinstance(printed, Mapping):
+        raise TypeError(f"printed must be a mapping of transcription keys to printed forms "
+                        f"(or None for the paper's), got {printed!r}")
+    else:
+        from paper_checks.transcriptions import printed_for
+
+        missing = sorted(set(printed_for(paper_id)) - set(printed))
+        if missing:
+            raise ValueError(f"printed must give every printed form of {paper_id!r}; "
+                             f"missing {missing}, got keys {sorted(map(str, printed))}")
     return table[paper_id](printed)

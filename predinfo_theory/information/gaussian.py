@@ -142,8 +142,10 @@ class Gaussian(Estimator):
 
     def _standardise(self, kind, blocks):
         z = np.hstack(blocks)
-        z = z - z.mean(axis=0)
-        sd = np.sqrt(np.mean(z * z, axis=0))
+        top = np.max(np.abs(z), axis=0)
+        top = np.where(top > 0, top, 1.0)  # moments of z / top: no overflow near 1e308
+        z = z - top * np.mean(z / top, axis=0)
+        sd = top * np.sqrt(np.mean((z / top) ** 2, axis=0))
         u = z / np.where(sd > 0, sd, 1.0)
         r = (u.T @ u) / z.shape[0]
         edges = np.cumsum([0] + [b.shape[1] for b in blocks])

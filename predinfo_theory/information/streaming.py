@@ -14,7 +14,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import as_finite_array, check_base, check_int
+from .._validation import as_finite_array, check_base, check_int, check_memory
 from ._core import unit_name
 from .counts import entropy_from_counts, mi_from_counts
 
@@ -120,6 +120,10 @@ class StreamingBinnedMI:
     def _init_shape(self, shape: tuple[int, ...]) -> None:
         self._series_shape = shape
         n_series = int(np.prod(shape, dtype=np.int64))
+        # the counts, the bincount of a chunk and the pooled copy of value(): 3 arrays
+        check_memory("bins**2 * number of series", 3 * 8.0 * n_series * self.bins ** 2,
+                     alternative="fewer bins, or several accumulators over parts of the "
+                                 "series (merge them)")
         self._counts = np.zeros(n_series * self.bins * self.bins, dtype=np.int64)
         self._tail = np.empty((0, n_series), dtype=np.int64)
 
@@ -218,8 +222,10 @@ class StreamingBinnedMI:
         c = self._counts.reshape(*self._series_shape, self.bins, self.bins)
         if axis is None:
             return c
-        axes = (axis,) if np.ndim(axis) == 0 else tuple(axis)
+        axes = (axis,) if np.ndim(axis) == 0 else tuple(np.ravel(axis))
         nd = len(self._series_shape)
+        if not axes:
+            raise ValueError(f"axis must be None, an int or a non-empty tuple, got {axis!r}")
         for a in axes:
             if isinstance(a, bool) or not isinstance(a, (int, np.integer)) or not -nd <= a < nd:
                 raise ValueError(f"axis must name series axes in [{-nd}, {nd - 1}], got {axis!r}")

@@ -12,6 +12,7 @@ import numpy as np
 
 from .. import transfer
 from .._validation import check_int, check_range, to_base
+from ..transfer.operator import resolvable_range
 
 __all__ = ["GradientAscentResult", "exact_gradient_ascent"]
 
@@ -62,9 +63,10 @@ def exact_gradient_ascent(c0: float, sigma: float, *, step=None, h=None, tol=1e-
     step : float, optional
         Constant eps0 of eq. (29); None for the adaptive rate.
     h : float, optional
-        Difference step; default ``min(1e-3, 0.01 sigma)``.  With the transfer-operator
-        accuracy delta ~ 1e-8 bits (documented bound; tested far lower) the gradient error
-        is ``~ delta/h + h^2 |I'''| / 6``, and the peak width ~ sigma sets ``|I'''|``.
+        Difference step in [1e-8, 0.1]; default ``min(1e-3, 0.01 sigma)``.  With the
+        transfer-operator accuracy delta ~ 1e-8 bits (documented bound; tested far lower)
+        the gradient error is ``~ delta/h + h^2 |I'''| / 6``, and the peak width ~ sigma
+        sets ``|I'''|``.
     tol, max_iter, max_move : float, int, float
         Stop when ``|Delta c| < tol`` or after ``max_iter``; largest move per iteration.
     base : float
@@ -92,13 +94,16 @@ def exact_gradient_ascent(c0: float, sigma: float, *, step=None, h=None, tol=1e-
     sigma = check_range("sigma", sigma, 0.0, math.inf, closed=(False, False))
     if step is not None:
         step = check_range("step", step, 0.0, math.inf, closed=(False, False))
-    h = min(1e-3, 0.01 * sigma) if h is None else check_range("h", h, 0.0, 0.1,
-                                                               closed=(False, True))
+    h = min(1e-3, 0.01 * sigma) if h is None else check_range("h", h, 1e-8, 0.1)
     tol = check_range("tol", tol, 0.0, math.inf, closed=(False, False))
     max_iter = check_int("max_iter", max_iter, minimum=1)
     max_move = check_range("max_move", max_move, 0.0, math.inf, closed=(False, False))
     c_cap = max(2.0, 2.0 * c)
     n = transfer.auto_nodes(c_cap, sigma) if nodes is None else nodes
+    if nodes is None and n > transfer.MAX_NODES:
+        raise ValueError(f"sigma = {sigma!r} needs {n} nodes > MAX_NODES = "
+                         f"{transfer.MAX_NODES} on the grid for gains up to {c_cap:g}; "
+                         f"{resolvable_range(c_cap, sigma)}")
 
     def mi(cc):
         return transfer.exact_mutual_information(cc, sigma, nodes=n)

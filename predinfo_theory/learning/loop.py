@@ -39,8 +39,10 @@ from .._rng import learning_streams
 from .._validation import as_finite_array, check_int, check_positive, check_range
 from .common import (
     BLOCK,
+    MAX_RATE,
     LearningDiverged,
     _check_bounds,
+    _infer_chains,
 )
 
 __all__ = ["LoopLearningResult", "loop_mi_gradient", "learn_loop"]
@@ -169,10 +171,10 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
         raise ValueError(f"rule must be one of {RULES}, got {rule!r}")
     if n_chains is None:
         n_chains = np.shape(C0)[0] if np.ndim(C0) == 3 else 1
-    n_chains = check_int("n_chains", n_chains, minimum=1)
+    n_chains = _infer_chains(check_int("n_chains", n_chains, minimum=1))
     C = _per_chain_matrix(C0, n_chains)
-    sigma = check_positive("sigma", sigma, allow_zero=True)
-    eps = check_positive("eps", eps)
+    sigma = check_positive("sigma", sigma, allow_zero=True, maximum=MAX_RATE)
+    eps = check_positive("eps", eps, maximum=MAX_RATE)
     n_steps = check_int("n_steps", n_steps, minimum=1)
     gens, state = learning_streams(rng, n_chains)
     if x0 is None:  # uniform on [-1, 1]^2, the same x_0 as simulate_loop for this rng
@@ -200,22 +202,24 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
         else:
             noise = np.zeros((nb, n_chains, 2))
         buf = np.empty((nb, n_chains, 2, 2))
-        for i in range(nb):
-            z = np.einsum("nij,nj->ni", C, x)
-            y = np.tanh(z)
-            if rule == "lyapunov":
-                _, grad, K = loop_mi_gradient(C, x)
-                nu = 0.5 * np.einsum("ni,nii->n", 1.0 - y * y, K)
-                dC = grad / nu[:, None, None]
-            else:
-                dC = -2.0 * (np.diagonal(C, axis1=1, axis2=2) * y)[:, :, None] * x[:, None, :]
-                dC[:, 0, 0] += 1.0
-                dC[:, 1, 1] += 1.0
-                if rule == "diagonal":
-                    dC[:, 0, 1] = dC[:, 1, 0] = 0.0
-            C = C + eps * dC
-            x = y + noise[i]
-            buf[i] = C
+        # a diverging gain overflows within the block; the check after it reports it
+        with np.errstate(over="ignore", invalid="ignore"):
+            for i in range(nb):
+                z = np.einsum("nij,nj->ni", C, x)
+                y = np.tanh(z)
+                if rule == "lyapunov":
+                    _, grad, K = loop_mi_gradient(C, x)
+                    nu = 0.5 * np.einsum("ni,nii->n", 1.0 - y * y, K)
+                    dC = grad / nu[:, None, None]
+                else:
+                    dC = -2.0 * (np.diagonal(C, axis1=1, axis2=2) * y)[:, :, None] * x[:, None, :]
+                    dC[:, 0, 0] += 1.0
+                    dC[:, 1, 1] += 1.0
+                    if rule == "diagonal":
+                        dC[:, 0, 1] = dC[:, 1, 0] = 0.0
+                C = C + eps * dC
+                x = y + noise[i]
+                buf[i] = C
         steps = np.arange(done + 1, done + nb + 1)
         bad = ~((buf >= lo) & (buf <= hi)).all(axis=(2, 3))
         keep = steps % decimate == 0
@@ -225,7 +229,9 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
             rec_t.append(steps[keep])
             rec_C.append(buf[keep])
             raise LearningDiverged(
-                f"C left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain}",
+                f"C left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
+                f"(eps = {eps!r}, sigma = {sigma!r}, rule = {rule!r}, x0 = "
+                f"{settings['x0'][chain].tolist()}); eps may be too large",
                 t=np.concatenate(rec_t), trace=np.concatenate(rec_C), step=int(steps[row]),
                 chain=int(chain), value=float(np.abs(buf[row, chain]).max()))
         rec_t.append(steps[keep])

@@ -14,7 +14,15 @@ from numpy.typing import ArrayLike
 from .._progress import progress_bar
 from .._rng import robot_streams
 from .._validation import check_int, check_positive, check_range
-from .common import BLOCK, LearningDiverged, _check_bounds, _infer_chains, _mean_std, _per_chain
+from .common import (
+    BLOCK,
+    MAX_RATE,
+    LearningDiverged,
+    _check_bounds,
+    _infer_chains,
+    _mean_std,
+    _per_chain,
+)
 
 __all__ = ["ArenaLearningResult", "learn_arena"]
 
@@ -120,14 +128,19 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
         raise ValueError(f"channels must be 'shared' or 'separate', got {channels!r}")
     n_robots = _infer_chains(n_chains, c0)
     c = _per_chain("c0", c0, n_robots)
-    eps = check_positive("eps", eps)
-    sigma = check_positive("sigma", sigma)
+    eps = check_positive("eps", eps, maximum=MAX_RATE)
+    sigma = check_positive("sigma", sigma, maximum=1e6)
     n_steps = check_int("n_steps", n_steps, minimum=1)
     decimate = max(1, n_steps // 1000) if decimate is None else decimate
     decimate = check_int("decimate", decimate, minimum=1)
     average_last = check_range("average_last", average_last, 0.0, 1.0, closed=(False, True))
     entropy_steps = n_steps if entropy_steps is None else entropy_steps
     entropy_steps = check_int("entropy_steps", entropy_steps, minimum=0)
+    from ..arena.measures import FINE_BINS
+
+    cells = check_int("cells", cells, minimum=1)
+    if FINE_BINS % cells:  # checked before the run, not after it
+        raise ValueError(f"cells must divide {FINE_BINS}, got {cells}")
     lo, hi = _check_bounds(c_bounds, c)
     gens = robot_streams(rng, n_robots)
     heading = np.array([g.uniform(-np.pi, np.pi) for g in gens])
@@ -159,7 +172,8 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
                 chain = int(np.argwhere(~((cc >= lo) & (cc <= hi)).all(axis=1))[0, 0])
                 bar.close()
                 raise LearningDiverged(
-                    f"c left c_bounds [{lo}, {hi}] at step {step} in robot {chain}",
+                    f"c left c_bounds [{lo}, {hi}] at step {step} in robot {chain} "
+                    f"(eps = {eps!r}, sigma = {sigma!r}); eps may be too large",
                     t=np.array(rec_t), trace=np.array(rec_c), step=step, chain=chain,
                     value=float(cc[chain, 0]))
             if step > avg_from:

@@ -31,8 +31,10 @@ from .._validation import (
     check_positive,
     check_range,
 )
+from ..transfer.operator import resolvable_range
 from .common import (
     BLOCK,
+    MAX_RATE,
     LearningDiverged,
     _check_bounds,
     _infer_chains,
@@ -115,10 +117,21 @@ def rule_mean_drift(c: float, sigma: float, *, nodes: int | None = None) -> floa
     """
     c = check_finite("c", c)
     sigma = check_positive("sigma", sigma)
-    n = transfer.auto_nodes(3.0, sigma) if nodes is None else nodes
+    n = _default_nodes(sigma) if nodes is None else nodes
     d = transfer.stationary_density(c, sigma, nodes=n, refine=False)
     x = d.nodes
     return 1.0 - 2.0 * c * float(np.sum(d.weights * d.values * x * np.tanh(c * x)))
+
+
+def _default_nodes(sigma: float) -> int:
+    """The grid for gains up to 3 (the rule's root lies in [0.5, 3]), or a ValueError
+    naming sigma and the range the transfer operator resolves."""
+    n = transfer.auto_nodes(3.0, sigma)
+    if n > transfer.MAX_NODES:
+        raise ValueError(f"sigma = {sigma!r} needs {n} nodes > MAX_NODES = "
+                         f"{transfer.MAX_NODES} on the grid for gains up to 3; "
+                         f"{resolvable_range(3.0, sigma)}")
+    return n
 
 
 def rule_adiabatic_point(sigma: float, *, nodes: int | None = None) -> float:
@@ -142,7 +155,7 @@ def rule_adiabatic_point(sigma: float, *, nodes: int | None = None) -> float:
     sigma = check_range("sigma", sigma, 0.0, math.inf)
     if sigma == 0:
         return learning_rule_fixed_point()[0]
-    n = transfer.auto_nodes(3.0, sigma) if nodes is None else nodes
+    n = _default_nodes(sigma) if nodes is None else nodes
     return float(brentq(lambda c: -rule_mean_drift(c, sigma, nodes=n), 0.5, 3.0, xtol=1e-13,
                         rtol=4 * np.finfo(float).eps))
 
@@ -211,11 +224,11 @@ def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=No
     n_chains = _infer_chains(n_chains, c0, sigma, eps, x0)
     c = _per_chain("c0", c0, n_chains)
     sig = _per_chain("sigma", sigma, n_chains)
-    if np.any(sig < 0):
-        raise ValueError(f"sigma must be >= 0, got {sigma!r}")
+    if np.any(sig < 0) or np.any(sig > MAX_RATE):
+        raise ValueError(f"sigma must be >= 0 and <= {MAX_RATE:g}, got {sigma!r}")
     ee = _per_chain("eps", eps, n_chains)
-    if np.any(ee <= 0):
-        raise ValueError(f"eps must be > 0, got {eps!r}")
+    if np.any(ee <= 0) or np.any(ee > MAX_RATE):
+        raise ValueError(f"eps must be > 0 and <= {MAX_RATE:g}, got {eps!r}")
     gens, state = learning_streams(rng, n_chains)
     x = (np.array([g.uniform(-1.0, 1.0) for g in state]) if x0 is None
          else _per_chain("x0", x0, n_chains))
@@ -246,15 +259,17 @@ def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=No
         else:
             noise = np.zeros((nb, n_chains))
         cbuf = np.empty((nb, n_chains))
-        for i in range(nb):
-            np.multiply(c, x, out=z)
-            np.tanh(z, out=y)
-            z *= y
-            z *= two_eps
-            c += ee
-            c -= z
-            np.add(y, noise[i], out=x)
-            cbuf[i] = c
+        # a diverging gain overflows within the block; the check after it reports it
+        with np.errstate(over="ignore", invalid="ignore"):
+            for i in range(nb):
+                np.multiply(c, x, out=z)
+                np.tanh(z, out=y)
+                z *= y
+                z *= two_eps
+                c += ee
+                c -= z
+                np.add(y, noise[i], out=x)
+                cbuf[i] = c
         steps = np.arange(done + 1, done + nb + 1)
         bad = ~((cbuf >= lo) & (cbuf <= hi))
         keep = steps % decimate == 0
@@ -266,7 +281,8 @@ def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=No
             bar.close()
             raise LearningDiverged(
                 f"c left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
-                f"(c = {cbuf[row, chain]!r}); eps = {ee[chain]!r} may be too large",
+                f"(c = {cbuf[row, chain]!r}); eps = {ee[chain]!r} may be too large "
+                f"(sigma = {sig[chain]!r}, x0 = {settings['x0'][chain]!r})",
                 t=np.concatenate(rec_t), trace=np.concatenate(rec_c), step=int(steps[row]),
                 chain=int(chain), value=float(cbuf[row, chain]))
         rec_t.append(steps[keep])

@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike
 
 from .._progress import progress_bar
 from .._rng import RngLike
-from .._validation import check_int
+from .._validation import check_int, check_memory, check_pair
 from .engine import _chunks, _map_engine
 
 __all__ = ["map_statistics", "MapStatistics", "binned_run_task"]
@@ -149,6 +149,10 @@ def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | 
     from ..information import StreamingBinnedMI
 
     n_steps = check_int("n_steps", n_steps, minimum=2)
+    if np.size(c) == 0 and not isinstance(c, (str, bytes)):
+        raise ValueError(f"c must hold at least one gain, got {c!r}")
+    value_range = check_pair("value_range", value_range)
+    bins = check_int("bins", bins, minimum=2)
     eng, n_steps, burn_in, _ = _map_engine(
         c, sigma, n_steps, n_chains, x0, burn_in, restart_every, restart_scale, rng)
     size = int(np.prod(eng.shape))
@@ -159,6 +163,9 @@ def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | 
         track_every = max(1, (n_steps - 1) // 100)
     elif track_every is not None:
         track_every = check_int("track_every", track_every, minimum=1)
+    check_memory("bins**2 * n_chains (times the number of gains)",
+                 3 * 8.0 * bins * bins * size,  # the counts and two temporaries of their size
+                 alternative="fewer bins or fewer chains per call")
     acc = StreamingBinnedMI(bins=bins, range=value_range, base=base)
     mom = _Moments()
     hist_n, hist_v, hist_c = [], [], []

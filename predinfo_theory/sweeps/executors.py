@@ -82,11 +82,14 @@ def _local_pool(n_workers: int):
     """loky's reusable executor with ``n_workers`` workers (started once, then reused).
 
     Idle workers are kept (``timeout=None``) so that every sweep of a session reuses
-    them; asking for another size resizes the same pool.
+    them; asking for another size resizes the same pool.  Each worker runs
+    :func:`_watch_parent`, so it exits within seconds when this process dies, even by
+    SIGKILL.
     """
     from loky import get_reusable_executor
 
-    return get_reusable_executor(max_workers=n_workers, timeout=None)
+    return get_reusable_executor(max_workers=n_workers, timeout=None,
+                                 initializer=_watch_parent, initargs=(os.getpid(),))
 
 
 def _resolve_executor(executor, n_todo):
@@ -103,6 +106,48 @@ def _resolve_executor(executor, n_todo):
         return executor.get_executor(), False
     n = int(executor) if _is_int(executor) else _n_cores()
     return _local_pool(n), True
+
+
+#: seconds between two checks of a worker that its parent is still alive
+_WATCH_INTERVAL = 0.5
+
+
+def _watch_parent(parent_pid: int) -> None:
+    """Worker initializer: exit at once when the sweep's process dies (even by SIGKILL).
+
+    On Linux the kernel sends SIGKILL to the worker when its parent dies
+    (``prctl(PR_SET_PDEATHSIG)``); everywhere a daemon thread also polls the parent pid
+    every 0.5 s, so an orphaned worker never runs on for minutes with a long task.
+    """
+    import sys
+    import threading
+
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+            import signal
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(1, signal.SIGKILL, 0, 0, 0)  # PR_SET_PDEATHSIG = 1
+        except (OSError, AttributeError):  # pragma: no cover - no libc / prctl
+            pass
+    if os.getppid() != parent_pid:  # died before the prctl took effect
+        os._exit(1)
+    import signal
+
+    # Ctrl-C in a terminal reaches the whole process group: the parent handles it (and
+    # terminates the workers), the workers must not die with a traceback each
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+    def watch():
+        import time
+
+        while True:
+            time.sleep(_WATCH_INTERVAL)
+            if os.getppid() != parent_pid:
+                os._exit(1)
+
+    threading.Thread(target=watch, name="predinfo-parent-watch", daemon=True).start()
 
 
 def _drive(ex, todo, fn, call_params, root, finish, bar, max_pending) -> None:

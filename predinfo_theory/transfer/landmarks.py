@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from .._validation import check_finite, check_range, to_base
+from .._validation import check_pair, check_range, check_tolerance, to_base
 from .operator import _check_n, _check_sigma, _full, _gauss, _solve_tanh, exact_mutual_information
 
 __all__ = ["mi_maximum", "bimodal_onset", "MIMaximum"]
@@ -63,9 +63,14 @@ def mi_maximum(sigma: float, *, c_range: tuple[float, float] = (0.5, 2.0), base:
     from scipy.optimize import minimize_scalar
 
     sigma = _check_sigma(sigma)
-    lo = check_finite("c_range[0]", c_range[0])
-    hi = check_range("c_range[1]", c_range[1], lo, math.inf, closed=(False, True))
-    n = _check_n(None, max(abs(lo), abs(hi)), sigma)
+    lo, hi = check_pair("c_range", c_range)
+    xatol = check_tolerance("xatol", xatol)
+    to_base(1.0, base)  # validates base before any work
+    try:
+        n = _check_n(None, max(abs(lo), abs(hi)), sigma)
+    except ValueError as exc:
+        raise ValueError(f"c_range = {c_range!r} reaches beyond the resolvable gains: "
+                         f"{exc}") from None
 
     def mi(c):
         return exact_mutual_information(c, sigma, nodes=n)
@@ -115,11 +120,17 @@ def bimodal_onset(sigma: float, *, c_max: float = 5.0, xtol: float = 1e-10) -> f
 
     sigma = _check_sigma(sigma)
     c_max = check_range("c_max", c_max, 1.0, math.inf, closed=(False, True))
-    c_prev = 1.0
-    for c in np.arange(1.05, c_max + 1e-12, 0.05):
-        if _curvature_at_zero(float(c), sigma, _check_n(None, c, sigma)) > 0:
+    xtol = check_tolerance("xtol", xtol)
+    c_prev, k = 1.0, 1
+    while 1.0 + 0.05 * k <= c_max + 1e-12:
+        c = 1.0 + 0.05 * k
+        try:
             n = _check_n(None, c, sigma)
-            return float(brentq(_curvature_at_zero, c_prev, float(c), args=(sigma, n),
-                                xtol=xtol))
-        c_prev = float(c)
+        except ValueError as exc:
+            raise ValueError(f"the density is still unimodal at c = {c_prev:.4g}, the "
+                             f"largest gain resolvable below c_max = {c_max!r} ({exc})"
+                             ) from None
+        if _curvature_at_zero(c, sigma, n) > 0:
+            return float(brentq(_curvature_at_zero, c_prev, c, args=(sigma, n), xtol=xtol))
+        c_prev, k = c, k + 1
     raise ValueError(f"the density is still unimodal at c_max={c_max!r} for sigma={sigma!r}")

@@ -38,7 +38,14 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike
 
-from .._validation import check_finite, check_int, check_positive, to_base
+from .._validation import (
+    as_finite_array,
+    check_finite,
+    check_flag,
+    check_int,
+    check_positive,
+    to_base,
+)
 
 #: interval half-width is 1 + TAIL * sigma (mass outside ~ exp(-TAIL^2/2) ~ 2e-22)
 TAIL = 10.0
@@ -78,12 +85,46 @@ def _width(c: float, sigma: float) -> float:
     return min(sigma, 0.5) / max(1.0, abs(c))
 
 
+def _nodes_needed(c: float, sigma: float) -> float:
+    """The node count :func:`auto_nodes` asks for, as a float (inf where it overflows)."""
+    with np.errstate(over="ignore"):
+        h = _width(c, sigma) / RESOLUTION
+        need = (1.0 + TAIL * sigma) / h if h > 0 else math.inf
+    return need + 1.0 if math.isfinite(need) else math.inf
+
+
+def resolvable_range(c: float, sigma: float) -> str:
+    """In words: which |c| the grid resolves at this sigma, which sigma at this c.
+
+    At most N = MAX_NODES nodes of spacing min(sigma, 0.5) / (2 m), m = max(1, |c|), on
+    [0, 1 + TAIL sigma]: m <= (N - 1) min(sigma, 0.5) / (2 (1 + TAIL sigma)) and
+    2 m / (N - 1 - 2 TAIL m) <= sigma <= ((N - 1) / (4 m) - 1) / TAIL."""
+    big = MAX_NODES - 1
+    cmax = big * min(sigma, 0.5) / (RESOLUTION * (1.0 + TAIL * sigma))
+    at_sigma = (f"at sigma = {sigma:g} it resolves |c| <= {cmax:.4g}" if cmax >= 1 else
+                f"at sigma = {sigma:g} it resolves no c at all")
+    m = max(1.0, abs(c)) if math.isfinite(c) else math.inf
+    lo = RESOLUTION * m / (big - RESOLUTION * TAIL * m) if big > RESOLUTION * TAIL * m else None
+    hi = (big / (2 * RESOLUTION * m) - 1.0) / TAIL
+    at_c = (f"at c = {c:g} no sigma is resolvable" if lo is None or hi < lo else
+            f"at c = {c:g} it resolves sigma in [{lo:.3g}, {hi:.3g}]")
+    return f"{at_sigma}; {at_c}"
+
+
 def auto_nodes(c: float, sigma: float) -> int:
     """Default half-grid size: spacing ``min(sigma, 0.5) / (2 max(1, |c|))`` on
-    ``[0, 1 + TAIL * sigma]``."""
-    half_width = 1.0 + TAIL * sigma
-    h = _width(c, sigma) / RESOLUTION
-    return max(33, int(math.ceil(half_width / h)) + 1)
+    ``[0, 1 + TAIL * sigma]``.
+
+    Raises ValueError (naming the resolvable range of c and sigma) when the count is
+    beyond any dense grid (more than 10**9 nodes, or an overflow)."""
+    c = check_finite("c", c)
+    sigma = _check_sigma(sigma)
+    need = _nodes_needed(c, sigma)
+    if need > 1e9:
+        raise ValueError(f"c = {c!r}, sigma = {sigma!r} cannot be resolved by the dense "
+                         f"transfer operator (it would need about {need:.3g} nodes > "
+                         f"MAX_NODES = {MAX_NODES}); {resolvable_range(c, sigma)}")
+    return max(33, int(math.ceil(need)))
 
 
 def _check_n(n, c: float, sigma: float) -> int:
@@ -93,20 +134,24 @@ def _check_n(n, c: float, sigma: float) -> int:
         if n > MAX_NODES:
             raise ValueError(
                 f"sigma={sigma!r} with c={c!r} needs nodes={n} (spacing "
-                f"sigma/(2 max(1,|c|)) on [0, 1+{TAIL:g} sigma]) > MAX_NODES={MAX_NODES}: too "
-                "small a noise to resolve with the dense transfer operator"
+                f"sigma/(2 max(1,|c|)) on [0, 1+{TAIL:g} sigma]) > MAX_NODES={MAX_NODES}: "
+                f"too small a noise (or too large a gain) for the dense transfer operator; "
+                f"{resolvable_range(c, sigma)}"
             )
         return n
     n = check_int("nodes", n, minimum=9)
+    if n > MAX_NODES:
+        raise ValueError(f"nodes must be <= MAX_NODES={MAX_NODES}, got {n}")
     h = (1.0 + TAIL * sigma) / (n - 1)
     if h > _width(c, sigma):
+        if _nodes_needed(c, sigma) > MAX_NODES:
+            raise ValueError(f"c = {c!r}, sigma = {sigma!r} cannot be resolved with nodes = "
+                             f"{n} <= MAX_NODES = {MAX_NODES}; {resolvable_range(c, sigma)}")
         raise ValueError(
             f"nodes={n} too small: node spacing {h:.3g} exceeds the kernel width "
             f"min(sigma, 0.5)/max(1,|c|) = {_width(c, sigma):.3g} (need nodes >= "
             f"{int(math.ceil((1 + TAIL * sigma) / _width(c, sigma))) + 1})"
         )
-    if n > MAX_NODES:
-        raise ValueError(f"nodes must be <= MAX_NODES={MAX_NODES}, got {n}")
     return n
 
 
@@ -215,11 +260,20 @@ def nystrom_entropy(drift: Callable[[np.ndarray], np.ndarray], sigma: float, *,
     >>> bool(abs(h - 0.5 * np.log2(2 * np.pi * np.e * s * s / (1 - c * c))) < 1e-10)
     True
     """
-    sigma = _check_sigma(sigma)
-    half_width = check_positive("half_width", half_width)
-    n = check_int("nodes", nodes, minimum=9)
+    if not callable(drift):
+        raise ValueError(f"drift must be a callable drift(x) -> array, got {drift!r}")
+    sigma = check_positive("sigma", sigma, minimum=1e-6, maximum=1e6)
+    half_width = check_positive("half_width", half_width, minimum=1e-6, maximum=1e6)
+    n = check_int("nodes", nodes, minimum=9, maximum=MAX_NODES)
+    if half_width / (n - 1) > sigma:
+        raise ValueError(f"nodes = {n} too small: the spacing half_width / (nodes - 1) = "
+                         f"{half_width / (n - 1):.3g} exceeds sigma = {sigma:g}")
     x, w = _half_grid(sigma, n, half_width)
-    p, _ = _solve_even(x, w, np.asarray(drift(x), dtype=float), sigma)
+    m = as_finite_array("drift(x)", drift(x))
+    if m.shape != x.shape:
+        raise ValueError(f"drift(x) must return an array of the shape of x {x.shape}, got "
+                         f"shape {m.shape}")
+    p, _ = _solve_even(x, w, m, sigma)
     return float(to_base(_entropy_nats(p, w) / math.log(2), base))
 
 
@@ -266,6 +320,7 @@ def stationary_density(c: float, sigma: float, *, nodes: int | None = None,
     """
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
+    refine = check_flag("refine", refine)
     n = _check_n(nodes, c, sigma)
     x, w, p, h = _solve_tanh(c, sigma, n)
     err = derr = math.nan
@@ -302,7 +357,9 @@ def exact_conditional_entropy(c: float, sigma: float, *, base: float = 2) -> flo
     """
     check_finite("c", c)
     sigma = _check_sigma(sigma)
-    return float(to_base(0.5 * math.log2(2 * math.pi * math.e * sigma * sigma), base))
+    # log2(sigma) + 1/2 log2(2 pi e): finite for every sigma > 0 (sigma^2 over- or
+    # underflows near 1e308 and 5e-324)
+    return float(to_base(math.log2(sigma) + 0.5 * math.log2(2 * math.pi * math.e), base))
 
 
 def exact_mutual_information(c: float, sigma: float, *, base: float = 2,

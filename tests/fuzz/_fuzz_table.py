@@ -1,0 +1,429 @@
+"""The fuzz table: every public callable, a valid baseline call, and each parameter's kind.
+
+*Every public callable* is every callable name in the ``__all__`` of the public modules
+(:data:`PUBLIC_MODULES`), plus the public methods (classmethods included) of every class
+among them.  Each needs a line in :data:`BASELINES` (the valid values of its required
+arguments, chosen small so a probe is cheap) or in :data:`EXEMPT` (with the reason), and
+every parameter must be classifiable by :func:`_fuzz_kinds.classify` (or be listed in
+:data:`KIND_OVERRIDES`): a new public function therefore fails ``test_table_is_complete``
+until it is described, and is fuzzed from then on.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+from dataclasses import dataclass
+
+import numpy as np
+from _fuzz_kinds import Kind, classify
+
+PUBLIC_MODULES = ("predinfo_theory", "predinfo_theory.arena", "predinfo_theory.information",
+                  "predinfo_theory.sweeps", "predinfo_theory.derivations",
+                  "predinfo_theory.transfer", "predinfo_theory.simulate",
+                  "predinfo_theory.learning", "predinfo_theory.dynamics",
+                  "predinfo_theory.meanfield", "predinfo_theory.closed_form",
+                  "predinfo_theory.coupled_loop")
+
+_rs = np.random.default_rng(20080)
+X = _rs.normal(size=300)
+Y = X + 0.5 * _rs.normal(size=300)
+AR = np.zeros(300)
+for _t in range(1, 300):
+    AR[_t] = 0.8 * AR[_t - 1] + _rs.normal()
+C2 = [[0.9, 0.0], [0.0, 0.9]]
+Z = _rs.normal(size=300)
+XD = _rs.integers(0, 3, size=300)                 # discrete samples for the plug-in kinds
+YD = (XD + _rs.integers(0, 2, size=300)) % 3
+COV = np.array([[1.0, 0.5], [0.5, 1.0]])
+SMALL_GRID = {"c": [0.5], "sigma": [0.1], "n_steps": [50]}
+
+
+@dataclass(frozen=True)
+class Lazy:
+    """A baseline value built in the probe worker (``factory`` names a function here)."""
+
+    factory: str
+
+    def build(self):
+        return globals()[self.factory]()
+
+
+def _demo():
+    from predinfo_theory.sweeps import demo_task
+    return demo_task
+
+
+def _binned():
+    import predinfo_theory as P
+
+    return P.Binned()
+
+
+def _linear_drift():
+    return lambda x: 0.6 * x
+
+
+def _streaming():
+    import predinfo_theory as P
+
+    s = P.StreamingBinnedMI()
+    s.update(np.tanh(AR[:, None] / 3))
+    return s
+
+
+#: entry id -> valid values of the required (and speed-relevant) arguments
+BASELINES: dict[str, dict] = {
+    "bimodal_onset": {"sigma": 0.06},
+    "binned_quantities": {"c": 0.9, "sigma": 0.06},
+    "effective_gain": {"c": 1.2, "sigma": 0.06},
+    "entropy_from_counts": {"counts": np.array([3.0, 1.0, 0.0, 4.0])},
+    "exact_conditional_entropy": {"c": 0.9, "sigma": 0.06},
+    "exact_entropy": {"c": 0.9, "sigma": 0.06},
+    "exact_gradient_ascent": {"c0": 0.9, "sigma": 0.06},
+    "exact_mutual_information": {"c": 0.9, "sigma": 0.06},
+    "fixed_points": {"c": 1.5},
+    "learn_arena": {"c0": 0.9, "sigma": 0.06, "n_steps": 40, "eps": 0.01, "rng": 1},
+    "learn_loop": {"C0": C2, "sigma": 0.06, "n_steps": 50, "eps": 0.01, "rng": 1},
+    "learn_map": {"c0": 0.9, "sigma": 0.06, "n_steps": 50, "eps": 0.01, "rng": 1},
+    "learning_rule_fixed_point": {},
+    "linear_gain": {"c": 1.5},
+    "log_mixing_time": {"c": 0.9, "sigma": 0.06},
+    "map_statistics": {"c": 0.9, "sigma": 0.06, "n_steps": 200, "rng": 1},
+    "meanfield_solutions": {"c": 1.2, "sigma": 0.06},
+    "mi_bimodal": {"L": 0.5},
+    "mi_from_counts": {"joint": np.array([[3.0, 1.0], [1.0, 3.0]])},
+    "mi_gaussian": {"c": 0.5},
+    "mi_maximum": {"sigma": 0.06},
+    "mi_meanfield": {"c": 1.2, "sigma": 0.06},
+    "mi_unimodal": {"L": 0.5},
+    "mixing_time": {"c": 0.9, "sigma": 0.06},
+    "mutual_information": {"x": X, "y": Y},
+    "permutation_test": {"x": X, "y": Y, "n_permutations": 20, "rng": 1},
+    "predictive_information": {"series": AR},
+    "rule_adiabatic_point": {"sigma": 0.06},
+    "rule_mean_drift": {"c": 0.9, "sigma": 0.06},
+    "simulate_linear": {"c": 0.5, "sigma": 0.06, "n_steps": 50, "rng": 1},
+    "simulate_loop": {"C": C2, "sigma": 0.06, "n_steps": 50, "rng": 1},
+    "simulate_map": {"c": 0.9, "sigma": 0.06, "n_steps": 50, "rng": 1},
+    "stable_fixed_point": {"c": 1.5},
+    "stationary_density": {"c": 0.9, "sigma": 0.06},
+    "stream_map": {"c": 0.9, "sigma": 0.06, "n_steps": 50, "chunk_steps": 16, "rng": 1},
+    "sweep": {"fn": Lazy("_demo"), "grid": SMALL_GRID, "executor": "serial", "progress": False},
+    "demo_task": {"c": 0.5, "sigma": 0.1, "n_steps": 50, "rng": 1},
+    "derive": {"paper_id": "eq9"},
+    "auto_nodes": {"c": 0.9, "sigma": 0.06},
+    "nystrom_entropy": {"drift": Lazy("_linear_drift"), "sigma": 0.1, "half_width": 1.5,
+                        "nodes": 200},
+    "binned_run_task": {"c": 0.9, "sigma": 0.06, "n_steps": 200, "rng": 1},
+    "loop_mi_gradient": {"C": C2, "x": np.array([0.1, 0.2])},
+    "jacobian": {"C": C2, "x": np.array([0.1, 0.2])},
+    "is_stable": {"c": 1.5, "x": 0.0},
+    "eq10_fixed_point": {"c": 1.1}, "eq10_error": {"c": 1.1},
+    "gamma_mean": {"v": 0.5},
+    "numeric": {"name": "eq17"},
+    "statements": {},
+    "Binned": {}, "KSG": {}, "Gaussian": {}, "MutualInformation": {},
+    "PredictiveInformation": {}, "StreamingBinnedMI": {}, "Arena": {}, "RobotParams": {},
+    "World": {"rng": 1},
+    "run": {"c": 0.9, "sigma": 0.06, "n_steps": 50, "rng": 1},
+    "delay_embed": {"series": AR[:, None], "past": 1, "future": 1},
+    "resolve_estimator": {"estimator": "binned"},
+    # information dynamics (issue 13) and the estimator conformance harness
+    "ActiveInformationStorage": {}, "ActiveInformationStorage.embedding_spec": {},
+    "ActiveInformationStorage.estimate": {"series": AR},
+    "ActiveInformationStorage.local": {"series": AR},
+    "ActiveInformationStorage.significance": {"series": AR, "n_permutations": 5, "rng": 1},
+    "EntropyRate": {}, "EntropyRate.embedding_spec": {}, "EntropyRate.estimate": {"series": AR},
+    "EntropyRate.local": {"series": AR},
+    "EntropyRate.significance": {"series": AR, "n_permutations": 5, "rng": 1},
+    "ConditionalEntropy": {}, "ConditionalEntropy.estimate": {"x": XD, "y": YD},
+    "ConditionalEntropy.local": {"x": XD, "y": YD},
+    "ConditionalEntropy.significance": {"x": XD, "y": YD, "n_permutations": 5, "rng": 1},
+    "ConditionalMutualInformation": {},
+    "ConditionalMutualInformation.estimate": {"x": X, "y": Y, "z": Z},
+    "ConditionalMutualInformation.local": {"x": X, "y": Y, "z": Z},
+    "ConditionalMutualInformation.significance": {"x": X, "y": Y, "z": Z,
+                                                  "n_permutations": 5, "rng": 1},
+    "Discrete": {}, "Discrete.entropy": {"x": XD}, "Discrete.estimate": {"x": XD, "y": YD},
+    "Discrete.local": {"x": XD, "y": YD},
+    "Entropy": {}, "Entropy.estimate": {"x": XD}, "Entropy.local": {"x": XD},
+    "Gaussian.entropy_from_covariance": {"cov": COV},
+    "Gaussian.mi_from_covariance": {"cov": COV, "x": [0], "y": [1]},
+    "KozachenkoLeonenko": {}, "KozachenkoLeonenko.estimate": {"x": X, "y": Y},
+    "KozachenkoLeonenko.local": {"x": X, "y": Y},
+    "MutualInformation.significance": {"x": X, "y": Y, "n_permutations": 5, "rng": 1},
+    "PredictiveInformation.embedding_spec": {},
+    "PredictiveInformation.significance": {"series": AR, "n_permutations": 5, "rng": 1},
+    "TransferEntropy": {}, "TransferEntropy.embedding_spec": {},
+    "TransferEntropy.estimate": {"source": X, "target": Y},
+    "TransferEntropy.local": {"source": X, "target": Y},
+    "TransferEntropy.significance": {"source": X, "target": Y, "n_permutations": 5,
+                                     "rng": 1},
+    "active_information_storage": {"series": AR},
+    "conditional_entropy": {"x": XD, "y": YD},
+    "conditional_mutual_information": {"x": X, "y": Y, "z": Z},
+    "entropy": {"x": XD}, "entropy_rate": {"series": AR},
+    "transfer_entropy": {"source": X, "target": Y},
+    "check_estimator": {"estimator": Lazy("_binned"), "lengths": (100, 200), "n_repeats": 2},
+    # the coupled loop (issue 14): the cheap entry points (the density-based ones: EXEMPT)
+    "symmetry_group": {"C": C2}, "controller_distance": {"C": C2, "C_star": np.eye(2)},
+    "loop_controller": {"family": "symmetric", "c": 1.0, "d": 0.1},
+    "loop_gaussian_information": {"C": [[0.5, 0.1], [0.1, 0.5]], "sigma": 0.3},
+    # methods
+    "Binned.digits": {"a": X[:, None]}, "Binned.codes": {"digits": np.array([[0, 1], [2, 3]])},
+    "Binned.shuffle_bias": {"x": X, "y": Y, "n_shuffles": 3, "rng": 1},
+    "Binned.estimate": {"x": X, "y": Y}, "Binned.local": {"x": X, "y": Y},
+    "KSG.estimate": {"x": X, "y": Y}, "KSG.local": {"x": X, "y": Y},
+    "Gaussian.estimate": {"x": X, "y": Y}, "Gaussian.local": {"x": X, "y": Y},
+    "MutualInformation.estimate": {"x": X, "y": Y}, "MutualInformation.local": {"x": X, "y": Y},
+    "PredictiveInformation.embed": {"series": AR},
+    "PredictiveInformation.estimate": {"series": AR},
+    "PredictiveInformation.local": {"series": AR},
+    "StreamingBinnedMI.update": {"chunk": np.tanh(AR[:, None] / 3)},
+    "StreamingBinnedMI.merge": {"other": Lazy("_streaming")},
+    "StreamingBinnedMI.value": {}, "StreamingBinnedMI.entropy": {},
+    "StreamingBinnedMI.joint_entropy": {}, "StreamingBinnedMI.conditional_entropy": {},
+    "Arena.paper": {}, "Arena.empty": {}, "Arena.mirrored": {},
+    "Arena.obstacle_distance": {"x": 0.5, "y": 0.5}, "Arena.clearance": {"x": 0.5, "y": 0.5},
+    "Arena.obstacle_at": {"x": 0.5, "y": 0.5}, "Arena.free_fraction": {"resolution": 41},
+    "Arena.cell_index": {"x": 0.5, "y": 0.5},
+    "RobotParams.points": {}, "RobotParams.describe": {},
+    "World.sense": {}, "World.step": {"y": np.array([[0.1, 0.1]])}, "World.outline": {},
+    "ArenaRun.mutual_information": {}, "ArenaRun.entropy": {},
+    "ArenaRun.conditional_entropy": {}, "ArenaRun.visit_counts": {},
+    "ArenaRun.spatial_entropy": {}, "ArenaRun.cells_visited": {},
+    "ArenaRun.radius_of_gyration": {}, "ArenaRun.distance": {},
+    "ArenaRun.contact_fraction": {}, "ArenaRun.blocked_fraction": {},
+    "ArenaRun.deadlock_fraction": {}, "ArenaRun.longest_blocked": {},
+    "ArenaRun.max_penetration": {},
+    "SweepResult.params": {"index": 0}, "SweepResult.to_array": {},
+    "SweepResult.stack": {}, "SweepResult.to_dict": {},
+    "SweepResult.to_xarray": {}, "SweepResult.to_dataframe": {},
+    "Derivation.latex": {}, "Derivation.show": {},
+}
+
+#: multi-argument probes: the examples of issue 11, pinned (entry, kwargs, verdict)
+EXTRA_PROBES = [
+    ("mutual_information", {"x": np.ones(500), "y": np.ones(500), "estimator": "ksg"},
+     "either"),
+    ("mutual_information", {"x": X, "y": 2 * X + 1, "estimator": "gaussian"}, "either"),
+    ("mutual_information", {"x": np.repeat(np.arange(20.0), 15),
+                            "y": np.repeat(np.arange(20.0), 15), "estimator": "ksg"},
+     "either"),
+    ("entropy_from_counts", {"counts": np.array([1e308, 1e308])}, "either"),
+    ("entropy_from_counts", {"counts": np.array([1.5, 2.5]), "miller_madow": True},
+     "refuse"),
+    ("mi_from_counts", {"joint": np.array([[0.5, 1.5], [1.0, 1.0]]), "miller_madow": True},
+     "refuse"),
+    ("exact_mutual_information", {"c": 1.07, "sigma": 1e-320}, "either"),
+    ("Arena.cell_index", {"x": float("nan"), "y": float("nan")}, "refuse"),
+    ("run", {"c": [], "n_steps": 100}, "either"),
+    ("simulate_map", {"c": 0.9, "sigma": 0.06, "n_steps": 100, "n_chains": 10**12},
+     "either"),
+    ("simulate_map", {"c": 0.9, "sigma": 0.06, "n_steps": 10**12}, "either"),
+    ("mi_maximum", {"sigma": 0.06, "xatol": float("nan")}, "refuse"),
+    ("RobotParams", {"wheel_mass": 5e-324}, "either"),
+    ("RobotParams", {"body_mass": 5e-324}, "either"),
+]
+
+#: entry id -> why it is not an entry point for user-supplied values
+EXEMPT: dict[str, str] = {
+    "ShortSeriesWarning": "a warning class raised by the estimators, not called by users",
+    "SweepTaskWarning": "a warning class raised by sweep, not called by users",
+    "SweepResult": "a result record built by sweep (its methods are fuzzed)",
+    "ArenaRun": "a result record built by arena.run (its methods are fuzzed)",
+    "PermutationResult": "a result record built by permutation_test",
+    "ConvergenceTrace": "a result namedtuple of StreamingBinnedMI",
+    "Derivation": "a result record built by derive (its methods are fuzzed)",
+    "ArenaLearningResult": "a result record built by learn_arena",
+    "BinnedQuantities": "a result record built by binned_quantities",
+    "Eq10Error": "a result record built by eq10_error",
+    "GradientAscentResult": "a result record built by exact_gradient_ascent",
+    "LearningResult": "a result record built by learn_map",
+    "LoopLearningResult": "a result record built by learn_loop",
+    "MIMaximum": "a result namedtuple built by mi_maximum",
+    "MapStatistics": "a result record built by map_statistics",
+    "StationaryDensity": "a result record built by stationary_density",
+    "LearningDiverged": "an exception raised by the learning rules, not called by users",
+    **{name: "coupled loop (issue 14, landed at the end of this session): each call solves "
+       "a 2-D transfer operator (~1 s), too slow for the CI budget of the fuzz; to be "
+       "given cheap baselines (a coarse grid) by its owner"
+       for name in ("loop_stationary_density", "loop_grid_size", "loop_entropy",
+                    "loop_mutual_information", "loop_wheel_mutual_information",
+                    "loop_transfer_entropy", "loop_mixing_time", "loop_mi_family",
+                    "loop_mi_maximum", "loop_gradient_ascent", "loop_rule_endpoints",
+                    "loop_ground_truth")},
+    **{name: "a result record of the coupled loop"
+       for name in ("LoopDensity", "LoopValue", "LoopMIMaximum", "LoopAscentResult")},
+    "LoopDensity.marginal": "a method of the coupled-loop density (its builder is exempt)",
+    "Estimator": "the abstract estimator base (its methods are fuzzed on each estimator)",
+    "Estimator.estimate": "abstract; fuzzed on Binned, Gaussian and KSG",
+    "KozachenkoLeonenko.estimate": "an entropy estimator: the inherited MI methods always "
+                                   "refuse (does not estimate mutual information)",
+    "KozachenkoLeonenko.local": "an entropy estimator: the inherited MI methods always refuse",
+    **{f"{est}.{m}": "the estimator protocol on blocks prepared by the definitions "
+       "(TransferEntropy, ...), fuzzed through them"
+       for est in ("Estimator", "Binned", "Discrete", "Gaussian", "KSG", "KozachenkoLeonenko")
+       for m in ("query", "local_query")},
+    "Estimator.local": "abstract; fuzzed on Binned, Gaussian and KSG",
+}
+
+#: entry id -> findings left to the branch that owns the code (reported, not asserted)
+KNOWN_GAPS: dict[str, str] = {
+    "check_estimator": "issue 13 (testing harness): cases/lengths/kinds/name/estimator_base "
+                       "not validated (TypeError without the name, 'base' for estimator_base)",
+    "Gaussian.entropy_from_covariance": "issue 13: cov/x/given not validated (IndexError, "
+                                        "an int index accepted, inf for given=1)",
+    "Gaussian.mi_from_covariance": "issue 13: x/y index lists not validated (an int accepted)",
+}
+
+#: (entry id, parameter) -> kind, where the docstring does not say enough
+KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
+    ("sweep", "fn"): Kind("object"),
+    ("sweep", "grid"): Kind("object"),
+    ("sweep", "executor"): Kind("object", optional=True, accept=(1, "serial", "local"),
+                                extra=(0, -1, 1.5, True, "threads")),
+    ("sweep", "store"): Kind("text", optional=True, extra=("a_file",)),
+    ("Arena", "boxes"): Kind("array", optional=True, empty_ok=True),
+    ("Arena", "discs"): Kind("array", optional=True, empty_ok=True),
+    ("Arena.cell_index", "x"): Kind("real", vector=True),
+    ("Arena.cell_index", "y"): Kind("real", vector=True),
+    ("Arena.obstacle_distance", "x"): Kind("real", vector=True),
+    ("Arena.obstacle_distance", "y"): Kind("real", vector=True),
+    ("derive", "paper_id"): Kind("text"),
+    ("derive", "printed"): Kind("object", optional=True),
+    ("numeric", "name"): Kind("text"),
+    **{(f"ArenaRun.{m}", "source"): Kind("choice", choices=("noisy", "clean"))
+       for m in ("mutual_information", "entropy", "conditional_entropy")},
+    ("Gaussian.entropy_from_covariance", "given"): Kind("object", optional=True),
+    ("Gaussian.mi_from_covariance", "z"): Kind("object", optional=True),
+    ("Gaussian.entropy_from_covariance", "x"): Kind("object", optional=True),
+    ("Gaussian.mi_from_covariance", "x"): Kind("object"),
+    ("Gaussian.mi_from_covariance", "y"): Kind("object"),
+    ("KSG", "algorithm"): Kind("object", accept=(1, 2)),
+    ("controller_distance", "C_star"): Kind("array"),
+    **{(eid, p): Kind("array", labels=True)
+       for eid in ("entropy", "conditional_entropy", "Entropy.estimate", "Entropy.local",
+                   "ConditionalEntropy.estimate", "ConditionalEntropy.local",
+                   "ConditionalEntropy.significance", "Discrete.entropy", "Discrete.estimate",
+                   "Discrete.local") for p in ("x", "y")},
+    ("check_estimator", "estimator"): Kind("object"),
+    ("check_estimator", "cases"): Kind("object", optional=True),
+    ("check_estimator", "lengths"): Kind("object"),
+    ("check_estimator", "kinds"): Kind("object"),
+    ("nystrom_entropy", "drift"): Kind("object"),
+    ("nystrom_entropy", "half_width"): Kind("positive", low=0.0, closed=(False, True)),
+    ("is_stable", "x"): Kind("real", vector=True),
+    ("gamma_mean", "v"): Kind("interval", low=0.0),
+    ("StreamingBinnedMI.merge", "other"): Kind("object"),
+    ("Binned.digits", "name"): Kind("text"),
+    ("SweepResult.params", "index"): Kind("int", low=0),
+    ("SweepResult.to_array", "key"): Kind("object", optional=True),
+    ("SweepResult.to_xarray", "key"): Kind("object", optional=True),
+    ("SweepResult.to_dataframe", "key"): Kind("object", optional=True),
+}
+
+
+def _receivers():
+    """Factories of the instance each method entry is called on (cheap, deterministic)."""
+    import predinfo_theory as P
+    from predinfo_theory import arena
+    from predinfo_theory.derivations import derive
+
+    return {
+        "Binned": P.Binned, "KSG": P.KSG, "Gaussian": P.Gaussian,
+        "MutualInformation": P.MutualInformation,
+        "PredictiveInformation": P.PredictiveInformation,
+        "StreamingBinnedMI": _streaming,
+        "Arena": arena.Arena.paper, "RobotParams": arena.RobotParams,
+        "World": lambda: arena.World(rng=1),
+        "ArenaRun": lambda: arena.run(0.9, 0.06, 50, rng=1),
+        "SweepResult": lambda: P.sweep(_demo(), SMALL_GRID, executor="serial",
+                                       progress=False),
+        "Derivation": lambda: derive("eq9"),
+    }
+
+
+@dataclass
+class Entry:
+    """One public callable: ``id`` is ``name`` or ``Class.method``."""
+
+    id: str
+    obj: object
+    owner: str | None  # class name for a method entry
+
+
+def public_entries() -> dict[str, Entry]:
+    """Every public callable of :data:`PUBLIC_MODULES` and the public methods of classes."""
+    out: dict[str, Entry] = {}
+    for modname in PUBLIC_MODULES:
+        mod = importlib.import_module(modname)
+        for name in mod.__all__:
+            obj = getattr(mod, name)
+            if not callable(obj) or inspect.ismodule(obj):
+                continue
+            out.setdefault(name, Entry(name, obj, None))
+            if inspect.isclass(obj):
+                for mname, member in inspect.getmembers(obj):
+                    if mname.startswith("_") or not callable(member):
+                        continue
+                    if not getattr(member, "__module__", "").startswith("predinfo_theory"):
+                        continue
+                    mid = f"{name}.{mname}"
+                    out.setdefault(mid, Entry(mid, member, name))
+    return out
+
+
+def _doc_params(obj) -> dict[str, tuple[str, str]]:
+    from numpydoc.docscrape import ClassDoc, FunctionDoc
+
+    try:
+        doc = ClassDoc(obj) if inspect.isclass(obj) else FunctionDoc(obj)
+    except Exception:  # a docstring numpydoc cannot parse: no hints
+        return {}
+    table = {}
+    for p in doc["Parameters"]:
+        for name in p.name.replace("*", "").split(","):
+            table[name.strip()] = (p.type, " ".join(p.desc))
+    return table
+
+
+def parameters(entry: Entry) -> dict[str, Kind | None]:
+    """Each parameter of ``entry`` with its kind (None: could not be classified)."""
+    try:
+        sig = inspect.signature(entry.obj)
+    except (TypeError, ValueError):
+        return {}
+    docs = _doc_params(entry.obj)
+    out = {}
+    for name, p in sig.parameters.items():
+        if name in ("self", "cls") or p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD):
+            continue
+        if name.startswith("_"):
+            continue
+        override = KIND_OVERRIDES.get((entry.id, name))
+        if override is not None:
+            out[name] = override
+            continue
+        doc_type, doc_desc = docs.get(name, ("", ""))
+        ann = p.annotation if p.annotation is not p.empty else ""
+        ann = ann if isinstance(ann, str) else getattr(ann, "__name__", str(ann))
+        has_default = p.default is not p.empty
+        out[name] = classify(name, doc_type, doc_desc, ann,
+                             p.default if has_default else None, has_default)
+    return out
+
+
+def resolve(entry_id: str, entries: dict[str, Entry], receivers: dict):
+    """The bound callable of ``entry_id`` (instances built fresh by the receiver factory)."""
+    entry = entries[entry_id]
+    if entry.owner is None:
+        return entry.obj
+    method = entry_id.split(".", 1)[1]
+    attr = inspect.getattr_static(entries[entry.owner].obj, method)
+    if isinstance(attr, (classmethod, staticmethod)):
+        return getattr(entries[entry.owner].obj, method)
+    # default receiver: the class built with its defaults (every definition has them)
+    factory = receivers.get(entry.owner, entries[entry.owner].obj)
+    return getattr(factory(), method)
