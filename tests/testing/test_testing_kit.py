@@ -219,8 +219,14 @@ def test_map_series(drawn):
 def test_ar_series_exact_pi_matches_gaussian_estimate(drawn):
     coef, x = drawn
     exact = ar_process(coef).exact(PredictiveInformation(2, 1))
-    # n = 3000, 3-dimensional Gaussian estimate: sd < 0.03 bits for these AR(2) (measured)
-    assert pt.predictive_information(x, 2, 1, "gaussian") == pytest.approx(exact, abs=0.12)
+    # n = 3000, 3-dimensional Gaussian estimate.  Its spread grows with the correlation: for
+    # AR(1) the estimated rho has variance (1 - rho^2)/n, so by the delta method
+    # sd(PI) ~ |rho| / (ln 2 sqrt((1 - rho^2) n)) <= 2**PI / (ln 2 sqrt(n)) (with
+    # 1 - rho^2 = 2**(-2 PI)); measured 0.067 bit at rho = -0.9375 (300 seeds) against the
+    # bound's 0.076.  Five such sd, plus 0.02 bit for the small-sample bias.
+    n = len(x)
+    tol = 5 * 2.0**exact / (math.log(2) * math.sqrt(n)) + 0.02
+    assert pt.predictive_information(x, 2, 1, "gaussian") == pytest.approx(exact, abs=tol)
 
 
 @settings(max_examples=30, deadline=None)
