@@ -172,22 +172,27 @@ class Gaussian(Estimator):
         return out
 
     # ------------------------------------------------------------------ covariance input
-    def _from_covariance(self, kind, cov, index_blocks, base) -> float:
+    def _from_covariance(self, kind, cov, index_blocks, base, names=None) -> float:
         check_base(base)
         c = as_finite_array("cov", cov)
         if c.ndim != 2 or c.shape[0] != c.shape[1] or c.shape[0] == 0:
             raise ValueError(f"cov must be a square matrix, got shape {c.shape}")
         if not np.allclose(c, c.T, rtol=1e-10, atol=0):
             raise ValueError("cov must be symmetric")
+        names = names or _NAMES[kind]
         blocks = []
-        for name, idx in zip(_NAMES[kind], index_blocks, strict=True):
-            ix = np.atleast_1d(np.asarray(idx))
-            if ix.size == 0 or ix.dtype.kind not in "iu" or ix.ndim != 1 \
+        for name, idx in zip(names, index_blocks, strict=True):
+            ix = np.asarray(idx) if np.ndim(idx) == 1 else np.empty(0, dtype=float)
+            if ix.size == 0 or ix.dtype.kind not in "iu" \
+                    or any(isinstance(i, (bool, np.bool_)) for i in idx) \
                     or ix.min() < 0 or ix.max() >= c.shape[0]:
-                raise ValueError(f"{name} must be a non-empty list of indices into cov "
-                                 f"(0..{c.shape[0] - 1}), got {idx!r}")
+                raise ValueError(f"{name} must be a non-empty list of integer indices into "
+                                 f"cov (0..{c.shape[0] - 1}), got {idx!r}")
             blocks.append(ix)
         idx = np.concatenate(blocks)
+        if np.unique(idx).size != idx.size:
+            raise ValueError(f"{', '.join(names)} must be disjoint lists of distinct indices, got "
+                             f"{[b.tolist() for b in blocks]}")
         sub = c[np.ix_(idx, idx)]
         var = np.diag(sub).copy()
         if np.any(var < 0):
@@ -212,7 +217,7 @@ class Gaussian(Estimator):
         est = cls(drop_redundant)
         if z is None:
             return est._from_covariance("mi", cov, (x, y), base)
-        return est._from_covariance("cmi", cov, (x, y, z), base)
+        return est._from_covariance("cmi", cov, (x, y, z), base, ("x", "y", "z"))
 
     @classmethod
     def entropy_from_covariance(cls, cov, x=None, given=None, *, base=2,
@@ -227,8 +232,8 @@ class Gaussian(Estimator):
         1.418938533205
         """
         est = cls(drop_redundant)
-        if x is None:
-            x = list(range(np.shape(cov)[0]))
+        if x is None:  # every index (cov itself is checked by _from_covariance)
+            x = list(range(np.shape(cov)[0])) if np.ndim(cov) >= 1 else [0]
         if given is None:
             return est._from_covariance("entropy", cov, (x,), base)
-        return est._from_covariance("cond_entropy", cov, (x, given), base)
+        return est._from_covariance("cond_entropy", cov, (x, given), base, ("x", "given"))

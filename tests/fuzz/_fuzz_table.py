@@ -273,9 +273,6 @@ EXEMPT: dict[str, str] = {
 KNOWN_GAPS: dict[str, str] = {
     "check_estimator": "issue 13 (testing harness): cases/lengths/kinds/name/estimator_base "
                        "not validated (TypeError without the name, 'base' for estimator_base)",
-    "Gaussian.entropy_from_covariance": "issue 13: cov/x/given not validated (IndexError, "
-                                        "an int index accepted, inf for given=1)",
-    "Gaussian.mi_from_covariance": "issue 13: x/y index lists not validated (an int accepted)",
 }
 
 #: (entry id, parameter) -> kind, where the docstring does not say enough

@@ -218,7 +218,7 @@ def test_gaussian_covariance_input_and_drop_redundant():
     assert Gaussian.mi_from_covariance(singular, [0], [1]) == math.inf
     with pytest.raises(ValueError, match="cov must be symmetric"):
         Gaussian.mi_from_covariance([[1, 0.2], [0.1, 1]], [0], [1])
-    with pytest.raises(ValueError, match="y must be a non-empty list of indices"):
+    with pytest.raises(ValueError, match="y must be a non-empty list of integer indices"):
         Gaussian.mi_from_covariance(cov, [0], [5])
 
 
@@ -251,3 +251,16 @@ def test_miller_madow_refuses_non_integer_counts():
     # Miller-Madow on integer counts: (m - 1)/(2N) nats added
     assert entropy_from_counts([5, 5], miller_madow=True, base=math.e) == pytest.approx(
         math.log(2) + 1 / 20)
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda c: Gaussian.mi_from_covariance(c, 0, [1]), "x"),            # a scalar, not a list
+    (lambda c: Gaussian.mi_from_covariance(c, [0], [True]), "y"),       # a bool as an index
+    (lambda c: Gaussian.mi_from_covariance(c, [0], [0]), "x, y"),       # overlapping blocks
+    (lambda c: Gaussian.entropy_from_covariance(c, [0], 1), "given"),
+    (lambda c: Gaussian.entropy_from_covariance(c, [0], [0]), "x, given"),  # H(X|X): not -inf
+])
+def test_covariance_index_lists_are_validated(call, name):
+    cov = np.array([[1.0, 0.5], [0.5, 1.0]])
+    with pytest.raises(ValueError, match=f"^{name} must be"):
+        call(cov)
