@@ -84,7 +84,9 @@ def _cmd_check(args) -> int:
         return 1 if failed else 0
     diffs = baseline.compare(rows, mode, complete=complete, path=path)
     print(baseline.render_differences(diffs, mode, path=path))
-    return 1 if failed or diffs else 0
+    # a mode whose findings were never recorded (a column of '-') has nothing to differ
+    # from: the run says so, and only failed rows make it exit 1
+    return 1 if failed or (diffs and baseline.recorded(mode, path)) else 0
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -224,3 +224,22 @@ def test_report_shows_the_planted_fault_score_and_ignores_a_damaged_score_file(t
     assert "Planted faults" not in render_markdown([], full=False)
     (tmp_path / "mutations.json").write_text('{"caught": 2')  # truncated
     assert _mutation_score(tmp_path) is None
+
+
+def test_exit_code_follows_the_recorded_findings_only(tmp_path, capsys):
+    """A mode with no recorded findings says so and exits 0; a recorded status that
+    differs exits 1 (the committed baseline is the reviewed table of findings)."""
+    from paper_checks.cli import main
+
+    table = tmp_path / "b.tsv"
+    args = ["check", "--only", "eq9", "--out", str(tmp_path / "out"), "--no-progress",
+            "--baseline", str(table)]
+    stability = "eq9.stability\tverified\t-\n"     # --only eq9 runs eq9.* too
+    table.write_text("eq9\tverified\t-\n" + stability)
+    assert main(args) == 0                       # fast column recorded and equal
+    table.write_text("eq9\t-\t-\neq9.stability\t-\t-\n")
+    assert main(args) == 0                       # nothing recorded for fast: only said
+    assert "no fast-mode findings recorded" in capsys.readouterr().out
+    table.write_text("eq9\terratum\t-\n" + stability)
+    assert main(args) == 1                       # a recorded finding changed
+    assert "eq9" in capsys.readouterr().out
