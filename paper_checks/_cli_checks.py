@@ -36,17 +36,24 @@ def _probe_write(directory: Path) -> None:
     os.unlink(tmp)
 
 
+def _dir_problem(d: Path, *, not_dir: str, unwritable: str) -> str | None:
+    """None if ``d`` is (or can be created as) a writable directory; else ``not_dir`` (it
+    exists and is not a directory) or ``unwritable`` followed by the system's reason."""
+    if d.exists() and not d.is_dir():
+        return not_dir
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+        _probe_write(d)
+    except OSError as exc:
+        return f"{unwritable} ({exc.strerror or exc})"
+    return None
+
+
 def check_out_dir(path: str | os.PathLike, *, option: str = "--out") -> str | None:
     """None if ``path`` is (or can be created as) a writable directory, else the problem."""
     p = Path(path)
-    if p.exists() and not p.is_dir():
-        return f"{option} {p} exists and is not a directory"
-    try:
-        p.mkdir(parents=True, exist_ok=True)
-        _probe_write(p)
-    except OSError as exc:
-        return f"{option} {p} is not a writable directory ({exc.strerror or exc})"
-    return None
+    return _dir_problem(p, not_dir=f"{option} {p} exists and is not a directory",
+                        unwritable=f"{option} {p} is not a writable directory")
 
 
 def check_out_file(path: str | os.PathLike, *, option: str = "--out") -> str | None:
@@ -57,14 +64,8 @@ def check_out_file(path: str | os.PathLike, *, option: str = "--out") -> str | N
     if p.exists() and not os.access(p, os.W_OK):
         return f"{option} {p} is not writable"
     parent = p.parent if str(p.parent) else Path(".")
-    if parent.exists() and not parent.is_dir():
-        return f"{option} {p}: {parent} is not a directory"
-    try:
-        parent.mkdir(parents=True, exist_ok=True)
-        _probe_write(parent)
-    except OSError as exc:
-        return f"{option} {p}: cannot write in {parent} ({exc.strerror or exc})"
-    return None
+    return _dir_problem(parent, not_dir=f"{option} {p}: {parent} is not a directory",
+                        unwritable=f"{option} {p}: cannot write in {parent}")
 
 
 def fs_error_line(prog: str, exc: OSError) -> str:

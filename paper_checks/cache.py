@@ -1,8 +1,13 @@
 """Cache of intermediate arrays of the checks, keyed by inputs and source (habit 10).
 
-The cache heals: a damaged entry (an empty or malformed row file, a truncated or
-corrupted ``.npz``) is reported once as a :class:`CacheWarning` naming the file, moved
-aside to ``<name>.corrupt`` (kept for inspection, never read again) and recomputed.
+A key is derived, never kept by hand: the check's name and parameters, the root seed of the
+run (the checks' streams come from it) and :func:`source_hash` of every module of the
+package and of paper_checks, so any change of the code a cached value depends on makes a
+new entry (no version number to bump).
+
+The cache heals: a damaged entry (an empty or malformed row file, a truncated or corrupted
+``.npz``) is reported once as a :class:`CacheWarning` naming the file, moved aside to
+``<name>.corrupt`` (kept for inspection, never read again) and recomputed.
 """
 
 from __future__ import annotations
@@ -35,8 +40,8 @@ def source_hash() -> str:
     return h.hexdigest()[:16]
 
 
-def _key(key: str, params: dict) -> str:
-    blob = json.dumps({"key": key, "params": params, "src": source_hash()},
+def _key(key: str, params: dict, seed=None) -> str:
+    blob = json.dumps({"key": key, "params": params, "seed": seed, "src": source_hash()},
                       sort_keys=True, default=repr)
     return hashlib.sha256(blob.encode()).hexdigest()[:20]
 
@@ -116,9 +121,10 @@ def _load_npz(path: Path) -> dict | None:
 
 
 def cached(ctx, key: str, compute, **params) -> dict:
-    """``compute()`` (a dict of arrays), cached under ``key`` and ``params`` (healing)."""
+    """``compute()`` (a dict of arrays), cached under ``key``, ``params``, the context's
+    root seed and the source hash (healing)."""
     safe = "".join(ch if ch.isalnum() or ch in "._-" else "_" for ch in key)
-    path = ctx.cache_dir / f"{safe}-{_key(key, params)}.npz"
+    path = ctx.cache_dir / f"{safe}-{_key(key, params, getattr(ctx, 'seed', None))}.npz"
     if ctx.use_cache:
         hit = _load_npz(path)
         if hit is not None:

@@ -189,7 +189,7 @@ class CheckContext:
         return self.figures_dir / name, f"figures/{name}"
 
     def cached(self, key: str, compute: Callable[[], dict], **params):
-        """Compute a dict of numpy arrays once per (key, params, source hash) and cache it.
+        """Compute a dict of numpy arrays once per (key, params, seed, source hash) and cache it.
 
         The cache file lives in ``cache_dir`` and is written atomically, so an interrupted
         run never leaves a half-written entry.  Any change to the package's or the checks'
@@ -220,7 +220,7 @@ REGISTRY = Registry()
 
 
 def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = "fast",
-          title: str = ""):
+          title: str = "", source: str | Path | None = None):
     """Register ``fn(ctx) -> Outcome`` as the check ``check_id``.
 
     Parameters
@@ -235,6 +235,10 @@ def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = 
         ``extension``: a row beyond the paper (counted apart from the paper's items).
     cost : {"fast", "full"}
         ``fast`` checks run by default; ``full`` only with ``--full``.
+    source : str or Path, optional
+        The file the report names for the check (default: the file defining ``fn``); a
+        module that registers rows of a table through a shared builder passes its own
+        ``__file__``.
     """
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
@@ -242,11 +246,11 @@ def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = 
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
 
     def decorate(fn):
-        source = Path(inspect.getsourcefile(fn)).resolve()
+        where = Path(source or inspect.getsourcefile(fn)).resolve()
         try:
-            rel = str(source.relative_to(ROOT))
+            rel = str(where.relative_to(ROOT))
         except ValueError:  # pragma: no cover - checks outside the tree (tests)
-            rel = str(source)
+            rel = str(where)
         REGISTRY.add(CheckSpec(check_id, paper_ref, kind, cost, fn, rel, title))
         return fn
 

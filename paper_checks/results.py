@@ -41,8 +41,7 @@ def load_results(path: str | Path = DEFAULT):
     Parameters
     ----------
     path : str or Path, optional
-        The file, or the report directory holding it (default
-        ``build/paper_checks/results.json``).
+        As for :func:`read_rows`: the file or its report directory.
 
     Returns
     -------

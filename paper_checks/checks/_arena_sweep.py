@@ -114,7 +114,7 @@ def sweep(ctx) -> dict:
         return out
 
     return ctx.cached("arena.fig3_sweep", compute, gains=gains.tolist(), n_steps=n_steps,
-                      n_robots=n_robots, sigma=SIGMA, seed=seed, n_blocks=n_blocks, v=4)
+                      n_robots=n_robots, sigma=SIGMA, seed=seed, n_blocks=n_blocks)
 
 
 def exact_curves(gains) -> dict:

@@ -53,6 +53,13 @@ def seeds(ctx, check_id: str, n: int):
     return np.random.SeedSequence(ctx.rng(check_id).integers(2**63, size=4)).spawn(n)
 
 
-def judged(ok: bool) -> Status:
-    """The status of a claim of the paper judged against a stated criterion."""
-    return Status.REPRODUCED if ok else Status.NOT_REPRODUCED
+def judged(ok: bool, *, consistent: bool = True, met: Status = Status.REPRODUCED) -> Status:
+    """The status of a claim of the paper judged against a stated criterion.
+
+    ``met`` (``reproduced``, or ``approximation`` for a stated range of validity) where the
+    criterion holds, ``not-reproduced`` where it does not; ``failed`` whatever ``ok`` is if
+    the library is not ``consistent`` (its own routes to the measured numbers disagree).
+    """
+    if not consistent:
+        return Status.FAILED
+    return met if ok else Status.NOT_REPRODUCED

@@ -10,12 +10,16 @@ status follows the evidence:
 * ``verified`` -- derived independently of the transcription and equal to it;
 * ``failed`` -- anything else (the derivation disagrees, or a numeric route does).
 
-``observed`` is always computed from the derivation and the transcriptions.
+``observed`` is always computed from the derivation and the transcriptions.  A row that is
+a derivation and nothing else is a :class:`DerivationCheck` of a module's table, registered
+by :func:`register`.
 """
 
 from __future__ import annotations
 
-from paper_checks import Outcome, Status
+import dataclasses
+
+from paper_checks import Outcome, Status, check
 from paper_checks import transcriptions as T
 
 EXACT = "exact (sympy)"
@@ -75,6 +79,11 @@ def observed_of(d, extra: str = "") -> str:
     return f"{extra}; {out}" if extra else out  # the measured evidence first
 
 
+def row(pid, claim, **kw) -> Outcome:
+    """:func:`derivation_row` of the derivation ``pid`` run against its transcriptions."""
+    return derivation_row(derive(pid), claim, **kw)
+
+
 def derivation_row(d, claim, *, extra_ok=True, extra="", tolerance=EXACT, message="",
                    values=None, definition=False) -> Outcome:
     """The report row of one Derivation ``d``: status, the printed claim, the computed
@@ -88,3 +97,41 @@ def derivation_row(d, claim, *, extra_ok=True, extra="", tolerance=EXACT, messag
     return Outcome(status, claim=claim, observed=observed_of(d, extra),
                    tolerance=tolerance, message=(f"{message or ''} {d.note}").strip(),
                    values=vals)
+
+
+def measured_row(d, ok, status, *, claim, observed, tolerance, values, message=None) -> Outcome:
+    """The report row of Derivation ``d`` whose evidence is measured: ``observed`` states
+    the measurement (not the comparison with the printed form), the status is ``status`` if
+    the derivation agrees and the measured criterion ``ok`` holds, else ``failed``; the
+    message is the derivation's note unless ``message`` is given."""
+    return Outcome(status if d.agrees and ok else Status.FAILED, claim=claim,
+                   observed=observed, tolerance=tolerance,
+                   message=d.note if message is None else message, values=values)
+
+
+@dataclasses.dataclass(frozen=True)
+class DerivationCheck:
+    """A check that is one derivation against its transcriptions and nothing else.
+
+    Called with a context it returns :func:`derivation_row` of ``derive(id)`` and ``claim``
+    (``tolerance`` and ``message`` passed on; ``None`` tolerance: the module's default).
+    """
+
+    id: str
+    paper_ref: str
+    claim: str
+    kind: str = "equation"
+    message: str = ""
+    tolerance: str | None = None
+
+    def __call__(self, ctx) -> Outcome:
+        return row(self.id, self.claim, tolerance=self.tolerance or EXACT, message=self.message)
+
+
+def register(rows, *, source, tolerance: str = EXACT) -> None:
+    """Register every :class:`DerivationCheck` of ``rows`` as a check of the file ``source``
+    (the module holding the table), with ``tolerance`` where a row names none."""
+    for row in rows:
+        if row.tolerance is None:
+            row = dataclasses.replace(row, tolerance=tolerance)
+        check(row.id, paper_ref=row.paper_ref, kind=row.kind, source=source)(row)

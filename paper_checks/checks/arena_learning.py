@@ -32,7 +32,7 @@ def _learned(ctx):
         return dict(t=r.t, c=r.c_trace, c_final=r.c_final, c_mean=r.c_mean,
                     h=r.spatial_entropy, contact=r.contact_fraction)
 
-    d = ctx.cached("sec5.arena", compute, n=n_learn, m=n_eval, r=n_rob, v=2)
+    d = ctx.cached("sec5.arena", compute, n=n_learn, m=n_eval, r=n_rob)
     size = (f"learn_arena ({n_rob} robot(s), {n_learn} steps, eps = 3e-3, sigma = 0.06, from "
             "c = 1.0)")
     return d, S.sweep(ctx), size, n_eval

@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from paper_checks import Outcome, Status, check
+from paper_checks import Outcome, check
 from paper_checks.checks import _arena_sweep as S
+from paper_checks.checks._common import judged as _judged
 
 MASSES = (0.25, 1.0, 4.0)  # factors on the body mass 6.4 (wheels unchanged)
 GAINS = (1.0, 1.05, 1.1, 1.15, 1.2, 1.3)
@@ -111,7 +112,7 @@ def sec43_faster_decay(ctx):
     ok = mean_diff > 3 * mean_se
     rows = ", ".join(f"c={c:g}: {x:+.3f}" for c, x in zip(gains[above], diff, strict=True))
     return Outcome(
-        Status.REPRODUCED if ok else Status.NOT_REPRODUCED,
+        _judged(ok),
         claim="the empirical MI decays faster above its maximum than the MI of the model "
               "dynamics (Fig. 3)",
         observed=(f"{S.size_text(ctx, d)}: model MI - robot MI above the robot's peak "
@@ -138,7 +139,7 @@ def sec43_mass_residence(ctx):
                      f"time rotating, {100 * c:.0f} % of it in spells cut by the run's end"
                      for m, r, f, c in zip(MASSES, res, frac, cens, strict=True))
     return Outcome(
-        Status.REPRODUCED if ok else Status.NOT_REPRODUCED,
+        _judged(ok),
         claim="the robot's rather large mass stabilizes any rotational mode against being "
               "switched by the noise: a heavier robot stays longer in a rotational mode",
         observed=(f"{_size(sz)}, gains c >= {C_ROT}: {rows}; residence x{MASSES[-1]:g} / "
@@ -167,7 +168,7 @@ def sec43_mass_decay(ctx):
                      f"{mi[k, -1]:.2f} bit at c = {g[-1]:g} (decay {decay[k]:.2f} bit)"
                      for k, m in enumerate(MASSES))
     return Outcome(
-        Status.REPRODUCED if ok else Status.NOT_REPRODUCED,
+        _judged(ok),
         claim="because of its mass the robot's MI decays faster above the peak (a heavier "
               "robot: a faster decay)",
         observed=(f"{_size(sz)}: {rows}; decay "

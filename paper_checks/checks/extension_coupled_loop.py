@@ -18,6 +18,20 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
+from paper_checks.checks._common import judged as _judged
+from predinfo_theory.coupled_loop import (
+    loop_controller,
+    loop_gaussian_information,
+    loop_gradient_ascent,
+    loop_ground_truth,
+    loop_mi_family,
+    loop_mi_maximum,
+    loop_mixing_time,
+    loop_mutual_information,
+    loop_rule_endpoints,
+    loop_transfer_entropy,
+    loop_wheel_mutual_information,
+)
 
 _REF = "Eqs. (2), (7)-(8) with a general C; Sec. 5, App. A.4 (beyond the paper)"
 _FAMILIES = ("symmetric", "antisymmetric")
@@ -33,12 +47,6 @@ def _sigmas(ctx):
        title="2-D loop at diagonal C = two one-channel maps (MI, per-wheel MI, TE, mixing)")
 def diagonal_identity(ctx):
     from predinfo_theory import exact_mutual_information, mixing_time
-    from predinfo_theory.coupled_loop import (
-        loop_mixing_time,
-        loop_mutual_information,
-        loop_transfer_entropy,
-        loop_wheel_mutual_information,
-    )
 
     sigma = 0.1 if ctx.full else 0.2
     cases = [(0.6, 0.9), (0.8, 1.3), (1.2, 1.2)]
@@ -79,13 +87,6 @@ def diagonal_identity(ctx):
 @check("eq8.coupled.linear_limit", paper_ref=_REF, kind="extension",
        title="small-gain coupled loop vs the linear-Gaussian log-determinants")
 def linear_limit(ctx):
-    from predinfo_theory.coupled_loop import (
-        loop_gaussian_information,
-        loop_mutual_information,
-        loop_transfer_entropy,
-        loop_wheel_mutual_information,
-    )
-
     C = np.array([[0.3, 0.2], [-0.1, 0.25]])
     g = loop_gaussian_information(C)
     exact_g = np.array([g["mi"], g["wheel_mi"][0], g["te"]["2->1"], g["te"]["1->2"]])
@@ -115,8 +116,6 @@ def linear_limit(ctx):
 
 
 def _maximum_data(ctx, sigma):
-    from predinfo_theory.coupled_loop import loop_mi_family, loop_mi_maximum
-
     n_scan = (7, 7) if ctx.full and sigma > 0.06 else (5, 5)
 
     def compute():
@@ -215,8 +214,6 @@ def mi_maximum_families(ctx):
 
 
 def _rules_data(ctx, sigma, C_star, mi_star):
-    from predinfo_theory.coupled_loop import loop_rule_endpoints
-
     n_steps = 40000 if ctx.full else 10000
     starts = _STARTS if ctx.full else _STARTS[:3]
 
@@ -240,8 +237,6 @@ def _rules_data(ctx, sigma, C_star, mi_star):
 
 
 def _ascent(ctx, sigma):
-    from predinfo_theory.coupled_loop import loop_gradient_ascent
-
     starts = _STARTS[1:3] if ctx.full else _STARTS[2:3]
 
     def compute():
@@ -263,8 +258,6 @@ def rules_vs_maximum(ctx):
     cands = [(float(m), C) for m, C in zip(asc["mi"], asc["C"], strict=True)]
     for f in _FAMILIES:
         c, d, _, tot, _, _ = fam[f"{f}_mi_max"]
-        from predinfo_theory.coupled_loop import loop_controller
-
         cands.append((float(tot), loop_controller(f, c, d)))
     mi_star, C_star = max(cands, key=lambda t: t[0])
     from predinfo_theory import mi_maximum
@@ -293,7 +286,7 @@ def rules_vs_maximum(ctx):
                      f"{np.max(lost[good]) if good.any() else math.nan:.3f}), gap in C median "
                      f"{med_gap:.3f} -> {'within' if ok else 'NOT within'} 0.05 bit")
     return Outcome(
-        Status.VERIFIED if all_ok else Status.NOT_REPRODUCED,
+        _judged(all_ok, met=Status.VERIFIED),
         claim="(Sec. 5 carried to two channels) the online rules climb the exact MI of the "
               "loop: learn_loop with 'local', 'diagonal', 'lyapunov' ends near its maximum",
         observed=f"sigma = {sigma}; exact maximum {mi_star:.4f} bit at C* = "
@@ -314,7 +307,6 @@ def rules_vs_maximum(ctx):
        title="KSG transfer entropy and per-wheel MI on a simulated coupled loop vs exact")
 def estimator_ground_truth(ctx):
     from predinfo_theory import KSG, simulate_loop
-    from predinfo_theory.coupled_loop import loop_ground_truth
 
     sigma = 0.2
     truth = {c["quantity"]: c["value"] for c in loop_ground_truth(sigma, names=["one_way"])}

@@ -44,7 +44,7 @@ def _running(ctx):
         out["finals"] = finals
         return out
 
-    return ctx.cached("eq30.running_rule", compute, v=1)
+    return ctx.cached("eq30.running_rule", compute)
 
 
 @check("eq30.running_rule", paper_ref="Eq. (30), Sec. 5", kind="claim")
@@ -197,7 +197,7 @@ def sec5_vicinity(ctx):
     here = bool(near[k])
     s_from = smallest_above(sig, np.where(near, 0.0, 1.0), 0.5)
     s_interp = sigma_from(d)
-    status = Status.FAILED if not ok_num else _judged(here)
+    status = _judged(here, consistent=ok_num)
     return Outcome(
         status, claim="the rule drives c into the vicinity of the maximum mutual information "
                       "(at the paper's noise sigma = 0.06)",
@@ -228,7 +228,7 @@ def sec5_vicinity_moderate(ctx):
     moderate = sig <= MODERATE + 1e-12
     where = sig[near & moderate]
     ok_num, num_text = _numerics_ok(d)
-    status = Status.FAILED if not ok_num else _judged(bool(where.size))
+    status = _judged(bool(where.size), consistent=ok_num)
     return Outcome(
         status, claim="this might be appropriate for some moderate noise",
         observed=(f"vicinity (|gap| <= {GAP}, MI loss <= {MI_LOSS} bit) holds for sigma in "
@@ -291,7 +291,7 @@ def _eps_runs(ctx):
                     st=rs.t, sc=rs.c_trace, s_c0=np.repeat(c0, sigmas.size),
                     s_sigma=np.tile(sigmas, c0.size))
 
-    return ctx.cached("sec5.eps_speed", compute, n=n_steps, v=1)
+    return ctx.cached("sec5.eps_speed", compute, n=n_steps)
 
 
 @check("sec5.eps_speed", paper_ref="Sec. 5, App. A.4", kind="claim")

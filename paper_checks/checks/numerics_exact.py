@@ -14,6 +14,7 @@ import numpy as np
 
 from paper_checks import Outcome, Status, check
 from paper_checks.checks._common import argmax_refined, largest_below, smallest_above
+from paper_checks.checks._common import judged as _judged
 from paper_checks.plotting import pyplot, savefig
 
 _LN2 = math.log(2)
@@ -203,8 +204,7 @@ def eq28_meanfield_error(ctx):
     rel = _figure(ctx, curves)
     routes_agree = route < 1e-6
     below = all(stats[s]["max_err_c_le_0.9"] < MF_TOL for s in (0.02, 0.06, 0.1))
-    status = (Status.FAILED if not routes_agree else
-              Status.APPROXIMATION if below else Status.NOT_REPRODUCED)
+    status = _judged(below, consistent=routes_agree, met=Status.APPROXIMATION)
     c_ok = {s: v["c_within_0.1bit"] for s, v in stats.items()}
     return Outcome(
         status,
@@ -238,7 +238,7 @@ def eq28_validity(ctx):
     others = "; ".join(f"sigma={s}: err(c=1) = {w['err_at_c1']:+.3f}, err(1.05) = "
                        f"{w['err_at_c1.05']:+.3f}" for s, w in stats.items() if s != 0.06)
     return Outcome(
-        Status.REPRODUCED if ok else Status.NOT_REPRODUCED,
+        _judged(ok),
         claim="the mean-field MI (28) is valid approximately even for c >~ 1",
         observed=(f"sigma = 0.06 (the paper's): mean field - exact MI = {errs[1.0]:+.3f} bit at "
                   f"c = 1 and {errs[1.05]:+.3f} bit at c = 1.05 "
@@ -357,8 +357,7 @@ def fig3_exact_maximum(ctx):
     fine = np.linspace(m.c - 0.02, m.c + 0.02, 21)
     c_grid = argmax_refined(fine, _exact(fine, s))
     consistent = abs(c_grid - m.c) < 2e-3
-    status = (Status.FAILED if not consistent else
-              Status.REPRODUCED if dist <= 0.03 else Status.NOT_REPRODUCED)
+    status = _judged(dist <= 0.03, consistent=consistent)
     return Outcome(
         status,
         claim="sharp MI maximum at c ~ 1.07 (robot experiment, sigma = 0.06, 600 000 steps); "

@@ -14,8 +14,9 @@ import math
 
 import numpy as np
 
-from paper_checks import Outcome, Status, check
+from paper_checks import Outcome, check
 from paper_checks.checks._common import argmax_refined
+from paper_checks.checks._common import judged as _judged
 from paper_checks.plotting import pyplot, savefig
 
 SIGMA = 0.06
@@ -191,8 +192,7 @@ def fig3_model(ctx):
     size = (f"{len(gains)} gains x {n_chains} run(s) of {RUN} steps"
             + ("" if ctx.full else " (paper run length; --full: 101 gains x 4 runs)"))
     return Outcome(
-        Status.FAILED if not consistent else
-        Status.REPRODUCED if explained else Status.NOT_REPRODUCED,
+        _judged(explained, consistent=consistent),
         claim="model MI from 600 000-step runs (sigma = 0.06, 30 bins) has its maximum near "
               "the effective bifurcation point and drops off at c ~ 1.2 because a finite run "
               "no longer switches between the modes; random restarts restore the extra bit",
@@ -253,8 +253,7 @@ def eq26_restarts(ctx):
                                                   ex["mi"], eq26, eq25, ex["tau"],
                                                   strict=True)]
     return Outcome(
-        Status.FAILED if not consistent else
-        Status.REPRODUCED if ok else Status.NOT_REPRODUCED,
+        _judged(ok, consistent=consistent),
         claim="random restarts introduce the additional bit of eq. (26): I = 1 - 1/2 "
               "log2(1 - L^2) instead of the unimodal -1/2 log2(1 - L^2) seen by a run "
               "that stays in one mode",

@@ -15,6 +15,7 @@ import numpy as np
 
 from paper_checks import Outcome, Status, check
 from paper_checks.checks._common import argmax_refined
+from paper_checks.checks._common import judged as _judged
 from paper_checks.checks._common import seeds as _seeds
 
 LN2 = math.log(2)
@@ -298,8 +299,7 @@ def sec42_bins(ctx):
     vals["argmax_exact"] = am_exact
     size = "paper size" if ctx.full else f"reduced grid ({len(gains)} gains; --full: 41)"
     return Outcome(
-        Status.FAILED if not consistent else
-        Status.REPRODUCED if ok else Status.NOT_REPRODUCED,
+        _judged(ok, consistent=consistent),
         claim="30 bins on [-1, 1] proved sufficiently accurate by comparison with 10, 20 and "
               "50 bins (the same MI-versus-c picture)",
         observed="; ".join(rows) + f"; exact (differential) MI argmax {am_exact:.3f}; max "
@@ -367,7 +367,7 @@ def sec42_convergence(ctx):
             for c, mf, tl, ml, f, li, tau in zip(gains, med_final, to_limit, med_limit,
                                                  final, limit, taus, strict=True)]
     return Outcome(
-        Status.REPRODUCED if ok else Status.NOT_REPRODUCED,
+        _judged(ok),
         claim="convergence of the MI estimate after about 1e5 to 1e6 steps, depending on c",
         observed="; ".join(rows),
         tolerance=f"'converged' = stays within {tol} bit of the exact binned limit "

@@ -17,8 +17,16 @@ import numpy as np
 from paper_checks import Outcome, Status, check
 from paper_checks.checks._common import largest_below as _largest_below
 from paper_checks.checks._common import smallest_above as _smallest_above
-from paper_checks.checks._derived import EXACT, derivation_row, observed_of, status_of
+from paper_checks.checks._derived import (
+    EXACT,
+    DerivationCheck,
+    measured_row,
+    observed_of,
+    register,
+    status_of,
+)
 from paper_checks.checks._derived import derive as _derive
+from paper_checks.checks._derived import row as _row
 from predinfo_theory.quadrature import joint_gap_direct
 from predinfo_theory.quadrature import mixture_gap as gap_lemma
 from predinfo_theory.quadrature import mixture_gap_bound as gap_bound
@@ -34,17 +42,20 @@ def _numeric(name):
     return numeric(name)
 
 
-def _symbolic_row(pid, claim, **kw):
-    return derivation_row(_derive(pid), claim, **kw)
+#: the rows that are a derivation against the transcriptions and nothing else
+register((
+    DerivationCheck("eq23", "Eq. (23), Sec. 3.3", "(lost) linearisation of x' = tanh(cx) + xi "
+                    "about a fixed point x*: dx' = L dx + xi"),
+    DerivationCheck("eq25", "Eq. (25), Sec. 3.3",
+                    "I = -1/2 log2(1 - L^2), L = c below the BP (x* = 0)"),
+    DerivationCheck("eq33", "Eq. (33), App. A.3",
+                    "c = 1 + delta: I = -ln(delta)/(2 ln 2) + O(delta)"),
+    DerivationCheck("eq28", "Eq. (28), Sec. 3.3",
+                    "I ~ -1/2 log2(1 - c_eff^2) (eq. 17 with c -> c_eff)"),
+), source=__file__)
 
 
-# ------------------------------------------------------------------ eqs 23-25
-@check("eq23", paper_ref="Eq. (23), Sec. 3.3")
-def eq23(ctx):
-    return _symbolic_row("eq23", "(lost) linearisation of x' = tanh(cx) + xi about a fixed "
-                                 "point x*: dx' = L dx + xi")
-
-
+# ------------------------------------------------------------------ eq 24
 @check("eq24", paper_ref="Eq. (24), Sec. 3.3")
 def eq24(ctx):
     from predinfo_theory.dynamics import linear_gain, stable_fixed_point
@@ -52,21 +63,16 @@ def eq24(ctx):
     cs = np.linspace(0.05, 6.0, 120)
     xs = np.asarray(stable_fixed_point(cs))
     err = float(np.max(np.abs(np.asarray(linear_gain(cs)) - cs * (1 - xs**2))))
-    return _symbolic_row(
+    return _row(
         "eq24", "(lost) L = c g'(c x*)", extra_ok=err < 1e-12,
         extra=f"dynamics.linear_gain equals c(1 - x*^2) to {err:.1e} on c in [0.05, 6]",
         values={"max_abs_diff_linear_gain": err})
 
 
-@check("eq25", paper_ref="Eq. (25), Sec. 3.3")
-def eq25(ctx):
-    return _symbolic_row("eq25", "I = -1/2 log2(1 - L^2), L = c below the BP (x* = 0)")
-
-
 # ------------------------------------------------------------------ App. A.3
 @check("A.3.density", paper_ref="App. A.3")
 def a3_density(ctx):
-    return _symbolic_row(
+    return _row(
         "A.3.density", "p(x) = (p+ + p-)/2, p+-(x) = sqrt((1-L^2)/(2 pi sigma^2)) "
                        "exp(-(x +- |x*|)^2 (1-L^2)/(2 sigma^2)), normalised",
         extra="; ".join(f"{k}: " + ", ".join(f"{n} {v}" for n, v in m.items())
@@ -86,9 +92,9 @@ def a3_mixture_entropy(ctx):
     gfine = np.array([gap_lemma(r / 2) for r in fine]) / LN2
     r01, r001 = _smallest_above(fine, gfine, 0.01), _smallest_above(fine, gfine, 0.001)
     decreasing = bool(np.all(np.diff(lemma) < 0))
-    ok = d.agrees and lemma_ok and bound_ok and decreasing and lemma[-1] < 1e-6
-    return Outcome(
-        Status.APPROXIMATION if ok else Status.FAILED,
+    ok = lemma_ok and bound_ok and decreasing and lemma[-1] < 1e-6
+    return measured_row(
+        d, ok, Status.APPROXIMATION,
         claim="H(X) = -int p log2 p = -2 int (p+/2) log2(p+/2) (negligible overlap)",
         observed=f"exact H(X) = 1 + H(p+) - Delta(a)/ln 2, a = |x*| sqrt(1-L^2)/sigma; "
                  f"0 <= Delta <= B(a) -> 0 (sympy limit {d.steps['bound_limit']}). Gap in "
@@ -156,16 +162,15 @@ def a3_joint(ctx):
     dd = np.sqrt(2 * us**2 * (1 - gain))
     lemma = np.array([gap_lemma(x) for x in dd]) / LN2
     diff = float(np.max(np.abs(direct - lemma)))
-    ok = d.agrees and diff < 1e-7 and bool(np.all(np.diff(lemma) < 0)) and lemma[-1] < 1e-3
-    return Outcome(
-        Status.APPROXIMATION if ok else Status.FAILED,
+    ok = diff < 1e-7 and bool(np.all(np.diff(lemma) < 0)) and lemma[-1] < 1e-3
+    return measured_row(
+        d, ok, Status.APPROXIMATION,
         claim="(not printed; 'altogether') H(X_{t+1}, X_t) = 1 + H(q+) for persisting modes",
         observed=f"H = 1 + H(q+) - Delta(d)/ln 2, H(q+) = {d.steps['H(q+)']}, d^2 = "
                  f"{d.steps['d2']} (= 2a^2/(1+L) >= a^2). Gap at L = 0.5, |x*|/sigma = "
                  f"{us.tolist()}: " + ", ".join(f"{g:.2e}" for g in lemma) + " bit",
         tolerance=f"2-D quadrature vs lemma max diff {diff:.1e} bit (< 1e-7)",
-        message=d.note, values={"u_over_sigma": us, "gap_bits": lemma,
-                                "gap_direct_bits": direct})
+        values={"u_over_sigma": us, "gap_bits": lemma, "gap_direct_bits": direct})
 
 
 @check("eq26", paper_ref="Eq. (26), Sec. 3.3 and App. A.3")
@@ -183,7 +188,7 @@ def eq26(ctx):
     corr = np.array([(2 * gap_lemma(x) - gap_lemma(y)) / LN2 for x, y in zip(a, dj, strict=True)])
     c001 = _smallest_above(cs, corr, 0.01)
     model = np.asarray(mi_bimodal(ls)) - corr
-    return _symbolic_row(
+    return _row(
         "eq26", "I = 1 - 1/2 log2(1 - L^2) (two equal Gaussians, negligible overlap)",
         extra=f"minus eq. 25 = {d.steps['minus_eq25']}",
         message=(f"Two-Gaussian model at sigma = 0.06 with exact x*, L: I_model = eq26 - "
@@ -216,9 +221,9 @@ def a3_monotone(ctx):
     u = np.asarray(stable_fixed_point(cs))
     sym = (1 - u**2) * (1 - cs - cs * u**2) / (1 - cs * (1 - u**2))
     rel = float(np.max(np.abs(fd / sym - 1)))
-    ok = d.agrees and inc and dec_l and dec_i and rel < 1e-5 and bool(np.all(ls < 1))
-    return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+    ok = inc and dec_l and dec_i and rel < 1e-5 and bool(np.all(ls < 1))
+    return measured_row(
+        d, ok, Status.VERIFIED,
         claim="the MI increases when approaching the BP from below and from above",
         observed=f"dI/dc = {d.steps['dI25/dc (L = c)']} > 0 on (0,1); dL/dc = "
                  f"{d.steps['dL/dc']} < 0 on the branch; numerically I25 increasing on "
@@ -226,15 +231,10 @@ def a3_monotone(ctx):
                  f"(its excess I - 1) decreasing: {dec_i}; symbolic dL/dc vs finite "
                  f"differences rel. err {rel:.1e}",
         tolerance=EXACT + "; strict monotonicity on grids of 500 / 2000 points",
-        message=d.note, values={"dLdc_fd_rel_err": rel})
+        values={"dLdc_fd_rel_err": rel})
 
 
 # ------------------------------------------------------------------ eq 33
-@check("eq33", paper_ref="Eq. (33), App. A.3")
-def eq33(ctx):
-    return _symbolic_row("eq33", "c = 1 + delta: I = -ln(delta)/(2 ln 2) + O(delta)")
-
-
 @check("eq33.gain", paper_ref="App. A.3")
 def eq33_gain(ctx):
     from predinfo_theory.dynamics import linear_gain
@@ -244,7 +244,7 @@ def eq33_gain(ctx):
     c2 = (ls - _numeric("eq33_gain")(ds)) / ds**2          # -> 12/5 - 432/175 delta
     pred = 12 / 5 - 432 / 175 * ds
     err = float(np.max(np.abs(c2 - pred) / ds**2))           # O(delta^2) remainder / delta^2
-    return _symbolic_row(
+    return _row(
         "eq33.gain", "g'(z*) = 1 - 3 delta + O(delta^2), L = 1 - 2 delta + O(delta^2)",
         extra_ok=bool(np.all(np.abs(c2 - pred) < 50 * ds**2)),
         extra=f"(L_exact - (1 - 2 delta))/delta^2 at delta = {ds.tolist()}: "
@@ -265,9 +265,8 @@ def eq33_error(ctx):
     small = ds < 1e-3
     slope_ok = bool(np.all(np.abs(err[small] / pred[small] - 1) < 0.01))
     d01, d001 = _largest_below(ds, err, 0.1), _largest_below(ds, err, 0.01)
-    ok = _derive("eq33").agrees and slope_ok and d001 is not None
-    return Outcome(
-        Status.APPROXIMATION if ok else Status.FAILED,
+    return measured_row(
+        _derive("eq33"), slope_ok and d001 is not None, Status.APPROXIMATION,
         claim="I = -ln(delta)/(2 ln 2) + O(delta) (against eq. 26 at the exact L)",
         observed=f"error eq26(L_exact) - eq33 = {err[0]:.2e} at delta = 1e-6, "
                  f"{np.interp(0.01, ds, err):.4f} at 0.01, {np.interp(0.1, ds, err):.4f} at 0.1,"
@@ -294,52 +293,48 @@ def _large_c_errors():
     return cs, ls, rel_l, rel_i
 
 
-def _large_c_fit(cs, rel, pred):
-    """Whether ``rel`` follows its predicted leading correction ``pred`` within 5 % for
-    c >= 6, and the smallest c from which ``|rel|`` stays below 1 % and 10 %."""
+def _large_c_row(d, rel, pred, *, claim, head, what, pred_text, of="", note=""):
+    """The row of a large-c asymptotic whose relative error ``rel`` (on the grid of
+    :func:`_large_c_errors`) should follow its leading correction ``pred``: approximation if
+    the derivation agrees, ``rel`` follows ``pred`` within 5 % for c >= 6 and stays below
+    1 % from some c on (the smallest such c, and that for 10 %, are the tolerance)."""
+    cs = _large_c_errors()[0]
     tail = cs >= 6
     follows = bool(np.all(np.abs(rel[tail] / pred[tail] - 1) < 0.05))
-    return follows, _smallest_above(cs, rel, 0.01), _smallest_above(cs, rel, 0.1)
+    c1, c10 = _smallest_above(cs, rel, 0.01), _smallest_above(cs, rel, 0.1)
+    return measured_row(
+        d, follows and c1 is not None, Status.APPROXIMATION, claim=claim,
+        observed=f"{head} Relative error of {what}: {rel[0]:+.3f} at c = 1.5, "
+                 f"{np.interp(3.0, cs, rel):+.2e} at 3, {rel[-1]:+.1e} at 10; follows "
+                 f"{pred_text} within 5% for c >= 6: {follows}",
+        tolerance=f"|rel. error{of}| < 1% for c >= {c1:.3g}, < 10% for c >= {c10:.3g}",
+        message=d.note + note, values={"c_rel_below_0.01": c1, "c_rel_below_0.1": c10,
+                                       "rel_err_at_1.5": float(rel[0])})
 
 
 @check("A.3.large_c_gain", paper_ref="App. A.3")
 def a3_large_c_gain(ctx):
     d = _derive("A.3.large_c_gain")
     cs, _, rel, _ = _large_c_errors()
-    pred = -(4 * cs - 2) * np.exp(-2 * cs)             # printed/exact - 1 ~ -(4c-2) e^{-2c}
-    follows, c1, c10 = _large_c_fit(cs, rel, pred)
-    ok = d.agrees and follows and c1 is not None
-    return Outcome(
-        Status.APPROXIMATION if ok else Status.FAILED,
+    return _large_c_row(
+        d, rel, -(4 * cs - 2) * np.exp(-2 * cs),            # printed/exact - 1
         claim="g'(z) = 4 e^{-2|z|}, z* ~ c, L = 4 c e^{-2c}",
-        observed=f"L = {d.derived.rhs} + O(c^3 e^{{-6c}}); x* = {d.steps['x*']} (q = e^{{-2c}})."
-                 f" Relative error of 4c e^{{-2c}} vs exact L: {rel[0]:+.3f} at c = 1.5, "
-                 f"{np.interp(3.0, cs, rel):+.2e} at 3, {rel[-1]:+.1e} at 10; follows "
-                 f"-(4c-2)e^{{-2c}} within 5% for c >= 6: {follows}",
-        tolerance=f"|rel. error| < 1% for c >= {c1:.3g}, < 10% for c >= {c10:.3g}",
-        message=d.note, values={"c_rel_below_0.01": c1, "c_rel_below_0.1": c10,
-                                "rel_err_at_1.5": float(rel[0])})
+        head=f"L = {d.derived.rhs} + O(c^3 e^{{-6c}}); x* = {d.steps['x*']} (q = e^{{-2c}}).",
+        what="4c e^{-2c} vs exact L", pred_text="-(4c-2)e^{-2c}")
 
 
 @check("A.3.large_c_mi", paper_ref="App. A.3")
 def a3_large_c_mi(ctx):
     d = _derive("A.3.large_c_mi")
     cs, _, _, rel = _large_c_errors()
-    pred = -(8 * cs - 4) * np.exp(-2 * cs)
-    follows, c1, c10 = _large_c_fit(cs, rel, pred)
-    ok = d.agrees and follows and c1 is not None
-    return Outcome(
-        Status.APPROXIMATION if ok else Status.FAILED,
+    return _large_c_row(
+        d, rel, -(8 * cs - 4) * np.exp(-2 * cs),
         claim="I = 1 - 1/2 log2(1 - L^2) ~ 1 + L^2/(2 ln 2) ~ 1 + 8 c^2 e^{-4c} / ln 2",
-        observed=f"I = {d.derived.rhs} + O(c^4 e^{{-8c}}); the algebra L^2/(2 ln 2) -> "
-                 f"8c^2 e^{{-4c}}/ln 2 is right. Relative error of the excess I - 1 vs eq. 26 "
-                 f"at the exact L: {rel[0]:+.3f} at c = 1.5, {np.interp(3.0, cs, rel):+.2e} "
-                 f"at 3, {rel[-1]:+.1e} at 10; follows -(8c-4)e^{{-2c}} within 5% for c >= 6:"
-                 f" {follows}",
-        tolerance=f"|rel. error of I - 1| < 1% for c >= {c1:.3g}, < 10% for c >= {c10:.3g}",
-        message=d.note + " Excess evaluated as -log1p(-L^2)/(2 ln 2) (closed_form eq25_log1p).",
-        values={"c_rel_below_0.01": c1, "c_rel_below_0.1": c10,
-                "rel_err_at_1.5": float(rel[0])})
+        head=f"I = {d.derived.rhs} + O(c^4 e^{{-8c}}); the algebra L^2/(2 ln 2) -> "
+             f"8c^2 e^{{-4c}}/ln 2 is right.",
+        what="the excess I - 1 vs eq. 26 at the exact L", pred_text="-(8c-4)e^{-2c}",
+        of=" of I - 1",
+        note=" Excess evaluated as -log1p(-L^2)/(2 ln 2) (closed_form eq25_log1p).")
 
 
 # ------------------------------------------------------------------ eqs 27-28
@@ -348,7 +343,7 @@ def eq27(ctx):
     z = np.concatenate([-np.logspace(-6, 2, 200), np.logspace(-6, 2, 200)])
     gam = np.tanh(z) / z
     ok = bool(np.all((gam > 0) & (gam < 1)))
-    return _symbolic_row(
+    return _row(
         "eq27", "x_{t+1} = gamma(cx) c x + xi, gamma(z) = tanh(z)/z positive, even, < 1; "
                 "c_eff = <gamma> c < c", extra_ok=ok,
         extra=f"grid check 0 < gamma < 1 on 1e-6 <= |z| <= 100: {ok}")
@@ -371,14 +366,9 @@ def eq27_meanfield(ctx):
         resid = abs(c * float(np.sum(w * np.tanh(z) / z)) - k)
         worst = max(worst, resid)
         rows.append(f"c = {c}, sigma = {s}: c_eff = {k:.6f}")
-    return _symbolic_row(
+    return _row(
         "eq27", "c_eff from the self-consistent mean field: p(x) of eq. (13) with c replaced "
                 "by c_eff (lines 383-386)", extra_ok=worst < 1e-10, definition=True,
         extra="code: meanfield.effective_gain " + "; ".join(rows)
               + f"; |c <gamma(c x)> - c_eff| under N(0, sigma^2/(1 - c_eff^2)) <= {worst:.1e}",
         tolerance="Gauss-Hermite quadrature 1e-10", values={"max_residual": worst})
-
-
-@check("eq28", paper_ref="Eq. (28), Sec. 3.3")
-def eq28(ctx):
-    return _symbolic_row("eq28", "I ~ -1/2 log2(1 - c_eff^2) (eq. 17 with c -> c_eff)")

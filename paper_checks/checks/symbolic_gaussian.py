@@ -15,14 +15,40 @@ import math
 import numpy as np
 
 from paper_checks import check
-from paper_checks.checks._derived import derivation_row, derive
+from paper_checks.checks._derived import DerivationCheck, derivation_row, derive, register
+from paper_checks.checks._derived import row as _row
 
 LOG2E = math.log2(math.e)
 CASES = ((0.1, 0.7), (0.5, 0.3), (0.9, 1.3), (-0.6, 0.06))
 
 
-def _row(pid, claim, **kw):
-    return derivation_row(derive(pid), claim, **kw)
+#: the rows that are a derivation against the transcriptions and nothing else
+register((
+    DerivationCheck("eq11", "Eq. (11), Sec. 3.1 (lost)",
+                    "(lost) x_{t+1} = c x_t + xi_{t+1} (linear / linearised channel)"),
+    DerivationCheck("eq12", "Eq. (12), Sec. 3.1 (lost)", "(lost) xi white Gaussian N(0, sigma^2)"),
+    DerivationCheck("eq14", "Eq. (14), Sec. 3.1 (lost)",
+                    "(lost) p(x_{t+1}|x_t) = N(c x_t, sigma^2)"),
+    DerivationCheck("eq16", "Eq. (16), Sec. 3.2", "I = <log2 p(x1,x)/(p(x1)p(x))> = "
+                    "<log2 p(x1|x)/p(x1)> = int int p(x,s) log2 p(x|s)/p(x) dx ds"),
+    DerivationCheck("eq21", "Eq. (21), Sec. 3.2 / App. A (lost)",
+                    "(lost) I = H(X_{t+1}) - H(X_{t+1}|X_t) = -1/2 log2(1-c^2)"),
+    DerivationCheck("eq22", "Eq. (22), Sec. 3.2 / App. A (lost)",
+                    "(lost) general expression I = 2H(X) - H(X_{t+1},X_t)"),
+    DerivationCheck("eq31", "Eq. (31), App. A.1 (lost)",
+                    "(lost) stationary Markov chain: predictive information = one-step MI"),
+    DerivationCheck("A.1.symbolic", "App. A.1",
+                    "I(past_k; future_l) = I(X_{t+1};X_t) for all k, l"),
+    DerivationCheck("A.2", "App. A.2 (start lost)",
+                    "(lost start) H(X) = 1/2 log2(2 pi e sigma^2/(1-c^2))",
+                    message="H(X) of eq. (13) by integration; the printed lines of A.2 are the "
+                            "sub-rows (quadratic form, inner integral, H(X,S), MI)."),
+    DerivationCheck("A.2.quadratic_form", "App. A.2",
+                    "1/2 int int dx ds p(x,s) ((x-cs)^2 + (1-c^2)s^2)/sigma^2 = 1"),
+    DerivationCheck("A.2.inner_integral", "App. A.2",
+                    "= 1/2 int ds (1/sqrt(2 sigma^2 pi)) sqrt(1-c^2) exp(-(1-c^2)s^2/(2 sigma^2))"
+                    " (1 + (1-c^2) s^2/sigma^2) = 1"),
+), source=__file__)
 
 
 def _evalf(expr, **vals):
@@ -30,16 +56,6 @@ def _evalf(expr, **vals):
     from predinfo_theory import symbols
 
     return float(expr.subs({getattr(symbols, k): v for k, v in vals.items()}).evalf(30))
-
-
-@check("eq11", paper_ref="Eq. (11), Sec. 3.1 (lost)")
-def eq11(ctx):
-    return _row("eq11", "(lost) x_{t+1} = c x_t + xi_{t+1} (linear / linearised channel)")
-
-
-@check("eq12", paper_ref="Eq. (12), Sec. 3.1 (lost)")
-def eq12(ctx):
-    return _row("eq12", "(lost) xi white Gaussian N(0, sigma^2)")
 
 
 @check("eq13", paper_ref="Eq. (13), Sec. 3.1 (lost)")
@@ -53,11 +69,6 @@ def eq13(ctx):
                           tolerance="exact (sympy), 0 < c < 1 via w = 1 - c^2 > 0")
 
 
-@check("eq14", paper_ref="Eq. (14), Sec. 3.1 (lost)")
-def eq14(ctx):
-    return _row("eq14", "(lost) p(x_{t+1}|x_t) = N(c x_t, sigma^2)")
-
-
 @check("eq15", paper_ref="Eq. (15), Sec. 3.1")
 def eq15(ctx):
     d = derive("eq15")
@@ -67,12 +78,6 @@ def eq15(ctx):
         extra=f"printed / (p14 p13) = {d.steps['printed / (p14 p13)']}, int int p = "
               f"{d.steps['int int p']}; the root over the whole fraction would give ratio "
               f"{d.steps['other reading sqrt((1-c^2)/(2 sigma^2 pi)) / product']}")
-
-
-@check("eq16", paper_ref="Eq. (16), Sec. 3.2")
-def eq16(ctx):
-    return _row("eq16", "I = <log2 p(x1,x)/(p(x1)p(x))> = <log2 p(x1|x)/p(x1)> "
-                        "= int int p(x,s) log2 p(x|s)/p(x) dx ds")
 
 
 @check("eq16.binned", paper_ref="Eq. (16) and Sec. 4.2")
@@ -167,21 +172,6 @@ def eq20(ctx):
         lambda l13, l14: lambda xn, xo: -(l14(xn, xo) + l13(xo)) / math.log(2))
 
 
-@check("eq21", paper_ref="Eq. (21), Sec. 3.2 / App. A (lost)")
-def eq21(ctx):
-    return _row("eq21", "(lost) I = H(X_{t+1}) - H(X_{t+1}|X_t) = -1/2 log2(1-c^2)")
-
-
-@check("eq22", paper_ref="Eq. (22), Sec. 3.2 / App. A (lost)")
-def eq22(ctx):
-    return _row("eq22", "(lost) general expression I = 2H(X) - H(X_{t+1},X_t)")
-
-
-@check("eq31", paper_ref="Eq. (31), App. A.1 (lost)")
-def eq31(ctx):
-    return _row("eq31", "(lost) stationary Markov chain: predictive information = one-step MI")
-
-
 @check("eq32", paper_ref="Eq. (32), App. A.1-A.2 (lost)")
 def eq32(ctx):
     from predinfo_theory.quadrature import gaussian_entropy_quad
@@ -204,11 +194,6 @@ def a1(ctx):
                                 "(Schur, n = 2..4)")
 
 
-@check("A.1.symbolic", paper_ref="App. A.1")
-def a1_symbolic(ctx):
-    return _row("A.1.symbolic", "I(past_k; future_l) = I(X_{t+1};X_t) for all k, l")
-
-
 @check("A.1.numeric", paper_ref="App. A.1")
 def a1_numeric(ctx):
     from predinfo_theory.closed_form import mi_gaussian
@@ -224,26 +209,6 @@ def a1_numeric(ctx):
                                 f"1..20, {len(cs)} values of c in [-0.95, 0.95]: max "
                                 f"|I_kl - I_11| = {worst:.1e} bits",
                           tolerance="1e-12 bits", values={"max_abs_diff_bits": worst})
-
-
-@check("A.2", paper_ref="App. A.2 (start lost)")
-def a2(ctx):
-    return _row("A.2", "(lost start) H(X) = 1/2 log2(2 pi e sigma^2/(1-c^2))",
-                message="H(X) of eq. (13) by integration; the printed lines of A.2 are the "
-                        "sub-rows (quadratic form, inner integral, H(X,S), MI).")
-
-
-@check("A.2.quadratic_form", paper_ref="App. A.2")
-def a2_quadratic(ctx):
-    return _row("A.2.quadratic_form",
-                "1/2 int int dx ds p(x,s) ((x-cs)^2 + (1-c^2)s^2)/sigma^2 = 1")
-
-
-@check("A.2.inner_integral", paper_ref="App. A.2")
-def a2_inner(ctx):
-    return _row("A.2.inner_integral",
-                "= 1/2 int ds (1/sqrt(2 sigma^2 pi)) sqrt(1-c^2) exp(-(1-c^2)s^2/(2 sigma^2)) "
-                "(1 + (1-c^2) s^2/sigma^2) = 1")
 
 
 @check("A.2.joint_entropy", paper_ref="App. A.2")

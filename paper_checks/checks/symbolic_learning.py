@@ -14,21 +14,17 @@ import math
 
 import numpy as np
 
-from paper_checks import Outcome, Status, check
+from paper_checks import Status, check
 from paper_checks import transcriptions as T
-from paper_checks.checks._derived import derivation_row
-from paper_checks.checks._derived import derive as _tderive
+from paper_checks.checks._derived import DerivationCheck, measured_row, register, row
+from paper_checks.checks._derived import derive as _derive
 
 EXACT = "exact (sympy: rational cancel / simplify)"
 C_PRINTED = float(T.parse("eq30.value"))
 
 
-def _derive(pid):
-    return _tderive(pid)
-
-
 def _row(pid, claim, tolerance=EXACT, **kw):
-    return derivation_row(_derive(pid), claim, tolerance=tolerance, **kw)
+    return row(pid, claim, tolerance=tolerance, **kw)
 
 
 def _printed_numeric(key, **vals):
@@ -43,26 +39,22 @@ def _printed_numeric(key, **vals):
     return float(e.subs({names[k]: v for k, v in vals.items()}).evalf(30))
 
 
-@check("A.4", paper_ref="App. A.4", kind="equation")
-def a4(ctx):
-    return _row("A.4", "dI/dc via the chain rule dI/dL * dL/dc, x at the fixed point held "
-                "fixed; I = theta - 1/2 log2(1 - L^2)")
+_GEN = "Eq. (35), App. A.4 (generalised)"
 
-
-@check("A.4.dI_dL", paper_ref="App. A.4", kind="equation")
-def a4_di_dl(ctx):
-    return _row("A.4.dI_dL", "dI/dL = dI~/dL = L/((1 - L^2) ln 2) = (1/ln 2) e^{(2 ln 2) I~} L")
-
-
-@check("A.4.dL_dc", paper_ref="App. A.4", kind="equation")
-def a4_dl_dc(ctx):
-    return _row("A.4.dL_dc", "dL/dc = g'(z) + c x g''(z); g' = 1 - g^2, g'' = -2 g g'; "
-                "dL/dc = (1 - 2 z g(z)) g'(z)")
-
-
-@check("A.4.dI_dc", paper_ref="App. A.4", kind="equation")
-def a4_di_dc(ctx):
-    return _row("A.4.dI_dc", "dI/dc = L g'(z)/ln2 e^{(2 ln 2) I~} (1 - 2 z g(z))")
+#: the rows that are a derivation against the transcriptions and nothing else
+register((
+    DerivationCheck("A.4", "App. A.4", "dI/dc via the chain rule dI/dL * dL/dc, x at the fixed "
+                    "point held fixed; I = theta - 1/2 log2(1 - L^2)"),
+    DerivationCheck("A.4.dI_dL", "App. A.4",
+                    "dI/dL = dI~/dL = L/((1 - L^2) ln 2) = (1/ln 2) e^{(2 ln 2) I~} L"),
+    DerivationCheck("A.4.dL_dc", "App. A.4", "dL/dc = g'(z) + c x g''(z); g' = 1 - g^2, "
+                    "g'' = -2 g g'; dL/dc = (1 - 2 z g(z)) g'(z)"),
+    DerivationCheck("A.4.dI_dc", "App. A.4",
+                    "dI/dc = L g'(z)/ln2 e^{(2 ln 2) I~} (1 - 2 z g(z))"),
+    DerivationCheck("eq35", "Eq. (35), App. A.4", "Delta c = eps - 2 eps c x g(cx)"),
+    DerivationCheck("eq35.multichannel.gradient", _GEN, "(generalisation) dI/dC for "
+                    "J = diag(g'(Cx)) C at diagonal C, x held fixed", kind="extension"),
+), source=__file__, tolerance=EXACT)
 
 
 @check("A.4.total_derivative", paper_ref="App. A.4", kind="claim")
@@ -94,10 +86,10 @@ def a4_total(ctx):
             dLdc = 1.0 if c < 1 else float(f(c * float(stable_fixed_point(c))))
             c += 0.002 * math.copysign(1.0, L / ((1 - L * L) * math.log(2)) * dLdc)
         ends.append(c)
-    ok = d.agrees and all_neg and fd_err < 1e-6 and abs(below - 1.0) < 1e-8 \
+    ok = all_neg and fd_err < 1e-6 and abs(below - 1.0) < 1e-8 \
         and abs(ends[0] - 1) < 0.005 and abs(ends[1] - 1) < 0.005
-    return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+    return measured_row(
+        d, ok, Status.VERIFIED,
         claim="including the dependence of x on c the gradient ... drives c to the BP at c = 1"
               " (paper: 'gradient descent'; ascent of I is meant)",
         observed=f"dL/dc (total) = g'(z)(t - z(1+t^2))/(t(1-L)), t = tanh z: max over "
@@ -105,7 +97,6 @@ def a4_total(ctx):
                  f"vs finite differences of linear_gain: max err {fd_err:.1e}; "
                  f"ascent from c = 1.6 / 0.6 ends at {ends[0]:.4f} / {ends[1]:.4f}",
         tolerance="sign exact (sympy); finite differences 1e-6; ascent ends within 0.005 of 1",
-        message=d.note,
         values={"max_total_dLdc": float(vals.max()), "fd_err": fd_err, "ascent_ends": ends})
 
 
@@ -164,11 +155,6 @@ def eq34(ctx):
                 values={"absorbed_constant": 1 / math.log(2), "numeric_err": worst})
 
 
-@check("eq35", paper_ref="Eq. (35), App. A.4", kind="equation")
-def eq35(ctx):
-    return _row("eq35", "Delta c = eps - 2 eps c x g(cx)")
-
-
 @check("eq30", paper_ref="Eq. (30), Sec. 5", kind="equation")
 def eq30(ctx):
     from predinfo_theory import learn_map
@@ -202,9 +188,9 @@ def eq30_stationary(ctx):
     c_pkg, _ = learning_rule_fixed_point()
     d_sc, d_pkg = abs(sol[0] - c_sym), abs(c_pkg - c_sym)
     rounding_ok = abs(c_sym - C_PRINTED) <= 5e-4 and d.agrees
-    ok = d.agrees and rounding_ok and diff_mp < 1e-30 and d_sc < 1e-12 and d_pkg < 1e-14
-    return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+    ok = rounding_ok and diff_mp < 1e-30 and d_sc < 1e-12 and d_pkg < 1e-14
+    return measured_row(
+        d, ok, Status.VERIFIED,
         claim="1 = 2cxy = 2cx^2 and x = tanh(cx): numerical solution c = 1.191",
         observed=f"c = {mp.nstr(d.steps['c'], 20)}, x = {mp.nstr(d.steps['x'], 20)} "
                  f"(sympy nsolve, 40 digits; mpmath findroot differs by {diff_mp:.0e}, scipy "
@@ -212,8 +198,8 @@ def eq30_stationary(ctx):
                  f"{C_PRINTED} (line {T.TABLE['eq30.value'].line}) is the correct rounding: "
                  f"{rounding_ok} (|c - printed| = {abs(c_sym - C_PRINTED):.1e})",
         tolerance="printed value = correct 4-digit rounding; routes agree to 1e-12",
-        message=d.note, values={"c": c_sym, "x": float(d.steps["x"]),
-                                "scipy_diff": float(d_sc), "package_diff": float(d_pkg)})
+        values={"c": c_sym, "x": float(d.steps["x"]), "scipy_diff": float(d_sc),
+                "package_diff": float(d_pkg)})
 
 
 @check("eq30.anti_hebbian", paper_ref="Eq. (30), Sec. 5", kind="claim")
@@ -249,8 +235,7 @@ def eq30_anti_hebbian(ctx):
                 values={"rows": [list(v) for v in rows]})
 
 
-@check("eq35.multichannel.lyapunov", paper_ref="Eq. (35), App. A.4 (generalised)",
-       kind="extension")
+@check("eq35.multichannel.lyapunov", paper_ref=_GEN, kind="extension")
 def mc_lyapunov(ctx):
     from predinfo_theory.learning import loop_mi_gradient
 
@@ -276,15 +261,7 @@ def mc_lyapunov(ctx):
                 tolerance=EXACT + "; finite differences 1e-6", values={"fd_err": err})
 
 
-@check("eq35.multichannel.gradient", paper_ref="Eq. (35), App. A.4 (generalised)",
-       kind="extension")
-def mc_gradient(ctx):
-    return _row("eq35.multichannel.gradient", "(generalisation) dI/dC for J = diag(g'(Cx)) C "
-                "at diagonal C, x held fixed")
-
-
-@check("eq35.multichannel.reduction", paper_ref="Eq. (35), App. A.4 (generalised)",
-       kind="extension")
+@check("eq35.multichannel.reduction", paper_ref=_GEN, kind="extension")
 def mc_reduction(ctx):
     from predinfo_theory.learning import learn_loop, learning_rule_fixed_point
 

@@ -16,16 +16,30 @@ import sympy as sp
 
 from paper_checks import Outcome, Status, check
 from paper_checks import transcriptions as T
-from paper_checks.checks._derived import EXACT, derivation_row, derive, observed_of, status_of
+from paper_checks.checks._derived import (
+    EXACT,
+    derivation_row,
+    derive,
+    measured_row,
+    observed_of,
+    status_of,
+)
+from paper_checks.checks._derived import row as _row
+from predinfo_theory import simulate_loop, simulate_map
 from predinfo_theory import symbols as S
+
+
+def _at(expr, C, xv):
+    """A sympy expression in C_ij and x_i at the numbers ``C``, ``xv``, by sympy evalf."""
+    subs = {S.C11: C[0, 0], S.C12: C[0, 1], S.C21: C[1, 0], S.C22: C[1, 1],
+            S.x_1: xv[0], S.x_2: xv[1]}
+    return np.array(expr.subs(subs).evalf(20), dtype=float)
 
 
 def _printed_K_numeric(C, xv):
     """The printed controller (eq. 2 with g of line 156) at numbers, by sympy evalf."""
     K = T.parse("eq2").replace(S.g_f, sp.Lambda(S.z, T.parse("eq2.g"))).doit()
-    subs = {S.C11: C[0, 0], S.C12: C[0, 1], S.C21: C[1, 0], S.C22: C[1, 1],
-            S.x_1: xv[0], S.x_2: xv[1]}
-    return np.array(K.subs(subs).evalf(20), dtype=float).ravel()
+    return _at(K, C, xv).ravel()
 
 
 def _cases(ctx, pid, n=5):
@@ -33,28 +47,37 @@ def _cases(ctx, pid, n=5):
     return [(rng.normal(size=(2, 2)) * 2, rng.uniform(-1.5, 1.5, 2)) for _ in range(n)]
 
 
-def _loop_step(C, x0, sigma, seed):
-    from predinfo_theory import simulate_loop
+def _worst_case(ctx, pid, diff):
+    """The largest ``|diff(C, x)|`` over the random cases ``_cases(ctx, pid)``."""
+    worst = 0.0
+    for C, xv in _cases(ctx, pid):
+        worst = max(worst, float(np.max(np.abs(diff(C, xv)))))
+    return worst
 
+
+def _loop_step(C, x0, sigma, seed):
     return simulate_loop(C, sigma, 2, x0=x0, rng=seed)[1, 0]
 
 
-def _same_xi(step, sigma):
-    """One step at noise 0, sigma, 2 sigma with one seed: the noiseless part and whether the
-    noise enters additively as sigma * (the same xi)."""
-    x0_, x1_, x2_ = step(0.0), step(sigma), step(2 * sigma)
-    xi = (x1_ - x0_) / sigma
-    return x0_, xi, float(np.max(np.abs((x2_ - x0_) - 2 * sigma * xi)))
+def _map_step(c, x0, sigma, seed):
+    return float(simulate_map(c, sigma, 2, x0=x0, rng=seed)[1, 0])
 
 
-def _row(pid, claim, **kw):
-    return derivation_row(derive(pid), claim, **kw)
+def _same_xi(cases, step, reference, sigma=0.06):
+    """One ``step(*case, noise, seed)`` per case k (seed k) at noise 0, sigma and 2 sigma:
+    over the cases, the largest deviation of the noiseless part from ``reference(*case)``
+    and the largest departure of the noise from sigma * (the same xi)."""
+    worst_part = worst_xi = 0.0
+    for k, case in enumerate(cases):
+        x0_, x1_, x2_ = (step(*case, sg, k) for sg in (0.0, sigma, 2 * sigma))
+        xi = (x1_ - x0_) / sigma
+        worst_xi = max(worst_xi, float(np.max(np.abs((x2_ - x0_) - 2 * sigma * xi))))
+        worst_part = max(worst_part, float(np.max(np.abs(x0_ - reference(*case)))))
+    return worst_part, worst_xi
 
 
 @check("eq1", paper_ref="Eq. (1), Sec. 2.1")
 def eq1(ctx):
-    from predinfo_theory import simulate_map
-
     errs, odd = [], []
     for C, xv in _cases(ctx, "eq1"):
         k_code = _loop_step(C, xv, 0.0, 0)
@@ -157,7 +180,7 @@ def eq5_arena(ctx):
 
 @check("eq3", paper_ref="Eq. (3), Sec. 2.1")
 def eq3(ctx):
-    from predinfo_theory import arena, simulate_loop, simulate_map
+    from predinfo_theory import arena
 
     rng = ctx.rng("eq3")
     worst = 0.0
@@ -182,8 +205,6 @@ def eq3(ctx):
 def _map_error(ctx, pid, c=1.07, sigma=0.06, n=40_000):
     """The model's error xi_t = x_{t+1} - y_t of simulate_map: mean, sd/sigma, lag-1 corr,
     corr with x_t (the noise is white, zero mean, sd sigma and independent of the state)."""
-    from predinfo_theory import simulate_map
-
     xs = simulate_map(c, sigma, n, rng=ctx.rng(pid))[:, 0]
     e = xs[1:] - np.tanh(c * xs[:-1])
     return (float(e.mean() / sigma), float(e.std() / sigma),
@@ -206,8 +227,6 @@ def eq4(ctx):
 
 @check("eq5", paper_ref="Eq. (5), Sec. 2.2")
 def eq5(ctx):
-    from predinfo_theory import simulate_map
-
     xs = simulate_map(1.3, 0.0, 200, x0=0.3)[:, 0]
     worst = float(np.max(np.abs(xs[1:] - np.tanh(1.3 * xs[:-1]))))
     return _row("eq5", "x_{t+1} = y_t + xi_{t+1} (A = a 1, a = 1)", extra_ok=worst == 0.0,
@@ -218,15 +237,8 @@ def eq5(ctx):
 
 @check("eq6", paper_ref="Eq. (6), Sec. 2.2")
 def eq6(ctx):
-    from predinfo_theory import simulate_map
-
-    worst_psi, worst_xi = 0.0, 0.0
-    for k, (cv, x0) in enumerate(((0.9, 0.4), (1.07, -0.8), (2.0, 0.05))):
-        def step(sg, cv=cv, x0=x0, k=k):
-            return float(simulate_map(cv, sg, 2, x0=x0, rng=k)[1, 0])
-        psi, _, lin = _same_xi(step, 0.06)
-        worst_psi = max(worst_psi, abs(psi - float(np.tanh(cv * x0))))
-        worst_xi = max(worst_xi, lin)
+    worst_psi, worst_xi = _same_xi(((0.9, 0.4), (1.07, -0.8), (2.0, 0.05)), _map_step,
+                                   lambda cv, x0: float(np.tanh(cv * x0)))
     ok = worst_psi < 1e-15 and worst_xi < 1e-12
     return _row("eq6", "x_{t+1} = psi(x_t) + xi_{t+1}, psi(x) = F(x, K(x))", extra_ok=ok,
                 definition=True,
@@ -239,12 +251,8 @@ def eq6(ctx):
 @check("eq7", paper_ref="Eq. (7), Sec. 2.2")
 def eq7(ctx):
     Gp = T.parse("eq7")
-    worst = 0.0
-    for C, xv in _cases(ctx, "eq7"):
-        subs = {S.C11: C[0, 0], S.C12: C[0, 1], S.C21: C[1, 0], S.C22: C[1, 1],
-                S.x_1: xv[0], S.x_2: xv[1]}
-        want = np.array(Gp.subs(subs).evalf(20), dtype=float).ravel()
-        worst = max(worst, float(np.max(np.abs(_loop_step(C, xv, 0.0, 0) - want))))
+    worst = _worst_case(ctx, "eq7", lambda C, xv: _loop_step(C, xv, 0.0, 0)
+                        - _at(Gp, C, xv).ravel())
     return _row("eq7", "psi(x) = G(Cx), G_i(z) = tanh(z_i)", extra_ok=worst < 1e-12,
                 definition=True,
                 extra=f"code: noiseless simulate_loop step vs the printed G(Cx) at 5 random "
@@ -253,11 +261,7 @@ def eq7(ctx):
 
 @check("eq8", paper_ref="Eq. (8), Sec. 2.2")
 def eq8(ctx):
-    worst_g, worst_xi = 0.0, 0.0
-    for k, (C, xv) in enumerate(_cases(ctx, "eq8")):
-        g0, _, lin = _same_xi(lambda sg, C=C, xv=xv, k=k: _loop_step(C, xv, sg, k), 0.06)
-        worst_g = max(worst_g, float(np.max(np.abs(g0 - _printed_K_numeric(C, xv)))))
-        worst_xi = max(worst_xi, lin)
+    worst_g, worst_xi = _same_xi(_cases(ctx, "eq8"), _loop_step, _printed_K_numeric)
     ok = worst_g < 1e-12 and worst_xi < 1e-12
     return _row("eq8", "x_{t+1} = G(C x_t) + xi_{t+1}", extra_ok=ok, definition=True,
                 extra=f"code: one step of simulate_loop at sigma = 0, 0.06, 0.12 with one seed "
@@ -271,12 +275,8 @@ def eq8_jacobian(ctx):
     from predinfo_theory.dynamics import jacobian
 
     d = derive("eq8.jacobian")
-    worst = 0.0
-    for C, xv in _cases(ctx, "eq8.jacobian"):
-        subs = {S.C11: C[0, 0], S.C12: C[0, 1], S.C21: C[1, 0], S.C22: C[1, 1],
-                S.x_1: xv[0], S.x_2: xv[1]}
-        Js = np.array(sp.Matrix(d.derived).subs(subs).evalf(20), dtype=float)
-        worst = max(worst, float(np.max(np.abs(Js - jacobian(C, xv)))))
+    Js = sp.Matrix(d.derived)
+    worst = _worst_case(ctx, "eq8.jacobian", lambda C, xv: _at(Js, C, xv) - jacobian(C, xv))
     return derivation_row(d, "D psi(x) = diag(g'(Cx)) C", extra_ok=worst < 1e-12,
                           extra=f"dynamics.jacobian agrees to {worst:.1e} at 5 random (C, x)",
                           tolerance="exact (sympy); numeric twin 1e-12",
@@ -285,10 +285,8 @@ def eq8_jacobian(ctx):
 
 @check("eq8.symmetry", paper_ref="Eq. (8), Sec. 2.1-2.2")
 def eq8_symmetry(ctx):
-    worst = 0.0
-    for C, xv in _cases(ctx, "eq8.symmetry"):
-        worst = max(worst, float(np.max(np.abs(_loop_step(C, -xv, 0.0, 0)
-                                               + _loop_step(C, xv, 0.0, 0)))))
+    worst = _worst_case(ctx, "eq8.symmetry", lambda C, xv: _loop_step(C, -xv, 0.0, 0)
+                        + _loop_step(C, xv, 0.0, 0))
     return _row("eq8.symmetry", "controller invariant under inverting inputs and outputs",
                 extra_ok=worst < 1e-15,
                 extra=f"code: simulate_loop's noiseless step is odd to {worst:.1e}",
@@ -385,9 +383,8 @@ def eq10_error_row(ctx):
     band = (dl >= 1e-5) & (dl <= 1e-2)
     series = 0.6 * dl - 3 * dl**2 / 7
     slope = float(np.max(np.abs(rel[band] - series[band]) / dl[band]))
-    ok = d.agrees and monotone and slope < 1e-3
-    return Outcome(
-        Status.APPROXIMATION if ok else Status.FAILED,
+    return measured_row(
+        d, monotone and slope < 1e-3, Status.APPROXIMATION,
         claim="x* ~ +-sqrt(3(c-1)/c^3) 'for small u'",
         observed=f"relative error -3 delta/5 + 3 delta^2/7 + O(delta^3) (c = 1 + delta), "
                  f"measured: max abs {ab.max():.4f}, max rel {rel.max():.3f} on (1, 1.5]; "

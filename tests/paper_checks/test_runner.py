@@ -31,6 +31,24 @@ def test_registered_ids_name_paper_items():
     assert len({s.id for s in specs}) == len(specs)
 
 
+def test_table_rows_are_checks_of_their_module(tmp_path):
+    from paper_checks.checks._derived import DerivationCheck
+    from paper_checks.registry import REGISTRY, CheckContext
+
+    specs = {s.id: s for s in runner.load_checks()}
+    table = {i: s for i, s in specs.items() if isinstance(s.fn, DerivationCheck)}
+    assert {"eq11", "eq23", "A.4", "eq35.multichannel.gradient"} <= set(table)
+    assert specs["eq11"].source == "paper_checks/checks/symbolic_gaussian.py"
+    assert specs["eq23"].source == "paper_checks/checks/symbolic_bimodal.py"
+    assert specs["eq35.multichannel.gradient"].kind == "extension"
+    assert all(s.fn.id == i and s.paper_ref == s.fn.paper_ref for i, s in table.items())
+    ctx = CheckContext(out_dir=tmp_path, progress=False, use_cache=False)
+    out = REGISTRY.specs["A.4"].fn(ctx)  # the module's tolerance where a row names none
+    assert out.status is Status.VERIFIED
+    assert out.tolerance == "exact (sympy: rational cancel / simplify)"
+    assert REGISTRY.specs["A.2"].fn(ctx).message.startswith("H(X) of eq. (13) by integration")
+
+
 def test_report_covers_whole_paper_and_schema(tmp_path):
     rows = runner.run_checks(only=["eq1", "fig2"], out_dir=tmp_path, progress=False)
     doc = json.loads((tmp_path / "results.json").read_text())
