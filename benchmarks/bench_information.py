@@ -55,17 +55,26 @@ def histogram2d_binned(x, y, b=30):
     return mi_from_counts(np.histogram2d(x, y, bins=b)[0])
 
 
+def race(sizes, data, contenders, repeats):
+    """Time the contenders on the same inputs, size by size.
+
+    For each ``n`` in ``sizes``: the inputs ``data(n)`` (a tuple of arguments), then for
+    each function of ``contenders``, in order, ``best_time`` of ``fn(*data(n))`` over
+    ``repeats(n)`` runs.  Yields ``n, [(seconds, value), ...]``.
+    """
+    for n in sizes:
+        args = data(n)
+        yield n, [best_time(lambda fn=fn, args=args: fn(*args), repeats(n))
+                  for fn in contenders]
+
+
 def bench_binned(sizes):
     print("\n## binned MI, 30 bins over the data range (seconds, best of repeats)")
     print(f"{'N':>9} {'ours':>9} {'floor':>9} {'hist2d':>9} {'ours/floor':>11} "
           f"{'hist2d/ours':>12} {'MI bits':>9} {'max |diff|':>11}")
-    est = Binned(bins=30)
-    for n in sizes:
-        x, y = correlated(n)
-        reps = 7 if n <= 100_000 else 3
-        t_ours, v_ours = best_time(lambda x=x, y=y: est.estimate(x, y), reps)
-        t_floor, v_floor = best_time(lambda x=x, y=y: floor_binned(x, y), reps)
-        t_hist, v_hist = best_time(lambda x=x, y=y: histogram2d_binned(x, y), reps)
+    contenders = (Binned(bins=30).estimate, floor_binned, histogram2d_binned)
+    for n, [(t_ours, v_ours), (t_floor, v_floor), (t_hist, v_hist)] in race(
+            sizes, correlated, contenders, lambda n: 7 if n <= 100_000 else 3):
         diff = max(abs(v_ours - v_floor), abs(v_ours - v_hist))
         print(f"{n:>9.0e} {t_ours:>9.2e} {t_floor:>9.2e} {t_hist:>9.2e} "
               f"{t_ours / t_floor:>11.2f} {t_hist / t_ours:>12.1f} {v_ours:>9.4f} {diff:>11.1e}")
@@ -74,22 +83,22 @@ def bench_binned(sizes):
 def bench_streaming(sizes, n_series=8):
     print(f"\n## streaming one-step MI, {n_series} series, 30 bins on [-1, 1] (seconds)")
     print(f"{'N':>9} {'stream':>9} {'hist2d loop':>12} {'loop/stream':>12} {'max |diff|':>11}")
-    for n in sizes:
+
+    def walks(n):
         rng = np.random.default_rng(1)
-        x = np.tanh(rng.standard_normal((n, n_series)).cumsum(axis=0) * 0.01)
+        return (np.tanh(rng.standard_normal((n, n_series)).cumsum(axis=0) * 0.01),)
 
-        def stream(x=x):
-            return StreamingBinnedMI(bins=30, range=(-1, 1)).update(x).value()
+    def stream(x):
+        return StreamingBinnedMI(bins=30, range=(-1, 1)).update(x).value()
 
-        def loop(x=x):
-            xc = np.clip(x, -1, 1)
-            return np.array([mi_from_counts(np.histogram2d(
-                xc[:-1, i], xc[1:, i], bins=30, range=[[-1, 1], [-1, 1]])[0])
-                for i in range(n_series)])
+    def loop(x):
+        xc = np.clip(x, -1, 1)
+        return np.array([mi_from_counts(np.histogram2d(
+            xc[:-1, i], xc[1:, i], bins=30, range=[[-1, 1], [-1, 1]])[0])
+            for i in range(n_series)])
 
-        reps = 5 if n <= 100_000 else 2
-        t_s, v_s = best_time(stream, reps)
-        t_l, v_l = best_time(loop, reps)
+    for n, [(t_s, v_s), (t_l, v_l)] in race(sizes, walks, (stream, loop),
+                                            lambda n: 5 if n <= 100_000 else 2):
         print(f"{n:>9.0e} {t_s:>9.2e} {t_l:>12.2e} {t_l / t_s:>12.1f} "
               f"{np.max(np.abs(v_s - v_l)):>11.1e}")
 
@@ -97,16 +106,15 @@ def bench_streaming(sizes, n_series=8):
 def bench_ksg(sizes):
     from sklearn.feature_selection import mutual_info_regression
 
+    def sklearn_ksg(x, y):
+        return mutual_info_regression(x[:, None], y, n_neighbors=4, random_state=0)[0]
+
     print("\n## KSG, k = 4 (seconds; values in bits)")
     print(f"{'N':>9} {'ours':>9} {'sklearn':>9} {'sk/ours':>9} {'ours bits':>10} "
           f"{'sk bits':>9}")
-    est = KSG(k=4)
-    for n in sizes:
-        x, y = correlated(n, seed=2)
-        reps = 3 if n <= 10_000 else 1
-        t_ours, v_ours = best_time(lambda x=x, y=y: est.estimate(x, y), reps)
-        t_sk, v_sk = best_time(lambda x=x, y=y: mutual_info_regression(
-            x[:, None], y, n_neighbors=4, random_state=0)[0], reps)
+    for n, [(t_ours, v_ours), (t_sk, v_sk)] in race(
+            sizes, lambda n: correlated(n, seed=2), (KSG(k=4).estimate, sklearn_ksg),
+            lambda n: 3 if n <= 10_000 else 1):
         v_sk_bits = v_sk / math.log(2)
         print(f"{n:>9.0e} {t_ours:>9.2e} {t_sk:>9.2e} {t_sk / t_ours:>9.2f} {v_ours:>10.5f} "
               f"{v_sk_bits:>9.5f}")

@@ -46,16 +46,10 @@ import numpy as np
 import sympy as sp
 
 from predinfo_theory import fixed_points, linear_gain, simulate_loop, simulate_map
-from predinfo_theory.derivations import derive
+from predinfo_theory.display import show_derivation  # derive(paper_id), then display it
 from predinfo_theory.dynamics import eq10_error, eq10_fixed_point, is_stable
 
 sp.init_printing(use_latex="mathjax")  # LaTeX rendered by the browser
-
-
-def show(d):
-    """Display a Derivation (printed form, derived form, verdict, steps)."""
-    d.show()
-
 
 # %% [markdown]
 # ## Size of the run
@@ -80,12 +74,10 @@ SEED = 2008
 # whenever they exist.
 
 # %%
-d9 = derive("eq9")
-show(d9)
+d9 = show_derivation("eq9")
 
 # %%
-d9s = derive("eq9.stability")
-show(d9s)
+d9s = show_derivation("eq9.stability")
 
 # %% [markdown]
 # Numerically, `fixed_points(c)` returns all real roots of $x = \tanh(cx)$ (bracketing
@@ -131,12 +123,10 @@ plt.tight_layout()
 # claim about the paper).
 
 # %%
-d10 = derive("eq10")
-show(d10)
+d10 = show_derivation("eq10")
 
 # %%
-d_int = derive("eq10.intermediate")
-show(d_int)
+d_int = show_derivation("eq10.intermediate")
 
 # %% [markdown]
 # How good is eq. (10)?  Expanding the exact root in $\delta = c - 1$ gives
@@ -146,8 +136,7 @@ show(d_int)
 # bifurcation point (about 6 % at $c = 1.1$, 22 % at $c = 1.5$).
 
 # %%
-d_err = derive("eq10.error")
-show(d_err)
+d_err = show_derivation("eq10.error")
 
 # %%
 deltas = np.logspace(-4, 0.3, 60)

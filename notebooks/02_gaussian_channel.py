@@ -55,16 +55,10 @@ from predinfo_theory import (
     mutual_information,
     predictive_information,
 )
-from predinfo_theory.derivations import derive
+from predinfo_theory.display import show_derivation  # derive(paper_id), then display it
 from predinfo_theory.simulate import simulate_linear
 
 sp.init_printing(use_latex="mathjax")  # LaTeX rendered by the browser
-
-
-def show(d):
-    """Display a Derivation (printed form, derived form, verdict, steps)."""
-    d.show()
-
 
 # %% [markdown]
 # ## Size of the run
@@ -88,8 +82,7 @@ SEED = 11
 # invariant by the transition kernel (eq. 14), i.e. $\int p(x'\mid x)\,p(x)\,dx = p(x')$.
 
 # %%
-d13 = derive("eq13")
-show(d13)
+d13 = show_derivation("eq13")
 
 # %% [markdown]
 # **Eq. (15)**, the joint density in the stationary state, and **eq. (16)**, the MI as a
@@ -97,16 +90,13 @@ show(d13)
 # symbol $w$ stands for $1 - c^2$, which restricts to $0 < c < 1$.)
 
 # %%
-d15 = derive("eq15")
-show(d15)
+d15 = show_derivation("eq15")
 
 # %%
-d16 = derive("eq16")
-show(d16)
+d16 = show_derivation("eq16")
 
 # %%
-d17 = derive("eq17")
-show(d17)
+d17 = show_derivation("eq17")
 
 # %% [markdown]
 # **Eqs (18)-(22)**: the entropies.  $H(X) = \tfrac12\log_2(2\pi e\,\sigma^2/(1-c^2))$,
@@ -114,9 +104,7 @@ show(d17)
 # "general expression" (22) $I = 2H(X) - H(X_{t+1},X_t)$ gives eq. (17) again.
 
 # %%
-d_entropies = {k: derive(k) for k in ("eq18", "eq19", "eq20", "eq22")}
-for d in d_entropies.values():
-    show(d)
+d_entropies = {k: show_derivation(k) for k in ("eq18", "eq19", "eq20", "eq22")}
 
 # %% [markdown]
 # **Appendix A.2** computes the joint entropy by hand.  The derivation confirms the
@@ -127,12 +115,10 @@ for d in d_entropies.values():
 # line.
 
 # %%
-d_joint = derive("A.2.joint_entropy")
-show(d_joint)
+d_joint = show_derivation("A.2.joint_entropy")
 
 # %%
-d_a2mi = derive("A.2.mi")
-show(d_a2mi)
+d_a2mi = show_derivation("A.2.mi")
 
 # %% [markdown]
 # **Appendix A.1**: for the AR(1) chain the autocovariance is
@@ -143,12 +129,10 @@ show(d_a2mi)
 # one-step MI.
 
 # %%
-d_a1 = derive("A.1")
-show(d_a1)
+d_a1 = show_derivation("A.1")
 
 # %%
-d_a1s = derive("A.1.symbolic")
-show(d_a1s)
+d_a1s = show_derivation("A.1.symbolic")
 
 # %% [markdown]
 # ## The closed form and the simulation

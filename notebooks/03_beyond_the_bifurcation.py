@@ -61,16 +61,11 @@ from predinfo_theory import (
 )
 from predinfo_theory.closed_form import numeric
 from predinfo_theory.derivations import derive
+from predinfo_theory.display import show_derivation  # derive(paper_id), then display it
 from predinfo_theory.simulate import map_statistics
 from predinfo_theory.transfer import binned_quantities
 
 sp.init_printing(use_latex="mathjax")  # LaTeX rendered by the browser
-
-
-def show(d):
-    """Display a Derivation (printed form, derived form, verdict, steps)."""
-    d.show()
-
 
 # %% [markdown]
 # ## Size of the run
@@ -96,12 +91,10 @@ SEED = 33
 # MI, so the unimodal case is eq. (17) with $c \to L$ (eq. 25).
 
 # %%
-d24 = derive("eq24")
-show(d24)
+d24 = show_derivation("eq24")
 
 # %%
-d25 = derive("eq25")
-show(d25)
+d25 = show_derivation("eq25")
 
 # %% [markdown]
 # Above the BP, Appendix A.3 approximates the stationary density by two Gaussians of
@@ -111,12 +104,10 @@ show(d25)
 # one bit: eq. (26).
 
 # %%
-d_mix = derive("A.3.mixture_entropy")
-show(d_mix)
+d_mix = show_derivation("A.3.mixture_entropy")
 
 # %%
-d26 = derive("eq26")
-show(d26)
+d26 = show_derivation("eq26")
 
 # %% [markdown]
 # Two intermediate lines of A.3 are misprinted (a sign of the integral and a
@@ -195,9 +186,7 @@ plt.tight_layout()
 # the bimodal regime.
 
 # %%
-d27, d28 = derive("eq27"), derive("eq28")
-show(d27)
-show(d28)
+d27, d28 = show_derivation("eq27"), show_derivation("eq28")
 
 # %%
 fig, ax = plt.subplots(figsize=(5.5, 4))

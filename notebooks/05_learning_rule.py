@@ -49,15 +49,9 @@ from predinfo_theory import (
     mi_maximum,
     rule_adiabatic_point,
 )
-from predinfo_theory.derivations import derive
+from predinfo_theory.display import show_derivation  # derive(paper_id), then display it
 
 sp.init_printing(use_latex="mathjax")  # LaTeX rendered by the browser
-
-
-def show(d):
-    """Display a Derivation (printed form, derived form, verdict, steps)."""
-    d.show()
-
 
 # %% [markdown]
 # ## Size of the run
@@ -84,26 +78,21 @@ SEED = 5
 # eq. (26) is a constant and drops out of the gradient.
 
 # %%
-d_parts = {k: derive(k) for k in ("eq29", "A.4.dI_dL", "A.4.dL_dc", "A.4.dI_dc")}
-for d in d_parts.values():
-    show(d)
+d_parts = {k: show_derivation(k) for k in ("eq29", "A.4.dI_dL", "A.4.dL_dc", "A.4.dI_dc")}
 
 # %% [markdown]
 # Absorbing the positive factor into $\varepsilon$ (eq. 34) gives rule (35), and replacing
 # the fixed point by the current values gives rule (30).
 
 # %%
-d_rules = {k: derive(k) for k in ("eq34", "eq35", "eq30", "eq30.anti_hebbian")}
-for d in d_rules.values():
-    show(d)
+d_rules = {k: show_derivation(k) for k in ("eq34", "eq35", "eq30", "eq30.anti_hebbian")}
 
 # %% [markdown]
 # **The stationary point.**  Learning stops where $1 = 2cxy = 2cx^2$ with $x = \tanh(cx)$.
 # Substituting $c = 1/(2x^2)$ leaves one equation, $x = \tanh(1/(2x))$, with one root.
 
 # %%
-d_stat = derive("eq30.stationary")
-show(d_stat)
+d_stat = show_derivation("eq30.stationary")
 c_star, x_star = learning_rule_fixed_point()
 print(f"c* = {c_star:.12f}, x* = {x_star:.12f}   (printed: c = 1.191)")
 
@@ -126,8 +115,7 @@ plt.tight_layout()
 # to 1.191.
 
 # %%
-d_total = derive("A.4.total_derivative")
-show(d_total)
+d_total = show_derivation("A.4.total_derivative")
 
 # %% [markdown]
 # ## The rule online: $c(t)$ traces

@@ -1,8 +1,6 @@
 """Hypothesis properties of learning (the rule, eq. 30).
 
-Every property test of the area lives here (the example-based tests stay beside the
-area's other tests).  A counterexample hypothesis finds is pinned with ``@example`` on its
-property, so that it is checked on every run whatever the profile (tests/conftest.py).
+Where property tests live and how a counterexample is pinned: CONTRIBUTING.md.
 """
 
 import numpy as np

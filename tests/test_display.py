@@ -1,0 +1,31 @@
+"""show_derivation: one call derives a paper statement, displays it and returns it."""
+
+import pytest
+
+from predinfo_theory.derivations import derive
+from predinfo_theory.display import show_derivation
+
+
+def test_returns_the_derivation_it_displays(capsys):
+    shown = show_derivation("eq17")
+    out = capsys.readouterr().out
+    plain = derive("eq17")
+    assert (shown.id, shown.agrees, shown.erratum) == (plain.id, plain.agrees, plain.erratum)
+    assert str(shown.derived) == str(plain.derived) and str(shown.printed) == str(plain.printed)
+    assert list(shown.steps) == list(plain.steps)
+    plain.show()
+    assert out == capsys.readouterr().out  # the same display as Derivation.show
+    assert out.startswith("[eq17]  agrees with the printed form: True")
+
+
+def test_shows_a_wrong_printed_form_with_its_correction(capsys):
+    d = show_derivation("A.2.joint_entropy")
+    out = capsys.readouterr().out
+    assert not d.agrees and d.corrected is not None
+    assert "corrected form:" in out
+
+
+def test_unknown_id_raises_before_displaying(capsys):
+    with pytest.raises(ValueError, match=r"paper_id must be one of .*'eq99'"):
+        show_derivation("eq99")
+    assert capsys.readouterr().out == ""
