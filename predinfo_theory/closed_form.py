@@ -89,25 +89,47 @@ def _mi(entry: str, name: str, gain, base: float):
     return arr.item() if arr.ndim == 0 else arr
 
 
-def mi_gaussian(c: ArrayLike, *, base: float = 2) -> float | np.ndarray:
-    """One-step MI of the linear Gaussian channel x' = c x + N(0, sigma^2), eq. (17).
-
-    Parameters
-    ----------
-    c : float or array_like
-        Gain, ``|c| < 1`` (the channel has no stationary state otherwise).
-    base : float, default 2
+#: The docstring sections of the contract :func:`_mi` implements, shared by the functions
+#: below (``{gain}``: the name of their argument); :func:`_contract` fills them in.
+_CONTRACT = """\
+base : float, default 2
         Logarithm base of the result (2: bits, e: nats).
 
     Returns
     -------
     float or ndarray
-        ``I(X_{t+1}; X_t) = -1/2 log(1 - c^2)``, independent of sigma.
+        The MI in units of ``base``: a float for a scalar ``{gain}``, else an array of
+        its shape.
 
     Raises
     ------
     ValueError
-        If ``c`` is not finite or ``|c| >= 1``.
+        If ``{gain}`` is not finite or ``|{gain}| >= 1``."""
+
+
+def _contract(gain: str):
+    """Decorator: the docstring's line ``{contract}`` becomes :data:`_CONTRACT` for the
+    argument ``gain`` (so ``help()`` shows the whole numpydoc text)."""
+
+    def fill(fn):
+        if fn.__doc__:  # None under python -OO
+            fn.__doc__ = fn.__doc__.replace("{contract}", _CONTRACT.format(gain=gain))
+        return fn
+
+    return fill
+
+
+@_contract("c")
+def mi_gaussian(c: ArrayLike, *, base: float = 2) -> float | np.ndarray:
+    """One-step MI of the linear Gaussian channel x' = c x + N(0, sigma^2), eq. (17).
+
+    ``I(X_{t+1}; X_t) = -1/2 log(1 - c^2)``, independent of sigma.
+
+    Parameters
+    ----------
+    c : float or array_like
+        Gain, ``|c| < 1`` (the channel has no stationary state otherwise).
+    {contract}
 
     References
     ----------
@@ -121,6 +143,7 @@ def mi_gaussian(c: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     return _mi("eq17", "c", c, base)
 
 
+@_contract("L")
 def mi_unimodal(L: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     """Unimodal MI ``-1/2 log(1 - L^2)`` of the linearised channel, eq. (25).
 
@@ -128,16 +151,7 @@ def mi_unimodal(L: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     ----------
     L : float or array_like
         Linear gain ``L = c g'(c x*)`` at the stable fixed point, ``|L| < 1``.
-    base : float, default 2
-
-    Returns
-    -------
-    float or ndarray (bits unless ``base`` says otherwise)
-
-    Raises
-    ------
-    ValueError
-        If ``L`` is not finite or ``|L| >= 1``.
+    {contract}
 
     References
     ----------
@@ -151,23 +165,18 @@ def mi_unimodal(L: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     return _mi("eq25", "L", L, base)
 
 
+@_contract("L")
 def mi_bimodal(L: ArrayLike, *, base: float = 2) -> float | np.ndarray:
     """Bimodal MI ``1 - 1/2 log2(1 - L^2)`` (two equal, well-separated modes), eq. (26).
+
+    The leading 1 is one bit (which of the two modes the state is in); in units of
+    ``base`` it is ``log(2) / log(base)``.
 
     Parameters
     ----------
     L : float or array_like
         Linear gain at either of the two stable fixed points, ``|L| < 1``.
-    base : float, default 2
-
-    Returns
-    -------
-    float or ndarray (bits unless ``base`` says otherwise); the extra bit is one bit.
-
-    Raises
-    ------
-    ValueError
-        If ``L`` is not finite or ``|L| >= 1``.
+    {contract}
 
     References
     ----------

@@ -27,7 +27,8 @@ difference of the two results is the error estimate reported with every value.  
 Krylov solver and the stationary density are in :mod:`.solver`.
 
 May import: numpy, scipy (optimize, sparse.linalg), threadpoolctl,
-:mod:`predinfo_theory._validation`.
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.transfer._kernel` (the trapezoid
+grid and the Gaussian kernel it shares with the one-channel operator).
 """
 
 from __future__ import annotations
@@ -38,6 +39,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._validation import as_finite_array, check_positive
+from ..transfer._kernel import _gauss, _trapezoid
 
 __all__ = ["loop_grid_size", "symmetry_group", "as_controller", "TAIL", "RESOLUTION",
            "REFINE", "MAX_BYTES", "SIGMA_MIN"]
@@ -149,19 +151,6 @@ def loop_grid_size(C: ArrayLike, sigma: float, *, refine: bool = True) -> dict:
     return {"n": n, "n_refined": nr, "half_width": X, "bytes": need}
 
 
-def _grid(X: float, n: int):
-    x = np.linspace(-X, X, n)
-    w = np.full(n, x[1] - x[0])
-    w[0] *= 0.5
-    w[-1] *= 0.5
-    return x, w
-
-
-def _gauss(d: np.ndarray, sigma: float) -> np.ndarray:
-    """N(d; 0, sigma^2) for ``d`` already divided by sigma."""
-    return np.exp(-0.5 * d * d) / (sigma * math.sqrt(2.0 * math.pi))
-
-
 def _means(C, x):
     """m = tanh(C x) at the N = n^2 source points s = (j, k), j the x_1 index: (2, N)."""
     x1, x2 = np.meshgrid(x, x, indexing="ij")
@@ -173,7 +162,7 @@ class _Operator:
 
     def __init__(self, C, sigma, X, n):
         self.C, self.sigma, self.n = C, sigma, n
-        self.x, self.w = _grid(X, n)
+        self.x, self.w = _trapezoid(-X, X, n)
         self.W = np.outer(self.w, self.w).ravel()
         m = _means(C, self.x)
         self.m = m

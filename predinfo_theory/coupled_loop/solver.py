@@ -7,7 +7,7 @@ the joint densities of each wheel's ``(x_i', x_i)``, cached per (C, sigma, grid)
 refinement grid starts from the coarse solution interpolated by the Nystrom formula.
 
 May import: numpy, scipy.sparse.linalg, threadpoolctl, :mod:`.operator`,
-:mod:`predinfo_theory._validation`.
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.transfer._kernel` (the kernel).
 """
 
 from __future__ import annotations
@@ -21,9 +21,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._validation import check_positive
+from ..transfer._kernel import _gauss
 from .operator import (
     _NAMES,
-    _gauss,
     _group_indices,
     _means,
     _Operator,

@@ -22,7 +22,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..symbols import J, L, c, c_eff, dx, dx1, g_f, s, sigma, u, var, x, xi, xstar, z
-from . import Derivation
+from . import Derivation, bimodal_model
 from ._exact import with_g
 from ._exact import zero as _zero
 from .bimodal_model import (
@@ -42,24 +42,16 @@ from .bimodal_model import (
     joint_separation_expr,
     mi_bimodal_expr,
     mi_unimodal_expr,
-    mi_unimodal_log1p_expr,
+    mi_unimodal_log1p_expr,  # noqa: F401  (re-exported: __all__ below)
     mixture_gap_bound,
     mixture_gap_integral,
     mode_variance_expr,
     omega,
 )
 
-__all__ = [
-    "STATEMENTS",
-    "mi_unimodal_expr",
-    "mi_bimodal_expr",
-    "mi_unimodal_log1p_expr",
-    "gaussian_entropy_expr",
-    "mode_variance_expr",
-    "mixture_gap_integral",
-    "mixture_gap_bound",
-    "joint_separation_expr",
-]
+# the statements, and every public name of the model (imported above)
+__all__ = ["STATEMENTS"]
+__all__ += bimodal_model.__all__
 
 _t = sp.Symbol("t", nonnegative=True)
 

@@ -88,6 +88,24 @@ def _finite_check(name: str, arr: np.ndarray) -> None:
         raise ValueError(f"{name} must be finite, got an array containing {bad}")
 
 
+def _as_columns(name: str, arr: np.ndarray) -> np.ndarray:
+    """``arr`` of shape (n,) or (n, d), d >= 1, as (n, d) (a view); other shapes raise."""
+    if arr.ndim == 1:
+        arr = arr[:, None]
+    elif arr.ndim != 2:
+        raise ValueError(f"{name} must have shape (n,) or (n, d), got shape {arr.shape}")
+    if arr.shape[1] == 0:
+        raise ValueError(f"{name} must have at least one dimension, got shape {arr.shape}")
+    return arr
+
+
+def _as_bool(name: str, value) -> bool:
+    """A real bool (numpy.bool_ too) -> bool; anything else raises."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be a bool, got {value!r}")
+    return bool(value)
+
+
 def as_samples(name: str, value) -> np.ndarray:
     """Validate samples: shape (n,) or (n, d) of finite numbers -> float array (n, d)."""
     if isinstance(value, (str, bytes)) or value is None:
@@ -99,12 +117,7 @@ def as_samples(name: str, value) -> np.ndarray:
         arr = np.asarray(raw, dtype=float)
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be numeric, got {type(value).__name__}") from None
-    if arr.ndim == 1:
-        arr = arr[:, None]
-    elif arr.ndim != 2:
-        raise ValueError(f"{name} must have shape (n,) or (n, d), got shape {arr.shape}")
-    if arr.shape[1] == 0:
-        raise ValueError(f"{name} must have at least one dimension, got shape {arr.shape}")
+    arr = _as_columns(name, arr)
     _finite_check(name, arr)
     if arr.shape[0] < 2:
         raise ValueError(f"{name} must have at least 2 samples, got n = {arr.shape[0]}")

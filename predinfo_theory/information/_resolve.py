@@ -1,10 +1,18 @@
-"""Estimator lookup by name, and the base of the definition value objects."""
+"""Estimator lookup by name, and the bases of the definition value objects.
+
+:class:`Measure` runs the queries of every definition; :class:`SeriesMeasure` adds the
+``estimate`` / ``local`` / ``significance`` methods of the measures of one time series
+(:class:`~.definitions.PredictiveInformation`, :class:`~.infodynamics.EntropyRate`,
+:class:`~.infodynamics.ActiveInformationStorage`).
+"""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
-from .._validation import check_base
+from .._validation import check_base, check_int
 from ._core import Estimator, unit_name
 from ._permutation import permutation_null
 from .binned import Binned
@@ -13,7 +21,7 @@ from .gaussian import Gaussian
 from .kl import KozachenkoLeonenko
 from .ksg import KSG
 
-__all__ = ["resolve_estimator", "Measure"]
+__all__ = ["resolve_estimator", "Measure", "SeriesMeasure"]
 
 _NAMES = {"binned": Binned, "gaussian": Gaussian, "ksg": KSG, "discrete": Discrete,
           "kl": KozachenkoLeonenko}
@@ -36,7 +44,7 @@ def resolve_estimator(estimator) -> Estimator:
 class Measure:
     """Shared parts of the definitions: the base, the unit and the query runner.
 
-    A subclass (a frozen dataclass with a ``base`` field) implements
+    A subclass (a frozen dataclass with a ``base`` field and int fields >= 1) implements
     ``_blocks(estimator, *data, trials)`` -> prepared blocks, and sets ``kind`` (the
     query), ``permuted`` (the block a permutation test shuffles) and ``tail``.
     """
@@ -46,8 +54,15 @@ class Measure:
     tail = "upper"
     what = "mutual information"
 
-    def _check_base(self):
-        check_base(self.base)
+    def __post_init__(self):
+        """Validate the fields in order: ``base`` a logarithm base, every other one (the
+        block lengths, histories, delays and lags) an int >= 1."""
+        for field in dataclasses.fields(self):
+            value = getattr(self, field.name)
+            if field.name == "base":
+                check_base(value)
+            else:
+                check_int(field.name, value, minimum=1)
 
     @property
     def unit(self) -> str:
@@ -72,3 +87,33 @@ class Measure:
         blocks = self._blocks(est, *data, trials=trials)
         return permutation_null(est, self.kind, blocks, self.permuted, n_permutations, rng,
                                 self.base, self.tail, self.what)
+
+
+class SeriesMeasure(Measure):
+    """A measure of one time-first series (n,) or (n, d), or of an ensemble of trials.
+
+    A subclass implements ``_blocks(estimator, series, trials)`` (the delay embedding) and
+    says in its docstring how many rows a series gives and which block its permutation
+    test shuffles.
+    """
+
+    def estimate(self, series, estimator="binned", *, trials=False) -> float:
+        """Estimate from a time-first series (n,) or (n, d).
+
+        ``trials=True``: several trials (see :mod:`.embedding`), pooled.
+        """
+        return self._estimate(estimator, series, trials=trials)
+
+    def local(self, series, estimator="binned", *, trials=False) -> np.ndarray:
+        """Local values, one per embedded row (trials in order); their mean is the estimate."""
+        return self._local(estimator, series, trials=trials)
+
+    def significance(self, series, estimator="binned", n_permutations=200, *, rng=None,
+                     trials=False):
+        """Permutation test of the value against independence: a PermutationResult.
+
+        The rows of one block are permuted against the others (the class docstring says
+        which block, and which tail is significant).
+        """
+        return self._significance(estimator, series, n_permutations=n_permutations, rng=rng,
+                                  trials=trials)

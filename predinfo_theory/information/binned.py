@@ -12,7 +12,7 @@ import numpy as np
 
 from .._rng import as_rng
 from .._validation import check_int, to_base
-from ._core import Estimator, as_samples
+from ._core import Estimator, _as_bool, as_samples
 from .counts import _mi_bits
 from .plugin import plugin_local, plugin_value
 from .streaming import _check_range
@@ -20,12 +20,6 @@ from .streaming import _check_range
 __all__ = ["Binned"]
 
 _DENSE_MIN = 1 << 16  # a dense joint histogram of up to this many cells is always fine
-
-
-def _as_bool(name, value) -> bool:
-    if not isinstance(value, (bool, np.bool_)):
-        raise ValueError(f"{name} must be a bool, got {value!r}")
-    return bool(value)
 
 
 def _compact(labels: np.ndarray) -> tuple[np.ndarray, int]:

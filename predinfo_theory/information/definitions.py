@@ -15,9 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import check_int
 from ._core import as_samples, delay_embed
-from ._resolve import Measure, resolve_estimator
+from ._resolve import Measure, SeriesMeasure, resolve_estimator
 from .binned import Binned  # noqa: F401  (the doctests' namespace)
 from .embedding import as_trials, embed_trials
 
@@ -49,9 +48,6 @@ class MutualInformation(Measure):
 
     base: float = 2
 
-    def __post_init__(self):
-        self._check_base()
-
     def _blocks(self, est, x, y, trials=False):
         return list(est._pair(x, y))
 
@@ -69,7 +65,7 @@ class MutualInformation(Measure):
 
 
 @dataclass(frozen=True)
-class PredictiveInformation(Measure):
+class PredictiveInformation(SeriesMeasure):
     """Predictive information I(X_{t-k+1..t}; X_{t+1..t+l}) of a stationary series.
 
     Parameters
@@ -88,7 +84,9 @@ class PredictiveInformation(Measure):
     block flattened to k·d and l·d dimensions.  past = future = 1 gives the one-step MI
     I(X_{t+1}; X_t) of the paper's eq. (16); for a Markov chain every (k, l) gives the same
     value (data-processing / Markov property), e.g. −½ log₂(1 − c²) for the linear
-    channel x_{t+1} = c x_t + ξ (eq. 17).
+    channel x_{t+1} = c x_t + ξ (eq. 17).  ``local`` gives one value per pair (per trial,
+    in order); the permutation test permutes the future blocks against the past blocks
+    (upper tail).
 
     Examples
     --------
@@ -100,11 +98,6 @@ class PredictiveInformation(Measure):
     past: int = 1
     future: int = 1
     base: float = 2
-
-    def __post_init__(self):
-        check_int("past", self.past, minimum=1)
-        check_int("future", self.future, minimum=1)
-        self._check_base()
 
     def _series(self, series) -> np.ndarray:
         s = as_samples("series", series)
@@ -129,22 +122,6 @@ class PredictiveInformation(Measure):
             self._series(parts[0])  # raises the historical message
         return embed_trials({"series": parts}, self.embedding_spec()[1])
 
-    def estimate(self, series, estimator="binned", *, trials=False) -> float:
-        """Estimate the predictive information of a time-first series (n,) or (n, d).
-
-        ``trials=True``: several trials (see :mod:`.embedding`), pooled.
-        """
-        return self._estimate(estimator, series, trials=trials)
-
-    def local(self, series, estimator="binned", *, trials=False) -> np.ndarray:
-        """Local values of the embedded pairs, shape (n - k - l + 1,) (summed over trials)."""
-        return self._local(estimator, series, trials=trials)
-
-    def significance(self, series, estimator="binned", n_permutations=200, *, rng=None,
-                     trials=False):
-        """Permutation test (future blocks permuted against past blocks)."""
-        return self._significance(estimator, series, n_permutations=n_permutations, rng=rng,
-                                  trials=trials)
 
 
 def mutual_information(x, y, estimator="binned", *, base=2) -> float:

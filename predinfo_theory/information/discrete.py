@@ -10,16 +10,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._core import Estimator, _finite_check
+from ._core import Estimator, _as_bool, _as_columns, _finite_check
 from .plugin import plugin_local, plugin_value, row_codes
 
 __all__ = ["Discrete"]
-
-
-def _as_bool(name, value) -> bool:
-    if not isinstance(value, (bool, np.bool_)):
-        raise ValueError(f"{name} must be a bool, got {value!r}")
-    return bool(value)
 
 
 def as_labels(name: str, value) -> np.ndarray:
@@ -31,13 +25,7 @@ def as_labels(name: str, value) -> np.ndarray:
     if isinstance(value, (str, bytes)) or value is None:
         raise ValueError(f"{name} must be an array of integer or categorical values of shape "
                          f"(n,) or (n, d), got {value!r}")
-    arr = np.asarray(value)
-    if arr.ndim == 1:
-        arr = arr[:, None]
-    elif arr.ndim != 2:
-        raise ValueError(f"{name} must have shape (n,) or (n, d), got shape {arr.shape}")
-    if arr.shape[1] == 0:
-        raise ValueError(f"{name} must have at least one dimension, got shape {arr.shape}")
+    arr = _as_columns(name, np.asarray(value))
     if arr.shape[0] < 2:
         raise ValueError(f"{name} must have at least 2 samples, got n = {arr.shape[0]}")
     kind = arr.dtype.kind

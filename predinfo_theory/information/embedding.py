@@ -26,6 +26,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._core import _as_bool
+
 __all__ = ["as_trials", "embed_trials", "history_offsets"]
 
 
@@ -36,9 +38,7 @@ def history_offsets(length: int, tau: int, end: int = 0) -> list[int]:
 
 def as_trials(name: str, value, trials: bool, estimator) -> list[np.ndarray]:
     """Prepared (n_i, d) arrays, one per trial, of one variable (see the module docstring)."""
-    if not isinstance(trials, (bool, np.bool_)):
-        raise ValueError(f"trials must be a bool, got {trials!r}")
-    if not trials:
+    if not _as_bool("trials", trials):
         return [estimator._prepare(name, value)]
     if isinstance(value, (list, tuple)):
         parts = [np.asarray(v) for v in value]

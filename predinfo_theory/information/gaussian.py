@@ -16,7 +16,7 @@ import warnings
 import numpy as np
 
 from .._validation import as_finite_array, check_base
-from ._core import TERMS, Estimator, _user_stacklevel
+from ._core import TERMS, Estimator, _as_bool, _user_stacklevel
 
 __all__ = ["Gaussian"]
 
@@ -32,12 +32,6 @@ def _logdet(r: np.ndarray) -> float:
     if ev[0] <= _RCOND * ev[-1]:
         return -math.inf
     return float(np.sum(np.log(ev)))
-
-
-def _as_bool(name, value) -> bool:
-    if not isinstance(value, (bool, np.bool_)):
-        raise ValueError(f"{name} must be a bool, got {value!r}")
-    return bool(value)
 
 
 class Gaussian(Estimator):

@@ -8,6 +8,9 @@ embedding delay τ:
 * source past  X_{t+1−u}^{(l)} = (X_{t+1−u−(l−1)τ}, ..., X_{t+1−u}), u the source–target
   lag (u = 1: the source value at the same time as the target's last past value).
 
+A series of n values gives n − (k−1)τ − 1 rows (past, next value) per trial for
+:class:`ActiveInformationStorage` and :class:`EntropyRate`.
+
 These are JIDT's conventions (k, k_tau, l, l_tau, delay) with one τ for both histories;
 pyinform's ``transfer_entropy(source, target, k)`` is k, l = 1, τ = 1, u = 1, and
 infomeasure's ``te(..., src_hist_len=l, dest_hist_len=k, prop_time=u − 1)`` is the same
@@ -24,21 +27,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import check_int
-from ._resolve import Measure
+from ._resolve import Measure, SeriesMeasure
 from .embedding import as_trials, embed_trials, history_offsets
 
 __all__ = ["TransferEntropy", "ActiveInformationStorage", "EntropyRate", "transfer_entropy",
            "active_information_storage", "entropy_rate"]
 
 
-class _Series(Measure):
+@dataclass(frozen=True)
+class _Series(SeriesMeasure):
     """One-series measures: (past of length k, delay tau) against the next value."""
 
-    def _check_history(self):
-        check_int("k", self.k, minimum=1)
-        check_int("tau", self.tau, minimum=1)
-        self._check_base()
+    k: int = 1
+    tau: int = 1
+    base: float = 2
 
     def embedding_spec(self) -> tuple[str, list[tuple[str, list[int]]]]:
         """(query kind, [(variable, time offsets)] per block), see :mod:`.embedding`."""
@@ -49,20 +51,6 @@ class _Series(Measure):
     def _blocks(self, est, series, trials=False):
         parts = as_trials("series", series, trials, est)
         return embed_trials({"series": parts}, self.embedding_spec()[1])
-
-    def estimate(self, series, estimator="binned", *, trials=False) -> float:
-        """Estimate from a time-first series (n,) or (n, d); ``trials=True`` for ensembles."""
-        return self._estimate(estimator, series, trials=trials)
-
-    def local(self, series, estimator="binned", *, trials=False) -> np.ndarray:
-        """Local values, one per embedded row (n − (k−1)τ − 1 per trial, trials in order)."""
-        return self._local(estimator, series, trials=trials)
-
-    def significance(self, series, estimator="binned", n_permutations=200, *, rng=None,
-                     trials=False):
-        """Permutation test: the past rows are permuted against the next values."""
-        return self._significance(estimator, series, n_permutations=n_permutations, rng=rng,
-                                  trials=trials)
 
 
 @dataclass(frozen=True)
@@ -89,15 +77,9 @@ class ActiveInformationStorage(_Series):
     1.0
     """
 
-    k: int = 1
-    tau: int = 1
-    base: float = 2
     kind = "mi"
     permuted = 0
     what = "active information storage"
-
-    def __post_init__(self):
-        self._check_history()
 
 
 @dataclass(frozen=True)
@@ -126,16 +108,10 @@ class EntropyRate(_Series):
     0.0
     """
 
-    k: int = 1
-    tau: int = 1
-    base: float = 2
     kind = "cond_entropy"
     permuted = 1
     tail = "lower"
     what = "entropy rate"
-
-    def __post_init__(self):
-        self._check_history()
 
 
 @dataclass(frozen=True)
@@ -181,11 +157,6 @@ class TransferEntropy(Measure):
     kind = "cmi"
     permuted = 0
     what = "transfer entropy"
-
-    def __post_init__(self):
-        for name in ("k", "l", "tau", "lag"):
-            check_int(name, getattr(self, name), minimum=1)
-        self._check_base()
 
     def embedding_spec(self) -> tuple[str, list[tuple[str, list[int]]]]:
         """(query kind, [(variable, time offsets)] per block), see :mod:`.embedding`."""

@@ -52,9 +52,6 @@ class Entropy(Measure):
     kind = "entropy"
     what = "entropy"
 
-    def __post_init__(self):
-        self._check_base()
-
     def _blocks(self, est, x, trials=False):
         return [est._prepare("x", x)]
 
@@ -86,9 +83,6 @@ class ConditionalEntropy(Measure):
     kind = "cond_entropy"
     what = "conditional entropy"
     tail = "lower"
-
-    def __post_init__(self):
-        self._check_base()
 
     def _blocks(self, est, x, y, trials=False):
         return _same_n([est._prepare("x", x), est._prepare("y", y)], ("x", "y"))
@@ -124,9 +118,6 @@ class ConditionalMutualInformation(Measure):
     kind = "cmi"
     what = "conditional mutual information"
     permuted = 0
-
-    def __post_init__(self):
-        self._check_base()
 
     def _blocks(self, est, x, y, z, trials=False):
         return _same_n([est._prepare("x", x), est._prepare("y", y), est._prepare("z", z)],

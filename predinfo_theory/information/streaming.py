@@ -15,7 +15,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .._validation import as_finite_array, check_base, check_int, check_memory
-from ._core import unit_name
+from ._core import _as_bool, unit_name
 from .counts import entropy_from_counts, mi_from_counts
 
 __all__ = ["StreamingBinnedMI", "ConvergenceTrace", "bin_index"]
@@ -104,9 +104,7 @@ class StreamingBinnedMI:
         self.range = _check_range(range)
         self.lag = check_int("lag", lag, minimum=1)
         self.base = check_base(base)
-        if not isinstance(clamp, (bool, np.bool_)):
-            raise ValueError(f"clamp must be a bool, got {clamp!r}")
-        self.clamp = bool(clamp)
+        self.clamp = _as_bool("clamp", clamp)
         self.track_every = (None if track_every is None
                             else check_int("track_every", track_every, minimum=1))
         self._series_shape: tuple[int, ...] | None = None

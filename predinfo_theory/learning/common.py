@@ -1,4 +1,4 @@
-"""Pieces shared by the online learning rules: per-chain arguments, streams, bounds.
+"""Pieces shared by the online learning rules: per-chain arguments, bounds, what a run records.
 
 :data:`BLOCK` fixes how many steps of noise a chain draws at a time (so the streams never
 depend on the number of chains); :class:`LearningDiverged` is raised when a learned gain
@@ -61,6 +61,38 @@ def _mean_std(s1, s2, n_avg):
     """Mean and standard deviation from running sums of x and x^2 over ``n_avg`` steps."""
     mean = s1 / n_avg
     return mean, np.sqrt(np.maximum(s2 / n_avg - mean * mean, 0.0))
+
+
+def _schedule(n_steps: int, decimate, average_last):
+    """What a run of ``n_steps`` (validated) steps records and averages.
+
+    Returns ``(decimate, average_last, avg_from)``: a row every ``decimate`` steps (default
+    ``max(1, n_steps // 1000)``), the validated fraction ``average_last`` in (0, 1], and the
+    last step before the averaging window (the steps ``> avg_from`` are averaged).
+    """
+    decimate = max(1, n_steps // 1000) if decimate is None else decimate
+    decimate = check_int("decimate", decimate, minimum=1)
+    average_last = check_range("average_last", average_last, 0.0, 1.0, closed=(False, True))
+    return decimate, average_last, n_steps - max(1, int(round(average_last * n_steps)))
+
+
+def _record_block(buf, done, decimate, bad, rec_t, rec_c):
+    """Record a block of ``len(buf)`` steps after step ``done``: append the recorded rows
+    (every ``decimate``-th step) of ``buf`` to ``rec_c`` and their steps to ``rec_t``.
+
+    ``bad`` (steps, chains) flags the gains out of ``c_bounds``; the record then stops at
+    the first such step.  Returns ``(steps, first)``: the block's step numbers and the
+    (row, chain) of the first bad entry, or None.
+    """
+    steps = np.arange(done + 1, done + len(buf) + 1)
+    keep = steps % decimate == 0
+    first = None
+    if bad.any():
+        first = tuple(np.argwhere(bad)[0])
+        keep &= steps <= steps[first[0]]
+    rec_t.append(steps[keep])
+    rec_c.append(buf[keep])
+    return steps, first
 
 
 def _check_bounds(c_bounds, c0, name="c0"):

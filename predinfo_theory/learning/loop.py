@@ -36,13 +36,15 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._rng import learning_streams
-from .._validation import as_finite_array, check_int, check_positive, check_range
+from .._validation import as_finite_array, check_int, check_positive
 from .common import (
     BLOCK,
     MAX_RATE,
     LearningDiverged,
     _check_bounds,
     _infer_chains,
+    _record_block,
+    _schedule,
 )
 
 __all__ = ["LoopLearningResult", "loop_mi_gradient", "learn_loop"]
@@ -184,14 +186,11 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
         if x.shape not in ((2,), (n_chains, 2)):
             raise ValueError(f"x0 must have shape (2,) or ({n_chains}, 2), got {x.shape}")
         x = np.broadcast_to(x, (n_chains, 2)).copy()
-    decimate = max(1, n_steps // 1000) if decimate is None else decimate
-    decimate = check_int("decimate", decimate, minimum=1)
-    average_last = check_range("average_last", average_last, 0.0, 1.0, closed=(False, True))
+    decimate, average_last, avg_from = _schedule(n_steps, decimate, average_last)
     lo, hi = _check_bounds(c_bounds, C.ravel(), "C0")
     settings = dict(C0=C.copy(), sigma=sigma, eps=eps, rule=rule, x0=x.copy(),
                     n_steps=n_steps, decimate=decimate, average_last=average_last,
                     c_bounds=(lo, hi))
-    avg_from = n_steps - max(1, int(round(average_last * n_steps)))
     rec_t, rec_C = [np.array([0])], [C[None].copy()]
     acc = np.zeros((n_chains, 2, 2))
     done = 0
@@ -220,22 +219,16 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
                 C = C + eps * dC
                 x = y + noise[i]
                 buf[i] = C
-        steps = np.arange(done + 1, done + nb + 1)
         bad = ~((buf >= lo) & (buf <= hi)).all(axis=(2, 3))
-        keep = steps % decimate == 0
-        if bad.any():
-            row, chain = np.argwhere(bad)[0]
-            keep &= steps <= steps[row]
-            rec_t.append(steps[keep])
-            rec_C.append(buf[keep])
+        steps, first = _record_block(buf, done, decimate, bad, rec_t, rec_C)
+        if first is not None:
+            row, chain = first
             raise LearningDiverged(
                 f"C left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
                 f"(eps = {eps!r}, sigma = {sigma!r}, rule = {rule!r}, x0 = "
                 f"{settings['x0'][chain].tolist()}); eps may be too large",
                 t=np.concatenate(rec_t), trace=np.concatenate(rec_C), step=int(steps[row]),
                 chain=int(chain), value=float(np.abs(buf[row, chain]).max()))
-        rec_t.append(steps[keep])
-        rec_C.append(buf[keep])
         acc += buf[steps > avg_from].sum(axis=0)
         done += nb
     return LoopLearningResult(np.concatenate(rec_t), np.concatenate(rec_C), C.copy(),

@@ -13,16 +13,8 @@ from numpy.typing import ArrayLike
 
 from .._progress import progress_bar
 from .._rng import robot_streams
-from .._validation import check_int, check_positive, check_range
-from .common import (
-    BLOCK,
-    MAX_RATE,
-    LearningDiverged,
-    _check_bounds,
-    _infer_chains,
-    _mean_std,
-    _per_chain,
-)
+from .._validation import check_int, check_positive
+from . import common
 
 __all__ = ["ArenaLearningResult", "learn_arena"]
 
@@ -126,14 +118,12 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
 
     if channels not in ("shared", "separate"):
         raise ValueError(f"channels must be 'shared' or 'separate', got {channels!r}")
-    n_robots = _infer_chains(n_chains, c0)
-    c = _per_chain("c0", c0, n_robots)
-    eps = check_positive("eps", eps, maximum=MAX_RATE)
+    n_robots = common._infer_chains(n_chains, c0)
+    c = common._per_chain("c0", c0, n_robots)
+    eps = check_positive("eps", eps, maximum=common.MAX_RATE)
     sigma = check_positive("sigma", sigma, maximum=1e6)
     n_steps = check_int("n_steps", n_steps, minimum=1)
-    decimate = max(1, n_steps // 1000) if decimate is None else decimate
-    decimate = check_int("decimate", decimate, minimum=1)
-    average_last = check_range("average_last", average_last, 0.0, 1.0, closed=(False, True))
+    decimate, average_last, avg_from = common._schedule(n_steps, decimate, average_last)
     entropy_steps = n_steps if entropy_steps is None else entropy_steps
     entropy_steps = check_int("entropy_steps", entropy_steps, minimum=0)
     from ..arena.measures import FINE_BINS
@@ -141,13 +131,12 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     cells = check_int("cells", cells, minimum=1)
     if FINE_BINS % cells:  # checked before the run, not after it
         raise ValueError(f"cells must divide {FINE_BINS}, got {cells}")
-    lo, hi = _check_bounds(c_bounds, c)
+    lo, hi = common._check_bounds(c_bounds, c)
     gens = robot_streams(rng, n_robots)
     heading = np.array([g.uniform(-np.pi, np.pi) for g in gens])
     g_eval = gens[0].spawn(1)[0]  # spawning does not consume robot 0's draws
     world = World(arena, n_robots, rng=0, dt=dt, heading=heading)
     cc = np.stack([c, c], axis=1)  # per-wheel gains (equal for "shared")
-    avg_from = n_steps - max(1, int(round(average_last * n_steps)))
     rec_t, rec_c, rec_p = [0], [cc.copy()], [world.pose]
     s1 = np.zeros((n_robots, 2))
     s2 = np.zeros((n_robots, 2))
@@ -155,7 +144,7 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     bar = progress_bar(progress, n_steps, f"learn_arena ({n_robots} robots)")
     done = 0
     while done < n_steps:
-        nb = min(BLOCK, n_steps - done)
+        nb = min(common.BLOCK, n_steps - done)
         noise = sigma * np.stack([g.standard_normal((nb, 2)) for g in gens], axis=1)
         for i in range(nb):
             xs = world.sense() + noise[i]
@@ -171,7 +160,7 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
             if not np.all((cc >= lo) & (cc <= hi)):
                 chain = int(np.argwhere(~((cc >= lo) & (cc <= hi)).all(axis=1))[0, 0])
                 bar.close()
-                raise LearningDiverged(
+                raise common.LearningDiverged(
                     f"c left c_bounds [{lo}, {hi}] at step {step} in robot {chain} "
                     f"(eps = {eps!r}, sigma = {sigma!r}); eps may be too large",
                     t=np.array(rec_t), trace=np.array(rec_c), step=step, chain=chain,
@@ -186,7 +175,7 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
         done += nb
         bar.update(nb)
     bar.close()
-    mean, std = _mean_std(s1, s2, n_steps - avg_from)
+    mean, std = common._mean_std(s1, s2, n_steps - avg_from)
     trace = np.array(rec_c)
     evaluation, h = None, np.full(n_robots, np.nan)
     if entropy_steps >= 2:

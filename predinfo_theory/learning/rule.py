@@ -40,6 +40,8 @@ from .common import (
     _infer_chains,
     _mean_std,
     _per_chain,
+    _record_block,
+    _schedule,
 )
 
 __all__ = [
@@ -233,16 +235,13 @@ def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=No
     x = (np.array([g.uniform(-1.0, 1.0) for g in state]) if x0 is None
          else _per_chain("x0", x0, n_chains))
     n_steps = check_int("n_steps", n_steps, minimum=1)
-    decimate = max(1, n_steps // 1000) if decimate is None else decimate
-    decimate = check_int("decimate", decimate, minimum=1)
-    average_last = check_range("average_last", average_last, 0.0, 1.0, closed=(False, True))
+    decimate, average_last, avg_from = _schedule(n_steps, decimate, average_last)
     lo, hi = _check_bounds(c_bounds, c)
     noisy = bool(np.any(sig > 0))
     settings = dict(c0=c.copy(), sigma=sig.copy(), eps=ee.copy(), x0=x.copy(),
                     n_steps=n_steps, decimate=decimate, average_last=average_last,
                     c_bounds=(lo, hi))
 
-    avg_from = n_steps - max(1, int(round(average_last * n_steps)))  # first step averaged
     rec_t, rec_c = [np.array([0])], [c[None, :].copy()]
     s1 = np.zeros(n_chains)
     s2 = np.zeros(n_chains)
@@ -270,14 +269,10 @@ def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=No
                 c -= z
                 np.add(y, noise[i], out=x)
                 cbuf[i] = c
-        steps = np.arange(done + 1, done + nb + 1)
         bad = ~((cbuf >= lo) & (cbuf <= hi))
-        keep = steps % decimate == 0
-        if bad.any():
-            row, chain = np.argwhere(bad)[0]
-            keep &= steps <= steps[row]
-            rec_t.append(steps[keep])
-            rec_c.append(cbuf[keep])
+        steps, first = _record_block(cbuf, done, decimate, bad, rec_t, rec_c)
+        if first is not None:
+            row, chain = first
             bar.close()
             raise LearningDiverged(
                 f"c left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
@@ -285,8 +280,6 @@ def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=No
                 f"(sigma = {sig[chain]!r}, x0 = {settings['x0'][chain]!r})",
                 t=np.concatenate(rec_t), trace=np.concatenate(rec_c), step=int(steps[row]),
                 chain=int(chain), value=float(cbuf[row, chain]))
-        rec_t.append(steps[keep])
-        rec_c.append(cbuf[keep])
         win = cbuf[steps > avg_from]
         s1 += win.sum(axis=0)
         s2 += (win * win).sum(axis=0)

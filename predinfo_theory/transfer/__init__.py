@@ -2,9 +2,10 @@
 
 One module per concept:
 
-- :mod:`.operator`: the grid, the Gaussian kernel and the Nystrom solver (private helpers),
-  and on it the stationary density, differential entropy, conditional entropy and the
-  exact MI ``I(X_{t+1}; X_t)`` (eqs. 16, 18-21);
+- :mod:`.operator`: the grid and the Nystrom solver (private helpers), and on it the
+  stationary density, differential entropy, conditional entropy and the exact MI
+  ``I(X_{t+1}; X_t)`` (eqs. 16, 18-21); the trapezoid rule and the Gaussian kernel it
+  shares with :mod:`predinfo_theory.coupled_loop` are in :mod:`._kernel`;
 - :mod:`.spectral`: the mode-switching (relaxation) time from the odd part of the operator;
 - :mod:`.landmarks`: the maximum of the exact MI over c and the onset of bimodality;
 - :mod:`.binned`: the exact infinite-sample limit of the paper's 30-bin plug-in estimates.

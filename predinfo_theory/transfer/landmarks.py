@@ -7,7 +7,7 @@ transfer-operator grid of :mod:`.operator` so that the curves are smooth in
 c.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
 
 May import: numpy, scipy.optimize, :mod:`predinfo_theory._validation`, :mod:`.operator`,
-:mod:`.density`.
+:mod:`._kernel`.
 """
 
 from __future__ import annotations
@@ -18,7 +18,8 @@ import math
 import numpy as np
 
 from .._validation import check_pair, check_range, check_tolerance, to_base
-from .operator import _check_n, _check_sigma, _full, _gauss, _solve_tanh, exact_mutual_information
+from ._kernel import _gauss
+from .operator import _check_n, _check_sigma, _full, _solve_tanh, exact_mutual_information
 
 __all__ = ["mi_maximum", "bimodal_onset", "MIMaximum"]
 

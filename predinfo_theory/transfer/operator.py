@@ -20,10 +20,12 @@ differential entropy of the stationary density.  The paper's simulated estimates
 bins instead; :func:`~predinfo_theory.transfer.binned_quantities` gives the exact
 infinite-sample limit of those plug-in estimates.
 
-The grid, kernel and solver helpers (``_half_grid``, ``_gauss``, ``_solve_tanh``, ...) are
-private to :mod:`predinfo_theory.transfer` and imported by its other modules.
+The grid and solver helpers (``_half_grid``, ``_solve_tanh``, ...) are private to
+:mod:`predinfo_theory.transfer` and imported by its other modules; the trapezoid rule and
+the kernel are in :mod:`._kernel`.
 
-May import: numpy, scipy.linalg, threadpoolctl, :mod:`predinfo_theory._validation`.
+May import: numpy, scipy.linalg, threadpoolctl, :mod:`predinfo_theory._validation`,
+:mod:`._kernel`.
 """
 
 from __future__ import annotations
@@ -46,6 +48,7 @@ from .._validation import (
     check_positive,
     to_base,
 )
+from ._kernel import _gauss, _trapezoid
 
 #: interval half-width is 1 + TAIL * sigma (mass outside ~ exp(-TAIL^2/2) ~ 2e-22)
 TAIL = 10.0
@@ -157,15 +160,7 @@ def _check_n(n, c: float, sigma: float) -> int:
 
 def _half_grid(sigma: float, n: int, half_width: float | None = None):
     xw = 1.0 + TAIL * sigma if half_width is None else half_width
-    x = np.linspace(0.0, xw, n)
-    w = np.full(n, x[1] - x[0])
-    w[0] *= 0.5
-    w[-1] *= 0.5
-    return x, w
-
-
-def _gauss(d: np.ndarray, sigma: float) -> np.ndarray:
-    return np.exp(-0.5 * d * d) / (sigma * math.sqrt(2 * math.pi))
+    return _trapezoid(0.0, xw, n)
 
 
 def _even_operator(x: ArrayLike, w, m, sigma: float):

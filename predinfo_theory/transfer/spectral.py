@@ -8,7 +8,7 @@ small for the eigenvalue to resolve, it comes from an exact flux identity evalua
 space.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
 
 May import: numpy, scipy (sparse eigensolver, special), :mod:`predinfo_theory._validation`,
-:mod:`.operator`.
+:mod:`.operator`, :mod:`._kernel`.
 """
 
 from __future__ import annotations
@@ -20,7 +20,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._validation import check_finite
-from .operator import _check_n, _check_sigma, _gauss, _half_grid, _one_thread
+from ._kernel import _gauss
+from .operator import _check_n, _check_sigma, _half_grid, _one_thread
 
 __all__ = ["mixing_time", "log_mixing_time"]
 

@@ -5,15 +5,8 @@ import math
 import numpy as np
 import pytest
 
+from predinfo_theory import coupled_loop as cl
 from predinfo_theory import exact_mutual_information, mixing_time
-from predinfo_theory.coupled_loop import (
-    loop_entropy,
-    loop_gaussian_information,
-    loop_mixing_time,
-    loop_mutual_information,
-    loop_transfer_entropy,
-    loop_wheel_mutual_information,
-)
 
 SIGMA = 0.15
 # unimodal/unimodal, unimodal/bimodal, bimodal/bimodal (four modes), near the 1-D maximum
@@ -27,29 +20,29 @@ def test_diagonal_C_is_two_one_channel_maps(c1, c2):
     # for the eigen-solvers' tolerance)
     C = np.diag([c1, c2])
     i1, i2 = exact_mutual_information(c1, SIGMA), exact_mutual_information(c2, SIGMA)
-    mi = loop_mutual_information(C, SIGMA)
+    mi = cl.loop_mutual_information(C, SIGMA)
     assert mi.value == pytest.approx(i1 + i2, abs=1e-9) and mi.error < 1e-9
     assert mi.unit == "bit" and mi.nodes > 0
-    assert loop_wheel_mutual_information(C, SIGMA, 1).value == pytest.approx(i1, abs=1e-9)
-    assert loop_wheel_mutual_information(C, SIGMA, 2).value == pytest.approx(i2, abs=1e-9)
-    assert abs(loop_transfer_entropy(C, SIGMA, 2, 1).value) < 1e-9
-    assert abs(loop_transfer_entropy(C, SIGMA, 1, 2).value) < 1e-9
+    assert cl.loop_wheel_mutual_information(C, SIGMA, 1).value == pytest.approx(i1, abs=1e-9)
+    assert cl.loop_wheel_mutual_information(C, SIGMA, 2).value == pytest.approx(i2, abs=1e-9)
+    assert abs(cl.loop_transfer_entropy(C, SIGMA, 2, 1).value) < 1e-9
+    assert abs(cl.loop_transfer_entropy(C, SIGMA, 1, 2).value) < 1e-9
 
 
 @pytest.mark.parametrize("c1, c2", [(0.6, 0.9), (0.8, 1.1)])
 def test_diagonal_mixing_time_is_the_slower_channel(c1, c2):
     # eigenvalues of a tensor product are the products: lambda_2 = max of the channels'
-    t = loop_mixing_time(np.diag([c1, c2]), SIGMA)
+    t = cl.loop_mixing_time(np.diag([c1, c2]), SIGMA)
     ref = max(mixing_time(c1, SIGMA), mixing_time(c2, SIGMA))
     assert t.value == pytest.approx(ref, rel=1e-8) and t.unit == "steps"
 
 
 def test_entropy_and_base():
     C = np.array([[0.7, 0.3], [-0.2, 0.8]])
-    h, mi = loop_entropy(C, 0.2), loop_mutual_information(C, 0.2)
+    h, mi = cl.loop_entropy(C, 0.2), cl.loop_mutual_information(C, 0.2)
     # I = H(X) - H(X'|X), H(X'|X) = log2(2 pi e sigma^2) for two Gaussian channels
     assert mi.value == pytest.approx(h.value - math.log2(2 * math.pi * math.e * 0.04), abs=1e-12)
-    nats = loop_mutual_information(C, 0.2, base=math.e)
+    nats = cl.loop_mutual_information(C, 0.2, base=math.e)
     assert nats.unit == "nat" and nats.value == pytest.approx(mi.value * math.log(2), rel=1e-12)
 
 
@@ -60,13 +53,13 @@ LINEAR_C = np.array([[0.3, 0.2], [-0.1, 0.25]])
 
 
 def _errors(sigma):
-    g = loop_gaussian_information(LINEAR_C)
+    g = cl.loop_gaussian_information(LINEAR_C)
     return np.array([
-        loop_mutual_information(LINEAR_C, sigma).value - g["mi"],
-        loop_wheel_mutual_information(LINEAR_C, sigma, 1).value - g["wheel_mi"][0],
-        loop_wheel_mutual_information(LINEAR_C, sigma, 2).value - g["wheel_mi"][1],
-        loop_transfer_entropy(LINEAR_C, sigma, 2, 1).value - g["te"]["2->1"],
-        loop_transfer_entropy(LINEAR_C, sigma, 1, 2).value - g["te"]["1->2"],
+        cl.loop_mutual_information(LINEAR_C, sigma).value - g["mi"],
+        cl.loop_wheel_mutual_information(LINEAR_C, sigma, 1).value - g["wheel_mi"][0],
+        cl.loop_wheel_mutual_information(LINEAR_C, sigma, 2).value - g["wheel_mi"][1],
+        cl.loop_transfer_entropy(LINEAR_C, sigma, 2, 1).value - g["te"]["2->1"],
+        cl.loop_transfer_entropy(LINEAR_C, sigma, 1, 2).value - g["te"]["1->2"],
     ])
 
 
@@ -78,26 +71,26 @@ def test_linear_regime_matches_the_gaussian_log_determinants():
 
 
 def test_gaussian_closed_form_on_a_diagonal_and_its_bad_input():
-    g = loop_gaussian_information(np.diag([0.6, 0.3]))
+    g = cl.loop_gaussian_information(np.diag([0.6, 0.3]))
     assert g["mi"] == pytest.approx(-0.5 * math.log2(0.64) - 0.5 * math.log2(0.91), rel=1e-12)
     assert g["wheel_mi"][0] == pytest.approx(-0.5 * math.log2(0.64), rel=1e-12)
     assert g["te"]["2->1"] == pytest.approx(0.0, abs=1e-12)
     with pytest.raises(ValueError, match="spectral radius"):
-        loop_gaussian_information(np.diag([1.1, 0.3]))
+        cl.loop_gaussian_information(np.diag([1.1, 0.3]))
 
 
 def test_transfer_entropy_follows_the_coupling():
     # one-way drive 2 -> 1: positive T_{2->1}, T_{1->2} = 0 exactly (C_21 = 0)
     C = [[0.6, 0.5], [0.0, 0.6]]
-    assert loop_transfer_entropy(C, 0.2, 2, 1).value > 0.1
-    assert abs(loop_transfer_entropy(C, 0.2, 1, 2).value) < 1e-10
+    assert cl.loop_transfer_entropy(C, 0.2, 2, 1).value > 0.1
+    assert abs(cl.loop_transfer_entropy(C, 0.2, 1, 2).value) < 1e-10
 
 
 def test_bad_wheels_raise():
     with pytest.raises(ValueError, match="wheel must be 1 or 2, got 3"):
-        loop_wheel_mutual_information(np.eye(2), 0.2, 3)
+        cl.loop_wheel_mutual_information(np.eye(2), 0.2, 3)
     with pytest.raises(ValueError, match="source and target must differ"):
-        loop_transfer_entropy(np.eye(2), 0.2, 1, 1)
+        cl.loop_transfer_entropy(np.eye(2), 0.2, 1, 1)
 
 
 def test_mixing_time_of_the_linear_regime_and_of_a_rotation():
@@ -106,6 +99,6 @@ def test_mixing_time_of_the_linear_regime_and_of_a_rotation():
     # (relative error 7.0e-3 at sigma = 0.1, 1.8e-3 at 0.05 for the rotation: ratio ~4)
     C = np.array([[0.5, 0.3], [-0.3, 0.5]])
     lin = 1.0 / (1.0 - max(abs(np.linalg.eigvals(C))))
-    e1 = loop_mixing_time(C, 0.1).value / lin - 1
-    e2 = loop_mixing_time(C, 0.05).value / lin - 1
+    e1 = cl.loop_mixing_time(C, 0.1).value / lin - 1
+    e2 = cl.loop_mixing_time(C, 0.05).value / lin - 1
     assert abs(e1) < 0.01 and 3.5 < e1 / e2 < 4.5
