@@ -79,7 +79,7 @@ def bench_streaming(sizes, n_series=8):
         x = np.tanh(rng.standard_normal((n, n_series)).cumsum(axis=0) * 0.01)
 
         def stream(x=x):
-            return StreamingBinnedMI(bins=30, range=(-1, 1)).update(x).value()
+            return StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(x).value()
 
         def loop(x=x):
             xc = np.clip(x, -1, 1)

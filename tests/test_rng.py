@@ -65,15 +65,22 @@ def test_rng_is_keyword_only_in_every_public_function():
     import inspect
 
     import predinfo_theory as pt
+    from predinfo_theory import coupled_loop
 
     seen = []
     for mod in (pt, pt.arena, pt.information, pt.learning, pt.simulate, pt.sweeps, pt.testing,
-                pt.transfer):
+                pt.transfer, coupled_loop):
         for name in getattr(mod, "__all__", []):
             obj = getattr(mod, name)
-            if inspect.isfunction(obj) and "rng" in inspect.signature(obj).parameters:
-                kind = inspect.signature(obj).parameters["rng"].kind
-                assert kind is inspect.Parameter.KEYWORD_ONLY, f"{mod.__name__}.{name}"
-                seen.append(name)
+            # public functions, and the public methods (and constructors) of public classes
+            members = [(name, obj)] if inspect.isfunction(obj) else [
+                (f"{name}.{m}", f) for m, f in inspect.getmembers(obj, inspect.isfunction)
+                if not m.startswith("_") or m == "__init__"] if inspect.isclass(obj) else []
+            for label, fn in members:
+                if "rng" in inspect.signature(fn).parameters:
+                    kind = inspect.signature(fn).parameters["rng"].kind
+                    assert kind is inspect.Parameter.KEYWORD_ONLY, f"{mod.__name__}.{label}"
+                    seen.append(label)
     assert {"permutation_test", "simulate_map", "learn_arena", "run", "sweep",
-            "check_estimator"} <= set(seen)
+            "check_estimator", "Binned.shuffle_bias", "MutualInformation.significance",
+            "World.__init__"} <= set(seen)

@@ -242,7 +242,7 @@ def _bins_data(ctx, gains, n_steps, seed):
     from predinfo_theory.transfer import binned_quantities
 
     def compute():
-        accs = [StreamingBinnedMI(bins=b, range=(-1.0, 1.0)) for b in BINS]
+        accs = [StreamingBinnedMI(bins=b, value_range=(-1.0, 1.0)) for b in BINS]
         chunks = stream_map(gains, 0.06, n_steps, n_chains=1, rng=seed, chunk_steps=32768)
         if ctx.progress:
             from tqdm.auto import tqdm

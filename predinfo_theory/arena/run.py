@@ -285,8 +285,8 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     c0, c1 = Cw[:, 0, 0].copy(), Cw[:, 1, 1].copy()
 
     shape = (*G, n_robots)
-    mi = StreamingBinnedMI(bins=bins, range=(-1.0, 1.0), lag=1)
-    mi_clean = StreamingBinnedMI(bins=bins, range=(-1.0, 1.0), lag=1)
+    mi = StreamingBinnedMI(bins=bins, value_range=(-1.0, 1.0), lag=1)
+    mi_clean = StreamingBinnedMI(bins=bins, value_range=(-1.0, 1.0), lag=1)
     nf = measures.FINE_BINS ** 2
     visits = np.zeros(N * nf, dtype=np.int64)
     dist = np.zeros(N)

@@ -204,7 +204,7 @@ class Binned(Estimator):
         ly, ny = self.codes(y)
         return np.array([self._mi_labels(lx, nx, ly[p], ny, self.miller_madow) for p in perms])
 
-    def shuffle_bias(self, x, y, n_shuffles=20, rng=None, *, base=2) -> float:
+    def shuffle_bias(self, x, y, n_shuffles=20, *, rng=None, base=2) -> float:
         """Mean estimate over ``n_shuffles`` random permutations of y (surrogate bias).
 
         Shuffling destroys the dependence but keeps both marginal histograms, so the mean

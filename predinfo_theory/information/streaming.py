@@ -14,7 +14,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import as_finite_array, check_base, check_int, check_memory
+from .._validation import as_finite_array, check_base, check_int, check_memory, check_pair
 from ._core import _as_bool, unit_name
 from .counts import entropy_from_counts, mi_from_counts
 
@@ -63,16 +63,16 @@ class StreamingBinnedMI:
     Parameters
     ----------
     bins : int, default 30
-        Number of equal bins over ``range`` (>= 2).  The paper used 30.
-    range : (float, float), default (-1.0, 1.0)
-        Binning interval.
+        Number of equal bins over ``value_range`` (>= 2).  The paper used 30.
+    value_range : (float, float), default (-1.0, 1.0)
+        Binning interval (finite, low < high).
     lag : int, default 1
         Time lag (>= 1) between the two members of each pair.
     base : float, default 2
         Logarithm base of the estimates (2: bits).
     clamp : bool, default True
-        Put values outside ``range`` into the edge bins (paper's convention); when False an
-        out-of-range value raises ValueError.
+        Put values outside ``value_range`` into the edge bins (paper's convention); when
+        False an out-of-range value raises ValueError.
     track_every : int or None, default None
         If given, record the estimate of every series each time the number of pairs per
         series reaches a multiple of ``track_every`` (see :attr:`history`).  The records do
@@ -91,17 +91,17 @@ class StreamingBinnedMI:
     Examples
     --------
     >>> import numpy as np
-    >>> acc = StreamingBinnedMI(bins=2, range=(-1, 1))
+    >>> acc = StreamingBinnedMI(bins=2, value_range=(-1, 1))
     >>> x = np.array([-0.5, 0.5] * 50 + [-0.5])  # alternating: X_{t+1} determined by X_t
     >>> _ = acc.update(x[:33]).update(x[33:])
     >>> acc.n_pairs, acc.value()
     (100, 1.0)
     """
 
-    def __init__(self, bins=30, range=(-1.0, 1.0), lag=1, base=2, clamp=True,
+    def __init__(self, bins=30, value_range=(-1.0, 1.0), lag=1, base=2, clamp=True,
                  track_every=None):
         self.bins = check_int("bins", bins, minimum=2)
-        self.range = _check_range(range)
+        self.value_range = check_pair("value_range", value_range)
         self.lag = check_int("lag", lag, minimum=1)
         self.base = check_base(base)
         self.clamp = _as_bool("clamp", clamp)
@@ -138,7 +138,7 @@ class StreamingBinnedMI:
         if x.shape[0] == 0:
             return self
         n_series = self._tail.shape[1]
-        idx = bin_index(x.reshape(x.shape[0], n_series), self.bins, *self.range,
+        idx = bin_index(x.reshape(x.shape[0], n_series), self.bins, *self.value_range,
                         clamp=self.clamp, name="chunk")
         full = np.concatenate([self._tail, idx], axis=0) if self._tail.size else idx
         n_new = full.shape[0] - self.lag
@@ -169,17 +169,18 @@ class StreamingBinnedMI:
             start = stop
 
     def merge(self, other: StreamingBinnedMI):
-        """Add the counts of ``other`` (same bins, range, lag, series shape); returns self.
+        """Add the counts of ``other`` (same bins, value_range, lag, series shape): self.
 
         For pooling independent chains of the same process.  The tail of ``self`` is kept
         (so ``self`` can go on with its own series); ``history`` is not merged.
         """
         if not isinstance(other, StreamingBinnedMI):
             raise ValueError(f"other must be a StreamingBinnedMI, got {type(other).__name__}")
-        mine = (self.bins, self.range, self.lag)
-        theirs = (other.bins, other.range, other.lag)
+        mine = (self.bins, self.value_range, self.lag)
+        theirs = (other.bins, other.value_range, other.lag)
         if mine != theirs:
-            raise ValueError(f"other must have the same (bins, range, lag) {mine}, got {theirs}")
+            raise ValueError(f"other must have the same (bins, value_range, lag) {mine}, "
+                             f"got {theirs}")
         if other._series_shape is None:
             return self
         if self._series_shape is None:
@@ -262,6 +263,7 @@ class StreamingBinnedMI:
                                 np.stack(self._hist_v))
 
     def __repr__(self) -> str:
-        return (f"StreamingBinnedMI(bins={self.bins}, range={self.range}, lag={self.lag}, "
-                f"base={self.base:g}, clamp={self.clamp}, track_every={self.track_every}, "
+        return (f"StreamingBinnedMI(bins={self.bins}, value_range={self.value_range}, "
+                f"lag={self.lag}, base={self.base:g}, clamp={self.clamp}, "
+                f"track_every={self.track_every}, "
                 f"n_pairs={self._n_pairs}, series_shape={self._series_shape})")

@@ -166,7 +166,7 @@ def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | 
     check_memory("bins**2 * n_chains (times the number of gains)",
                  3 * 8.0 * bins * bins * size,  # the counts and two temporaries of their size
                  alternative="fewer bins or fewer chains per call")
-    acc = StreamingBinnedMI(bins=bins, range=value_range, base=base)
+    acc = StreamingBinnedMI(bins=bins, value_range=value_range, base=base)
     mom = _Moments()
     hist_n, hist_v, hist_c = [], [], []
     bar = progress_bar(progress, n_steps, "map_statistics")

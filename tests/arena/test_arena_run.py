@@ -43,7 +43,7 @@ def test_free_loop_with_a_general_matrix():
 
 def test_measures_agree_with_the_recorded_series():
     r = run(np.array([0.8, 1.1]), 0.06, 1200, n_chains=2, rng=9)
-    acc = StreamingBinnedMI(bins=30, range=(-1, 1)).update(r.sensors)
+    acc = StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(r.sensors)
     assert np.array_equal(r.mutual_information(), acc.value())
     assert np.allclose(r.entropy(), acc.entropy())
     assert np.allclose(r.conditional_entropy(), acc.conditional_entropy())

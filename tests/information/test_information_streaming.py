@@ -47,7 +47,7 @@ def test_chunking_invariance(cuts, lag, track_every):
 
 def test_counts_match_histogram2d_with_clamping():
     # independent route: clip to the range (paper's clamp), then np.histogram2d per series
-    acc = StreamingBinnedMI(bins=30, range=(-1, 1)).update(X)
+    acc = StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(X)
     xc = np.clip(X, -1, 1)
     for i in range(3):
         for j in range(2):
@@ -80,7 +80,7 @@ def test_scalar_series_and_base():
 
 def test_lag_pairs():
     x = np.arange(10.0) / 10  # bins of width 0.1 on [0, 1): value k/10 lands in bin k
-    acc = StreamingBinnedMI(bins=10, range=(0, 1), lag=3).update(x[:2]).update(x[2:])
+    acc = StreamingBinnedMI(bins=10, value_range=(0, 1), lag=3).update(x[:2]).update(x[2:])
     c = acc.joint_counts
     assert acc.n_pairs == 7
     assert all(c[k, k + 3] == 1 for k in range(7)) and c.sum() == 7
@@ -115,8 +115,12 @@ def test_history_records_every_track_every():
 def test_bad_input():
     with pytest.raises(ValueError, match="bins must be >= 2"):
         StreamingBinnedMI(bins=1)
-    with pytest.raises(ValueError, match="range"):
-        StreamingBinnedMI(range=(1, -1))
+    with pytest.raises(ValueError, match=r"value_range must be increasing \(low < high\)"):
+        StreamingBinnedMI(value_range=(1, -1))
+    with pytest.raises(ValueError, match="value_range must be a pair"):
+        StreamingBinnedMI(value_range=(0, 1, 2))
+    with pytest.raises(TypeError, match="range"):  # its name up to 0.2.0 (issue 10)
+        StreamingBinnedMI(range=(-1, 1))
     with pytest.raises(ValueError, match="lag"):
         StreamingBinnedMI(lag=0)
     with pytest.raises(ValueError, match="track_every"):

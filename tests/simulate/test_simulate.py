@@ -164,7 +164,7 @@ def test_map_statistics_equals_the_direct_route_and_ignores_chunking():
     s = map_statistics(gains, 0.06, 30_000, chunk_steps=777, track_every=1000, **kw)
     t = map_statistics(gains, 0.06, 30_000, chunk_steps=4096, track_every=1000, **kw)
     x = simulate_map(gains, 0.06, 30_000, **kw)
-    acc = StreamingBinnedMI(bins=30, range=(-1, 1)).update(x)
+    acc = StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(x)
     np.testing.assert_array_equal(s.mi, acc.value(axis=-1))
     np.testing.assert_array_equal(s.mi_chains, acc.value())
     np.testing.assert_array_equal(s.conditional_entropy, acc.conditional_entropy(axis=-1))
