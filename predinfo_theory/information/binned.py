@@ -15,7 +15,7 @@ from .._validation import check_int, to_base
 from ._core import Estimator, _as_bool, as_samples
 from .counts import _mi_bits
 from .plugin import plugin_local, plugin_value
-from .streaming import _check_range
+from .streaming import _check_range, bin_index
 
 __all__ = ["Binned"]
 
@@ -80,7 +80,9 @@ class Binned(Estimator):
             raise ValueError(f"name must be a non-empty string, got {name!r}")
         a = as_samples(name, a)
         b = self.bins
-        if self.range is None and a.shape[1] == 1:  # fast path: scalar range of one column
+        if self.range is not None:  # fixed bins: those of the streaming estimator
+            return bin_index(a, b, *self.range, clamp=self.clamp, name=name)
+        if a.shape[1] == 1:  # fast path: scalar range of one column
             col = a[:, 0]
             lo = col.min()
             with np.errstate(over="ignore"):
@@ -92,25 +94,16 @@ class Binned(Estimator):
             t *= b / width if width > 0 else 0.0
             np.minimum(t, b - 1, out=t)  # t >= 0 here; the maximum goes to the last bin
             return t.astype(np.int64)[:, None]
-        if self.range is None:
-            lo = a.min(axis=0)
-            with np.errstate(over="ignore"):
-                width = a.max(axis=0) - lo
-            if not np.all(np.isfinite(width)):
-                raise ValueError(f"{name} must have a finite range max - min, got "
-                                 f"{width.tolist()} (values too large to bin)")
-            scale = np.where(width > 0, b / np.where(width > 0, width, 1.0), 0.0)
-        else:
-            lo, hi = self.range
-            if not self.clamp:
-                out = (a < lo) | (a > hi)
-                if np.any(out):
-                    raise ValueError(f"{name} must lie in range [{lo}, {hi}] when clamp=False, "
-                                     f"got a value {a[out].ravel()[0]}")
-            scale = b / (hi - lo)
+        lo = a.min(axis=0)
+        with np.errstate(over="ignore"):
+            width = a.max(axis=0) - lo
+        if not np.all(np.isfinite(width)):
+            raise ValueError(f"{name} must have a finite range max - min, got "
+                             f"{width.tolist()} (values too large to bin)")
+        scale = np.where(width > 0, b / np.where(width > 0, width, 1.0), 0.0)
         t = a - lo
         t *= scale
-        np.clip(t, 0, b - 1, out=t)  # clamp to the edge bins; value == hi -> last bin
+        np.clip(t, 0, b - 1, out=t)  # the maximum goes to the last bin
         return t.astype(np.int64)
 
     def codes(self, digits: np.ndarray) -> tuple[np.ndarray, int]:
