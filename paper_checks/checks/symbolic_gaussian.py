@@ -95,7 +95,7 @@ def eq16_binned(ctx):
     reps = np.asarray(res.to_array("mi"), dtype=float).ravel()
     independent = len(set(reps.tolist())) == len(reps)
     x = simulate_map(c, sigma, 2 * n, burn_in=1000, rng=ctx.rng("eq16.binned"))[:, 0]
-    est = Binned(bins=30, range=(-1.0, 1.0)).estimate(x[:-1], x[1:])
+    est = Binned(bins=30, value_range=(-1.0, 1.0)).estimate(x[:-1], x[1:])
     errs = np.append(reps - exact, est - exact)
     ok = independent and bool(np.all(np.abs(errs) < 0.02))
     return _row("eq16", "the integral in eq. (16) replaced by the Riemann sum over 30 bins "

@@ -1,7 +1,7 @@
 """Binned (plug-in) MI estimator: equal bins per dimension, joint index, histogram counts.
 
 The paper's estimate (Sec. 3, Fig. 3): 30 bins on [−1, 1], out-of-range values clamped to
-the edge bins, plug-in entropies; :class:`Binned` with ``range=(-1, 1)`` reproduces it.
+the edge bins, plug-in entropies; :class:`Binned` with ``value_range=(-1, 1)`` reproduces it.
 """
 
 from __future__ import annotations
@@ -11,11 +11,11 @@ import math
 import numpy as np
 
 from .._rng import as_rng
-from .._validation import check_int, to_base
+from .._validation import check_int, check_pair, to_base
 from ._core import Estimator, _as_bool, as_samples
 from .counts import _mi_bits
 from .plugin import plugin_local, plugin_value
-from .streaming import _check_range, bin_index
+from .streaming import bin_index
 
 __all__ = ["Binned"]
 
@@ -37,11 +37,12 @@ class Binned(Estimator):
         Bins per dimension (>= 2).  A d-dimensional variable gets bins**d joint cells,
         indexed by its digits (mixed radix), so multi-dimensional blocks (delay
         embeddings for predictive information) are supported.
-    range : (float, float) or None, default None
-        Binning interval for every dimension; None takes each dimension's data range
-        [min, max] (for a time series: the range of the whole series).
+    value_range : (float, float) or None, default None
+        Binning interval for every dimension (finite, low < high); None takes each
+        dimension's data range [min, max] (for a time series: the range of the whole
+        series).
     clamp : bool, default True
-        With a fixed ``range``, put values outside it into the edge bins (the paper's
+        With a fixed ``value_range``, put values outside it into the edge bins (the paper's
         convention); when False an out-of-range value raises ValueError.
     miller_madow : bool, default False
         Add the Miller-Madow bias correction (m_x + m_y − m_xy − 1)/(2N) nats,
@@ -67,9 +68,10 @@ class Binned(Estimator):
 
     name = "binned"
 
-    def __init__(self, bins=30, range=None, clamp=True, miller_madow=False):
+    def __init__(self, bins=30, value_range=None, clamp=True, miller_madow=False):
         self.bins = check_int("bins", bins, minimum=2)
-        self.range = None if range is None else _check_range(range)
+        self.value_range = (None if value_range is None
+                            else check_pair("value_range", value_range))
         self.clamp = _as_bool("clamp", clamp)
         self.miller_madow = _as_bool("miller_madow", miller_madow)
 
@@ -80,8 +82,8 @@ class Binned(Estimator):
             raise ValueError(f"name must be a non-empty string, got {name!r}")
         a = as_samples(name, a)
         b = self.bins
-        if self.range is not None:  # fixed bins: those of the streaming estimator
-            return bin_index(a, b, *self.range, clamp=self.clamp, name=name)
+        if self.value_range is not None:  # fixed bins: those of the streaming estimator
+            return bin_index(a, b, *self.value_range, clamp=self.clamp, name=name)
         if a.shape[1] == 1:  # fast path: scalar range of one column
             col = a[:, 0]
             lo = col.min()

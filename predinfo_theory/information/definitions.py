@@ -180,7 +180,7 @@ def predictive_information(series, past=1, future=1, estimator="binned", *, base
         Block lengths k and l (>= 1); n >= k + l + 1.
     estimator : Estimator or {"binned", "gaussian", "ksg"}, default "binned"
         As in :func:`mutual_information`; Binned bins the whole series once (its range
-        when ``range`` is None) and then embeds the bin numbers.
+        when ``value_range`` is None) and then embeds the bin numbers.
     base : float, default 2
     trials : bool, default False
         ``series`` holds several trials (time first: (n_steps, n_trials[, d]) or a list of

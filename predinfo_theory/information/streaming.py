@@ -9,7 +9,6 @@ held in memory.
 
 from __future__ import annotations
 
-import math
 from typing import NamedTuple
 
 import numpy as np
@@ -26,16 +25,6 @@ class ConvergenceTrace(NamedTuple):
 
     n_pairs: np.ndarray  # shape (m,), int
     estimate: np.ndarray  # shape (m, *series_shape), units of the accumulator's base
-
-
-def _check_range(range_) -> tuple[float, float]:
-    try:
-        lo, hi = (float(v) for v in range_)
-    except (TypeError, ValueError):
-        raise ValueError(f"range must be a pair (low, high), got {range_!r}") from None
-    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-        raise ValueError(f"range must be finite with low < high, got {range_!r}")
-    return lo, hi
 
 
 def bin_index(x: np.ndarray, bins: int, lo: float, hi: float, *, clamp: bool = True,

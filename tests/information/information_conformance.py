@@ -40,7 +40,7 @@ CASES = [
     # Miller-Madow: i.i.d. bias 0.0025, sd 0.0007; Gaussian-truth bias -0.009, sd 0.006
     Case("binned-mm", lambda: Binned(bins=20, miller_madow=True), 20000, 0.035, 0.006),
     # the paper's style: fixed range, 30 bins, clamped tails; i.i.d. bias 0.031 (sd 0.0014)
-    Case("binned-range", lambda: Binned(bins=30, range=(-3, 3)), 20000, 0.05, 0.04),
+    Case("binned-range", lambda: Binned(bins=30, value_range=(-3, 3)), 20000, 0.05, 0.04),
     # covariance: sd 0.0134 at n = 2000 (unbiased to 1e-3); i.i.d. sd 0.0004
     Case("gaussian", Gaussian, 2000, 0.06, 0.004),
     # KSG k = 4: sd 0.021 at n = 2000, 0.014 at 4000; i.i.d. sd 0.010 at 4000

@@ -63,7 +63,7 @@ def test_binned_pi_equals_streaming_one_step_mi():
     # two routes to the paper's measurement (30 bins on [-1, 1], clamped): identical counts
     x = np.tanh(1.05 * ar1(0.5, 30000, 4) * 0.3)
     stream = StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(x).value()
-    batch = predictive_information(x, 1, 1, Binned(bins=30, range=(-1, 1)))
+    batch = predictive_information(x, 1, 1, Binned(bins=30, value_range=(-1, 1)))
     assert batch == pytest.approx(stream, abs=1e-12)
 
 
@@ -73,7 +73,7 @@ def test_binned_pi_bins_the_series_once():
     est = Binned(bins=6)
     pb, fb = PredictiveInformation(2, 2).embed(est.digits(x[:, None]).astype(float))
     with pytest.warns(ShortSeriesWarning):  # 6^4 joint cells need 6480 samples
-        ref = Binned(bins=6, range=(-0.5, 5.5)).estimate(pb, fb)
+        ref = Binned(bins=6, value_range=(-0.5, 5.5)).estimate(pb, fb)
     with pytest.warns(ShortSeriesWarning) as rec:
         assert predictive_information(x, 2, 2, est) == pytest.approx(ref, abs=1e-12)
     assert rec[0].filename == __file__  # the warning points at the caller

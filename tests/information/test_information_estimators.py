@@ -94,8 +94,8 @@ def test_ksg_validation():
 
 
 # ---------------------------------------------------------------- Binned
-@pytest.mark.parametrize("est", [Binned(bins=30), Binned(bins=12, range=(-2, 2)),
-                                 Binned(bins=7, range=(-1, 1))])
+@pytest.mark.parametrize("est", [Binned(bins=30), Binned(bins=12, value_range=(-2, 2)),
+                                 Binned(bins=7, value_range=(-1, 1))])
 def test_binned_matches_sklearn_mutual_info_score_on_bin_labels(est):
     x, y = _pair(5000, 6)
     lx = est.digits(x[:, None])[:, 0]
@@ -117,10 +117,10 @@ def test_binned_labels_match_histogram_edges():
 
 def test_binned_clamp_and_strict_range():
     x = np.array([-5.0, -1.0, -0.99, 0.0, 0.99, 1.0, 5.0])
-    d = Binned(bins=4, range=(-1, 1)).digits(x[:, None])[:, 0]
+    d = Binned(bins=4, value_range=(-1, 1)).digits(x[:, None])[:, 0]
     np.testing.assert_array_equal(d, [0, 0, 0, 2, 3, 3, 3])
     with pytest.raises(ValueError, match=r"x must lie in range \[-1.0, 1.0\]"):
-        Binned(bins=4, range=(-1, 1), clamp=False).estimate(x, x)
+        Binned(bins=4, value_range=(-1, 1), clamp=False).estimate(x, x)
 
 
 def test_binned_multidim_sparse_equals_dense_route():
@@ -151,9 +151,10 @@ def test_miller_madow_reduces_bias():
     plain, mm = [], []
     for _ in range(100):
         x, y, truth = _discrete_pair(1000, rng)
-        est = Binned(bins=8, range=(0, 8))
+        est = Binned(bins=8, value_range=(0, 8))
         plain.append(_quiet(est.estimate, x, y) - truth)
-        mm.append(_quiet(Binned(bins=8, range=(0, 8), miller_madow=True).estimate, x, y) - truth)
+        mm_est = Binned(bins=8, value_range=(0, 8), miller_madow=True)
+        mm.append(_quiet(mm_est.estimate, x, y) - truth)
     bias_plain, bias_mm = np.mean(plain), np.mean(mm)
     # sd of each mean over 100 replicates ~ 0.047 / 10 = 0.005 bits
     assert 0.02 < bias_plain < 0.05  # first-order theory 0.035 bits
@@ -175,8 +176,10 @@ def test_binned_validation():
         Binned(bins=1)
     with pytest.raises(ValueError, match="bins must be an integer"):
         Binned(bins=2.5)
-    with pytest.raises(ValueError, match="range"):
-        Binned(range=(0, 0))
+    with pytest.raises(ValueError, match=r"value_range must be increasing \(low < high\)"):
+        Binned(value_range=(0, 0))
+    with pytest.raises(TypeError, match="range"):  # its name up to 0.2.0 (issue 10)
+        Binned(range=(-1, 1))
     with pytest.raises(ValueError, match="miller_madow must be a bool"):
         Binned(miller_madow="yes")
     with pytest.raises(ValueError, match="n_shuffles"):
