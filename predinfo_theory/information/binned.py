@@ -1,7 +1,7 @@
 """Binned (plug-in) MI estimator: equal bins per dimension, joint index, histogram counts.
 
 The paper's estimate (Sec. 3, Fig. 3): 30 bins on [−1, 1], out-of-range values clamped to
-the edge bins, plug-in entropies; :class:`Binned` with ``range=(-1, 1)`` reproduces it.
+the edge bins, plug-in entropies; :class:`Binned` with ``value_range=(-1, 1)`` reproduces it.
 """
 
 from __future__ import annotations
@@ -11,21 +11,15 @@ import math
 import numpy as np
 
 from .._rng import as_rng
-from .._validation import check_int, to_base
-from ._core import Estimator, as_samples
+from .._validation import check_int, check_pair, to_base
+from ._core import Estimator, _as_bool, as_samples
 from .counts import _mi_bits
 from .plugin import plugin_local, plugin_value
-from .streaming import _check_range
+from .streaming import bin_index
 
 __all__ = ["Binned"]
 
 _DENSE_MIN = 1 << 16  # a dense joint histogram of up to this many cells is always fine
-
-
-def _as_bool(name, value) -> bool:
-    if not isinstance(value, (bool, np.bool_)):
-        raise ValueError(f"{name} must be a bool, got {value!r}")
-    return bool(value)
 
 
 def _compact(labels: np.ndarray) -> tuple[np.ndarray, int]:
@@ -43,11 +37,12 @@ class Binned(Estimator):
         Bins per dimension (>= 2).  A d-dimensional variable gets bins**d joint cells,
         indexed by its digits (mixed radix), so multi-dimensional blocks (delay
         embeddings for predictive information) are supported.
-    range : (float, float) or None, default None
-        Binning interval for every dimension; None takes each dimension's data range
-        [min, max] (for a time series: the range of the whole series).
+    value_range : (float, float) or None, default None
+        Binning interval for every dimension (finite, low < high); None takes each
+        dimension's data range [min, max] (for a time series: the range of the whole
+        series).
     clamp : bool, default True
-        With a fixed ``range``, put values outside it into the edge bins (the paper's
+        With a fixed ``value_range``, put values outside it into the edge bins (the paper's
         convention); when False an out-of-range value raises ValueError.
     miller_madow : bool, default False
         Add the Miller-Madow bias correction (m_x + m_y − m_xy − 1)/(2N) nats,
@@ -73,9 +68,10 @@ class Binned(Estimator):
 
     name = "binned"
 
-    def __init__(self, bins=30, range=None, clamp=True, miller_madow=False):
+    def __init__(self, bins=30, value_range=None, clamp=True, miller_madow=False):
         self.bins = check_int("bins", bins, minimum=2)
-        self.range = None if range is None else _check_range(range)
+        self.value_range = (None if value_range is None
+                            else check_pair("value_range", value_range))
         self.clamp = _as_bool("clamp", clamp)
         self.miller_madow = _as_bool("miller_madow", miller_madow)
 
@@ -86,7 +82,9 @@ class Binned(Estimator):
             raise ValueError(f"name must be a non-empty string, got {name!r}")
         a = as_samples(name, a)
         b = self.bins
-        if self.range is None and a.shape[1] == 1:  # fast path: scalar range of one column
+        if self.value_range is not None:  # fixed bins: those of the streaming estimator
+            return bin_index(a, b, *self.value_range, clamp=self.clamp, name=name)
+        if a.shape[1] == 1:  # fast path: scalar range of one column
             col = a[:, 0]
             lo = col.min()
             with np.errstate(over="ignore"):
@@ -98,25 +96,16 @@ class Binned(Estimator):
             t *= b / width if width > 0 else 0.0
             np.minimum(t, b - 1, out=t)  # t >= 0 here; the maximum goes to the last bin
             return t.astype(np.int64)[:, None]
-        if self.range is None:
-            lo = a.min(axis=0)
-            with np.errstate(over="ignore"):
-                width = a.max(axis=0) - lo
-            if not np.all(np.isfinite(width)):
-                raise ValueError(f"{name} must have a finite range max - min, got "
-                                 f"{width.tolist()} (values too large to bin)")
-            scale = np.where(width > 0, b / np.where(width > 0, width, 1.0), 0.0)
-        else:
-            lo, hi = self.range
-            if not self.clamp:
-                out = (a < lo) | (a > hi)
-                if np.any(out):
-                    raise ValueError(f"{name} must lie in range [{lo}, {hi}] when clamp=False, "
-                                     f"got a value {a[out].ravel()[0]}")
-            scale = b / (hi - lo)
+        lo = a.min(axis=0)
+        with np.errstate(over="ignore"):
+            width = a.max(axis=0) - lo
+        if not np.all(np.isfinite(width)):
+            raise ValueError(f"{name} must have a finite range max - min, got "
+                             f"{width.tolist()} (values too large to bin)")
+        scale = np.where(width > 0, b / np.where(width > 0, width, 1.0), 0.0)
         t = a - lo
         t *= scale
-        np.clip(t, 0, b - 1, out=t)  # clamp to the edge bins; value == hi -> last bin
+        np.clip(t, 0, b - 1, out=t)  # the maximum goes to the last bin
         return t.astype(np.int64)
 
     def codes(self, digits: np.ndarray) -> tuple[np.ndarray, int]:
@@ -210,7 +199,7 @@ class Binned(Estimator):
         ly, ny = self.codes(y)
         return np.array([self._mi_labels(lx, nx, ly[p], ny, self.miller_madow) for p in perms])
 
-    def shuffle_bias(self, x, y, n_shuffles=20, rng=None, *, base=2) -> float:
+    def shuffle_bias(self, x, y, n_shuffles=20, *, rng=None, base=2) -> float:
         """Mean estimate over ``n_shuffles`` random permutations of y (surrogate bias).
 
         Shuffling destroys the dependence but keeps both marginal histograms, so the mean
