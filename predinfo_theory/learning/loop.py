@@ -220,6 +220,11 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
                 C = C + eps * dC
                 x = y + noise[i]
                 buf[i] = C
+                if rule == "lyapunov" and not np.isfinite(C).all():
+                    # the next gradient would fail on it: end the block here so the check
+                    # below reports this step (the exact gradient is NaN past the edge)
+                    nb, buf = i + 1, buf[:i + 1]
+                    break
         steps = np.arange(done + 1, done + nb + 1)
         bad = ~((buf >= lo) & (buf <= hi)).all(axis=(2, 3))
         keep = steps % decimate == 0
@@ -228,12 +233,13 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
             keep &= steps <= steps[row]
             rec_t.append(steps[keep])
             rec_C.append(buf[keep])
+            value = float(np.abs(buf[row, chain]).max())
             raise LearningDiverged(
                 f"C left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
-                f"(eps = {eps!r}, sigma = {sigma!r}, rule = {rule!r}, x0 = "
-                f"{settings['x0'][chain].tolist()}); eps may be too large",
+                f"(max |C| = {value!r}, eps = {eps!r}, sigma = {sigma!r}, rule = {rule!r}, "
+                f"x0 = {settings['x0'][chain].tolist()}); eps may be too large",
                 t=np.concatenate(rec_t), trace=np.concatenate(rec_C), step=int(steps[row]),
-                chain=int(chain), value=float(np.abs(buf[row, chain]).max()))
+                chain=int(chain), value=value)
         rec_t.append(steps[keep])
         rec_C.append(buf[keep])
         acc += buf[steps > avg_from].sum(axis=0)

@@ -208,3 +208,20 @@ def test_learn_map_random_x0_is_the_simulators_x0():
     r = learn_map(1.0, 0.1, 1, eps=1e-9, n_chains=3, rng=5, decimate=1)
     x = simulate_map(1.0, 0.1, 1, n_chains=3, rng=5)
     np.testing.assert_array_equal(r.settings["x0"], x[0])
+
+
+def test_loop_lyapunov_divergence_raises_learning_diverged_at_its_step():
+    # regression: past the stability edge the exact gradient is NaN; C became NaN and the
+    # next step's gradient raised a plain "C must be finite" instead of LearningDiverged
+    kwargs = dict(eps=0.05, rule="lyapunov", rng=0, decimate=1)
+    with pytest.raises(LearningDiverged, match="rule = 'lyapunov'") as info:
+        learn_loop(0.5 * np.eye(2), 0.1, 3000, **kwargs)
+    err = info.value
+    assert err.chain == 0 and not (-10 <= err.value <= 10)  # here nan
+    assert err.t[-1] == err.step and err.trace.shape == (err.step + 1, 1, 2, 2)
+    bad = err.trace[-1, 0]
+    assert not np.all(np.isfinite(bad) & (np.abs(bad) <= 10))
+    # the same run one step shorter is fine: the error names the first step out of bounds
+    before = learn_loop(0.5 * np.eye(2), 0.1, err.step - 1, **kwargs)
+    assert np.all(np.abs(before.C_trace) <= 10)
+    np.testing.assert_array_equal(before.C_trace, err.trace[:-1])
