@@ -239,11 +239,12 @@ def check_memory(what: str, n_bytes: float, *, alternative: str,
             f"{_bytes(limit)} available; use {alternative} instead")
 
 
-def check_base(base) -> float:
-    """Validate a logarithm base (``2`` for bits, ``math.e`` for nats, ...)."""
-    b = check_finite("base", base)
+def check_base(base, name: str = "base") -> float:
+    """Validate a logarithm base (``2`` for bits, ``math.e`` for nats, ...); errors name
+    ``name``."""
+    b = check_finite(name, base)
     if b <= 0 or b == 1:
-        raise ValueError(f"base must be > 0 and != 1, got {base!r}")
+        raise ValueError(f"{name} must be > 0 and != 1, got {base!r}")
     return b
 
 

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._rng import as_rng
-from .._validation import check_base, check_int, check_positive
+from .._validation import check_base, check_int, check_memory, check_positive
 from ..information import Estimator, ShortSeriesWarning
 from .exact import ExactCase, exact_cases, get_exact_case
 
@@ -99,6 +99,30 @@ class EstimatorReport:
 
 
 _ENTROPIES = ("entropy", "cond_entropy")
+#: the queries an exact case can pose (:attr:`ExactCase.kind`)
+_KINDS = (*_ENTROPIES, "mi", "cmi")
+#: bytes per repeat kept while a case runs (its child stream and its estimate)
+_REPEAT_BYTES = 1024
+#: bytes per embedded sample and block column (the simulated series, its blocks, copies)
+_SAMPLE_BYTES = 64
+
+
+def _check_kinds(kinds) -> tuple[str, ...]:
+    kinds = (kinds,) if isinstance(kinds, str) else kinds
+    if not isinstance(kinds, Iterable) or not (kinds := tuple(kinds)) or any(
+            not isinstance(k, str) or k not in _KINDS for k in kinds):
+        raise ValueError(f"kinds must be a non-empty tuple of queries from {_KINDS}, got "
+                         f"{kinds!r}")
+    return kinds
+
+
+def _check_lengths(lengths) -> tuple[int, ...]:
+    if isinstance(lengths, (str, bytes)) or not isinstance(lengths, Iterable):
+        raise ValueError(f"lengths must be an iterable of integers, got {lengths!r}")
+    lengths = tuple(check_int("lengths", n, minimum=10) for n in lengths)
+    if not lengths or any(b <= a for a, b in zip(lengths, lengths[1:], strict=False)):
+        raise ValueError(f"lengths must be non-empty and increasing, got {lengths}")
+    return lengths
 
 
 def _resolve_cases(cases, kinds) -> list[ExactCase]:
@@ -106,9 +130,15 @@ def _resolve_cases(cases, kinds) -> list[ExactCase]:
         return [c for c in exact_cases() if c.kind in kinds]
     if isinstance(cases, (str, ExactCase)):
         cases = [cases]
+    if not isinstance(cases, Iterable):
+        raise ValueError(f"cases must be None, an ExactCase, a case name or an iterable of "
+                         f"them, got {cases!r}")
     out = []
     for c in cases:
-        case = get_exact_case(c) if isinstance(c, str) else c
+        try:
+            case = get_exact_case(c) if isinstance(c, str) else c
+        except ValueError as exc:
+            raise ValueError(f"cases must name registered cases, got {c!r} ({exc})") from None
         if not isinstance(case, ExactCase):
             raise ValueError(f"cases must hold ExactCase objects or names, got {c!r}")
         if case.kind not in kinds:
@@ -194,14 +224,20 @@ def check_estimator(estimator, cases=None, *, lengths: Iterable[int] = (500, 100
     (True, True)
     >>> print(b.table())  # doctest: +SKIP
     """
-    lengths = tuple(check_int("lengths", n, minimum=10) for n in lengths)
-    if not lengths or any(b <= a for a, b in zip(lengths, lengths[1:], strict=False)):
-        raise ValueError(f"lengths must be non-empty and increasing, got {lengths}")
+    lengths = _check_lengths(lengths)
     n_repeats = check_int("n_repeats", n_repeats, minimum=2)
     tolerance = check_positive("tolerance", tolerance)
-    check_base(estimator_base)
+    check_base(estimator_base, "estimator_base")
+    kinds = _check_kinds(kinds)
+    if name is not None and (not isinstance(name, str) or not name.strip()):
+        raise ValueError(f"name must be a non-empty string or None, got {name!r}")
     run, own_kinds, label = _runner(estimator, estimator_base)
-    chosen = _resolve_cases(cases, own_kinds or tuple(kinds))
+    chosen = _resolve_cases(cases, own_kinds or kinds)
+    check_memory("n_repeats", float(n_repeats) * _REPEAT_BYTES,
+                 alternative="fewer repeats (the spread converges as 1/sqrt(n_repeats))")
+    width = max(sum(case.dims) for case in chosen)
+    check_memory("lengths", float(lengths[-1]) * width * _SAMPLE_BYTES,
+                 alternative="shorter lengths")
     root = as_rng(rng)
     streams = root.spawn(len(chosen))
     rows, conv, failures = [], [], []

@@ -270,10 +270,7 @@ EXEMPT: dict[str, str] = {
 }
 
 #: entry id -> findings left to the branch that owns the code (reported, not asserted)
-KNOWN_GAPS: dict[str, str] = {
-    "check_estimator": "issue 13 (testing harness): cases/lengths/kinds/name/estimator_base "
-                       "not validated (TypeError without the name, 'base' for estimator_base)",
-}
+KNOWN_GAPS: dict[str, str] = {}
 
 #: (entry id, parameter) -> kind, where the docstring does not say enough
 KIND_OVERRIDES: dict[tuple[str, str], Kind] = {

@@ -184,6 +184,33 @@ def test_check_estimator_determinism_and_validation():
         check_estimator(3)
 
 
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(cases=1), "cases must be None, an ExactCase, a case name or an iterable"),
+    (dict(cases="no/such/case"), "cases must name registered cases, got 'no/such/case'"),
+    (dict(cases=[2.5]), "cases must hold ExactCase objects or names, got 2.5"),
+    (dict(lengths=100), "lengths must be an iterable of integers, got 100"),
+    (dict(lengths=None), "lengths must be an iterable of integers, got None"),
+    (dict(lengths=(100, 2.5)), "lengths must be an integer, got 2.5"),
+    (dict(n_repeats=10**12), "n_repeats would materialise"),
+    (dict(lengths=(100, 10**13)), "lengths would materialise"),
+    (dict(estimator_base=1), "estimator_base must be > 0 and != 1, got 1"),
+    (dict(estimator_base=float("nan")), "estimator_base must be finite, got nan"),
+    (dict(kinds="x"), "kinds must be a non-empty tuple of queries"),
+    (dict(kinds=()), "kinds must be a non-empty tuple of queries"),
+    (dict(kinds=None), "kinds must be a non-empty tuple of queries"),
+    (dict(name=""), "name must be a non-empty string or None, got ''"),
+    (dict(name=float("nan")), "name must be a non-empty string or None, got nan"),
+])
+def test_check_estimator_names_the_bad_argument(kwargs, match):
+    # regression (the fuzz table's last known gap): TypeErrors without the argument's name,
+    # 'base' for estimator_base, OverflowError for a huge n_repeats, bad kinds/name accepted
+    call = dict(lengths=(100, 200), n_repeats=2) | kwargs
+    with pytest.raises(ValueError, match=match):
+        check_estimator(Binned(), **call)
+    with pytest.raises(ValueError, match=match):  # a callable (kinds is used) too
+        check_estimator(lambda x, y: 0.0, **call)
+
+
 # ---------------------------------------------------------------- strategies
 @settings(max_examples=15, deadline=None)
 @given(pst.map_parameters())
