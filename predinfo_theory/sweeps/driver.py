@@ -10,10 +10,11 @@ the number of workers or the order in which tasks finish.
 
 With ``store=DIR`` every finished task is pickled at once and atomically (temporary file
 then :func:`os.replace`) under ``DIR/sweep-<id>/``, where ``<id>`` hashes the sweep's
-identity (``fn``'s qualified name, the root seed and the grid; ``manifest.json`` records
-it).  An interrupted or killed sweep resumes without recomputing finished tasks.  Failed
-tasks are reported with their parameters (``SweepResult.errors`` and a
-:class:`SweepTaskWarning`), never stored, and retried by a rerun.
+identity (``fn``'s qualified name, for a lambda or closure also a digest of its code and
+closure values, the root seed and the grid; ``manifest.json`` records it).  An interrupted
+or killed sweep resumes without recomputing finished tasks.  Failed tasks are reported
+with their parameters (``SweepResult.errors`` and a :class:`SweepTaskWarning`), never
+stored, and retried by a rerun.
 
 By concept: :mod:`.result` (:class:`~.result.SweepResult`, :class:`~.result.SweepTaskWarning`),
 :mod:`.store` (the store) and :mod:`.executors` (executors, per-task seeds, submission).
@@ -36,7 +37,7 @@ from .._rng import root_seed, task_seed
 from .._validation import check_int
 from .executors import _check_executor, _check_picklable, _drive, _resolve_executor, _run_task
 from .result import SweepResult, SweepTaskWarning
-from .store import _Store
+from .store import _Store, fn_fingerprint
 
 __all__ = ["sweep"]
 
@@ -232,7 +233,7 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
             warnings.warn("sweep(store=..., rng=None): fresh entropy makes this sweep "
                           "impossible to resume; pass an int seed", SweepTaskWarning,
                           stacklevel=2)
-        identity = {"fn": _fn_name(fn), "entropy": str(root.entropy),
+        identity = {"fn": _fn_name(fn), **fn_fingerprint(fn), "entropy": str(root.entropy),
                     "spawn_key": list(root.spawn_key), "pool_size": root.pool_size,
                     "axes": list(axes), "coords": [[repr(v) for v in coords[a]] for a in axes]}
         st = _Store(store, identity)

@@ -10,16 +10,26 @@ reported once (a :class:`SweepTaskWarning` naming the file), moved aside to
 hashes the sweep's identity).  Files of the previous format (a bare pickle, no checksum)
 are still read.
 
-May import: the standard library, :mod:`.result`.
+The identity names ``fn`` by ``module.qualname``; a function that name does not find again
+(a lambda, a closure, a function defined inside another, a replaced definition) is also
+named by :func:`fn_fingerprint`, a digest of its code and of the values it closes over,
+so two different lambdas get two directories and the same one finds its directory in a
+new process.
+
+May import: the standard library, :mod:`.result`; cloudpickle inside the function that
+needs it.
 """
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
 import pickle
+import sys
 import tempfile
+import types
 import warnings
 from pathlib import Path
 
@@ -62,6 +72,74 @@ def _decode(data: bytes):
     if len(digest) != 32 or hashlib.sha256(payload).digest() != digest:
         raise ValueError("checksum mismatch: the file changed after it was written")
     return pickle.loads(payload)
+
+
+def _by_name(fn) -> bool:
+    """True when ``module.qualname`` finds ``fn`` itself (a module-level function)."""
+    obj = sys.modules.get(getattr(fn, "__module__", None) or "")
+    for part in getattr(fn, "__qualname__", "<lambda>").split("."):
+        obj = getattr(obj, part, None)
+    return obj is fn
+
+
+def _feed(h, value, depth: int = 0, seen: frozenset = frozenset()) -> None:
+    """Add a process-independent description of ``value`` to the hash ``h``."""
+    if depth > 12 or id(value) in seen:  # e.g. a local function calling itself
+        h.update(b"<again>")
+    elif isinstance(value, types.FunctionType):
+        h.update(f"function {value.__module__}.{value.__qualname__}".encode())
+        if not _by_name(value):
+            seen = seen | {id(value)}
+            for part in (value.__code__, value.__defaults__, value.__kwdefaults__):
+                _feed(h, part, depth + 1, seen)
+            for cell in value.__closure__ or ():
+                try:
+                    content = cell.cell_contents
+                except ValueError:  # a cell not yet filled
+                    h.update(b"<empty cell>")
+                    continue
+                _feed(h, content, depth + 1, seen)
+    elif isinstance(value, types.CodeType):
+        h.update(value.co_code + repr((value.co_names, value.co_varnames, value.co_freevars,
+                                       value.co_argcount, value.co_kwonlyargcount,
+                                       value.co_flags)).encode())
+        _feed(h, value.co_consts, depth + 1, seen)
+    elif isinstance(value, (tuple, list)):
+        h.update(f"{type(value).__name__}{len(value)}".encode())
+        for v in value:
+            _feed(h, v, depth + 1, seen)
+    elif isinstance(value, (frozenset, set)):  # str hashes, so the order, vary per process
+        parts = []
+        for v in value:
+            sub = hashlib.sha256()
+            _feed(sub, v, depth + 1, seen)
+            parts.append(sub.digest())
+        h.update(b"set" + b"".join(sorted(parts)))
+    elif value is None or isinstance(value, (bool, int, float, complex, str, bytes)):
+        h.update(f"{type(value).__name__}:{value!r}".encode())
+    else:
+        import cloudpickle
+
+        try:
+            h.update(cloudpickle.dumps(value, protocol=4))
+        except Exception:  # not serialisable: its repr (at worst the store is not reused)
+            h.update(f"{type(value).__qualname__}:{value!r}".encode())
+
+
+def fn_fingerprint(fn) -> dict:
+    """``{}`` for a function found by its ``module.qualname`` (its store key stays that
+    name), else ``{"code": digest}`` of its code, defaults and closure values (a method:
+    of its function and instance; a ``functools.partial``: of the function it wraps)."""
+    inner = fn.func if isinstance(fn, functools.partial) else fn
+    target = getattr(inner, "__func__", inner)
+    if not isinstance(target, types.FunctionType) or (
+            _by_name(target) and getattr(inner, "__self__", None) is None):
+        return {}
+    h = hashlib.sha256()
+    _feed(h, target)
+    if getattr(inner, "__self__", None) is not None:
+        _feed(h, inner.__self__)
+    return {"code": h.hexdigest()[:16]}
 
 
 class _Store:
