@@ -209,7 +209,7 @@ def binned_run_task(c: ArrayLike, sigma: float, n_steps: int, *,
                     restart_every: int | None = None, restart_scale: float | None = None,
                     burn_in: int = 0, bins: int = 30,
                     value_range: tuple[float, float] = (-1.0, 1.0), base: float = 2,
-                    rng: RngLike = None) -> dict[str, np.ndarray]:
+                    rng: RngLike = None, progress: bool = False) -> dict[str, np.ndarray]:
     """One run per gain reduced to its binned statistics, as a task of :func:`~.sweep.sweep`.
 
     :func:`map_statistics` with ``n_chains=1`` and ``track_every=None``, returned as a
@@ -224,6 +224,9 @@ def binned_run_task(c: ArrayLike, sigma: float, n_steps: int, *,
         Gain(s) of the run (a tuple of gains is one grid value: a block of gains).
     sigma, n_steps, restart_every, restart_scale, burn_in, bins, value_range, base, rng
         As in :func:`map_statistics`.
+    progress : bool, default False
+        :func:`map_statistics`' bar for this run; off by default, as a sweep's own bar
+        (``sweep(..., progress=...)``) counts its tasks.
 
     Returns
     -------
@@ -249,7 +252,8 @@ def binned_run_task(c: ArrayLike, sigma: float, n_steps: int, *,
     """
     s = map_statistics(c, sigma, n_steps, n_chains=1, bins=bins, value_range=value_range,
                        burn_in=burn_in, restart_every=restart_every,
-                       restart_scale=restart_scale, track_every=None, rng=rng, base=base)
+                       restart_scale=restart_scale, track_every=None, rng=rng, base=base,
+                       progress=progress)
     return {"mi": s.mi_chains[..., 0], "entropy": s.entropy_chains[..., 0],
             "conditional_entropy": s.conditional_entropy_chains[..., 0],
             "mean": s.mean[..., 0], "var": s.var[..., 0], "autocorr": s.autocorr[..., 0]}
