@@ -331,6 +331,13 @@ FAULTS: tuple[Fault, ...] = (
        "body_mass: float = 6.4", "body_mass: float = 64.0", "eq5.arena"),
     _f("arena: sensor noise tripled", "arena: sensors", "predinfo_theory/arena/run.py",
        "xn = x + nz[t]", "xn = x + 3 * nz[t]", "eq5.arena"),
+    # the mass rows are not reproduced in fast mode (the x4 robot, torque-capped, hardly
+    # rotates); with the factor inverted the decay grows with the nominal mass (0, 1.81,
+    # 1.82 bit), so sec4.3.mass_decay turns "reproduced": the row sees the mass scaling
+    _f("arena: mass factor divides the body mass", "arena: mass scaling",
+       "paper_checks/checks/arena_mass.py",
+       "RobotParams(body_mass=RobotParams().body_mass * mass_factor)",
+       "RobotParams(body_mass=RobotParams().body_mass / mass_factor)", "sec4.3.mass_decay"),
     # -- the learning rule and the sweep's seeding ---------------------------------------------
     _f("learning rule: eps c x y", "learning rule", "predinfo_theory/learning/rule.py",
        "z *= two_eps", "z *= ee", "eq30"),

@@ -11,7 +11,7 @@ REQUIRED_ROUTES = (
     "derivation: asymptotics", "derivation: learning_rule", "derivation: multichannel",
     "closed form", "fixed points", "transfer operator", "mean field", "simulator",
     "estimator: binned", "estimator: Gaussian", "estimator: KSG", "arena: physics",
-    "arena: sensors", "learning rule", "sweep: seeding",
+    "arena: sensors", "arena: mass scaling", "learning rule", "sweep: seeding",
 )
 
 
