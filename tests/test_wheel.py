@@ -18,6 +18,8 @@ import site
 import subprocess
 import sys
 import sysconfig
+import tarfile
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -44,6 +46,19 @@ def test_wheel_installs_and_runs_outside_the_repo(tmp_path):
     import predinfo_theory
 
     assert f"-{predinfo_theory.__version__}-" in wheels[0].name
+    # the MIT licence text ships in both (sdist: MANIFEST.in; wheel: dist-info, by
+    # setuptools' default license-files patterns)
+    licence = (ROOT / "LICENSE").read_text()
+    assert licence.startswith("MIT License") and "2026 The predinfo_theory developers" in licence
+    with tarfile.open(sdists[0]) as tar:
+        top = sdists[0].name.removesuffix(".tar.gz")
+        assert tar.extractfile(f"{top}/LICENSE").read().decode() == licence
+    with zipfile.ZipFile(wheels[0]) as whl:
+        found = [n for n in whl.namelist() if ".dist-info/" in n and n.endswith("LICENSE")]
+        assert len(found) == 1, whl.namelist()
+        assert whl.read(found[0]).decode() == licence
+        meta = whl.read(next(n for n in whl.namelist() if n.endswith(".dist-info/METADATA")))
+        assert b"License: MIT" in meta
 
     venv = tmp_path / "venv"
     _run([sys.executable, "-m", "venv", "--without-pip", str(venv)])
