@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import lazy_loader as lazy
 
-__version__ = "0.2.0"
+__version__ = "0.3.0"
 
 __bibtex__ = """@article{ay2008predictive,
   author  = {Ay, Nihat and Bertschinger, Nils and Der, Ralf and G{\\"u}ttler, Frank
