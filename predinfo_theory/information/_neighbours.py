@@ -20,8 +20,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
-__all__ = ["Space", "count_strictly_closer_1d", "kth_neighbours", "count_within"]
-
+__all__ = ["Space", "count_strictly_closer_1d", "kth_neighbours", "count_within",
+           "marginal_radii", "count_in_boxes"]
 
 
 def _fix_prefix(pred, n: int, idx: np.ndarray) -> np.ndarray:
@@ -182,3 +182,52 @@ def count_within(space: Space, eps: np.ndarray, theiler: int, *, strict: bool) -
         cnt[:n - lag] -= close_fw
         cnt[lag:] -= close_bw
     return cnt
+
+
+def marginal_radii(joint: Space, eps: np.ndarray, theiler: int, spaces) -> list[np.ndarray]:
+    """Per sample, the largest distance in each of ``spaces`` among its joint neighbours.
+
+    The neighbours of i are all samples j outside the Theiler window at joint distance
+    <= eps_i: the k nearest and any sample tied with the k-th (an order-independent
+    choice).  KSG algorithm 2's ε_x(i), ε_y(i) (and ε_z(i) for the conditional MI).
+    """
+    ii, jj = _ball_pairs(joint.tree(), joint.z, eps)
+    keep = np.abs(ii - jj) > theiler
+    ii, jj = ii[keep], jj[keep]
+    keep = joint.dist_pairs(ii, jj) <= eps[ii]
+    ii, jj = ii[keep], jj[keep]
+    out = []
+    for space in spaces:
+        e = np.zeros(joint.n)
+        np.maximum.at(e, ii, space.dist_pairs(ii, jj))
+        out.append(e)
+    return out
+
+
+def count_in_boxes(base: Space, r_base: np.ndarray, others, theiler: int,
+                   rows_per_chunk: int = 1024) -> list[np.ndarray]:
+    """Counts in a box with one radius per variable (KSG algorithm 2's conditional counts).
+
+    Returns ``[n_base, n_1, ...]`` with n_base(i) = #{j : |i − j| > theiler,
+    dist_base(i, j) <= r_base_i} and, for each ``(space, r)`` of ``others``,
+    n(i) = #{j counted in n_base(i) : dist_space(i, j) <= r_i}: the samples in the
+    product of the base ball and the other variable's ball, each with its own radius.
+    The base-ball pairs (candidates from the max-norm k-d tree, then exact distances) are
+    enumerated in chunks of query rows to bound memory.
+    """
+    n = base.n
+    tree = base.tree()
+    counts = [np.zeros(n, dtype=np.int64) for _ in range(1 + len(others))]
+    for lo in range(0, n, rows_per_chunk):
+        hi = min(n, lo + rows_per_chunk)
+        ii, jj = _ball_pairs(tree, base.z[lo:hi], r_base[lo:hi])
+        ii += lo
+        keep = np.abs(ii - jj) > theiler
+        ii, jj = ii[keep], jj[keep]
+        keep = base.dist_pairs(ii, jj) <= r_base[ii]
+        ii, jj = ii[keep], jj[keep]
+        counts[0][lo:hi] = np.bincount(ii - lo, minlength=hi - lo)
+        for cnt, (space, r) in zip(counts[1:], others, strict=True):
+            ok = space.dist_pairs(ii, jj) <= r[ii]
+            cnt[lo:hi] = np.bincount(ii[ok] - lo, minlength=hi - lo)
+    return counts

@@ -133,7 +133,8 @@ class TransferEntropy(Measure):
     Notes
     -----
     Schreiber (2000), with the embedding of the module docstring; a conditional MI, so
-    KSG gives the Frenzel–Pompe estimate (as JIDT's Kraskov TE, algorithm 1).  The
+    KSG gives the Frenzel–Pompe estimate (as JIDT's Kraskov TE, algorithm 1;
+    ``KSG(algorithm=2)``: its algorithm-2 form of Wibral et al. 2014, as JIDT's).  The
     permutation test permutes the source-history rows against (target next, target past),
     as JIDT and infomeasure do.  Source and target may be multivariate, (n, d).
 

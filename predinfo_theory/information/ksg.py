@@ -15,10 +15,11 @@ from .._validation import check_int
 from ._core import Estimator
 from ._neighbours import (
     Space,
-    _ball_pairs,
+    count_in_boxes,
     count_strictly_closer_1d,
     count_within,
     kth_neighbours,
+    marginal_radii,
 )
 
 __all__ = ["KSG", "count_strictly_closer_1d", "check_metric"]
@@ -81,10 +82,21 @@ class KSG(Estimator):
     coordinates), all samples at joint distance ≤ ε_i count as neighbours for ε_x, ε_y, so
     the value does not depend on the order of the samples.
 
-    *Conditional MI* (Frenzel & Pompe 2007, algorithm-1 type): with ε_i from the (x, y, z)
+    *Conditional MI, algorithm 1* (Frenzel & Pompe 2007): with ε_i from the (x, y, z)
     space, I(X; Y | Z) = ψ(k) − ⟨ψ(n_xz + 1) + ψ(n_yz + 1) − ψ(n_z + 1)⟩ with strict
-    counts in the (x, z), (y, z) and z spaces.  ``algorithm=2`` is not available for the
-    conditional MI (ValueError).
+    counts in the (x, z), (y, z) and z spaces.
+
+    *Conditional MI, algorithm 2* (Frenzel–Pompe adapted to algorithm 2 by Wibral,
+    Vicente & Lindner 2014, "Transfer entropy in neuroscience", in *Directed Information
+    Measures in Neuroscience*; JIDT's ``ConditionalMutualInfoCalculatorMultiVariateKraskov2``):
+    ε_x(i), ε_y(i), ε_z(i) are the largest marginal distances among the joint neighbours
+    (ties with the k-th included, as for the MI); n_z(i) counts the samples (other than i)
+    with ‖z_j − z_i‖ ≤ ε_z(i), n_xz(i) those that also have ‖x_j − x_i‖ ≤ ε_x(i) (a box
+    with one radius per variable), n_yz(i) likewise, and I(X; Y | Z) = ψ(k) − 2/k +
+    ⟨ψ(n_z) − ψ(n_xz) + 1/n_xz − ψ(n_yz) + 1/n_yz⟩.  Equal to JIDT's value to round-off
+    (max-norm and Euclidean; with its noise and normalisation off).  It has a small
+    positive bias on (conditionally) independent data, ~+0.015 nats at k = 4 for
+    n = 500..8000 with 1-D variables (measured), which algorithm 1 does not have.
 
     The local value of sample i is the term inside the mean.  Estimates are not clipped at
     0.  Conventions where peers differ: no noise is added (infomeasure adds N(0, 1e-10²),
@@ -95,8 +107,9 @@ class KSG(Estimator):
     ε_i for all marginals; the Euclidean norm of the stacked coordinates).
 
     A variable that is constant gives the exact answer 0 (for MI, and for conditional MI
-    when x or y is constant).  Samples whose k-th neighbour distance is 0 (ties, discrete
-    data) raise ValueError: the digamma terms would be meaningless and the estimate large.
+    when x or y is constant); a constant z gives the MI of the same algorithm.  Samples
+    whose k-th neighbour distance is 0 (ties, discrete data) raise ValueError: the digamma
+    terms would be meaningless and the estimate large.
 
     Examples
     --------
@@ -145,17 +158,7 @@ class KSG(Estimator):
             ny = count_within(sy, eps, w, strict=True)
             table = digamma(np.arange(1, max(nx.max(), ny.max()) + 2, dtype=float))
             return (digamma(k) + digamma(n)) - table[nx] - table[ny]
-        # all samples at joint distance <= eps_i (the k neighbours, and any sample tied with
-        # the k-th: an order-independent choice)
-        ii, jj = _ball_pairs(joint.tree(), joint.z, eps)
-        keep = np.abs(ii - jj) > w
-        ii, jj = ii[keep], jj[keep]
-        keep = joint.dist_pairs(ii, jj) <= eps[ii]
-        ii, jj = ii[keep], jj[keep]
-        ex = np.zeros(n)
-        ey = np.zeros(n)
-        np.maximum.at(ex, ii, sx.dist_pairs(ii, jj))
-        np.maximum.at(ey, ii, sy.dist_pairs(ii, jj))
+        ex, ey = marginal_radii(joint, eps, w, (sx, sy))
         nx = count_within(sx, ex, w, strict=False)
         ny = count_within(sy, ey, w, strict=False)
         table = digamma(np.arange(0, max(nx.max(), ny.max()) + 1, dtype=float))  # nx >= k >= 1
@@ -164,9 +167,6 @@ class KSG(Estimator):
     # ------------------------------------------------------------------ CMI
     def _cmi_local(self, x, y, z) -> np.ndarray:
         n, k, w = x.shape[0], self.k, self.theiler
-        if self.algorithm != 1:
-            raise ValueError("algorithm must be 1 for the KSG conditional MI (Frenzel-Pompe), "
-                             f"got {self.algorithm}")
         if _constant(x) or _constant(y):
             return np.zeros(n)
         if _constant(z):
@@ -174,12 +174,26 @@ class KSG(Estimator):
         joint = Space([x, y, z], self.metric)
         eps, _ = kth_neighbours(joint, k, w)
         _tie_error(eps, k, "KSG conditional mutual information")
+        if self.algorithm == 2:
+            return self._cmi2_local(joint, eps, Space([x], self.metric),
+                                    Space([y], self.metric), Space([z], self.metric))
         nxz = count_within(Space([x, z], self.metric), eps, w, strict=True)
         nyz = count_within(Space([y, z], self.metric), eps, w, strict=True)
         nz = count_within(Space([z], self.metric), eps, w, strict=True)
         top = max(nxz.max(), nyz.max(), nz.max())
         table = digamma(np.arange(1, top + 2, dtype=float))  # psi(m + 1)
         return digamma(k) - table[nxz] - table[nyz] + table[nz]
+
+    def _cmi2_local(self, joint, eps, sx, sy, sz) -> np.ndarray:
+        # Wibral, Vicente & Lindner (2014) / JIDT's Kraskov2 CMI: marginal radii from the
+        # joint neighbours; n_xz counts |x_j - x_i| <= eps_x AND |z_j - z_i| <= eps_z
+        k, w = self.k, self.theiler
+        ex, ey, ez = marginal_radii(joint, eps, w, (sx, sy, sz))
+        nz, nxz, nyz = count_in_boxes(sz, ez, ((sx, ex), (sy, ey)), w)
+        # nz >= nxz, nyz >= k >= 1: the joint neighbours lie in every box
+        table = digamma(np.arange(0, nz.max() + 1, dtype=float))
+        return ((digamma(k) - 2.0 / k) + table[nz] - table[nxz] + 1.0 / nxz
+                - table[nyz] + 1.0 / nyz)
 
     def _local_query(self, kind, blocks) -> np.ndarray:
         if kind == "mi":

@@ -84,9 +84,6 @@ def _combos():
         for eid, est in ESTIMATORS:
             if kind not in est.kinds:
                 continue
-            if est.algorithm == 2 if isinstance(est, KSG) else False:
-                if kind == "cmi":
-                    continue
             yield pytest.param(d, data, est, id=f"{mid}-{eid}")
 
 

@@ -54,18 +54,32 @@ def _brute_mi(x, y, k, algorithm, metric, theiler=0):
     return digamma(k) - 1 / k + digamma(n) - acc / n
 
 
-def _brute_cmi(x, y, z, k, metric):
+def _brute_cmi(x, y, z, k, metric, algorithm=1, theiler=0):
     n = len(x)
+    t = np.arange(n)
     acc = 0.0
     for i in range(n):
+        ok = np.abs(t - i) > theiler
         d = _dist([x, y, z], i, metric)
-        d[i] = np.inf
+        d[~ok] = np.inf
         e = np.sort(d)[k - 1]
-        dxz, dyz, dz = (_dist([x, z], i, metric), _dist([y, z], i, metric),
-                        _dist([z], i, metric))
-        cnt = [np.sum(v < e) - 1 for v in (dxz, dyz, dz)]  # minus the sample itself
-        acc += digamma(cnt[0] + 1) + digamma(cnt[1] + 1) - digamma(cnt[2] + 1)
-    return digamma(k) - acc / n
+        if algorithm == 1:
+            dxz, dyz, dz = (_dist([x, z], i, metric), _dist([y, z], i, metric),
+                            _dist([z], i, metric))
+            cnt = [np.sum((v < e) & ok) for v in (dxz, dyz, dz)]
+            acc += digamma(cnt[0] + 1) + digamma(cnt[1] + 1) - digamma(cnt[2] + 1)
+            continue
+        # algorithm 2 (Wibral et al. 2014): one radius per variable, the largest marginal
+        # distance among the joint neighbours (ties with the k-th included)
+        dx, dy, dz = (_norm(v - v[i], metric) for v in (x, y, z))
+        within = d <= e
+        in_z = (dz <= dz[within].max()) & ok
+        nz, nxz, nyz = (np.sum(in_z), np.sum(in_z & (dx <= dx[within].max())),
+                        np.sum(in_z & (dy <= dy[within].max())))
+        acc -= digamma(nz) - digamma(nxz) + 1 / nxz - digamma(nyz) + 1 / nyz
+    if algorithm == 1:
+        return digamma(k) - acc / n
+    return digamma(k) - 2 / k - acc / n
 
 
 def _brute_kl(a, k, metric):
@@ -95,15 +109,18 @@ def test_ksg_matches_brute_force(algorithm, metric, dx, dy, k, theiler):
     assert ours == pytest.approx(_brute_mi(x, y, k, algorithm, metric, theiler), abs=1e-11)
 
 
+@pytest.mark.parametrize("algorithm", [1, 2])
 @pytest.mark.parametrize("metric", ["max", "euclidean"])
-@pytest.mark.parametrize("dims", [(1, 1, 1), (1, 1, 2), (2, 1, 2)])
-def test_frenzel_pompe_cmi_matches_brute_force(metric, dims):
+@pytest.mark.parametrize("dims, k, theiler", [((1, 1, 1), 4, 0), ((1, 1, 2), 4, 0),
+                                              ((2, 1, 2), 4, 0), ((2, 2, 3), 3, 2)])
+def test_frenzel_pompe_cmi_matches_brute_force(algorithm, metric, dims, k, theiler):
     rng = np.random.default_rng(sum(dims))
     z = rng.standard_normal((220, dims[2]))
     x = z[:, :1] + rng.standard_normal((220, dims[0]))
     y = z[:, :1] + 0.5 * x[:, :1] + rng.standard_normal((220, dims[1]))
-    ours = conditional_mutual_information(x, y, z, KSG(4, metric=metric), base=math.e)
-    assert ours == pytest.approx(_brute_cmi(x, y, z, 4, metric), abs=1e-11)
+    est = KSG(k, theiler=theiler, algorithm=algorithm, metric=metric)
+    ours = conditional_mutual_information(x, y, z, est, base=math.e)
+    assert ours == pytest.approx(_brute_cmi(x, y, z, k, metric, algorithm, theiler), abs=1e-11)
 
 
 @pytest.mark.parametrize("metric", ["max", "euclidean"])
@@ -151,8 +168,9 @@ def test_ties_raise_instead_of_a_large_number():
             est.estimate(x, x)
     with pytest.raises(ValueError, match="exact duplicates"):
         entropy(x, KozachenkoLeonenko())
-    with pytest.raises(ValueError, match="exact duplicates"):
-        conditional_mutual_information(x, x, x, KSG())
+    for est in (KSG(), KSG(algorithm=2)):
+        with pytest.raises(ValueError, match="exact duplicates"):
+            conditional_mutual_information(x, x, x, est)
     assert math.isfinite(KSG(4).estimate(x, y))  # ties in x alone: eps > 0, a finite value
 
 
@@ -164,9 +182,10 @@ def test_constant_variable_gives_exact_zero():
         assert est.estimate(c, y) == 0.0 and est.estimate(y, c) == 0.0
         np.testing.assert_array_equal(est.local(c, y), np.zeros(300))
     x = y + rng.standard_normal(300)
-    assert conditional_mutual_information(c, y, x, KSG()) == 0.0
-    # conditioning on a constant is no conditioning
-    assert conditional_mutual_information(x, y, c, KSG()) == KSG().estimate(x, y)
+    for est in (KSG(), KSG(algorithm=2)):
+        assert conditional_mutual_information(c, y, x, est) == 0.0
+        # conditioning on a constant is no conditioning
+        assert conditional_mutual_information(x, y, c, est) == est.estimate(x, y)
 
 
 def test_validation_of_knn_estimators():
@@ -174,9 +193,6 @@ def test_validation_of_knn_estimators():
         KSG(algorithm=3)
     with pytest.raises(ValueError, match="metric must be one of"):
         KSG(metric="manhattan")
-    with pytest.raises(ValueError, match="algorithm must be 1 for the KSG conditional MI"):
-        conditional_mutual_information(*np.random.default_rng(0).standard_normal((3, 50)),
-                                       KSG(algorithm=2))
     with pytest.raises(ValueError, match="does not estimate entropies"):
         entropy(np.arange(10.0), KSG())
     with pytest.raises(ValueError, match="does not estimate mutual information"):
