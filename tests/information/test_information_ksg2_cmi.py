@@ -45,7 +45,7 @@ JIDT = [((1, 1, 1), 4, 0, "max", 0.12215598780750966),
 
 
 @pytest.mark.parametrize("dims, k, theiler, metric, value", JIDT)
-def test_values_published_by_jidt(dims, k, theiler, metric, value):
+def test_values_computed_by_jidt(dims, k, theiler, metric, value):
     x, y, z = _xyz(700, dims, 7 + sum(dims) + k)
     est = KSG(k, theiler=theiler, algorithm=2, metric=metric)
     assert conditional_mutual_information(x, y, z, est, base=math.e) == pytest.approx(
