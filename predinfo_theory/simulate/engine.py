@@ -5,7 +5,8 @@ block, with the per-chain noise and state streams of the determinism rule in
 :mod:`.simulators`' docstring; the ``_map_engine`` / ``_collect`` / ``_chunks`` helpers
 build and drive it for the public simulators and for :mod:`.statistics`.
 
-May import: numpy, :mod:`predinfo_theory._rng`, :mod:`predinfo_theory._validation`.
+May import: numpy, :mod:`predinfo_theory._rng`, :mod:`predinfo_theory._validation`,
+:mod:`._kernel` (inside :class:`_Engine`, so numba loads on first use).
 """
 
 from __future__ import annotations
@@ -15,9 +16,8 @@ import numpy as np
 from .._rng import chain_streams
 from .._validation import as_finite_array, check_int, check_memory, check_positive
 
-#: noise values drawn per block (all chains), and chains per tile of the noise transpose
+#: noise values drawn per block (all chains): a block is at most 2^21 values (16 MB)
 _BLOCK_VALUES = 1 << 21
-_TILE = 64
 #: bytes per chain of its two random streams (Generator + PCG64 + SeedSequence, measured
 #: ~1.4 KB each), for the up-front size check
 _STREAM_BYTES = 4096
@@ -46,20 +46,31 @@ class _Engine:
 
     ``shape`` is the state shape ``(*lead, n_chains, *trail)``; the noise of chain ``i`` has
     ``dim`` values per step, laid out in the trailing axes (``trail == (dim,)`` if dim > 1).
-    ``kind`` selects f: ``"tanh"`` f(x) = tanh(gain x), ``"linear"`` f(x) = gain x,
-    ``"matrix"`` f(x) = tanh(x @ gain) (gain = C^T).  ``draw_state(gen, k)`` returns k
-    random states of one chain, shape (k, dim).  ``c`` (the gains as given) is kept for
-    the callers' records; ``x0_scale`` multiplies the random initial states.  Every
-    attribute is set here; the stepping methods only advance the state.
+    ``kind`` selects f and its compiled kernel in :mod:`._kernel`: ``"tanh"`` f(x) =
+    tanh(gain x) (eq. 6), ``"linear"`` f(x) = gain x (eq. 11), ``"matrix"`` f(x) =
+    tanh(x @ gain) (eq. 2, gain = C^T).  ``draw_state(gen, k)`` returns k random states of
+    one chain, shape (k, dim).  ``c`` (the gains as given) is kept for the callers'
+    records; ``x0_scale`` multiplies the random initial states.  Every attribute is set
+    here; the stepping methods only advance the state.
     """
 
     def __init__(self, shape, n_lead, dim, sigma, kind, gain, x0, draw_state, rng,
                  restart_every=None, *, c=None, x0_scale=None):
-        self.shape, self.dim, self.sigma, self.kind = shape, dim, sigma, kind
+        from . import _kernel  # numba loads here, on first use (not at import)
+
+        self.shape, self.dim, self.sigma, self.kind = shape, dim, float(sigma), kind
         self.c = c  # the gains as given (for the callers' records)
-        self.gain = gain
         self.n_chains = shape[n_lead]
         self.bshape = (1,) * n_lead + (self.n_chains,) + ((dim,) if dim > 1 else ())
+        # the kernels' view of a row: (gains, chains) for the 1-D maps, (chains, 2) for
+        # the loop; their parameter: the flat gains, or C^T
+        if kind == "matrix":
+            self.kshape, self.gain = (self.n_chains, dim), np.ascontiguousarray(gain, float)
+            self.kernel = _kernel.loop_rows
+        else:
+            g = np.ascontiguousarray(np.reshape(gain, -1), dtype=float)
+            self.kshape, self.gain = (g.size, self.n_chains), g
+            self.kernel = _kernel.map_rows if kind == "tanh" else _kernel.linear_rows
         n_state = float(np.prod(shape, dtype=float))
         check_memory("n_chains (times the number of gains)",
                      _STREAM_BYTES * float(self.n_chains) + 8.0 * 4 * n_state,
@@ -68,9 +79,8 @@ class _Engine:
         self.noise, self.states = _chain_streams(rng, self.n_chains)
         self.draw_state, self.restart_every = draw_state, restart_every
         self.t = 0  # global index of the next row
-        self.block = int(np.clip(_BLOCK_VALUES // (self.n_chains * dim), 256, 8192))
-        self.x = None
-        self.tmp = np.empty(shape)
+        self.block = int(np.clip(_BLOCK_VALUES // (self.n_chains * dim), 256, 65536))
+        self.x = np.empty(self.kshape)  # the last row, in the kernels' layout
         self.buf = None
         if x0 is None:
             self.x0 = self._states(1)[0]
@@ -98,12 +108,15 @@ class _Engine:
 
     def fill(self, out):
         """Write the next ``len(out)`` rows into ``out`` (C-contiguous, time first)."""
+        if not out.flags.c_contiguous:  # the kernels write through a reshaped view
+            raise ValueError("out must be C-contiguous")
         n = out.shape[0]
+        rows = out.reshape((n,) + self.kshape)
         start = 0
-        if self.t == 0:
+        if self.t == 0 and n:
             out[0] = self.x0
+            self.x[...] = rows[0]
             start = 1
-        prev = self.x
         nc, dim, block = self.n_chains, self.dim, self.block
         if self.buf is None or self.buf.shape[1] < min(block, n) * dim:
             self.buf = np.empty((nc, min(block, n) * dim))  # reused: no page faults
@@ -113,49 +126,16 @@ class _Engine:
             m = e - s
             for i, g in enumerate(self.noise):
                 g.standard_normal(out=buf[i, : m * dim])
-            # sigma * noise into the rows, transposed in tiles of _TILE chains (cache)
-            noise = buf[:, : m * dim].reshape(nc, m, dim).transpose(1, 0, 2)
-            rows = out[s:e].reshape(m, -1, nc * dim)
-            for a in range(0, nc, _TILE):
-                b = min(nc, a + _TILE)
-                np.multiply(noise[:, a:b].reshape(m, 1, (b - a) * dim), self.sigma,
-                            out=rows[:, :, a * dim: b * dim])
             restarts = self._restart_rows(s, e)
             fresh = self._states(len(restarts)) if restarts else None
             a = s
             for k, r in enumerate([*restarts, e]):
-                self._steps(out, a, r, prev)
+                self.kernel(rows[a:r], buf, a - s, self.sigma, self.gain, self.x)
                 if r < e:  # a restart replaces the updated state by a fresh random one
                     out[r] = fresh[k]
+                    self.x[...] = rows[r]
                 a = r + 1
-        if n:
-            self.x = out[n - 1].copy()
         self.t += n
-
-    def _steps(self, out, a, b, prev):
-        """Rows a..b-1: out[t] (holding sigma xi_t) += f(out[t-1])."""
-        tmp, gain, add, mul, tanh = self.tmp, self.gain, np.add, np.multiply, np.tanh
-        p = out[a - 1] if a > 0 else prev
-        if self.kind == "tanh":
-            for t in range(a, b):
-                row = out[t]
-                mul(p, gain, tmp)
-                tanh(tmp, tmp)
-                add(row, tmp, row)
-                p = row
-        elif self.kind == "linear":
-            for t in range(a, b):
-                row = out[t]
-                mul(p, gain, tmp)
-                add(row, tmp, row)
-                p = row
-        else:
-            for t in range(a, b):
-                row = out[t]
-                np.matmul(p, gain, tmp)
-                tanh(tmp, tmp)
-                add(row, tmp, row)
-                p = row
 
     def _restart_rows(self, s, e):
         """Local rows in [s, e) whose global index is a positive multiple of restart_every."""
@@ -176,8 +156,8 @@ def _restart_args(restart_every, restart_scale):
 
 
 def _gain(c):
-    """c broadcast against the chain axis (a Python float for one gain: faster multiply)."""
-    return float(c) if c.ndim == 0 else c[..., None]
+    """The gains as the kernels take them: flat, float64 (chains share them)."""
+    return np.ascontiguousarray(np.reshape(c, -1), dtype=float)
 
 
 def _x0(x0):

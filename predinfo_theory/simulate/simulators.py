@@ -128,8 +128,9 @@ def simulate_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | No
 
     Notes
     -----
-    Noise is drawn per chain in blocks and the update is one vectorised
-    ``tanh(c * x) + noise`` over all gains and chains per step.  For long runs stream
+    Noise is drawn per chain in blocks by numpy from the chain's Generator and the
+    update ``sigma xi + tanh(c x)`` runs in a compiled kernel (numba, disk-cached:
+    :mod:`predinfo_theory.simulate._kernel`), with the C library's ``tanh``.  For long runs stream
     with :func:`stream_map` or accumulate with :func:`map_statistics`.
 
     Examples

@@ -8,7 +8,7 @@ picklable :func:`predinfo_theory.sweeps.sweep` task.  The public names are re-ex
 :mod:`predinfo_theory.simulate`.
 
 May import: numpy, tqdm, :mod:`predinfo_theory._rng` (types), :mod:`predinfo_theory._validation`,
-:mod:`predinfo_theory.information`, :mod:`.engine`.
+:mod:`predinfo_theory.information`, :mod:`.engine`, :mod:`._kernel` (inside the functions).
 """
 
 from __future__ import annotations
@@ -30,8 +30,9 @@ __all__ = ["map_statistics", "MapStatistics", "binned_run_task"]
 class MapStatistics:
     """Streamed statistics of :func:`map_statistics` (information in units of ``base``).
 
-    Count-based fields do not depend on the chunking; the moments are float sums, equal to
-    round-off.
+    Every field is the same, bit for bit, whatever the chunking, the number of chains and
+    the other gains of the call: counts are integers, and the moments are per-series sums
+    in time order (compensated).
 
     Attributes
     ----------
@@ -75,31 +76,35 @@ class MapStatistics:
 
 
 class _Moments:
-    """Running sums of x - k, (x - k)^2 and lag-1 products per series (k = first value)."""
+    """Running sums of x - k, (x - k)^2 and lag-1 products per series (k = first value).
+
+    The sums run in time order per series with Neumaier compensation
+    (:func:`._kernel.moments_update`), so they are the same bits whatever the chunking,
+    the number of chains or the other gains of the call (issue 22, item 12).
+    """
 
     def __init__(self):
         self.k = None
 
     def update(self, x):
+        from . import _kernel
+
+        x2 = np.ascontiguousarray(x, dtype=float).reshape(len(x), -1)
         if self.k is None:
-            self.k, self.last = x[0].copy(), np.zeros(x.shape[1:])
-            self.n, self.s1, self.s2, self.s12 = 0, 0.0, 0.0, 0.0
-        a = x - self.k
-        self.s12 = (self.s12 + self.last * a[0] * (self.n > 0)
-                    + np.einsum("t...,t...->...", a[:-1], a[1:]))
-        self.s1 = self.s1 + a.sum(axis=0)
-        self.s2 = self.s2 + np.einsum("t...,t...->...", a, a)
-        self.n += a.shape[0]
-        self.last = a[-1].copy()
+            self.shape = x.shape[1:]
+            self.k, self.last = x2[0].copy(), np.zeros(x2.shape[1])
+            self.sums, self.comp = np.zeros((3, x2.shape[1])), np.zeros((3, x2.shape[1]))
+            self.n = 0
+        _kernel.moments_update(x2, self.k, self.last, self.sums, self.comp, self.n)
+        self.n += len(x2)
 
     def result(self):
-        n, m = self.n, self.s1 / self.n
-        var = np.maximum(self.s2 / n - m * m, 0.0)
-        # sum over the n-1 pairs of (a_t - m)(a_{t+1} - m); a_first = 0 by the shift
-        pairs = self.s12 - m * ((self.s1 - self.last) + self.s1) + (n - 1) * m * m
-        with np.errstate(invalid="ignore", divide="ignore"):
-            r1 = np.where(var > 0, pairs / np.where(var > 0, n * var, 1.0), 0.0)
-        return self.k + m, var, r1
+        from . import _kernel
+
+        mean, var, r1 = (np.empty(self.k.shape) for _ in range(3))
+        _kernel.moments_result(self.sums, self.comp, self.last, self.k, float(self.n),
+                               mean, var, r1)
+        return tuple(a.reshape(self.shape) for a in (mean, var, r1))
 
 
 def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None = None,
