@@ -15,7 +15,7 @@ import numpy as np
 
 from .._validation import as_finite_array, check_finite, check_int, check_memory, check_range
 
-__all__ = ["BLOCK", "LearningDiverged"]
+__all__ = ["BLOCK", "LearningDiverged", "block_steps"]
 
 #: steps of noise drawn per chain at a time (fixed, so streams never depend on n_chains)
 BLOCK = 4096
@@ -44,6 +44,13 @@ def _per_chain(name, value, n_chains):
 MAX_RATE = 1e100
 #: bytes per chain: two random streams (~1.4 KB each) and the noise/record blocks
 _CHAIN_BYTES = 4096 + 8 * 4 * BLOCK
+
+
+def block_steps(n_chains: int) -> int:
+    """Steps per kernel call of the learning loops: about 2^21 noise values per block
+    (at least :data:`BLOCK`, at most 65 536 steps).  The streams and the numbers do not
+    depend on it (each chain draws its normals consecutively)."""
+    return int(np.clip((1 << 21) // max(1, n_chains), BLOCK, 65536))
 
 
 def _infer_chains(n_chains, *values):

@@ -24,7 +24,11 @@ often through rotation-like C), where the linearised MI diverges, as in 1-D (App
 
 The robot (:func:`~predinfo_theory.learning.robot.learn_arena`) is in :mod:`.robot`.
 
-May import: numpy, :mod:`predinfo_theory._validation`, :mod:`.common`.
+The ``"local"`` and ``"diagonal"`` rules run in the compiled kernel
+:func:`predinfo_theory.simulate._rule_kernel.learn_loop_block` (numba, disk-cached).
+
+May import: numpy, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory._rng`,
+:mod:`.common`, :mod:`predinfo_theory.simulate._rule_kernel` (inside :func:`learn_loop`).
 """
 
 from __future__ import annotations
@@ -36,7 +40,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._rng import learning_streams
-from .._validation import as_finite_array, check_int, check_positive
+from .._validation import as_finite_array, check_int, check_memory, check_positive
 from .common import (
     BLOCK,
     MAX_RATE,
@@ -45,6 +49,7 @@ from .common import (
     _infer_chains,
     _record_block,
     _schedule,
+    block_steps,
 )
 
 __all__ = ["LoopLearningResult", "loop_mi_gradient", "learn_loop"]
@@ -191,6 +196,54 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
     settings = dict(C0=C.copy(), sigma=sigma, eps=eps, rule=rule, x0=x.copy(),
                     n_steps=n_steps, decimate=decimate, average_last=average_last,
                     c_bounds=(lo, hi))
+    if rule == "lyapunov":
+        return _learn_loop_lyapunov(C, x, sigma, eps, n_steps, gens, decimate, avg_from, lo,
+                                    hi, settings)
+    from ..simulate._rule_kernel import learn_loop_block  # numba loads on first use
+
+    n_rec = n_steps // decimate + 1
+    check_memory("n_steps / decimate * n_chains (the trace)", 32.0 * n_rec * n_chains,
+                 alternative="a larger decimate or fewer chains per call")
+    rec = np.empty((n_rec, n_chains, 2, 2))
+    rec[0] = C
+    sums, comp = np.zeros((4, n_chains)), np.zeros((4, n_chains))
+    bad_step, bad_value = np.full(n_chains, -1, dtype=np.int64), np.zeros(n_chains)
+    block = block_steps(2 * n_chains)
+    noise = np.zeros((n_chains, 2 * min(block, n_steps)))
+    done = 0
+    while done < n_steps:
+        nb = min(block, n_steps - done)
+        if sigma > 0:
+            for j, g in enumerate(gens):
+                g.standard_normal(out=noise[j, :2 * nb])
+        learn_loop_block(C, x, eps, sigma, rule == "diagonal", noise, done, nb, decimate,
+                         avg_from, lo, hi, rec, sums, comp, bad_step, bad_value)
+        if np.any(bad_step >= 0):
+            steps = np.where(bad_step >= 0, bad_step, np.iinfo(np.int64).max)
+            chain = int(np.argmin(steps))
+            step = int(steps[chain])
+            keep = step // decimate + 1
+            raise _diverged(lo, hi, step, chain, float(bad_value[chain]), settings,
+                            np.arange(keep) * decimate, rec[:keep].copy())
+        done += nb
+    C_mean = ((sums + comp) / (n_steps - avg_from)).T.reshape(n_chains, 2, 2)
+    return LoopLearningResult(np.arange(n_rec) * decimate, rec, C.copy(), C_mean, x.copy(),
+                              settings)
+
+
+def _diverged(lo, hi, step, chain, value, settings, t, trace):
+    return LearningDiverged(
+        f"C left c_bounds [{lo}, {hi}] at step {step} in chain {chain} "
+        f"(max |C| = {value!r}, eps = {settings['eps']!r}, sigma = {settings['sigma']!r}, "
+        f"rule = {settings['rule']!r}, x0 = {settings['x0'][chain].tolist()}); eps may be "
+        "too large", t=t, trace=trace, step=step, chain=chain, value=value)
+
+
+def _learn_loop_lyapunov(C, x, sigma, eps, n_steps, gens, decimate, avg_from, lo, hi,
+                         settings):
+    """The ``"lyapunov"`` rule, step by step in numpy: its exact gradient (4x4 solves per
+    step, :func:`loop_mi_gradient`) costs far more than the loop step it drives."""
+    n_chains = C.shape[0]
     rec_t, rec_C = [np.array([0])], [C[None].copy()]
     acc = np.zeros((n_chains, 2, 2))
     done = 0
@@ -204,22 +257,13 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
         # a diverging gain overflows within the block; the check after it reports it
         with np.errstate(over="ignore", invalid="ignore"):
             for i in range(nb):
-                z = np.einsum("nij,nj->ni", C, x)
-                y = np.tanh(z)
-                if rule == "lyapunov":
-                    _, grad, K = loop_mi_gradient(C, x)
-                    nu = 0.5 * np.einsum("ni,nii->n", 1.0 - y * y, K)
-                    dC = grad / nu[:, None, None]
-                else:
-                    dC = -2.0 * (np.diagonal(C, axis1=1, axis2=2) * y)[:, :, None] * x[:, None, :]
-                    dC[:, 0, 0] += 1.0
-                    dC[:, 1, 1] += 1.0
-                    if rule == "diagonal":
-                        dC[:, 0, 1] = dC[:, 1, 0] = 0.0
-                C = C + eps * dC
+                y = np.tanh(np.einsum("nij,nj->ni", C, x))
+                _, grad, K = loop_mi_gradient(C, x)
+                nu = 0.5 * np.einsum("ni,nii->n", 1.0 - y * y, K)
+                C = C + eps * (grad / nu[:, None, None])
                 x = y + noise[i]
                 buf[i] = C
-                if rule == "lyapunov" and not np.isfinite(C).all():
+                if not np.isfinite(C).all():
                     # the next gradient would fail on it: end the block here so the check
                     # below reports this step (the exact gradient is NaN past the edge)
                     nb, buf = i + 1, buf[:i + 1]
@@ -228,14 +272,12 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
         steps, first = _record_block(buf, done, decimate, bad, rec_t, rec_C)
         if first is not None:
             row, chain = first
-            value = float(np.abs(buf[row, chain]).max())
-            raise LearningDiverged(
-                f"C left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
-                f"(max |C| = {value!r}, eps = {eps!r}, sigma = {sigma!r}, rule = {rule!r}, "
-                f"x0 = {settings['x0'][chain].tolist()}); eps may be too large",
-                t=np.concatenate(rec_t), trace=np.concatenate(rec_C), step=int(steps[row]),
-                chain=int(chain), value=value)
-        acc += buf[steps > avg_from].sum(axis=0)
+            raise _diverged(lo, hi, int(steps[row]), int(chain),
+                            float(np.abs(buf[row, chain]).max()), settings,
+                            np.concatenate(rec_t), np.concatenate(rec_C))
+        for k in range(nb):  # in time order per chain: the same bits whatever n_chains
+            if steps[k] > avg_from:
+                acc += buf[k]
         done += nb
     return LoopLearningResult(np.concatenate(rec_t), np.concatenate(rec_C), C.copy(),
                               acc / (n_steps - avg_from), x.copy(), settings)

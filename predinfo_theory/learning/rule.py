@@ -8,10 +8,13 @@ exact stationary density.
 
 Determinism: ``rng`` is normalised once; one SeedSequence child is spawned for the call
 and one grandchild per chain, so chain ``i`` is the same whatever ``n_chains`` is.
-Noise is drawn per chain in blocks of :data:`~.common.BLOCK` steps.
+Noise is drawn per chain in consecutive blocks by numpy; the rule runs in the compiled
+kernel :func:`predinfo_theory.simulate._rule_kernel.learn_map_block` (numba, disk-cached),
+so the numbers do not depend on the block size either.
 
 May import: numpy, scipy.optimize, :mod:`predinfo_theory._validation`,
-:mod:`predinfo_theory.transfer`, :mod:`.common`.
+:mod:`predinfo_theory.transfer`, :mod:`.common`, :mod:`predinfo_theory.simulate._rule_kernel`
+(inside :func:`learn_map`).
 """
 
 from __future__ import annotations
@@ -28,20 +31,20 @@ from .._rng import learning_streams
 from .._validation import (
     check_finite,
     check_int,
+    check_memory,
     check_positive,
     check_range,
 )
 from ..transfer.operator import resolvable_range
 from .common import (
-    BLOCK,
     MAX_RATE,
     LearningDiverged,
     _check_bounds,
     _infer_chains,
     _mean_std,
     _per_chain,
-    _record_block,
     _schedule,
+    block_steps,
 )
 
 __all__ = [
@@ -223,6 +226,8 @@ def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=No
     >>> bool(abs(r.c_final[0] - learning_rule_fixed_point()[0]) < 1e-6)
     True
     """
+    from ..simulate._rule_kernel import learn_map_block  # numba loads on first use
+
     n_chains = _infer_chains(n_chains, c0, sigma, eps, x0)
     c = _per_chain("c0", c0, n_chains)
     sig = _per_chain("sigma", sigma, n_chains)
@@ -242,50 +247,45 @@ def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=No
                     n_steps=n_steps, decimate=decimate, average_last=average_last,
                     c_bounds=(lo, hi))
 
-    rec_t, rec_c = [np.array([0])], [c[None, :].copy()]
-    s1 = np.zeros(n_chains)
-    s2 = np.zeros(n_chains)
+    n_rec = n_steps // decimate + 1
+    check_memory("n_steps / decimate * n_chains (the trace)", 8.0 * n_rec * n_chains,
+                 alternative="a larger decimate or fewer chains per call")
+    rec = np.empty((n_rec, n_chains))
+    rec[0] = c
+    sums, comp = np.zeros((2, n_chains)), np.zeros((2, n_chains))
+    bad_step, bad_value = np.full(n_chains, -1, dtype=np.int64), np.zeros(n_chains)
+    block = block_steps(n_chains)
+    noise = np.zeros((n_chains, min(block, n_steps)))
     two_eps = 2.0 * ee
-    z = np.empty(n_chains)
-    y = np.empty(n_chains)
     bar = progress_bar(progress, n_steps, "learn_map")
     done = 0
     while done < n_steps:
-        nb = min(BLOCK, n_steps - done)
+        nb = min(block, n_steps - done)
         if noisy:
-            noise = np.stack([g.standard_normal(nb) for g in gens], axis=1)
-            noise *= sig
-        else:
-            noise = np.zeros((nb, n_chains))
-        cbuf = np.empty((nb, n_chains))
-        # a diverging gain overflows within the block; the check after it reports it
-        with np.errstate(over="ignore", invalid="ignore"):
-            for i in range(nb):
-                np.multiply(c, x, out=z)
-                np.tanh(z, out=y)
-                z *= y
-                z *= two_eps
-                c += ee
-                c -= z
-                np.add(y, noise[i], out=x)
-                cbuf[i] = c
-        bad = ~((cbuf >= lo) & (cbuf <= hi))
-        steps, first = _record_block(cbuf, done, decimate, bad, rec_t, rec_c)
-        if first is not None:
-            row, chain = first
+            for j, g in enumerate(gens):
+                g.standard_normal(out=noise[j, :nb])
+        learn_map_block(c, x, ee, two_eps, sig, noise, done, nb, decimate, avg_from, lo, hi,
+                        rec, sums, comp, bad_step, bad_value)
+        if np.any(bad_step >= 0):
             bar.close()
-            raise LearningDiverged(
-                f"c left c_bounds [{lo}, {hi}] at step {steps[row]} in chain {chain} "
-                f"(c = {cbuf[row, chain]!r}); eps = {ee[chain]!r} may be too large "
-                f"(sigma = {sig[chain]!r}, x0 = {settings['x0'][chain]!r})",
-                t=np.concatenate(rec_t), trace=np.concatenate(rec_c), step=int(steps[row]),
-                chain=int(chain), value=float(cbuf[row, chain]))
-        win = cbuf[steps > avg_from]
-        s1 += win.sum(axis=0)
-        s2 += (win * win).sum(axis=0)
+            raise _diverged(bad_step, bad_value, rec, decimate, lo, hi, ee, sig, settings)
         done += nb
         bar.update(nb)
     bar.close()
-    mean, std = _mean_std(s1, s2, n_steps - avg_from)
-    return LearningResult(np.concatenate(rec_t), np.concatenate(rec_c), c.copy(), mean, std,
-                          x.copy(), settings)
+    mean, std = _mean_std(sums[0] + comp[0], sums[1] + comp[1], n_steps - avg_from)
+    return LearningResult(np.arange(n_rec) * decimate, rec, c.copy(), mean, std, x.copy(),
+                          settings)
+
+
+def _diverged(bad_step, bad_value, rec, decimate, lo, hi, ee, sig, settings):
+    """The :class:`LearningDiverged` of the first step (then chain) out of bounds."""
+    steps = np.where(bad_step >= 0, bad_step, np.iinfo(np.int64).max)
+    chain = int(np.argmin(steps))
+    step, value = int(steps[chain]), float(bad_value[chain])
+    keep = step // decimate + 1
+    return LearningDiverged(
+        f"c left c_bounds [{lo}, {hi}] at step {step} in chain {chain} (c = {value!r}); "
+        f"eps = {ee[chain]!r} may be too large (sigma = {sig[chain]!r}, "
+        f"x0 = {settings['x0'][chain]!r})",
+        t=np.arange(keep) * decimate, trace=rec[:keep].copy(), step=step, chain=chain,
+        value=value)
