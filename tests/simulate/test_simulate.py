@@ -169,9 +169,9 @@ def test_map_statistics_equals_the_direct_route_and_ignores_chunking():
     np.testing.assert_array_equal(s.mi_chains, acc.value())
     np.testing.assert_array_equal(s.conditional_entropy, acc.conditional_entropy(axis=-1))
     for name in ("mi", "entropy", "conditional_entropy", "mi_chains", "history_n",
-                 "history_mi"):
+                 "history_mi", "mean", "var", "autocorr"):  # moments: per-series sums
         np.testing.assert_array_equal(getattr(s, name), getattr(t, name))
-    # moments are float sums: equal to round-off whatever the chunking
+    # against numpy's pairwise sums of the whole run: equal to round-off
     np.testing.assert_allclose(s.mean, x.mean(axis=0), atol=1e-13)
     np.testing.assert_allclose(s.var, x.var(axis=0), rtol=1e-11)
     xc = x - x.mean(axis=0)
