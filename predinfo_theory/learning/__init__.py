@@ -6,8 +6,12 @@
 - :mod:`.loop`: the two-channel rule on the loop ``x' = tanh(C x) + sigma xi``;
 - :mod:`.robot`: :func:`learn_arena`, rule (30) in the arena robot.
 
+The rules on the map and the loop run in compiled kernels
+(:mod:`predinfo_theory.simulate._rule_kernel`, loaded on first use).
+
 Re-exports the public names only.  May import: numpy, scipy, :mod:`predinfo_theory._validation`,
-:mod:`predinfo_theory._rng`, :mod:`predinfo_theory.transfer`, :mod:`predinfo_theory.arena`.
+:mod:`predinfo_theory._rng`, :mod:`predinfo_theory.transfer`, :mod:`predinfo_theory.arena`,
+:mod:`predinfo_theory.simulate` (its kernels, inside the functions).
 """
 
 from .common import BLOCK, LearningDiverged
