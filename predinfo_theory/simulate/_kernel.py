@@ -83,31 +83,32 @@ def loop_rows(out, noise, off, sigma, CT, x):
             x[i, 1] = v1
 
 
-@njit(inline="always")
-def _nadd(s, c, j, k, v):
-    """Neumaier-compensated ``s[j, k] += v`` (``c`` holds the compensation)."""
-    a = s[j, k]
-    t = a + v
-    if abs(a) >= abs(v):
-        c[j, k] += (a - t) + v
-    else:
-        c[j, k] += (v - t) + a
-    s[j, k] = t
-
-
 @njit
 def moments_update(x, shift, last, sums, comp, n_before):
     """Add the rows of ``x`` (m, S) to the per-series sums (3, S) of a - k, (a - k)^2 and
-    the lag-1 products (a = x - shift), in time order; ``last`` (S,) is the previous shifted
-    value (ignored when ``n_before == 0``) and is left holding the last one."""
+    the lag-1 products (a = x - shift), in time order, each with its Neumaier compensation
+    in ``comp``; ``last`` (S,) is the previous shifted value (ignored when
+    ``n_before == 0``) and is left holding the last one."""
     m, n_series = x.shape
     for t in range(m):
         for k in range(n_series):
             a = x[t, k] - shift[k]
-            _nadd(sums, comp, 0, k, a)
-            _nadd(sums, comp, 1, k, a * a)
-            if t > 0 or n_before > 0:
-                _nadd(sums, comp, 2, k, last[k] * a)
+            for j in range(3):
+                if j == 0:
+                    v = a
+                elif j == 1:
+                    v = a * a
+                elif t > 0 or n_before > 0:
+                    v = last[k] * a
+                else:
+                    break
+                s0 = sums[j, k]
+                s1 = s0 + v
+                if abs(s0) >= abs(v):
+                    comp[j, k] += (s0 - s1) + v
+                else:
+                    comp[j, k] += (v - s1) + s0
+                sums[j, k] = s1
             last[k] = a
 
 

@@ -23,18 +23,6 @@ from .._numba import njit
 __all__ = ["learn_loop_block", "learn_map_block"]
 
 
-@njit(inline="always")
-def _nadd(s, c, j, k, v):
-    """Neumaier-compensated ``s[j, k] += v``."""
-    a = s[j, k]
-    t = a + v
-    if abs(a) >= abs(v):
-        c[j, k] += (a - t) + v
-    else:
-        c[j, k] += (v - t) + a
-    s[j, k] = t
-
-
 @njit
 def learn_map_block(c, x, eps, two_eps, sig, noise, done, nb, decimate, avg_from, lo, hi,
                     rec, sums, comp, bad_step, bad_value):
@@ -65,9 +53,13 @@ def learn_map_block(c, x, eps, two_eps, sig, noise, done, nb, decimate, avg_from
             if not (lo <= cj <= hi):
                 bad_step[j], bad_value[j] = step, cj
                 break
-            if step > avg_from:
-                _nadd(sums, comp, 0, j, cj)
-                _nadd(sums, comp, 1, j, cj * cj)
+            if step > avg_from:  # Neumaier-compensated sums of c and c^2
+                for k in range(2):
+                    v = cj if k == 0 else cj * cj
+                    a = sums[k, j]
+                    b = a + v
+                    comp[k, j] += ((a - b) + v) if abs(a) >= abs(v) else ((v - b) + a)
+                    sums[k, j] = b
         c[j], x[j] = cj, xj
 
 
@@ -106,21 +98,19 @@ def learn_loop_block(C, x, eps, sigma, diagonal, noise, done, nb, decimate, avg_
                 k = step // decimate
                 rec[k, j, 0, 0], rec[k, j, 0, 1] = c00, c01
                 rec[k, j, 1, 0], rec[k, j, 1, 1] = c10, c11
-            ok = True
-            big = 0.0
-            for v in (c00, c01, c10, c11):
-                if not (lo <= v <= hi):
-                    ok = False
-                big = max(big, abs(v)) if v == v else math.nan
-                if big != big:
-                    break
-            if not ok:
+            if not (lo <= c00 <= hi and lo <= c01 <= hi and lo <= c10 <= hi
+                    and lo <= c11 <= hi):
+                big = max(abs(c00), abs(c01), abs(c10), abs(c11))
+                if c00 != c00 or c01 != c01 or c10 != c10 or c11 != c11:
+                    big = math.nan  # as numpy's max: nan wins
                 bad_step[j], bad_value[j] = step, big
                 break
-            if step > avg_from:
-                _nadd(sums, comp, 0, j, c00)
-                _nadd(sums, comp, 1, j, c01)
-                _nadd(sums, comp, 2, j, c10)
-                _nadd(sums, comp, 3, j, c11)
+            if step > avg_from:  # Neumaier-compensated sums of the entries
+                for k in range(4):
+                    v = c00 if k == 0 else (c01 if k == 1 else (c10 if k == 2 else c11))
+                    a = sums[k, j]
+                    b = a + v
+                    comp[k, j] += ((a - b) + v) if abs(a) >= abs(v) else ((v - b) + a)
+                    sums[k, j] = b
         C[j, 0, 0], C[j, 0, 1], C[j, 1, 0], C[j, 1, 1] = c00, c01, c10, c11
         x[j, 0], x[j, 1] = x0, x1
