@@ -168,7 +168,7 @@ def rule_adiabatic_point(sigma: float, *, nodes: int | None = None) -> float:
 def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=None, x0=None,
               decimate=None, average_last=0.5, rng=None, c_bounds=(-10.0, 10.0),
               progress=True) -> LearningResult:
-    """Run rule (30) online on the noisy tanh map, vectorised over chains (Sec. 5).
+    """Run rule (30) online on the noisy tanh map, many chains per call (Sec. 5).
 
     Per step: ``y_t = tanh(c_t x_t)``, ``c_{t+1} = c_t + eps (1 - 2 c_t x_t y_t)``,
     ``x_{t+1} = y_t + sigma xi_{t+1}``.
@@ -215,6 +215,10 @@ def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=No
     ``c x_t y_t = z tanh z >= 0`` (z = c x_t), so ``Delta c <= eps`` at every step.  Without
     noise the joint fixed point of (x, c) is ``x = tanh(c x)``, ``1 = 2 c x^2`` for every
     eps (:func:`learning_rule_fixed_point`); eps sets the speed (App. A.4).
+
+    The steps run in a compiled kernel, chain by chain, on normals numpy draws from each
+    chain's stream; ``c_mean`` and ``c_std`` come from per-chain compensated sums in time
+    order, so every result of chain ``i`` is the same bits whatever ``n_chains``.
 
     References
     ----------
