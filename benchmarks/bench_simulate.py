@@ -11,8 +11,8 @@ Rows: ``simulate_map`` and ``learn_map`` (rule 30) at 1, 16 and 1024 chains, upd
 (chain-steps) per second, whole calls (stream set-up included: ~50 us per chain) and the
 steady state of the simulator (its engine filling a reused buffer).  The last lines give
 what bounds a kernel that steps with an exact tanh: the C library's scalar ``tanh`` and
-numpy's vectorised one, in ns per value beside the draw, and the ceiling
-``draw / (draw + tanh)`` as a fraction of the draw rate.
+numpy's vectorised one on the map's own arguments ``c x_t``, in ns per value beside the
+draw, and the ceiling ``draw / (draw + tanh)`` as a fraction of the draw rate.
 
 Run: ``.venv/bin/python benchmarks/bench_simulate.py [--quick]``.
 """
@@ -110,7 +110,7 @@ def main(argv=None):
             t_loop = min(t_loop, _best(loop, 1))
             t_row = min(t_row, _best(fn, 1))
         print(f"{label:30s} {n / t_row:11.3e} {t_draw / t_row:8.3f} {t_loop / t_row:8.3f}")
-    z = np.random.default_rng(5).normal(0.0, 0.5, 1 << 18)
+    z = 1.07 * simulate_map(1.07, 0.06, 1 << 18, rng=5)[:, 0]  # the map's own arguments
     o = np.empty_like(z)
     _scalar_tanh(z, o)
     draw, _ = references(z.size)
