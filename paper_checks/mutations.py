@@ -305,11 +305,8 @@ FAULTS: tuple[Fault, ...] = (
        "return c * gamma_mean(c * c * sigma * sigma / (1.0 - k * k) ** 2) - k",
        "eq27.meanfield", "eq28.meanfield_error"),
     # -- the simulator ----------------------------------------------------------------------
-    _f("simulator: sin map", "simulator", "predinfo_theory/simulate/engine.py",
-       'if self.kind == "tanh":\n            for t in range(a, b):\n                row = out[t]'
-       "\n                mul(p, gain, tmp)\n                tanh(tmp, tmp)",
-       'if self.kind == "tanh":\n            for t in range(a, b):\n                row = out[t]'
-       "\n                mul(p, gain, tmp)\n                np.sin(tmp, tmp)", "eq6"),
+    _f("simulator: sin map", "simulator", "predinfo_theory/simulate/_kernel.py",
+       "math.tanh(c * x[g, i])", "math.sin(c * x[g, i])", "eq6"),
     _f("simulator: loop uses C^T", "simulator", "predinfo_theory/simulate/simulators.py",
        "CT = np.ascontiguousarray(C.T)", "CT = np.ascontiguousarray(C)", "eq7"),
     # -- the estimators ---------------------------------------------------------------------
@@ -339,8 +336,8 @@ FAULTS: tuple[Fault, ...] = (
        "RobotParams(body_mass=RobotParams().body_mass * mass_factor)",
        "RobotParams(body_mass=RobotParams().body_mass / mass_factor)", "sec4.3.mass_decay"),
     # -- the learning rule and the sweep's seeding ---------------------------------------------
-    _f("learning rule: eps c x y", "learning rule", "predinfo_theory/learning/rule.py",
-       "z *= two_eps", "z *= ee", "eq30"),
+    _f("learning rule: eps c x y", "learning rule", "predinfo_theory/simulate/_rule_kernel.py",
+       "w = w * te", "w = w * e", "eq30"),
     _f("sweep: every task the same seed", "sweep: seeding", "predinfo_theory/_rng.py",
        "spawn_key=(*root.spawn_key, flat)", "spawn_key=(*root.spawn_key, 0)", "eq16.binned"),
 )
