@@ -3,7 +3,8 @@
 The floor is the inner rectangle ``[-half_width, half_width] x [-half_height, half_height]``
 bounded by walls (of thickness ``wall_thickness``, outside the floor); static obstacles
 are axis-aligned boxes ``(cx, cy, hx, hy)`` (centre, half sides) and discs ``(cx, cy, r)``.
-:meth:`Arena.paper` is the layout of the paper's lpzrobots source (NOTES.md): inner side
+:meth:`Arena.paper` is the layout of the lpzrobots simulation the paper ran (Sec. 4 and
+Fig. 2; lpzrobots is its ref. [18], the example ``entropy/main.cpp``): inner side
 18, walls 0.2 thick, 16 boxes of side 1.5 on the 4 x 4 grid x in {-6, -2, 2, 6},
 y in {-5, -1, 3, 7}, start (-5, 5).
 
@@ -155,7 +156,7 @@ class Arena:
     # ------------------------------------------------------------------ layouts
     @classmethod
     def paper(cls) -> Arena:
-        """The paper's layout (NOTES.md, lpzrobots ``entropy/main.cpp``)."""
+        """The paper's layout (Sec. 4, Fig. 2; lpzrobots ``entropy/main.cpp``, ref. [18])."""
         xs = np.array([-6.0, -2.0, 2.0, 6.0])
         ys = np.array([-5.0, -1.0, 3.0, 7.0])
         gx, gy = np.meshgrid(xs, ys, indexing="ij")

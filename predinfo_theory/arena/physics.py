@@ -43,33 +43,58 @@ from .solver import ARRAY_OPS, FLOAT_OPS, WheelRoot, solve, spin_after, sweep_fl
 __all__ = ["State", "step"]
 
 
+#: columns of :attr:`State.S` (the row of robot i is what the compiled step works on)
+_COLUMNS = {"x": 0, "y": 1, "theta": 2, "vx": 3, "vy": 4, "omega": 5, "penetration": 8}
+
+
+def _column(name, j):
+    def get(self):
+        return self.S[:, j]
+
+    def put(self, value):
+        self.S[:, j] = value
+
+    return property(get, put, doc=f"{name} of every robot (a view of column {j} of S)")
+
+
 class State:
     """Mutable state of ``n`` robots (centre-of-mass frame); all arrays float64.
 
     ``x, y`` centre of mass, ``theta`` heading, ``vx, vy`` velocity, ``omega`` yaw rate
-    (n,), ``spin`` wheel rates (n, 2) in rad/s (left, right).
+    (n,), ``spin`` wheel rates (n, 2) in rad/s (left, right), ``penetration`` (n,): views of
+    the columns of one array ``S`` (n, 9) = (x, y, theta, vx, vy, omega, spin_left,
+    spin_right, penetration), the rows the compiled step (:mod:`._kstep`) works on;
+    ``in_contact`` (n,) bool.
     """
 
-    __slots__ = ("x", "y", "theta", "vx", "vy", "omega", "spin", "in_contact",
-                 "penetration", "n_contacts")
+    __slots__ = ("S", "in_contact", "n_contacts")
 
     def __init__(self, x, y, theta):
         n = len(x)
-        self.x = np.array(x, dtype=float)
-        self.y = np.array(y, dtype=float)
-        self.theta = np.array(theta, dtype=float)
-        self.vx = np.zeros(n)
-        self.vy = np.zeros(n)
-        self.omega = np.zeros(n)
-        self.spin = np.zeros((n, 2))
+        self.S = np.zeros((n, 9))
+        self.S[:, 0] = np.asarray(x, dtype=float)
+        self.S[:, 1] = np.asarray(y, dtype=float)
+        self.S[:, 2] = np.asarray(theta, dtype=float)
         self.in_contact = np.zeros(n, dtype=bool)
-        self.penetration = np.zeros(n)
         self.n_contacts = 0
+
+    for _name, _j in _COLUMNS.items():
+        locals()[_name] = _column(_name, _j)
+    del _name, _j
+
+    @property
+    def spin(self):
+        """Wheel rates (n, 2) (a view of columns 6-7 of S)."""
+        return self.S[:, 6:8]
+
+    @spin.setter
+    def spin(self, value):
+        self.S[:, 6:8] = value
 
     def copy(self) -> State:
         s = State(self.x, self.y, self.theta)
-        for name in ("vx", "vy", "omega", "spin", "in_contact", "penetration"):
-            setattr(s, name, getattr(self, name).copy())
+        s.S[:] = self.S
+        s.in_contact[:] = self.in_contact
         return s
 
 

@@ -1,7 +1,9 @@
 """The two-wheel robot of the embodied experiment (Sec. 2, Sec. 4): its parameters.
 
-The robot is lpzrobots' ``Nimm2`` in "cigar mode" (NOTES.md): a long, narrow body box
-(2.13 along the driving direction x 0.27 across) carrying two spherical wheels of radius
+The robot is lpzrobots' ``Nimm2`` in "cigar mode" (the paper simulates it in lpzrobots,
+Sec. 4 and ref. [18]; the values below are read from lpzrobots' ``Nimm2`` source): a long,
+narrow body box (2.13 along the driving direction x 0.27 across) carrying two spherical
+wheels of radius
 0.4 on an axle across the body, 0.2 ahead of the box centre, at lateral +-0.56 (outer
 extent +-0.96).  The box's long axis is the driving direction: in ``Nimm2`` cigar mode the
 body length is the size times ``cigarLength`` along the driving direction and the wheels
@@ -44,7 +46,8 @@ _NONNEGATIVE = ("wheel_slip", "bounce_threshold", "slop")
 
 @dataclasses.dataclass(frozen=True)
 class RobotParams:
-    """Physical and numerical parameters of the robot (defaults: NOTES.md, lpzrobots).
+    """Physical and numerical parameters of the robot (defaults: lpzrobots' ``Nimm2``, the
+    robot of the paper's Sec. 4 simulated in lpzrobots, ref. [18]).
 
     Parameters
     ----------

@@ -10,6 +10,14 @@ Randomness: robot ``i`` owns the child stream ``as_rng(rng).spawn(n_chains)[i]``
 as :class:`World`'s): first its initial heading, then its noise in consecutive blocks.
 Robot ``i`` has the same start and noise at every gain of a call (common random numbers),
 and its run does not depend on ``n_chains``, the other gains or ``chunk_steps``.
+
+The loop over robots and steps, the physics and the streamed measures run compiled
+(:mod:`._krun`, issue 18); this module validates, draws the noise blocks and assembles
+the :class:`ArenaRun`.
+
+May import: numpy, :mod:`predinfo_theory._progress`, :mod:`predinfo_theory._rng`,
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.information`, :mod:`.measures`,
+:mod:`.geometry`, :mod:`.world`, :mod:`._krun`.
 """
 
 from __future__ import annotations
@@ -209,7 +217,8 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     progress : bool, default True
         tqdm progress bar over the chunks, shown once the call has run a few seconds.
     chunk_steps : int, optional
-        Steps per streamed chunk (default: about 2^20 values per buffer).
+        Steps per streamed chunk (default: about 2^20 noise values per block).  The results
+        do not depend on it.
     params, start, heading, dt
         As for :class:`World`.
     bins : int
@@ -237,11 +246,10 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     n_robots = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
     sigma = check_positive("sigma", sigma, maximum=MAX_SIGMA)
     bins = check_int("bins", bins, minimum=2)
-    record_sensors = check_flag("record_sensors", record_sensors)
-    record_poses = check_flag("record_poses", record_poses)
-    progress = check_flag("progress", progress)
-    G = c_arr.shape
-    n_gain = int(np.prod(G, dtype=np.int64))
+    flags = [check_flag(name, v) for name, v in (("record_sensors", record_sensors),
+                                                 ("record_poses", record_poses),
+                                                 ("progress", progress))]
+    n_gain = int(np.prod(c_arr.shape, dtype=np.int64))
     if n_gain == 0:
         name = "c" if C is None else "C"
         raise ValueError(f"{name} must hold at least one gain, got shape {np.shape(c_arr)}")
@@ -250,18 +258,42 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
         decimate = max(1, math.ceil(n_steps / 100_000))
     decimate = check_int("decimate", decimate, minimum=1)
     if chunk_steps is None:
-        chunk_steps = int(np.clip((1 << 20) // (N * 2), 64, 20_000))
+        chunk_steps = int(np.clip((1 << 20) // (n_robots * 2), 64, 20_000))
     chunk_steps = check_int("chunk_steps", chunk_steps, minimum=1)
+    _check_size(N, n_steps, decimate, bins, chunk_steps, n_robots, *flags[:2])
+    children = robot_streams(rng, n_robots)
+    world = _world(arena, children, n_gain, params, start, heading, dt)
+    acc = _Streams(world, Cm.reshape(n_gain, 2, 2), n_robots, n_steps, decimate, bins,
+                   *flags[:2])
+    m = min(chunk_steps, n_steps)
+    noise = np.empty((m, n_robots, 2))
+    bar = progress_bar(flags[2], n_steps, f"arena run ({N} robots)")
+    t0 = 0
+    while t0 < n_steps:
+        k = min(m, n_steps - t0)
+        for i, g in enumerate(children):  # each robot's own stream, in consecutive blocks
+            noise[:k, i, :] = g.standard_normal((k, 2))
+        acc.advance(noise, sigma, t0, k)
+        t0 += k
+        bar.update(k)
+    bar.close()
+    return acc.result(c_arr, Cm, sigma, (*c_arr.shape, n_robots))
+
+
+def _check_size(N, n_steps, decimate, bins, chunk_steps, n_robots, rec_s, rec_p):
     n_rec = (n_steps + decimate - 1) // decimate
-    per_robot = (8 * measures.FINE_BINS ** 2 + 8 * (2 * bins * bins)
-                 + n_rec * 8 * (2 * record_sensors + 3 * record_poses)
-                 + min(chunk_steps, n_steps) * 8 * 8)
+    per_robot = (8 * measures.FINE_BINS ** 2 + 8 * (2 * 2 * bins * bins)
+                 + n_rec * 8 * (2 * rec_s + 3 * rec_p))
     check_memory("n_steps * n_chains * gains (recorded series, buffers) and bins**2",
-                 4096.0 * N + float(N) * per_robot,
+                 4096.0 * N + float(N) * per_robot
+                 + 16.0 * min(chunk_steps, n_steps) * n_robots,
                  alternative="record_sensors=False, record_poses=False, a larger decimate "
                              "or fewer chains per call")
 
-    children = robot_streams(rng, n_robots)
+
+def _world(arena, children, n_gain, params, start, heading, dt) -> World:
+    """The World of all (gain, robot) pairs: robot i's heading drawn first from its stream."""
+    n_robots = len(children)
     th0 = np.array([g.uniform(-np.pi, np.pi) for g in children])
     if heading is not None:
         th0 = check_headings(heading, n_robots)
@@ -275,114 +307,80 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
                              f"({n_robots}, 3), got shape {s.shape}")
         s = np.broadcast_to(s, (n_robots, s.shape[-1]))
         start = np.tile(s, (n_gain, 1))
-    world = World(arena, N, params=params, start=start, dt=dt, heading=np.tile(th0, n_gain),
-                  rng=0)
-    arena = world.arena
-    p = world.params
-    robot_of = np.tile(np.arange(n_robots), n_gain)  # world robot -> noise stream
-    Cw = np.repeat(Cm.reshape(n_gain, 2, 2), n_robots, axis=0)  # (N, 2, 2)
-    diag = bool(np.all(Cw[:, 0, 1] == 0) and np.all(Cw[:, 1, 0] == 0))
-    c0, c1 = Cw[:, 0, 0].copy(), Cw[:, 1, 1].copy()
+    return World(arena, n_gain * n_robots, params=params, start=start, dt=dt,
+                 heading=np.tile(th0, n_gain), rng=0)
 
-    shape = (*G, n_robots)
+
+class _Streams:
+    """The streamed measures and recorded series of a run, accumulated by the kernel."""
+
+    def __init__(self, world, Cg, n_robots, n_steps, decimate, bins, rec_s, rec_p):
+        N = world.n_robots
+        p, a = world.params, world.arena
+        self.world, self.n_steps, self.decimate, self.bins = world, n_steps, decimate, bins
+        self.robot_of = np.tile(np.arange(n_robots), len(Cg))  # world robot -> stream
+        self.C = np.ascontiguousarray(np.repeat(Cg, n_robots, axis=0))  # (N, 2, 2)
+        self.diag = bool(np.all(self.C[:, 0, 1] == 0) and np.all(self.C[:, 1, 0] == 0))
+        nf = measures.FINE_BINS
+        self.f = np.array([p.max_rate, p.com_offset, measures.BLOCK_SPEED * p.max_speed,
+                           measures.BLOCK_TURN * p.max_speed / p.half_track,
+                           measures.BLOCK_WHEEL * p.max_rate, a.half_width, a.half_height,
+                           nf, -1.0, bins / 2.0, bins, decimate, measures.DEADLOCK_STEPS])
+        self.ia = np.zeros((N, 5), dtype=np.int64)
+        self.acc = np.zeros((N, 4))
+        self.acc[:, 2:4] = world.pose[:, :2]
+        self.visits = np.zeros((N, nf * nf), dtype=np.int64)
+        self.mi = np.zeros((2, N, 2, bins * bins), dtype=np.int64)
+        self.prev_bin = np.full((2, N, 2), -1, dtype=np.int64)
+        n_rec = (n_steps + decimate - 1) // decimate
+        self.rec_s = np.empty((n_rec if rec_s else 0, N, 2))
+        self.rec_p = np.empty((n_rec if rec_p else 0, N, 3))
+        self.rec_c = np.zeros((n_rec if rec_p else 0, N), dtype=bool)
+        self.keep = (rec_s, rec_p)
+        self.bad = np.zeros(N, dtype=bool)
+
+    def advance(self, noise, sigma, t0, k):
+        """``k`` steps of every robot (the kernel), then stop on a non-finite state."""
+        from ._krun import run_chunk
+
+        w = self.world
+        st = w.state
+        run_chunk(st.S, st.in_contact, self.C, self.diag, noise, self.robot_of, sigma, t0, k,
+                  self.f, self.ia, self.acc, self.visits, self.mi, self.prev_bin, self.rec_s,
+                  self.rec_p, self.rec_c, self.bad, w._kernel_args())
+        w.time += k
+        w._check_finite()  # a non-finite state stops the run, naming the robot
+
+    def result(self, c_arr, Cm, sigma, shape) -> ArenaRun:
+        def shaped(a, tail=()):
+            return a.reshape(*shape, *tail)
+
+        def rec(a, keep):
+            return a.reshape(a.shape[0], *shape, *a.shape[2:]) if keep else None
+
+        w, ia = self.world, self.ia
+        mi = [_counts_to_mi(self.mi[j], self.prev_bin[j], shape, self.bins, self.n_steps)
+              for j in range(2)]
+        return ArenaRun(c=c_arr, C=Cm, n_steps=self.n_steps, n_chains=shape[-1], sigma=sigma,
+                        dt=w.dt, decimate=self.decimate, arena=w.arena,
+                        sensors=rec(self.rec_s, self.keep[0]),
+                        poses=rec(self.rec_p, self.keep[1]),
+                        contact=rec(self.rec_c, self.keep[1]), mi_counts=mi[0],
+                        mi_counts_clean=mi[1], visits=shaped(self.visits, (-1,)),
+                        path_length=shaped(self.acc[:, 0].copy()),
+                        contact_steps=shaped(ia[:, 0].copy()),
+                        blocked_steps=shaped(ia[:, 1].copy()),
+                        deadlock_steps=shaped(ia[:, 2].copy()),
+                        longest_blocked_steps=shaped(ia[:, 4].copy()),
+                        max_penetration_depth=shaped(self.acc[:, 1].copy()))
+
+
+def _counts_to_mi(counts, last, shape, bins, n_steps) -> StreamingBinnedMI:
+    """A :class:`StreamingBinnedMI` holding the kernel's joint counts (N, 2, bins**2) of the
+    series ``(n_steps, *shape, 2)``, as if the series had been fed to ``update``."""
     mi = StreamingBinnedMI(bins=bins, value_range=(-1.0, 1.0), lag=1)
-    mi_clean = StreamingBinnedMI(bins=bins, value_range=(-1.0, 1.0), lag=1)
-    nf = measures.FINE_BINS ** 2
-    visits = np.zeros(N * nf, dtype=np.int64)
-    dist = np.zeros(N)
-    contact_steps = np.zeros(N, dtype=np.int64)
-    blocked_steps = np.zeros(N, dtype=np.int64)
-    deadlock_steps = np.zeros(N, dtype=np.int64)
-    streak = np.zeros(N, dtype=np.int64)
-    longest = np.zeros(N, dtype=np.int64)
-    long_spell = measures.DEADLOCK_STEPS
-    max_pen = np.zeros(N)
-    rec_s = np.empty((n_rec, N, 2)) if record_sensors else None
-    rec_p = np.empty((n_rec, N, 3)) if record_poses else None
-    rec_c = np.empty((n_rec, N), dtype=bool) if record_poses else None
-
-    st = world.state
-    off = p.com_offset
-    rate = p.max_rate
-    v_block = measures.BLOCK_SPEED * p.max_speed
-    w_block = measures.BLOCK_TURN * p.max_speed / p.half_track
-    m = min(chunk_steps, n_steps)
-    noise = np.empty((m, n_robots, 2))
-    buf_x = np.empty((m, N, 2))
-    buf_xn = np.empty((m, N, 2))
-    buf_pos = np.empty((m, N, 2))
-    buf_th = np.empty((m, N))
-    buf_c = np.empty((m, N), dtype=bool)
-    buf_b = np.empty((m, N), dtype=bool)
-    prev = np.stack([st.x - off * np.cos(st.theta), st.y - off * np.sin(st.theta)], axis=1)
-    bar = progress_bar(progress, n_steps, f"arena run ({N} robots)")
-    t0 = 0
-    while t0 < n_steps:
-        k = min(m, n_steps - t0)
-        for i, g in enumerate(children):
-            noise[:k, i, :] = g.standard_normal((k, 2))
-        nz = sigma * noise[:k][:, robot_of, :]  # (k, N, 2)
-        for t in range(k):
-            x = st.spin / rate
-            xn = x + nz[t]
-            buf_x[t] = x
-            buf_xn[t] = xn
-            if diag:
-                y0 = np.tanh(c0 * xn[:, 0])
-                y1 = np.tanh(c1 * xn[:, 1])
-                target = np.stack([y0, y1], axis=1) * rate
-            else:
-                target = np.tanh(np.einsum("nij,nj->ni", Cw, xn)) * rate
-            world._advance(target)
-            cs, sn = np.cos(st.theta), np.sin(st.theta)
-            buf_pos[t, :, 0] = st.x - off * cs
-            buf_pos[t, :, 1] = st.y - off * sn
-            buf_th[t] = st.theta
-            buf_c[t] = st.in_contact
-            b = (st.in_contact & (np.hypot(st.vx, st.vy) < v_block)
-                 & (np.abs(st.omega) < w_block)
-                 & (np.abs(st.spin).max(axis=1) > measures.BLOCK_WHEEL * rate))
-            buf_b[t] = b
-            streak += 1
-            streak *= b
-            deadlock_steps += streak >= long_spell
-            np.maximum(longest, streak, out=longest)
-            np.maximum(max_pen, st.penetration, out=max_pen)
-        world._check_finite()  # a non-finite state stops the run, naming the robot
-        # ---- stream the chunk into the measures
-        mi.update(buf_xn[:k].reshape(k, *shape, 2))
-        mi_clean.update(buf_x[:k].reshape(k, *shape, 2))
-        pos = buf_pos[:k]
-        cell = arena.cell_index(pos[..., 0], pos[..., 1], measures.FINE_BINS)
-        visits += np.bincount((cell + np.arange(N) * nf).ravel(), minlength=N * nf)
-        steps = np.diff(np.concatenate([prev[None], pos]), axis=0)
-        dist += np.hypot(steps[..., 0], steps[..., 1]).sum(axis=0)
-        prev = pos[-1].copy()
-        contact_steps += buf_c[:k].sum(axis=0)
-        blocked_steps += buf_b[:k].sum(axis=0)
-        rows = np.arange(t0, t0 + k)
-        sel = rows % decimate == 0
-        ri = rows[sel] // decimate
-        if rec_s is not None:
-            rec_s[ri] = buf_xn[:k][sel]
-        if rec_p is not None:
-            rec_p[ri, :, :2] = pos[sel]
-            rec_p[ri, :, 2] = np.angle(np.exp(1j * buf_th[:k][sel]))
-            rec_c[ri] = buf_c[:k][sel]
-        t0 += k
-        bar.update(k)
-    bar.close()
-
-    def shaped(a, tail=()):
-        return a.reshape(*shape, *tail)
-
-    def rec(a):
-        return None if a is None else a.reshape(a.shape[0], *shape, *a.shape[2:])
-
-    return ArenaRun(c=c_arr, C=Cm, n_steps=n_steps, n_chains=n_robots, sigma=sigma,
-                    dt=world.dt, decimate=decimate, arena=arena, sensors=rec(rec_s),
-                    poses=rec(rec_p), contact=rec(rec_c), mi_counts=mi,
-                    mi_counts_clean=mi_clean, visits=shaped(visits, (nf,)),
-                    path_length=shaped(dist), contact_steps=shaped(contact_steps),
-                    blocked_steps=shaped(blocked_steps), deadlock_steps=shaped(deadlock_steps),
-                    longest_blocked_steps=shaped(longest), max_penetration_depth=shaped(max_pen))
+    mi._init_shape((*shape, 2))
+    mi._counts[:] = counts.ravel()
+    mi._n_pairs = n_steps - 1
+    mi._tail = last.reshape(1, -1).copy()
+    return mi

@@ -28,7 +28,7 @@ from .._validation import (
     check_memory,
     check_positive,
 )
-from .contacts import detect
+from .contacts import Grid, detect
 from .geometry import Arena
 from .physics import Constants, State, step
 from .robot import RobotParams
@@ -70,7 +70,8 @@ class World:
         Default :meth:`Arena.paper`.
     n_robots : int >= 1
     params : RobotParams or dict, optional
-        Robot parameters (defaults: NOTES.md).
+        Robot parameters (defaults: :class:`RobotParams`, lpzrobots' Nimm2, paper Sec. 4
+        and ref. [18]).
     rng : None, int, SeedSequence or Generator
         Source of the per-robot child streams (initial headings).
     start : array_like, optional
@@ -120,6 +121,7 @@ class World:
         self.state = State(pos[:, 0] + off * np.cos(th), pos[:, 1] + off * np.sin(th), th)
         self._check_free()
         self.time = 0
+        self._work = None
 
     def _start(self, start, random_heading):
         n = self.n_robots
@@ -184,7 +186,28 @@ class World:
         self._check_finite()
 
     def _advance(self, target) -> None:
-        step(self.state, target, self._K, self.arena)
+        """One compiled step (:func:`._kstep.step_all`) towards the wheel rates ``target``."""
+        from ._kstep import step_all
+
+        step_all(self.state.S, self.state.in_contact,
+                 np.ascontiguousarray(target, dtype=float), *self._kernel_args())
+        self.time += 1
+
+    def _kernel_args(self) -> tuple:
+        """The constant and work arguments of the compiled step (built on first use)."""
+        if self._work is None:
+            from ._kstep import pack
+
+            K = self._K
+            if K.grid is None or K.grid.arena is not self.arena:
+                K.grid = Grid(self.arena, K.bounding + K.margin)
+            self._work = pack(K, K.grid).args()
+        return self._work
+
+    def reference_step(self, y) -> None:
+        """:meth:`step` by the numpy reference (:func:`.physics.step`), for the tests."""
+        y = as_finite_array("y", y)
+        step(self.state, y * self.params.max_rate, self._K, self.arena)
         self.time += 1
 
     def _check_finite(self) -> None:

@@ -1,7 +1,10 @@
 """Rule (30) online in the arena robot (Secs. 4-5): :func:`learn_arena`.
 
-May import: numpy, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory.arena`,
-:mod:`.common`.
+The closed loop (sense, rule, physics step) runs compiled (:func:`._krun.learn_chunk` of
+:mod:`predinfo_theory.arena`, issue 18), one robot after the other over each noise block.
+
+May import: numpy, :mod:`predinfo_theory._progress`, :mod:`predinfo_theory._rng`,
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.arena`, :mod:`.common`.
 """
 
 from __future__ import annotations
@@ -90,8 +93,9 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     arena : Arena, optional
         Default the paper's.
     entropy_steps : int, optional
-        Length of the fixed-gain evaluation run at ``c_final`` (default ``n_steps``;
-        0 skips it).
+        Length of the fixed-gain evaluation run at ``c_final``: 0 (skip it: the spatial
+        entropy is then NaN) or >= 2 (the shortest run with a one-step pair); default
+        ``max(n_steps, 2)``.
     cells : int
         Floor cells per side of the spatial entropy (paper: 10).
     dt : float
@@ -105,7 +109,8 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     Raises
     ------
     ValueError
-        Bad arguments; LearningDiverged if a gain leaves ``c_bounds``.
+        Bad arguments (``entropy_steps = 1`` among them); LearningDiverged if a gain leaves
+        ``c_bounds``.
 
     Examples
     --------
@@ -124,8 +129,11 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     sigma = check_positive("sigma", sigma, maximum=1e6)
     n_steps = check_int("n_steps", n_steps, minimum=1)
     decimate, average_last, avg_from = common._schedule(n_steps, decimate, average_last)
-    entropy_steps = n_steps if entropy_steps is None else entropy_steps
+    entropy_steps = max(n_steps, 2) if entropy_steps is None else entropy_steps
     entropy_steps = check_int("entropy_steps", entropy_steps, minimum=0)
+    if entropy_steps == 1:
+        raise ValueError("entropy_steps must be 0 (no evaluation run) or >= 2 (a run with "
+                         "at least one step pair), got 1")
     from ..arena.measures import FINE_BINS
 
     cells = check_int("cells", cells, minimum=1)
@@ -136,47 +144,24 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     heading = np.array([g.uniform(-np.pi, np.pi) for g in gens])
     g_eval = gens[0].spawn(1)[0]  # spawning does not consume robot 0's draws
     world = World(arena, n_robots, rng=0, dt=dt, heading=heading)
-    cc = np.stack([c, c], axis=1)  # per-wheel gains (equal for "shared")
-    rec_t, rec_c, rec_p = [0], [cc.copy()], [world.pose]
-    s1 = np.zeros((n_robots, 2))
-    s2 = np.zeros((n_robots, 2))
-    contacts = np.zeros(n_robots)
+    loop = _Loop(world, np.stack([c, c], axis=1), n_steps, decimate, channels == "shared",
+                 eps, lo, hi, avg_from)
     bar = progress_bar(progress, n_steps, f"learn_arena ({n_robots} robots)")
     done = 0
     while done < n_steps:
         nb = min(common.BLOCK, n_steps - done)
         noise = sigma * np.stack([g.standard_normal((nb, 2)) for g in gens], axis=1)
-        for i in range(nb):
-            xs = world.sense() + noise[i]
-            y = np.tanh(cc * xs)
-            prod = cc * xs * y
-            if channels == "shared":
-                cc = cc + eps * (1.0 - prod.sum(axis=1, keepdims=True))
-            else:
-                cc = cc + eps * (1.0 - 2.0 * prod)
-            world.step(y)
-            contacts += world.in_contact
-            step = done + i + 1
-            if not np.all((cc >= lo) & (cc <= hi)):
-                chain = int(np.argwhere(~((cc >= lo) & (cc <= hi)).all(axis=1))[0, 0])
-                bar.close()
-                raise common.LearningDiverged(
-                    f"c left c_bounds [{lo}, {hi}] at step {step} in robot {chain} "
-                    f"(eps = {eps!r}, sigma = {sigma!r}); eps may be too large",
-                    t=np.array(rec_t), trace=np.array(rec_c), step=step, chain=chain,
-                    value=float(cc[chain, 0]))
-            if step > avg_from:
-                s1 += cc
-                s2 += cc * cc
-            if step % decimate == 0:
-                rec_t.append(step)
-                rec_c.append(cc.copy())
-                rec_p.append(world.pose)
+        loop.advance(noise, done, nb)
         done += nb
         bar.update(nb)
+        if loop.stop.any():
+            bar.close()
+            raise loop.diverged(eps, sigma)
     bar.close()
+    cc, s1, s2 = loop.cc, loop.s12[:, :2], loop.s12[:, 2:]
+    contacts = loop.contacts
     mean, std = common._mean_std(s1, s2, n_steps - avg_from)
-    trace = np.array(rec_c)
+    trace = loop.rec_c
     evaluation, h = None, np.full(n_robots, np.nan)
     if entropy_steps >= 2:
         if channels == "shared":
@@ -194,6 +179,49 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     settings = dict(c0=c.copy(), eps=eps, sigma=sigma, n_steps=n_steps, n_chains=n_robots,
                     channels=channels, decimate=decimate, average_last=average_last,
                     c_bounds=(lo, hi), entropy_steps=entropy_steps, cells=cells, dt=dt)
-    return ArenaLearningResult(np.array(rec_t), pick(trace), np.array(rec_p), pick(cc),
+    return ArenaLearningResult(loop.rec_t, pick(trace), loop.rec_p, pick(cc),
                                pick(mean), pick(std), contacts / n_steps, h, evaluation,
                                settings)
+
+
+class _Loop:
+    """State of :func:`learn_arena`'s closed loop, advanced block by block by the kernel."""
+
+    def __init__(self, world, cc, n_steps, decimate, shared, eps, lo, hi, avg_from):
+        n = world.n_robots
+        self.world, self.cc = world, np.ascontiguousarray(cc, dtype=float)
+        self.shared, self.eps, self.lo, self.hi = shared, eps, lo, hi
+        self.avg_from, self.decimate = avg_from, decimate
+        self.rec_t = np.arange(n_steps // decimate + 1) * decimate
+        self.rec_c = np.empty((len(self.rec_t), n, 2))
+        self.rec_p = np.empty((len(self.rec_t), n, 3))
+        self.rec_c[0] = self.cc
+        self.rec_p[0] = world.pose
+        self.s12 = np.zeros((n, 4))
+        self.contacts = np.zeros(n)
+        self.stop = np.zeros(n, dtype=np.int64)
+
+    def advance(self, noise, done, k):
+        """``k`` steps of every robot still running (:func:`..arena._krun.learn_chunk`)."""
+        from ..arena._krun import learn_chunk
+
+        w = self.world
+        p = w.params
+        learn_chunk(w.state.S, w.state.in_contact, self.cc, np.ascontiguousarray(noise),
+                    self.shared, self.eps, self.lo, self.hi, p.max_rate, p.com_offset, done, k,
+                    self.avg_from, self.decimate, self.s12, self.contacts, self.stop,
+                    self.rec_c, self.rec_p, w._kernel_args())
+        w.time += k
+        w._check_finite()
+
+    def diverged(self, eps, sigma) -> common.LearningDiverged:
+        """The error of the first robot (smallest index at the earliest step) that left
+        c_bounds, with the trace recorded before that step."""
+        step = int(self.stop[self.stop > 0].min())
+        chain = int(np.flatnonzero(self.stop == step)[0])
+        keep = self.rec_t < step
+        return common.LearningDiverged(
+            f"c left c_bounds [{self.lo}, {self.hi}] at step {step} in robot {chain} "
+            f"(eps = {eps!r}, sigma = {sigma!r}); eps may be too large",
+            t=self.rec_t[keep], trace=self.rec_c[keep], step=step, chain=chain,
+            value=float(self.cc[chain, 0]))
