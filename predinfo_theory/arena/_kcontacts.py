@@ -33,7 +33,7 @@ def max_contacts(box_table, disc_table) -> int:
     return 16 + 8 * box_table.shape[1] + 5 * disc_table.shape[1]
 
 
-@njit
+@njit(error_model="numpy")
 def _push(out, n, nx, ny, rx, ry, gap):
     out[n, 0] = nx
     out[n, 1] = ny
@@ -43,7 +43,7 @@ def _push(out, n, nx, ny, rx, ry, gap):
     return n + 1
 
 
-@njit
+@njit(error_model="numpy")
 def _walls(x, y, qx, qy, radii, hw, hh, margin, out, n):
     """Points against the four inner wall faces (normals -x, +x, -y, +y)."""
     for p in range(4):
@@ -63,14 +63,24 @@ def _walls(x, y, qx, qy, radii, hw, hh, margin, out, n):
     return n
 
 
-@njit
+@njit(error_model="numpy")
+def _hypot(a, b):
+    """hypot of two non-negative numbers; exact (and cheap) when one of them is 0."""
+    if a == 0.0:
+        return b
+    if b == 0.0:
+        return a
+    return math.hypot(a, b)
+
+
+@njit(error_model="numpy")
 def _box_sdf(dx, dy, hx, hy):
     qx = abs(dx) - hx
     qy = abs(dy) - hy
-    return math.hypot(max(qx, 0.0), max(qy, 0.0)) + min(max(qx, qy), 0.0)
+    return _hypot(max(qx, 0.0), max(qy, 0.0)) + min(max(qx, qy), 0.0)
 
 
-@njit
+@njit(error_model="numpy")
 def _box_points(x, y, qx, qy, radii, bx, by, hx, hy, margin, out, n):
     """The robot's points against one box (signed distance and outward normal)."""
     for p in range(4):
@@ -80,7 +90,7 @@ def _box_points(x, y, qx, qy, radii, bx, by, hx, hy, margin, out, n):
         ay = abs(dy) - hy
         ox = max(ax, 0.0)
         oy = max(ay, 0.0)
-        dist = math.hypot(ox, oy)
+        dist = _hypot(ox, oy)
         gap = (dist + min(max(ax, ay), 0.0)) - radii[p]
         if gap < margin:
             if dist == 0.0:  # inside: the normal of the nearest face
@@ -96,7 +106,7 @@ def _box_points(x, y, qx, qy, radii, bx, by, hx, hy, margin, out, n):
     return n
 
 
-@njit
+@njit(error_model="numpy")
 def _segment(x, y, qx, qy, cx, cy, extra_r, seg_r, margin, out, n, sx, sy):
     """A point (cx, cy) (a box corner, with quadrant signs sx, sy, or a disc centre with
     extra_r its radius and sx = sy = 0) against the capsule's segment interior."""
@@ -115,7 +125,7 @@ def _segment(x, y, qx, qy, cx, cy, extra_r, seg_r, margin, out, n, sx, sy):
     return n
 
 
-@njit
+@njit(error_model="numpy")
 def _disc_points(x, y, qx, qy, radii, cx, cy, rd, margin, out, n):
     for p in range(4):
         dx = qx[p] - cx
@@ -129,17 +139,17 @@ def _disc_points(x, y, qx, qy, radii, cx, cy, rd, margin, out, n):
     return n
 
 
-@njit
+@njit(error_model="numpy")
 def _cell(x, y, hw, hh, cell, gnx, gny):
     """Broad-phase cell of a centre of mass (edge-clamped, NaN-safe)."""
     fx = (x + hw) * (1.0 / cell)
     fy = (y + hh) * (1.0 / cell)
-    ix = int(fx) if fx > 0.0 else 0
-    iy = int(fy) if fy > 0.0 else 0
-    return min(ix, gnx - 1) * gny + min(iy, gny - 1)
+    ix = (int(fx) if fx < gnx - 1 else gnx - 1) if fx > 0.0 else 0
+    iy = (int(fy) if fy < gny - 1 else gny - 1) if fy > 0.0 else 0
+    return ix * gny + iy
 
 
-@njit
+@njit(error_model="numpy")
 def detect_one(x, y, c, s, pts, radii, geo, boxes, discs, box_table, disc_table, out, qx, qy,
                near):
     """Contacts (gap < margin) of one robot with centre of mass (x, y), heading (c, s).

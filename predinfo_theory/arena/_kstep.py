@@ -73,7 +73,7 @@ def pack(K, grid) -> Work:
     return Work(K, grid)
 
 
-@njit
+@njit(error_model="numpy")
 def _traction(g0, rspin0, h, a, t, iK, ikk, Pm):
     """:func:`.solver.traction_impulse` on floats."""
     z = g0 - rspin0 - h
@@ -81,7 +81,7 @@ def _traction(g0, rspin0, h, a, t, iK, ikk, Pm):
     return min(max(a - zc * iK - (z - zc) * ikk, -Pm), Pm)
 
 
-@njit
+@njit(error_model="numpy")
 def _sweep(cs, lam, nc, X):
     """One projected Gauss-Seidel sweep over the robot's contacts (:func:`.solver.sweep_floats`).
 
@@ -98,7 +98,7 @@ def _sweep(cs, lam, nc, X):
     X[0], X[1], X[2] = u, w, om
 
 
-@njit
+@njit(error_model="numpy")
 def _keep_contacts(cb, n, c, s, u, w, om, kp, minv, cs):
     """Jacobians of the raw contacts, the speculative ones that cannot close dropped, the rest
     in level order (stable by gap) in ``cs``; returns their number.
@@ -134,7 +134,7 @@ def _keep_contacts(cb, n, c, s, u, w, om, kp, minv, cs):
     return nc
 
 
-@njit
+@njit(error_model="numpy")
 def _solve(X, spin0, target, nc, cs, lam, kp, ki, P):
     """Wheel iterations interleaved with contact sweeps, then the extra contact sweeps
     (:func:`.solver.solve`); ``X`` = [u, w, omega] updated, ``P`` = (P_left, P_right)."""
@@ -167,7 +167,7 @@ def _solve(X, spin0, target, nc, cs, lam, kp, ki, P):
     P[0], P[1] = P0, P1
 
 
-@njit
+@njit(error_model="numpy")
 def _project(S, i, c, s, nc, cs, lam, kp, ki, X):
     """In-contact flag, penetration and the split-impulse projection of the excess
     penetration after the velocity solve (``X`` the solved body-frame velocities)."""
@@ -198,13 +198,12 @@ def _project(S, i, c, s, nc, cs, lam, kp, ki, X):
     return touch
 
 
-@njit
-def step_one(S, inc, i, target, kp, minv, ki, pts, radii, geo, boxes, discs, btab, dtab, cb,
-             cs, lam, wk, near):
-    """Advance robot i (row ``S[i]``) by dt towards the wheel rates ``target`` (2,)."""
+@njit(error_model="numpy")
+def step_one(S, inc, i, target, c, s, kp, minv, ki, pts, radii, geo, boxes, discs, btab, dtab,
+             cb, cs, lam, wk, near):
+    """Advance robot i (row ``S[i]``) by dt towards the wheel rates ``target`` (2,);
+    ``c, s`` = cos, sin of its heading ``S[i, 2]`` (the caller has them)."""
     dt = kp[0]
-    th = S[i, 2]
-    c, s = math.cos(th), math.sin(th)
     n = detect_one(S[i, 0], S[i, 1], c, s, pts, radii, geo, boxes, discs, btab, dtab, cb,
                    wk[0:4], wk[4:8], near)
     vx, vy = S[i, 3], S[i, 4]
@@ -230,10 +229,11 @@ def step_one(S, inc, i, target, kp, minv, ki, pts, radii, geo, boxes, discs, bta
     inc[i] = _project(S, i, c, s, nc, cs, lam, kp, ki, X) if nc else False
 
 
-@njit
+@njit(error_model="numpy")
 def step_all(S, inc, target, kp, minv, ki, pts, radii, geo, boxes, discs, btab, dtab, cb, cs,
              lam, wk, near):
     """One step of every robot; ``target`` (n, 2) wheel rates."""
     for i in range(S.shape[0]):
-        step_one(S, inc, i, target[i], kp, minv, ki, pts, radii, geo, boxes, discs, btab, dtab,
-                 cb, cs, lam, wk, near)
+        th = S[i, 2]
+        step_one(S, inc, i, target[i], math.cos(th), math.sin(th), kp, minv, ki, pts, radii,
+                 geo, boxes, discs, btab, dtab, cb, cs, lam, wk, near)

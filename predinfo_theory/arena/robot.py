@@ -1,18 +1,16 @@
 """The two-wheel robot of the embodied experiment (Sec. 2, Sec. 4): its parameters.
 
-The robot is lpzrobots' ``Nimm2`` in "cigar mode" (the paper simulates it in lpzrobots,
-Sec. 4 and ref. [18]; the values below are read from lpzrobots' ``Nimm2`` source): a long,
-narrow body box (2.13 along the driving direction x 0.27 across) carrying two spherical
-wheels of radius
-0.4 on an axle across the body, 0.2 ahead of the box centre, at lateral +-0.56 (outer
+The robot is lpzrobots' ``Nimm2`` in "cigar mode" (the paper simulates it in lpzrobots, Sec.
+4 and ref. [18]; the values below are read from lpzrobots' ``Nimm2`` source): a long, narrow
+body box (2.13 along the driving direction x 0.27 across) carrying two spherical wheels of
+radius 0.4 on an axle across the body, 0.2 ahead of the box centre, at lateral +-0.56 (outer
 extent +-0.96).  The box's long axis is the driving direction: in ``Nimm2`` cigar mode the
-body length is the size times ``cigarLength`` along the driving direction and the wheels
-are offset along it (``wheeloffset``), which is what "axle 0.2 ahead of the box centre"
-describes.  The body is frictionless against everything and, being behind the axle with
-the centre of mass, rests on a frictionless rear skid (the box's tail): the skid carries
-part of the weight, the wheels the rest (see :attr:`RobotParams.wheel_load`).
-
-Body frame: x forward (heading), y to the left.  Wheel 0 is the left wheel (y = +0.56),
+body length is the size times ``cigarLength`` along the driving direction and the wheels are
+offset along it (``wheeloffset``), which is what "axle 0.2 ahead of the box centre"
+describes.  The body is frictionless against everything and, being behind the axle with the
+centre of mass, rests on a frictionless rear skid (the box's tail): the skid carries part of
+the weight, the wheels the rest (see :attr:`RobotParams.wheel_load`).  Body frame: x forward
+(heading), y to the left.  Wheel 0 is the left wheel (y = +0.56),
 wheel 1 the right one; the sensor/motor channel order is (left, right).  The pose
 reference point is the centre of the body box (lpzrobots places and reports a robot by
 its main body), the physics state is the centre of mass.

@@ -266,13 +266,13 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     acc = _Streams(world, Cm.reshape(n_gain, 2, 2), n_robots, n_steps, decimate, bins,
                    *flags[:2])
     m = min(chunk_steps, n_steps)
-    noise = np.empty((m, n_robots, 2))
+    noise = np.empty((n_robots, m, 2))  # robot-major: each robot reads its block in order
     bar = progress_bar(flags[2], n_steps, f"arena run ({N} robots)")
     t0 = 0
     while t0 < n_steps:
         k = min(m, n_steps - t0)
         for i, g in enumerate(children):  # each robot's own stream, in consecutive blocks
-            noise[:k, i, :] = g.standard_normal((k, 2))
+            noise[i, :k, :] = g.standard_normal((k, 2))
         acc.advance(noise, sigma, t0, k)
         t0 += k
         bar.update(k)

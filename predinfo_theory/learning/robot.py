@@ -150,7 +150,7 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     done = 0
     while done < n_steps:
         nb = min(common.BLOCK, n_steps - done)
-        noise = sigma * np.stack([g.standard_normal((nb, 2)) for g in gens], axis=1)
+        noise = sigma * np.stack([g.standard_normal((nb, 2)) for g in gens])  # (n, nb, 2)
         loop.advance(noise, done, nb)
         done += nb
         bar.update(nb)

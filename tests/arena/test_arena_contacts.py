@@ -148,12 +148,13 @@ def _corner_clearance(w):
     return float(np.linalg.norm(a + t * (b - a) - CORNER) - radii[0])
 
 
-def _corner_glide(stop_at_contact):
+def _corner_glide(stop_at_contact, reference=False):
     """A tractionless robot (heading -0.3) sliding at 2 m/s towards -y onto the top-right
     corner (-0.6, -0.1) of a box: the corner meets the capsule's side between its tail
     end and the wheels (the ends and the wheels are >= 0.1 away when it touches).
     Returns the world, the centre of mass before the first contact step, and the smallest
-    clearance of the corner to the capsule."""
+    clearance of the corner to the capsule.  ``reference``: step with the numpy reference
+    (:meth:`World.reference_step`), whose contact functions a test can patch."""
     box = np.array([[-0.9, -0.4, 0.3, 0.3]])
     arena = Arena(9.0, 9.0, boxes=box, start=(5.0, 5.0))
     w = World(arena, 1, params=RobotParams(mu=1e-12, restitution=0.5),
@@ -162,7 +163,7 @@ def _corner_glide(stop_at_contact):
     closest, before = np.inf, None
     for _ in range(40):
         com = np.array([w.state.x[0], w.state.y[0]])
-        w.step(np.zeros((1, 2)))
+        (w.reference_step if reference else w.step)(np.zeros((1, 2)))
         closest = min(closest, _corner_clearance(w))
         if w.in_contact[0] and before is None:
             before = com
@@ -200,6 +201,10 @@ def test_without_corner_contacts_the_corner_would_sink_in(monkeypatch):
         keep, *rest = real(*args)
         return (keep & False, *rest)
 
+    w_kernel, _, c_kernel = _corner_glide(stop_at_contact=False)
+    w_ref, _, c_ref = _corner_glide(stop_at_contact=False, reference=True)
+    # the compiled step and the numpy reference step are the same arithmetic (bit for bit)
+    assert c_kernel == c_ref and np.array_equal(w_kernel.state.S, w_ref.state.S)
     monkeypatch.setattr(contacts, "_segment_contacts", no_segment)
-    _, _, closest = _corner_glide(stop_at_contact=False)
+    _, _, closest = _corner_glide(stop_at_contact=False, reference=True)
     assert closest < -0.05  # so the test above does rely on the corner contacts
