@@ -14,7 +14,7 @@ def test_robot_i_is_the_same_whatever_n_robots_gains_and_chunks():
     assert np.array_equal(a.poses[:, 0, 0], b.poses[:, 1, 0])
     assert np.array_equal(a.sensors[:, 1, 0], b.sensors[:, 0, 0])
     assert np.array_equal(a.mutual_information()[1, 0], b.mutual_information()[0, 0])
-    assert a.distance()[1, 0] == pytest.approx(b.distance()[0, 0], rel=1e-12)  # chunked sums
+    assert a.distance()[1, 0] == b.distance()[0, 0]  # summed per robot, step by step
     # World: robot i's random heading comes from child stream i
     assert np.array_equal(World(n_robots=2, rng=7).pose[:, 2], World(n_robots=5, rng=7).pose[:2, 2])
 
