@@ -1,21 +1,26 @@
-"""Speed of the vectorised arena against the same robots in pymunk, measured in one run.
+"""Speed of the compiled arena against the same robots in pymunk, measured in one run.
 
-    python benchmarks/bench_arena.py [--quick]
+    python benchmarks/bench_arena.py [--quick] [--sweep] [--no-compile]
 
-Both engines run the paper's closed loop (y = tanh(1.07 (x + 0.06 xi)), the arena of
-Fig. 2, robots started at (-5, 5) with random headings, warmed up so that contacts occur
-as in a long run) for 1, 64 and 1024 robots:
-
-* ours: :class:`predinfo_theory.arena.World`, every robot in one set of numpy arrays;
+* ours: :func:`predinfo_theory.arena.run`, the paper's closed loop
+  y = tanh(1.07 (x + 0.06 xi)) in the arena of Fig. 2 (robots started at (-5, 5) with
+  random headings), compiled (issue 18): one call per size, 1, 5, 25, 100 and 1024
+  robots per call, the streamed measures on, the recorded series off;
 * pymunk: :class:`predinfo_theory.arena.twin.PymunkTwin`, the same shapes, masses and
-  wheel model, one pymunk space per robot (robots do not interact; a shared space would
-  pay Chipmunk's broad phase for overlapping robots), the wheel impulses per robot in
-  Python, ``space.step`` per robot.
+  wheel model, one pymunk space per robot, the same closed loop driven from Python
+  (:meth:`World.step`-style sense / step), after a warm-up so that contacts occur as in a
+  long run.
 
-Reported: robot-steps per second (CPU time, best of repeats) and the ratio; the goal is
->= 20x pymunk per robot-step at 1024 robots.  Nothing is asserted.  The header shows the
-load average (the machine may be shared; both engines run in the same process and
-conditions, so the ratio is steadier than the rates).
+Reported: robot-steps per CPU second (best of repeats) and the ratio; goals (issue 18):
+>= 1 M robot-steps/s per core from 5 robots up and >= 10x pymunk at 5 robots.  Also:
+``learn_arena``'s steps/s for one robot, the compile times of the kernels (cold: a fresh
+process with an empty ``NUMBA_CACHE_DIR``; warm: a second fresh process loading that
+cache; ``--no-compile`` skips this) and, with ``--sweep``, the wall and CPU time of one
+paper-size Fig. 3 sweep (``paper_checks/checks/_arena_sweep.py`` FULL: 20 gains x 5 robots x
+600 000 steps, its 4 gain blocks run one after the other by ``gain_block_task`` in this
+process, i.e. on one core).  Nothing is asserted.  The header shows the load average
+(the machine may be shared; both engines run in the same process and conditions, so the
+ratio is steadier than the rates).
 """
 
 from __future__ import annotations
@@ -24,69 +29,138 @@ import argparse
 import math
 import os
 import platform
+import subprocess
+import sys
+import tempfile
 import time
 
 import numpy as np
 
-from predinfo_theory.arena import Arena, World
+from predinfo_theory import learn_arena
+from predinfo_theory.arena import Arena, run
+
+SIZES = (1, 5, 25, 100, 1024)
 
 
-def _loop(engine, n, steps, rng):
-    noise = rng.standard_normal((steps, n, 2))
-    for t in range(steps):
-        engine.step(np.tanh(1.07 * (engine.sense() + 0.06 * noise[t])))
+def ours(n, steps, repeats):
+    """Best robot-steps per CPU second of ``arena.run`` with ``n`` robots per call."""
+    run(1.07, 0.06, 10, n_chains=n, rng=0, progress=False)  # compiled (or loaded) first
+    best, contact = math.inf, math.nan
+    for k in range(repeats):
+        t0 = time.process_time()
+        r = run(1.07, 0.06, steps, n_chains=n, rng=k, record_sensors=False,
+                record_poses=False, progress=False)
+        best = min(best, time.process_time() - t0)
+        contact = float(np.mean(r.contact_fraction()))
+    return n * steps / best, contact
 
 
-def rate(make, n, warm, steps, repeats):
-    """Best robot-steps per CPU second over ``repeats`` timed blocks after a warm-up."""
+def pymunk_rate(n, warm, steps, repeats):
+    """Best robot-steps per CPU second of the pymunk twin (NaN without pymunk)."""
+    try:
+        from predinfo_theory.arena.twin import PymunkTwin
+    except ImportError:  # pragma: no cover - pymunk is a test-only dependency
+        return math.nan
     rng = np.random.default_rng(1)
-    engine = make(n)
-    _loop(engine, n, warm, rng)
+    head = np.random.default_rng(0).uniform(-np.pi, np.pi, n)
+    twin = PymunkTwin(Arena.paper(), n, start=np.column_stack([np.full(n, -5.0),
+                                                               np.full(n, 5.0), head]))
+
+    def loop(k):
+        noise = rng.standard_normal((k, n, 2))
+        for t in range(k):
+            twin.step(np.tanh(1.07 * (twin.sense() + 0.06 * noise[t])))
+
+    loop(warm)
     best = math.inf
     for _ in range(repeats):
         t0 = time.process_time()
-        _loop(engine, n, steps, rng)
+        loop(steps)
         best = min(best, time.process_time() - t0)
-    return n * steps / best, engine
+    return n * steps / best
+
+
+def learn_rate(steps):
+    learn_arena(1.0, 0.06, 10, eps=1e-4, rng=0, entropy_steps=0, progress=False)
+    t0 = time.process_time()
+    learn_arena(1.0, 0.06, steps, eps=1e-4, rng=1, entropy_steps=0, progress=False)
+    return steps / (time.process_time() - t0)
+
+
+_FIRST_CALL = ("import time; t0 = time.perf_counter(); "
+               "from predinfo_theory.arena import run; from predinfo_theory import learn_arena; "
+               "run(1.07, 0.06, 10, progress=False); "
+               "learn_arena(1.0, 0.06, 10, eps=1e-3, entropy_steps=0, progress=False); "
+               "print(time.perf_counter() - t0)")
+
+
+def compile_times():
+    """Wall seconds of the first run + learn_arena call in a fresh process: with an empty
+    cache directory (cold: compile and write the cache), then again (warm: load it)."""
+    out = []
+    with tempfile.TemporaryDirectory() as cache:
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+        for _ in range(2):
+            res = subprocess.run([sys.executable, "-c", _FIRST_CALL], env=env, check=True,
+                                 capture_output=True, text=True)
+            out.append(float(res.stdout.split()[-1]))
+    return out
+
+
+def fig3_sweep():
+    """Wall and CPU seconds of the paper-size Fig. 3 sweep, its blocks in series."""
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), os.pardir))
+    from paper_checks.checks._arena_sweep import (
+        FULL,
+        N_BLOCKS_FULL,
+        SIGMA,
+        TRACK_POINTS,
+        gain_block_task,
+    )
+
+    gains = np.asarray(FULL["gains"], float)
+    n_steps, n_robots = FULL["n_steps"], FULL["n_robots"]
+    decimate = max(1, n_steps // TRACK_POINTS)
+    seeds = np.random.SeedSequence(0).spawn(N_BLOCKS_FULL)
+    w0, c0 = time.perf_counter(), time.process_time()
+    for b in range(N_BLOCKS_FULL):
+        gain_block_task(tuple(gains[b::N_BLOCKS_FULL].tolist()), n_steps, n_robots, SIGMA,
+                        decimate, rng=seeds[b])
+    return (time.perf_counter() - w0, time.process_time() - c0,
+            len(gains) * n_robots * n_steps)
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="fewer steps (CI smoke run)")
+    ap.add_argument("--sweep", action="store_true", help="time the paper-size Fig. 3 sweep")
+    ap.add_argument("--no-compile", action="store_true", help="skip the compile timings")
     args = ap.parse_args(argv)
-    arena = Arena.paper()
-    rng = np.random.default_rng(0)
-    headings = rng.uniform(-np.pi, np.pi, 1024)
-
-    def ours(n):
-        return World(arena, n, heading=headings[:n])
-
-    def theirs(n):
-        from predinfo_theory.arena.twin import PymunkTwin
-
-        start = np.column_stack([np.full(n, -5.0), np.full(n, 5.0), headings[:n]])
-        return PymunkTwin(arena, n, start=start)
-
     load = ", load average {:.2f} {:.2f} {:.2f}".format(*os.getloadavg()) \
         if hasattr(os, "getloadavg") else ""
     print(f"# arena benchmark ({platform.processor() or platform.machine()}, "
-          f"numpy {np.__version__}{load})")
+          f"numpy {np.__version__}, {os.cpu_count()} cores{load})")
+    if not args.no_compile:
+        cold, warm = compile_times()
+        print(f"first run + learn_arena call in a fresh process: cold cache {cold:.1f} s "
+              f"(compiles), warm cache {warm:.1f} s")
+    q = 4 if args.quick else 1
     print(f"{'robots':>7} {'ours [r-steps/s]':>17} {'pymunk [r-steps/s]':>19} "
           f"{'ratio':>7} {'contact':>8}")
-    sizes = (1, 64, 1024)
-    for n in sizes:
-        steps = {1: 2000, 64: 400, 1024: 100}[n] // (4 if args.quick else 1)
-        psteps = {1: 2000, 64: 100, 1024: 10}[n] // (4 if args.quick else 1) or 2
-        warm = 50 if args.quick else 300
-        r_ours, w = rate(ours, n, warm, steps, 2 if args.quick else 3)
-        contact = float(np.mean(w.in_contact))
-        try:
-            r_pm, _ = rate(theirs, n, warm, psteps, 1 if args.quick else 2)
-        except ImportError:  # pragma: no cover - pymunk is a test-only dependency
-            r_pm = math.nan
+    for n in SIZES:
+        steps = max(200, 400_000 // n // q)
+        psteps = max(4, {1: 4000, 5: 1000, 25: 200, 100: 50, 1024: 8}[n] // q)
+        r_ours, contact = ours(n, steps, 2 if args.quick else 3)
+        r_pm = pymunk_rate(n, 50 if args.quick else 300, psteps, 1 if args.quick else 2)
         print(f"{n:>7} {r_ours:>17,.0f} {r_pm:>19,.0f} {r_ours / r_pm:>7.1f} {contact:>8.2f}")
-    print("\ngoal: ratio >= 20 at 1024 robots (per robot-step); 'contact' is the fraction of "
-          "our robots touching an obstacle at the end")
+    print(f"learn_arena, 1 robot: {learn_rate(200_000 // q):,.0f} steps/s")
+    print("\ngoals: >= 1,000,000 robot-steps/s from 5 robots up, ratio >= 10 at 5 robots; "
+          "'contact' is our robots' contact fraction")
+    if args.sweep:
+        wall, cpu, rs = fig3_sweep()
+        print(f"paper-size Fig. 3 sweep (20 gains x 5 robots x 600 000 steps, 4 blocks in "
+              f"series on one core): {wall:.0f} s wall, {cpu:.0f} s CPU, "
+              f"{rs / cpu:,.0f} robot-steps/s")
 
 
 if __name__ == "__main__":
