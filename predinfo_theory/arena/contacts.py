@@ -13,6 +13,11 @@ A candidate becomes a contact when its gap (distance minus radii; negative when
 penetrating) is below the speculative margin.  Boxes and discs are first culled by an
 axis-aligned overlap test against the robot's bounding disc, so the narrow phase runs only
 on nearby (robot, obstacle) pairs.
+
+This numpy form is the reference of the compiled :mod:`._kcontacts` (one step, in the
+tests) and serves the start-pose checks of :class:`.world.World` and :func:`min_gap`.
+
+May import: numpy.
 """
 
 from __future__ import annotations
@@ -171,135 +176,159 @@ def detect(x, y, cos, sin, pts, radii, arena, margin, bounding_radius, grid=None
     ``pts`` (4, 2) and ``radii`` (4,) are the body-frame collision points (rows 0-1: the
     capsule's segment ends, 2-3: the wheels); ``arena`` an :class:`Arena`; ``grid`` an
     optional :class:`Grid` of the same arena with reach >= bounding_radius + margin.
+    Contacts come in this order: walls, box points, box corners, disc points, discs
+    against the segment (the compiled :mod:`._kcontacts` keeps it, robot by robot).
     """
-    out = []
-    npt = len(pts)
-
     reach = bounding_radius + margin
-    # --- walls: inner faces of the rectangle, normals into the floor (robots near them)
-    hw, hh = arena.half_width, arena.half_height
-    wr = ((np.abs(x) > hw - reach) | (np.abs(y) > hh - reach)).nonzero()[0]
-    if len(wr):
-        qx, qy = _points(x, y, cos, sin, pts, wr)
-        gaps = np.empty((len(wr), 4, 4))  # (n_near, 4 points, 4 walls of _WALL_N)
-        for k, (q, h) in enumerate(((qx, hw), (qy, hh))):
-            g = gaps[..., 2 * k]  # the wall at +h
-            np.subtract(h, q, out=g)
-            g -= radii
-            g = gaps[..., 2 * k + 1]  # the wall at -h
-            np.subtract(q, radii, out=g)
-            g += h
-        k, pi, wi = (gaps < margin).nonzero()
-        if len(k):
-            ri = wr[k]
-            nx, ny = _WALL_N[wi, 0], _WALL_N[wi, 1]
-            r = radii[pi]
-            out.append((ri, nx, ny, qx[k, pi] - nx * r - x[ri], qy[k, pi] - ny * r - y[ri],
-                        gaps[k, pi, wi]))
-
-    seg_r = radii[0]
-    # the segment's points lie within seg_half of the centre of mass
-    seg_reach = _seg_half(pts) + seg_r + margin
-    # --- boxes
-    boxes = arena.boxes
+    out = []
+    _wall_contacts(out, x, y, cos, sin, pts, radii, arena, margin, reach)
     cells = grid.cells(x, y) if grid is not None else None
-    if len(boxes):
-        if grid is None:
-            ri, bj = np.ones((len(x), len(boxes)), dtype=bool).nonzero()
-        else:
-            ri, bj = grid.pairs(grid.boxes, cells)
-        # exact pair test: the centre of mass within reach of the box
-        b = boxes.take(bj, axis=0)
-        keep = (_box_sdf(x.take(ri) - b[:, 0], y.take(ri) - b[:, 1], b[:, 2], b[:, 3])
-                < reach).nonzero()[0]
-        if len(keep):
-            ri, b = ri.take(keep), b.take(keep, axis=0)
-            bx, by, hx, hy = (b[:, i, None] for i in range(4))
-            # narrow phase of the points: the signed distance of box_signed_distance
-            px, py = _points(x, y, cos, sin, pts, ri)  # (P, npt)
-            dx = px - bx
-            dy = py - by
-            qx = np.abs(dx)
-            qx -= hx
-            qy = np.abs(dy)
-            qy -= hy
-            ox = np.maximum(qx, 0.0)
-            oy = np.maximum(qy, 0.0)
-            dist = np.hypot(ox, oy)
-            gap = np.maximum(qx, qy)
-            np.minimum(gap, 0.0, out=gap)
-            np.add(dist, gap, out=gap)
-            gap -= radii
-            f = (gap < margin).ravel().nonzero()[0]  # flat (pair, point) indices
-            if len(f):
-                k, p = np.divmod(f, npt)
-                rr = ri.take(k)
-                cnx, cny = _box_normal(dx.take(f), dy.take(f), qx.take(f), qy.take(f),
-                                       ox.take(f), oy.take(f), dist.take(f))
-                rp = radii.take(p)
-                out.append((rr, cnx, cny, px.take(f) - cnx * rp - x.take(rr),
-                            py.take(f) - cny * rp - y.take(rr), gap.take(f)))
-            # box corners against the body segment, for corners within its reach
-            cx = bx + _CORNERS[:, 0] * hx  # (P, 4)
-            cy = by + _CORNERS[:, 1] * hy
-            f = ((cx - x.take(ri)[:, None]) ** 2 + (cy - y.take(ri)[:, None]) ** 2
-                 < seg_reach * seg_reach).ravel().nonzero()[0]
-            if len(f):
-                k, c = np.divmod(f, 4)
-                rr = ri.take(k)
-                i0 = k * npt
-                i1 = i0 + 1
-                keep, qx, qy, dx, dy, d, gap = _segment_contacts(
-                    px.take(i0), py.take(i0), px.take(i1), py.take(i1), cx.take(f),
-                    cy.take(f), 0.0, seg_r, margin)
-                # only corners touched from their outward quadrant (else a face or an end)
-                keep &= (dx * _CORNERS_X.take(c) >= 0) & (dy * _CORNERS_Y.take(c) >= 0)
-                j = keep.nonzero()[0]
-                if len(j):
-                    rr = rr.take(j)
-                    dj = d.take(j)
-                    cnx, cny = dx.take(j) / dj, dy.take(j) / dj
-                    out.append((rr, cnx, cny, qx.take(j) - cnx * seg_r - x.take(rr),
-                                qy.take(j) - cny * seg_r - y.take(rr), gap.take(j)))
-
-    # --- discs
-    discs = arena.discs
-    if len(discs):
-        if grid is None:
-            ri, dj = np.nonzero(np.hypot(x[:, None] - discs[:, 0], y[:, None] - discs[:, 1])
-                                < discs[:, 2] + reach)
-        else:
-            ri, dj = grid.pairs(grid.discs, cells)
-            keep = np.hypot(x[ri] - discs[dj, 0], y[ri] - discs[dj, 1]) < discs[dj, 2] + reach
-            ri, dj = ri[keep], dj[keep]
-        if len(ri):
-            d = discs[dj]
-            px, py = _points(x, y, cos, sin, pts, ri)  # (P, npt)
-            dx = px - d[:, 0, None]
-            dy = py - d[:, 1, None]
-            dist = np.hypot(dx, dy)
-            gap = dist - radii - d[:, 2, None]
-            k, p = np.nonzero((gap < margin) & (dist > 1e-12))
-            if len(k):
-                rr = ri[k]
-                cnx, cny = dx[k, p] / dist[k, p], dy[k, p] / dist[k, p]
-                out.append((rr, cnx, cny, px[k, p] - cnx * radii[p] - x[rr],
-                            py[k, p] - cny * radii[p] - y[rr], gap[k, p]))
-            keep, qx, qy, dx, dy, dd, gap = _segment_contacts(
-                px[:, 0, None], py[:, 0, None], px[:, 1, None], py[:, 1, None],
-                d[:, 0, None], d[:, 1, None], d[:, 2, None], seg_r, margin)
-            k, c = np.nonzero(keep)
-            if len(k):
-                rr = ri[k]
-                cnx, cny = dx[k, c] / dd[k, c], dy[k, c] / dd[k, c]
-                out.append((rr, cnx, cny, qx[k, c] - cnx * seg_r - x[rr],
-                            qy[k, c] - cny * seg_r - y[rr], gap[k, c]))
-
+    # the segment's points lie within seg_half of the centre of mass
+    seg_reach = _seg_half(pts) + radii[0] + margin
+    if len(arena.boxes):
+        _box_contacts(out, x, y, cos, sin, pts, radii, arena.boxes, margin, reach, seg_reach,
+                      grid, cells)
+    if len(arena.discs):
+        _disc_contacts(out, x, y, cos, sin, pts, radii, arena.discs, margin, reach, grid,
+                       cells)
     if not out:
         return _empty()
     if len(out) == 1:
         return Contacts(*out[0])
     return Contacts(*(np.concatenate(parts) for parts in zip(*out, strict=True)))
+
+
+def _wall_contacts(out, x, y, cos, sin, pts, radii, arena, margin, reach):
+    """Points against the inner faces of the rectangle, normals into the floor (robots
+    near them), appended to ``out``."""
+    hw, hh = arena.half_width, arena.half_height
+    wr = ((np.abs(x) > hw - reach) | (np.abs(y) > hh - reach)).nonzero()[0]
+    if not len(wr):
+        return
+    qx, qy = _points(x, y, cos, sin, pts, wr)
+    gaps = np.empty((len(wr), 4, 4))  # (n_near, 4 points, 4 walls of _WALL_N)
+    for k, (q, h) in enumerate(((qx, hw), (qy, hh))):
+        g = gaps[..., 2 * k]  # the wall at +h
+        np.subtract(h, q, out=g)
+        g -= radii
+        g = gaps[..., 2 * k + 1]  # the wall at -h
+        np.subtract(q, radii, out=g)
+        g += h
+    k, pi, wi = (gaps < margin).nonzero()
+    if len(k):
+        ri = wr[k]
+        nx, ny = _WALL_N[wi, 0], _WALL_N[wi, 1]
+        r = radii[pi]
+        out.append((ri, nx, ny, qx[k, pi] - nx * r - x[ri], qy[k, pi] - ny * r - y[ri],
+                    gaps[k, pi, wi]))
+
+
+def _box_contacts(out, x, y, cos, sin, pts, radii, boxes, margin, reach, seg_reach, grid,
+                  cells):
+    """Points against boxes, then box corners against the capsule's segment."""
+    if grid is None:
+        ri, bj = np.ones((len(x), len(boxes)), dtype=bool).nonzero()
+    else:
+        ri, bj = grid.pairs(grid.boxes, cells)
+    # exact pair test: the centre of mass within reach of the box
+    b = boxes.take(bj, axis=0)
+    keep = (_box_sdf(x.take(ri) - b[:, 0], y.take(ri) - b[:, 1], b[:, 2], b[:, 3])
+            < reach).nonzero()[0]
+    if not len(keep):
+        return
+    ri, b = ri.take(keep), b.take(keep, axis=0)
+    bx, by, hx, hy = (b[:, i, None] for i in range(4))
+    px, py = _points(x, y, cos, sin, pts, ri)  # (P, npt)
+    _box_point_contacts(out, x, y, px, py, radii, bx, by, hx, hy, ri, margin)
+    _corner_contacts(out, x, y, px, py, radii[0], bx, by, hx, hy, ri, margin, seg_reach,
+                     len(pts))
+
+
+def _box_point_contacts(out, x, y, px, py, radii, bx, by, hx, hy, ri, margin):
+    """Narrow phase of the points: the signed distance of box_signed_distance."""
+    dx = px - bx
+    dy = py - by
+    qx = np.abs(dx)
+    qx -= hx
+    qy = np.abs(dy)
+    qy -= hy
+    ox = np.maximum(qx, 0.0)
+    oy = np.maximum(qy, 0.0)
+    dist = np.hypot(ox, oy)
+    gap = np.maximum(qx, qy)
+    np.minimum(gap, 0.0, out=gap)
+    np.add(dist, gap, out=gap)
+    gap -= radii
+    f = (gap < margin).ravel().nonzero()[0]  # flat (pair, point) indices
+    if len(f):
+        k, p = np.divmod(f, px.shape[1])
+        rr = ri.take(k)
+        cnx, cny = _box_normal(dx.take(f), dy.take(f), qx.take(f), qy.take(f),
+                               ox.take(f), oy.take(f), dist.take(f))
+        rp = radii.take(p)
+        out.append((rr, cnx, cny, px.take(f) - cnx * rp - x.take(rr),
+                    py.take(f) - cny * rp - y.take(rr), gap.take(f)))
+
+
+def _corner_contacts(out, x, y, px, py, seg_r, bx, by, hx, hy, ri, margin, seg_reach, npt):
+    """Box corners against the body segment, for corners within its reach."""
+    cx = bx + _CORNERS[:, 0] * hx  # (P, 4)
+    cy = by + _CORNERS[:, 1] * hy
+    f = ((cx - x.take(ri)[:, None]) ** 2 + (cy - y.take(ri)[:, None]) ** 2
+         < seg_reach * seg_reach).ravel().nonzero()[0]
+    if not len(f):
+        return
+    k, c = np.divmod(f, 4)
+    rr = ri.take(k)
+    i0 = k * npt
+    i1 = i0 + 1
+    keep, qx, qy, dx, dy, d, gap = _segment_contacts(
+        px.take(i0), py.take(i0), px.take(i1), py.take(i1), cx.take(f),
+        cy.take(f), 0.0, seg_r, margin)
+    # only corners touched from their outward quadrant (else a face or an end)
+    keep &= (dx * _CORNERS_X.take(c) >= 0) & (dy * _CORNERS_Y.take(c) >= 0)
+    j = keep.nonzero()[0]
+    if len(j):
+        rr = rr.take(j)
+        dj = d.take(j)
+        cnx, cny = dx.take(j) / dj, dy.take(j) / dj
+        out.append((rr, cnx, cny, qx.take(j) - cnx * seg_r - x.take(rr),
+                    qy.take(j) - cny * seg_r - y.take(rr), gap.take(j)))
+
+
+def _disc_contacts(out, x, y, cos, sin, pts, radii, discs, margin, reach, grid, cells):
+    """Points against discs, then discs against the capsule's segment."""
+    if grid is None:
+        ri, dj = np.nonzero(np.hypot(x[:, None] - discs[:, 0], y[:, None] - discs[:, 1])
+                            < discs[:, 2] + reach)
+    else:
+        ri, dj = grid.pairs(grid.discs, cells)
+        keep = np.hypot(x[ri] - discs[dj, 0], y[ri] - discs[dj, 1]) < discs[dj, 2] + reach
+        ri, dj = ri[keep], dj[keep]
+    if not len(ri):
+        return
+    d = discs[dj]
+    px, py = _points(x, y, cos, sin, pts, ri)  # (P, npt)
+    dx = px - d[:, 0, None]
+    dy = py - d[:, 1, None]
+    dist = np.hypot(dx, dy)
+    gap = dist - radii - d[:, 2, None]
+    k, p = np.nonzero((gap < margin) & (dist > 1e-12))
+    if len(k):
+        rr = ri[k]
+        cnx, cny = dx[k, p] / dist[k, p], dy[k, p] / dist[k, p]
+        out.append((rr, cnx, cny, px[k, p] - cnx * radii[p] - x[rr],
+                    py[k, p] - cny * radii[p] - y[rr], gap[k, p]))
+    seg_r = radii[0]
+    keep, qx, qy, dx, dy, dd, gap = _segment_contacts(
+        px[:, 0, None], py[:, 0, None], px[:, 1, None], py[:, 1, None],
+        d[:, 0, None], d[:, 1, None], d[:, 2, None], seg_r, margin)
+    k, c = np.nonzero(keep)
+    if len(k):
+        rr = ri[k]
+        cnx, cny = dx[k, c] / dd[k, c], dy[k, c] / dd[k, c]
+        out.append((rr, cnx, cny, qx[k, c] - cnx * seg_r - x[rr],
+                    qy[k, c] - cny * seg_r - y[rr], gap[k, c]))
 
 
 def min_gap(x, y, cos, sin, pts, radii, arena, bounding_radius):

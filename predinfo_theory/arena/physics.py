@@ -26,8 +26,12 @@ Everything is vectorised over robots.  Contacts are processed in Gauss-Seidel le
 level k holds the k-th deepest contact of every robot that has one, so a level updates
 distinct robots in parallel.  Speculative contacts that cannot close within the step are
 dropped first.  Sweep counts are fixed, so robot i's result never depends on the others.
+This numpy form is the test reference of one step of the compiled :mod:`._kstep` (which
+:class:`.world.World` and :func:`.run.run` use).
 The velocity solver is written once in :mod:`.solver` and run on numpy rows, or on Python
 floats for a lone robot (the same operations, bit for bit).
+
+May import: numpy, :mod:`.contacts`, :mod:`.levels`, :mod:`.solver`.
 """
 
 from __future__ import annotations
@@ -147,8 +151,8 @@ def step(st: State, target, K: Constants, arena) -> None:
     Internally the velocities are stored by rows, V (3, n) = [u (forward), w (left),
     omega], with the robots in contact first (:func:`level_plan`); every operation is
     the same floating-point operation on the same operands as in the row-per-robot form.
+    The numpy reference of the compiled :func:`._kstep.step_one` (tested step by step).
     """
-    dt = K.dt
     c, s = np.cos(st.theta), np.sin(st.theta)
     if K.grid is None or K.grid.arena is not arena:
         K.grid = Grid(arena, K.bounding + K.margin)
@@ -157,81 +161,115 @@ def step(st: State, target, K: Constants, arena) -> None:
     W = K.work
     if W is None or W.n != n:
         W = K.work = _Work(n)
-    # body-frame velocities V = [u (forward), w (left), omega]
-    V = np.empty((3, n))
+    V = _body_velocities(st, c, s, W)
+    spin0, target = st.spin.T, target.T
+    cp = _contact_plan(con, V, c, s, K, n) if con.size else None
+    if cp is not None:  # solve with the robots reordered: those in contact first
+        V = V.take(cp.perm, axis=1)
+        spin0 = st.spin.take(cp.perm, axis=0).T
+        target = target.T.take(cp.perm, axis=0).T
+    P = _solve_velocities(V, spin0, target, K, cp, n == 1)
+    spin = spin_after(P, spin0, target, K.Tm, K.Iw, K.R)
+    Vp = V
+    if cp is not None:  # back to the robots' order
+        V = V.take(cp.iperm, axis=1)
+        st.spin = spin.T.take(cp.iperm, axis=0)
+    else:
+        st.spin = np.ascontiguousarray(spin.T)
+    _integrate(st, V, c, s, K.dt)
+    st.in_contact[:] = False
+    st.penetration[:] = 0.0
+    st.n_contacts = 0 if cp is None else len(cp.rob)
+    if cp is not None:
+        _project(st, cp, Vp, c, s, K, n == 1)
+
+
+def _body_velocities(st, c, s, W):
+    """Body-frame velocities V (3, n) = [u (forward), w (left), omega]."""
+    V = np.empty((3, len(c)))
     np.multiply(st.vx, c, out=V[0])
     V[0] += np.multiply(st.vy, s, out=W.x)
     np.multiply(st.vy, c, out=V[1])
     V[1] -= np.multiply(st.vx, s, out=W.x)
     V[2] = st.omega
-    spin0 = st.spin.T
-    target = target.T
-    nc = con.size
-    if nc:
-        rob, gap = con.robot, con.gap
-        cr, sr = c.take(rob), s.take(rob)
-        J = np.empty((3, nc))  # body-frame Jacobian of the normal velocity
-        J[0] = con.nx * cr + con.ny * sr
-        J[1] = con.ny * cr - con.nx * sr
-        ru = con.rx * cr + con.ry * sr
-        rw = con.ry * cr - con.rx * sr
-        J[2] = ru * J[1] - rw * J[0]
-        p = V.take(rob, axis=1)
-        p *= J
-        vn0 = p[0] + p[1]
-        vn0 += p[2]
-        # drop speculative contacts that cannot close within the step: the traction can
-        # change a contact point's speed by at most K.dv_traction, the other contacts of the
-        # robot by at most 2 (1 + e) times its largest point speed
-        speed = np.hypot(V[0], V[1]) + np.abs(V[2]) * K.bounding
-        reach = (np.maximum(-vn0, 0.0) + K.dv_traction + K.dv_factor * speed.take(rob)) * dt
-        keep = (gap < reach + K.slop).nonzero()[0]
-        nc = len(keep)
-    if nc:
-        sel, ur, sizes, loc = level_plan(rob.take(keep), gap.take(keep), n == 1)
-        sel = keep.take(sel)
-        rob, gap, J, vn0 = rob.take(sel), gap.take(sel), J.take(sel, axis=1), vn0.take(sel)
-        Jm = J * K.minv[:, None]
-        ikl = 1.0 / dot3(J, Jm)
-        hits = gap + vn0 * dt < 1e-3  # the gap closes within this step
-        bounce = hits & (vn0 < -K.v_bounce)
-        tgt = np.where(bounce, -K.e * vn0, -np.maximum(gap, 0.0) / dt)
-        lam = np.zeros(nc)
-        levels = level_views(sizes, J, Jm, ikl, tgt, lam)
-        # solve with the robots reordered: those in contact first, in level order
-        m = len(ur)
-        rest = np.ones(n, dtype=bool)
-        rest[ur] = False
-        perm = np.concatenate((ur, rest.nonzero()[0]))
-        iperm = np.empty(n, dtype=np.int64)
-        iperm[perm] = np.arange(n)
-        V = V.take(perm, axis=1)
-        spin0 = st.spin.take(perm, axis=0).T
-        target = target.T.take(perm, axis=0).T
-    # the velocity solver (see .solver): numpy rows, or Python floats for a lone robot
+    return V
+
+
+class _Plan:
+    """The kept contacts of a step in level order and the robots' solve order."""
+
+    __slots__ = ("rob", "gap", "J", "Jm", "ikl", "tgt", "lam", "levels", "sizes", "loc",
+                 "ur", "perm", "iperm", "floats")
+
+
+def _contact_plan(con, V, c, s, K, n):
+    """Jacobians of the contacts, the speculative ones that cannot close dropped, the rest
+    in Gauss-Seidel levels (:func:`level_plan`) with their targets; None if none is left."""
+    dt = K.dt
+    rob, gap = con.robot, con.gap
+    cr, sr = c.take(rob), s.take(rob)
+    J = np.empty((3, con.size))  # body-frame Jacobian of the normal velocity
+    J[0] = con.nx * cr + con.ny * sr
+    J[1] = con.ny * cr - con.nx * sr
+    ru = con.rx * cr + con.ry * sr
+    rw = con.ry * cr - con.rx * sr
+    J[2] = ru * J[1] - rw * J[0]
+    p = V.take(rob, axis=1)
+    p *= J
+    vn0 = p[0] + p[1]
+    vn0 += p[2]
+    # drop speculative contacts that cannot close within the step: the traction can
+    # change a contact point's speed by at most K.dv_traction, the other contacts of the
+    # robot by at most 2 (1 + e) times its largest point speed
+    speed = np.hypot(V[0], V[1]) + np.abs(V[2]) * K.bounding
+    reach = (np.maximum(-vn0, 0.0) + K.dv_traction + K.dv_factor * speed.take(rob)) * dt
+    keep = (gap < reach + K.slop).nonzero()[0]
+    if not len(keep):
+        return None
+    cp = _Plan()
+    sel, cp.ur, cp.sizes, cp.loc = level_plan(rob.take(keep), gap.take(keep), n == 1)
+    sel = keep.take(sel)
+    cp.rob, cp.gap, cp.J, vn0 = rob.take(sel), gap.take(sel), J.take(sel, axis=1), vn0.take(sel)
+    cp.Jm = cp.J * K.minv[:, None]
+    cp.ikl = 1.0 / dot3(cp.J, cp.Jm)
+    hits = cp.gap + vn0 * dt < 1e-3  # the gap closes within this step
+    bounce = hits & (vn0 < -K.v_bounce)
+    cp.tgt = np.where(bounce, -K.e * vn0, -np.maximum(cp.gap, 0.0) / dt)
+    cp.lam = np.zeros(len(sel))
+    cp.levels = level_views(cp.sizes, cp.J, cp.Jm, cp.ikl, cp.tgt, cp.lam)
+    rest = np.ones(n, dtype=bool)
+    rest[cp.ur] = False
+    cp.perm = np.concatenate((cp.ur, rest.nonzero()[0]))
+    cp.iperm = np.empty(n, dtype=np.int64)
+    cp.iperm[cp.perm] = np.arange(n)
+    cp.floats = None
+    return cp
+
+
+def _solve_velocities(V, spin0, target, K, cp, one):
+    """The velocity solver (see .solver) on numpy rows, or on Python floats for a lone
+    robot; ``V`` updated in place; returns the traction impulses P (2, n)."""
     root = WheelRoot(spin0, target, K.k_wheel + K.gamma, K.Tm, K.Iw, K.R)
-    one = n == 1
     if one:
-        cl = list(zip(*J.tolist(), *Jm.tolist(), ikl.tolist(), tgt.tolist(), strict=True)) \
-            if nc else []
+        nc = 0 if cp is None else len(cp.rob)
+        cl = list(zip(*cp.J.tolist(), *cp.Jm.tolist(), cp.ikl.tolist(), cp.tgt.tolist(),
+                      strict=True)) if nc else []
         ll = [0.0] * nc
         X1 = V[:, 0].tolist()
         P0, P1, _ = solve(X1, root.first_robot(), K, FLOAT_OPS,
                           partial(sweep_floats, contacts=cl, lam=ll) if nc else None)
         V[:, 0] = X1
-        P = np.array([[P0], [P1]])
         if nc:
-            lam[:] = ll
-    else:
-        P0, P1, _ = solve(V, root, K, ARRAY_OPS,
-                          partial(sweep_rows, levels=levels) if nc else None)
-        P = np.stack((P0, P1))
-    spin = spin_after(P, spin0, target, K.Tm, K.Iw, K.R)
-    if nc:  # back to the robots' order
-        Vp, V = V, V.take(iperm, axis=1)
-        st.spin = spin.T.take(iperm, axis=0)
-    else:
-        st.spin = np.ascontiguousarray(spin.T)
+            cp.lam[:] = ll
+            cp.floats = cl
+        return np.array([[P0], [P1]])
+    P0, P1, _ = solve(V, root, K, ARRAY_OPS,
+                      partial(sweep_rows, levels=cp.levels) if cp is not None else None)
+    return np.stack((P0, P1))
+
+
+def _integrate(st, V, c, s, dt):
+    """World-frame velocities from V and the semi-implicit Euler position update."""
     u, w, om = V
     st.vx = u * c - w * s
     st.vy = u * s + w * c
@@ -239,30 +277,33 @@ def step(st: State, target, K: Constants, arena) -> None:
     st.x += st.vx * dt
     st.y += st.vy * dt
     st.theta += om * dt
-    st.in_contact[:] = False
-    st.penetration[:] = 0.0
-    st.n_contacts = nc
-    if nc:
-        gap_after = gap + dot3(Vp.take(loc, axis=1), J) * dt
-        st.in_contact[rob[(lam > 0) | (gap_after < 1e-3)]] = True
-        np.maximum.at(st.penetration, rob, -gap)
-        # position projection of the excess penetration: pseudo-velocity (split impulse)
-        # Gauss-Seidel on the same Jacobians, so wedged robots can also turn out
-        need = K.beta * np.maximum(-K.slop - gap_after, 0.0)
-        if (need > 0).any():
-            if one:
-                X = [0.0, 0.0, 0.0]
-                cl = [(*c[:7], t) for c, t in zip(cl, need.tolist(), strict=True)]
-                psweep = partial(sweep_floats, contacts=cl, lam=[0.0] * nc)
-            else:
-                X = np.zeros((3, m))
-                psweep = partial(sweep_rows,
-                                 levels=level_views(sizes, J, Jm, ikl, need, np.zeros(nc)))
-            for _ in range(K.position_sweeps):
-                psweep(X)
-            if one:
-                X = np.array(X)[:, None]
-            cu, su = c.take(ur), s.take(ur)
-            st.x[ur] += X[0] * cu - X[1] * su
-            st.y[ur] += X[0] * su + X[1] * cu
-            st.theta[ur] += X[2]
+
+
+def _project(st, cp, Vp, c, s, K, one):
+    """Contact flags, penetration, and the position projection of the excess penetration:
+    pseudo-velocity (split impulse) Gauss-Seidel on the same Jacobians, so wedged robots
+    can also turn out (``Vp`` the solved velocities in the solve order)."""
+    rob, nc = cp.rob, len(cp.rob)
+    gap_after = cp.gap + dot3(Vp.take(cp.loc, axis=1), cp.J) * K.dt
+    st.in_contact[rob[(cp.lam > 0) | (gap_after < 1e-3)]] = True
+    np.maximum.at(st.penetration, rob, -cp.gap)
+    need = K.beta * np.maximum(-K.slop - gap_after, 0.0)
+    if not (need > 0).any():
+        return
+    if one:
+        X = [0.0, 0.0, 0.0]
+        cl = [(*c[:7], t) for c, t in zip(cp.floats, need.tolist(), strict=True)]
+        psweep = partial(sweep_floats, contacts=cl, lam=[0.0] * nc)
+    else:
+        X = np.zeros((3, len(cp.ur)))
+        psweep = partial(sweep_rows, levels=level_views(cp.sizes, cp.J, cp.Jm, cp.ikl, need,
+                                                        np.zeros(nc)))
+    for _ in range(K.position_sweeps):
+        psweep(X)
+    if one:
+        X = np.array(X)[:, None]
+    ur = cp.ur
+    cu, su = c.take(ur), s.take(ur)
+    st.x[ur] += X[0] * cu - X[1] * su
+    st.y[ur] += X[0] * su + X[1] * cu
+    st.theta[ur] += X[2]

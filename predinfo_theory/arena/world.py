@@ -15,6 +15,12 @@ the same whatever ``n_robots``.  A World draws no noise: :func:`~predinfo_theory
 and :func:`~predinfo_theory.learn_arena` take the same per-robot streams themselves (heading
 first, then the sensor noise) and pass the headings in with ``heading=``; the World's own
 streams are kept as :attr:`World.robot_rngs`.
+
+:meth:`World.step` runs the compiled step (:mod:`._kstep`, built on first use);
+:meth:`World.reference_step` the numpy reference (:func:`.physics.step`).
+
+May import: numpy, :mod:`predinfo_theory._rng`, :mod:`predinfo_theory._validation`,
+:mod:`.contacts`, :mod:`.geometry`, :mod:`.physics`, :mod:`.robot`, :mod:`._kstep`.
 """
 
 from __future__ import annotations

@@ -14,12 +14,13 @@ from predinfo_theory._rng import robot_streams
 from predinfo_theory.arena import Arena, RobotParams, World, run
 
 
-def _compare_steps(world, n_steps, c, rng):
+def _compare_steps(world, n_steps, c, rng, drive=0.0):
     """Step ``world`` by the kernel and, from the same state each time, a copy by the numpy
     reference; returns the largest state difference and the number of contact steps."""
     worst, touching = 0.0, 0
     for _ in range(n_steps):
-        y = np.tanh(c * (world.sense() + 0.06 * rng.standard_normal((world.n_robots, 2))))
+        x = world.sense() + 0.06 * rng.standard_normal((world.n_robots, 2))
+        y = np.tanh(c * x + drive)
         ref = copy.copy(world)
         ref.state = world.state.copy()
         ref.reference_step(y)
@@ -30,19 +31,25 @@ def _compare_steps(world, n_steps, c, rng):
     return worst, touching
 
 
-@pytest.mark.parametrize("arena, params", [
-    (Arena.paper(), None),
-    (Arena(6.0, 6.0, boxes=[[2.0, 0.0, 0.5, 1.5]], discs=[[-2.0, 1.0, 0.8], [0.0, -3.0, 1.2]],
-           start=(-4.0, 4.0)), RobotParams(restitution=0.6, wheel_slip=0.01)),
+DISCS = Arena(6.0, 6.0, boxes=[[2.0, 0.0, 0.5, 1.5]],
+              discs=[[-2.0, 1.0, 0.8], [0.0, -3.0, 1.2]], start=(-4.0, 4.0))
+
+
+@pytest.mark.parametrize("arena, params, n", [
+    (Arena.paper(), None, 48),  # the reference's numpy rows (Gauss-Seidel levels)
+    (Arena.paper(), None, 1),  # the reference's Python-float path of a lone robot
+    (DISCS, RobotParams(restitution=0.6, wheel_slip=0.01), 48),
 ])
-def test_kernel_step_equals_the_numpy_reference_step(arena, params):
+def test_kernel_step_equals_the_numpy_reference_step(arena, params, n):
     # same operations on the same operands in the same order: equal to 1e-12 (the numbers
     # are O(10): 1e-12 is ~1e3 ulp; measured: bit for bit); the runs hit walls, box faces
-    # and corners (and discs in the second arena) in most steps
-    w = World(arena, 48, rng=3, params=params)
-    worst, touching = _compare_steps(w, 600, 1.15, np.random.default_rng(0))
+    # and corners (and discs in the last arena) in a good part of the steps
+    # (the lone robot starts facing the wall at x = -9, 1.5 away, and is driven into it)
+    w = World(arena, n, rng=3, params=params, start=None if n > 1 else (-7.5, 5.0, np.pi))
+    worst, touching = _compare_steps(w, 600, 1.15, np.random.default_rng(0),
+                                     drive=0.0 if n > 1 else 0.5)
     assert worst <= 1e-12
-    assert touching > 48 * 600 * 0.2
+    assert touching > 0.2 * n * 600
 
 
 def _fields(r):
