@@ -95,15 +95,21 @@ _FIRST_CALL = ("import time; t0 = time.perf_counter(); "
 
 
 def compile_times():
-    """Wall seconds of the first run + learn_arena call in a fresh process: with an empty
-    cache directory (cold: compile and write the cache), then again (warm: load it)."""
+    """(wall of the first calls, CPU of the whole process) in seconds of the first run +
+    learn_arena call in a fresh process: with an empty cache directory (cold: compile and
+    write the cache), then again (warm: load it)."""
+    import resource
+
     out = []
     with tempfile.TemporaryDirectory() as cache:
         env = dict(os.environ, NUMBA_CACHE_DIR=cache)
         for _ in range(2):
+            r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
             res = subprocess.run([sys.executable, "-c", _FIRST_CALL], env=env, check=True,
                                  capture_output=True, text=True)
-            out.append(float(res.stdout.split()[-1]))
+            r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu = (r1.ru_utime + r1.ru_stime) - (r0.ru_utime + r0.ru_stime)
+            out.append((float(res.stdout.split()[-1]), cpu))
     return out
 
 
@@ -141,9 +147,10 @@ def main(argv=None):
     print(f"# arena benchmark ({platform.processor() or platform.machine()}, "
           f"numpy {np.__version__}, {os.cpu_count()} cores{load})")
     if not args.no_compile:
-        cold, warm = compile_times()
+        (cold, cold_cpu), (warm, warm_cpu) = compile_times()
         print(f"first run + learn_arena call in a fresh process: cold cache {cold:.1f} s "
-              f"(compiles), warm cache {warm:.1f} s")
+              f"wall ({cold_cpu:.1f} s CPU for the whole process, imports included: "
+              f"compiles), warm cache {warm:.1f} s wall ({warm_cpu:.1f} s CPU)")
     q = 4 if args.quick else 1
     print(f"{'robots':>7} {'ours [r-steps/s]':>17} {'pymunk [r-steps/s]':>19} "
           f"{'ratio':>7} {'contact':>8}")
