@@ -83,7 +83,7 @@ def _traction(g0, rspin0, h, a, t, iK, ikk, Pm):
 
 @njit(error_model="numpy")
 def _sweep(cs, lam, nc, X):
-    """One projected Gauss-Seidel sweep over the robot's contacts (:func:`.solver.sweep_floats`).
+    """One projected Gauss-Seidel sweep over the robot's contacts (:func:`.solver.sweep_rows`).
 
     ``cs[j]`` = (J0, J1, J2, Jm0, Jm1, Jm2, 1 / (J M^-1 J), target, ...)."""
     u, w, om = X[0], X[1], X[2]

@@ -27,9 +27,7 @@ level k holds the k-th deepest contact of every robot that has one, so a level u
 distinct robots in parallel.  Speculative contacts that cannot close within the step are
 dropped first.  Sweep counts are fixed, so robot i's result never depends on the others.
 This numpy form is the test reference of one step of the compiled :mod:`._kstep` (which
-:class:`.world.World` and :func:`.run.run` use).
-The velocity solver is written once in :mod:`.solver` and run on numpy rows, or on Python
-floats for a lone robot (the same operations, bit for bit).
+:class:`.world.World` and :func:`.run.run` use); its velocity solver is :mod:`.solver`.
 
 May import: numpy, :mod:`.contacts`, :mod:`.levels`, :mod:`.solver`.
 """
@@ -42,7 +40,7 @@ import numpy as np
 
 from .contacts import Grid, detect
 from .levels import dot3, level_plan, level_views
-from .solver import ARRAY_OPS, FLOAT_OPS, WheelRoot, solve, spin_after, sweep_floats, sweep_rows
+from .solver import ARRAY_OPS, WheelRoot, solve, spin_after, sweep_rows
 
 __all__ = ["State", "step"]
 
@@ -168,7 +166,7 @@ def step(st: State, target, K: Constants, arena) -> None:
         V = V.take(cp.perm, axis=1)
         spin0 = st.spin.take(cp.perm, axis=0).T
         target = target.T.take(cp.perm, axis=0).T
-    P = _solve_velocities(V, spin0, target, K, cp, n == 1)
+    P = _solve_velocities(V, spin0, target, K, cp)
     spin = spin_after(P, spin0, target, K.Tm, K.Iw, K.R)
     Vp = V
     if cp is not None:  # back to the robots' order
@@ -181,7 +179,7 @@ def step(st: State, target, K: Constants, arena) -> None:
     st.penetration[:] = 0.0
     st.n_contacts = 0 if cp is None else len(cp.rob)
     if cp is not None:
-        _project(st, cp, Vp, c, s, K, n == 1)
+        _project(st, cp, Vp, c, s, K)
 
 
 def _body_velocities(st, c, s, W):
@@ -199,7 +197,7 @@ class _Plan:
     """The kept contacts of a step in level order and the robots' solve order."""
 
     __slots__ = ("rob", "gap", "J", "Jm", "ikl", "tgt", "lam", "levels", "sizes", "loc",
-                 "ur", "perm", "iperm", "floats")
+                 "ur", "perm", "iperm")
 
 
 def _contact_plan(con, V, c, s, K, n):
@@ -242,27 +240,13 @@ def _contact_plan(con, V, c, s, K, n):
     cp.perm = np.concatenate((cp.ur, rest.nonzero()[0]))
     cp.iperm = np.empty(n, dtype=np.int64)
     cp.iperm[cp.perm] = np.arange(n)
-    cp.floats = None
     return cp
 
 
-def _solve_velocities(V, spin0, target, K, cp, one):
-    """The velocity solver (see .solver) on numpy rows, or on Python floats for a lone
-    robot; ``V`` updated in place; returns the traction impulses P (2, n)."""
+def _solve_velocities(V, spin0, target, K, cp):
+    """The velocity solver (see .solver) on numpy rows; ``V`` updated in place; returns the
+    traction impulses P (2, n)."""
     root = WheelRoot(spin0, target, K.k_wheel + K.gamma, K.Tm, K.Iw, K.R)
-    if one:
-        nc = 0 if cp is None else len(cp.rob)
-        cl = list(zip(*cp.J.tolist(), *cp.Jm.tolist(), cp.ikl.tolist(), cp.tgt.tolist(),
-                      strict=True)) if nc else []
-        ll = [0.0] * nc
-        X1 = V[:, 0].tolist()
-        P0, P1, _ = solve(X1, root.first_robot(), K, FLOAT_OPS,
-                          partial(sweep_floats, contacts=cl, lam=ll) if nc else None)
-        V[:, 0] = X1
-        if nc:
-            cp.lam[:] = ll
-            cp.floats = cl
-        return np.array([[P0], [P1]])
     P0, P1, _ = solve(V, root, K, ARRAY_OPS,
                       partial(sweep_rows, levels=cp.levels) if cp is not None else None)
     return np.stack((P0, P1))
@@ -279,7 +263,7 @@ def _integrate(st, V, c, s, dt):
     st.theta += om * dt
 
 
-def _project(st, cp, Vp, c, s, K, one):
+def _project(st, cp, Vp, c, s, K):
     """Contact flags, penetration, and the position projection of the excess penetration:
     pseudo-velocity (split impulse) Gauss-Seidel on the same Jacobians, so wedged robots
     can also turn out (``Vp`` the solved velocities in the solve order)."""
@@ -290,18 +274,11 @@ def _project(st, cp, Vp, c, s, K, one):
     need = K.beta * np.maximum(-K.slop - gap_after, 0.0)
     if not (need > 0).any():
         return
-    if one:
-        X = [0.0, 0.0, 0.0]
-        cl = [(*c[:7], t) for c, t in zip(cp.floats, need.tolist(), strict=True)]
-        psweep = partial(sweep_floats, contacts=cl, lam=[0.0] * nc)
-    else:
-        X = np.zeros((3, len(cp.ur)))
-        psweep = partial(sweep_rows, levels=level_views(cp.sizes, cp.J, cp.Jm, cp.ikl, need,
-                                                        np.zeros(nc)))
+    X = np.zeros((3, len(cp.ur)))
+    psweep = partial(sweep_rows, levels=level_views(cp.sizes, cp.J, cp.Jm, cp.ikl, need,
+                                                    np.zeros(nc)))
     for _ in range(K.position_sweeps):
         psweep(X)
-    if one:
-        X = np.array(X)[:, None]
     ur = cp.ur
     cu, su = c.take(ur), s.take(ur)
     st.x[ur] += X[0] * cu - X[1] * su

@@ -1,16 +1,12 @@
-"""The velocity solver of :func:`.physics.step`: one definition for many robots and for one.
+"""The velocity solver of :func:`.physics.step` (the numpy reference of the compiled step).
 
 The wheel servo + traction root, the lateral friction, the impulse-to-velocity map and the
 contact impulse are written once (:func:`traction_impulse`, :func:`solve`,
 :func:`contact_increment`), in plain arithmetic on their operands and a ``minimum``
-/ ``maximum`` that are passed in.  :func:`.physics.step` runs them on numpy rows, one entry
-per robot (``ops=ARRAY_OPS``, contacts by Gauss-Seidel levels, :func:`sweep_rows`), and,
-for a lone robot, on Python floats (``ops=FLOAT_OPS``, :func:`sweep_floats`): with one
-robot every numpy call works on one number and costs its call overhead (about a
-microsecond) for nothing, and :func:`predinfo_theory.learn_arena` steps one robot at a
-time.  Python floats are IEEE doubles like numpy's float64 and ``max``/``min`` pick the
-same operand as ``np.maximum``/``np.minimum`` for non-NaN values, so both paths give the
-same numbers bit for bit (``tests/arena/test_arena_symmetry.py`` compares them).
+/ ``maximum`` that are passed in; :func:`.physics.step` runs them on numpy rows, one entry
+per robot (``ops=ARRAY_OPS``, contacts by Gauss-Seidel levels, :func:`sweep_rows`).  The
+compiled :mod:`._kstep` does the same operations on one robot's floats, in the same order
+(``tests/arena/test_arena_kernel.py`` compares them step by step).
 
 May import: numpy, :mod:`.levels`.
 """
@@ -21,13 +17,11 @@ import numpy as np
 
 from .levels import dot3
 
-__all__ = ["ARRAY_OPS", "FLOAT_OPS", "WheelRoot", "contact_increment", "solve", "spin_after",
-           "sweep_floats", "sweep_rows", "traction_impulse"]
+__all__ = ["ARRAY_OPS", "WheelRoot", "contact_increment", "solve", "spin_after",
+           "sweep_rows", "traction_impulse"]
 
 
-#: (minimum, maximum) of the two paths: builtins on Python floats (no Python frame per
-#: call), numpy ufuncs on rows
-FLOAT_OPS = (min, max)
+#: (minimum, maximum) of the rows: numpy ufuncs
 ARRAY_OPS = (np.minimum, np.maximum)
 
 
@@ -65,7 +59,7 @@ def traction_impulse(g0, wheel, Pm, minimum, maximum):
     With delta = target - spin0, e = g0 - R spin0 and z = e - delta (R + K Iw / R):
     P = (R delta - delta (R + K Iw/R) - clip(z, -t, t)) / K - (z - clip(z, -t, t)) / kk,
     t = K Tm / R, kk = K + R^2/Iw (the three pieces: servo free, saturated up or down),
-    then clipped at +-Pm; ``minimum, maximum`` are :data:`ARRAY_OPS` or :data:`FLOAT_OPS`.
+    then clipped at +-Pm; ``minimum, maximum`` are :data:`ARRAY_OPS`.
     ``wheel`` = (R spin0, h = delta (R + K Iw / R), a = (R delta - h) / K, t, 1 / K,
     1 / kk), fixed within a step (:meth:`WheelRoot.wheel`).
     """
@@ -99,22 +93,13 @@ class WheelRoot:
         """The ``wheel`` argument of :func:`traction_impulse` for row i (or a slice)."""
         return self.Rspin0[i], self.h[i], self.a[i], self.t, self.iK, self.ikk
 
-    def first_robot(self) -> WheelRoot:
-        """The same constants for robot 0 only, as Python floats (rows become lists)."""
-        one = object.__new__(WheelRoot)
-        for name in ("Rspin0", "h", "a"):
-            setattr(one, name, getattr(self, name)[:, 0].tolist())
-        one.t, one.iK, one.ikk = float(self.t), float(self.iK), float(self.ikk)
-        return one
-
 
 def solve(X, root: WheelRoot, K, ops, sweep=None):
     """Wheel iterations interleaved with contact sweeps, then the extra contact sweeps.
 
-    ``X`` the body-frame velocities [u, w, omega] (a (3, n) array, or a list of three
-    floats for one robot), updated in place; ``root`` the wheels' :class:`WheelRoot`
-    (``root.first_robot()`` for floats); ``K`` the :class:`.physics.Constants`; ``ops``
-    :data:`ARRAY_OPS` or :data:`FLOAT_OPS`; ``sweep(X)`` one contact sweep, or None
+    ``X`` the body-frame velocities [u, w, omega] (a (3, n) array), updated in place;
+    ``root`` the wheels' :class:`WheelRoot`; ``K`` the :class:`.physics.Constants`; ``ops``
+    :data:`ARRAY_OPS`; ``sweep(X)`` one contact sweep, or None
     without contacts.  The wheels and the lateral friction are solved by Jacobi (weakly
     coupled), each exactly.  Returns the accumulated impulses (P_left, P_right, Q).
     """
@@ -160,19 +145,3 @@ def sweep_rows(X, levels) -> None:
         d = contact_increment(dot3(Xl, Jl), lam, tl, ikl, np.maximum)
         Xl += d * Jml
         lam += d
-
-
-def sweep_floats(X, contacts, lam) -> None:
-    """:func:`sweep_rows` for one robot on Python floats, its contacts in level order.
-
-    ``X`` [u, w, omega] (list, updated), ``contacts`` tuples (J0, J1, J2, Jm0, Jm1, Jm2,
-    1 / (J M^-1 J), target), ``lam`` the accumulated impulses (list, updated)."""
-    u, w, om = X
-    for i, (j0, j1, j2, m0, m1, m2, ikl, tl) in enumerate(contacts):
-        li = lam[i]
-        d = contact_increment((u * j0 + om * j2) + w * j1, li, tl, ikl, max)  # as dot3
-        u += d * m0
-        w += d * m1
-        om += d * m2
-        lam[i] = li + d
-    X[0], X[1], X[2] = u, w, om
