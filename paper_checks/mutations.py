@@ -326,8 +326,9 @@ FAULTS: tuple[Fault, ...] = (
        "max_torque: float = 25.6", "max_torque: float = 2.56", "eq5.arena"),
     _f("arena: body 10x heavier", "arena: physics", "predinfo_theory/arena/robot.py",
        "body_mass: float = 6.4", "body_mass: float = 64.0", "eq5.arena"),
-    _f("arena: sensor noise tripled", "arena: sensors", "predinfo_theory/arena/run.py",
-       "xn = x + nz[t]", "xn = x + 3 * nz[t]", "eq5.arena"),
+    _f("arena: sensor noise tripled", "arena: sensors", "predinfo_theory/arena/_krun.py",
+       "xn[ch] = x[ch] + sigma * noise[g, t, ch]",
+       "xn[ch] = x[ch] + 3 * sigma * noise[g, t, ch]", "eq5.arena"),
     # the mass rows are not reproduced in fast mode (the x4 robot, torque-capped, hardly
     # rotates); with the factor inverted the decay grows with the nominal mass (0, 1.81,
     # 1.82 bit), so sec4.3.mass_decay turns "reproduced": the row sees the mass scaling

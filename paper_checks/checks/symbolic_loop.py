@@ -105,65 +105,58 @@ def _SEED(ctx):
 
 @functools.cache
 def _arena_trace(seed: int, c: float = 1.07, n_steps: int = 600, n_robots: int = 2):
-    """One arena run with the controller's motor commands recorded at every step.
+    """One arena run and, beside it, the same closed loop stepped by hand with the
+    controller as printed.
 
-    Returns ``(y, x, contact)``: commands / max rate, the noisy sensor values the
-    controller saw, and the contact flags, each ``(n_steps, n_robots, ...)``; ``y`` is None
-    if the run did not issue exactly one command per step.
+    :func:`predinfo_theory.arena.run` steps the loop in compiled code, so its motor
+    commands are not visible; instead a :class:`~predinfo_theory.arena.world.World` on the
+    same seed (the same per-robot streams: heading, then sensor noise) is stepped with
+    ``y_t = K(x_t)``, K the printed controller (eq. 2 with g = tanh, by sympy evalf) at the
+    noisy sensor values ``x_t``.  If the run's controller is the printed one, the two sensor
+    series agree to rounding.
+
+    Returns ``(y, x, contact, gap)``: the printed commands / max rate and the run's noisy
+    sensor values, each ``(n_steps, n_robots, 2)``, its contact flags ``(n_steps,
+    n_robots)``, and ``gap`` = max |hand-stepped sensors - run's sensors|.
     """
     from predinfo_theory import arena
-    from predinfo_theory.arena.robot import RobotParams
     from predinfo_theory.arena.world import World
 
-    targets, orig = [], World._advance
-
-    def spy(self, target):  # record the controller's motor commands, then step as usual
-        targets.append(np.array(target, copy=True))
-        return orig(self, target)
-
-    World._advance = spy
-    try:
-        r = arena.run(c, 0.06, n_steps, n_chains=n_robots, rng=seed, decimate=1,
-                      progress=False)
-    finally:
-        World._advance = orig
+    sigma = 0.06
+    r = arena.run(c, sigma, n_steps, n_chains=n_robots, rng=seed, decimate=1, progress=False)
     x = r.sensors.reshape(n_steps, n_robots, 2)
     contact = r.contact.reshape(n_steps, n_robots)
-    if len(targets) != n_steps:
-        return None, x, contact
-    y = np.stack(targets).reshape(n_steps, n_robots, 2) / RobotParams().max_rate
-    return y, x, contact
+    world = World(None, n_robots, rng=seed)  # heading drawn first from each robot's stream
+    C = np.diag([c, c])
+    y, xh = np.empty_like(x), np.empty_like(x)
+    for t in range(n_steps):
+        noise = np.stack([g.standard_normal(2) for g in world.robot_rngs])
+        xh[t] = world.sense() + sigma * noise
+        y[t] = [_printed_K_numeric(C, xv) for xv in xh[t]]
+        world.step(y[t])
+    return y, x, contact, float(np.max(np.abs(xh - x)))
 
 
 @check("eq2", paper_ref="Eq. (2), Sec. 2.1")
 def eq2(ctx):
     cv = 1.07
-    y, x, _ = _arena_trace(_SEED(ctx), cv)
-    if y is None:  # not one command per sensor value: the controller is not y = K(x)
-        worst = np.inf
-    else:
-        want = np.array([[_printed_K_numeric(np.diag([cv, cv]), xv) for xv in row]
-                         for row in x])
-        worst = float(np.max(np.abs(y - want)))
+    _, x, _, worst = _arena_trace(_SEED(ctx), cv)
     return _row("eq2", "y_i = g(C_i1 x_1 + C_i2 x_2); g monotonic, antisymmetric; g = tanh",
                 extra_ok=worst < 1e-12, definition=True,
-                extra=f"code: the arena's motor commands / max rate vs the printed K at the "
-                      f"noisy sensor values the controller saw (c = {cv}, 2 robots, "
-                      f"{len(x)} steps): max |diff| {worst:.1e}",
-                tolerance="exact (sympy); arena controller vs printed K 1e-12",
+                extra=f"code: the arena run (compiled loop) vs the same loop stepped by hand "
+                      f"with the printed K at the noisy sensor values (same seed; c = {cv}, "
+                      f"2 robots, {len(x)} steps): max |sensor diff| {worst:.1e}",
+                tolerance="exact (sympy); arena run vs printed-K loop 1e-12",
                 values={"arena_vs_printed": worst})
 
 
 @check("eq5.arena", paper_ref="Eq. (5), Sec. 2.2")
 def eq5_arena(ctx):
-    sigma, (y, x, contact) = 0.06, _arena_trace(_SEED(ctx))  # the run's sensor noise
-    if y is None:
-        m = sd = free_frac = np.nan
-    else:
-        res = x[1:] - y[:-1]                        # xi = x_{t+1} - a y_t with a = 1
-        free = ~(contact[:-1] | contact[1:])
-        free_frac = float(free.mean())
-        m, sd = float(res[free].mean() / sigma), float(res[free].std() / sigma)
+    sigma, (y, x, contact, _) = 0.06, _arena_trace(_SEED(ctx))  # the run's sensor noise
+    res = x[1:] - y[:-1]                        # xi = x_{t+1} - a y_t with a = 1
+    free = ~(contact[:-1] | contact[1:])
+    free_frac = float(free.mean())
+    m, sd = float(res[free].mean() / sigma), float(res[free].std() / sigma)
     ok = bool(free_frac > 0.2 and abs(m) < 0.1 and abs(sd - 1) < 0.1)
     return Outcome(
         Status.DEFINITION if ok else Status.FAILED,
