@@ -29,3 +29,17 @@ def test_unknown_id_raises_before_displaying(capsys):
     with pytest.raises(ValueError, match=r"paper_id must be one of .*'eq99'"):
         show_derivation("eq99")
     assert capsys.readouterr().out == ""
+
+
+def test_derivations_work_without_paper_checks():
+    # the library owns the paper's table: derive and show_derivation never need the checks
+    import subprocess
+    import sys
+
+    code = ("import sys; sys.modules['paper_checks'] = None\n"
+            "from predinfo_theory.display import show_derivation\n"
+            "d = show_derivation('eq10'); assert d.agrees, d\n"
+            "loaded = {m.split('.')[0] for m, mod in sys.modules.items() if mod}\n"
+            "assert 'paper_checks' not in loaded\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]

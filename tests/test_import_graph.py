@@ -1,16 +1,20 @@
-"""The package's import graph: no circle, no re-export of private names, modules <= 400 lines
-with an opening docstring that says what they may import."""
+"""The import graph of both packages (predinfo_theory and paper_checks): no circle, no import
+from the library into its checks, no re-export of private names, modules <= 400 lines with
+an opening docstring, and every "May import" line true of the module's imports."""
 
 import ast
+import re
+import sys
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 PKG = ROOT / "predinfo_theory"
+PACKAGES = ("predinfo_theory", "paper_checks")
 MODULES = {
     ".".join(p.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__"): p
-    for p in sorted(PKG.rglob("*.py"))
+    for pkg in PACKAGES for p in sorted((ROOT / pkg).rglob("*.py"))
 }
 
 
@@ -93,6 +97,13 @@ def test_no_import_circle():
     assert _cycles(graph()) == []
 
 
+def test_the_library_never_imports_its_checks():
+    # paper_checks imports predinfo_theory, never the reverse (deferred imports included)
+    wrong = {f"{m} -> {t}" for m, ts in graph().items() if m.startswith("predinfo_theory")
+             for t in ts if t.split(".")[0] == "paper_checks"}
+    assert not wrong, sorted(wrong)
+
+
 @pytest.mark.parametrize("name", sorted(MODULES))
 def test_no_module_reexports_private_names(name):
     tree = ast.parse(MODULES[name].read_text())
@@ -129,6 +140,94 @@ def test_module_size_and_opening_docstring(name):
                         "predinfo_theory.learning", "predinfo_theory.sweeps",
                         "predinfo_theory._rng", "predinfo_theory._progress")):
         assert "May import" in doc, f"{name}'s docstring does not say what it may import"
+
+
+def _imports(name):
+    """(modules of both packages, top-level names of the others) that ``name`` imports."""
+    tree = ast.parse(MODULES[name].read_text())
+    inside, outside = set(), set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            outside |= {a.name.split(".")[0] for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and not node.level:
+            outside.add(node.module.split(".")[0])
+        if isinstance(node, (ast.Import, ast.ImportFrom)):
+            inside.update(_resolve(name, node))
+    inside.discard(name)
+    return inside, outside - set(PACKAGES) - {"__future__"}
+
+
+def _may_import(doc):
+    """The paragraph of a docstring from "May import" to its end (a blank line)."""
+    start = doc.index("May import")
+    return doc[start:].split("\n\n")[0]
+
+
+def _named(name, text):
+    """The modules of both packages a "May import" paragraph names (relative ones resolved)."""
+    package = name if _is_package(name) else name.rpartition(".")[0]
+    out = set()
+    for ref in re.findall(r"(?<![\w.])~?(\.+\w[\w.]*|(?:predinfo_theory|paper_checks)[\w.]*)",
+                          text):
+        ref = ref.lstrip("~").rstrip(".")
+        if ref.startswith("."):
+            dots = len(ref) - len(ref.lstrip("."))
+            base = package
+            for _ in range(dots - 1):
+                base = base.rpartition(".")[0]
+            ref = f"{base}.{ref[dots:]}"
+        out.add(ref)
+    return out
+
+
+def _unlisted(name):
+    """What ``name`` imports that its "May import" paragraph does not allow."""
+    text = _may_import(ast.get_docstring(ast.parse(MODULES[name].read_text())))
+    inside, outside = _imports(name)
+    package = name if _is_package(name) else name.rpartition(".")[0]
+    own = re.search(r"its own (sub)?modules", text) is not None
+    named = _named(name, text)
+    bad = {m for m in outside
+           if m not in sys.stdlib_module_names and not re.search(rf"\b{m}\b", text)}
+    for t in inside:  # a package's __init__ may always import its own submodules
+        if (own or _is_package(name)) and t.startswith(package + "."):
+            continue
+        if not any(t == n or t.startswith(n + ".") for n in named):
+            bad.add(t)
+    return bad
+
+
+def test_unlisted_finds_an_import_missing_from_the_line(tmp_path, monkeypatch):
+    mod = tmp_path / "m.py"
+    mod.write_text('"""A module.\n\nMay import: numpy.\n"""\nimport numpy\nimport scipy\n'
+                   "import math\nfrom predinfo_theory import _rng\n")
+    monkeypatch.setitem(MODULES, "predinfo_theory.m", mod)
+    assert _unlisted("predinfo_theory.m") == {"scipy", "predinfo_theory._rng"}
+
+
+#: modules whose "May import" line is wrong and is being fixed on another branch (issue 20);
+#: strict: a fixed line makes its entry fail here until it is removed
+MAY_IMPORT_WRONG_ELSEWHERE = {
+    "paper_checks.checks._arena_sweep",  # paper_checks.cache
+    "predinfo_theory.coupled_loop.rules",  # predinfo_theory.learning (named as a function)
+    "predinfo_theory.learning.loop",  # _rng
+    "predinfo_theory.learning.robot",  # _progress, _rng
+    "predinfo_theory.learning.rule",  # _progress, _rng
+    "predinfo_theory.simulate.statistics",  # _progress
+}
+
+
+_WITH_LINE = sorted(n for n, p in MODULES.items()
+                    if "May import" in (ast.get_docstring(ast.parse(p.read_text())) or ""))
+
+
+@pytest.mark.parametrize("name", [
+    pytest.param(n, marks=pytest.mark.xfail(strict=True, reason="fixed on another branch"))
+    if n in MAY_IMPORT_WRONG_ELSEWHERE else n for n in _WITH_LINE])
+def test_may_import_line_is_true(name):
+    # the standard library is always allowed; a named package allows its submodules
+    assert not _unlisted(name), (f"{name} imports {sorted(_unlisted(name))}, which its "
+                                 f"'May import' line does not name")
 
 
 def test_public_api_stub_lists_what_the_package_exports():

@@ -1,7 +1,7 @@
 """Shared by the symbolic check modules: a Derivation against the transcriptions, as a row.
 
-The printed side of every comparison comes from :mod:`paper_checks.transcriptions`; the
-status follows the evidence:
+The printed side of every comparison comes from the paper's table,
+:mod:`predinfo_theory.paper`; the status follows the evidence:
 
 * ``erratum`` -- the derivation shows the printed form wrong and derives the corrected one;
 * ``extraction`` -- a transcription used is a *reconstruction* (lost or garbled text): the
@@ -12,7 +12,11 @@ status follows the evidence:
 
 ``observed`` is always computed from the derivation and the transcriptions.  A row that is
 a derivation and nothing else is a :class:`DerivationCheck` of a module's table, registered
-by :func:`register`.
+by :func:`register`.  A derivation is run by the one
+:func:`predinfo_theory.derivations.derive`.
+
+May import: :mod:`paper_checks` (the registry's names), :mod:`predinfo_theory.paper`,
+:mod:`predinfo_theory.derivations`.
 """
 
 from __future__ import annotations
@@ -20,20 +24,15 @@ from __future__ import annotations
 import dataclasses
 
 from paper_checks import Outcome, Status, check
-from paper_checks import transcriptions as T
+from predinfo_theory import paper
+from predinfo_theory.derivations import derive
 
 EXACT = "exact (sympy)"
 
 
-def derive(pid):
-    """Run the derivation ``pid`` against its transcriptions."""
-    return T.derive(pid)
-
-
 def is_reconstruction(pid) -> bool:
     """Whether the printed side of ``pid`` rests on a reconstructed (lost/garbled) text."""
-    return any(T.TABLE[k].kind == "reconstruction"
-               for k in T.USES.get(pid, (pid,) if pid in T.TABLE else ()))
+    return paper.is_reconstruction(pid)
 
 
 def status_of(d, extra_ok: bool = True, *, definition: bool = False) -> Status:
@@ -57,9 +56,9 @@ def _short(obj, n=160) -> str:
 def printed_text(pid) -> str:
     """The transcriptions of ``pid``: reading (or first raw line) with its line number."""
     parts = []
-    for k in T.USES.get(pid, (pid,) if pid in T.TABLE else ()):
-        t = T.TABLE[k]
-        shown = T.parse(k) if t.reading is not None else t.raw.split("\n")[0]
+    for k in paper.uses(pid):
+        t = paper.printed(k)
+        shown = paper.parse(k) if t.reading is not None else t.raw.split("\n")[0]
         tag = "reconstruction" if t.kind == "reconstruction" else "printed"
         parts.append(f"{k} ({tag}, line {t.line}): {_short(shown, 120)}")
     return "; ".join(parts)
@@ -73,8 +72,8 @@ def observed_of(d, extra: str = "") -> str:
     if d.erratum:
         out += f"; corrected: {_short(d.corrected)}"
     if is_reconstruction(d.id):
-        notes = [T.TABLE[k].note for k in T.USES.get(d.id, (d.id,)) if T.TABLE[k].note
-                 and T.TABLE[k].kind == "reconstruction"]
+        notes = [paper.printed(k).note for k in paper.uses(d.id) if paper.printed(k).note
+                 and paper.printed(k).kind == "reconstruction"]
         out += "; why this reading: " + " ".join(notes) if notes else ""
     return f"{extra}; {out}" if extra else out  # the measured evidence first
 

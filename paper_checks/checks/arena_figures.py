@@ -26,6 +26,12 @@ from paper_checks.plotting import (
     pyplot,
     savefig,
 )
+from predinfo_theory import paper
+
+# the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
+SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
+C_MI = paper.value("c_mi_max")  # c_MI ~ 1.07, Sec. 4.3 and Fig. 3
+N_BINS = paper.value("n_bins")  # the MI's bins, Sec. 4.2
 
 ROUNDING = 0.005  # the paper prints c = 1.07: two decimals
 AGREE_BIT = 0.05  # "nice agreement": |experiment - model| below the peak, plus 3 SE
@@ -88,7 +94,7 @@ def _plot_fig3(path, d, exact, size_text):
                     color=col, capsize=2, lw=1, label=f"MI - experiment, {lab}")
     ax.plot(gains, d["model_mi"].mean(1), "s--", ms=3, color="C2", lw=1,
             label="MI - theory (map simulation, same run length)")
-    ax.plot(exact["c"], exact["mi_bin"], "k--", lw=1, label="exact model, 30-bin limit")
+    ax.plot(exact["c"], exact["mi_bin"], "k--", lw=1, label=f"exact model, {N_BINS}-bin limit")
     ax.plot(exact["c"], exact["mi"], "k:", lw=1, label="exact model, differential MI")
     ax.axvline(S.C_PAPER, color="r", lw=0.8, ls=":")
     ax.set_ylabel("I(X_{t+1}; X_t) [bit]")
@@ -142,7 +148,7 @@ def fig3_experiment(ctx):
                   f"{d['penetration'].max():.4f}"),
         tolerance=f"an interior maximum of the robot-mean MI that rises > {SHARP_BIT} bit "
                   f"over both ends of the grid; its position: fig3.argmax",
-        message="The MI is measured on the noisy sensor values the controller sees (30 bins "
+        message=f"The MI is measured on the noisy sensor values the controller sees ({N_BINS} bins "
                 "on [-1, 1]). Position, coincidence, model agreement and entropy curves are "
                 "judged in their own rows.",
         artefacts=(rel,),
@@ -167,11 +173,11 @@ def fig3_argmax(ctx):
     tol = 2 * u_mi + ROUNDING
     return Outcome(
         _judged(abs(off) <= tol),
-        claim="the MI shows a clear maximum at c = 1.07",
+        claim=f"the MI shows a clear maximum at c = {C_MI}",
         observed=(f"{S.size_text(ctx, d)}: MI argmax c = {c_mi:.3f} +- {u_mi:.3f} (per robot "
-                  f"{np.round(each_mi, 3).tolist()}); offset from 1.07: {off:+.3f} "
+                  f"{np.round(each_mi, 3).tolist()}); offset from {C_MI}: {off:+.3f} "
                   f"({'within' if abs(off) <= tol else 'OUTSIDE'} +-{tol:.3f})"),
-        tolerance=f"|c_MI - 1.07| <= 2u + {ROUNDING} (u = bootstrap sd over robots of the "
+        tolerance=f"|c_MI - {C_MI}| <= 2u + {ROUNDING} (u = bootstrap sd over robots of the "
                   "parabola-refined argmax of the robot-mean curve, floored at a quarter grid "
                   f"step; {ROUNDING}: the printed precision)",
         message="Our physics is a stand-in for ODE: where the maximum falls is a measured "
@@ -226,7 +232,7 @@ def fig3_agreement(ctx):
     return Outcome(
         _judged(ok),
         claim="the nice agreement of the experiment (robot's sensor MI) with the model "
-              "dynamics (white Gaussian noise, sigma = 0.06) accounts for most of the "
+              f"dynamics (white Gaussian noise, sigma = {SIGMA}) accounts for most of the "
               "empirical behaviour",
         observed=(f"{S.size_text(ctx, d)}: below the peak (c <= {gains[i]:g}) max |MI robot - "
                   f"MI map simulation| = {dev.max():.3f} bit (worst at c = {gains[sel][k]:g}: "
@@ -235,7 +241,7 @@ def fig3_agreement(ctx):
                   "(judged in sec4.3.faster_decay)"),
         tolerance=f"|robot - model| <= {AGREE_BIT} bit + 3 SE (robots and chains) at every "
                   "gain up to the experiment's MI maximum; model = the tanh map at sigma = "
-                  "0.06 run as long, with as many chains",
+                  f"{SIGMA} run as long, with as many chains",
         values={"max_dev_below_peak": float(dev.max()), "dev_below_peak": dev.tolist(),
                 "se_below_peak": se.tolist()})
 

@@ -13,7 +13,13 @@ import numpy as np
 from paper_checks import Outcome, check
 from paper_checks.checks import _arena_sweep as S
 from paper_checks.checks._common import judged as _judged
-from paper_checks.checks.learning_loop import GAP, SIGMA_PAPER
+from paper_checks.checks.learning_loop import GAP
+from predinfo_theory import paper
+
+# the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
+SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
+C_MI = paper.value("c_mi_max")  # c_MI ~ 1.07, Sec. 4.3 and Fig. 3
+C_PRINTED = paper.value("c_learned")  # stationary c of rule (30), Sec. 5
 
 H_FRACTION = 0.8  # exploration "near its best": spatial entropy >= this x its maximum
 DEADLOCK = 0.2  # ... and deadlocked less than this fraction of the time
@@ -27,13 +33,13 @@ def _learned(ctx):
     n_learn, n_eval, n_rob = (100_000, 100_000, 2) if ctx.full else (3000, 3000, 1)
 
     def compute():
-        r = learn_arena(1.0, SIGMA_PAPER, n_learn, eps=3e-3, n_chains=n_rob,
+        r = learn_arena(1.0, SIGMA, n_learn, eps=3e-3, n_chains=n_rob,
                         rng=ctx.rng("arena"), entropy_steps=n_eval, progress=False)
         return dict(t=r.t, c=r.c_trace, c_final=r.c_final, c_mean=r.c_mean,
                     h=r.spatial_entropy, contact=r.contact_fraction)
 
     d = ctx.cached("sec5.arena", compute, n=n_learn, m=n_eval, r=n_rob)
-    size = (f"learn_arena ({n_rob} robot(s), {n_learn} steps, eps = 3e-3, sigma = 0.06, from "
+    size = (f"learn_arena ({n_rob} robot(s), {n_learn} steps, eps = 3e-3, sigma = {SIGMA}, from "
             "c = 1.0)")
     return d, S.sweep(ctx), size, n_eval
 
@@ -70,8 +76,8 @@ def sec5_arena(ctx):
                   + ", ".join(f"{k} {'yes' if v else 'NO'}" for k, v in checks.items())),
         tolerance=f"|c_learned - c_S| <= {GAP}, spatial entropy at c_learned >= {H_FRACTION} "
                   f"x its maximum and deadlock fraction < {DEADLOCK} (sweep interpolated)",
-        message="Whether the rule stops at 1.191 on the robot is judged in "
-                "sec5.arena.stationary; whether 1.191 lies in the region of the "
+        message=f"Whether the rule stops at {C_PRINTED} on the robot is judged in "
+                f"sec5.arena.stationary; whether {C_PRINTED} lies in the region of the "
                 "experiments' bifurcation point in sec5.bifurcation.",
         values={"c_learned": c_end, "c_spatial_max": c_s, "h_fraction": frac,
                 "deadlock_at_learned": dead_at, "deadlock_c1.15": float(dead_c[k115]),
@@ -88,7 +94,7 @@ def sec5_arena_stationary(ctx):
     ok = abs(c_end - c_star) <= GAP
     return Outcome(
         _judged(ok),
-        claim="learning stops at c = 1.191 (the rule's stationary point, here on the robot)",
+        claim=f"learning stops at c = {C_PRINTED} (the rule's stationary point, here on the robot)",
         observed=(f"{size}: long-run mean c = {c_end:.4f}, final "
                   f"{np.round(d['c_final'], 4).tolist()}"
                   f"; {c_end - c_star:+.4f} from the stationary point {c_star:.4f}"),
@@ -105,21 +111,21 @@ def sec5_bifurcation(ctx):
     c_star, _ = learning_rule_fixed_point()
     c_mi, u_mi, _ = S.argmax_with_spread(sw["gains"], sw["mi"].mean(axis=-1),
                                          ctx.rng("fig3.argmax"))
-    c_model = mi_maximum(SIGMA_PAPER).c
-    onset = bimodal_onset(SIGMA_PAPER)
+    c_model = mi_maximum(SIGMA).c
+    onset = bimodal_onset(SIGMA)
     tol = GAP + 2 * u_mi
     ok = abs(c_star - c_mi) <= tol
     return Outcome(
         _judged(ok),
-        claim="c = 1.191 is in the region of the effective bifurcation point (dependent on "
+        claim=f"c = {C_PRINTED} is in the region of the effective bifurcation point (dependent on "
               "the noise) found in the experiments",
         observed=(f"stationary point {c_star:.4f}; effective bifurcation point of our arena "
                   f"experiment (MI maximum, {S.size_text(ctx, sw)}) {c_mi:.3f} +- {u_mi:.3f}: "
                   f"distance {c_star - c_mi:+.3f} ({'within' if ok else 'OUTSIDE'} "
-                  f"{tol:.3f}); the paper's own experiment: 1.07 ({c_star - 1.07:+.3f}); the "
-                  f"model at sigma = 0.06: MI maximum {c_model:.4f} ({c_star - c_model:+.3f}),"
+                  f"{tol:.3f}); the paper's own experiment: {C_MI} ({c_star - C_MI:+.3f}); the "
+                  f"model at sigma = {SIGMA}: MI maximum {c_model:.4f} ({c_star - c_model:+.3f}),"
                   f" bimodal onset {onset:.4f}"),
-        tolerance=f"|1.191 - c_MI(experiment)| <= {GAP} + 2u (the vicinity criterion of "
+        tolerance=f"|{C_PRINTED} - c_MI(experiment)| <= {GAP} + 2u (the vicinity criterion of "
                   "sec5.vicinity, widened by the argmax uncertainty)",
         values={"c_star": c_star, "c_mi_experiment": c_mi, "u": u_mi,
                 "c_mi_model": c_model, "bimodal_onset": onset})

@@ -19,6 +19,7 @@ import numpy as np
 
 from paper_checks import Outcome, Status, check
 from paper_checks.checks._common import judged as _judged
+from predinfo_theory import paper
 from predinfo_theory.coupled_loop import (
     loop_controller,
     loop_gaussian_information,
@@ -33,6 +34,9 @@ from predinfo_theory.coupled_loop import (
     loop_wheel_mutual_information,
 )
 
+# the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
+SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
+
 _REF = "Eqs. (2), (7)-(8) with a general C; Sec. 5, App. A.4 (beyond the paper)"
 _FAMILIES = ("symmetric", "antisymmetric")
 _STARTS = np.array([[[0.8, 0.0], [0.0, 0.8]], [[1.0, 0.3], [0.3, 1.0]],
@@ -40,7 +44,7 @@ _STARTS = np.array([[[0.8, 0.0], [0.0, 0.8]], [[1.0, 0.3], [0.3, 1.0]],
 
 
 def _sigmas(ctx):
-    return (0.06, 0.1, 0.2) if ctx.full else (0.25,)
+    return (SIGMA, 0.1, 0.2) if ctx.full else (0.25,)
 
 
 @check("eq8.coupled.diagonal_identity", paper_ref=_REF, kind="extension",
@@ -116,7 +120,7 @@ def linear_limit(ctx):
 
 
 def _maximum_data(ctx, sigma):
-    n_scan = (7, 7) if ctx.full and sigma > 0.06 else (5, 5)
+    n_scan = (7, 7) if ctx.full and sigma > SIGMA else (5, 5)
 
     def compute():
         out = {}
@@ -200,7 +204,7 @@ def mi_maximum_families(ctx):
         claim="(beyond the paper) does coupling the wheels raise the exact MI above the "
               "diagonal optimum C = c* 1?",
         observed=" | ".join(table),
-        tolerance="maximum located by a 7x7 (5x5 for sigma = 0.06 and in fast mode) scan of "
+        tolerance=f"maximum located by a 7x7 (5x5 for sigma = {SIGMA} and in fast mode) scan of "
                   "c in [0.6, 1.8], d in [0, 1.2] (antisymmetric with --full: c in [0.6, 2.2],"
                   " d in [0, 2]) and Nelder-Mead (xatol 1e-3, on the scan "
                   "grids, errors <= 2e-5 bit); refinement error of the total MI "

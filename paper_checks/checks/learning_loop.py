@@ -15,11 +15,14 @@ from paper_checks import Outcome, Status, check
 from paper_checks.checks._common import judged as _judged
 from paper_checks.checks._common import smallest_above
 from paper_checks.plotting import pyplot, savefig
+from predinfo_theory import paper
 
-C_PRINTED = 1.191
+# the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
+SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
+C_PRINTED = paper.value("c_learned")  # stationary c of rule (30), Sec. 5
+
 GAP = 0.05  # "vicinity" / "region": |c_learned - c_maxMI| below this (in c)
 MI_LOSS = 0.05  # ... and the MI lost by stopping there below this many bits
-SIGMA_PAPER = 0.06
 MODERATE = 0.2  # "moderate noise": sigma up to a fifth of the sensor range's half-width
 
 
@@ -72,7 +75,7 @@ def eq30_running_rule(ctx):
     rows = ", ".join(f"eps={e:g}: {err[i].max():.1e}" for i, e in enumerate(d["eps"]))
     return Outcome(
         Status.VERIFIED if ok else Status.FAILED,
-        claim="the stationary point c = 1.191 (1 = 2cx^2, x = tanh cx) of rule (30)",
+        claim=f"the stationary point c = {C_PRINTED} (1 = 2cx^2, x = tanh cx) of rule (30)",
         observed=f"learn_map, sigma = 0, x0 = 0.5, 60/eps steps, c0 in {{0.8, 1.6}}: "
                  f"max |c_final - {c_star:.8f}|: {rows}",
         tolerance="1e-4 for every eps", artefacts=(rel,),
@@ -86,8 +89,8 @@ def eq30_running_rule(ctx):
 # ------------------------------------------------------------ sec5: learned c vs MI max
 def _sigmas(ctx):
     if ctx.full:
-        return np.array([0.005, 0.01, 0.02, 0.04, 0.06, 0.1, 0.15, 0.2, 0.3])
-    return np.array([0.01, 0.02, 0.04, 0.06, 0.1, 0.15, 0.2])
+        return np.array([0.005, 0.01, 0.02, 0.04, SIGMA, 0.1, 0.15, 0.2, 0.3])
+    return np.array([0.01, 0.02, 0.04, SIGMA, 0.1, 0.15, 0.2])
 
 
 def _vicinity(ctx):
@@ -186,21 +189,21 @@ def sec5_vicinity(ctx):
     ax.errorbar(sig, d["c_rule"], yerr=d["c_std"], fmt="o-",
                 label="rule (30): long-run mean of c (+- sd of c)")
     ax.plot(sig, d["c_max"], "s-", label="maximum of the exact MI")
-    ax.axhline(1.191049, color="k", ls=":", lw=0.8, label="1.191 (sigma -> 0)")
-    ax.axvline(SIGMA_PAPER, color="r", ls=":", lw=0.8)
+    ax.axhline(1.191049, color="k", ls=":", lw=0.8, label=f"{C_PRINTED} (sigma -> 0)")
+    ax.axvline(SIGMA, color="r", ls=":", lw=0.8)
     ax.set_xlabel("sigma")
     ax.set_ylabel("c")
     ax.legend(fontsize=8)
     savefig(fig, path)
     ok_num, num_text = _numerics_ok(d)
-    k = int(np.argmin(np.abs(sig - SIGMA_PAPER)))
+    k = int(np.argmin(np.abs(sig - SIGMA)))
     here = bool(near[k])
     s_from = smallest_above(sig, np.where(near, 0.0, 1.0), 0.5)
     s_interp = sigma_from(d)
     status = _judged(here, consistent=ok_num)
     return Outcome(
         status, claim="the rule drives c into the vicinity of the maximum mutual information "
-                      "(at the paper's noise sigma = 0.06)",
+                      f"(at the paper's noise sigma = {SIGMA})",
         observed=(f"sigma = {sig[k]:g}: c_rule = {d['c_rule'][k]:.4f}, exact MI maximum at "
                   f"c = {d['c_max'][k]:.4f}, gap {gap[k]:+.3f}, MI lost "
                   f"{loss[k]:.3f} bit ({'near' if here else 'NOT near'}); vicinity holds "
@@ -208,7 +211,7 @@ def sec5_vicinity(ctx):
                      f"= {s_interp:.3f})" if s_from is not None and s_interp is not None
                      else "at no sigma from which it holds for all larger ones")
                   + f"; {_table(d)}; {num_text}"),
-        tolerance=f"|gap| <= {GAP} in c and MI loss <= {MI_LOSS} bit at sigma = {SIGMA_PAPER};"
+        tolerance=f"|gap| <= {GAP} in c and MI loss <= {MI_LOSS} bit at sigma = {SIGMA};"
                   " exact maximum to 1e-5 and rule vs eps -> 0 limit within 3e-3 + 4 SE (else "
                   "failed)",
         artefacts=(rel,),
@@ -266,7 +269,7 @@ def sec5_small_noise(ctx):
                  f"{'within' if limit_ok else 'NOT within'} 0.02 + 2 sigma); {_table(d)}",
         tolerance=f"gap > {GAP} in c for the two smallest sigma at least and below the "
                   f"crossing; small-sigma gap within 0.02 + 2 sigma of c* - 1 (the rule stops "
-                  f"at 1.191 while the MI maximum tends to the BP c = 1)",
+                  f"at {C_PRINTED} while the MI maximum tends to the BP c = 1)",
         values={"sigma_cross": s_cross, "gap": gap.tolist(), "sigma": sig.tolist()})
 
 
@@ -276,13 +279,13 @@ def _eps_runs(ctx):
 
     eps = np.array([3e-3, 1e-3, 3e-4])
     c0 = np.array([0.8, 1.6])
-    sigmas = np.array([0.02, 0.06, 0.2])
+    sigmas = np.array([0.02, SIGMA, 0.2])
     n_steps = 300_000 if not ctx.full else 3_000_000
 
     def compute():
         E = np.repeat(eps, 2 * 2)
         C0 = np.tile(np.repeat(c0, 2), eps.size)
-        r = learn_map(C0, 0.06, n_steps, eps=E, x0=0.5, decimate=10, rng=ctx.rng("eps"),
+        r = learn_map(C0, SIGMA, n_steps, eps=E, x0=0.5, decimate=10, rng=ctx.rng("eps"),
                       progress=False)
         rs = learn_map(np.repeat(c0, sigmas.size), np.tile(sigmas, c0.size), 20_000,
                        eps=3e-3, x0=0.5, decimate=10, rng=ctx.rng("eps-sig"),
@@ -319,7 +322,7 @@ def sec5_eps_speed(ctx):
     axes[0].set_xlim(0, 20)
     axes[0].set_xlabel("eps * t")
     axes[0].set_ylabel("c")
-    axes[0].set_title("sigma = 0.06, c0 = 0.8 / 1.6")
+    axes[0].set_title(f"sigma = {SIGMA}, c0 = 0.8 / 1.6")
     axes[0].legend(fontsize=8)
     for j in range(d["s_c0"].size):
         axes[1].plot(d["st"], d["sc"][:, j], lw=0.7,
@@ -334,7 +337,7 @@ def sec5_eps_speed(ctx):
     return Outcome(
         _judged(ok),
         claim="eps may be kept constant since it influences only the learning speed",
-        observed=f"sigma = 0.06, c0 in {{0.8, 1.6}}: {rows}; spread of <c> over eps "
+        observed=f"sigma = {SIGMA}, c0 in {{0.8, 1.6}}: {rows}; spread of <c> over eps "
                  f"{spread:.4f}; eps * t_reach constant within a factor {tau_ratio:.2f}",
         tolerance=f"spread of <c> <= {tol:.4f} (0.002 + 3 SE); eps t_reach within a factor 1.5",
         artefacts=(rel,),

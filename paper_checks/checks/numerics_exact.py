@@ -16,6 +16,14 @@ from paper_checks import Outcome, Status, check
 from paper_checks.checks._common import argmax_refined, largest_below, smallest_above
 from paper_checks.checks._common import judged as _judged
 from paper_checks.plotting import pyplot, savefig
+from predinfo_theory import paper
+
+# the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
+SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
+C_MI = paper.value("c_mi_max")  # c_MI ~ 1.07, Sec. 4.3 and Fig. 3
+N_STEPS = paper.value("n_steps")  # runs of Figs. 3-4
+N_STEPS_TEXT = f"{N_STEPS:,}".replace(",", " ")  # "600 000"
+N_BINS = paper.value("n_bins")  # the MI's bins, Sec. 4.2
 
 _LN2 = math.log(2)
 
@@ -45,7 +53,7 @@ def _fmt(x, digits=3):
        title="unimodal MI -1/2 log2(1 - c^2) vs the exact MI of the tanh map")
 def eq25_exact(ctx):
     cs = np.linspace(0.05, 0.98, 32)
-    sigmas = (0.005, 0.01, 0.03, 0.06, 0.1)
+    sigmas = (0.005, 0.01, 0.03, SIGMA, 0.1)
     max_err, c_valid = {}, {}
     for s in sigmas:
         err = _exact(cs, s) - _eq25(cs)
@@ -67,8 +75,8 @@ def eq25_exact(ctx):
         tolerance="approximation: small-noise limit, error O(sigma^2) away from c = 1; "
                   "fails as c -> 1 (the exact MI stays finite)",
         message="eq. 25 is the sigma -> 0 limit of the exact MI for c < 1; the noise "
-                "strength of Fig. 3 (0.06) gives 0.01-bit accuracy only up to "
-                f"c = {c_valid[0.06]:.2f}.",
+                f"strength of Fig. 3 ({SIGMA}) gives 0.01-bit accuracy only up to "
+                f"c = {c_valid[SIGMA]:.2f}.",
         values={"max_err_c_le_0.9": {str(k): v for k, v in max_err.items()},
                 "c_valid_0.01bit": {str(k): v for k, v in c_valid.items()},
                 "sigma2_rate": rate},
@@ -83,7 +91,7 @@ def eq26_extra_bit(ctx):
 
     cs = np.linspace(1.2, 3.0, 19)
     res = {}
-    for s in (0.02, 0.06):
+    for s in (0.02, SIGMA):
         ex = _exact(cs, s)
         L = np.asarray(linear_gain(cs))
         extra = ex + 0.5 * np.log2(1 - L * L)  # exact MI minus the unimodal form at L
@@ -92,9 +100,9 @@ def eq26_extra_bit(ctx):
                   "max_err": float(np.max(np.abs(err))),
                   "extra_bit_range": [float(extra.min()), float(extra.max())]}
     log10_tau = {"c=2,sigma=0.02": log_mixing_time(2.0, 0.02) / math.log(10),
-                 "c=3,sigma=0.06": log_mixing_time(3.0, 0.06) / math.log(10)}
+                 f"c=3,sigma={SIGMA}": log_mixing_time(3.0, SIGMA) / math.log(10)}
     holds = (res[0.02]["max_err_c_ge_1.5"] < 2e-3
-             and res[0.06]["max_err_c_ge_1.5"] < 2e-2
+             and res[SIGMA]["max_err_c_ge_1.5"] < 2e-2
              and 0.99 < res[0.02]["extra_bit_range"][0] and res[0.02]["extra_bit_range"][1] < 1.01)
     return Outcome(
         Status.APPROXIMATION if holds else Status.FAILED,
@@ -105,9 +113,10 @@ def eq26_extra_bit(ctx):
             f"[{r['extra_bit_range'][0]:.4f}, {r['extra_bit_range'][1]:.4f}]"
             for s, r in res.items())
         + f"; the extra bit is there with mode-switching times 10^{log10_tau['c=2,sigma=0.02']:.0f}"
-          f" (c=2, sigma=0.02) and 10^{log10_tau['c=3,sigma=0.06']:.0f} steps (c=3, sigma=0.06)",
+          f" (c=2, sigma=0.02) and 10^{log10_tau[f'c=3,sigma={SIGMA}']:.0f} steps "
+          f"(c=3, sigma={SIGMA})",
         tolerance="approximation: two equal-weight Gaussians, error -> 0 as sigma -> 0 "
-                  "and as c grows; 2e-3 bit (sigma=0.02), 2e-2 bit (sigma=0.06) for c >= 1.5",
+                  f"and as c grows; 2e-3 bit (sigma=0.02), 2e-2 bit (sigma={SIGMA}) for c >= 1.5",
         message="The stationary density (symmetric) carries the extra bit however rarely the "
                 "modes switch; a finite run that never switches does not (Fig. 3's drop).",
         values={"by_sigma": {str(k): v for k, v in res.items()}, "log10_mixing_time": log10_tau},
@@ -126,7 +135,7 @@ def _figure(ctx, curves):
         ax.plot(c[above], _eq26(c[above]), "r--", label="eq. 26")
         ax.plot(c, cur["meanfield"], "g:", lw=2, label="eq. 28 (mean field)")
         if "binned" in cur:
-            ax.plot(c, cur["binned"], "m-.", label="30 bins, infinite run")
+            ax.plot(c, cur["binned"], "m-.", label=f"{N_BINS} bins, infinite run")
         ax.set_title(f"sigma = {s}")
         ax.set_xlabel("c")
         ax.set_ylim(0, 5)
@@ -156,7 +165,7 @@ def _c_eff_quadrature(c: float, sigma: float) -> float:
     return float(brentq(f, ks[up[-1]], ks[up[-1] + 1], xtol=1e-14)) if up.size else 0.0
 
 
-MF_SIGMAS = (0.02, 0.06, 0.1, 0.2)
+MF_SIGMAS = (0.02, SIGMA, 0.1, 0.2)
 
 
 def _round(x, digits=4):
@@ -199,11 +208,11 @@ def eq28_meanfield_error(ctx):
     from predinfo_theory.transfer import binned_quantities
 
     stats, curves, cs, route = _meanfield(ctx)
-    curves = {s: dict(curves[s]) for s in (0.02, 0.06)}
-    curves[0.06]["binned"] = np.array([binned_quantities(c, 0.06).mi for c in cs])
+    curves = {s: dict(curves[s]) for s in (0.02, SIGMA)}
+    curves[SIGMA]["binned"] = np.array([binned_quantities(c, SIGMA).mi for c in cs])
     rel = _figure(ctx, curves)
     routes_agree = route < 1e-6
-    below = all(stats[s]["max_err_c_le_0.9"] < MF_TOL for s in (0.02, 0.06, 0.1))
+    below = all(stats[s]["max_err_c_le_0.9"] < MF_TOL for s in (0.02, SIGMA, 0.1))
     status = _judged(below, consistent=routes_agree, met=Status.APPROXIMATION)
     c_ok = {s: v["c_within_0.1bit"] for s, v in stats.items()}
     return Outcome(
@@ -232,20 +241,20 @@ def eq28_meanfield_error(ctx):
        title="the stated range of the mean field: 'valid approximately even for c >~ 1'")
 def eq28_validity(ctx):
     stats, _, _, _ = _meanfield(ctx)
-    v = stats[0.06]
+    v = stats[SIGMA]
     errs = {1.0: v["err_at_c1"], 1.05: v["err_at_c1.05"]}
     ok = all(abs(e) <= MF_TOL for e in errs.values())
     others = "; ".join(f"sigma={s}: err(c=1) = {w['err_at_c1']:+.3f}, err(1.05) = "
-                       f"{w['err_at_c1.05']:+.3f}" for s, w in stats.items() if s != 0.06)
+                       f"{w['err_at_c1.05']:+.3f}" for s, w in stats.items() if s != SIGMA)
     return Outcome(
         _judged(ok),
         claim="the mean-field MI (28) is valid approximately even for c >~ 1",
-        observed=(f"sigma = 0.06 (the paper's): mean field - exact MI = {errs[1.0]:+.3f} bit at "
-                  f"c = 1 and {errs[1.05]:+.3f} bit at c = 1.05 "
+        observed=(f"sigma = {SIGMA} (the paper's): mean field - exact MI = {errs[1.0]:+.3f} "
+                  f"bit at c = 1 and {errs[1.05]:+.3f} bit at c = 1.05 "
                   f"({'within' if ok else 'OUTSIDE'} {MF_TOL} bit); it holds to {MF_TOL} bit "
                   f"only up to c = {v['c_within_0.1bit']}. Other noise: {others}"),
         tolerance=f"|error| <= {MF_TOL} bit (the approximation row's tolerance) at c = 1 and "
-                  "1.05 for sigma = 0.06",
+                  f"1.05 for sigma = {SIGMA}",
         values={"err_sigma0.06": {str(k): e for k, e in errs.items()},
                 "c_within_0.1bit": {str(s): w["c_within_0.1bit"] for s, w in stats.items()}})
 
@@ -257,7 +266,7 @@ def eq33_exact(ctx):
     law = -np.log(deltas) / (2 * _LN2)
     intrinsic = _eq26(1 + deltas) - law  # the O(delta) term: eq. 26 (exact L) vs eq. 33
     res = {}
-    for s in (0.06, 0.02, 0.01, 0.005):
+    for s in (SIGMA, 0.02, 0.01, 0.005):
         err = _exact(1 + deltas, s) - law
         ok = np.abs(err) < 0.15
         res[s] = {"delta_window": ([float(deltas[ok].min()), float(deltas[ok].max())]
@@ -275,7 +284,7 @@ def eq33_exact(ctx):
         kind = " (a mere crossing)" if w[1] / w[0] < 2 else ""
         return f"delta in [{w[0]:.3g}, {w[1]:.3g}]{kind}"
 
-    w06 = res[0.06]["delta_window"]
+    w06 = res[SIGMA]["delta_window"]
 
     return Outcome(
         status,
@@ -293,9 +302,9 @@ def eq33_exact(ctx):
                  "where the noise smears the two modes into one), the more so the larger the "
                  "noise; " if shrinking else "The window of validity does NOT shrink with the "
                  "noise as the paper's remark implies; ")
-                + ("at the paper's sigma = 0.06 it holds nowhere to 0.15 bit except where the "
-                   "curves cross." if w06 is None or w06[1] / w06[0] < 2 else
-                   "at sigma = 0.06 it holds in the window above."),
+                + (f"at the paper's sigma = {SIGMA} it holds nowhere to 0.15 bit except where "
+                   "the curves cross." if w06 is None or w06[1] / w06[0] < 2 else
+                   f"at sigma = {SIGMA} it holds in the window above."),
         values={"by_sigma": {str(k): v for k, v in res.items()}},
     )
 
@@ -335,14 +344,14 @@ def a3_exact_large_c(ctx):
 
 
 @check("fig3.exact_maximum", paper_ref="Fig. 3, Secs. 4.2 and 5", kind="figure", cost="fast",
-       title="the model's exact MI maximum, bimodal onset and mixing time at sigma = 0.06")
+       title=f"the model's exact MI maximum, bimodal onset and mixing time at sigma = {SIGMA}")
 def fig3_exact_maximum(ctx):
     from scipy.optimize import brentq
 
     from predinfo_theory import bimodal_onset, mi_maximum, mixing_time
     from predinfo_theory.transfer import binned_quantities, log_mixing_time
 
-    s, run = 0.06, 600_000
+    s, run = SIGMA, N_STEPS
     m = mi_maximum(s, c_range=(0.8, 1.6))
     onset = bimodal_onset(s)
     tau12 = mixing_time(1.2, s)
@@ -352,7 +361,7 @@ def fig3_exact_maximum(ctx):
     cb = float(cs[np.argmax(binned)])
     # gain at which the mean residence time in one mode (2 tau) equals the run length
     c_run = brentq(lambda c: log_mixing_time(c, s) - math.log(run / 2), 1.05, 1.5, xtol=1e-6)
-    dist = abs(m.c - 1.07)
+    dist = abs(m.c - C_MI)
     # library consistency: the exact-MI curve on a fine grid peaks where mi_maximum says
     fine = np.linspace(m.c - 0.02, m.c + 0.02, 21)
     c_grid = argmax_refined(fine, _exact(fine, s))
@@ -360,21 +369,24 @@ def fig3_exact_maximum(ctx):
     status = _judged(dist <= 0.03, consistent=consistent)
     return Outcome(
         status,
-        claim="sharp MI maximum at c ~ 1.07 (robot experiment, sigma = 0.06, 600 000 steps); "
+        claim=f"sharp MI maximum at c ~ {C_MI} (robot experiment, sigma = {SIGMA}, "
+              f"{N_STEPS_TEXT} steps); "
               "the model curve drops at c ~ 1.2 because a finite run no longer switches modes",
         observed=f"model (exact, stationary): maximum I* = {m.mi:.4f} bit at c* = {m.c:.4f} "
-                 f"(|c* - 1.07| = {dist:.3f}); 30-bin infinite-run MI peaks at c = {cb:.3f} "
+                 f"(|c* - {C_MI}| = {dist:.3f}); {N_BINS}-bin infinite-run MI peaks at "
+                 f"c = {cb:.3f} "
                  f"({binned.max():.3f} bit); density bimodal from c = {onset:.4f}; relaxation "
                  f"time 1/(1 - lambda_2) at c = 1.2: {tau12:.3g} steps (mean residence "
-                 f"{2 * tau12:.3g}) vs run length {run}; a 600 000-step run sees one switch "
+                 f"{2 * tau12:.3g}) vs run length {run}; a {N_STEPS_TEXT}-step run sees one "
+                 "switch "
                  f"on average at c = {c_run:.3f}; parabola through the exact MI on a "
                  f"0.002-grid: c = {c_grid:.4f} ({'consistent' if consistent else 'INCONSISTENT'}"
                  f" with mi_maximum)",
-        tolerance="reproduced if the model's maximum is within 0.03 of the robot's 1.07 "
+        tolerance=f"reproduced if the model's maximum is within 0.03 of the robot's {C_MI} "
                   "(c* to 1e-6 by bounded Brent); failed if the grid argmax of the exact MI "
                   "differs from c* by 2e-3 or more",
-        message=(f"The claim 1.07 is about the robot; the model's exact maximum lies "
-                 f"{m.c - 1.07:+.3f} from it, {m.c - onset:+.3f} from the (noise-shifted) "
+        message=(f"The claim {C_MI} is about the robot; the model's exact maximum lies "
+                 f"{m.c - C_MI:+.3f} from it, {m.c - onset:+.3f} from the (noise-shifted) "
                  f"bimodal onset. One mode switch per run at c = {c_run:.3f}: beyond it a "
                  "finite run stays in one mode (the finite-run drop, judged in fig3.model)."),
         values={"c_star": m.c, "mi_star": m.mi, "bimodal_onset": onset,

@@ -17,6 +17,13 @@ from paper_checks import Outcome, Status, check
 from paper_checks.checks._common import argmax_refined
 from paper_checks.checks._common import judged as _judged
 from paper_checks.checks._common import seeds as _seeds
+from predinfo_theory import paper
+
+# the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
+SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
+C_MI = paper.value("c_mi_max")  # c_MI ~ 1.07, Sec. 4.3 and Fig. 3
+N_STEPS = paper.value("n_steps")  # runs of Figs. 3-4
+N_BINS = paper.value("n_bins")  # the MI's bins, Sec. 4.2
 
 LN2 = math.log(2)
 
@@ -94,7 +101,7 @@ def eq13_simulation(ctx):
     # the tanh map at the paper's sigma and a small one: deviation from the linearisation
     tanh_rows, n_t, k_t = [], (200_000 if ctx.full else 40_000), 8
     nonlin = {}
-    for m, sg in enumerate((0.01, 0.06)):
+    for m, sg in enumerate((0.01, SIGMA)):
         y = simulate_map(cs, sg, n_t, n_chains=k_t, burn_in=300, rng=s[1 + m])
         for j, c in enumerate(cs):
             var_sim = float(y[:, j].var())
@@ -148,10 +155,10 @@ def eq17_simulation(ctx):
         # KSG on 2e4 pairs taken every 10th step (cost); sd ~0.01 bit at this size
         ksg = mutual_information(x[:-1:10][:20_000], x[1::10][:20_000], KSG(k=4))
         t_k = 0.04
-        b = mutual_information(x[:-1], x[1:], Binned(bins=30))
+        b = mutual_information(x[:-1], x[1:], Binned(bins=N_BINS))
         ok &= abs(g - exact) < t_g and abs(ksg - exact) < t_k
         rows.append(f"c={c}: exact {exact:.4f}; Gaussian {g:.4f} (err {g - exact:+.4f}, tol "
-                    f"{t_g:.4f}); KSG {ksg:.4f} ({ksg - exact:+.4f}, tol {t_k}); 30-bin "
+                    f"{t_g:.4f}); KSG {ksg:.4f} ({ksg - exact:+.4f}, tol {t_k}); {N_BINS}-bin "
                     f"{b:.4f} ({b - exact:+.4f})")
         vals[f"gaussian_err_c{c}"] = g - exact
         vals[f"ksg_err_c{c}"] = ksg - exact
@@ -163,7 +170,7 @@ def eq17_simulation(ctx):
         tolerance="Gaussian estimator: 5 sd, sd = c/(ln2 sqrt((1-c^2) N)); KSG (k=4, 2e4 "
                   "thinned pairs): 0.04 bit (about 4 sd); binned: reported only",
         message=f"The Gaussian and KSG estimates of simulated runs {_agree(ok)} with eq. 17 "
-                "within the tolerances; the 30-bin plug-in over the data range is biased by "
+                f"within the tolerances; the {N_BINS}-bin plug-in over the data range is biased by "
                 "the binning (reported only).",
         values=vals)
 
@@ -207,7 +214,7 @@ def a1_simulation(ctx):
                     f"k,l <= 2 errors in [{min(kerr.values()):+.4f}, {max(kerr.values()):+.4f}]")
         vals[f"gauss_flatness_c{c}"] = flat
     # the Markov property of the nonlinear model itself (non-Gaussian: KSG only)
-    c, sg = 0.9, 0.06
+    c, sg = 0.9, SIGMA
     y = simulate_map(c, sg, n_ksg, burn_in=300, rng=s[-1])[:, 0]
     ex = exact_mutual_information(c, sg)
     terr = {km: predictive_information(y, past=km[0], future=km[1], estimator=KSG(k=4)) - ex
@@ -233,7 +240,7 @@ def a1_simulation(ctx):
 # ----------------------------------------------------------------------------- Sec. 4.2
 
 
-BINS = (10, 20, 30, 50)
+BINS = tuple(sorted((N_BINS, *paper.value("n_bins.compared"))))  # 10, 20, 30, 50
 LIMIT_TOL = 0.02  # bit: plug-in noise of a 6e5-step run (~0.005) and mode imbalance near 1.1
 
 
@@ -244,7 +251,7 @@ def _bins_data(ctx, gains, n_steps, seed):
 
     def compute():
         accs = [StreamingBinnedMI(bins=b, value_range=(-1.0, 1.0)) for b in BINS]
-        chunks = stream_map(gains, 0.06, n_steps, n_chains=1, rng=seed, chunk_steps=32768)
+        chunks = stream_map(gains, SIGMA, n_steps, n_chains=1, rng=seed, chunk_steps=32768)
         if ctx.progress:
             from tqdm.auto import tqdm
 
@@ -254,7 +261,7 @@ def _bins_data(ctx, gains, n_steps, seed):
             for a in accs:
                 a.update(ch)
         sim = np.stack([a.value()[:, 0] for a in accs])
-        limit = np.array([[binned_quantities(c, 0.06, bins=b).mi for c in gains]
+        limit = np.array([[binned_quantities(c, SIGMA, bins=b).mi for c in gains]
                           for b in BINS])
         return {"sim": sim, "limit": limit}
 
@@ -267,12 +274,12 @@ def sec42_bins(ctx):
     from predinfo_theory import exact_mutual_information
 
     gains = np.linspace(0.5, 1.5, 41 if ctx.full else 21)
-    n_steps = 600_000
+    n_steps = N_STEPS
     d = _bins_data(ctx, gains, n_steps, _seeds(ctx, "sec4.2.bins", 1)[0])
     sim, limit = d["sim"], d["limit"]
-    exact = np.array([exact_mutual_information(c, 0.06) for c in gains])
+    exact = np.array([exact_mutual_information(c, SIGMA) for c in gains])
     step = float(gains[1] - gains[0])
-    ref = BINS.index(30)
+    ref = BINS.index(N_BINS)
     rows, ok, vals = [], True, {"gains": gains.tolist(), "bins": list(BINS)}
     am_exact = argmax_refined(gains, exact)
     for name, curves in (("simulation", sim), ("exact binned limit", limit)):
@@ -283,7 +290,7 @@ def sec42_bins(ctx):
         ok &= all(good)
         rows.append(f"{name}: argmax c " + ", ".join(
             f"{b} bins {a:.3f}" for b, a in zip(BINS, am, strict=True))
-            + "; corr with 30 bins " + ", ".join(f"{rr:.3f}" for rr in r)
+            + f"; corr with {N_BINS} bins " + ", ".join(f"{rr:.3f}" for rr in r)
             + "; max |I_b - I_30| " + ", ".join(f"{x:.3f}" for x in dmax) + " bit")
         key = "sim" if name == "simulation" else "limit"
         vals[f"argmax_{key}"] = am
@@ -300,8 +307,8 @@ def sec42_bins(ctx):
     size = "paper size" if ctx.full else f"reduced grid ({len(gains)} gains; --full: 41)"
     return Outcome(
         _judged(ok, consistent=consistent),
-        claim="30 bins on [-1, 1] proved sufficiently accurate by comparison with 10, 20 and "
-              "50 bins (the same MI-versus-c picture)",
+        claim=f"{N_BINS} bins on [-1, 1] proved sufficiently accurate by comparison with "
+              "10, 20 and 50 bins (the same MI-versus-c picture)",
         observed="; ".join(rows) + f"; exact (differential) MI argmax {am_exact:.3f}; max "
                  "|I_b - exact| for c < 1.15: " + ", ".join(
                      f"{b} bins {x:.3f}" for b, x in zip(BINS, dev, strict=True)) + " bit"
@@ -309,11 +316,11 @@ def sec42_bins(ctx):
                      f"{b} bins {x:.3f}" for b, x in zip(BINS, dev_lim, strict=True))
                  + f" bit ({'consistent' if consistent else 'INCONSISTENT'}); same picture: "
                  + ("yes" if ok else "NO"),
-        tolerance=f"argmax within one grid step ({step:.3f}) of the 30-bin argmax and "
-                  "Pearson correlation >= 0.95 with the 30-bin curve, for simulation and for "
-                  f"the exact binned limit; failed if a simulated curve is more than "
+        tolerance=f"argmax within one grid step ({step:.3f}) of the {N_BINS}-bin argmax and "
+                  f"Pearson correlation >= 0.95 with the {N_BINS}-bin curve, for simulation and "
+                  f"for the exact binned limit; failed if a simulated curve is more than "
                   f"{LIMIT_TOL} bit from its exact binned limit for c < 1.15",
-        message=f"Model tanh map, sigma = 0.06, one {n_steps}-step run per c, {size}, clamped "
+        message=f"Model tanh map, sigma = {SIGMA}, one {n_steps}-step run per c, {size}, clamped "
                 "edge bins.  The levels differ (coarse bins lose the information finer than "
                 f"a bin: the {BINS[int(np.argmin(sim.mean(axis=1)))]}-bin curve lies lowest).",
         values=vals)
@@ -337,26 +344,26 @@ def sec42_convergence(ctx):
     from predinfo_theory.simulate import map_statistics
     from predinfo_theory.transfer import binned_quantities
 
-    gains = (1.0, 1.04, 1.07, 1.1, 1.15) if ctx.full else (1.0, 1.07, 1.15)
+    gains = (1.0, 1.04, C_MI, 1.1, 1.15) if ctx.full else (1.0, C_MI, 1.15)
     n_chains = 16 if ctx.full else 6
     n_steps, every, tol = 1_000_000, 1000, 0.01
     seed = _seeds(ctx, "sec4.2.convergence", 1)[0]
 
     def compute():
-        s = map_statistics(gains, 0.06, n_steps, n_chains=n_chains, track_every=every,
+        s = map_statistics(gains, SIGMA, n_steps, n_chains=n_chains, track_every=every,
                            rng=seed, progress=ctx.progress)
         return {"n": s.history_n, "est": s.history_mi_chains, "final": s.mi_chains}
 
     d = ctx.cached("sec4.2.convergence", compute, gains=list(gains), n_chains=n_chains,
                    n_steps=n_steps, every=every, seed=int(seed.generate_state(1)[0]))
     n, est, final = d["n"], d["est"], d["final"]
-    limit = np.array([binned_quantities(c, 0.06).mi for c in gains])
+    limit = np.array([binned_quantities(c, SIGMA).mi for c in gains])
     to_final = _first_stay(n, est, final[None], tol)  # (G, chains)
     to_limit = _first_stay(n, est, limit[None, :, None], tol)
     med_final = np.median(to_final, axis=1)
     med_limit = np.median(to_limit, axis=1)
     lo, hi = 10**4.5, 10**6.5
-    taus = [mixing_time(c, 0.06) for c in gains]
+    taus = [mixing_time(c, SIGMA) for c in gains]
     fast_mixing = np.array(taus) < n_steps / 100  # the run sees many mode switches
     judged = med_limit[fast_mixing]
     ok = bool(judged.size and np.all((judged >= lo) & (judged <= hi)))
@@ -375,8 +382,9 @@ def sec42_convergence(ctx):
                   "[10^4.5, 10^6.5] (the claimed 1e5-1e6 widened by half a decade) at every "
                   "c whose mixing time is < 1% of the run (rows above it are reported only, "
                   "as the paper's own caveat for large c)",
-        message=f"Model tanh map, sigma = 0.06, 30 bins on [-1, 1], {n_chains} independent "
-                f"runs of {n_steps} steps per c, estimate recorded every {every} steps.  "
+        message=f"Model tanh map, sigma = {SIGMA}, {N_BINS} bins on [-1, 1], {n_chains} "
+                f"independent runs of {n_steps} steps per c, estimate recorded every {every} "
+                "steps.  "
                 "Median steps to converge by c: "
                 + ", ".join(f"{c}: {m:.3g}" for c, m in zip(gains, med_limit, strict=True))
                 + "; mixing time from " + f"{min(taus):.3g} to {max(taus):.3g} steps.",

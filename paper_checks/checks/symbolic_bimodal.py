@@ -25,13 +25,17 @@ from paper_checks.checks._derived import (
     register,
     status_of,
 )
-from paper_checks.checks._derived import derive as _derive
 from paper_checks.checks._derived import row as _row
+from predinfo_theory import paper
+from predinfo_theory.derivations import derive as _derive
 from predinfo_theory.quadrature import joint_gap_direct
 from predinfo_theory.quadrature import mixture_gap as gap_lemma
 from predinfo_theory.quadrature import mixture_gap_bound as gap_bound
 from predinfo_theory.quadrature import mixture_gap_direct as gap_direct
 from predinfo_theory.quadrature import mode_entropy_lines as _line_numbers
+
+# the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
+SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
 
 LN2 = math.log(2.0)
 
@@ -116,7 +120,7 @@ def a3_line2(ctx):
     return Outcome(
         status_of(d, num_ok), claim="-2 int (p+/2) log2(p+/2) = 1 + int p+ log2 p+",
         observed=observed_of(d, f"the printed line is off by {size:+.4f} bit at L = 0.5, "
-                                f"sigma = 0.06 (2 int p+ log2 p+ = -2 H(p+): depends on sigma "
+                                f"sigma = {SIGMA} (2 int p+ log2 p+ = -2 H(p+): depends on sigma "
                                 f"and L); quadrature there: lhs = {lhs:.6f}, 1 - int = "
                                 f"{1 - ip:.6f}, printed 1 + int = {1 + ip:.6f}"),
         tolerance=EXACT + "; quadrature 1e-9", message=d.note,
@@ -126,7 +130,7 @@ def a3_line2(ctx):
 @check("A.3.line3", paper_ref="App. A.3")
 def a3_line3(ctx):
     d = _derive("A.3.line3")
-    gain, sigma = 0.5, 0.06
+    gain, sigma = 0.5, SIGMA
     v, ip, lhs = _line_numbers(gain, sigma)
     printed = float(1.5 + 0.5 * math.log2(2 * math.pi * v))
     corrected = float(1 + 0.5 * math.log2(2 * math.pi * math.e * v))
@@ -136,7 +140,7 @@ def a3_line3(ctx):
         status_of(d, num_ok), claim="H(X) = 1 + 1/2 + 1/2 log2(2 pi sigma^2/(1 - L^2))",
         observed=observed_of(
             d, f"the printed form is off by {-d.steps['offset_bits']:+.4f} bit at every L, "
-               f"sigma (1/2 for log2(e)/2); quadrature at L = 0.5, sigma = 0.06: {lhs:.6f} vs "
+               f"sigma (1/2 for log2(e)/2); quadrature at L = 0.5, sigma = {SIGMA}: {lhs:.6f} vs "
                f"corrected {corrected:.6f}, printed {printed:.6f}. With the printed constants "
                f"in A.2's H(X,S) as well, 2H(X) - H(X,S) = "
                f"{d.steps['I_with_printed_constants']} (cancels: {i_ok})"),
@@ -180,7 +184,7 @@ def eq26(ctx):
 
     d = _derive("eq26")
     # finite-overlap correction of the two-Gaussian model at the paper's sigma = 0.06
-    sigma = 0.06
+    sigma = SIGMA
     cs = np.linspace(1.0025, 1.4, 160)
     us, ls = np.asarray(stable_fixed_point(cs)), np.asarray(linear_gain(cs))
     a = us * np.sqrt(1 - ls**2) / sigma
@@ -191,7 +195,7 @@ def eq26(ctx):
     return _row(
         "eq26", "I = 1 - 1/2 log2(1 - L^2) (two equal Gaussians, negligible overlap)",
         extra=f"minus eq. 25 = {d.steps['minus_eq25']}",
-        message=(f"Two-Gaussian model at sigma = 0.06 with exact x*, L: I_model = eq26 - "
+        message=(f"Two-Gaussian model at sigma = {SIGMA} with exact x*, L: I_model = eq26 - "
                  f"(2 Delta(a) - Delta(d))/ln 2 is within 0.01 bit of eq. 26 for c >= {c001:.4g}"
                  " (model only; the real dynamics' mode switching is checked by "
                  "eq26.extra_bit)."),
@@ -360,7 +364,7 @@ def eq27_meanfield(ctx):
     y, w = hermegauss(80)
     w = w / w.sum()
     rows, worst = [], 0.0
-    for c, s in ((0.5, 0.06), (0.9, 0.06), (1.0, 0.06), (1.1, 0.06), (0.9, 0.3)):
+    for c, s in ((0.5, SIGMA), (0.9, SIGMA), (1.0, SIGMA), (1.1, SIGMA), (0.9, 0.3)):
         k = float(effective_gain(c, s))
         z = c * s / math.sqrt(1 - k * k) * y
         resid = abs(c * float(np.sum(w * np.tanh(z) / z)) - k)

@@ -15,11 +15,18 @@ import math
 import numpy as np
 
 from paper_checks import check
-from paper_checks.checks._derived import DerivationCheck, derivation_row, derive, register
+from paper_checks.checks._derived import DerivationCheck, derivation_row, register
 from paper_checks.checks._derived import row as _row
+from predinfo_theory import paper
+from predinfo_theory.derivations import derive
+
+# the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
+SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
+N_BINS = paper.value("n_bins")  # the MI's bins, Sec. 4.2
+BIN_RANGE = paper.value("bin_range")  # [-1, 1]: the simulation's sensor range
 
 LOG2E = math.log2(math.e)
-CASES = ((0.1, 0.7), (0.5, 0.3), (0.9, 1.3), (-0.6, 0.06))
+CASES = ((0.1, 0.7), (0.5, 0.3), (0.9, 1.3), (-0.6, SIGMA))
 
 
 #: the rows that are a derivation against the transcriptions and nothing else
@@ -100,12 +107,12 @@ def eq16_binned(ctx):
     reps = np.asarray(res.to_array("mi"), dtype=float).ravel()
     independent = len(set(reps.tolist())) == len(reps)
     x = simulate_map(c, sigma, 2 * n, burn_in=1000, rng=ctx.rng("eq16.binned"))[:, 0]
-    est = Binned(bins=30, value_range=(-1.0, 1.0)).estimate(x[:-1], x[1:])
+    est = Binned(bins=N_BINS, value_range=BIN_RANGE).estimate(x[:-1], x[1:])
     errs = np.append(reps - exact, est - exact)
     ok = independent and bool(np.all(np.abs(errs) < 0.02))
-    return _row("eq16", "the integral in eq. (16) replaced by the Riemann sum over 30 bins "
+    return _row("eq16", f"the integral in eq. (16) replaced by the Riemann sum over {N_BINS} bins "
                 "(Sec. 4.2)", extra_ok=ok,
-                extra=f"the exact 30-bin limit of x' = tanh(cx) + xi (transfer operator, c = "
+                extra=f"the exact {N_BINS}-bin limit of x' = tanh(cx) + xi (transfer operator, c = "
                       f"{c}, sigma = {sigma}) is {exact:.4f} bit; 4 sweep replicates of "
                       f"{n} steps (streamed estimator) differ from it by "
                       + ", ".join(f"{e:+.4f}" for e in errs[:-1])

@@ -15,12 +15,15 @@ import math
 import numpy as np
 
 from paper_checks import Status, check
-from paper_checks import transcriptions as T
 from paper_checks.checks._derived import DerivationCheck, measured_row, register, row
-from paper_checks.checks._derived import derive as _derive
+from predinfo_theory import paper
+from predinfo_theory.derivations import derive as _derive
+
+# the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
+SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
 
 EXACT = "exact (sympy: rational cancel / simplify)"
-C_PRINTED = float(T.parse("eq30.value"))
+C_PRINTED = float(paper.parse("eq30.value"))
 
 
 def _row(pid, claim, tolerance=EXACT, **kw):
@@ -33,7 +36,7 @@ def _printed_numeric(key, **vals):
 
     from predinfo_theory import symbols as S
 
-    e = T.parse(key).replace(S.g_f, sp.Lambda(S.z, T.parse("eq2.g"))).doit()
+    e = paper.parse(key).replace(S.g_f, sp.Lambda(S.z, paper.parse("eq2.g"))).doit()
     names = {"c": S.c, "x": S.x, "y": S.y, "z": S.z, "Itilde": S.Itilde, "eps": S.eps,
              "eps0": S.eps0, "L": S.L}
     return float(e.subs({names[k]: v for k, v in vals.items()}).evalf(30))
@@ -68,7 +71,7 @@ def a4_total(ctx):
     vals = f(zz)
     all_neg = bool(np.all(vals < 0))
     # independent route: central differences of L(c) = c g'(c x*(c)) from dynamics
-    cs = np.array([1.02, 1.1, 1.191, 1.5, 2.0, 3.0])
+    cs = np.array([1.02, 1.1, C_PRINTED, 1.5, 2.0, 3.0])
     h = 1e-6
     fd = (np.asarray(linear_gain(cs + h)) - np.asarray(linear_gain(cs - h))) / (2 * h)
     from predinfo_theory.dynamics import stable_fixed_point
@@ -191,11 +194,11 @@ def eq30_stationary(ctx):
     ok = rounding_ok and diff_mp < 1e-30 and d_sc < 1e-12 and d_pkg < 1e-14
     return measured_row(
         d, ok, Status.VERIFIED,
-        claim="1 = 2cxy = 2cx^2 and x = tanh(cx): numerical solution c = 1.191",
+        claim=f"1 = 2cxy = 2cx^2 and x = tanh(cx): numerical solution c = {C_PRINTED}",
         observed=f"c = {mp.nstr(d.steps['c'], 20)}, x = {mp.nstr(d.steps['x'], 20)} "
                  f"(sympy nsolve, 40 digits; mpmath findroot differs by {diff_mp:.0e}, scipy "
                  f"fsolve by {d_sc:.1e}, learning_rule_fixed_point by {d_pkg:.1e}); printed "
-                 f"{C_PRINTED} (line {T.TABLE['eq30.value'].line}) is the correct rounding: "
+                 f"{C_PRINTED} (line {paper.printed('eq30.value').line}) is the correct rounding: "
                  f"{rounding_ok} (|c - printed| = {abs(c_sym - C_PRINTED):.1e})",
         tolerance="printed value = correct 4-digit rounding; routes agree to 1e-12",
         values={"c": c_sym, "x": float(d.steps["x"]), "scipy_diff": float(d_sc),
@@ -269,13 +272,13 @@ def mc_reduction(ctx):
     r = learn_loop(np.diag([1.5, 0.9]), 0.0, 20000, eps=0.01, rule="diagonal", x0=(0.5, 0.5))
     err_diag = float(np.max(np.abs(np.diag(r.C_final[0]) - c_star)))
     n = 40000 if not ctx.full else 400000
-    rn = learn_loop(1.2 * np.eye(2), 0.06, n, eps=1e-3, rule="local", n_chains=2,
+    rn = learn_loop(1.2 * np.eye(2), SIGMA, n, eps=1e-3, rule="local", n_chains=2,
                     x0=(0.5, 0.5), rng=ctx.rng("mc-red"))
     off = float(np.max(np.abs(rn.C_mean[:, [0, 1], [1, 0]])))
     return _row("eq35.multichannel.reduction", "C = diag(c, c): rule (35) per channel",
                 extra_ok=err_diag < 1e-8 and off < 0.05,
                 extra=f"learn_loop(rule='diagonal', sigma=0) reaches c* per channel to "
-                         f"{err_diag:.1e}; rule 'local' at sigma = 0.06 keeps the mean "
+                         f"{err_diag:.1e}; rule 'local' at sigma = {SIGMA} keeps the mean "
                          f"off-diagonals at max {off:.3f} (decorrelation), diagonal "
                          f"{np.diagonal(rn.C_mean, axis1=1, axis2=2).mean():.3f}",
                 tolerance=EXACT + "; running rule 1e-8; off-diagonals < 0.05",

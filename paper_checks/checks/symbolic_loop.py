@@ -15,18 +15,21 @@ import numpy as np
 import sympy as sp
 
 from paper_checks import Outcome, Status, check
-from paper_checks import transcriptions as T
 from paper_checks.checks._derived import (
     EXACT,
     derivation_row,
-    derive,
     measured_row,
     observed_of,
     status_of,
 )
 from paper_checks.checks._derived import row as _row
-from predinfo_theory import simulate_loop, simulate_map
+from predinfo_theory import paper, simulate_loop, simulate_map
 from predinfo_theory import symbols as S
+from predinfo_theory.derivations import derive
+
+# the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
+SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
+C_MI = paper.value("c_mi_max")  # c_MI ~ 1.07, Sec. 4.3 and Fig. 3
 
 
 def _at(expr, C, xv):
@@ -38,7 +41,7 @@ def _at(expr, C, xv):
 
 def _printed_K_numeric(C, xv):
     """The printed controller (eq. 2 with g of line 156) at numbers, by sympy evalf."""
-    K = T.parse("eq2").replace(S.g_f, sp.Lambda(S.z, T.parse("eq2.g"))).doit()
+    K = paper.parse("eq2").replace(S.g_f, sp.Lambda(S.z, paper.parse("eq2.g"))).doit()
     return _at(K, C, xv).ravel()
 
 
@@ -63,7 +66,7 @@ def _map_step(c, x0, sigma, seed):
     return float(simulate_map(c, sigma, 2, x0=x0, rng=seed)[1, 0])
 
 
-def _same_xi(cases, step, reference, sigma=0.06):
+def _same_xi(cases, step, reference, sigma=SIGMA):
     """One ``step(*case, noise, seed)`` per case k (seed k) at noise 0, sigma and 2 sigma:
     over the cases, the largest deviation of the noiseless part from ``reference(*case)``
     and the largest departure of the noise from sigma * (the same xi)."""
@@ -104,7 +107,7 @@ def _SEED(ctx):
 
 
 @functools.cache
-def _arena_trace(seed: int, c: float = 1.07, n_steps: int = 600, n_robots: int = 2):
+def _arena_trace(seed: int, c: float = C_MI, n_steps: int = 600, n_robots: int = 2):
     """One arena run with the controller's motor commands recorded at every step.
 
     Returns ``(y, x, contact)``: commands / max rate, the noisy sensor values the
@@ -123,7 +126,7 @@ def _arena_trace(seed: int, c: float = 1.07, n_steps: int = 600, n_robots: int =
 
     World._advance = spy
     try:
-        r = arena.run(c, 0.06, n_steps, n_chains=n_robots, rng=seed, decimate=1,
+        r = arena.run(c, SIGMA, n_steps, n_chains=n_robots, rng=seed, decimate=1,
                       progress=False)
     finally:
         World._advance = orig
@@ -137,7 +140,7 @@ def _arena_trace(seed: int, c: float = 1.07, n_steps: int = 600, n_robots: int =
 
 @check("eq2", paper_ref="Eq. (2), Sec. 2.1")
 def eq2(ctx):
-    cv = 1.07
+    cv = C_MI
     y, x, _ = _arena_trace(_SEED(ctx), cv)
     if y is None:  # not one command per sensor value: the controller is not y = K(x)
         worst = np.inf
@@ -156,7 +159,7 @@ def eq2(ctx):
 
 @check("eq5.arena", paper_ref="Eq. (5), Sec. 2.2")
 def eq5_arena(ctx):
-    sigma, (y, x, contact) = 0.06, _arena_trace(_SEED(ctx))  # the run's sensor noise
+    sigma, (y, x, contact) = SIGMA, _arena_trace(_SEED(ctx))  # the run's sensor noise
     if y is None:
         m = sd = free_frac = np.nan
     else:
@@ -169,7 +172,7 @@ def eq5_arena(ctx):
         Status.DEFINITION if ok else Status.FAILED,
         claim="when in unperturbed motion the observed wheel velocities are those prescribed "
               "by the controller, x_{t+1} = A y_t, A = a 1, a = 1 (xi the rest)",
-        observed=f"arena, c = 1.07, 2 robots, {len(x)} steps: on the {free_frac:.0%} of "
+        observed=f"arena, c = {C_MI}, 2 robots, {len(x)} steps: on the {free_frac:.0%} of "
                  f"steps without contact, xi = x_{{t+1}} - y_t has mean {m:+.3f} sigma and sd "
                  f"{sd:.3f} sigma (sigma = {sigma}: the sensor noise alone)",
         tolerance="contact-free steps > 20 %; |mean| < 0.1 sigma; |sd/sigma - 1| < 0.1",
@@ -184,25 +187,25 @@ def eq3(ctx):
 
     rng = ctx.rng("eq3")
     worst = 0.0
-    for cv in (0.8, 1.07, 1.5):
+    for cv in (0.8, C_MI, 1.5):
         x0 = rng.uniform(-1, 1, 2)
         loop = simulate_loop(np.diag([cv, cv]), 0.0, 50, x0=x0)[:, 0]
         one = simulate_map(cv, 0.0, 50, n_chains=2, x0=x0)
         worst = max(worst, float(np.max(np.abs(loop - one))))
-    Cp = np.array(T.parse("eq3").subs(S.c, 1.07), dtype=float)
-    C_arena = np.asarray(arena.run(1.07, 0.06, 2, rng=0, progress=False).C,
+    Cp = np.array(paper.parse("eq3").subs(S.c, C_MI), dtype=float)
+    C_arena = np.asarray(arena.run(C_MI, SIGMA, 2, rng=0, progress=False).C,
                          dtype=float).reshape(2, 2)
     arena_ok = bool(np.array_equal(C_arena, Cp))
     ok = worst < 1e-15 and arena_ok
     return _row("eq3", "C = diag(c, c): no cross couplings, one parameter c", extra_ok=ok,
                 definition=True,
                 extra=f"code: simulate_loop with C = diag(c, c) equals two simulate_map "
-                      f"channels to {worst:.1e} (50 steps, c = 0.8, 1.07, 1.5); the arena "
+                      f"channels to {worst:.1e} (50 steps, c = 0.8, {C_MI}, 1.5); the arena "
                       f"run with scalar c uses C = {C_arena.tolist()} (printed: equal "
                       f"{arena_ok})", values={"loop_vs_map": worst, "arena_C_ok": arena_ok})
 
 
-def _map_error(ctx, pid, c=1.07, sigma=0.06, n=40_000):
+def _map_error(ctx, pid, c=C_MI, sigma=SIGMA, n=40_000):
     """The model's error xi_t = x_{t+1} - y_t of simulate_map: mean, sd/sigma, lag-1 corr,
     corr with x_t (the noise is white, zero mean, sd sigma and independent of the state)."""
     xs = simulate_map(c, sigma, n, rng=ctx.rng(pid))[:, 0]
@@ -219,7 +222,7 @@ def eq4(ctx):
     ok = abs(m) < tol and abs(sd - 1) < tol and abs(r1) < tol and abs(rx) < tol
     return _row("eq4", "x_{t+1} = F(x_t, y_t) + xi_{t+1}", extra_ok=ok, definition=True,
                 extra=f"code: the model's error x_{{t+1}} - F(x_t, y_t) (F = y) of simulate_map "
-                      f"(c = 1.07, sigma = 0.06, {n} steps): mean/sigma {m:+.4f}, sd/sigma "
+                      f"(c = {C_MI}, sigma = {SIGMA}, {n} steps): mean/sigma {m:+.4f}, sd/sigma "
                       f"{sd:.4f}, lag-1 corr {r1:+.4f}, corr with x_t {rx:+.4f}",
                 tolerance=f"5 standard errors ({tol:.3f}) of n = {n}",
                 values={"mean_over_sigma": m, "sd_over_sigma": sd, "lag1": r1, "corr_x": rx})
@@ -237,12 +240,12 @@ def eq5(ctx):
 
 @check("eq6", paper_ref="Eq. (6), Sec. 2.2")
 def eq6(ctx):
-    worst_psi, worst_xi = _same_xi(((0.9, 0.4), (1.07, -0.8), (2.0, 0.05)), _map_step,
+    worst_psi, worst_xi = _same_xi(((0.9, 0.4), (C_MI, -0.8), (2.0, 0.05)), _map_step,
                                    lambda cv, x0: float(np.tanh(cv * x0)))
     ok = worst_psi < 1e-15 and worst_xi < 1e-12
     return _row("eq6", "x_{t+1} = psi(x_t) + xi_{t+1}, psi(x) = F(x, K(x))", extra_ok=ok,
                 definition=True,
-                extra=f"code: one step of simulate_map at sigma = 0, 0.06, 0.12 with one seed: "
+                extra=f"code: one step of simulate_map at sigma = 0, {SIGMA}, 0.12 with one seed: "
                       f"noiseless part - tanh(c x_t) {worst_psi:.1e}, noise additive as sigma "
                       f"times the same xi to {worst_xi:.1e}",
                 values={"psi_err": worst_psi, "xi_linearity": worst_xi})
@@ -250,7 +253,7 @@ def eq6(ctx):
 
 @check("eq7", paper_ref="Eq. (7), Sec. 2.2")
 def eq7(ctx):
-    Gp = T.parse("eq7")
+    Gp = paper.parse("eq7")
     worst = _worst_case(ctx, "eq7", lambda C, xv: _loop_step(C, xv, 0.0, 0)
                         - _at(Gp, C, xv).ravel())
     return _row("eq7", "psi(x) = G(Cx), G_i(z) = tanh(z_i)", extra_ok=worst < 1e-12,
@@ -264,7 +267,7 @@ def eq8(ctx):
     worst_g, worst_xi = _same_xi(_cases(ctx, "eq8"), _loop_step, _printed_K_numeric)
     ok = worst_g < 1e-12 and worst_xi < 1e-12
     return _row("eq8", "x_{t+1} = G(C x_t) + xi_{t+1}", extra_ok=ok, definition=True,
-                extra=f"code: one step of simulate_loop at sigma = 0, 0.06, 0.12 with one seed "
+                extra=f"code: one step of simulate_loop at sigma = 0, {SIGMA}, 0.12 with one seed "
                       f"at 5 random (C, x): noiseless part - printed G(Cx) {worst_g:.1e}; "
                       f"noise additive as sigma times the same xi to {worst_xi:.1e}",
                 values={"G_err": worst_g, "xi_linearity": worst_xi})

@@ -6,8 +6,8 @@ to functions ``fn(printed) -> Derivation``.  A derivation *derives* its result w
 (``integrate``, ``series``, ``diff``, ``solve``) and compares it with ``printed``, the
 statement as printed: a dict ``{key: sympy object or raw text}`` of transcriptions of the
 paper's text, which a derivation never builds from its own expressions.  The one table of
-transcriptions is :mod:`paper_checks.transcriptions` (it ships with this package);
-:func:`derive` takes the printed forms from it unless they are given.
+transcriptions is :mod:`predinfo_theory.paper` (the paper as data, shipped with this
+package); :func:`derive` takes the printed forms from it unless they are given.
 
 Submodules: :mod:`.loop` (eqs 1-10), :mod:`.gaussian` (eqs 11-22, 31-32, A.1, A.2; its
 sympy model in :mod:`.gaussian_model`, eqs 31-32 and A.1 derived in :mod:`.markov`, whose
@@ -16,6 +16,9 @@ sympy model in :mod:`.gaussian_model`, eqs 31-32 and A.1 derived in :mod:`.marko
 :mod:`.asymptotics` (eq 33, large c), :mod:`.learning_rule` (eqs 29-30, 34-35, A.4),
 :mod:`.multichannel` (the 2-D generalisation of rule 35, beyond the paper).  The exact-zero
 test of every module is :func:`._exact.zero`.
+
+May import: sympy, the standard library, :mod:`predinfo_theory.paper`, its own submodules
+(loaded by name in :func:`statements`), IPython (inside :meth:`Derivation.show`, if present).
 """
 
 from __future__ import annotations
@@ -25,6 +28,8 @@ import importlib
 from collections.abc import Callable, Mapping
 
 import sympy as sp
+
+from ..paper import printed_for
 
 __all__ = ["Derivation", "statements", "derive", "SUBMODULES"]
 
@@ -111,22 +116,18 @@ def derive(paper_id: str, printed: dict | None = None) -> Derivation:
     """Run the derivation of ``paper_id`` (e.g. ``derive("eq17")``).
 
     ``printed`` maps transcription keys to the printed forms to compare with; by default
-    the entries of :mod:`paper_checks.transcriptions` for ``paper_id`` (imported here, at
-    call time: the table depends on :mod:`predinfo_theory.symbols` only).
+    the entries of :func:`predinfo_theory.paper.printed_for` for ``paper_id`` (the
+    paper's table, which depends on :mod:`predinfo_theory.symbols` only).
     """
     table = statements()
     if paper_id not in table:
         raise ValueError(f"paper_id must be one of {sorted(table)}, got {paper_id!r}")
     if printed is None:
-        from paper_checks.transcriptions import printed_for
-
         printed = printed_for(paper_id)
     elif not isinstance(printed, Mapping):
         raise TypeError(f"printed must be a mapping of transcription keys to printed forms "
                         f"(or None for the paper's), got {printed!r}")
     else:
-        from paper_checks.transcriptions import printed_for
-
         missing = sorted(set(printed_for(paper_id)) - set(printed))
         if missing:
             raise ValueError(f"printed must give every printed form of {paper_id!r}; "

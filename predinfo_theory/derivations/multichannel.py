@@ -6,8 +6,8 @@ form ``M J S / ln 2``, and with ``J = diag(g'(Cx)) C`` at diagonal ``C`` it redu
 (35) per channel.  :data:`STATEMENTS`: ``eq35.multichannel.lyapunov``, ``.gradient``,
 ``.reduction`` (kind ``extension``: beyond the paper).
 
-May import: sympy, :mod:`..symbols`, :mod:`.learning_rule` and the package-internal
-``Derivation``.
+May import: sympy, :mod:`..symbols`, :mod:`.learning_rule`, :mod:`._exact` and
+:mod:`predinfo_theory.derivations` (the package-internal ``Derivation``).
 """
 
 from __future__ import annotations

@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from paper_checks.transcriptions import derive
-from predinfo_theory.derivations import Derivation
+from predinfo_theory.derivations import Derivation, derive
 from predinfo_theory.derivations import asymptotics as asy
 from predinfo_theory.derivations import bimodal as bi
 from predinfo_theory.symbols import L, c, delta, sigma, u, z

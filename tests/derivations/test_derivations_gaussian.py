@@ -3,8 +3,7 @@
 import pytest
 import sympy as sp
 
-from paper_checks.transcriptions import derive
-from predinfo_theory.derivations import Derivation, gaussian
+from predinfo_theory.derivations import Derivation, derive, gaussian
 from predinfo_theory.derivations.gaussian import w
 from predinfo_theory.symbols import c, sigma, x, x1
 
@@ -47,7 +46,7 @@ def test_joint_moments():
 
 
 def test_eq15_printed_equals_product():
-    from paper_checks.transcriptions import parse
+    from predinfo_theory.paper import parse
 
     ratio = sp.simplify(gaussian._to_w(parse("eq15") / gaussian.p15()))
     assert ratio == 1

@@ -8,11 +8,10 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-from paper_checks.transcriptions import derive
 from predinfo_theory import closed_form
+from predinfo_theory.derivations import derive, statements
 from predinfo_theory.derivations import learning_rule as lr
 from predinfo_theory.derivations import multichannel as mc
-from predinfo_theory.derivations import statements
 from predinfo_theory.symbols import L, c, eps, eps0, x
 
 FAST_IDS = [k for k in lr.STATEMENTS if not k.startswith("eq35.multichannel")]

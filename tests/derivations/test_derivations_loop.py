@@ -3,8 +3,7 @@
 import pytest
 import sympy as sp
 
-from paper_checks.transcriptions import derive
-from predinfo_theory.derivations import Derivation, loop
+from predinfo_theory.derivations import Derivation, derive, loop
 from predinfo_theory.symbols import c, delta, x
 
 AGREEING = [k for k in loop.STATEMENTS if k != "eq10.intermediate"]
@@ -43,7 +42,7 @@ def test_eq10_intermediate_is_an_extraction():
 
 
 def test_eq10_intermediate_fails_if_the_literal_reading_gave_eq10():
-    from paper_checks.transcriptions import printed_for
+    from predinfo_theory.paper import printed_for
 
     printed = printed_for("eq10.intermediate")
     printed["eq10"] = sp.sqrt(27 * (c - 1) / c**3)  # a paper whose eq. 10 matched (cx/3)^3
