@@ -71,11 +71,13 @@ def fig2_arena(ctx):
                   f"start clearance {clearance:.3f} {'>' if fits else '<='} robot extent "
                   f"{extent:.3f} ({'every heading fits' if fits else 'the start collides'}). "
                   f"{p.describe()}"),
-        tolerance="16 boxes as read from the lpzrobots source (NOTES.md) and a start clear of "
+        tolerance="16 boxes as read from the lpzrobots source (ode_robots/simulations/entropy/"
+                  "main.cpp) and a start clear of "
                   "every obstacle for any heading; grid lines: the 10 x 10 cells of the "
                   "spatial entropy",
         message="A modelling choice (the paper's arena is ODE's): the row checks that the code "
-                "builds the layout of NOTES.md.  Departures: 2-D (no tumbling), body box as a "
+                "builds the layout of that lpzrobots source.  Departures: 2-D (no tumbling), "
+                "body box as a "
                 "capsule (corner error 0.056), wheels carry 85.6 % of the weight (rear skid), "
                 "frictionless contacts.",
         artefacts=(rel,), values={"clearance": clearance, "heading": th, "n_boxes": n_box})

@@ -1,8 +1,12 @@
 """Derivations of the linear Gaussian channel: eqs (11)-(22), (31)-(32), App. A.1, A.2.
 
 Equations 11-14, 17-22 and 31-32 are lost in the extracted text; they are reconstructed
-from the surrounding text (``paper/NOTES.md``), and each reconstruction is *derived* here,
-by sympy integration, not restated.
+from the surrounding text (Sec. 3.1: the channel x_{t+1} = c x_t + xi_{t+1} with white
+Gaussian noise xi ~ N(0, sigma^2), line 233; eq. 15, its joint density; App. A.2, which
+prints the stationary density N(0, sigma^2/(1 - c^2)) under its integral and ends with
+I = -1/2 log2(1 - c^2), "the result used in the main text"), each with the evidence and
+the reading in :mod:`predinfo_theory.paper` (kind ``reconstruction``), and each
+reconstruction is *derived* here, by sympy integration, not restated.
 
 The sympy model (densities, moments, the restricted symbol ``w = 1 - c^2``, :func:`mi_expr`)
 is :mod:`.gaussian_model`; eqs 31-32 and App. A.1 (predictive information of Markov chains)

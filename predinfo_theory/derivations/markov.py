@@ -1,6 +1,7 @@
 """Predictive information of Markov chains and of the AR(1) channel: eqs (31)-(32), App. A.1.
 
-Eqs 31-32 and App. A.1 are lost in the extracted text (``paper/NOTES.md``): for a
+Eqs 31-32 and App. A.1 are lost in the extracted text; Sec. 3.1 (line 295) states their
+result, and :mod:`predinfo_theory.paper` holds that evidence (kind ``reconstruction``): for a
 stationary Markov chain the full predictive information equals the one-step MI (checked
 exactly for a symbolic two-state chain and, through block covariance determinants, for the
 Gaussian AR(1) of eq. 11), and the entropy of a Gaussian.  The statements are registered
