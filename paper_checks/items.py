@@ -2,12 +2,21 @@
 
 ``ITEMS`` maps a paper id to what the item states; every check id belongs to one item
 (:func:`item_of`).  An item that no registered check covers gets a ``failed`` row from the
-runner, so the report always shows the whole paper.
+runner, so the report always shows the whole paper.  The numbers an item quotes come from
+the paper's table, :mod:`predinfo_theory.paper`.
+
+May import: the standard library, :mod:`predinfo_theory.paper`.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
+
+from predinfo_theory import paper
+
+_BINS = ", ".join(map(str, paper.value("n_bins.compared")))
+_CONV = "-".join(f"1e{round(math.log10(n))}" for n in paper.value("convergence_steps"))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -54,7 +63,8 @@ ITEMS: dict[str, Item] = {
         _eq(27, "mean field x_{t+1} = c_eff x_t + xi, c_eff = <gamma(cx)> c", "Sec. 3.3"),
         _eq(28, "I ~ -1/2 log2(1 - c_eff^2)", "Sec. 3.3"),
         _eq(29, "learning rule Delta c = eps0 dI/dc", "Sec. 5"),
-        _eq(30, "Delta c = eps - 2 eps c x_t y_t; stationary point c = 1.191", "Sec. 5"),
+        _eq(30, "Delta c = eps - 2 eps c x_t y_t; stationary point c = "
+            f"{paper.value('c_learned')}", "Sec. 5"),
         _eq(31, "(lost) App. A.1: predictive information of a Markov chain", "App. A.1"),
         _eq(32, "(lost) entropy of a Gaussian", "App. A.1-A.2"),
         _eq(33, "near the BP (c = 1+delta): I = -ln(delta)/(2 ln 2) + O(delta)", "App. A.3"),
@@ -67,7 +77,8 @@ ITEMS: dict[str, Item] = {
              "bimodal regime: extra bit, near-BP and large-c asymptotics"),
         Item("A.4", "App. A.4", "equation", "derivative of I and the learning rule"),
         Item("sec4.2", "Sec. 4.2", "claim",
-             "MI estimation: 30 bins (10, 20, 50 the same), convergence after 1e5-1e6 steps"),
+             f"MI estimation: {paper.value('n_bins')} bins ({_BINS} the same), convergence after "
+             f"{_CONV} steps"),
         Item("sec4.3", "Sec. 4.3", "claim",
              "the faster decay of the empirical MI: the robot's large mass stabilizes "
              "rotational modes against being switched by the noise"),
@@ -75,7 +86,8 @@ ITEMS: dict[str, Item] = {
              "the rule drives c near the MI maximum; not correct for small noise"),
         Item("fig2", "Fig. 2", "figure", "the arena at start"),
         Item("fig3", "Fig. 3", "figure", "MI, entropies and spatial entropy against c"),
-        Item("fig4", "Fig. 4", "figure", "trajectories for c = 0.8, 1.0, 1.075, 1.15"),
+        Item("fig4", "Fig. 4", "figure", "trajectories for c = "
+             + ", ".join(map(str, paper.value("fig4_gains")))),
     ]
 }
 
