@@ -138,7 +138,9 @@ def test_module_size_and_opening_docstring(name):
     assert doc, f"{name} has no opening docstring"
     if name.startswith(("predinfo_theory.transfer", "predinfo_theory.simulate",
                         "predinfo_theory.learning", "predinfo_theory.sweeps",
-                        "predinfo_theory._rng", "predinfo_theory._progress")):
+                        "predinfo_theory._rng", "predinfo_theory._progress",
+                        "predinfo_theory.paper", "predinfo_theory.display",
+                        "paper_checks.transcriptions", "paper_checks.items")):
         assert "May import" in doc, f"{name}'s docstring does not say what it may import"
 
 
