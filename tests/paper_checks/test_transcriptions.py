@@ -236,3 +236,13 @@ def test_checks_take_printed_numbers_from_the_table(name):
         found = [(t.string, t.start[0]) for t in tokenize.generate_tokens(f.readline)
                  if t.type == tokenize.NUMBER and t.string in PRINTED_LITERALS]
     assert not found, f"{name} retypes printed numbers (value, line): {found}"
+
+
+def test_the_table_is_package_data():
+    # the wheel must carry the data file (tests/test_wheel.py builds one; this is the cheap
+    # guard): pyproject's package-data and the sdist's MANIFEST.in both name it
+    tomllib = pytest.importorskip("tomllib")  # 3.11+ (the package itself reads JSON)
+    conf = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
+    data = conf["tool"]["setuptools"]["package-data"]["predinfo_theory"]
+    assert paper.DATA_FILE.endswith(".json") and "paper/*.json" in data
+    assert "recursive-include predinfo_theory/paper *.json" in (ROOT / "MANIFEST.in").read_text()
