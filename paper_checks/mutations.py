@@ -3,8 +3,8 @@
 Each :class:`Fault` names a file of the tree, an exact snippet of it, its replacement and
 the check ids (or items) whose verdict it must change.  :func:`run_suite` copies
 ``predinfo_theory`` and ``paper_checks`` to a temporary directory, applies one fault
-(:class:`FaultError` unless the snippet occurs exactly once), runs only the named checks in
-fast mode without cache in a subprocess whose ``PYTHONPATH`` is the copy, and compares the
+(:class:`FaultError` unless the snippet occurs exactly once), runs only the named checks with
+``--quick`` and no cache in a subprocess whose ``PYTHONPATH`` is the copy, and compares the
 statuses with an unmutated run of the same checks.  A fault is *caught* if a verdict
 changes, a row is ``failed`` or the run raises; the score is caught / planted.
 
@@ -127,7 +127,7 @@ def apply_fault(fault: Fault, root: Path) -> None:
 
 
 def run_checks_in(root: Path, items, *, timeout: float = 180.0) -> dict:
-    """Run ``items`` (fast, no cache) with the packages of ``root``; ``{id: status}``.
+    """Run ``items`` (``--quick``, no cache) with the packages of ``root``; ``{id: status}``.
 
     Raises
     ------
@@ -137,7 +137,8 @@ def run_checks_in(root: Path, items, *, timeout: float = 180.0) -> dict:
     root = Path(root)
     out = root / "_out"
     env = {**os.environ, "PYTHONPATH": str(root), "PYTHONDONTWRITEBYTECODE": "1"}
-    cmd = [sys.executable, "-m", "paper_checks", "--only", ",".join(items), "--no-cache",
+    cmd = [sys.executable, "-m", "paper_checks", "--quick", "--only", ",".join(items),
+           "--no-cache",
            "--no-progress", "--out", str(out)]
     try:
         proc = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True,
@@ -242,7 +243,9 @@ def write_score(suite: SuiteResult, out_dir: Path | str) -> Path:
                        "changed": {k: list(v) for k, v in r.changed.items()},
                        "error": r.error, "seconds": round(r.seconds, 1)}
                       for r in suite.results]}
-    out.write_text(json.dumps(doc, indent=1))
+    from .cache import atomic_write_bytes
+
+    atomic_write_bytes(out, json.dumps(doc, indent=1).encode())
     return out
 
 
@@ -331,7 +334,7 @@ FAULTS: tuple[Fault, ...] = (
        "body_mass: float = 6.4", "body_mass: float = 64.0", "eq5.arena"),
     _f("arena: sensor noise tripled", "arena: sensors", "predinfo_theory/arena/run.py",
        "xn = x + nz[t]", "xn = x + 3 * nz[t]", "eq5.arena"),
-    # the mass rows are not reproduced in fast mode (the x4 robot, torque-capped, hardly
+    # the mass rows are not reproduced with --quick (the x4 robot, torque-capped, hardly
     # rotates); with the factor inverted the decay grows with the nominal mass (0, 1.81,
     # 1.82 bit), so sec4.3.mass_decay turns "reproduced": the row sees the mass scaling
     _f("arena: mass factor divides the body mass", "arena: mass scaling",

@@ -1,10 +1,12 @@
 """Matplotlib glue shared by the checks and the notebooks: the Agg set-up, the arena, a
-robot and a trajectory.
+robot and a trajectory.  :func:`savefig` writes through
+:func:`predinfo_theory.sweeps.files.atomic_write`, so a figure never replaces or truncates a
+path that is not a regular file.
 
 Nothing here computes a number of the report; these functions only draw.  Import
 :func:`pyplot` instead of ``matplotlib.pyplot`` in a check, so that the Agg backend is
 chosen once (no display needed).  May import matplotlib and numpy only (the arena objects
-are passed in).
+are passed in) and :mod:`predinfo_theory.sweeps.files`.
 """
 
 from __future__ import annotations
@@ -27,11 +29,28 @@ def pyplot(backend: str | None = "Agg"):
 
 
 def savefig(fig, path, dpi: int = 110) -> None:
-    """Tight layout, write ``fig`` to ``path`` and close it."""
+    """Tight layout, write ``fig`` to ``path`` (atomically, the format from its suffix)
+    and close it.
+
+    Raises
+    ------
+    NotARegularFileError
+        If ``path`` exists and is not a regular file (nothing is drawn or written).
+    """
+    import io
+    from pathlib import Path
+
+    from predinfo_theory.sweeps.files import atomic_write, check_target
+
     plt = pyplot(None)
-    fig.tight_layout()
-    fig.savefig(path, dpi=dpi)
-    plt.close(fig)
+    try:
+        check_target(path)
+        fig.tight_layout()
+        buf = io.BytesIO()
+        fig.savefig(buf, dpi=dpi, format=Path(path).suffix.lstrip(".") or "png")
+        atomic_write(path, buf.getvalue())
+    finally:
+        plt.close(fig)
 
 
 def draw_arena(ax, arena, *, walls: bool = True, margin: float = 0.5) -> None:

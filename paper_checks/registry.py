@@ -21,7 +21,7 @@ from pathlib import Path
 from .paths import ROOT
 
 __all__ = ["Status", "Outcome", "CheckResult", "CheckSpec", "CheckContext", "check", "REGISTRY",
-           "LEGEND", "KINDS", "COSTS"]
+           "LEGEND", "KINDS", "COSTS", "MODES", "mode_of"]
 
 
 class Status(str, enum.Enum):
@@ -60,7 +60,33 @@ LEGEND: dict[Status, str] = {
 
 #: "extension": beyond the paper (not counted among its items)
 KINDS = ("equation", "claim", "figure", "extension")
-COSTS = ("fast", "full")
+
+#: the run sizes of ``predinfo check``: ``paper`` (the default: the paper's 600 000-step
+#: runs, every gain and robot) and ``quick`` (``--quick``: reduced sizes, for tests and the
+#: planted faults)
+MODES = ("paper", "quick")
+
+#: a check's cost: ``quick`` checks run in both modes, ``paper`` checks only at paper size
+COSTS = ("quick", "paper")
+
+#: the names before issue 18 (``fast`` / ``full``), still accepted
+_OLD_NAMES = {"fast": "quick", "full": "paper"}
+
+
+def mode_of(name: str, *, what: str = "mode") -> str:
+    """``name`` as one of :data:`MODES` (the old spellings ``fast``/``full`` accepted).
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is neither a mode nor an old spelling of one, naming ``what``.
+    """
+    if isinstance(name, str) and name in _OLD_NAMES:
+        return _OLD_NAMES[name]
+    if isinstance(name, str) and name in MODES:
+        return name
+    raise ValueError(f"{what} must be one of {MODES} (or the old names fast, full), "
+                     f"got {name!r}")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -149,20 +175,59 @@ class CheckContext:
     ----------
     out_dir : Path
         The report directory; figures go to ``out_dir / "figures"``.
-    full : bool
-        True for ``--full`` (paper-sized runs); checks with ``cost="fast"`` may still
-        use it to pick larger sizes.
+    mode : {"paper", "quick"}
+        ``"paper"`` (the default of ``predinfo check``): the paper's sizes;
+        ``"quick"`` (``--quick``): reduced sizes.  :attr:`paper_size` says which;
+        :attr:`full` is its old, read-only name.
     seed : int
         The root seed; checks derive their own ``rng`` from it and their id.
     progress : bool
         Whether long checks may show a progress bar.
+    use_cache : bool
+        Whether rows, arrays and sweep tasks may be reused from ``cache_dir``.
+    executor : None or object
+        Where the checks' sweeps run (:func:`predinfo_theory.sweeps.sweep`'s ``executor``:
+        ``"serial"``, ``"local"``, a number of processes, an Executor); ``None``: the
+        mode's default (see :meth:`sweep_executor`).
     """
 
     out_dir: Path
-    full: bool = False
+    mode: str = "paper"
     seed: int = 20080329
     progress: bool = True
     use_cache: bool = True
+    executor: object = None
+
+    def __post_init__(self):
+        self.mode = mode_of(self.mode)
+
+    @property
+    def paper_size(self) -> bool:
+        """True at paper size (``mode == "paper"``)."""
+        return self.mode == "paper"
+
+    @property
+    def full(self) -> bool:
+        """Old name of :attr:`paper_size` (read-only): True at paper size."""
+        return self.paper_size
+
+    def sweep_executor(self):
+        """The ``executor`` for a check's :func:`~predinfo_theory.sweeps.sweep`: the one
+        given (``--executor``), else a local process pool at paper size and in-process
+        with ``--quick``.  Task ``k`` draws the same stream on every executor, so the
+        numbers do not depend on it."""
+        if self.executor is not None:
+            return self.executor
+        return None if self.paper_size else "serial"
+
+    def sweep_store(self, module: str):
+        """The resumable sweep store of the sweeps run by ``module`` (its ``__name__``):
+        ``cache/sweeps/<hash of the modules it imports>/``, or None without the cache."""
+        if not self.use_cache:
+            return None
+        from .cache import module_hash
+
+        return self.cache_dir / "sweeps" / module_hash(module)
 
     @property
     def figures_dir(self) -> Path:
@@ -188,16 +253,18 @@ class CheckContext:
         """Absolute path for a figure file and the relative path to put in ``artefacts``."""
         return self.figures_dir / name, f"figures/{name}"
 
-    def cached(self, key: str, compute: Callable[[], dict], **params):
-        """Compute a dict of numpy arrays once per (key, params, seed, source hash) and cache it.
+    def cached(self, key: str, compute: Callable[[], dict], *, expect=None, **params):
+        """Compute a dict of numpy arrays once per (key, params, seed, code) and cache it.
 
         The cache file lives in ``cache_dir`` and is written atomically, so an interrupted
-        run never leaves a half-written entry.  Any change to the package's or the checks'
-        source invalidates it.
+        run never leaves a half-written entry.  A change to the calling module or to any
+        module it imports (transitively, within predinfo_theory and paper_checks)
+        invalidates it.  ``expect`` (``{name: shape}``, ``None`` for a free axis) is
+        checked on every hit: an entry that does not match is healed (recomputed).
         """
         from . import cache
 
-        return cache.cached(self, key, compute, **params)
+        return cache.cached(self, key, compute, expect=expect, **params)
 
 
 @dataclasses.dataclass
@@ -219,7 +286,7 @@ class Registry:
 REGISTRY = Registry()
 
 
-def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = "fast",
+def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = "quick",
           title: str = "", source: str | Path | None = None):
     """Register ``fn(ctx) -> Outcome`` as the check ``check_id``.
 
@@ -233,8 +300,9 @@ def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = 
         Where in the paper, e.g. ``"Eq. (10), Sec. 2.3"``.
     kind : {"equation", "claim", "figure", "extension"}
         ``extension``: a row beyond the paper (counted apart from the paper's items).
-    cost : {"fast", "full"}
-        ``fast`` checks run by default; ``full`` only with ``--full``.
+    cost : {"quick", "paper"}
+        ``quick`` checks run in both modes; ``paper`` ones only at paper size (not with
+        ``--quick``).  The old names ``fast`` and ``full`` are accepted.
     source : str or Path, optional
         The file the report names for the check (default: the file defining ``fn``); a
         module that registers rows of a table through a shared builder passes its own
@@ -242,8 +310,7 @@ def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = 
     """
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
-    if cost not in COSTS:
-        raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
+    cost = mode_of(cost, what="cost")
 
     def decorate(fn):
         where = Path(source or inspect.getsourcefile(fn)).resolve()

@@ -2,6 +2,8 @@
 
 Nothing here computes: every number shown comes from exactly one CheckResult, and every
 row names its source file.
+
+May import: the standard library, :mod:`paper_checks.registry`.
 """
 
 from __future__ import annotations
@@ -68,17 +70,40 @@ def render_table(rows: list[CheckResult], width: int = 60) -> str:
     return "\n".join(lines)
 
 
-def render_markdown(rows: list[CheckResult], *, full: bool, partial: bool = False,
-                    skipped: list[str] | None = None, mutations: dict | None = None) -> str:
+#: how the report's header names each mode
+MODE_TEXT = {"paper": "paper size (`predinfo check`: the paper's 600 000-step runs, every "
+                      "gain and robot)",
+             "quick": "quick (`predinfo check --quick`: reduced sizes; the verdicts of the "
+                      "paper size are those of `predinfo check`)"}
+
+
+def _duration(seconds: float) -> str:
+    m, s = divmod(int(round(seconds)), 60)
+    return f"{m} min {s:02d} s" if m else f"{seconds:.1f} s"
+
+
+def render_markdown(rows: list[CheckResult], *, mode: str | None = None,
+                    partial: bool = False, skipped: list[str] | None = None,
+                    mutations: dict | None = None, seconds: float | None = None,
+                    full: bool | None = None) -> str:
     """The report for people: summary, one table row per check, then details.
 
-    ``mutations`` is the score of the planted-fault suite (``{"caught", "planted",
-    "missed"}``, from ``predinfo check --mutations``), shown under the summary when given.
+    ``mode`` is ``"paper"`` or ``"quick"`` (``full``: its old boolean form);
+    ``seconds`` the run's wall time, shown in the header; ``mutations`` the score of the
+    planted-fault suite (``{"caught", "planted", "missed"}``, from ``predinfo check
+    --mutations``), shown under the summary when given.
     """
+    from .registry import mode_of
+
+    mode = mode_of(mode) if mode is not None else ("quick" if full is False else "paper")
     out = ["# Paper checks: Ay et al. (2008), Eur. Phys. J. B 63, 329", ""]
     if partial:
         out += ["> **Partial report**: the run is still going or was interrupted.", ""]
-    out.append(f"Mode: **{'full' if full else 'fast'}**. Rows of the "
+    took = "" if seconds is None else (
+        f" Wall time of this run: **{_duration(seconds)}**"
+        f"{' so far' if partial else ''} (rows from the cache count their first run's "
+        "seconds below, not this time).")
+    out.append(f"Mode: **{MODE_TEXT[mode]}**.{took} Rows of the "
                + summary_line(rows, bold=True) + ".")
     out += ["", "Statuses: every status but `failed` is a finding about the paper; `failed` "
             "means the library contradicts itself. Rows of kind `extension` go beyond the "
@@ -90,7 +115,8 @@ def render_markdown(rows: list[CheckResult], *, full: bool, partial: bool = Fals
                 + (f"; missed: {', '.join(missed)}." if missed else "."), ""]
     out += legend_markdown()
     if skipped:
-        out += ["", f"Checks run only with `--full`: {', '.join(skipped)}."]
+        out += ["", f"Checks run only at paper size (not with `--quick`): "
+                f"{', '.join(skipped)}."]
     out += ["", "| id | paper | kind | status | claim (as printed) | derived / measured | "
             "tolerance | source |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:

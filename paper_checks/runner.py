@@ -3,8 +3,14 @@
 The runner computes nothing about the paper itself: it runs checks, catches their
 failures (a ``failed`` row), adds a ``failed`` row for any paper item that no check covers,
 and hands the rows to :mod:`paper_checks.report`.  Each finished check is persisted at once (its
-row is cached under a key of its id, the mode and the source hash, and the report files
-are rewritten atomically), so an interrupted run loses nothing and a rerun resumes.
+row is cached under a key of its id, the mode, the seed and the :func:`~paper_checks.cache.
+module_hash` of its module, i.e. of the code it imports, and the report files are rewritten
+atomically), so an interrupted run loses nothing and a rerun resumes.  The report's header
+gives the run's wall time.
+
+May import: the standard library, tqdm, :mod:`predinfo_theory.sweeps.files` and
+paper_checks' :mod:`.cache`, :mod:`.items`, :mod:`.paths`, :mod:`.registry`,
+:mod:`.report`, :mod:`.checks`.
 """
 
 from __future__ import annotations
@@ -14,14 +20,17 @@ import json
 import pkgutil
 import time
 import traceback
+import warnings
 from collections.abc import Iterable
 from pathlib import Path
 
+from predinfo_theory.sweeps.files import NotARegularFileError
+
 from . import checks as _checks_pkg
-from .cache import atomic_write_bytes, load_json, source_hash
+from .cache import atomic_write_bytes, load_json, module_hash
 from .items import ITEMS, item_of
 from .paths import DEFAULT_OUT
-from .registry import REGISTRY, CheckContext, CheckResult, CheckSpec, Outcome, Status
+from .registry import REGISTRY, CheckContext, CheckResult, CheckSpec, Outcome, Status, mode_of
 
 __all__ = ["run_checks", "run_one", "load_checks", "sort_key", "DEFAULT_OUT"]
 
@@ -55,7 +64,7 @@ def _matches(check_id: str, only: Iterable[str] | None) -> bool:
 def _uncovered_rows(only) -> list[CheckResult]:
     """A ``failed`` row for every selected paper item that no registered check covers."""
     covered = {item_of(s.id) for s in REGISTRY}
-    return [CheckResult(id=it.id, paper_ref=it.paper_ref, kind=it.kind, cost="fast",
+    return [CheckResult(id=it.id, paper_ref=it.paper_ref, kind=it.kind, cost="quick",
                         status=Status.FAILED, claim=it.what,
                         observed="no check covers this paper item", tolerance="",
                         message="every item of paper_checks.items needs a check",
@@ -70,7 +79,7 @@ def run_one(spec: CheckSpec, ctx: CheckContext) -> CheckResult:
         out = spec.fn(ctx)
         if not isinstance(out, Outcome):
             raise TypeError(f"check {spec.id} returned {type(out).__name__}, not Outcome")
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, NotARegularFileError):  # a refused write is the caller's
         raise
     except Exception as exc:  # a broken check is a failed row, not a crashed report
         tb = traceback.format_exc(limit=6)
@@ -90,44 +99,80 @@ def _jsonable(values: dict) -> dict:
 
 def _row_cache(ctx: CheckContext, spec: CheckSpec) -> Path:
     safe = spec.id.replace("/", "_")
-    mode = "full" if ctx.full else "fast"
-    return ctx.cache_dir / "rows" / f"{safe}-{mode}-{ctx.seed}-{source_hash()}.json"
+    module = getattr(spec.fn, "__module__", "") or ""
+    try:
+        code = module_hash(module)
+    except ValueError:  # a check defined outside the packages (tests): no row cache key
+        code = "nokey"
+    return ctx.cache_dir / "rows" / f"{safe}-{ctx.mode}-{ctx.seed}-{code}.json"
 
 
-def run_checks(*, full: bool = False, only: Iterable[str] | None = None,
+def _resolve_mode(mode, full) -> str:
+    if full is None:
+        return mode_of(mode)
+    warnings.warn("run_checks(full=...) is deprecated: use mode='paper' or mode='quick'",
+                  DeprecationWarning, stacklevel=3)
+    return "paper" if full else "quick"
+
+
+def run_checks(*, mode: str = "paper", only: Iterable[str] | None = None,
                out_dir: Path | str = DEFAULT_OUT, progress: bool = True,
-               use_cache: bool = True, seed: int = 20080329,
-               write: bool = True) -> list[CheckResult]:
+               use_cache: bool = True, seed: int = 20080329, write: bool = True,
+               executor=None, full: bool | None = None) -> list[CheckResult]:
     """Run the selected checks and (with ``write``) write the report files.
 
     Parameters
     ----------
-    full : bool
-        Also run ``cost="full"`` checks (paper-sized runs).
+    mode : {"paper", "quick"}, default "paper"
+        ``"paper"``: the paper's sizes, every check; ``"quick"``: reduced sizes, the
+        ``cost="paper"`` checks left out (``predinfo check --quick``).
     only : iterable of str, optional
-        Ids or prefixes (``"eq10"`` selects ``eq10`` and ``eq10.*``).
+        Ids or prefixes (``"eq10"`` selects ``eq10`` and ``eq10.*``); blank entries are
+        ignored, but an ``only`` with no id at all is refused.
     out_dir : path
         Where ``report.md``, ``results.json``, ``figures/`` and ``cache/`` go.
     use_cache : bool
-        Reuse rows and arrays of checks whose inputs and source are unchanged.
+        Reuse rows and arrays of checks whose inputs and code are unchanged.
+    executor : None or sweep executor
+        Where the checks' sweeps run (``CheckContext.executor``); None: the mode's default.
+    full : bool, optional
+        Deprecated: ``True`` is ``mode="paper"``, ``False`` ``mode="quick"``.
 
     Returns
     -------
     list of CheckResult, in paper order (a ``failed`` row for an uncovered item).
+
+    Raises
+    ------
+    ValueError
+        A bad ``mode``, an empty ``only`` or one naming no check or item, an empty
+        ``out_dir``.
+    NotARegularFileError
+        A report file's path exists and is not a regular file.
     """
-    only = [o.strip() for o in only if o.strip()] if only else None
+    mode = _resolve_mode(mode, full)
+    if only is not None:
+        only = [o.strip() for o in (only.split(",") if isinstance(only, str) else only)]
+        if not any(only):
+            raise ValueError("only must name at least one check id or paper item, got "
+                             "only blank entries")
+        only = [o for o in only if o]
+    if str(out_dir) == "":
+        raise ValueError("out_dir must be a directory path, got ''")
+    t_start = time.perf_counter()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    ctx = CheckContext(out_dir=out_dir, full=full, seed=seed, progress=progress,
-                       use_cache=use_cache)
+    ctx = CheckContext(out_dir=out_dir, mode=mode, seed=seed, progress=progress,
+                       use_cache=use_cache, executor=executor)
     every = load_checks()
-    specs = [s for s in every if _matches(s.id, only) and (full or s.cost == "fast")]
+    runs = {s.id for s in every if mode == "paper" or s.cost == "quick"}
+    specs = [s for s in every if _matches(s.id, only) and s.id in runs]
     if only:
         known = {s.id for s in REGISTRY} | set(ITEMS)
         unknown = [o for o in only if not any(_matches(k, [o]) for k in known)]
         if unknown:
             raise ValueError(f"only names no check or paper item: {unknown}")
-    skipped = [s for s in every if _matches(s.id, only) and not full and s.cost == "full"]
+    skipped = [s for s in every if _matches(s.id, only) and s.id not in runs]
     pending = _uncovered_rows(only)
     results: list[CheckResult] = []
 
@@ -148,14 +193,16 @@ def run_checks(*, full: bool = False, only: Iterable[str] | None = None,
                     atomic_write_bytes(cache_file, json.dumps(row.to_json()).encode())
             results.append(row)
             if write:
-                _write(out_dir, results, pending, skipped, full, partial=True)
+                _write(out_dir, results, pending, skipped, mode, partial=True,
+                       seconds=time.perf_counter() - t_start)
             if bar is not None:
                 bar.update(1)
     finally:
         if bar is not None:
             bar.close()
     if write:
-        _write(out_dir, results, pending, skipped, full, partial=False)
+        _write(out_dir, results, pending, skipped, mode, partial=False,
+               seconds=time.perf_counter() - t_start)
     return sorted(results + pending, key=lambda r: sort_key(r.id))
 
 
@@ -164,6 +211,8 @@ def _mutation_score(out_dir) -> dict | None:
     readable (a damaged file is ignored: the report must not fail on it)."""
     path = Path(out_dir) / "mutations.json"
     try:
+        if not path.is_file():  # absent, or not a regular file (never read a FIFO)
+            return None
         doc = json.loads(path.read_text())
         return {"caught": int(doc["caught"]), "planted": int(doc["planted"]),
                 "missed": [f["name"] for f in doc.get("faults", []) if not f.get("caught")]}
@@ -171,18 +220,19 @@ def _mutation_score(out_dir) -> dict | None:
         return None
 
 
-def _write(out_dir, results, pending, skipped, full, *, partial):
+def _write(out_dir, results, pending, skipped, mode, *, partial, seconds):
     from .report import render_markdown
 
     rows = sorted(results + pending, key=lambda r: sort_key(r.id))
     doc = {
         "paper": "Ay, Bertschinger, Der, Guettler, Olbrich, Eur. Phys. J. B 63, 329 (2008)",
-        "mode": "full" if full else "fast",
+        "mode": mode,
         "complete": not partial,
-        "skipped_full_checks": [s.id for s in skipped],
+        "wall_seconds": round(seconds, 1),
+        "skipped_paper_checks": [s.id for s in skipped],
         "checks": [r.to_json() for r in rows],
     }
     atomic_write_bytes(out_dir / "results.json", json.dumps(doc, indent=1).encode())
-    md = render_markdown(rows, full=full, partial=partial, skipped=[s.id for s in skipped],
-                         mutations=_mutation_score(out_dir))
+    md = render_markdown(rows, mode=mode, partial=partial, skipped=[s.id for s in skipped],
+                         mutations=_mutation_score(out_dir), seconds=seconds)
     atomic_write_bytes(out_dir / "report.md", md.encode())

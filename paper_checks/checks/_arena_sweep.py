@@ -4,8 +4,11 @@ One sweep over the controller gain c (robots of lpzrobots' Nimm2 geometry in the
 arena, sensor noise sigma = 0.06, 30-bin MI of each wheel channel, spatial entropy on the
 10 x 10 floor grid), and beside it the noisy tanh map run as long with as many chains (the
 model of Fig. 3).  Computed once per size and cached; read by fig3.*, fig4.*, sec4.3.* and
-sec5.* rows.  Fast mode runs a reduced sweep (fewer gains and steps); ``--full`` the paper's
-600 000-step runs.  May import predinfo_theory, numpy and :mod:`paper_checks.checks._common`.
+sec5.* rows.  ``predinfo check`` runs the paper's 600 000-step runs (``PAPER``); ``--quick`` a
+reduced sweep (``QUICK``: fewer gains and steps).  The sweep's tasks run on the run's
+executor (``--executor``, :meth:`paper_checks.CheckContext.sweep_executor`) with the same
+numbers on every executor.  May import: predinfo_theory, numpy and
+:mod:`paper_checks.checks._common`.
 """
 
 from __future__ import annotations
@@ -19,9 +22,9 @@ from paper_checks.checks._common import argmax_refined
 SIGMA = 0.06
 C_PAPER = 1.07
 FIG4_GAINS = (0.8, 1.0, 1.075, 1.15)
-FAST = dict(n_steps=12_000, n_robots=3,
+QUICK = dict(n_steps=12_000, n_robots=3,
             gains=(0.7, 0.8, 0.9, 1.0, 1.05, 1.075, 1.1, 1.15, 1.2, 1.3, 1.4))
-FULL = dict(n_steps=600_000, n_robots=5,
+PAPER = dict(n_steps=600_000, n_robots=5,
             gains=tuple(np.round(np.r_[np.arange(0.7, 0.951, 0.05),
                                        np.arange(0.975, 1.2001, 0.025),
                                        np.arange(1.25, 1.401, 0.05)], 4).tolist()))
@@ -30,14 +33,15 @@ CELL = 1.8  # side of a cell of the 10 x 10 grid over the 18 x 18 floor
 
 #: the gain sweep is cut into this many blocks of interleaved gains, one sweep task each
 #: (fixed, so the numbers never depend on the number of cores)
-N_BLOCKS_FULL = 4
+N_BLOCKS_PAPER = 4
 
 _MEASURES = ("mi", "h", "hc", "mi_clean", "spatial", "cells", "gyration", "distance",
              "contact", "blocked", "deadlock", "longest", "penetration")
 
 
 def size(ctx) -> dict:
-    return FULL if ctx.full else FAST
+    """The sweep's sizes for the run's mode: :data:`PAPER` or, with ``--quick``, :data:`QUICK`."""
+    return PAPER if ctx.paper_size else QUICK
 
 
 def gain_block_task(gains, n_steps, n_robots, sigma, decimate, rng=None) -> dict:
@@ -68,17 +72,18 @@ def sweep(ctx) -> dict:
     """The gain sweep (cached): per gain and robot the MI, entropies and behaviour, and
     the model's (tanh map) MI and entropies per chain for the same run length.
 
-    The gains are cut into blocks of interleaved gains (one block in fast mode, run
-    in-process; ``N_BLOCKS_FULL`` with ``--full``, on a local process pool), each a task of
-    :func:`predinfo_theory.sweep` with its own child stream of the check's seed, so the
-    numbers do not depend on the executor.  Finished blocks are stored under
-    ``cache/sweeps/<source hash>/``, so an interrupted ``--full`` run resumes.
+    The gains are cut into blocks of interleaved gains (one block with ``--quick``;
+    ``N_BLOCKS_PAPER`` at paper size), each a task of :func:`predinfo_theory.sweep` with
+    its own child stream of the check's seed, run on ``ctx.sweep_executor()`` (default:
+    in-process with ``--quick``, a local process pool at paper size; ``--executor``: any
+    other), so the numbers do not depend on the executor.  Finished blocks are stored
+    under ``cache/sweeps/<hash of this module's code>/``, so an interrupted run resumes.
     """
     sz = size(ctx)
     gains = np.asarray(sz["gains"], float)
     n_steps, n_robots = sz["n_steps"], sz["n_robots"]
     seed = int(ctx.rng("fig3.experiment").integers(2 ** 63))
-    n_blocks = N_BLOCKS_FULL if ctx.full else 1
+    n_blocks = N_BLOCKS_PAPER if ctx.paper_size else 1
 
     def compute():
         from predinfo_theory.simulate import map_statistics
@@ -86,16 +91,11 @@ def sweep(ctx) -> dict:
 
         decimate = max(1, n_steps // TRACK_POINTS)
         blocks = [tuple(gains[b::n_blocks].tolist()) for b in range(n_blocks)]
-        store = None
-        if ctx.use_cache:
-            from paper_checks.cache import source_hash
-
-            store = ctx.cache_dir / "sweeps" / source_hash()
         res = run_sweep(gain_block_task, {"gains": blocks, "n_steps": [n_steps],
                                           "n_robots": [n_robots], "sigma": [SIGMA],
                                           "decimate": [decimate]},
-                        executor=None if ctx.full else "serial", rng=seed, store=store,
-                        progress=ctx.progress)
+                        executor=ctx.sweep_executor(), rng=seed,
+                        store=ctx.sweep_store(__name__), progress=ctx.progress)
         if res.errors:
             raise RuntimeError(next(iter(res.errors.values())))
         parts = [res.values.reshape(-1)[b] for b in range(n_blocks)]
@@ -113,8 +113,12 @@ def sweep(ctx) -> dict:
         out["model_hc"] = model.conditional_entropy_chains
         return out
 
-    return ctx.cached("arena.fig3_sweep", compute, gains=gains.tolist(), n_steps=n_steps,
-                      n_robots=n_robots, sigma=SIGMA, seed=seed, n_blocks=n_blocks)
+    g, r = len(gains), n_robots  # what the rows index: a cache entry must have these
+    expect = {"gains": (g,), "mi": (g, r, None), "spatial": (g, r), "model_mi": (g, r),
+              **{f"track{k}": (None, 2) for k in range(len(FIG4_GAINS))}}
+    return ctx.cached("arena.fig3_sweep", compute, expect=expect, gains=gains.tolist(),
+                      n_steps=n_steps, n_robots=n_robots, sigma=SIGMA, seed=seed,
+                      n_blocks=n_blocks)
 
 
 def exact_curves(gains) -> dict:
@@ -147,7 +151,8 @@ def size_text(ctx, d) -> str:
     n_steps = size(ctx)["n_steps"]
     g, r = d["mi"].shape[:2]
     text = f"{g} gains x {r} robots x {n_steps} steps"
-    return text + (" (paper size)" if ctx.full else " (fast; --full: 600 000 steps)")
+    return text + (" (paper size)" if ctx.paper_size else
+                   " (--quick; paper size: 600 000 steps)")
 
 
 def interp(c, gains, y) -> float:

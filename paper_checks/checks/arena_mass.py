@@ -20,8 +20,8 @@ from paper_checks.checks._common import judged as _judged
 
 MASSES = (0.25, 1.0, 4.0)  # factors on the body mass 6.4 (wheels unchanged)
 GAINS = (1.0, 1.05, 1.1, 1.15, 1.2, 1.3)
-FAST = dict(n_steps=10_000, n_robots=2)
-FULL = dict(n_steps=600_000, n_robots=2)  # the paper's run length
+QUICK = dict(n_steps=10_000, n_robots=2)  # --quick
+PAPER = dict(n_steps=600_000, n_robots=2)  # the paper's run length (the default)
 DECIMATE = 5  # sensor samples every 0.05 s for the mode analysis
 SMOOTH = 5  # moving average over 5 samples (0.25 s): the noise sigma/sqrt(25) = 0.012
 ROT_LEVEL = 0.2  # |smoothed wheel rate| above this on both wheels, with opposite signs
@@ -67,29 +67,29 @@ def mass_task(mass_factor, gains, n_steps, n_robots, noise_seed, rng=None) -> di
 
 
 def _mass_runs(ctx) -> dict:
-    sz = FULL if ctx.full else FAST
+    sz = PAPER if ctx.paper_size else QUICK
     seed = int(ctx.rng("sec4.3.mass").integers(2 ** 63))
 
     def compute():
         from predinfo_theory.sweeps import sweep
 
-        store = None
-        if ctx.use_cache:
-            from paper_checks.cache import source_hash
-
-            store = ctx.cache_dir / "sweeps" / source_hash()
+        # one task per mass on the run's executor (--executor; default in-process with
+        # --quick, local processes at paper size): the same numbers on every executor
         res = sweep(mass_task, {"mass_factor": list(MASSES), "gains": [GAINS],
                                 "n_steps": [sz["n_steps"]], "n_robots": [sz["n_robots"]],
                                 "noise_seed": [seed]},
-                    executor=None if ctx.full else "serial", rng=seed, store=store,
-                    progress=ctx.progress)
+                    executor=ctx.sweep_executor(), rng=seed,
+                    store=ctx.sweep_store(__name__), progress=ctx.progress)
         if res.errors:
             raise RuntimeError(next(iter(res.errors.values())))
         parts = list(res.values.reshape(-1))
         return {k: np.stack([p[k] for p in parts]) for k in parts[0]}
 
-    d = ctx.cached("sec4.3.mass", compute, masses=list(MASSES), gains=list(GAINS),
-                   seed=seed, **sz)
+    m, g, r = len(MASSES), len(GAINS), sz["n_robots"]
+    expect = {"mi": (m, g, r), "rot_frac": (m, g, r), "rot_s": (m, g, r),
+              "censored": (m, g, r)}
+    d = ctx.cached("sec4.3.mass", compute, expect=expect, masses=list(MASSES),
+                   gains=list(GAINS), seed=seed, **sz)
     return d, sz
 
 

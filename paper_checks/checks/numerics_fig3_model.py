@@ -47,9 +47,9 @@ _MEMO: dict = {}
 
 def _fig3_runs(ctx):
     """Fig. 3 grid and runs, shared by fig3.model and eq26.restarts (computed once)."""
-    gains = np.round(np.linspace(0.5, 1.5, 101 if ctx.full else 41), 6)
-    n_chains = 4 if ctx.full else 1
-    key = (ctx.full, ctx.seed, str(ctx.out_dir))
+    gains = np.round(np.linspace(0.5, 1.5, 101 if ctx.paper_size else 41), 6)
+    n_chains = 4 if ctx.paper_size else 1
+    key = (ctx.mode, ctx.seed, str(ctx.out_dir), ctx.use_cache)
     if key not in _MEMO:
         _MEMO.clear()
         _MEMO[key] = _runs(ctx, "fig3.model", gains, n_chains, _seed(ctx, "fig3.model"))
@@ -61,10 +61,12 @@ def _runs(ctx, key, gains, n_chains, seed):
 
     One sweep task per (restart setting, run), each run covering every gain (common random
     numbers across the gains of a run: one step is one vectorised update of all of them).
-    Task k draws from the k-th child of ``seed`` whatever the executor: in-process in fast
-    mode (two tasks), a local process pool on all cores with ``--full``.  Finished tasks
-    are stored under ``cache/sweeps/<source hash>/`` (not with ``--no-cache``), so an
-    interrupted run resumes without recomputing them; the assembled arrays are cached.
+    Task k draws from the k-th child of ``seed`` whatever the executor
+    (``ctx.sweep_executor()``: in-process with ``--quick``, a local process pool at paper
+    size, or ``--executor``).  Finished tasks are stored under ``cache/sweeps/<hash of this
+    module's code>/`` (not with ``--no-cache``), so an interrupted run resumes without
+    recomputing them; the assembled arrays are cached, and a cached entry whose arrays
+    are not ``(n_gains, n_chains)`` is healed (recomputed).
     """
     from predinfo_theory.simulate import binned_run_task
     from predinfo_theory.sweeps import sweep
@@ -72,13 +74,8 @@ def _runs(ctx, key, gains, n_chains, seed):
     def compute():
         grid = {"c": [tuple(float(g) for g in gains)], "sigma": [SIGMA], "n_steps": [RUN],
                 "restart_every": [None, RESTART], "seed": range(n_chains)}
-        store = None
-        if ctx.use_cache:
-            from paper_checks.cache import source_hash
-
-            store = ctx.cache_dir / "sweeps" / source_hash()
-        res = sweep(binned_run_task, grid, executor=None if ctx.full else "serial",
-                    rng=seed, store=store, progress=ctx.progress)
+        res = sweep(binned_run_task, grid, executor=ctx.sweep_executor(), rng=seed,
+                    store=ctx.sweep_store(__name__), progress=ctx.progress)
         if res.errors:
             raise RuntimeError(next(iter(res.errors.values())))
         out = {}
@@ -88,8 +85,11 @@ def _runs(ctx, key, gains, n_chains, seed):
                 out[f"{name}_{tag}"] = per_run[i].T
         return out
 
-    return ctx.cached(key, compute, gains=[float(g) for g in gains], n_chains=n_chains,
-                      run=RUN, restart=RESTART, seed=int(seed.generate_state(1)[0]))
+    expect = {f"{name}_{tag}": (len(gains), n_chains) for name in ("mi", "h", "hc")
+              for tag in ("plain", "restart")}
+    return ctx.cached(key, compute, expect=expect, gains=[float(g) for g in gains],
+                      n_chains=n_chains, run=RUN, restart=RESTART,
+                      seed=int(seed.generate_state(1)[0]))
 
 
 def _exact(gains):
@@ -190,7 +190,8 @@ def fig3_model(ctx):
     # the paper's explanation: the drop comes where a run stops switching modes
     explained = math.isfinite(c_drop) and abs(c_drop - c_mix) <= tol_c
     size = (f"{len(gains)} gains x {n_chains} run(s) of {RUN} steps"
-            + ("" if ctx.full else " (paper run length; --full: 101 gains x 4 runs)"))
+            + ("" if ctx.paper_size else " (--quick: paper run length; paper size: 101 "
+                                         "gains x 4 runs)"))
     return Outcome(
         _judged(explained, consistent=consistent),
         claim="model MI from 600 000-step runs (sigma = 0.06, 30 bins) has its maximum near "

@@ -8,7 +8,11 @@ Example::
 ``--grid NAME=SPEC`` (repeatable): ``a:b:n`` is ``n`` evenly spaced values from ``a`` to
 ``b`` (both included), ``v1,v2,...`` a list, ``v`` one value; values are ints, floats or
 strings.  ``--seeds N`` adds a replicate axis ``seed = 0..N-1``.  The tasks are
-module-level functions below, so that process and Dask workers can unpickle them.
+module-level functions below, so that process and Dask workers can unpickle them.  The
+``--out`` file is written atomically and never over a path that is not a regular file.
+
+May import: the standard library, numpy, predinfo_theory (:mod:`predinfo_theory.sweeps`)
+and paper_checks' :mod:`.._cli_checks`, :mod:`..cache`.
 """
 
 from __future__ import annotations
@@ -65,8 +69,10 @@ def register(sub) -> None:
                    help="an axis: a:b:n (n points from a to b), v1,v2,... or v; repeatable")
     p.add_argument("--seeds", type=int, default=None, metavar="N",
                    help="add a replicate axis seed=0..N-1")
-    p.add_argument("--executor", choices=("local", "dask", "serial"), default="local",
-                   help="local processes (default), a Dask cluster, or in-process")
+    p.add_argument("--executor", default="local", metavar="SPEC",
+                   help="local processes (default), serial (in-process), N processes, "
+                   "threads[:N], dask (a LocalCluster) or dask://HOST:PORT (a running "
+                   "scheduler)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="Dask scheduler address (tcp://...); default: start a LocalCluster")
     p.add_argument("--workers", type=int, default=None, metavar="N",
@@ -173,7 +179,8 @@ def _cmd_sweep(args) -> int:
         if args.workers is not None and args.workers < 1:
             raise ValueError(f"--workers must be >= 1, got {args.workers}")
         if args.scheduler and args.executor != "dask":
-            raise ValueError("--scheduler needs --executor dask")
+            raise ValueError(f"--scheduler needs --executor dask, got --executor "
+                             f"{args.executor!r}")
         problem = (check_out_file(args.out) if args.out else None) or (
             check_out_dir(args.store, option="--store") if args.store else None)
         if problem:  # found before any task runs
@@ -207,35 +214,13 @@ def _cmd_sweep(args) -> int:
     return 1 if result.errors else 0
 
 
-class _executor:
-    """Context manager: the executor argument of ``sweep`` for the chosen --executor."""
+def _executor(args):
+    """Context manager: the executor argument of ``sweep`` for the chosen --executor
+    (:func:`predinfo_theory.sweeps.executor_from_spec`; ``dask --scheduler ADDRESS`` is
+    ``dask://ADDRESS``)."""
+    from predinfo_theory.sweeps import executor_from_spec
 
-    def __init__(self, args):
-        self.args = args
-        self._close = []
-
-    def __enter__(self):
-        a = self.args
-        if a.executor == "serial":
-            return "serial"
-        if a.executor == "local":
-            return a.workers if a.workers is not None else "local"
-        try:
-            from dask.distributed import Client, LocalCluster
-        except ImportError:
-            raise ValueError("--executor dask needs the 'dask' extra: "
-                             "pip install 'predinfo_theory[dask]'") from None
-        if a.scheduler:
-            client = Client(a.scheduler)
-        else:
-            cluster = LocalCluster(n_workers=a.workers or 2, threads_per_worker=1,
-                                   processes=True, dashboard_address=None)
-            self._close.append(cluster)
-            client = Client(cluster)
-        self._close.append(client)
-        return client.get_executor()
-
-    def __exit__(self, *exc):
-        for obj in reversed(self._close):
-            obj.close()
-        return False
+    spec = args.executor
+    if spec == "dask" and args.scheduler:
+        spec = args.scheduler if "://" in args.scheduler else f"tcp://{args.scheduler}"
+    return executor_from_spec(spec, workers=args.workers)

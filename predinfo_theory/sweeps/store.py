@@ -16,8 +16,8 @@ named by :func:`fn_fingerprint`, a digest of its code and of the values it close
 so two different lambdas get two directories and the same one finds its directory in a
 new process.
 
-May import: the standard library, :mod:`.result`; cloudpickle inside the function that
-needs it.
+May import: the standard library, :mod:`.files`, :mod:`.result`; cloudpickle inside the
+function that needs it.
 """
 
 from __future__ import annotations
@@ -28,11 +28,11 @@ import json
 import os
 import pickle
 import sys
-import tempfile
 import types
 import warnings
 from pathlib import Path
 
+from .files import atomic_write, check_target
 from .result import SweepTaskWarning
 
 #: first bytes of a checksummed task file (then 32 bytes of SHA-256, then the pickle)
@@ -40,18 +40,14 @@ MAGIC = b"predinfo-sweep-task/1\n"
 
 
 def _atomic_write(path: Path, data: bytes, suffix: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=suffix)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    """:func:`.files.atomic_write` (never over a non-regular file); ``suffix`` unused."""
+    atomic_write(path, data, mkdir=False)
 
 
 def _quarantine(path: Path, problem: str, stacklevel: int = 4) -> None:
-    """Move a damaged store file aside (``<name>.corrupt``) and warn once, naming it."""
+    """Move a damaged store file aside (``<name>.corrupt``) and warn once, naming it (a
+    path that is not a regular file is never moved: :class:`.files.NotARegularFileError`)."""
+    check_target(path)
     aside = path.with_name(path.name + ".corrupt")
     try:
         os.replace(path, aside)
@@ -150,7 +146,7 @@ class _Store:
         self.dir = Path(root) / f"sweep-{hashlib.sha256(blob).hexdigest()[:16]}"
         self.dir.mkdir(parents=True, exist_ok=True)
         manifest = self.dir / "manifest.json"
-        if manifest.exists():
+        if check_target(manifest).exists():
             try:
                 found = json.loads(manifest.read_text(encoding="utf-8")).get("identity")
             except (ValueError, UnicodeDecodeError, AttributeError) as exc:
@@ -172,6 +168,7 @@ class _Store:
     def load(self, params_of) -> dict:
         done = {}
         for path in sorted(self.dir.glob("task-*.pkl")):
+            check_target(path)  # a device or FIFO there is refused, never read or moved
             try:
                 rec = _decode(path.read_bytes())
                 flat = rec["index"]

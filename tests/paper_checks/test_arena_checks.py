@@ -19,7 +19,7 @@ def test_registers_exactly_the_arena_ids(specs):
     figures = {"fig2.arena", "fig3.experiment", "fig4.trajectories"}
     assert {s.kind for i, s in specs.items() if i in figures} == {"figure"}
     assert {s.kind for i, s in specs.items() if i not in figures} == {"claim"}
-    assert {s.cost for s in specs.values()} == {"fast"}
+    assert {s.cost for s in specs.values()} == {"quick"}
 
 
 def test_argmax_refinement_finds_a_parabola_vertex():

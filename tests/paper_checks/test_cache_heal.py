@@ -80,13 +80,13 @@ def test_out_pointing_at_a_file_exits_2_before_any_work(tmp_path, capsys, monkey
     target = tmp_path / "report.txt"
     target.write_text("not a directory")
     monkeypatch.setattr(runner, "run_checks", lambda **kw: pytest.fail("work started"))
-    assert main(["check", "--only", "eq1", "--out", str(target), "--no-progress"]) == 2
+    assert main(["check", "--quick", "--only", "eq1", "--out", str(target), "--no-progress"]) == 2
     assert "not a directory" in _one_line_error(capsys)
 
 
 def test_out_below_a_file_exits_2(tmp_path, capsys):
     (tmp_path / "f").write_text("x")
-    assert main(["check", "--only", "eq1", "--out", str(tmp_path / "f" / "sub"),
+    assert main(["check", "--quick", "--only", "eq1", "--out", str(tmp_path / "f" / "sub"),
                  "--no-progress"]) == 2
     assert "--out" in _one_line_error(capsys)
 
@@ -96,7 +96,7 @@ def test_file_system_error_during_the_run_exits_2(tmp_path, capsys, monkeypatch)
         raise OSError(28, "No space left on device", str(path))
 
     monkeypatch.setattr(runner, "atomic_write_bytes", full_disk)
-    assert main(["check", "--only", "eq1", "--out", str(tmp_path), "--no-progress"]) == 2
+    assert main(["check", "--quick", "--only", "eq1", "--out", str(tmp_path), "--no-progress"]) == 2
     line = _one_line_error(capsys)
     assert "No space left on device" in line and str(tmp_path) in line
 
@@ -104,7 +104,7 @@ def test_file_system_error_during_the_run_exits_2(tmp_path, capsys, monkeypatch)
 @pytest.mark.parametrize("seed", ["-1", "1.5", "x", str(2**64)])
 def test_bad_seed_is_refused(tmp_path, capsys, seed):
     with pytest.raises(SystemExit) as exc:
-        main(["check", "--only", "eq1", "--out", str(tmp_path), "--seed", seed])
+        main(["check", "--quick", "--only", "eq1", "--out", str(tmp_path), "--seed", seed])
     assert exc.value.code == 2
     assert "--seed" in capsys.readouterr().err
 

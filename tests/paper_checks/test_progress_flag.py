@@ -30,7 +30,7 @@ def test_fig3_model_writes_no_bar_under_no_progress(tmp_path):
     # default progress=True, so its bars were written under --no-progress
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(
         [str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])}
-    out = subprocess.run([sys.executable, "-c", RUN, "check", "--only", "fig3.model",
+    out = subprocess.run([sys.executable, "-c", RUN, "check", "--quick", "--only", "fig3.model",
                           "--no-progress", "--no-cache", "--out", str(tmp_path)],
                          cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]

@@ -11,7 +11,8 @@ from paper_checks.runner import run_checks
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     out = tmp_path_factory.mktemp("report")
-    rows = run_checks(only=["eq1", "eq10"], out_dir=out, progress=False, use_cache=False)
+    rows = run_checks(mode="quick", only=["eq1", "eq10"], out_dir=out, progress=False,
+                      use_cache=False)
     return out, rows
 
 
@@ -25,7 +26,7 @@ def test_load_results_one_row_per_check(report):
     assert list(df.status.cat.categories) == [s.value for s in Status]
     assert {"paper_ref", "kind", "claim", "observed", "tolerance", "source",
             "values"} <= set(df.columns)
-    assert df.attrs["mode"] == "fast" and df.attrs["complete"] is True
+    assert df.attrs["mode"] == "quick" and df.attrs["complete"] is True
     assert df.status.value_counts()["verified"] == sum(r.status is Status.VERIFIED
                                                        for r in rows)
 

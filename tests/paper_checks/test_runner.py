@@ -58,7 +58,7 @@ def test_report_covers_whole_paper_and_schema(tmp_path):
         assert FIELDS <= set(r), r
         assert r["status"] in {s.value for s in Status}
         assert r["kind"] in KINDS
-        assert r["cost"] in {"fast", "full"}
+        assert r["cost"] in {"quick", "paper"}
     assert any(r.id.startswith("fig2") for r in rows)
     text = (tmp_path / "report.md").read_text()
     assert "| id |" in text
@@ -79,7 +79,7 @@ def test_failing_check_becomes_failed_row(tmp_path):
     def boom(ctx):
         raise RuntimeError("kaput")
 
-    spec = CheckSpec("eq1.boom", "Eq. (1)", "equation", "fast", boom, "tests")
+    spec = CheckSpec("eq1.boom", "Eq. (1)", "equation", "quick", boom, "tests")
     row = runner.run_one(spec, CheckContext(out_dir=tmp_path))
     assert row.status is Status.FAILED and "kaput" in row.observed
 
@@ -95,13 +95,14 @@ def test_cli_exit_code_follows_the_baseline(tmp_path, capsys):
 
     out = str(tmp_path / "out")
     base = _baseline(tmp_path, "eq2\tverified\t-\n")
-    args = ["check", "--only", "eq1", "--out", out, "--no-progress", "--baseline", base]
+    args = ["check", "--quick", "--only", "eq1", "--out", out, "--no-progress", "--baseline",
+            base]
     assert main(args) == 1  # eq1 is not in the baseline: a new row is a difference
     assert "eq1: new row" in capsys.readouterr().out
     assert main([*args, "--update-baseline"]) == 0
     got = (tmp_path / "baseline.tsv").read_text().splitlines()
     row = [ln for ln in got if ln.startswith("eq1\t")]
-    assert len(row) == 1 and row[0].endswith("\t-"), got  # fast column set, full untouched
+    assert len(row) == 1 and row[0].endswith("\t-"), got  # quick column set, paper untouched
     status = row[0].split("\t")[1]
     assert main(args) == 0  # now as committed
     assert (tmp_path / "out" / "report.md").exists()
@@ -122,10 +123,10 @@ def test_cli_exit_code_nonzero_on_a_failed_row(tmp_path, monkeypatch):
 
     runner.load_checks()
     monkeypatch.setitem(registry.REGISTRY.specs, "eq1.boom",
-                        CheckSpec("eq1.boom", "Eq. (1)", "equation", "fast", boom, "tests"))
+                        CheckSpec("eq1.boom", "Eq. (1)", "equation", "quick", boom, "tests"))
     base = _baseline(tmp_path, "eq1.boom\tfailed\t-\n")  # even when the baseline says so
-    assert main(["check", "--only", "eq1.boom", "--out", str(tmp_path), "--no-progress",
-                 "--baseline", base, "--no-cache"]) == 1
+    assert main(["check", "--quick", "--only", "eq1.boom", "--out", str(tmp_path),
+                 "--no-progress", "--baseline", base, "--no-cache"]) == 1
 
 
 def test_baseline_compare_and_update(tmp_path):
@@ -133,7 +134,7 @@ def test_baseline_compare_and_update(tmp_path):
     from paper_checks.registry import CheckResult
 
     def row(i, st):
-        return CheckResult(id=i, paper_ref="", kind="claim", cost="fast", status=Status(st),
+        return CheckResult(id=i, paper_ref="", kind="claim", cost="quick", status=Status(st),
                            claim="", observed="", tolerance="", message="", artefacts=(),
                            source="t")
 
@@ -141,17 +142,17 @@ def test_baseline_compare_and_update(tmp_path):
     path.write_text("# comment\neq1\tverified\tverified\neq2\tdefinition\t-\n"
                     "fig3.x\t-\treproduced\n")
     rows = [row("eq1", "verified"), row("eq3", "erratum")]
-    diffs = {d.id: d for d in baseline.compare(rows, "fast", complete=True, path=path)}
-    assert set(diffs) == {"eq2", "eq3"}  # eq2 expected but missing, eq3 new; fig3.x full-only
+    diffs = {d.id: d for d in baseline.compare(rows, "quick", complete=True, path=path)}
+    assert set(diffs) == {"eq2", "eq3"}  # eq2 expected but missing, eq3 new; fig3.x paper-only
     assert diffs["eq2"].got is None and diffs["eq3"].expected is None
-    assert baseline.compare(rows, "fast", complete=False, path=path)[0].id == "eq3"
-    assert baseline.update(rows, "fast", complete=True, path=path) == 2
-    assert baseline.load(path) == {"eq1": {"fast": "verified", "full": "verified"},
-                                   "eq3": {"fast": "erratum", "full": "-"},
-                                   "fig3.x": {"fast": "-", "full": "reproduced"}}
-    assert baseline.compare(rows, "fast", complete=True, path=path) == []
+    assert baseline.compare(rows, "quick", complete=False, path=path)[0].id == "eq3"
+    assert baseline.update(rows, "quick", complete=True, path=path) == 2
+    assert baseline.load(path) == {"eq1": {"quick": "verified", "paper": "verified"},
+                                   "eq3": {"quick": "erratum", "paper": "-"},
+                                   "fig3.x": {"quick": "-", "paper": "reproduced"}}
+    assert baseline.compare(rows, "quick", complete=True, path=path) == []
     path.write_text("eq1 verified\n")
-    with pytest.raises(ValueError, match="id<TAB>fast<TAB>full"):
+    with pytest.raises(ValueError, match="id<TAB>quick<TAB>paper"):
         baseline.load(path)
 
 
@@ -171,7 +172,7 @@ def test_summary_counts_definition_extraction_and_extensions_apart():
     from paper_checks.report import split_summary, summary_line
 
     def row(i, st, kind="equation"):
-        return CheckResult(id=i, paper_ref="", kind=kind, cost="fast", status=Status(st),
+        return CheckResult(id=i, paper_ref="", kind=kind, cost="quick", status=Status(st),
                            claim="", observed="", tolerance="", message="", artefacts=(),
                            source="t")
 
@@ -190,7 +191,7 @@ def test_exception_is_marked_as_raised(tmp_path):
     def boom(ctx):
         raise ZeroDivisionError("x")
 
-    row = runner.run_one(CheckSpec("eq1.boom", "Eq. (1)", "equation", "fast", boom, "t"),
+    row = runner.run_one(CheckSpec("eq1.boom", "Eq. (1)", "equation", "quick", boom, "t"),
                          CheckContext(out_dir=tmp_path))
     assert row.values["raised"] == "ZeroDivisionError"
 
@@ -218,13 +219,13 @@ def test_unrecorded_mode_is_reported_once(tmp_path):
 
     path = tmp_path / "b.tsv"
     path.write_text("eq1\tverified\t-\n")
-    r = CheckResult(id="eq1", paper_ref="", kind="equation", cost="fast",
+    r = CheckResult(id="eq1", paper_ref="", kind="equation", cost="quick",
                     status=Status.VERIFIED, claim="", observed="", tolerance="", message="",
                     artefacts=(), source="t")
-    diffs = baseline.compare([r], "full", complete=True, path=path)
-    assert len(diffs) == 1 and not baseline.recorded("full", path)
-    assert "no full-mode findings recorded" in baseline.render_differences(diffs, "full",
-                                                                            path=path)
+    diffs = baseline.compare([r], "paper", complete=True, path=path)
+    assert len(diffs) == 1 and not baseline.recorded("paper", path)
+    assert "no paper-mode findings recorded" in baseline.render_differences(diffs, "paper",
+                                                                             path=path)
 
 
 def test_report_shows_the_planted_fault_score_and_ignores_a_damaged_score_file(tmp_path):
@@ -237,9 +238,9 @@ def test_report_shows_the_planted_fault_score_and_ignores_a_damaged_score_file(t
                                              '{"name": "b", "caught": false}]}')
     score = _mutation_score(tmp_path)
     assert score == {"caught": 26, "planted": 27, "missed": ["b"]}
-    md = render_markdown([], full=False, mutations=score)
+    md = render_markdown([], mode="quick", mutations=score)
     assert "**26/27 caught**; missed: b." in md
-    assert "Planted faults" not in render_markdown([], full=False)
+    assert "Planted faults" not in render_markdown([], mode="quick")
     (tmp_path / "mutations.json").write_text('{"caught": 2')  # truncated
     assert _mutation_score(tmp_path) is None
 
@@ -250,14 +251,14 @@ def test_exit_code_follows_the_recorded_findings_only(tmp_path, capsys):
     from paper_checks.cli import main
 
     table = tmp_path / "b.tsv"
-    args = ["check", "--only", "eq9", "--out", str(tmp_path / "out"), "--no-progress",
-            "--baseline", str(table)]
+    args = ["check", "--quick", "--only", "eq9", "--out", str(tmp_path / "out"),
+            "--no-progress", "--baseline", str(table)]
     stability = "eq9.stability\tverified\t-\n"     # --only eq9 runs eq9.* too
     table.write_text("eq9\tverified\t-\n" + stability)
-    assert main(args) == 0                       # fast column recorded and equal
+    assert main(args) == 0                       # quick column recorded and equal
     table.write_text("eq9\t-\t-\neq9.stability\t-\t-\n")
-    assert main(args) == 0                       # nothing recorded for fast: only said
-    assert "no fast-mode findings recorded" in capsys.readouterr().out
+    assert main(args) == 0                       # nothing recorded for quick: only said
+    assert "no quick-mode findings recorded" in capsys.readouterr().out
     table.write_text("eq9\terratum\t-\n" + stability)
     assert main(args) == 1                       # a recorded finding changed
     assert "eq9" in capsys.readouterr().out
