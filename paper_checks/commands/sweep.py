@@ -181,8 +181,8 @@ def _cmd_sweep(args) -> int:
         if args.scheduler and args.executor != "dask":
             raise ValueError(f"--scheduler needs --executor dask, got --executor "
                              f"{args.executor!r}")
-        problem = (check_out_file(args.out) if args.out else None) or (
-            check_out_dir(args.store, option="--store") if args.store else None)
+        problem = (check_out_file(args.out) if args.out is not None else None) or (
+            check_out_dir(args.store, option="--store") if args.store is not None else None)
         if problem:  # found before any task runs
             raise ValueError(problem)
         with _executor(args) as ex:

@@ -13,6 +13,7 @@ that needs it.
 from __future__ import annotations
 
 import contextlib
+import errno
 import re
 
 __all__ = ["EXECUTOR_SPECS", "executor_from_spec"]
@@ -101,6 +102,7 @@ def executor_from_spec(spec: str, *, workers: int | None = None, timeout: float 
             try:
                 client = stack.enter_context(Client(address, timeout=timeout))
             except (OSError, TimeoutError) as exc:
-                raise OSError(f"cannot reach the Dask scheduler at {address} within "
-                              f"{timeout:g} s ({type(exc).__name__})") from None
+                raise OSError(errno.ECONNREFUSED, f"cannot reach the Dask scheduler "
+                              f"within {timeout:g} s ({type(exc).__name__})",
+                              address) from None
         yield client.get_executor()
