@@ -134,3 +134,98 @@ def test_sweep_bad_root_seed_is_refused(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["sweep", "--task", "demo", "--grid", "c=0.5", "--root-seed", "-1"])
     assert exc.value.code == 2 and "--root-seed" in capsys.readouterr().err
+
+
+# --- caches that parse but lie (issue 22, item 10) -------------------------------------
+
+def _edit_npz(path, edit, keep_manifest):
+    """Rewrite the archive at ``path`` as a valid .npz with ``edit`` applied to its arrays
+    (and the manifest member kept as it was, or dropped as numpy's own tools would)."""
+    with np.load(path) as z:
+        arrays = {k: z[k] for k in z.files}
+    manifest = arrays.pop("__manifest__")
+    arrays = edit(arrays)
+    if keep_manifest:
+        arrays["__manifest__"] = manifest
+    np.savez(path, **arrays)
+    assert path.exists()
+
+
+_EDITS = {
+    "renamed key": lambda a: {("y" if k == "x" else k): v for k, v in a.items()},
+    "dropped key": lambda a: {k: v for k, v in a.items() if k != "z"},
+    "reshaped": lambda a: {**a, "x": a["x"].reshape(2, 3)},
+    "truncated array": lambda a: {**a, "x": a["x"][:4]},
+    "non-finite": lambda a: {**a, "x": np.where(np.arange(6) == 2, np.nan, a["x"])},
+    "changed value": lambda a: {**a, "x": a["x"] + 1.0},
+    "other dtype": lambda a: {**a, "x": a["x"].astype(np.float32)},
+}
+
+
+@pytest.mark.parametrize("keep_manifest", [True, False])
+@pytest.mark.parametrize("edit", sorted(_EDITS))
+def test_npz_that_parses_but_lies_is_healed(tmp_path, edit, keep_manifest):
+    calls = []
+
+    def compute():
+        calls.append(1)
+        return {"x": np.arange(6.0), "z": np.ones(2)}
+
+    ctx = _ctx(tmp_path)
+    cached(ctx, "demo", compute, a=1)
+    (path,) = tmp_path.glob("demo-*.npz")
+    _edit_npz(path, _EDITS[edit], keep_manifest)
+    with pytest.warns(CacheWarning, match=path.name):
+        out = cached(ctx, "demo", compute, a=1)
+    assert len(calls) == 2 and np.array_equal(out["x"], np.arange(6.0))
+    assert path.with_name(path.name + ".corrupt").exists()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CacheWarning)
+        cached(ctx, "demo", compute, a=1)  # healed: read without a warning
+    assert len(calls) == 2
+
+
+def test_an_entry_not_of_the_expected_shapes_is_healed(tmp_path):
+    """A caller's ``expect`` is checked on every hit (a stale entry of another size)."""
+    ctx = _ctx(tmp_path)
+    cached(ctx, "demo", lambda: {"mi": np.zeros((3, 2))}, a=1)
+    with pytest.warns(CacheWarning, match="expected"):
+        out = cached(ctx, "demo", lambda: {"mi": np.zeros((4, 2))}, a=1,
+                     expect={"mi": (4, None)})
+    assert out["mi"].shape == (4, 2)
+    with pytest.raises(TypeError, match="expected"):  # a compute that breaks its promise
+        cached(ctx, "other", lambda: {"mi": np.zeros(3)}, expect={"mi": (3, 1)})
+
+
+def test_a_non_finite_value_written_as_such_is_kept(tmp_path):
+    ctx = _ctx(tmp_path)
+    cached(ctx, "demo", lambda: {"tau": np.array([1.0, np.inf])})
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CacheWarning)
+        out = cached(ctx, "demo", lambda: pytest.fail("recomputed"))
+    assert np.isinf(out["tau"][1])
+
+
+@pytest.mark.slow
+def test_fig3_model_heals_an_edited_cache_entry(tmp_path):
+    """The regression of issue 22 item 10: an .npz of fig3.model with a reshaped array
+    made the row fail on every rerun; now the entry is healed and the row is as before."""
+    from paper_checks.checks import numerics_fig3_model as model
+
+    def run():
+        model._MEMO.clear()
+        (row,) = [r for r in runner.run_checks(mode="quick", only=["fig3.model"],
+                                               out_dir=tmp_path, progress=False)
+                  if r.id == "fig3.model"]
+        return row
+
+    first = run()
+    (path,) = (tmp_path / "cache").glob("fig3.model-*.npz")
+    _edit_npz(path, lambda a: {**a, "mi_plain": a["mi_plain"].reshape(-1)[:-1]},
+              keep_manifest=True)
+    for rows in (tmp_path / "cache" / "rows").glob("fig3.model-*.json"):
+        rows.unlink()  # the row is recomputed from the (edited) arrays
+    with pytest.warns(CacheWarning, match=path.name):
+        again = run()
+    assert again.status == first.status and again.status.value != "failed"
+    assert again.values == first.values
