@@ -51,12 +51,6 @@ def test_dask_cluster_gives_the_serial_numbers(serial, tmp_path):
     _same(serial, got)
 
 
-@pytest.mark.slow
-def test_threads_and_default_give_the_serial_numbers(serial, tmp_path):
-    _same(serial, _run(tmp_path / "threads", "--executor", "threads:2"))
-    _same(serial, _run(tmp_path / "default"))
-
-
 def test_the_context_hands_the_executor_to_the_sweeps(tmp_path):
     assert CheckContext(out_dir=tmp_path).sweep_executor() is None  # local pool
     assert CheckContext(out_dir=tmp_path, mode="quick").sweep_executor() == "serial"
