@@ -25,3 +25,21 @@ def test_readme_commands_match_ci():
     bash = re.findall(r"```bash\n(.*?)\n```", text, re.S)
     assert ci in bash, "the README's test command and .ci/run differ"
     assert any(b.endswith("predinfo check") for b in bash)
+
+
+def test_readme_check_flags_exist_and_the_modes_are_named():
+    """Every ``--flag`` the README gives ``predinfo check`` exists, and the modes and the
+    baseline's columns are named as the code names them (issue 18)."""
+    from paper_checks.baseline import MODES
+    from paper_checks.cli import build_parser
+
+    text = README.read_text()
+    parser = build_parser()
+    check = next(a for a in parser._subparsers._group_actions[0].choices.items()
+                 if a[0] == "check")[1]
+    known = {o for a in check._actions for o in a.option_strings}
+    para = text[text.index("`predinfo check` judges"):text.index("## What the report finds")]
+    used = set(re.findall(r"(?<![\w-])(--[a-z][a-z-]+)", para))
+    assert {"--quick", "--executor", "--full"} <= used
+    assert used <= known | {"--help"}, used - known
+    assert all(f"`{m}`" in para for m in MODES)
