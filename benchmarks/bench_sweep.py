@@ -12,7 +12,7 @@ noise.
 :func:`paper_sweep` times the Fig. 3 arena sweep of ``predinfo check`` at ``scale`` times
 the paper's size (``scale`` x 5 robots per gain, the paper's 20 gains and 600 000 steps:
 ``scale=10`` is the 10 x paper-size sweep of issue 18) on any executor that
-:func:`predinfo_theory.sweeps.executor_from_spec` names, e.g. a Dask cluster.
+:func:`predinfo_theory.sweeps.spec.executor_from_spec` names, e.g. a Dask cluster.
 
 Usage::
 
@@ -50,7 +50,7 @@ def paper_sweep(scale: int = 10, *, executor: str = "local", n_steps: int | None
         Robots per gain = ``scale`` x 5 (the paper's 5), as ``scale`` replicate tasks per
         block of gains (4 blocks, as ``predinfo check``): ``4 * scale`` tasks.
     executor : str, default "local"
-        An executor spec (:data:`predinfo_theory.sweeps.EXECUTOR_SPECS`), e.g.
+        An executor spec (:data:`predinfo_theory.sweeps.spec.EXECUTOR_SPECS`), e.g.
         ``"dask://HOST:PORT"``.
     n_steps : int, optional
         Steps per run (default the paper's 600 000; smaller for a smoke run).
@@ -63,7 +63,7 @@ def paper_sweep(scale: int = 10, *, executor: str = "local", n_steps: int | None
         ``seconds`` (wall), ``robot_steps`` and ``robot_steps_per_s``, ``tasks``.
     """
     from paper_checks.checks import _arena_sweep as S
-    from predinfo_theory.sweeps import executor_from_spec
+    from predinfo_theory.sweeps.spec import executor_from_spec
 
     if isinstance(scale, bool) or not isinstance(scale, int) or scale < 1:
         raise ValueError(f"scale must be a positive integer, got {scale!r}")

@@ -216,9 +216,9 @@ def _cmd_sweep(args) -> int:
 
 def _executor(args):
     """Context manager: the executor argument of ``sweep`` for the chosen --executor
-    (:func:`predinfo_theory.sweeps.executor_from_spec`; ``dask --scheduler ADDRESS`` is
+    (:func:`predinfo_theory.sweeps.spec.executor_from_spec`; ``dask --scheduler ADDRESS`` is
     ``dask://ADDRESS``)."""
-    from predinfo_theory.sweeps import executor_from_spec
+    from predinfo_theory.sweeps.spec import executor_from_spec
 
     spec = args.executor
     if spec == "dask" and args.scheduler:

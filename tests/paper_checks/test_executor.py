@@ -62,7 +62,7 @@ def test_the_context_hands_the_executor_to_the_sweeps(tmp_path):
 def test_executor_specs():
     from concurrent.futures import ThreadPoolExecutor
 
-    from predinfo_theory.sweeps import executor_from_spec
+    from predinfo_theory.sweeps.spec import executor_from_spec
 
     for spec, want in (("serial", "serial"), ("local", "local"), ("3", 3)):
         with executor_from_spec(spec) as ex:

@@ -18,8 +18,13 @@ import pytest
 
 from paper_checks import runner
 from paper_checks.cli import main
-from predinfo_theory.sweeps import NotARegularFileError, sweep
-from predinfo_theory.sweeps.files import atomic_write, check_target, file_kind
+from predinfo_theory.sweeps import sweep
+from predinfo_theory.sweeps.files import (
+    NotARegularFileError,
+    atomic_write,
+    check_target,
+    file_kind,
+)
 
 
 def _device(path):
