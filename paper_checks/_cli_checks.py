@@ -131,3 +131,26 @@ def parse_only(text: str | None) -> list[str] | None:
         raise ValueError(f"--only must name at least one check id or paper item, got "
                          f"{text!r}")
     return ids
+
+
+#: what ``predinfo check`` writes in its ``--out`` directory (files, then directories)
+REPORT_FILES = ("results.json", "report.md", "mutations.json")
+REPORT_DIRS = ("figures", "cache")
+
+
+def check_report_dir(path: str | os.PathLike, *, option: str = "--out") -> str | None:
+    """:func:`check_out_dir`, and the report's own files and directories inside it must be
+    absent or of the right kind (a device node at ``results.json`` is found before any
+    work, not after the first check)."""
+    problem = check_out_dir(path, option=option)
+    if problem:
+        return problem
+    for name in REPORT_FILES:
+        problem = check_out_file(Path(path) / name, option=option)
+        if problem:
+            return problem
+    for name in REPORT_DIRS:
+        d = Path(path) / name
+        if d.exists() and not d.is_dir():
+            return f"{option} {path}: {d} exists and is not a directory"
+    return None

@@ -19,7 +19,13 @@ import contextlib
 import sys
 from pathlib import Path
 
-from ._cli_checks import check_baseline, check_out_dir, fs_error_line, parse_only, seed_type
+from ._cli_checks import (
+    check_baseline,
+    check_report_dir,
+    fs_error_line,
+    parse_only,
+    seed_type,
+)
 
 
 def _add_check(sub):
@@ -77,7 +83,7 @@ def _cmd_check(args) -> int:
     if args.full:
         print("predinfo check: note: --full is deprecated; the paper's size is the default "
               "now (--quick for the reduced run)", file=sys.stderr)
-    problem = check_out_dir(args.out)
+    problem = check_report_dir(args.out)
     if problem:
         return _error(problem)
     if args.mutations:

@@ -27,7 +27,7 @@ from pathlib import Path
 from predinfo_theory.sweeps.files import NotARegularFileError
 
 from . import checks as _checks_pkg
-from .cache import atomic_write_bytes, load_json, module_hash
+from .cache import atomic_write_bytes, load_json, module_hash, source_hash
 from .items import ITEMS, item_of
 from .paths import DEFAULT_OUT
 from .registry import REGISTRY, CheckContext, CheckResult, CheckSpec, Outcome, Status, mode_of
@@ -102,8 +102,8 @@ def _row_cache(ctx: CheckContext, spec: CheckSpec) -> Path:
     module = getattr(spec.fn, "__module__", "") or ""
     try:
         code = module_hash(module)
-    except ValueError:  # a check defined outside the packages (tests): no row cache key
-        code = "nokey"
+    except ValueError:  # a check defined outside the packages (tests): every module counts
+        code = source_hash()
     return ctx.cache_dir / "rows" / f"{safe}-{ctx.mode}-{ctx.seed}-{code}.json"
 
 

@@ -31,14 +31,14 @@ def register(sub) -> None:
 
 
 def _cmd_figure(args) -> int:
-    from .._cli_checks import check_out_dir, fs_error_line
+    from .._cli_checks import check_report_dir, fs_error_line
     from ..report import render_table
     from ..runner import run_checks
 
     if args.full:
         print("predinfo figure: note: --full is deprecated; the paper's size is the "
               "default now (--quick for the reduced run)", file=sys.stderr)
-    problem = check_out_dir(args.out)
+    problem = check_report_dir(args.out)
     if problem:
         print(f"predinfo figure: error: {problem}", file=sys.stderr)
         return 2

@@ -94,9 +94,11 @@ def test_sweep_store_task_file_on_a_device_is_refused(tmp_path):
     _intact(task)
 
 
-@pytest.mark.parametrize("name", ["results.json", "report.md"])
-def test_check_report_files_on_a_device_exit_2(tmp_path, capsys, name):
+@pytest.mark.parametrize("name", ["results.json", "report.md", "mutations.json"])
+def test_check_report_files_on_a_device_exit_2_before_any_work(tmp_path, capsys, name,
+                                                                monkeypatch):
     dev = _device(tmp_path / name)
+    monkeypatch.setattr(runner, "run_checks", lambda **kw: pytest.fail("work started"))
     code = main(["check", "--quick", "--only", "eq1", "--out", str(tmp_path),
                  "--no-progress"])
     assert code == 2
@@ -177,3 +179,11 @@ def test_a_regular_out_file_is_still_written(tmp_path, capsys):
     assert main(["sweep", "--task", "demo", "--grid", "c=0.5", "--executor", "serial",
                  "--no-progress", "--out", str(target)]) == 0
     assert json.loads(target.read_text())["task"] == "demo"
+
+
+def test_report_written_later_on_a_device_is_still_refused(tmp_path):
+    """The runner's own writes refuse too (a device made after the command's checks)."""
+    dev = _device(tmp_path / "report.md")
+    with pytest.raises(NotARegularFileError):
+        runner.run_checks(mode="quick", only=["eq1"], out_dir=tmp_path, progress=False)
+    _intact(dev)
