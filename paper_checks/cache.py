@@ -232,11 +232,11 @@ def _describe(arrays: dict) -> dict:
     h = hashlib.sha256()
     desc = {}
     for k in sorted(arrays):
-        a = np.ascontiguousarray(arrays[k])
+        a = np.asarray(arrays[k])  # (ascontiguousarray would make a 0-d array 1-d)
         finite = bool(np.isfinite(a).all()) if a.dtype.kind in "fc" else True
         desc[k] = {"shape": list(a.shape), "dtype": a.dtype.str, "finite": finite}
         h.update(k.encode() + b"\0" + a.dtype.str.encode() + repr(a.shape).encode())
-        h.update(a.tobytes())
+        h.update(a.tobytes(order="C"))
     return {"arrays": desc, "sha256": h.hexdigest()}
 
 

@@ -198,12 +198,12 @@ def test_an_entry_not_of_the_expected_shapes_is_healed(tmp_path):
 
 
 def test_a_non_finite_value_written_as_such_is_kept(tmp_path):
-    ctx = _ctx(tmp_path)
-    cached(ctx, "demo", lambda: {"tau": np.array([1.0, np.inf])})
+    ctx = _ctx(tmp_path)  # and a 0-d array (the arena sweep's ``decimate``) stays 0-d
+    cached(ctx, "demo", lambda: {"tau": np.array([1.0, np.inf]), "d": np.array(5)})
     with warnings.catch_warnings():
         warnings.simplefilter("error", CacheWarning)
         out = cached(ctx, "demo", lambda: pytest.fail("recomputed"))
-    assert np.isinf(out["tau"][1])
+    assert np.isinf(out["tau"][1]) and out["d"].shape == ()
 
 
 @pytest.mark.slow
