@@ -4,6 +4,9 @@
 status, claim, observed, tolerance, message, artefacts, source, values, seconds}, ...]}``).
 :func:`load_results` turns it into a :class:`pandas.DataFrame` with one row per check
 (pandas is imported only when it is called: ``pip install "predinfo_theory[pandas]"``).
+
+May import: the standard library, pandas (inside :func:`load_results`),
+:mod:`paper_checks.registry`.
 """
 
 from __future__ import annotations
@@ -50,7 +53,8 @@ def load_results(path: str | Path = DEFAULT):
         (a categorical in the order of :class:`~paper_checks.Status`), ``claim``,
         ``observed``, ``tolerance``, ``message``, ``artefacts`` (list), ``source``,
         ``seconds`` and ``values`` (dict of the check's key numbers).  The run's mode
-        (``"fast"`` or ``"full"``) and completeness are in ``df.attrs``.
+        (``"paper"`` or ``"quick"``), completeness and wall time (``"wall_seconds"``) are in
+        ``df.attrs``.
 
     Raises
     ------
@@ -73,7 +77,8 @@ def load_results(path: str | Path = DEFAULT):
         df = pd.DataFrame(columns=["id", "status"])
     df["status"] = pd.Categorical(df["status"], categories=[s.value for s in Status])
     df = df.set_index("id")
-    df.attrs.update({k: doc[k] for k in ("mode", "complete", "paper") if k in doc})
+    df.attrs.update({k: doc[k] for k in ("mode", "complete", "paper", "wall_seconds")
+                     if k in doc})
     return df
 
 
