@@ -121,8 +121,9 @@ def _hash_closure(module: str, root: Path) -> str:
     h = hashlib.sha256(predinfo_theory.__version__.encode())
     for name in sorted(import_closure(module, root=root)):
         p = files[name]
-        for src in (p, p.with_suffix(".pyi")):
-            if src.exists():
+        data = sorted(p.parent.glob("*.json")) if p.name == "__init__.py" else []
+        for src in (p, p.with_suffix(".pyi"), *data):  # a package's data files (the paper
+            if src.exists():                          # table) are part of its source
                 h.update(str(src.relative_to(root)).encode() + b"\0" + src.read_bytes())
     return h.hexdigest()[:16]
 

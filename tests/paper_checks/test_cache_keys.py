@@ -86,6 +86,18 @@ def test_an_edit_of_what_the_arena_imports_changes_its_key(tree, rel, old, new):
     assert cache.module_hash(ARENA_ROWS, root=tree) == before
 
 
+def test_an_edit_of_the_paper_table_changes_the_key_of_a_check_that_reads_it(tree):
+    module = "paper_checks.checks.symbolic_gaussian"  # reads printed forms from the table
+    assert "predinfo_theory.paper" in cache.import_closure(module, root=tree)
+    before = cache.module_hash(module, root=tree)
+    undo = _edit(tree, "predinfo_theory/paper/ay2008.json", "sqrt(3*(c - 1)/c**3)",
+                 "sqrt(3*(c - 1)/c**2)")
+    try:
+        assert cache.module_hash(module, root=tree) != before
+    finally:
+        undo()
+
+
 def test_a_module_outside_the_packages_is_refused():
     with pytest.raises(ValueError, match="module must be"):
         cache.import_closure("numpy")
