@@ -16,6 +16,24 @@
 #
 # Ay et al. (2008), Section 5 and Appendix A.4.
 #
+# **Prerequisites.** Notebooks 1-4 (fixed points, the closed forms (25)-(26), the exact MI
+# and its maximum, the arena); gradient ascent and the chain rule; pitchfork bifurcations;
+# the idea of an adiabatic (slow-parameter) average.
+#
+# **Learning objectives.** After this unit you can
+# 1. derive rule (30) from eq. (29) and the closed forms, and its stationary point
+#    $c^* = 1.191$;
+# 2. predict where the online rule ends up at a given noise (the zero of its mean drift)
+#    and compare it with the MI maximum: the rule is near the maximum only for moderate
+#    noise, and *not* at the paper's $\sigma = 0.06$;
+# 3. keep apart the two "exact gradients" (the true-MI gradient and the total derivative
+#    of closed form (26));
+# 4. explain the embodied lesson: on the robot the rule stops at $c \approx 1.20$, where
+#    the robot is deadlocked most of the time and explores almost nothing.
+#
+# **Class time.** 80 min (40 min derivation and end points, 40 min exercises).  Symbols
+# and terms: the shared glossary `docs/glossary.md` (*Glossary and notation* in the docs).
+#
 # **Terminology.**
 #
 # - **Gradient ascent** (eq. 29): change the controller gain in the direction that
@@ -31,8 +49,15 @@
 #   $x_t$ and output $y_t$ are correlated (a Hebbian rule would strengthen it).
 # - **Stationary point**: where the rule stops on average.  With $x$ at its fixed point,
 #   $1 = 2cx^2$ and $x = \tanh(cx)$, printed as $c = 1.191$.
-# - **Exact gradient**: eq. (29) with the *true* MI of the noisy loop (transfer operator,
-#   notebook 3) instead of the closed forms: it climbs to the real MI maximum.
+# - **"Exact gradient" means two different things**, named apart in this course:
+#   (a) the **true-MI gradient**, eq. (29) with the exact MI of the noisy loop (transfer
+#   operator, notebook 3) instead of the closed forms: `exact_gradient_ascent` climbs
+#   with it to the real MI maximum $c_I$;
+#   (b) the **total derivative of closed form (26)**, which also differentiates the fixed
+#   point $x^*(c)$ (the remark at the end of A.4): it is negative for every $c > 1$ and
+#   drives $c$ to the bifurcation point.
+# - **MI maximum** $c_I$ (`mi_maximum`): the report's "effective bifurcation point"
+#   (1.058 at $\sigma = 0.06$), not the onset of bimodality (1.0018).
 
 # %%
 import matplotlib.pyplot as plt
@@ -40,6 +65,7 @@ import numpy as np
 import sympy as sp
 
 from predinfo_theory import (
+    arena,
     exact_gradient_ascent,
     exact_mutual_information,
     fixed_points,
@@ -96,6 +122,11 @@ d_stat = show_derivation("eq30.stationary")
 c_star, x_star = learning_rule_fixed_point()
 print(f"c* = {c_star:.12f}, x* = {x_star:.12f}   (printed: c = 1.191)")
 
+
+def at(value, grid=SIGMAS):
+    """Index of the grid value nearest to ``value`` (a changed grid never breaks a cell)."""
+    return int(np.argmin(np.abs(np.asarray(grid) - value)))
+
 # %%
 c_line = np.linspace(1.0001, 2.5, 300)
 fig, ax = plt.subplots(figsize=(5.5, 4))
@@ -110,9 +141,10 @@ plt.tight_layout()
 
 # %% [markdown]
 # **Including the dependence of the fixed point on $c$** (the paper's remark at the end of
-# A.4): the total derivative $dL/dc$ is negative for every $c > 1$, so the *exact* gradient
-# of the closed form (26) drives $c$ to the bifurcation point $c = 1$ from both sides, not
-# to 1.191.
+# A.4): the total derivative $dL/dc$ is negative for every $c > 1$, so the **total
+# derivative of closed form (26)** (meaning (b) above, not the true-MI gradient) drives
+# $c$ to the bifurcation point $c = 1$ from both sides, not to 1.191
+# [report `A.4.total_derivative`: verified].
 
 # %%
 d_total = show_derivation("A.4.total_derivative")
@@ -144,7 +176,7 @@ plt.tight_layout()
 # For each noise level: the time average of $c$ over the second half of a run of rule (30)
 # (chains started below and above), the maximiser of the exact MI (`mi_maximum`), and
 # the end point of gradient ascent on the exact MI (`exact_gradient_ascent`, eq. 29 with
-# the true $I$).  The rule's end point is also predicted without simulation: the zero of
+# the true $I$: the true-MI gradient).  The rule's end point is also predicted without simulation: the zero of
 # its mean drift $\langle 1 - 2c\,x\tanh(cx)\rangle$ under the exact stationary density
 # (the rule is slow, so $x$ sees a nearly constant $c$).
 
@@ -188,15 +220,27 @@ for k, s in enumerate(SIGMAS):
 # %% [markdown]
 # The rule lands near $c^* = 1.191$ whatever the noise, while the MI maximum moves from
 # just above $c = 1$ (small noise) to larger $c$ (large noise).  So the rule is close to
-# the MI maximum only for fairly strong noise ($\sigma \approx 0.2$); for the paper's
-# $\sigma = 0.06$ it overshoots into the bimodal regime and reaches about two thirds of the
-# maximal MI, as the paper anticipates ("not correct if the noise is small", Sec. 5).
-# Gradient ascent on the exact MI finds the maximum at every noise level.
+# the MI maximum only for fairly strong noise ($\sigma \gtrsim 0.16$), as the paper's
+# caveat says ("appropriate for some moderate noise but not correct if the noise is
+# small", Sec. 5: [report `sec5.vicinity.moderate`: reproduced],
+# [report `sec5.small_noise`: reproduced]).
+#
+# **But at its own noise the paper claims the opposite of what we find.**  For
+# $\sigma = 0.06$, the noise of its experiments, the paper argues that 1.191 "is in the
+# region of the effective bifurcation point found in the experiments" and that the rule
+# "drives c into the vicinity of the maximum mutual information".  It does not: the rule
+# ends at $c \approx 1.197$, the MI maximum is at 1.058, and the rule's end point has
+# lost about 0.7 bit, a third of the maximal MI [report `sec5.vicinity`: not-reproduced];
+# the robot's MI maximum is at $1.057 \pm 0.006$, 0.13 from 1.191
+# [report `sec5.bifurcation`: not-reproduced].  The miss at $\sigma = 0.06$ is a finding,
+# not something the paper anticipated.  Gradient ascent on the exact MI (the true-MI
+# gradient) finds the maximum at every noise level.
 #
 # ## The rule in the arena
 #
 # `learn_arena` runs the same rule in the robot (both wheels share one gain, the rule
-# averaged over the wheels).  The gain settles near $c^*$ within a few thousand steps.
+# averaged over the wheels).  The gain settles near $c^*$ within a few thousand steps:
+# on the robot too learning stops near 1.191 [report `sec5.arena.stationary`: reproduced].
 
 # %%
 robot = learn_arena(0.8, 0.06, N_ARENA, eps=0.002, rng=SEED, entropy_steps=0)
@@ -207,6 +251,31 @@ ax.set(xlabel="step", ylabel="c(t)", title="rule (30) in the arena robot")
 ax.legend()
 plt.tight_layout()
 print(f"robot: c over the second half = {robot.c_mean[0]:.4f} +- {robot.c_std[0]:.4f}")
+
+# %% [markdown]
+# **The embodied lesson.**  Where does the learned gain put the robot?  The paper's
+# claim is that the rule drives the robot into the working regime of the experiments,
+# where it explores best.  It does not [report `sec5.arena`: not-reproduced]: the report's
+# sweep (3 robots per gain) finds the spatial-entropy maximum at $c = 1.069$, while at the
+# learned $c \approx 1.20$ the spatial entropy is 2 % of that maximum and **the robot is
+# deadlocked 96 % of the time** (pushing against a wall or an obstacle with its wheels
+# turning; 47 % at $c = 1.15$).  The rule maximises the MI of a *model* that has no walls;
+# the body in its arena turns the same gain into a stuck robot.  Below: three robots at
+# the learned gain and at the MI maximum, run with fixed gains for as many steps (a short
+# run deadlocks less than the report's long sweep: the robot first has to drive into a
+# wall; the spatial entropy already tells the story).
+
+# %%
+c_learned = float(robot.c_mean[0])
+c_i = mi_maximum(0.06).c
+fixed = arena.run(np.array([c_learned, c_i]), 0.06, N_ARENA, n_chains=3, rng=SEED,
+                  record_poses=False, progress=False)
+dead_fixed = fixed.deadlock_fraction().mean(axis=1)
+space_fixed = fixed.spatial_entropy(cells=10).mean(axis=1)
+for k, (name, c) in enumerate((("learned", c_learned), ("MI maximum", c_i))):
+    print(f"{name:10s} c = {c:.3f}: deadlocked {100 * dead_fixed[k]:.0f} % of the time, "
+          f"spatial entropy {space_fixed[k]:.2f} bit, contact "
+          f"{fixed.contact_fraction()[k].mean():.2f}  (3 robots, {N_ARENA} steps)")
 
 # %% [markdown]
 # ## Checks against analytic truth
@@ -226,7 +295,9 @@ print(f"robot: c over the second half = {robot.c_mean[0]:.4f} +- {robot.c_std[0]
 #   $\sigma$.
 # - The rule overshoots the maximum for $\sigma \le 0.1$; at $\sigma = 0.06$ the exact MI
 #   where it lands is below 75 % of the maximum.
-# - In the arena the learned gain ends within 0.05 of $c^*$.
+# - In the arena the learned gain ends within 0.05 of $c^*$; run with fixed gains, the
+#   robots at the learned gain are deadlocked more and explore less than at the MI
+#   maximum.
 
 # %%
 for d in (*d_parts.values(), *d_rules.values(), d_stat, d_total):
@@ -244,8 +315,85 @@ assert c_peak[0] < 1.02 and np.all(np.diff(c_peak) > 0)
 
 over = SIGMAS <= 0.1
 assert np.all(c_rule[over] > c_peak[over])
-k06 = list(SIGMAS).index(0.06)
-assert exact_mutual_information(c_rule[k06], 0.06) < 0.75 * peaks[k06].mi
+k06 = at(0.06)
+s06 = SIGMAS[k06]
+assert exact_mutual_information(c_rule[k06], s06) < 0.75 * peaks[k06].mi
 
 assert abs(robot.c_mean[0] - c_star) < 0.05
+assert dead_fixed[0] > dead_fixed[1] and space_fixed[0] < space_fixed[1], (dead_fixed,
+                                                                            space_fixed)
 print("all checks passed")
+
+# %% [markdown]
+# ## Exercises
+#
+# ### Exercise 1 (the learning rate only sets the speed)
+# Run rule (30) at $\sigma = 0.06$ with $\varepsilon = 0.01$ and $\varepsilon = 0.0025$
+# from $c_0 = 0.8$ and $1.6$.  Compare the time averages of $c$ and the times to get
+# within 0.02 of the end point.  How does the time scale with $\varepsilon$?
+# ([report `sec5.eps_speed`: reproduced].)
+#
+# ### Exercise 2 (predict before you run)
+# For $\sigma = 0.15$, first *predict* where the rule ends up with `rule_adiabatic_point`,
+# then run it and compare.  At which noise level does the rule's end point meet the MI
+# maximum (scan `rule_adiabatic_point(s) - mi_maximum(s).c`)?
+#
+# ### Exercise 3 (the two exact gradients)
+# At $c = 1.03$ and $\sigma = 0.06$ compute (a) the true-MI gradient (finite difference
+# of `exact_mutual_information`) and (b) the total derivative of closed form (26),
+# $1 - \tfrac12\log_2(1 - L^2)$ with $L = c\,(1 - \tanh^2(c\,x^*(c)))$ and $x^*(c)$ the
+# positive fixed point (`fixed_points(c)[-1]`).  Do they agree in sign?  Where does each
+# one lead gradient ascent?
+
+# %% [markdown]
+# ## Teacher's key
+#
+# Each answer is computed and checked; the cells run with the notebook.
+
+# %%
+# Exercise 1: two learning rates
+runs_eps = {e: learn_map(np.array([0.8, 1.6]), 0.06, N_LEARN, eps=e, decimate=10,
+                         rng=SEED + 2) for e in (0.01, 0.0025)}
+for e, res in runs_eps.items():
+    end = res.c_mean.mean()
+    near = np.abs(res.c_trace - end) < 0.02
+    t_reach = max(res.t[np.argmax(near[:, j])] for j in range(near.shape[1]))
+    print(f"eps = {e}: <c> = {end:.4f}, reached within 0.02 after {t_reach} steps "
+          f"(eps * t = {e * t_reach:.2f})")
+# Answer: the same end point (to the fluctuations); the time to get there scales as
+# 1/eps (eps * t roughly constant), as the paper says: eps sets the speed only.
+ends = [res.c_mean.mean() for res in runs_eps.values()]
+assert abs(ends[0] - ends[1]) < 0.01, ends
+
+# %%
+# Exercise 2: predict, then run, at sigma = 0.15
+pred = rule_adiabatic_point(0.15)
+run15 = learn_map(np.array([0.8, 1.6]), 0.15, N_LEARN, eps=EPS, rng=SEED + 3)
+print(f"sigma = 0.15: predicted {pred:.4f}, rule {run15.c_mean.mean():.4f}, MI maximum "
+      f"{mi_maximum(0.15).c:.4f}")
+gaps = {s: rule_adiabatic_point(s) - mi_maximum(s).c for s in (0.1, 0.15, 0.2)}
+print("rule end point - MI maximum:", {s: round(g, 3) for s, g in gaps.items()})
+# Answer: the prediction holds to the fluctuations; the gap closes between sigma = 0.15
+# and 0.2 (the report interpolates 0.16): only there is the rule "near the maximum".
+assert abs(run15.c_mean.mean() - pred) < 0.01
+assert gaps[0.1] > 0.05 and abs(gaps[0.2]) < 0.05
+
+# %%
+# Exercise 3: the two exact gradients at c = 1.03
+def closed_form_26(c):
+    u = fixed_points(c)[-1]
+    lin = c * (1 - np.tanh(c * u) ** 2)
+    return 1 - 0.5 * np.log2(1 - lin**2)
+
+
+dc = 1e-4
+g_true = (exact_mutual_information(1.03 + dc, 0.06)
+          - exact_mutual_information(1.03 - dc, 0.06)) / (2 * dc)
+g_26 = (closed_form_26(1.03 + dc) - closed_form_26(1.03 - dc)) / (2 * dc)
+print(f"c = 1.03: true-MI gradient {g_true:+.3f} bit, total derivative of (26) "
+      f"{g_26:+.3f} bit per unit c")
+# Answer: opposite signs.  The true-MI gradient points up towards the MI maximum
+# (1.058); the total derivative of (26) points down to the bifurcation point c = 1,
+# where (26) diverges only in the noiseless limit the closed form assumes.
+assert g_true > 0 > g_26
+
