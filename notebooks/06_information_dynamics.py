@@ -21,6 +21,23 @@
 # and collide, and the body couples them.  Here we ask what the measures of information
 # dynamics see in its sensor streams, and compare with the exact values of the model.
 #
+# **Prerequisites.** Notebooks 2-4 (predictive information of a Markov chain, the exact
+# MI, the arena robot); conditional mutual information; kNN (KSG,
+# Kozachenko-Leonenko) estimators; permutation tests.
+#
+# **Learning objectives.** After this unit you can
+# 1. measure transfer entropy, predictive information, active storage and entropy rate
+#    of the robot's wheel sensors and compare them with the model's exact values;
+# 2. test for memory beyond one step with the conditional MI
+#    $I(X_{t+1}; X_{t-1}\mid X_t)$ and a permutation null, and state the result as
+#    what the test can and cannot detect at this run length;
+# 3. explain why a Gaussian (covariance) estimate misreads a bimodal process.
+#
+# **Class time.** 70 min (35 min walkthrough, 35 min exercises).  Symbols and terms: the
+# shared glossary `docs/glossary.md` (*Glossary and notation* in the docs); entropies here
+# are *differential*.  Wheel 1 = left = index 0, wheel 2 = right = index 1; $k$ is the
+# past (for TE: target-history) length, $l$ the future (for TE: source-history) length.
+#
 # **Terminology.**
 #
 # - **Predictive information** $\mathrm{PI}(k, l) = I(X_{t-k+1..t}; X_{t+1..t+l})$ (Sec. 2):
@@ -53,6 +70,7 @@ from predinfo_theory import (
 )
 from predinfo_theory.information import (
     KSG,
+    ConditionalMutualInformation,
     EntropyRate,
     Gaussian,
     KozachenkoLeonenko,
@@ -74,6 +92,7 @@ N_STEPS, BURN = 10_000, 1_000
 SEED = 4
 LENGTHS = (1, 2, 3)  # past = future lengths of the KSG predictive information
 LONG = (1, 2, 4, 8)  # ... of the Gaussian one (cheap in high dimension)
+N_PERM = 19  # permutations of the Markov test (p >= 1/20)
 
 # %% [markdown]
 # ## The robot and its model, side by side
@@ -154,10 +173,10 @@ for c in GAINS:
 #   not make one wheel's past informative about the other's next value beyond its own
 #   past.
 # - **Memory**: the Gaussian predictive information grows by less than 0.05 bit from
-#   $k = 1$ to $k = 8$ and $h(2) \approx h(1) \approx \tfrac12\log_2(2\pi e\sigma^2)$: at
-#   $dt = 0.01$ the servos follow their targets within a step, and the noisy sensor process
-#   is first-order Markov to this resolution — the paper's one-step reduction holds for
-#   the robot too, rather than the loop carrying much memory beyond it.
+#   $k = 1$ to $k = 8$ and $h(2) \approx h(1) \approx \tfrac12\log_2(2\pi e\sigma^2)$.
+#   That is *linear* evidence only (a covariance cannot see nonlinear memory), so it
+#   cannot settle the paper's remark that "the physical [system] is non-Markovian"
+#   (Sec. 6).  The direct test follows.
 # - **Below and at the bifurcation** ($c \le 1.075$) the robot's PI (KSG) is the model's
 #   exact value to $\lesssim 0.1$ bit.  The Gaussian estimate overshoots by 0.4 bit at
 #   $c = 1.075$, where the stationary density is already bimodal: the MI of a covariance
@@ -166,6 +185,42 @@ for c in GAINS:
 #   the run and its PI is about one bit below the exact value: the extra bit of eq. (26)
 #   needs mode switches, which a run shorter than the mixing time does not see (notebook 3).
 
+# %% [markdown]
+# ## A direct Markov test: $I(X_{t+1}; X_{t-1} \mid X_t)$
+#
+# For a first-order Markov chain the value two steps back adds nothing once the present is
+# known: $I(X_{t+1}; X_{t-1}\mid X_t) = 0$.  KSG estimates this conditional MI (left
+# wheel); a permutation null (`ConditionalMutualInformation.significance`, rows of
+# $X_{t-1}$ permuted, `N_PERM` shuffles) shows what "zero" looks like for this estimator
+# at this length.  The model run (Markov by construction) is the control.
+
+# %%
+cmi = ConditionalMutualInformation()
+markov = {}
+for c in GAINS:
+    for who, s_ in (("robot", robot[c]), ("model", model[c])):
+        x = s_[:, 0]
+        markov[who, c] = cmi.significance(x[2:], x[:-2], x[1:-1], KSG(4), N_PERM, rng=SEED)
+    res = markov["robot", c]
+    print(f"c = {c:5.3f}: robot I(X_t+1; X_t-1 | X_t) = {res.estimate:+.4f} bit (p = "
+          f"{res.p_value:.2f}, null 95 % {np.quantile(res.null_distribution, 0.95):+.4f});"
+          f"  model {markov['model', c].estimate:+.4f} (p = {markov['model', c].p_value:.2f})")
+
+# %% [markdown]
+# - **Memory** beyond one step is **not detectable at this resolution**: at every gain
+#   the robot's $I(X_{t+1}; X_{t-1}\mid X_t)$ is within about 0.03 bit of zero, like the
+#   Markov model run; where it falls at the edge of the permutation null (a $p$ of 0.05
+#   is the smallest 19 shuffles can give, and four gains are tested) the excess over the
+#   null is a hundredth of a bit, compared with 0.3 bit for the non-Markov control of
+#   Exercise 1.  With $9\,000$ samples
+#   and KSG this rules out memory of more than a few hundredths of a bit two steps back; it
+#   does not show that the robot is Markov (longer runs, longer pasts and other
+#   resolutions could find memory, and the paper's remark is about the physical system as
+#   a whole).  The paper's one-step measurement is therefore not contradicted at this
+#   resolution (for the Markov model, PI = one-step MI holds by construction:
+#   [report `A.1.simulation`: verified]).
+
+
 # %%
 for c in GAINS:
     for name in ("L->R", "R->L"):
@@ -173,9 +228,81 @@ for c in GAINS:
         assert abs(te["model", c, name]) < 0.05, (c, name, te["model", c, name])
     assert pi_gauss[c][-1] - pi_gauss[c][0] < 0.05, (c, pi_gauss[c])
     assert abs(h_rate[c][0] - exact_h) < 0.1, (c, h_rate[c])
-for c in (0.8, 1.0, 1.075):
+    for who in ("robot", "model"):  # no memory two steps back detectable (KSG, 9000 samples)
+        assert abs(markov[who, c].estimate) < 0.04, (who, c, markov[who, c].estimate)
+def near(value):
+    """The grid gain nearest to ``value`` (dict keys are grid values; any grid works)."""
+    return GAINS[int(np.argmin(np.abs(GAINS - value)))]
+
+
+for c in map(near, (0.8, 1.0, 1.075)):
     assert abs(pi_ksg[c][0] - exact_pi[c]) < 0.1, (c, pi_ksg[c][0], exact_pi[c])
-for c in (0.8, 1.0):  # the model run mixes (mixing time < 100 steps): KSG finds the exact MI
+for c in map(near, (0.8, 1.0)):  # the model run mixes (mixing time < 100 steps): KSG finds the exact MI
     assert abs(pi_model[c] - exact_pi[c]) < 0.1, (c, pi_model[c], exact_pi[c])
-assert abs(exact_pi[1.2] - pi_ksg[1.2][0] - 1.0) < 0.15, (exact_pi[1.2], pi_ksg[1.2][0])
+c_hi = near(1.2)
+assert abs(exact_pi[c_hi] - pi_ksg[c_hi][0] - 1.0) < 0.15, (exact_pi[c_hi], pi_ksg[c_hi][0])
 print("all checks passed")
+
+# %% [markdown]
+# ## Exercises
+#
+# ### Exercise 1 (the Markov test can see memory)
+# Apply the same test to a process that is *not* Markov: the sum of two independent
+# AR(1) channels ($c = 0.9$ and $c = -0.6$, `predinfo_theory.simulate.simulate_linear`,
+# as in notebook 2), 9 000 samples.  Is $I(X_{t+1}; X_{t-1}\mid X_t)$ outside the
+# permutation null?  What does that tell you about the test's power on the robot?
+#
+# ### Exercise 2 (resolution depends on the run length)
+# Repeat the robot's test at $c \approx 1.0$ on only the first 2 000 samples.  How does
+# the 95 % quantile of the null change?  What is the smallest memory you could detect?
+#
+# ### Exercise 3 (a covariance misreads a bimodal law)
+# At $c \approx 1.075$ compare the Gaussian estimate PI(1, 1) of the robot with KSG's and
+# with the exact value.  Why does the Gaussian estimator overshoot where the stationary
+# density is bimodal, and why does it not at $c = 0.8$?
+
+# %% [markdown]
+# ## Teacher's key
+#
+# Each answer is computed and checked; the cells run with the notebook.
+
+# %%
+# Exercise 1: the Markov test on a non-Markov control
+from predinfo_theory.simulate import simulate_linear
+
+pair = simulate_linear(np.array([0.9, -0.6]), 1.0, N_STEPS - BURN, rng=SEED)[:, :, 0]
+y = pair.sum(axis=1)
+ctrl = cmi.significance(y[2:], y[:-2], y[1:-1], KSG(4), N_PERM, rng=SEED)
+print(f"sum of two AR(1): I(Y_t+1; Y_t-1 | Y_t) = {ctrl.estimate:.4f} bit, p = "
+      f"{ctrl.p_value:.2f}, null max {ctrl.null_distribution.max():+.4f}")
+# Answer: clearly outside the null (a tenth of a bit or more, p at its minimum 1/20): the
+# test has the power to see memory of this size at this length, so the robot's memory
+# two steps back, if any, is much smaller.
+assert ctrl.estimate > ctrl.null_distribution.max() + 0.02 and ctrl.p_value <= 0.05
+
+# %%
+# Exercise 2: the same test on 2 000 samples
+x_short = robot[near(1.0)][:2000, 0]
+short = cmi.significance(x_short[2:], x_short[:-2], x_short[1:-1], KSG(4), N_PERM, rng=SEED)
+q_short = np.quantile(short.null_distribution, 0.95)
+q_long = np.quantile(markov["robot", near(1.0)].null_distribution, 0.95)
+print(f"95 % null quantile: 2000 samples {q_short:+.4f}, {len(robot[near(1.0)])} samples "
+      f"{q_long:+.4f} bit; estimate on 2000 samples {short.estimate:+.4f}")
+# Answer: the null is at least as wide on fewer samples (KSG's spread grows as n falls),
+# so the smallest detectable memory grows: "not detectable" is always "at this
+# resolution" (here about 0.015-0.02 bit).
+assert np.ptp(short.null_distribution) > np.ptp(markov["robot", near(1.0)].null_distribution)
+
+# %%
+# Exercise 3: Gaussian vs KSG where the density is bimodal
+c_b, c_l = near(1.075), near(0.8)
+print(f"c = {c_b:g}: Gaussian PI(1,1) {pi_gauss[c_b][0]:.3f}, KSG {pi_ksg[c_b][0]:.3f}, exact "
+      f"{exact_pi[c_b]:.3f} bit;  c = {c_l:g}: Gaussian {pi_gauss[c_l][0]:.3f}, exact "
+      f"{exact_pi[c_l]:.3f}")
+# Answer: the Gaussian estimator computes -1/2 log2(1 - rho^2) from the correlation; a
+# bimodal process switching rarely between +-u has a correlation near 1 (the mode
+# persists), which the formula turns into a large MI, while the true MI counts the mode
+# as one extra bit at most.  At c = 0.8 the law is nearly Gaussian and both agree.
+assert pi_gauss[c_b][0] - exact_pi[c_b] > 0.2
+assert abs(pi_gauss[c_l][0] - exact_pi[c_l]) < 0.1
+
