@@ -18,6 +18,21 @@
 # but every result of the paper is for $C = \mathrm{diag}(c, c)$ (eq. 3).  Here the loop
 # $x_{t+1} = \tanh(C x_t) + \sigma\xi_{t+1}$ is solved exactly for any $C$.
 #
+# **Prerequisites.** Notebooks 1-3 and 6 (the one-channel map, its exact MI, transfer
+# entropy); linear algebra of $2\times2$ matrices (rotations, symmetries of the square);
+# Markov transition operators.
+#
+# **Learning objectives.** After this unit you can
+# 1. reduce the diagonal loop to two one-channel maps and check it numerically;
+# 2. compute the exact 2-D MI, the per-wheel MI and the transfer entropy of coupled
+#    controllers, and say which of them the paper's robot measures;
+# 3. answer "does coupling raise the MI?": it depends on *which* MI;
+# 4. use exact values as ground truth for an estimator's convergence.
+#
+# **Class time.** 60 min (30 min walkthrough, 30 min exercises).  Symbols and terms: the
+# shared glossary `docs/glossary.md` (*Glossary and notation* in the docs).  Wheel 1 =
+# left = $x_1$ = index 0, wheel 2 = right = $x_2$ = index 1.
+#
 # **Terminology.**
 #
 # - **Transfer operator**: the map $p \mapsto \int K(x'|x)\,p(x)\,dx$ that moves a density
@@ -106,9 +121,13 @@ for name, C in controllers.items():
 # %% [markdown]
 # ## Does coupling raise the MI?
 #
-# The total MI over the antisymmetric family at this noise, against the diagonal optimum
-# (d = 0).  The report row `eq8.coupled.mi_maximum` gives the maxima for sigma = 0.06, 0.1
-# and 0.2 (`python -m paper_checks --full --only eq8.coupled`).
+# The total MI over the antisymmetric (rotation) family $[[c, d], [-d, c]]$ at this noise,
+# against the diagonal optimum ($d = 0$), and the per-wheel MI, which is what the paper's
+# robot measures (one wheel counter at a time).  The report row answers the same question
+# at $\sigma = 0.25$ in its fast mode [report `eq8.coupled.mi_maximum`: verified]: the
+# symmetric coupling never beats the diagonal optimum, the rotation raises the total MI
+# by 0.18 bit with its maximum at the edge of the scanned range, and the per-wheel MI is
+# largest at $d = 0$ in both families (its other noise levels need `--full`).
 
 # %%
 fam = loop_mi_family("antisymmetric", np.linspace(0.8, 1.6, 5), np.linspace(0.0, 1.0, 5),
@@ -122,6 +141,20 @@ for k, key in enumerate(("mi", "wheel_mi")):
     ax[k].set_title("I(X_{t+1}; X_t)" if key == "mi" else "per-wheel I")
 fig.tight_layout()
 print("best total on the scan:", fam["mi"].max(), " at d = 0:", fam["mi"][:, 0].max())
+print("best per-wheel MI on the scan:", fam["wheel_mi"].max(), " at d = 0:",
+      fam["wheel_mi"][:, 0].max())
+i_best, j_best = np.unravel_index(np.argmax(fam["mi"]), fam["mi"].shape)
+print(f"total MI maximum at c = {fam['c'][i_best]:g}, d = {fam['d'][j_best]:g}"
+      f"{' (edge of the scan)' if j_best == len(fam['d']) - 1 else ''}")
+
+# %% [markdown]
+# **The answer: yes for the 2-D MI, no for the per-wheel MI.**  Rotation raises the MI of
+# the pair $(X_{1}, X_{2})$ all the way to the edge of the scan (the ring of states
+# makes the next 2-D state more predictable), while the per-wheel MI falls as soon as
+# $d > 0$: part of what each wheel's next value depends on is now the *other* wheel, which
+# a single wheel counter does not see.  Since the paper measures the MI per wheel
+# (Sec. 4.2), coupling would lower the quantity its robot maximises.  Exercise 1 widens
+# the scan to look for the true maximum.
 
 # %% [markdown]
 # ## Ground truth for estimators: KSG transfer entropy converges to the exact value
@@ -159,4 +192,69 @@ assert abs(loop_transfer_entropy(C, SIGMA, 1, 2).value) < 1e-10   # nothing flow
 assert te_exact.value > 0.1 and te_exact.error < 1e-9
 # KSG's error shrinks with n (the longest run is within 0.02 bit, ~4 sd there)
 assert err[-1] < err[0] and err[-1] < 0.02, err
+# coupling: the rotation raises the total MI above the diagonal optimum, not the wheel MI
+assert fam["mi"].max() > fam["mi"][:, 0].max() + 0.01
+assert fam["wheel_mi"][:, 0].max() >= fam["wheel_mi"].max() - 1e-6
 print("all checks passed")
+
+# %% [markdown]
+# ## Exercises
+#
+# ### Exercise 1 (where is the true maximum?)
+# The total MI of the rotation family peaked at the edge of the scan.  Widen the range
+# (`c` up to 2.2, `d` up to 2) on a coarse grid and locate the maximum again.  Is it
+# inside the new range?  Does the per-wheel MI maximum move?
+#
+# ### Exercise 2 (the diagonal identity)
+# For $C = \mathrm{diag}(1.1, 0.5)$ check that the 2-D MI is the sum of the two
+# one-channel exact MIs and that both transfer entropies vanish.
+#
+# ### Exercise 3 (symmetry of transfer entropy)
+# For the mutual controller $[[1.1, 0.3], [0.3, 1.1]]$, predict from the swap symmetry
+# $x_1 \leftrightarrow x_2$ how $T_{1\to2}$ and $T_{2\to1}$ compare, then compute them.
+# For the one-way controller, why is $T_{1\to2} = 0$ exactly?
+
+# %% [markdown]
+# ## Teacher's key
+#
+# Each answer is computed and checked; the cells run with the notebook.
+
+# %%
+# Exercise 1: a wider, coarse scan of the rotation family
+wide = loop_mi_family("antisymmetric", np.linspace(1.0, 2.2, 4), np.linspace(0.0, 2.0, 5),
+                      SIGMA)
+iw, jw = np.unravel_index(np.argmax(wide["mi"]), wide["mi"].shape)
+print(f"wide scan: total MI maximum {wide['mi'].max():.4f} bit at c = {wide['c'][iw]:g}, "
+      f"d = {wide['d'][jw]:g}; per-wheel maximum at d = "
+      f"{wide['d'][np.unravel_index(np.argmax(wide['wheel_mi']), wide['mi'].shape)[1]]:g}")
+# Answer: the total MI keeps growing with the rotation beyond the first scan; on the
+# wide grid its maximum is again at the largest d scanned (d = 2 at sigma = 0.2), so the
+# "maximum" of a finite scan is its edge, not a maximum of the family: widen further
+# (cost grows with c and d) before naming one.  The per-wheel maximum stays at d = 0.
+assert wide["mi"].max() >= fam["mi"].max() - 1e-6
+assert wide["d"][jw] > 0
+assert wide["wheel_mi"][:, 0].max() >= wide["wheel_mi"].max() - 1e-6
+
+# %%
+# Exercise 2: the diagonal identity for diag(1.1, 0.5)
+C2 = np.diag([1.1, 0.5])
+i2 = loop_mutual_information(C2, SIGMA).value
+i_parts = exact_mutual_information(1.1, SIGMA) + exact_mutual_information(0.5, SIGMA)
+t21, t12 = (loop_transfer_entropy(C2, SIGMA, 2, 1).value,
+            loop_transfer_entropy(C2, SIGMA, 1, 2).value)
+print(f"2-D MI {i2:.6f}, sum of one-channel MIs {i_parts:.6f}; T_2->1 {t21:.2e}, "
+      f"T_1->2 {t12:.2e}")
+# Answer: independent channels: the 2-D MI is the sum, and nothing flows either way.
+assert abs(i2 - i_parts) < 1e-8 and abs(t21) < 1e-9 and abs(t12) < 1e-9
+
+# %%
+# Exercise 3: transfer entropy of the mutual controller
+Cm = controllers["mutual [[1.1, 0.3], [0.3, 1.1]]"]
+tm12 = loop_transfer_entropy(Cm, SIGMA, 1, 2).value
+tm21 = loop_transfer_entropy(Cm, SIGMA, 2, 1).value
+print(f"mutual: T_1->2 = {tm12:.5f}, T_2->1 = {tm21:.5f} bit")
+# Answer: swapping the wheels maps the loop onto itself, so T_1->2 = T_2->1 (and > 0:
+# each wheel's present adds to the other's prediction).  In the one-way loop wheel 2's
+# update tanh(0.6 x_2) + noise does not contain x_1 at all, so T_1->2 = 0 exactly.
+assert abs(tm12 - tm21) < 1e-6 and tm12 > 1e-3
+
