@@ -17,6 +17,24 @@
 # Ay, Bertschinger, Der, Güttler, Olbrich, *Predictive information and explorative
 # behavior of autonomous robots*, Eur. Phys. J. B 63 (2008), Section 2.
 #
+# **Prerequisites.** Fixed points and their stability for 1-D maps ($|f'(x^*)| < 1$);
+# Taylor series; the pitchfork bifurcation; the idea of a differential-drive robot (two
+# wheels on one axle).
+#
+# **Learning objectives.** After this unit you can
+# 1. write the paper's controller and sensorimotor loop (eqs 1-8) and reduce the
+#    two-wheel loop to two copies of $x \mapsto \tanh(cx)$;
+# 2. find the fixed points of $x = \tanh(cx)$, decide their stability and draw the
+#    pitchfork at $c = 1$;
+# 3. quantify the error of the small-$u$ approximation (10) and spot the misprinted
+#    intermediate line;
+# 4. tell the deterministic bifurcation point from the *onset of bimodality* of the noisy
+#    map, and map the four modes of the two-wheel loop onto robot behaviours.
+#
+# **Class time.** 60 min (30 min walkthrough, 30 min exercises).  Symbols and terms: the
+# shared glossary `docs/glossary.md` (*Glossary and notation* in the docs).  Wheel 1 =
+# left = $x_1$ = index 0, wheel 2 = right = $x_2$ = index 1.
+#
 # **Terminology.**
 #
 # - **Sensor values** $x_t \in \mathbb{R}^2$: the two wheel velocities measured by the
@@ -190,8 +208,10 @@ plt.tight_layout()
 # %% [markdown]
 # **Noisy bifurcation diagram**: the stationary samples of the noisy map over a grid of
 # gains (all gains share the same noise: common random numbers).  Bimodality becomes
-# visible only somewhat above $c = 1$: the *effective* bifurcation point of Sec. 3.3 lies
-# above the deterministic one.
+# visible only somewhat above $c = 1$: the **onset of bimodality** of the noisy map
+# (`bimodal_onset`, $c_b = 1.0018$ at $\sigma = 0.06$) lies above the deterministic
+# bifurcation point.  (The report's "effective bifurcation point" is a different gain,
+# the MI maximum $c_I \approx 1.058$ of notebook 3; see the glossary.)
 
 # %%
 c_cloud = np.linspace(0.5, 2.0, 61)
@@ -259,7 +279,66 @@ assert d10.agrees and d_err.agrees
 assert d_int.agrees and not d_int.erratum  # extraction: (cx/3)3 is read as (cx)^3/3
 
 u15 = fixed_points(1.5)[-1]
-assert abs(x_det[-1, list(gains).index(1.5)] - u15) < 1e-12
-assert abs(x_det[-1, list(gains).index(0.8)]) < 1e-5  # 0.8^60 * 0.9 ~ 1.4e-6
-assert abs(np.abs(x_noisy[1000:, list(gains).index(1.5)]).mean() - u15) < 0.01
+k15, k08 = int(np.argmin(np.abs(gains - 1.5))), int(np.argmin(np.abs(gains - 0.8)))
+assert abs(x_det[-1, k15] - u15) < 1e-12
+assert abs(x_det[-1, k08]) < 1e-5  # 0.8^60 * 0.9 ~ 1.4e-6
+assert abs(np.abs(x_noisy[1000:, k15]).mean() - u15) < 0.01
 print("all checks passed")
+
+# %% [markdown]
+# ## Exercises
+#
+# ### Exercise 1 (the error of eq. 10)
+# Compute the relative error of the small-$u$ fixed point (10) at $c = 1.01$, $1.05$ and
+# $1.2$ (`eq10_error`) and compare with the leading-order prediction $3(c-1)/5$
+# [report `eq10.error`: approximation].  Up to which $c$ is eq. (10) good to 5 %?
+#
+# ### Exercise 2 (stability of the new fixed points)
+# Check numerically that the linear gain at $x^* = u$ equals $2z/\sinh 2z$ with $z = cu$
+# for $c = 1.2, 1.5, 2$, and that it lies in $(0, 1)$ [report `eq9.stability`: verified].
+#
+# ### Exercise 3 (noise shifts the onset of bimodality)
+# Compute `bimodal_onset(sigma)` for $\sigma = 0.03, 0.06, 0.12$.  How does the onset move
+# with the noise?  Why can a noisy map be unimodal at $c = 1.001$ although the
+# deterministic map already has two stable fixed points?
+
+# %% [markdown]
+# ## Teacher's key
+#
+# Each answer is computed and checked; the cells run with the notebook.
+
+# %%
+# Exercise 1: relative error of eq. (10)
+from predinfo_theory import bimodal_onset
+
+for c in (1.01, 1.05, 1.2):
+    e = eq10_error(c)
+    print(f"c = {c}: relative error {e.rel_error:.4f}, 3(c-1)/5 = {3 * (c - 1) / 5:.4f}")
+c_scan = np.linspace(1.001, 1.3, 300)
+rel = np.array([eq10_error(c).rel_error for c in c_scan])
+c_5pc = c_scan[np.argmax(rel > 0.05)]
+print(f"eq. (10) is good to 5 % up to c = {c_5pc:.3f}")
+# Answer: the error grows like 3(c-1)/5 near c = 1 (0.6 % at c = 1.01); 5 % is reached
+# near c = 1.08, so eq. (10) is a statement about the immediate vicinity of the BP.
+assert abs(eq10_error(1.01).rel_error / (3 * 0.01 / 5) - 1) < 0.05
+assert 1.05 < c_5pc < 1.12
+
+# %%
+# Exercise 2: L = 2z / sinh(2z) at the fixed point u
+for c in (1.2, 1.5, 2.0):
+    u = fixed_points(c)[-1]
+    z = c * u
+    print(f"c = {c}: linear_gain {linear_gain(c):.6f}, 2z/sinh(2z) {2 * z / np.sinh(2 * z):.6f}")
+    # Answer: identical, and in (0, 1): the new fixed points are stable whenever they exist.
+    assert abs(linear_gain(c) - 2 * z / np.sinh(2 * z)) < 1e-12 and 0 < linear_gain(c) < 1
+
+# %%
+# Exercise 3: the onset of bimodality against the noise
+onsets = {s: bimodal_onset(s) for s in (0.03, 0.06, 0.12)}
+print({s: round(v, 5) for s, v in onsets.items()})
+# Answer: the onset moves up with the noise (1.0005, 1.0018, 1.0074): just above c = 1
+# the two fixed points +-u are closer together than the noise spreads the state, so the
+# stationary density still has one peak.
+vals = list(onsets.values())
+assert all(v > 1 for v in vals) and vals[0] < vals[1] < vals[2]
+

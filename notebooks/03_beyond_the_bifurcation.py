@@ -17,6 +17,23 @@
 # Ay et al. (2008), Section 3.3, Section 4.3 (the model curves of Fig. 3) and
 # Appendix A.3.
 #
+# **Prerequisites.** Notebooks 1-2 (fixed points, the Gaussian channel and eq. 17);
+# Markov chains and their transfer operators (stationary density, second eigenvalue);
+# mixtures of Gaussians and their entropy; the pitchfork bifurcation.
+#
+# **Learning objectives.** After this unit you can
+# 1. linearise the loop around a fixed point and derive the unimodal and bimodal closed
+#    forms (25)-(26), including the extra bit;
+# 2. compute the exact stationary density and MI with the transfer operator and locate
+#    the MI maximum $c_I$, as distinct from the onset of bimodality $c_b$;
+# 3. judge the mean field (27)-(28) and the asymptotics of A.3;
+# 4. predict from the mixing time whether a finite run sees the extra bit, and how
+#    random restarts recover it.
+#
+# **Class time.** 90 min (50 min walkthrough, 40 min exercises).  Symbols and terms: the
+# shared glossary `docs/glossary.md` (*Glossary and notation* in the docs); entropies are
+# differential, the Fig. 3 curves are 30-bin (discrete) MI.
+#
 # **Terminology.**
 #
 # - **Linearisation** (eqs 23-24): around a stable fixed point $x^*$ of notebook 1 the
@@ -39,8 +56,10 @@
 #   operator: how many steps it takes to forget which mode the process is in.
 # - **Random restarts** (Sec. 4.3): re-drawing the state at regular intervals so that a
 #   finite run visits both modes.
-# - **Effective bifurcation point**: where the *noisy* system starts to behave bimodally; it
-#   lies above $c = 1$.
+# - **Onset of bimodality** $c_b$ (`bimodal_onset`): where the *noisy* system's stationary
+#   density gets two peaks (1.0018 at $\sigma = 0.06$), above $c = 1$.  Not to be confused
+#   with the **MI maximum** $c_I$ (`mi_maximum`, 1.058 at $\sigma = 0.06$), which the
+#   report calls the "effective bifurcation point"; this course names the two apart.
 
 # %%
 import matplotlib.pyplot as plt
@@ -260,7 +279,9 @@ plt.tight_layout()
 # %% [markdown]
 # Where the mixing time passes the run length the simulated curve drops by one bit onto
 # the unimodal value of a single mode; random restarts bring the bit back (the paper's
-# "MI - theory with random restarts").  The convergence of the running estimate shows why
+# "MI - theory with random restarts"; [report `eq26.restarts`: reproduced], and the extra
+# bit of eq. (26) as an approximation of the exact MI: [report `eq26.extra_bit`:
+# approximation]).  The convergence of the running estimate shows why
 # the paper needed $10^5$-$10^6$ steps near the maximum.
 
 # %%
@@ -278,7 +299,8 @@ plt.tight_layout()
 # ## Checks against analytic truth
 #
 # - The derivations of eqs (24)-(28) and A.3's mixture entropy agree with the printed
-#   forms; A.3's second and third lines do not (corrected forms verified).
+#   forms; A.3's second and third lines do not (corrected forms verified:
+#   [report `A.3.line2`: erratum], [report `A.3.line3`: erratum]).
 # - The exact MI at $\sigma = 0.06$ follows eq. (25) to 0.01 bit for $c \le 0.7$ and
 #   eq. (26) to 0.01 bit for $c \ge 1.5$ (measured nonlinearity and overlap corrections
 #   $\le 0.008$ bit there); at $\sigma = 0.01$ and $c = 2$ the extra bit is exact to
@@ -323,3 +345,61 @@ lost = binned_limit[stuck] - run.mi[stuck]
 assert np.all((lost > 0.95) & (lost < 1.05)), lost
 assert np.all(np.abs(run_rs.mi[stuck] - binned_limit[stuck]) < 0.03)
 print("all checks passed")
+
+# %% [markdown]
+# ## Exercises
+#
+# ### Exercise 1 (will the paper's run see the extra bit?)
+# Before running anything, use `mixing_time` to decide for $c = 1.1, 1.15, 1.2, 1.3$
+# whether a run of 600 000 steps (the paper's) switches modes often enough (say, more
+# than 10 times).  Which of these gains does the paper's "MI - theory" curve without
+# restarts see with the extra bit?
+#
+# ### Exercise 2 (two gains called "effective bifurcation point")
+# Compute the onset of bimodality $c_b$ and the MI maximum $c_I$ at $\sigma = 0.06$ and
+# $\sigma = 0.2$.  Which one does the learning rule of notebook 5 aim at, and which one is
+# visible in a histogram?
+#
+# ### Exercise 3 (how often to restart)
+# At $c = 1.3$ run `map_statistics` for 100 000 steps with restarts every 100 and every
+# 5 000 steps.  Compare both with the exact 30-bin limit.  What do too frequent and too
+# rare restarts cost?
+
+# %% [markdown]
+# ## Teacher's key
+#
+# Each answer is computed and checked; the cells run with the notebook.
+
+# %%
+# Exercise 1: mode switches in 600 000 steps
+switches = {c: 600_000 / mixing_time(c, SIGMA) for c in (1.1, 1.15, 1.2, 1.3)}
+print({c: f"{n:.3g}" for c, n in switches.items()})
+# Answer: c = 1.1 and 1.15 mix (about 800 and 37 switches); at 1.2 the mixing time
+# (8.3e5 steps) exceeds the run, so it sees at most one switch; at 1.3 none (~1e10 steps).
+assert switches[1.1] > 10 and switches[1.15] > 10 and switches[1.2] < 1 and switches[1.3] < 1e-3
+
+# %%
+# Exercise 2: onset of bimodality vs MI maximum
+for s_ in (0.06, 0.2):
+    print(f"sigma = {s_}: onset of bimodality {bimodal_onset(s_):.4f}, MI maximum "
+          f"{mi_maximum(s_).c:.4f}")
+# Answer: the onset is barely above 1 (a histogram shows two peaks from there on); the MI
+# maximum is further up and moves more with the noise.  The rule of notebook 5 would need
+# to reach the MI maximum, and at sigma = 0.06 it does not.
+assert bimodal_onset(0.06) < mi_maximum(0.06).c and bimodal_onset(0.2) < mi_maximum(0.2).c
+
+# %%
+# Exercise 3: restart intervals at c = 1.3
+lim13 = binned_quantities(1.3, SIGMA, bins=30, value_range=(-1.0, 1.0)).mi
+rs = {k: float(map_statistics(1.3, SIGMA, 100_000, restart_every=k, rng=SEED).mi)
+      for k in (100, 5_000)}
+print(f"exact 30-bin limit {lim13:.3f}; restarts every 100: {rs[100]:.3f}, every 5000: "
+      f"{rs[5_000]:.3f} bit")
+# Answer: with restarts every 100 steps a large part of the run is the transient from each
+# restart state into a mode, a predictable relaxation that is not the stationary process:
+# the MI is biased (here upwards, by about 0.15 bit).  Restarts every 5 000 steps leave
+# the stationary dynamics alone and still draw the mode 20 times: within 0.1 bit of the
+# limit.  The paper's choice must be much longer than the relaxation time and much
+# shorter than the mixing time.
+assert abs(rs[5_000] - lim13) < 0.1 and abs(rs[100] - lim13) > abs(rs[5_000] - lim13)
+
