@@ -63,7 +63,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
 
-from predinfo_theory import fixed_points, linear_gain, simulate_loop, simulate_map
+from predinfo_theory import bimodal_onset, fixed_points, linear_gain, simulate_loop, simulate_map
 from predinfo_theory.display import show_derivation  # derive(paper_id), then display it
 from predinfo_theory.dynamics import eq10_error, eq10_fixed_point, is_stable
 
@@ -309,8 +309,6 @@ print("all checks passed")
 
 # %%
 # Exercise 1: relative error of eq. (10)
-from predinfo_theory import bimodal_onset
-
 for c in (1.01, 1.05, 1.2):
     e = eq10_error(c)
     print(f"c = {c}: relative error {e.rel_error:.4f}, 3(c-1)/5 = {3 * (c - 1) / 5:.4f}")

@@ -66,7 +66,9 @@
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
+from IPython.display import display
 
+from paper_checks import baseline
 from predinfo_theory import (
     KSG,
     Binned,
@@ -75,9 +77,6 @@ from predinfo_theory import (
     mutual_information,
     predictive_information,
 )
-from IPython.display import display
-
-from paper_checks import baseline
 from predinfo_theory.derivations import derive
 from predinfo_theory.simulate import simulate_linear
 
@@ -122,7 +121,8 @@ def at(value, grid=None):
 # $c$); the 30-bin estimate has, besides its spread, a *discretisation bias* that reaches
 # $-0.085$ bit at $c = 0.95$ (table below).  KSG is run on $2\times10^4$ samples (it costs
 # $O(n \log n)$ with a larger constant).  Cells below look gains up by the nearest grid
-# value (`at(0.95)`), so any grid works.  The paper's runs are $6\times10^5$ steps (Fig. 3); set `N_SAMPLES = 600_000`
+# value (`at(0.95)`), so any grid works.  The paper's runs are $6\times10^5$ steps
+# (Fig. 3); set `N_SAMPLES = 600_000`
 # to match (about 3x slower).
 
 # %%
@@ -145,7 +145,8 @@ d13 = show("eq13")
 # %% [markdown]
 # **Eq. (15)**, the joint density in the stationary state, and **eq. (16)**, the MI as a
 # double integral ([report `eq15`: verified], [report `eq16`: verified]: these two are
-# printed); evaluating it gives **eq. (17)** (lost from the text: reconstruction).  (Inside the derivation the positive
+# printed); evaluating it gives **eq. (17)** (lost from the text: reconstruction).
+# (Inside the derivation the positive
 # symbol $w$ stands for $1 - c^2$, which restricts to $0 < c < 1$.)
 
 # %%

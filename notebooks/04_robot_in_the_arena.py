@@ -72,11 +72,13 @@
 #   MI is the same in both (the $\log_2\Delta$ cancels).
 
 # %%
+import dataclasses
+
 import matplotlib.pyplot as plt
 import numpy as np
 
 from paper_checks.plotting import draw_arena, draw_robot, draw_trajectory
-from predinfo_theory import arena
+from predinfo_theory import arena, exact_conditional_entropy
 from predinfo_theory.arena import Arena, World
 from predinfo_theory.simulate import map_statistics
 from predinfo_theory.transfer import binned_quantities
@@ -151,7 +153,8 @@ plt.tight_layout()
 # Two model curves: the exact *infinite-run* 30-bin MI of the map (transfer operator,
 # notebook 3), and a *model run of the same length* as the robot's (`map_statistics`,
 # the map simulated for `N_STEPS` steps, as many chains as robot wheels, the same 30
-# bins, the MI of each chain averaged like the robot's wheels).  Up to the MI maximum the robot follows the model run
+# bins, the MI of each chain averaged like the robot's wheels).  Up to the MI maximum the
+# robot follows the model run
 # [report `fig3.agreement`: reproduced].  Above $c \approx 1.1$ both finite runs fall
 # below the infinite-run limit: the extra bit of eq. (26) needs switches between the
 # modes, and the model's mixing time grows from $1.6\times10^4$ steps at $c = 1.15$ to
@@ -300,8 +303,6 @@ print("all checks passed")
 
 # %%
 # Exercise 1: a four times heavier body at c = 1.15 (the light robot is robot 0 above)
-import dataclasses
-
 base_params = World(a).params
 heavy_params = dataclasses.replace(base_params, body_mass=4 * base_params.body_mass)
 c_ex = GAINS[at(1.15)]
@@ -343,8 +344,6 @@ assert abs(floor_entropy(xy) - r.spatial_entropy(cells=10)[at(1.075), 0]) < 0.3
 
 # %%
 # Exercise 3: the bridge between binned and differential entropy
-from predinfo_theory import exact_conditional_entropy
-
 long_run = map_statistics(0.8, SIGMA, 200_000, n_chains=2, rng=SEED, progress=False)
 h_diff = exact_conditional_entropy(0.8, SIGMA)
 delta = 2 / 30

@@ -176,7 +176,8 @@ plt.tight_layout()
 # For each noise level: the time average of $c$ over the second half of a run of rule (30)
 # (chains started below and above), the maximiser of the exact MI (`mi_maximum`), and
 # the end point of gradient ascent on the exact MI (`exact_gradient_ascent`, eq. 29 with
-# the true $I$: the true-MI gradient).  The rule's end point is also predicted without simulation: the zero of
+# the true $I$: the true-MI gradient).  The rule's end point is also predicted without
+# simulation: the zero of
 # its mean drift $\langle 1 - 2c\,x\tanh(cx)\rangle$ under the exact stationary density
 # (the rule is slow, so $x$ sees a nearly constant $c$).
 

@@ -77,6 +77,7 @@ from predinfo_theory.information import (
     PredictiveInformation,
     TransferEntropy,
 )
+from predinfo_theory.simulate import simulate_linear
 
 # %% [markdown]
 # ## Size
@@ -237,7 +238,7 @@ def near(value):
 
 for c in map(near, (0.8, 1.0, 1.075)):
     assert abs(pi_ksg[c][0] - exact_pi[c]) < 0.1, (c, pi_ksg[c][0], exact_pi[c])
-for c in map(near, (0.8, 1.0)):  # the model run mixes (mixing time < 100 steps): KSG finds the exact MI
+for c in map(near, (0.8, 1.0)):  # the model run mixes (mixing time < 100 steps): KSG exact
     assert abs(pi_model[c] - exact_pi[c]) < 0.1, (c, pi_model[c], exact_pi[c])
 c_hi = near(1.2)
 assert abs(exact_pi[c_hi] - pi_ksg[c_hi][0] - 1.0) < 0.15, (exact_pi[c_hi], pi_ksg[c_hi][0])
@@ -268,8 +269,6 @@ print("all checks passed")
 
 # %%
 # Exercise 1: the Markov test on a non-Markov control
-from predinfo_theory.simulate import simulate_linear
-
 pair = simulate_linear(np.array([0.9, -0.6]), 1.0, N_STEPS - BURN, rng=SEED)[:, :, 0]
 y = pair.sum(axis=1)
 ctrl = cmi.significance(y[2:], y[:-2], y[1:-1], KSG(4), N_PERM, rng=SEED)
