@@ -123,7 +123,7 @@ CHANGED = {
     "04_robot_in_the_arena": ("GAINS = np.array([0.8, 0.9, 1.0, 1.05, 1.075, 1.1, 1.15, 1.3])",
                               "GAINS = np.array([0.81, 0.95, 1.02, 1.07, 1.14, 1.29])"),
     "05_learning_rule": ("SIGMAS = np.array([0.01, 0.03, 0.06, 0.1, 0.2])",
-                         "SIGMAS = np.array([0.01, 0.05, 0.07, 0.15])"),
+                         "SIGMAS = np.array([0.01, 0.05, 0.08, 0.15])"),
     "06_information_dynamics": ("GAINS = np.array([0.8, 1.0, 1.075, 1.2])",
                                 "GAINS = np.array([0.79, 1.01, 1.08, 1.21])"),
     "07_coupled_loop": ("LENGTHS = (1000, 4000, 16000, 64000)", "LENGTHS = (2000, 8000, 32000)"),
