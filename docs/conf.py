@@ -40,7 +40,12 @@ extensions = [
     "sphinx.ext.autosummary",
     "sphinx.ext.intersphinx",
     "sphinx.ext.mathjax",
+    # MathJax 3 (tex-chtml, Apache-2.0) shipped inside the site's _static/mathjax/ instead
+    # of a CDN, so equations typeset offline (a laptop on a train, CI): the package copies
+    # its bundle at build-finished and points mathjax_path at it
+    "sphinx-mathjax-offline",
     "sphinx.ext.viewcode",
+    "viewcodelinks",                # viewcode's [docs] links to the anchors that exist
     "numpydoc",
     "myst_nb",
     "eqlinks",                      # "Eq. (10)" in docstrings -> the equations page

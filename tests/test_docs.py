@@ -1,18 +1,19 @@
 """The documentation site builds with warnings as errors and documents every public name.
 
-The slow test runs ``sphinx-build -W -b html docs <tmp>`` in a subprocess.  The notebooks
-it renders come from ``docs/_ext/nbcache.py``, shared with ``tests/test_notebooks.py``:
-each notebook is executed once per source state, by whichever of the two gets to it
-first.  Its report page is built from a small real run (``--only`` a few items, a few
-seconds) through ``$PREDINFO_DOCS_REPORT``, so the test stays within its budget; a local
-build shows ``build/paper_checks/`` (or runs the fast checks into it).
+The slow test runs ``sphinx-build -W --keep-going -E -b html docs`` in a subprocess
+through ``docs/_ext/sitebuild.py``, which builds once per source state into
+``build/docs_site/`` and shares the build with ``tests/test_docs_browser.py`` (the pages in
+headless Chromium).  The notebooks it renders come from ``docs/_ext/nbcache.py``, shared
+with ``tests/test_notebooks.py``: each notebook is executed once per source state, by
+whichever of the two gets to it first.  Its report page is built from a small real run
+(``--only`` a few items, a few seconds) through ``$PREDINFO_DOCS_REPORT``, so the test
+stays within its budget; a local build shows ``build/paper_checks/`` (or runs the fast
+checks into it).  ``PREDINFO_DOCS_FRESH=1`` rebuilds even when the sources are unchanged.
 """
 
 import importlib
 import json
-import os
 import re
-import subprocess
 import sys
 from pathlib import Path
 
@@ -25,6 +26,7 @@ import myst_nb  # noqa: E402,F401  (the docs dependencies are test dependencies)
 import numpydoc  # noqa: E402,F401
 import pydata_sphinx_theme  # noqa: E402,F401
 import reportpage  # noqa: E402
+import sitebuild  # noqa: E402
 import sphinx  # noqa: E402,F401
 
 
@@ -129,23 +131,17 @@ def test_report_cells_are_inert_markdown():
 
 
 @pytest.mark.slow
-def test_docs_build_with_warnings_as_errors(tmp_path):
+def test_docs_build_with_warnings_as_errors(record_property):
     from sphinx.util.inventory import InventoryFile
 
-    from paper_checks.runner import run_checks
-
-    report = tmp_path / "report"
-    run_checks(only=["eq9", "eq10", "A.2", "fig2"], out_dir=report, progress=False)
-    out = tmp_path / "html"
-    env = {**os.environ, "PREDINFO_DOCS_REPORT": str(report), "PYTHONPATH": str(ROOT)
-           + os.pathsep + os.environ.get("PYTHONPATH", "")}
-    r = subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-E", "-q",
-                        "-b", "html", "-d", str(tmp_path / "doctrees"), str(ROOT / "docs"),
-                        str(out)], capture_output=True, text=True, env=env, cwd=ROOT,
-                       timeout=900)
+    build = sitebuild.build()  # shared with tests/test_docs_browser.py
+    record_property("docs_build_seconds", round(build.seconds, 1))
+    record_property("docs_build_reused", build.reused)
+    out, report = build.html, build.report
     # Sphinx's own messages ("WARNING:", "ERROR:"); kernels log "[IPKernelApp] WARNING |"
-    warnings = [line for line in r.stderr.splitlines() if re.search(r"(WARNING|ERROR):", line)]
-    assert r.returncode == 0 and not warnings, r.stdout[-3000:] + r.stderr[-6000:]
+    warnings = [line for line in build.stderr.splitlines()
+                if re.search(r"(WARNING|ERROR):", line)]
+    assert build.returncode == 0 and not warnings, build.stdout[-3000:] + build.stderr[-6000:]
 
     # every public name has an entry in the built inventory
     with open(out / "objects.inv", "rb") as f:
