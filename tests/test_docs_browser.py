@@ -176,6 +176,9 @@ def test_every_internal_link_and_anchor_resolves_and_no_asset_comes_from_outside
 
 _WAIT_MATH_AND_IMAGES = """
 const done = arguments[arguments.length - 1];
+// the driver may hand over before the page has loaded: wait for its load event first
+(document.readyState === "complete" ? Promise.resolve()
+ : new Promise(r => window.addEventListener("load", r))).then(() => {
 const imgs = Array.from(document.images);
 imgs.forEach(i => { i.loading = "eager"; });
 const loaded = Promise.all(imgs.map(i => i.complete ? null :
@@ -196,7 +199,7 @@ const typeset = started.then(ok => ok
          .filter(e => e.name.includes("mathjax")).map(e => e.name).join(" ") + ")"
        : "no maths"));
 Promise.all([loaded, typeset]).then(([_, math]) => {
-  const clone = document.querySelector("main, .bd-main, body").cloneNode(true);
+  const clone = (document.querySelector("main") || document.body).cloneNode(true);
   clone.querySelectorAll("pre, code, script, style, mjx-container, mjx-assistive-mml, "
                          + "textarea, .highlight").forEach(e => e.remove());
   const maths = Array.from(document.querySelectorAll(".math"));
@@ -213,6 +216,7 @@ Promise.all([loaded, typeset]).then(([_, math]) => {
     ready: document.readyState,
     n_elements: document.getElementsByTagName("*").length,
   });
+});
 });
 """
 
@@ -251,8 +255,7 @@ def _pages(site) -> list[str]:
             "report/index.html", *nbs]
 
 
-def test_pages_render_equations_and_figures_offline(site, base_url, browser,
-                                                    record_property):
+def test_pages_render_equations_and_figures_offline(browser, site, base_url, record_property):
     t0 = time.perf_counter()
     problems, figures = [], 0
     for rel in _pages(site):
@@ -279,7 +282,7 @@ def test_pages_render_equations_and_figures_offline(site, base_url, browser,
     record_property("docs_browser_pages_seconds", round(time.perf_counter() - t0, 1))
 
 
-def test_search_finds_the_api_page(base_url, browser):
+def test_search_finds_the_api_page(browser, base_url):
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.ui import WebDriverWait
 
@@ -292,7 +295,7 @@ def test_search_finds_the_api_page(base_url, browser):
     assert "exact_mutual_information" in browser.title
 
 
-def test_report_table_and_screenshots(site, base_url, browser, record_property):
+def test_report_table_and_screenshots(browser, site, base_url, record_property):
     s = _load(browser, base_url + "report/index.html")
     rows = json.loads((site.report / "results.json").read_text())["checks"]
     cells = browser.execute_script(
