@@ -131,6 +131,7 @@ def test_report_cells_are_inert_markdown():
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1500)  # sitebuild's own limit is 900 s; it may wait for another worker
 def test_docs_build_with_warnings_as_errors(record_property):
     from sphinx.util.inventory import InventoryFile
 

@@ -39,6 +39,10 @@ sys.path.insert(0, str(ROOT / "docs" / "_ext"))
 
 import sitebuild  # noqa: E402
 
+# the shared build may be running in another worker (or run here, executing notebooks the
+# notebook tests have not reached yet): more than the suite's 600 s per test
+pytestmark = [pytest.mark.slow, pytest.mark.timeout(1500)]
+
 SHOTS = ROOT / "build" / "docs_browser"
 API_PAGE = "api/generated/predinfo_theory.exact_mutual_information.html"
 CHROME_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
