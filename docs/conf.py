@@ -59,8 +59,11 @@ html_theme_options = {
     "navigation_with_keys": False,
     "show_toc_level": 2,
     "footer_start": ["copyright"],
+    # the report page's wide table gets the right column's space too
+    "secondary_sidebar_items": {"**": ["page-toc", "sourcelink"], "report/index": []},
 }
-html_static_path: list[str] = []
+html_static_path = ["_static"]
+html_css_files = ["custom.css"]     # readable columns of the report's table
 
 # --- API reference -------------------------------------------------------------------
 autosummary_generate = True

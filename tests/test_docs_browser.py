@@ -306,6 +306,11 @@ def test_report_table_and_screenshots(browser, site, base_url, record_property):
         "return Array.from(document.querySelectorAll('table tbody tr'))"
         ".map(r => r.innerText)")
     assert len(cells) >= len(rows), cells
+    # the prose columns (claim, derived / measured) are readable, not one word wide
+    widths = browser.execute_script(
+        "return Array.from(document.querySelectorAll('#rows table thead th'))"
+        ".map(h => h.getBoundingClientRect().width)")
+    assert len(widths) == 8 and min(widths[4:6]) >= 200, widths
     for r in rows:
         assert any(r["id"] in c for c in cells), r["id"]
     assert not [src for src, w in s["images"] if not w]
