@@ -4,7 +4,6 @@ from . import arena as arena
 from . import derivations as derivations
 from . import information as information
 from . import learning as learning
-from . import plotting as plotting
 from . import simulate as simulate
 from . import sweeps as sweeps
 from . import testing as testing

@@ -29,7 +29,9 @@ def test_importing_the_module_does_not_import_matplotlib():
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
-def test_the_module_is_the_public_attribute():
+def test_the_module_is_public():
+    # imported as predinfo_theory.plotting (like predinfo_theory.display); once imported it is
+    # the package's attribute too
     assert pt.plotting is plotting
     assert set(plotting.__all__) >= {"draw_arena", "draw_trajectory", "plot_information",
                                      "plot_stationary_density", "plot_loop_map"}
