@@ -118,6 +118,11 @@ def test_equation_numbers_in_docstrings_link_to_the_paper_page():
     eqlinks._process(None, "function", "f", None, {}, lines)
     assert lines[1] == "Summary, eq. (9)." and lines[5] == "   eq. (9)"
     assert lines[7] == "after :ref:`eq. (9) <eq9>`"
+    # doctest blocks are literal: a comment there stays as written
+    lines = ["", "Summary.", "", ">>> f(0.5)  # eq. 25", "0.2", "", "see eq. 25"]
+    eqlinks._process(None, "function", "f", None, {}, lines)
+    assert lines[3:5] == [">>> f(0.5)  # eq. 25", "0.2"]
+    assert lines[6] == "see :ref:`eq. 25 <eq25>`"
 
 
 def test_report_cells_are_inert_markdown():

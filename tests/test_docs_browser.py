@@ -10,10 +10,11 @@ the static checks below).
 Checked: the equations typeset by the bundled MathJax (every ``.math`` element holds
 MathJax output, no raw TeX left in the text), every image and notebook figure loaded
 (``naturalWidth > 0``), no failed request, search finds the API page of
-``exact_mutual_information``, the report page's table with the run's rows; and, over every
-page of the site (parsed, not rendered), no broken internal link or anchor and no asset
-from outside.  Screenshots of the index, an API page, a notebook and the report page are
-written to ``build/docs_browser/`` (the path is printed and recorded as a property).
+``exact_mutual_information``, the report page's table with the run's rows and readable
+columns, no Sphinx role shown as raw text; and, over every page of the site (parsed, not
+rendered), no broken internal link or anchor and no asset from outside.  Screenshots of
+the index, an API page, a notebook and the report page are written to
+``build/docs_browser/`` (the path is printed and recorded as a property).
 
 Skipped, with the reason, where selenium, Chromium or chromedriver is missing
 (``.ci/run`` installs Debian's ``chromium`` and ``chromium-driver`` where it can).
@@ -213,6 +214,9 @@ Promise.all([loaded, typeset]).then(([_, math]) => {
     untypeset: maths.filter(m => !m.querySelector("mjx-container"))
                     .map(m => m.textContent.slice(0, 80)),
     n_mjx: document.querySelectorAll("mjx-container").length,
+    // a Sphinx role left as text (e.g. rewritten inside a literal doctest block)
+    roles: (document.body.textContent.match(
+        /:(ref|func|class|meth|mod|obj|math|doc|data|attr):`[^`]*`/g) || []).slice(0, 5),
     text: clone.innerText,
     images: imgs.map(i => [i.getAttribute("src"), i.naturalWidth]),
     title: document.title,
@@ -273,6 +277,8 @@ def test_pages_render_equations_and_figures_offline(browser, site, base_url, rec
         raw = RAW_TEX.findall(s["text"])
         if raw:
             problems.append(f"{rel}: raw TeX in the text {raw[:5]}")
+        if s["roles"]:
+            problems.append(f"{rel}: roles shown as text {s['roles']}")
         missing = [src for src, w in s["images"] if not w]
         if missing:
             problems.append(f"{rel}: images not loaded {missing}")

@@ -2,8 +2,9 @@
 
 "Eq. (10)", "eq. 26" or "eqs. 11-14" in a docstring become references to the target
 ``eqN`` of ``docs/paper.md`` (the equation with its number and the paper's citation).
-Text inside backticks (literals, roles such as ``:math:``), ``.. math::`` blocks and the
-one-paragraph summary are left alone, and only equations 1-35 of the paper are linked.
+Text inside backticks (literals, roles such as ``:math:``), ``.. math::`` blocks, doctest
+blocks (shown literally: a role there would show as raw text) and the one-paragraph summary
+are left alone, and only equations 1-35 of the paper are linked.
 """
 
 from __future__ import annotations
@@ -35,8 +36,12 @@ def _process(app, what, name, obj, options, lines):
     first = next((i for i, line in enumerate(lines) if line.strip()), len(lines))
     start = next((i for i in range(first, len(lines)) if not lines[i].strip()), len(lines))
     math_indent = None  # inside a ``.. math::`` block: the directive's indentation
+    doctest = False     # inside a doctest block (``>>>`` up to the next blank line): literal
     for i, line in enumerate(lines[start:], start):
         indent = len(line) - len(line.lstrip())
+        doctest = bool(line.strip()) and (doctest or line.lstrip().startswith(">>>"))
+        if doctest:
+            continue
         if math_indent is not None:
             if not line.strip() or indent > math_indent:
                 continue
