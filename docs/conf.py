@@ -40,7 +40,12 @@ extensions = [
     "sphinx.ext.autosummary",
     "sphinx.ext.intersphinx",
     "sphinx.ext.mathjax",
+    # MathJax 3 (tex-chtml, Apache-2.0) shipped inside the site's _static/mathjax/ instead
+    # of a CDN, so equations typeset offline (a laptop on a train, CI): the package copies
+    # its bundle at build-finished and points mathjax_path at it
+    "sphinx-mathjax-offline",
     "sphinx.ext.viewcode",
+    "viewcodelinks",                # viewcode's [docs] links to the anchors that exist
     "numpydoc",
     "myst_nb",
     "eqlinks",                      # "Eq. (10)" in docstrings -> the equations page
@@ -54,8 +59,11 @@ html_theme_options = {
     "navigation_with_keys": False,
     "show_toc_level": 2,
     "footer_start": ["copyright"],
+    # the report page's wide table gets the right column's space too
+    "secondary_sidebar_items": {"**": ["page-toc", "sourcelink"], "report/index": []},
 }
-html_static_path: list[str] = []
+html_static_path = ["_static"]
+html_css_files = ["custom.css"]     # readable columns of the report's table
 
 # --- API reference -------------------------------------------------------------------
 autosummary_generate = True
