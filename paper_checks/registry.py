@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import enum
+import functools
 import inspect
 from collections.abc import Callable
 from pathlib import Path
@@ -87,6 +88,17 @@ def mode_of(name: str, *, what: str = "mode") -> str:
         return name
     raise ValueError(f"{what} must be one of {MODES} (or the old names fast, full), "
                      f"got {name!r}")
+
+
+@functools.cache
+def _warm_kernels() -> None:
+    """Run the arena and the map kernels once on a tiny problem (compiles them into
+    numba's on-disk cache, once per process)."""
+    from predinfo_theory import arena, learn_map, map_statistics
+
+    arena.run(1.0, 0.06, 4, n_chains=1, rng=0, progress=False)
+    map_statistics([1.0], 0.06, 8, n_chains=1, rng=0, progress=False)
+    learn_map(1.0, 0.06, 8, eps=1e-3, rng=0)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -215,10 +227,14 @@ class CheckContext:
         """The ``executor`` for a check's :func:`~predinfo_theory.sweeps.sweep`: the one
         given (``--executor``), else a local process pool at paper size and in-process
         with ``--quick``.  Task ``k`` draws the same stream on every executor, so the
-        numbers do not depend on it."""
-        if self.executor is not None:
-            return self.executor
-        return None if self.paper_size else "serial"
+        numbers do not depend on it.  Before a pool is used, the compiled kernels are
+        compiled once in this process (:func:`_warm_kernels`), so the workers load them from
+        numba's disk cache instead of each compiling them again."""
+        chosen = self.executor if self.executor is not None else (
+            None if self.paper_size else "serial")
+        if chosen != "serial":
+            _warm_kernels()
+        return chosen
 
     def sweep_store(self, module: str):
         """The resumable sweep store of the sweeps run by ``module`` (its ``__name__``):

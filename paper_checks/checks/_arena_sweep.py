@@ -18,18 +18,20 @@ import math
 import numpy as np
 
 from paper_checks.checks._common import argmax_refined
+from predinfo_theory import paper
 
-SIGMA = 0.06
-C_PAPER = 1.07
-FIG4_GAINS = (0.8, 1.0, 1.075, 1.15)
+SIGMA = paper.value("sigma")  # the paper's printed numbers (predinfo_theory.paper)
+C_PAPER = paper.value("c_mi_max")
+FIG4_GAINS = tuple(paper.value("fig4_gains"))
 QUICK = dict(n_steps=12_000, n_robots=3,
             gains=(0.7, 0.8, 0.9, 1.0, 1.05, 1.075, 1.1, 1.15, 1.2, 1.3, 1.4))
-PAPER = dict(n_steps=600_000, n_robots=5,
+PAPER = dict(n_steps=paper.value("n_steps"), n_robots=5,
             gains=tuple(np.round(np.r_[np.arange(0.7, 0.951, 0.05),
                                        np.arange(0.975, 1.2001, 0.025),
                                        np.arange(1.25, 1.401, 0.05)], 4).tolist()))
 TRACK_POINTS = 30_000  # trajectory points kept per Fig. 4 panel
-CELL = 1.8  # side of a cell of the 10 x 10 grid over the 18 x 18 floor
+_CELLS = paper.value("grid_cells")  # the 10 x 10 grid of Sec. 4.2 over the 18 x 18 floor
+CELL = 18.0 / _CELLS  # side of a cell
 
 #: the gain sweep is cut into this many blocks of interleaved gains, one sweep task each
 #: (fixed, so the numbers never depend on the number of cores)
@@ -58,7 +60,7 @@ def gain_block_task(gains, n_steps, n_robots, sigma, decimate, rng=None) -> dict
             decimate=decimate, record_sensors=False, progress=False)
     values = dict(mi=r.mutual_information(), h=r.entropy(), hc=r.conditional_entropy(),
                   mi_clean=r.mutual_information(source="clean"),
-                  spatial=r.spatial_entropy(10), cells=r.cells_visited(10),
+                  spatial=r.spatial_entropy(_CELLS), cells=r.cells_visited(_CELLS),
                   gyration=r.radius_of_gyration(), distance=r.distance(),
                   contact=r.contact_fraction(), blocked=r.blocked_fraction(),
                   deadlock=r.deadlock_fraction(), longest=r.longest_blocked(),
@@ -127,8 +129,8 @@ def exact_curves(gains) -> dict:
 
     fine = np.linspace(gains.min(), gains.max(), 36)
     return dict(c=fine, mi=np.array([exact_mutual_information(c, SIGMA) for c in fine]),
-                mi_bin=np.array([binned_quantities(c, SIGMA, bins=30,
-                                                   value_range=(-1.0, 1.0)).mi
+                mi_bin=np.array([binned_quantities(c, SIGMA, bins=paper.value("n_bins"),
+                                                   value_range=tuple(paper.value("bin_range"))).mi
                                  for c in fine]))
 
 

@@ -21,7 +21,7 @@ from paper_checks.checks._common import judged as _judged
 MASSES = (0.25, 1.0, 4.0)  # factors on the body mass 6.4 (wheels unchanged)
 GAINS = (1.0, 1.05, 1.1, 1.15, 1.2, 1.3)
 QUICK = dict(n_steps=10_000, n_robots=2)  # --quick
-PAPER = dict(n_steps=600_000, n_robots=2)  # the paper's run length (the default)
+PAPER = dict(n_steps=S.PAPER["n_steps"], n_robots=2)  # the paper's run length (the default)
 DECIMATE = 5  # sensor samples every 0.05 s for the mode analysis
 SMOOTH = 5  # moving average over 5 samples (0.25 s): the noise sigma/sqrt(25) = 0.012
 ROT_LEVEL = 0.2  # |smoothed wheel rate| above this on both wheels, with opposite signs

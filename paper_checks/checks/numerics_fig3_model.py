@@ -18,9 +18,10 @@ from paper_checks import Outcome, check
 from paper_checks.checks._common import argmax_refined
 from paper_checks.checks._common import judged as _judged
 from paper_checks.plotting import pyplot, savefig
+from predinfo_theory import paper
 
-SIGMA = 0.06
-RUN = 600_000  # steps per run (Fig. 3 caption)
+SIGMA = paper.value("sigma")  # the paper's printed numbers (predinfo_theory.paper)
+RUN = paper.value("n_steps")  # steps per run (Fig. 3 caption)
 RESTART = 5_000  # steps between random restarts: 120 restarts per run
 
 
@@ -101,7 +102,7 @@ def _exact(gains):
     )
     from predinfo_theory.transfer import binned_quantities
 
-    b = [binned_quantities(c, SIGMA, bins=30, value_range=(-1.0, 1.0)) for c in gains]
+    b = [binned_quantities(c, SIGMA, bins=paper.value("n_bins"), value_range=tuple(paper.value("bin_range"))) for c in gains]
     return {
         "mi": np.array([exact_mutual_information(c, SIGMA) for c in gains]),
         "h": np.array([exact_entropy(c, SIGMA) for c in gains]),

@@ -222,7 +222,7 @@ def test_derivations_do_not_type_printed_forms():
 
 
 #: check modules whose printed numbers move to the table on another branch (issue 20)
-NUMBERS_ELSEWHERE = {"_arena_sweep.py", "arena_mass.py", "numerics_fig3_model.py"}
+NUMBERS_ELSEWHERE: set[str] = set()
 PRINTED_LITERALS = {"0.06", "1.07", "600_000", "600000", "1.191"}
 
 
