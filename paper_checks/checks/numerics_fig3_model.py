@@ -102,7 +102,8 @@ def _exact(gains):
     )
     from predinfo_theory.transfer import binned_quantities
 
-    b = [binned_quantities(c, SIGMA, bins=paper.value("n_bins"), value_range=tuple(paper.value("bin_range"))) for c in gains]
+    bins, value_range = paper.value("n_bins"), tuple(paper.value("bin_range"))
+    b = [binned_quantities(c, SIGMA, bins=bins, value_range=value_range) for c in gains]
     return {
         "mi": np.array([exact_mutual_information(c, SIGMA) for c in gains]),
         "h": np.array([exact_entropy(c, SIGMA) for c in gains]),
