@@ -15,8 +15,8 @@ finiteness or content changed, or not the shapes the caller expects) is reported
 inspection, never read again) and recomputed.  Every write goes through
 :func:`predinfo_theory.sweeps.files.atomic_write` (never over a non-regular file).
 
-May import: numpy, the standard library, :mod:`predinfo_theory.sweeps.files`,
-:mod:`paper_checks.paths`.
+May import: numpy, the standard library, :mod:`predinfo_theory` (its version),
+:mod:`predinfo_theory.sweeps.files`, :mod:`paper_checks.paths`.
 """
 
 from __future__ import annotations

@@ -4,6 +4,8 @@ from . import arena as arena
 from . import derivations as derivations
 from . import information as information
 from . import learning as learning
+from . import paper as paper
+from . import plotting as plotting
 from . import simulate as simulate
 from . import sweeps as sweeps
 from . import testing as testing

@@ -209,14 +209,7 @@ def test_unlisted_finds_an_import_missing_from_the_line(tmp_path, monkeypatch):
 
 #: modules whose "May import" line is wrong and is being fixed on another branch (issue 20);
 #: strict: a fixed line makes its entry fail here until it is removed
-MAY_IMPORT_WRONG_ELSEWHERE = {
-    "paper_checks.checks._arena_sweep",  # paper_checks.cache
-    "predinfo_theory.coupled_loop.rules",  # predinfo_theory.learning (named as a function)
-    "predinfo_theory.learning.loop",  # _rng
-    "predinfo_theory.learning.robot",  # _progress, _rng
-    "predinfo_theory.learning.rule",  # _progress, _rng
-    "predinfo_theory.simulate.statistics",  # _progress
-}
+MAY_IMPORT_WRONG_ELSEWHERE: set[str] = set()
 
 
 _WITH_LINE = sorted(n for n, p in MODULES.items()

@@ -9,7 +9,7 @@ MI lost.  :func:`loop_ground_truth` lists exact per-wheel MI and transfer-entrop
 coupled loops: reference values for estimators of nonlinear, non-Gaussian processes.
 
 May import: numpy, :mod:`.operator`, :mod:`.information`, :mod:`.maximum`,
-:func:`predinfo_theory.learn_loop`, :mod:`predinfo_theory._rng`,
+:mod:`predinfo_theory.learning` (``learn_loop``), :mod:`predinfo_theory._rng`,
 :mod:`predinfo_theory._validation`.
 """
 

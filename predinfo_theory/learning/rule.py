@@ -13,6 +13,7 @@ kernel :func:`predinfo_theory.simulate._rule_kernel.learn_map_block` (numba, dis
 so the numbers do not depend on the block size either.
 
 May import: numpy, scipy.optimize, :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory._rng`, :mod:`predinfo_theory._progress`,
 :mod:`predinfo_theory.transfer`, :mod:`.common`, :mod:`predinfo_theory.simulate._rule_kernel`
 (inside :func:`learn_map`).
 """

@@ -8,7 +8,8 @@ picklable :func:`predinfo_theory.sweeps.sweep` task.  The public names are re-ex
 :mod:`predinfo_theory.simulate`.
 
 May import: numpy, tqdm, :mod:`predinfo_theory._rng` (types), :mod:`predinfo_theory._validation`,
-:mod:`predinfo_theory.information`, :mod:`.engine`, :mod:`._kernel` (inside the functions).
+:mod:`predinfo_theory._progress`, :mod:`predinfo_theory.information`, :mod:`.engine`,
+:mod:`._kernel` (inside the functions).
 """
 
 from __future__ import annotations
