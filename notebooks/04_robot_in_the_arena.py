@@ -77,9 +77,9 @@ import dataclasses
 import matplotlib.pyplot as plt
 import numpy as np
 
-from paper_checks.plotting import draw_arena, draw_robot, draw_trajectory
 from predinfo_theory import arena, exact_conditional_entropy
 from predinfo_theory.arena import Arena, World
+from predinfo_theory.plotting import draw_arena, draw_robot, draw_trajectory
 from predinfo_theory.simulate import map_statistics
 from predinfo_theory.transfer import binned_quantities
 
