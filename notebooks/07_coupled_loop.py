@@ -127,7 +127,8 @@ for name, C in controllers.items():
 # at $\sigma = 0.25$ in its fast mode [report `eq8.coupled.mi_maximum`: verified]: the
 # symmetric coupling never beats the diagonal optimum, the rotation raises the total MI
 # by 0.18 bit with its maximum at the edge of the scanned range, and the per-wheel MI is
-# largest at $d = 0$ in both families (its other noise levels need `--full`).
+# largest at $d = 0$ in both families (its other noise levels are in the paper-size run,
+# `predinfo check`).
 
 # %%
 fam = loop_mi_family("antisymmetric", np.linspace(0.8, 1.6, 5), np.linspace(0.0, 1.0, 5),

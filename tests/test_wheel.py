@@ -83,8 +83,8 @@ def test_wheel_installs_and_runs_outside_the_repo(tmp_path):
     assert where[2] == predinfo_theory.__version__
 
     predinfo = venv / "bin" / "predinfo"
-    r = _run([str(predinfo), "check", "--only", "eq9,eq25", "--no-progress"], env=env,
-             cwd=work)
+    r = _run([str(predinfo), "check", "--quick", "--only", "eq9,eq25", "--no-progress"],
+             env=env, cwd=work)
     assert "summary:" in r.stdout and "eq25" in r.stdout, r.stdout
     rows = json.loads((work / "build" / "paper_checks" / "results.json").read_text())["checks"]
     assert rows and {r["id"].split(".")[0] for r in rows} == {"eq9", "eq25"}

@@ -7,7 +7,7 @@ table row per check and the figures the checks wrote.
 
 Where the report comes from: ``$PREDINFO_DOCS_REPORT`` (a directory holding
 ``results.json``) if set; else ``build/paper_checks/`` if a run already wrote it there
-(``predinfo check`` or ``predinfo check --full``); else the fast checks are run into
+(``predinfo check`` or ``predinfo check --quick``); else the quick checks are run into
 ``build/paper_checks/`` with their cache, under a lock so that parallel callers run them
 once.
 """
@@ -79,8 +79,8 @@ def locate() -> tuple[Path, str]:
             return DEFAULT, "the last run written to `build/paper_checks/`"
         from paper_checks.runner import run_checks
 
-        run_checks(full=False, out_dir=DEFAULT, progress=False, use_cache=True)
-    return DEFAULT, "the fast checks, run by the documentation build into `build/paper_checks/`"
+        run_checks(mode="quick", out_dir=DEFAULT, progress=False, use_cache=True)
+    return DEFAULT, "the quick checks, run by the documentation build into `build/paper_checks/`"
 
 
 def _legend_rows(legend: dict[str, str], counts: dict[str, int]) -> list[str]:
@@ -100,11 +100,13 @@ def render(doc: dict, *, origin: str, when: str) -> str:
            f"This page shows {origin}: mode **{md(doc['mode'])}**, "
            f"{'complete' if doc.get('complete', True) else '**partial** (interrupted run)'}"
            f", written {when}, {len(rows)} rows.  Regenerate it with `predinfo check` "
-           "(fast checks, about a minute) or `predinfo check --full` (paper-sized runs) "
+           "(at the paper's size) or `predinfo check --quick` (reduced runs) "
            "and rebuild the documentation.  How the rows are obtained: {ref}`checks`.",
            "", f"Paper: {md(doc.get('paper', ''))}; equation numbers: {{ref}}`paper`.", ""]
-    if doc.get("skipped_full_checks"):
-        out += [f"Checks run only with `--full`: {md(', '.join(doc['skipped_full_checks']))}.",
+    skipped = doc.get("skipped_paper_checks", doc.get("skipped_full_checks"))
+    if skipped:
+        out += [f"Checks run only at the paper's size (not with `--quick`): "
+                f"{md(', '.join(skipped))}.",
                 ""]
     out += ["(status-legend)=", "## Status legend", ""]
     out += _legend_rows(legend, counts)

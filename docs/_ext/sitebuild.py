@@ -108,7 +108,8 @@ def build(*, timeout: int = 900) -> Build:
         from paper_checks.runner import run_checks
 
         t0 = time.perf_counter()
-        run_checks(only=list(REPORT_ONLY), out_dir=where / "report", progress=False)
+        run_checks(only=list(REPORT_ONLY), out_dir=where / "report", progress=False,
+                   mode="quick")
         env = {**os.environ, "PREDINFO_DOCS_REPORT": str(where / "report"),
                "PYTHONPATH": str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", "")}
         r = subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-E", "-q",

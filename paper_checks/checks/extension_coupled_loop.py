@@ -8,7 +8,8 @@ closed forms, locate the MI maximum over the symmetric and antisymmetric familie
 judge where the online multichannel rules of ``learn_loop`` end relative to it, and give
 an estimator ground truth (KSG transfer entropy on a simulated coupled loop).
 
-Fast mode uses sigma = 0.25 and small scans; ``--full`` sigma = 0.06, 0.1, 0.2 (cached).
+``--quick`` uses sigma = 0.25 and small scans; the paper-size run sigma = 0.06, 0.1, 0.2
+(cached).
 """
 
 from __future__ import annotations
@@ -143,7 +144,7 @@ def _maximum_data(ctx, sigma):
 
 def _ranges(ctx, family):
     """Scan ranges of (c, d): the rotations' MI keeps rising to d ~ 1.5 (measured at sigma =
-    0.2), so --full scans them further."""
+    0.2), so the paper-size run scans them further."""
     if family == "antisymmetric" and ctx.full:
         return (0.6, 2.2), (0.0, 2.0)
     return (0.6, 1.8), (0.0, 1.2)
@@ -205,7 +206,7 @@ def mi_maximum_families(ctx):
               "diagonal optimum C = c* 1?",
         observed=" | ".join(table),
         tolerance=f"maximum located by a 7x7 (5x5 for sigma = {SIGMA} and in fast mode) scan of "
-                  "c in [0.6, 1.8], d in [0, 1.2] (antisymmetric with --full: c in [0.6, 2.2],"
+                  "c in [0.6, 1.8], d in [0, 1.2] (antisymmetric at paper size: c in [0.6, 2.2],"
                   " d in [0, 2]) and Nelder-Mead (xatol 1e-3, on the scan "
                   "grids, errors <= 2e-5 bit); refinement error of the total MI "
                   "at each maximiser < 1e-6 bit",

@@ -304,7 +304,7 @@ def sec42_bins(ctx):
     consistent = bool(np.all(dev_lim <= LIMIT_TOL))
     vals["max_dev_sim_vs_limit_below_1.15"] = dev_lim.tolist()
     vals["argmax_exact"] = am_exact
-    size = "paper size" if ctx.full else f"reduced grid ({len(gains)} gains; --full: 41)"
+    size = "paper size" if ctx.full else f"reduced grid ({len(gains)} gains; paper size: 41)"
     return Outcome(
         _judged(ok, consistent=consistent),
         claim=f"{N_BINS} bins on [-1, 1] proved sufficiently accurate by comparison with "
