@@ -224,10 +224,13 @@ def eq4(ctx):
 def eq5(ctx):
     xs = simulate_map(1.3, 0.0, 200, x0=0.3)[:, 0]
     worst = float(np.max(np.abs(xs[1:] - np.tanh(1.3 * xs[:-1]))))
-    return _row("eq5", "x_{t+1} = y_t + xi_{t+1} (A = a 1, a = 1)", extra_ok=worst == 0.0,
+    # the kernel's tanh (the C library's) and numpy's differ by up to a few ulp
+    return _row("eq5", "x_{t+1} = y_t + xi_{t+1} (A = a 1, a = 1)", extra_ok=worst <= 1e-15,
                 definition=True,
                 extra=f"code: noiseless simulate_map has x_{{t+1}} = y_t = tanh(c x_t) to "
-                      f"{worst:.1e} over 200 steps (a = 1)", values={"max_abs": worst})
+                      f"{worst:.1e} over 200 steps (a = 1)", values={"max_abs": worst},
+                tolerance="exact (sympy); code vs numpy's tanh 1e-15 (a few ulp: two tanh "
+                          "implementations)")
 
 
 @check("eq6", paper_ref="Eq. (6), Sec. 2.2")
