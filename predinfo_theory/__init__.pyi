@@ -2,6 +2,7 @@
 # and by type checkers and IDEs.  One line per defining module; names load on first use.
 from . import arena as arena
 from . import derivations as derivations
+from . import exceptions as exceptions
 from . import information as information
 from . import learning as learning
 from . import simulate as simulate
@@ -24,6 +25,9 @@ from .coupled_loop import loop_rule_endpoints as loop_rule_endpoints
 from .coupled_loop import loop_stationary_density as loop_stationary_density
 from .coupled_loop import loop_transfer_entropy as loop_transfer_entropy
 from .coupled_loop import loop_wheel_mutual_information as loop_wheel_mutual_information
+from .exceptions import DegenerateCovarianceWarning as DegenerateCovarianceWarning
+from .exceptions import ShortSeriesWarning as ShortSeriesWarning
+from .exceptions import WorkTooLargeError as WorkTooLargeError
 from .dynamics import fixed_points as fixed_points
 from .dynamics import linear_gain as linear_gain
 from .dynamics import stable_fixed_point as stable_fixed_point
@@ -39,7 +43,6 @@ from .information import Gaussian as Gaussian
 from .information import KozachenkoLeonenko as KozachenkoLeonenko
 from .information import MutualInformation as MutualInformation
 from .information import PredictiveInformation as PredictiveInformation
-from .information import ShortSeriesWarning as ShortSeriesWarning
 from .information import StreamingBinnedMI as StreamingBinnedMI
 from .information import TransferEntropy as TransferEntropy
 from .information import active_information_storage as active_information_storage

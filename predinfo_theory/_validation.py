@@ -25,6 +25,8 @@ import os
 
 import numpy as np
 
+from .exceptions import WorkTooLargeError
+
 __all__ = [
     "WorkTooLargeError",
     "as_finite_array",
@@ -180,10 +182,6 @@ def check_pair(name: str, value, *, low=-math.inf, high=math.inf) -> tuple[float
     if a < low or b > high:
         raise ValueError(f"{name} must lie within [{low}, {high}], got {value!r}")
     return a, b
-
-
-class WorkTooLargeError(ValueError, MemoryError):
-    """A call was refused up front: its arrays would not fit in the available memory."""
 
 
 def available_memory() -> int:

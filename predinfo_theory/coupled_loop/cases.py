@@ -17,9 +17,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validation import check_int, check_positive
+from .._validation import check_int
 from .information import loop_transfer_entropy
-from .operator import as_controller
+from .operator import as_controller, check_sigma, check_wheel
 from .rules import GROUND_TRUTH_CONTROLLERS
 
 __all__ = ["CoupledLoop", "builtin_cases"]
@@ -50,7 +50,8 @@ class CoupledLoop:
 
     def __init__(self, C: ArrayLike, sigma: float, *, source: int = 2, target: int = 1):
         self.C = as_controller(C)
-        self.sigma = check_positive("sigma", sigma)
+        self.sigma = check_sigma(sigma)
+        source, target = check_wheel(source, "source"), check_wheel(target, "target")
         if {source, target} != {1, 2}:
             raise ValueError(f"source and target must be 1 and 2 in some order, got "
                              f"{source!r} and {target!r}")
@@ -96,6 +97,7 @@ def builtin_cases(sigma: float = 0.2) -> list[tuple]:
     """
     from ..information import TransferEntropy
 
+    sigma = check_sigma(sigma)
     out = []
     for name, C in GROUND_TRUTH_CONTROLLERS.items():
         for s, t in ((2, 1), (1, 2)):

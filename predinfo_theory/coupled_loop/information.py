@@ -33,8 +33,8 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validation import check_base, check_int, check_positive, to_base
-from .operator import _Operator, as_controller, loop_grid_size
+from .._validation import check_base, to_base
+from .operator import _Operator, as_controller, check_sigma, check_wheel, loop_grid_size
 from .solver import _solutions, one_thread
 
 __all__ = ["LoopValue", "loop_mutual_information", "loop_wheel_mutual_information",
@@ -78,7 +78,7 @@ def _unit(base: float) -> str:
 
 def _value(fn, C, sigma, base, refine) -> LoopValue:
     C = as_controller(C)
-    sigma = check_positive("sigma", sigma)
+    sigma = check_sigma(sigma)
     unit = _unit(base)
     coarse, fine, info = _solutions(C, sigma, refine)
     v0 = fn(coarse, sigma) / _LN2
@@ -149,13 +149,6 @@ def loop_mutual_information(C: ArrayLike, sigma: float, *, base: float = 2,
     return _value(lambda r, s: r["H"] - 2.0 * _noise_nats(s), C, sigma, base, refine)
 
 
-def _check_wheel(wheel) -> int:
-    wheel = check_int("wheel", wheel)
-    if wheel not in (1, 2):
-        raise ValueError(f"wheel must be 1 or 2, got {wheel!r}")
-    return wheel
-
-
 def loop_wheel_mutual_information(C: ArrayLike, sigma: float, wheel: int = 1, *,
                                   base: float = 2, refine: bool = True) -> LoopValue:
     """Exact per-wheel ``I(X_{i,t+1}; X_{i,t})`` of the loop (one sensor's MI, Sec. 4).
@@ -184,7 +177,7 @@ def loop_wheel_mutual_information(C: ArrayLike, sigma: float, wheel: int = 1, *,
     >>> bool(abs(v.value - exact_mutual_information(1.1, 0.2)) < 1e-10)
     True
     """
-    wheel = _check_wheel(wheel)
+    wheel = check_wheel(wheel)
     return _value(lambda r, s: r[f"I{wheel}"], C, sigma, base, refine)
 
 
@@ -218,7 +211,7 @@ def loop_transfer_entropy(C: ArrayLike, sigma: float, source: int = 2, target: i
     >>> loop_transfer_entropy([[0.5, 0.4], [0.0, 0.5]], 0.2).value > 0.05
     True
     """
-    source, target = _check_wheel(source), _check_wheel(target)
+    source, target = check_wheel(source, "source"), check_wheel(target, "target")
     if source == target:
         raise ValueError(f"source and target must differ, got {source!r} and {target!r}")
     i = target
@@ -280,7 +273,7 @@ def loop_mixing_time(C: ArrayLike, sigma: float, *, refine: bool = True) -> Loop
     (True, 'steps')
     """
     C = as_controller(C)
-    sigma = check_positive("sigma", sigma)
+    sigma = check_sigma(sigma)
     info = loop_grid_size(C, sigma, refine=refine)
     grids = [info["n"]] + ([info["n_refined"]] if refine else [])
     times = []
@@ -330,10 +323,12 @@ def loop_gaussian_information(C: ArrayLike, sigma: float = 1.0, *, base: float =
     (True, 0.0)
     """
     C = as_controller(C)
-    check_positive("sigma", sigma)
+    check_sigma(sigma)
+    _unit(base)
     rho = float(np.max(np.abs(np.linalg.eigvals(C))))
-    if rho >= 1.0:
-        raise ValueError(f"C must have spectral radius < 1 for the linear loop, got {rho!r}")
+    if not rho < 1.0 - 1e-8:   # at 1 - 1e-8 the stationary variance is ~1e8 sigma^2
+        raise ValueError(f"C must have spectral radius < 1 - 1e-8 for the linear loop "
+                         f"(else no stationary state), got {rho!r}")
     S = _lyapunov(C, np.eye(2))
     CS = C @ S
     out = {"mi": 0.5 * math.log2(np.linalg.det(S))}

@@ -16,7 +16,7 @@ re-evaluated with the default grids and refinement.  The gradient ascent uses on
 fixed for the whole call, so that the MI is a smooth function of the entries there.
 
 May import: numpy, scipy.optimize, :mod:`.operator`, :mod:`.solver`, :mod:`.information`,
-:mod:`predinfo_theory._validation`.
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.exceptions`.
 """
 
 from __future__ import annotations
@@ -27,13 +27,25 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validation import as_finite_array, check_finite, check_int, check_positive, to_base
+from .._validation import (
+    as_finite_array,
+    check_base,
+    check_choice,
+    check_finite,
+    check_int,
+    check_pair,
+    check_positive,
+    check_tolerance,
+    to_base,
+)
+from ..exceptions import WorkTooLargeError
 from .operator import (
     _SIGNED_PERMUTATIONS,
     TAIL,
     _gain,
     _half_width,
     as_controller,
+    check_sigma,
 )
 from .solver import _solve
 
@@ -42,6 +54,10 @@ __all__ = ["FAMILIES", "loop_controller", "loop_mi_family", "LoopMIMaximum",
            "LoopAscentResult"]
 
 FAMILIES = ("symmetric", "antisymmetric", "diagonal")
+#: largest |gain| of a family scan or an ascent box (beyond it the kernel is a step)
+MAX_GAIN = 100.0
+#: most controllers one family scan may solve (each a 2-D stationary density)
+MAX_FAMILY_POINTS = 10_000
 _LN2 = math.log(2)
 
 
@@ -54,14 +70,13 @@ def loop_controller(family: str, c: float, d: float = 0.0) -> np.ndarray:
     >>> loop_controller("antisymmetric", 1.0, 0.2).tolist()
     [[1.0, 0.2], [-0.2, 1.0]]
     """
+    family = check_choice("family", family, FAMILIES)
     c, d = check_finite("c", c), check_finite("d", d)
     if family == "symmetric":
         return np.array([[c, d], [d, c]], dtype=float)
     if family == "antisymmetric":
         return np.array([[c, d], [-d, c]], dtype=float)
-    if family == "diagonal":
-        return np.array([[c, 0.0], [0.0, d]], dtype=float)
-    raise ValueError(f"family must be one of {FAMILIES}, got {family!r}")
+    return np.array([[c, 0.0], [0.0, d]], dtype=float)
 
 
 def _fixed_grid(sigma: float, g_max: float) -> tuple[float, int]:
@@ -125,10 +140,20 @@ def loop_mi_family(family: str, c: ArrayLike, d: ArrayLike, sigma: float, *,
     >>> r["mi"].shape, bool(r["mi"][0, 1] > r["mi"][0, 0])
     ((1, 2), True)
     """
-    sigma = check_positive("sigma", sigma)
-    c = np.atleast_1d(as_finite_array("c", c)).astype(float)
-    d = np.atleast_1d(as_finite_array("d", d)).astype(float)
-    loop_controller(family, 0.0)
+    family = check_choice("family", family, FAMILIES)
+    sigma = check_sigma(sigma)
+    check_base(base)
+    c = as_finite_array("c", c, ndim=(0, 1)).ravel()
+    d = as_finite_array("d", d, ndim=(0, 1)).ravel()
+    for name, v in (("c", c), ("d", d)):
+        if v.size == 0:
+            raise ValueError(f"{name} must not be empty")
+        if np.max(np.abs(v)) > MAX_GAIN:
+            raise ValueError(f"{name} must lie in [-{MAX_GAIN:g}, {MAX_GAIN:g}] (the grid "
+                             f"resolves the kernel for gains up to that), got {v.tolist()}")
+    if c.size * d.size > MAX_FAMILY_POINTS:
+        raise WorkTooLargeError(f"c and d span {c.size} x {d.size} controllers, more than "
+                                f"MAX_FAMILY_POINTS = {MAX_FAMILY_POINTS}")
     mi = np.empty((c.size, d.size))
     wheel = np.empty_like(mi)
     for i, ci in enumerate(c):
@@ -195,11 +220,17 @@ def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = 
 
     from .information import _unit, loop_mutual_information, loop_wheel_mutual_information
 
-    sigma = check_positive("sigma", sigma)
-    if quantity not in ("mi", "wheel"):
-        raise ValueError(f"quantity must be 'mi' or 'wheel', got {quantity!r}")
-    nc, nd = (check_int("n_scan[0]", n_scan[0], minimum=3),
-              check_int("n_scan[1]", n_scan[1], minimum=3))
+    sigma = check_sigma(sigma)
+    family = check_choice("family", family, FAMILIES)
+    quantity = check_choice("quantity", quantity, ("mi", "wheel"))
+    c_range = check_pair("c_range", c_range, low=-MAX_GAIN, high=MAX_GAIN)
+    d_range = check_pair("d_range", d_range, low=-MAX_GAIN, high=MAX_GAIN)
+    if isinstance(n_scan, (str, bytes)) or not hasattr(n_scan, "__len__") or len(n_scan) != 2:
+        raise ValueError(f"n_scan must be a pair of integers (n_c, n_d), got {n_scan!r}")
+    nc, nd = (check_int("n_scan[0]", n_scan[0], minimum=3, maximum=MAX_FAMILY_POINTS),
+              check_int("n_scan[1]", n_scan[1], minimum=3, maximum=MAX_FAMILY_POINTS))
+    check_base(base)
+    xatol = check_tolerance("xatol", xatol)
     cs = np.linspace(*c_range, nc)
     ds = np.linspace(*d_range, nd)
     scan = loop_mi_family(family, cs, ds, sigma)
@@ -294,11 +325,13 @@ def loop_gradient_ascent(C0: ArrayLike, sigma: float, *, bound: float = 1.5,
     from scipy.optimize import minimize
 
     C0 = as_controller(C0)
-    sigma = check_positive("sigma", sigma)
-    bound = check_positive("bound", bound)
+    sigma = check_sigma(sigma)
+    bound = check_positive("bound", bound, maximum=MAX_GAIN)
+    gtol = check_tolerance("gtol", gtol)
+    check_base(base)
     if np.max(np.abs(C0)) > bound:
         raise ValueError(f"C0 must lie in the box |C_ij| <= bound={bound!r}, got {C0.tolist()}")
-    h = min(1e-3, 0.02 * sigma) if h is None else check_positive("h", h)
+    h = min(1e-3, 0.02 * sigma) if h is None else check_positive("h", h, maximum=bound)
     max_iter = check_int("max_iter", max_iter, minimum=1)
     X, n = _fixed_grid(sigma, 2.0 * bound)
 

@@ -38,11 +38,11 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validation import as_finite_array, check_positive
+from .._validation import as_finite_array, check_flag, check_int, check_positive
 from ..transfer._kernel import _gauss, _trapezoid
 
-__all__ = ["loop_grid_size", "symmetry_group", "as_controller", "TAIL", "RESOLUTION",
-           "REFINE", "MAX_BYTES", "SIGMA_MIN"]
+__all__ = ["loop_grid_size", "symmetry_group", "as_controller", "check_sigma", "check_wheel",
+           "TAIL", "RESOLUTION", "REFINE", "MAX_BYTES", "SIGMA_MIN", "SIGMA_MAX"]
 
 #: the box reaches TAIL noise widths beyond the map's invariant box (mass outside ~1e-15)
 TAIL = 8.0
@@ -52,6 +52,9 @@ RESOLUTION = 1.25
 REFINE = 1.5
 #: smallest sigma accepted at all (the density values, ~1/sigma^2, stay finite)
 SIGMA_MIN = 1e-100
+#: largest sigma accepted at all (the box TAIL sigma and its grid stay finite; any sigma
+#: much above 1 is refused by the grid-size check anyway)
+SIGMA_MAX = 1e6
 #: largest memory (bytes) the operator of the finest grid may take: two n x n^2 float64
 #: factors and one product temporary, 24 n^3 bytes
 MAX_BYTES = 2.0e9
@@ -70,6 +73,24 @@ def as_controller(C: ArrayLike, name: str = "C") -> np.ndarray:
     if C.shape != (2, 2):
         raise ValueError(f"{name} must be a 2x2 matrix, got shape {C.shape}")
     return C
+
+
+def check_sigma(sigma) -> float:
+    """Validate the loop's noise: finite, in [SIGMA_MIN, SIGMA_MAX] (errors name sigma)."""
+    sigma = check_positive("sigma", sigma)
+    if not SIGMA_MIN <= sigma <= SIGMA_MAX:
+        raise ValueError(f"sigma must be in [{SIGMA_MIN:g}, {SIGMA_MAX:g}] (density values "
+                         f"~1/sigma^2 and the box ~{TAIL:g} sigma must stay finite), "
+                         f"got {sigma!r}")
+    return sigma
+
+
+def check_wheel(wheel, name: str = "wheel") -> int:
+    """Validate a wheel number: the integer 1 or 2 (errors name ``name``)."""
+    wheel = check_int(name, wheel)
+    if wheel not in (1, 2):
+        raise ValueError(f"{name} must be 1 or 2, got {wheel!r}")
+    return wheel
 
 
 def symmetry_group(C: ArrayLike) -> tuple[str, ...]:
@@ -130,10 +151,8 @@ def loop_grid_size(C: ArrayLike, sigma: float, *, refine: bool = True) -> dict:
     (51, 77, 1.759)
     """
     C = as_controller(C)
-    sigma = check_positive("sigma", sigma)
-    if sigma < SIGMA_MIN:
-        raise ValueError(f"sigma must be >= {SIGMA_MIN:g} (density values ~1/sigma^2 would "
-                         f"overflow), got {sigma!r}")
+    sigma = check_sigma(sigma)
+    refine = check_flag("refine", refine)
     X = _half_width(C, sigma)
     per_axis = 2.0 * math.ceil(X / _spacing(C, sigma, RESOLUTION)) + 1.0   # float: no overflow
     finest = per_axis * (REFINE if refine else 1.0)

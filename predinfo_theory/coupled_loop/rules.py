@@ -22,14 +22,14 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._rng import chain_seeds
-from .._validation import check_int, check_positive
+from .._validation import as_finite_array, check_base, check_finite, check_int, check_positive
 from .information import (
     loop_mutual_information,
     loop_transfer_entropy,
     loop_wheel_mutual_information,
 )
 from .maximum import controller_distance
-from .operator import as_controller
+from .operator import as_controller, check_sigma, loop_grid_size
 
 __all__ = ["loop_rule_endpoints", "loop_ground_truth", "GROUND_TRUTH_CONTROLLERS"]
 
@@ -66,16 +66,26 @@ def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
         refinement), ``gap_C`` (Frobenius, modulo symmetries), ``mi_lost`` (bits) and
         ``failure`` (``""`` or why the run or its evaluation stopped: a diverged or NaN C,
         or a grid too large for C).
-    """
-    from ..learning import learn_loop
 
-    sigma = check_positive("sigma", sigma)
-    starts = np.asarray(starts, dtype=float).reshape(-1, 2, 2)
-    C_star = as_controller(C_star)
+    Raises
+    ------
+    ValueError
+        Any bad argument (named in the message), before any run starts: a bad argument
+        is never turned into a failure row.
+    """
+    from ..learning import LearningDiverged, learn_loop
+
+    sigma = check_sigma(sigma)
+    starts = as_finite_array("starts", starts, ndim=(2, 3))
+    if starts.shape[-2:] != (2, 2) or starts.size == 0:
+        raise ValueError(f"starts must have shape (n_starts, 2, 2) or (2, 2), got shape "
+                         f"{starts.shape}")
+    starts = starts.reshape(-1, 2, 2)
+    C_star = as_controller(C_star, "C_star")
+    mi_star = check_finite("mi_star", mi_star)
     n_steps = check_int("n_steps", n_steps, minimum=2)
-    for r in rules:
-        if r not in RULES:
-            raise ValueError(f"rules must be a subset of {RULES}, got {r!r}")
+    eps = check_positive("eps", eps)
+    rules = _check_rules(rules)
     streams = chain_seeds(rng, len(rules) * len(starts))
     rows = []
     for ir, rule in enumerate(rules):
@@ -83,23 +93,48 @@ def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
             row = {"rule": rule, "start": k, "C0": C0.copy(), "C_end": np.full((2, 2), np.nan),
                    "mi_end": math.nan, "wheel_mi_end": math.nan, "gap_C": math.nan,
                    "mi_lost": math.nan, "failure": ""}
-            try:
+            try:   # bad arguments were refused above: only a diverged run is a row
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore", RuntimeWarning)
                     res = learn_loop(C0, sigma, n_steps, eps=eps, rule=rule,
                                      rng=streams[ir * len(starts) + k])
-                C_end = res.C_mean[0]
-                row["C_end"] = C_end
-                mi = loop_mutual_information(C_end, sigma, refine=False).value
-                row["mi_end"] = mi
-                row["wheel_mi_end"] = loop_wheel_mutual_information(C_end, sigma,
-                                                                    refine=False).value
-                row["gap_C"] = controller_distance(C_end, C_star)
-                row["mi_lost"] = float(mi_star) - mi
-            except ValueError as exc:   # LearningDiverged, NaN in C, or a too-large grid
+            except LearningDiverged as exc:
                 row["failure"] = f"{type(exc).__name__}: {str(exc).splitlines()[0][:120]}"
+                rows.append(row)
+                continue
+            C_end = res.C_mean[0]
+            row["C_end"] = C_end
+            if not np.all(np.isfinite(C_end)):
+                row["failure"] = "the learned C is not finite"
+                rows.append(row)
+                continue
+            try:
+                loop_grid_size(C_end, sigma, refine=False)
+            except ValueError as exc:   # the learned gain needs a grid beyond MAX_BYTES
+                row["failure"] = f"{type(exc).__name__}: {str(exc).splitlines()[0][:120]}"
+                rows.append(row)
+                continue
+            mi = loop_mutual_information(C_end, sigma, refine=False).value
+            row["mi_end"] = mi
+            row["wheel_mi_end"] = loop_wheel_mutual_information(C_end, sigma,
+                                                                refine=False).value
+            row["gap_C"] = controller_distance(C_end, C_star)
+            row["mi_lost"] = mi_star - mi
             rows.append(row)
     return rows
+
+
+def _check_rules(rules) -> tuple[str, ...]:
+    """A rule name or a non-empty sequence of names from RULES (errors name ``rules``)."""
+    if isinstance(rules, str):
+        rules = (rules,)
+    if isinstance(rules, np.ndarray) or not isinstance(rules, (list, tuple)) or not rules:
+        raise ValueError(f"rules must be a non-empty list of names from {RULES}, "
+                         f"got {rules!r}")
+    for r in rules:
+        if not isinstance(r, str) or r not in RULES:
+            raise ValueError(f"rules must be a subset of {RULES}, got {r!r}")
+    return tuple(rules)
 
 
 #: coupled controllers of the ground-truth cases: one-way drive, mutual excitation,
@@ -139,11 +174,20 @@ def loop_ground_truth(sigma: float = 0.2, *, names=None, base: float = 2) -> lis
     >>> bool(abs(cases[3]["value"]) < 1e-10)     # nothing flows from wheel 1 to wheel 2
     True
     """
-    sigma = check_positive("sigma", sigma)
-    names = list(GROUND_TRUTH_CONTROLLERS) if names is None else list(names)
+    sigma = check_sigma(sigma)
+    check_base(base)
+    if names is None:
+        names = list(GROUND_TRUTH_CONTROLLERS)
+    elif isinstance(names, str):
+        names = [names]
+    elif isinstance(names, (list, tuple)) and names:
+        names = list(names)
+    else:
+        raise ValueError(f"names must be a non-empty list of keys of "
+                         f"GROUND_TRUTH_CONTROLLERS, got {names!r}")
     out = []
     for name in names:
-        if name not in GROUND_TRUTH_CONTROLLERS:
+        if not isinstance(name, str) or name not in GROUND_TRUTH_CONTROLLERS:
             raise ValueError(f"names must be among {sorted(GROUND_TRUTH_CONTROLLERS)}, "
                              f"got {name!r}")
         C = np.array(GROUND_TRUTH_CONTROLLERS[name], dtype=float)

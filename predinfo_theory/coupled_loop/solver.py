@@ -20,7 +20,6 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validation import check_positive
 from ..transfer._kernel import _gauss
 from .operator import (
     _NAMES,
@@ -28,6 +27,8 @@ from .operator import (
     _means,
     _Operator,
     as_controller,
+    check_sigma,
+    check_wheel,
     loop_grid_size,
 )
 
@@ -177,8 +178,14 @@ class LoopDensity:
     eigenvalue: complex
 
     def marginal(self, wheel: int) -> np.ndarray:
-        """Marginal density of wheel 1 or 2 at the nodes, shape (n,)."""
-        axis = {1: 1, 2: 0}[wheel]
+        """Marginal density of wheel 1 or 2 at the nodes, shape (n,).
+
+        Raises
+        ------
+        ValueError
+            ``wheel`` is not the integer 1 or 2.
+        """
+        axis = {1: 1, 2: 0}[check_wheel(wheel)]
         return np.sum(self.values * (self.weights[None, :] if axis == 1
                                      else self.weights[:, None]), axis=axis)
 
@@ -223,7 +230,7 @@ def loop_stationary_density(C: ArrayLike, sigma: float, *,
     True
     """
     C = as_controller(C)
-    sigma = check_positive("sigma", sigma)
+    sigma = check_sigma(sigma)
     coarse, fine, _ = _solutions(C, sigma, refine)
     err = abs(fine["H"] - coarse["H"]) / math.log(2) if fine is not None else math.nan
     return LoopDensity(C.copy(), sigma, coarse["x"], coarse["w"], coarse["p"],

@@ -34,6 +34,7 @@ import warnings
 import numpy as np
 
 from .._validation import check_base, check_int, to_base
+from ..exceptions import ShortSeriesWarning
 
 __all__ = ["Estimator", "ShortSeriesWarning", "as_samples", "as_pair", "unit_name",
            "delay_embed", "TERMS", "KINDS"]
@@ -49,24 +50,6 @@ TERMS: dict[str, list[tuple[int, tuple[int, ...]]]] = {
 }
 KINDS = tuple(TERMS)
 _N_BLOCKS = {"entropy": 1, "cond_entropy": 2, "mi": 2, "cmi": 3}
-
-
-class ShortSeriesWarning(UserWarning):
-    """Too few samples to trust an information estimate; the estimate is still returned.
-
-    Attributes
-    ----------
-    estimate : float
-        The estimate that was returned (in the requested base).
-    n_samples, min_samples : int
-        Number of samples used and the number the estimator asks for.
-    """
-
-    def __init__(self, message: str, estimate: float, n_samples: int, min_samples: int):
-        super().__init__(message)
-        self.estimate = estimate
-        self.n_samples = n_samples
-        self.min_samples = min_samples
 
 
 def unit_name(base) -> str:
