@@ -25,12 +25,12 @@ from .coupled_loop import loop_rule_endpoints as loop_rule_endpoints
 from .coupled_loop import loop_stationary_density as loop_stationary_density
 from .coupled_loop import loop_transfer_entropy as loop_transfer_entropy
 from .coupled_loop import loop_wheel_mutual_information as loop_wheel_mutual_information
-from .exceptions import DegenerateCovarianceWarning as DegenerateCovarianceWarning
-from .exceptions import ShortSeriesWarning as ShortSeriesWarning
-from .exceptions import WorkTooLargeError as WorkTooLargeError
 from .dynamics import fixed_points as fixed_points
 from .dynamics import linear_gain as linear_gain
 from .dynamics import stable_fixed_point as stable_fixed_point
+from .exceptions import DegenerateCovarianceWarning as DegenerateCovarianceWarning
+from .exceptions import ShortSeriesWarning as ShortSeriesWarning
+from .exceptions import WorkTooLargeError as WorkTooLargeError
 from .information import KSG as KSG
 from .information import ActiveInformationStorage as ActiveInformationStorage
 from .information import Binned as Binned

@@ -14,10 +14,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._rng import as_rng
-from .._validation import check_base, check_int, to_base
+from .._validation import check_base, check_int, check_memory, to_base
+from ..exceptions import WorkTooLargeError
 from ._core import unit_name
 
-__all__ = ["PermutationResult", "permutation_null"]
+__all__ = ["PermutationResult", "permutation_null", "MAX_PERMUTATIONS"]
+
+#: most permutations of one test (a p-value resolves 1e-7; more is refused up front)
+MAX_PERMUTATIONS = 10**7
 
 
 @dataclass(frozen=True)
@@ -54,10 +58,16 @@ def permutation_null(est, kind, blocks, index, n_permutations, rng, base, tail, 
     entropy rate: memory lowers them).
     """
     n_permutations = check_int("n_permutations", n_permutations, minimum=1)
+    if n_permutations > MAX_PERMUTATIONS:
+        raise WorkTooLargeError(f"n_permutations must be <= MAX_PERMUTATIONS = "
+                                f"{MAX_PERMUTATIONS} (a p-value resolution of 1e-7), got "
+                                f"{n_permutations!r}")
     check_base(base)
     gen = as_rng(rng)
     n = blocks[0].shape[0]
     est._check_n(n)
+    check_memory(f"n_permutations={n_permutations} permutations of {n} rows",
+                 8.0 * n * n_permutations, alternative="fewer permutations")
     value = est.query(kind, blocks, base=base, what=what)  # warns once if short
     perms = [gen.permutation(n) for _ in range(n_permutations)]
     if kind == "mi" and index == 1 and hasattr(est, "_null_nats"):

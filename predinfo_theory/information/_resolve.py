@@ -13,6 +13,7 @@ import dataclasses
 import numpy as np
 
 from .._validation import check_base, check_int
+from ..exceptions import WorkTooLargeError
 from ._core import Estimator, unit_name
 from ._permutation import permutation_null
 from .binned import Binned
@@ -21,7 +22,12 @@ from .gaussian import Gaussian
 from .kl import KozachenkoLeonenko
 from .ksg import KSG
 
-__all__ = ["resolve_estimator", "Measure", "SeriesMeasure"]
+__all__ = ["resolve_estimator", "Measure", "SeriesMeasure", "MAX_HISTORY"]
+
+#: longest history / block length of a definition (past, future, k, l): an embedding of
+#: more values per row is refused up front (WorkTooLargeError naming the field)
+MAX_HISTORY = 10**5
+HISTORY_FIELDS = ("past", "future", "k", "l")
 
 _NAMES = {"binned": Binned, "gaussian": Gaussian, "ksg": KSG, "discrete": Discrete,
           "kl": KozachenkoLeonenko}
@@ -63,6 +69,11 @@ class Measure:
                 check_base(value)
             else:
                 check_int(field.name, value, minimum=1)
+                if field.name in HISTORY_FIELDS and value > MAX_HISTORY:
+                    raise WorkTooLargeError(
+                        f"{field.name} must be <= MAX_HISTORY = {MAX_HISTORY} (an embedding "
+                        f"of {value} values per row is refused before it is built), got "
+                        f"{value!r}")
 
     @property
     def unit(self) -> str:

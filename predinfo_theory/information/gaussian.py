@@ -21,17 +21,35 @@ from ._core import TERMS, Estimator, _as_bool, _user_stacklevel
 __all__ = ["Gaussian"]
 
 _RCOND = 1e-12  # eigenvalue ratio below which a correlation matrix counts as singular
+#: eigenvalue ratio below which (and above _RCOND) a correlation matrix is refused as
+#: ill-conditioned: its smallest eigenvalue has fewer than ~6 correct digits (absolute
+#: error ~1e-16 of the largest), so log det would be rounding, not data
+_RILL = 1e-10
 _NAMES = {"entropy": ("x",), "cond_entropy": ("x", "y"), "mi": ("x", "y"),
           "cmi": ("x", "y", "z")}
 _LOG2PI = math.log(2 * math.pi)
 
 
-def _logdet(r: np.ndarray) -> float:
-    """log det of a correlation matrix; -inf when (numerically) singular."""
+def _logdet(r: np.ndarray, what: str = "the covariance") -> float:
+    """log det of a correlation matrix; -inf when (numerically) singular; ValueError
+    (naming ``what``) when ill-conditioned, between singular and trustworthy."""
     ev = np.linalg.eigvalsh(r)
     if ev[0] <= _RCOND * ev[-1]:
         return -math.inf
+    if ev[0] <= _RILL * ev[-1]:
+        raise ValueError(f"{what} is ill-conditioned (eigenvalue ratio {ev[0] / ev[-1]:.3g} "
+                         f"< {_RILL:g} of its correlation matrix): the Gaussian value would "
+                         "be dominated by rounding; remove the (nearly) linearly dependent "
+                         "dimensions")
     return float(np.sum(np.log(ev)))
+
+
+def _warn_degenerate(kind: str, value: float) -> None:
+    from ..exceptions import DegenerateCovarianceWarning
+
+    warnings.warn(f"Gaussian {kind} is {value}: the joint covariance is singular (an exact "
+                  "linear relation between the variables)", DegenerateCovarianceWarning,
+                  stacklevel=_user_stacklevel())
 
 
 class Gaussian(Estimator):
@@ -56,7 +74,11 @@ class Gaussian(Estimator):
     signed sum of −log N(z_{S,t}; Σ_S) (centred samples); with the ML covariance the
     quadratic forms average to d_S, so the mean of the locals is the estimate.  A singular
     joint covariance with regular parts (an exact linear relation between x and y, smallest
-    eigenvalue of the correlation matrix ≤ 1e-12 times the largest) gives +inf MI.
+    eigenvalue of the correlation matrix ≤ 1e-12 times the largest) gives +inf MI (and a
+    conditional entropy of x given a variable it is a linear function of, -inf), with a
+    :class:`~predinfo_theory.exceptions.DegenerateCovarianceWarning`: the exact Gaussian
+    answer.  An ill-conditioned covariance (smallest eigenvalue between 1e-12 and 1e-10
+    times the largest, where log det would be rounding noise) raises ValueError.
 
     Examples
     --------
@@ -96,7 +118,8 @@ class Gaussian(Estimator):
                     dropped.append(f"{name}[{j - lo}] (constant)")
                     continue
                 trial = [*cols, j]
-                if len(trial) > 1 and not math.isfinite(_logdet(r[np.ix_(trial, trial)])):
+                if len(trial) > 1 and not math.isfinite(
+                        _logdet(r[np.ix_(trial, trial)], f"the covariance of {name}")):
                     if not self.drop_redundant:
                         raise ValueError(f"{name} must have a non-singular covariance (its "
                                          "dimensions are linearly dependent; "
@@ -117,7 +140,8 @@ class Gaussian(Estimator):
         out = []
         for sign, subset in TERMS[kind]:
             idx = np.concatenate([kept[i] for i in subset])
-            ld = _logdet(r[np.ix_(idx, idx)])
+            what = " ".join(_NAMES[kind][i] for i in subset)
+            ld = _logdet(r[np.ix_(idx, idx)], f"the joint covariance of ({what})")
             if not math.isfinite(ld) and (sign > 0) == (kind in ("mi", "cmi")):
                 raise ValueError(f"the {kind} query is ill-defined for these data: the "
                                  "variables are exact linear functions of each other "
@@ -130,7 +154,12 @@ class Gaussian(Estimator):
         total = 0.0
         for sign, idx, ld in terms:
             if not math.isfinite(ld):
-                return math.inf  # a negative-sign joint term is singular: exact relation
+                # a singular joint term: an exact linear relation.  MI / CMI (its term has
+                # sign -1) are +inf; a conditional entropy (sign +1) is -inf: x is a
+                # function of the condition.  Both exact, both warned.
+                value = math.inf if sign < 0 else -math.inf
+                _warn_degenerate(kind, value)
+                return value
             total += sign * 0.5 * (idx.size * (_LOG2PI + 1.0) + ld)
         return max(total, 0.0) if kind in ("mi", "cmi") else total
 

@@ -8,7 +8,7 @@ dependence the measure is about and keeps the marginals.
 
 from __future__ import annotations
 
-from .._validation import check_base, check_int
+from .._validation import check_base
 from ._permutation import PermutationResult, permutation_null
 from ._resolve import resolve_estimator
 
@@ -52,7 +52,6 @@ def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, 
     """
     est = resolve_estimator(estimator)
     est._check_kind("mi")
-    n_permutations = check_int("n_permutations", n_permutations, minimum=1)
     check_base(base)
     xa, ya = est._pair(x, y)
     return permutation_null(est, "mi", (xa, ya), 1, n_permutations, rng, base, "upper",

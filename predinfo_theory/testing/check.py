@@ -71,8 +71,16 @@ class EstimatorReport:
         return not self.failures
 
     def row(self, case: str, n: int | None = None) -> CaseResult:
-        """The row of a case at length n (default: the largest length)."""
-        n = self.lengths[-1] if n is None else n
+        """The row of a case at length n (default: the largest length).
+
+        Raises
+        ------
+        ValueError
+            ``case`` not a case of the report or ``n`` not one of its lengths.
+        """
+        if not isinstance(case, str):
+            raise ValueError(f"case must be a case name (str), got {case!r}")
+        n = self.lengths[-1] if n is None else check_int("n", n, minimum=1)
         for r in self.rows:
             if r.case == case and r.n == n:
                 return r

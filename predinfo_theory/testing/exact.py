@@ -12,14 +12,13 @@ closed forms.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
 
 from .._rng import as_rng
-from .._validation import check_int
+from .._validation import check_flag, check_int, to_base
 from ..information.embedding import embed_trials
 from .processes import LinearGaussian, TanhMap, ar_process, embedding_of
 
@@ -64,6 +63,21 @@ class ExactCase:
     definition: object
     tags: tuple[str, ...] = field(default=())
 
+    def __post_init__(self):
+        """Validate at construction: a non-empty name, a process with ``simulate`` and
+        ``exact``, a definition with an embedding, string tags (ValueError naming each)."""
+        if not isinstance(self.name, str) or not self.name:
+            raise ValueError(f"name must be a non-empty string, got {self.name!r}")
+        for method in ("simulate", "exact"):
+            if not callable(getattr(self.process, method, None)):
+                raise ValueError(f"process must have a {method}() method, got "
+                                 f"{self.process!r}")
+        embedding_of(self.definition)   # ValueError naming definition
+        tags = (self.tags,) if isinstance(self.tags, str) else self.tags
+        if not isinstance(tags, (tuple, list)) or not all(isinstance(t, str) for t in tags):
+            raise ValueError(f"tags must be a tuple of strings, got {self.tags!r}")
+        object.__setattr__(self, "tags", tuple(tags))
+
     @property
     def kind(self) -> str:
         """The query ("entropy", "cond_entropy", "mi", "cmi")."""
@@ -85,7 +99,7 @@ class ExactCase:
 
     def exact(self, base=2) -> float:
         """The exact value in units of ``base``."""
-        return self.exact_bits * math.log(2) / math.log(base)
+        return float(to_base(self.exact_bits, base))
 
     def sample(self, n: int, *, rng=None) -> list[np.ndarray]:
         """Exactly ``n`` embedded samples: the blocks of the query (float arrays (n, d))."""
@@ -106,6 +120,7 @@ def register_exact_case(case: ExactCase, *, replace: bool = False) -> ExactCase:
     """Add a case to the registry (ValueError on a duplicate name unless ``replace``)."""
     if not isinstance(case, ExactCase):
         raise ValueError(f"case must be an ExactCase, got {type(case).__name__}")
+    replace = check_flag("replace", replace)
     _builtins()
     if case.name in _REGISTRY and not replace:
         raise ValueError(f"case name must be new, got {case.name!r} (already registered)")
@@ -114,20 +129,28 @@ def register_exact_case(case: ExactCase, *, replace: bool = False) -> ExactCase:
 
 
 def get_exact_case(name: str) -> ExactCase:
-    """The registered case of that name."""
+    """The registered case of that name (ValueError naming ``name`` otherwise)."""
     _builtins()
-    try:
-        return _REGISTRY[name]
-    except KeyError:
+    if not isinstance(name, str) or name not in _REGISTRY:
         raise ValueError(f"name must be a registered case, got {name!r}; known: "
-                         f"{sorted(_REGISTRY)}") from None
+                         f"{sorted(_REGISTRY)}")
+    return _REGISTRY[name]
 
 
 def exact_cases(*, kind=None, measure=None, tags=(), max_dim=None) -> tuple[ExactCase, ...]:
     """Registered cases, optionally only those of a query kind / measure (class name) /
     with all the tags / whose blocks are at most ``max_dim`` wide."""
     _builtins()
-    tags = (tags,) if isinstance(tags, str) else tuple(tags)
+    for label, value in (("kind", kind), ("measure", measure)):
+        if value is not None and not isinstance(value, str):
+            raise ValueError(f"{label} must be a string or None, got {value!r}")
+    if isinstance(tags, str):
+        tags = (tags,)
+    elif not isinstance(tags, (tuple, list)) or not all(isinstance(t, str) for t in tags):
+        raise ValueError(f"tags must be a string or a tuple of strings, got {tags!r}")
+    tags = tuple(tags)
+    if max_dim is not None:
+        max_dim = check_int("max_dim", max_dim, minimum=1)
     out = []
     for case in _REGISTRY.values():
         if kind is not None and case.kind != kind:

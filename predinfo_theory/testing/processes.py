@@ -102,6 +102,23 @@ def embedding_of(definition) -> tuple[str, list[tuple[str, list[int]]]]:
     return definition.embedding_spec()
 
 
+def _check_observe(observe, m: int) -> dict[str, list[int]]:
+    """name -> non-empty list of state indices in [0, m) (ValueError naming observe)."""
+    if not isinstance(observe, dict) or not observe:
+        raise ValueError(f"observe must be a non-empty dict name -> list of state indices, "
+                         f"got {observe!r}")
+    out = {}
+    for k, v in observe.items():
+        idx = list(v) if isinstance(v, (list, tuple, np.ndarray)) else None
+        if (not isinstance(k, str) or not idx
+                or not all(isinstance(i, (int, np.integer)) and not isinstance(i, bool)
+                           and 0 <= i < m for i in idx)):
+            raise ValueError(f"observe must map names to non-empty lists of state indices "
+                             f"in [0, {m}), got {k!r}: {v!r}")
+        out[k] = [int(i) for i in idx]
+    return out
+
+
 class LinearGaussian:
     """Stationary linear Gaussian VAR(1) s_{t+1} = A s_t + ε, ε ~ N(0, Q), observed.
 
@@ -113,17 +130,26 @@ class LinearGaussian:
     """
 
     def __init__(self, A, Q, observe=None):
-        self.A = as_finite_array("A", A)
-        self.Q = as_finite_array("Q", Q)
+        self.A = as_finite_array("A", A, ndim=2)
+        self.Q = as_finite_array("Q", Q, ndim=2)
         m = self.A.shape[0]
-        if self.A.shape != (m, m) or self.Q.shape != (m, m):
+        if m == 0 or self.A.shape != (m, m) or self.Q.shape != (m, m):
             raise ValueError(f"A and Q must be square of the same size, got {self.A.shape} "
                              f"and {self.Q.shape}")
+        if not np.allclose(self.Q, self.Q.T, rtol=1e-10, atol=0):
+            raise ValueError("Q must be symmetric (a noise covariance)")
+        scale = max(float(np.max(np.abs(self.Q))), 1e-300)
+        if np.min(np.linalg.eigvalsh(self.Q)) < -1e-12 * scale or np.all(self.Q == 0):
+            raise ValueError("Q must be positive semi-definite and not zero (a noise "
+                             "covariance)")
+        if np.max(np.abs(self.A)) > 1e150 or scale > 1e150 or scale < 1e-150:
+            raise ValueError("A and Q must have entries within 1e-150..1e150 in magnitude "
+                             "(the stationary covariance must stay finite)")
         rho = float(np.max(np.abs(np.linalg.eigvals(self.A))))
-        if rho >= 1:
-            raise ValueError(f"A must have spectral radius < 1 (stationary), got {rho:.4g}")
-        self.observe = {"series": [0]} if observe is None else {
-            k: list(v) for k, v in observe.items()}
+        if not rho < 1 - 1e-8:
+            raise ValueError(f"A must have spectral radius < 1 - 1e-8 (stationary), got "
+                             f"{rho:.4g}")
+        self.observe = {"series": [0]} if observe is None else _check_observe(observe, m)
         self.sigma = scipy.linalg.solve_discrete_lyapunov(self.A, self.Q)
         self._chol_q = _psd_factor(self.Q)
         self._chol_s = _psd_factor(self.sigma)
