@@ -115,7 +115,7 @@ def derive(paper_id: str, printed: dict | None = None) -> Derivation:
     call time: the table depends on :mod:`predinfo_theory.symbols` only).
     """
     table = statements()
-    if paper_id not in table:
+    if not isinstance(paper_id, str) or paper_id not in table:
         raise ValueError(f"paper_id must be one of {sorted(table)}, got {paper_id!r}")
     if printed is None:
         from paper_checks.transcriptions import printed_for

@@ -33,7 +33,7 @@ import warnings
 
 import numpy as np
 
-from .._validation import check_base, check_int, to_base
+from .._validation import as_finite_array, check_base, check_int, to_base
 from ..exceptions import ShortSeriesWarning
 
 __all__ = ["Estimator", "ShortSeriesWarning", "as_samples", "as_pair", "unit_name",
@@ -202,7 +202,30 @@ class Estimator:
         return float(np.mean(self._local_query(kind, blocks)))
 
     # -- shared -----------------------------------------------------------------------
+    def _check_blocks(self, kind, blocks) -> tuple[np.ndarray, ...]:
+        """Validate a query's ``kind`` and its prepared ``blocks``: the right number of
+        2-D real, finite arrays (n, d) of one length n (ValueError naming the argument)."""
+        self._check_kind(kind)
+        want = _N_BLOCKS[kind]
+        if isinstance(blocks, (str, bytes, np.ndarray)) or not isinstance(blocks, (list, tuple)) \
+                or len(blocks) != want:
+            raise ValueError(f"blocks must be a list of {want} prepared arrays (n, d) for a "
+                             f"{kind!r} query, got {type(blocks).__name__}")
+        out = []
+        for i, b in enumerate(blocks):
+            raw = b if isinstance(b, np.ndarray) else None
+            if raw is None or raw.dtype.kind not in "iuf":
+                raw = as_finite_array(f"blocks[{i}]", b)  # refuses strings, complex, bool
+            a = as_finite_array(f"blocks[{i}]", raw, dtype=raw.dtype, ndim=2, min_size=1)
+            if a.shape[0] != out[0].shape[0] if out else False:
+                raise ValueError(f"blocks must have equal lengths, got {a.shape[0]} rows in "
+                                 f"blocks[{i}] and {out[0].shape[0]} in blocks[0]")
+            out.append(a)
+        return tuple(out)
+
     def _check_kind(self, kind: str) -> None:
+        if not isinstance(kind, str) or kind not in KINDS:
+            raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
         if kind not in self.kinds:
             what = {"entropy": "entropies", "cond_entropy": "conditional entropies",
                     "mi": "mutual information", "cmi": "conditional mutual information"}[kind]
@@ -243,7 +266,7 @@ class Estimator:
         ShortSeriesWarning when the blocks are too short to trust.
         """
         check_base(base)
-        self._check_kind(kind)
+        blocks = self._check_blocks(kind, blocks)
         n = blocks[0].shape[0]
         self._check_n(n)
         value = float(self._convert(self._value_query(kind, blocks), base))
@@ -253,7 +276,7 @@ class Estimator:
     def local_query(self, kind: str, blocks, *, base=2) -> np.ndarray:
         """Local values of a query on prepared blocks, shape (n,), in ``base``."""
         check_base(base)
-        self._check_kind(kind)
+        blocks = self._check_blocks(kind, blocks)
         self._check_n(blocks[0].shape[0])
         return np.asarray(self._convert(self._local_query(kind, blocks), base))
 
