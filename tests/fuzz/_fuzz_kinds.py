@@ -83,7 +83,12 @@ class Kind:
             vals = [np.array([]), np.full(300, NAN), np.r_[np.ones(299), NAN],
                     np.ones(300) + 0j, np.array(["a"] * 300), None, 1.0, np.ones(300),
                     np.full(300, 1e308), np.ones((300, 2)), np.zeros((3, 0)), "x",
-                    np.arange(300) > 150]
+                    np.arange(300) > 150,
+                    # issue 22: integer, 1e300-scaled, denormal, length 1, length
+                    # mismatch (299 against the others' 300), 3-D
+                    np.arange(300), np.linspace(-1, 1, 300) * 1e300,
+                    np.linspace(-1, 1, 300) * DENORMAL * 4, np.ones(1), np.linspace(0, 1, 299),
+                    np.ones((300, 2, 2))]
         elif n == "counts":
             vals = [np.array([]), np.array([1e308, 1e308]), np.array([DENORMAL, DENORMAL]),
                     np.array([1.0, -1.0]), np.array([1.0, NAN]), np.array([1.0, INF]),
@@ -93,6 +98,8 @@ class Kind:
             vals = ["x", 1, NAN, None]
         elif n == "text":
             vals = [1, NAN, None, True, ""]
+        elif n == "record":  # a result record stores what its producer computed
+            vals = [NAN, None, "x"]
         else:  # pragma: no cover - a kind without values is a table error
             raise AssertionError(f"kind {n!r} has no canonical values")
         return vals + list(self.extra)
@@ -115,12 +122,16 @@ class Kind:
             return st.lists(floats, min_size=0, max_size=40).map(np.array)
         if self.name == "object":
             return st.sampled_from(["x", 1, 2.5])
+        if self.name == "record":
+            return st.sampled_from([None, -1.0])
         return floats | ints | st.complex_numbers(max_magnitude=1e3)
 
     # ----------------------------------------------------------------- verdicts
     def verdict(self, v) -> str:
         """``"valid"`` (skip), ``"refuse"`` (must be a clean error) or ``"either"``."""
         n = self.name
+        if n == "record":
+            return "either"
         if v is None:
             return "valid" if self.optional else "refuse"
         if isinstance(v, str) and n not in ("choice", "text", "object"):

@@ -92,10 +92,11 @@ def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
     """Run one probe in this process; return (outcome, detail)."""
     entries, receivers, baselines, checks = env
     from _fuzz_checks import INF_EXACT as inf_exact
-    from _fuzz_table import Lazy, resolve
+    from _fuzz_table import ALWAYS_REFUSES, RECORDS, FieldOf, Lazy, resolve
 
-    kwargs = {k: (v.build() if isinstance(v, Lazy) else v)
+    kwargs = {k: (v.build() if isinstance(v, (Lazy, FieldOf)) else v)
               for k, v in baselines[entry_id].items()}
+    args = kwargs.pop("args", ())
     if isinstance(param, tuple):  # a multi-argument probe: param names, value a dict
         kwargs.update(value)
     elif param is not None:
@@ -108,23 +109,29 @@ def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
         signal.setitimer(signal.ITIMER_REAL, soft)
         with warnings.catch_warnings():
             warnings.simplefilter("error", RuntimeWarning)
-            result = _first(fn(**kwargs))
+            result = _first(fn(*args, **kwargs))
             signal.setitimer(signal.ITIMER_REAL, 0)
         check = checks.get(entry_id)
         try:
-            finite = _finite(result) or (entry_id in inf_exact and check is not None)
+            finite = (_finite(result) or (entry_id in inf_exact and check is not None)
+                      or entry_id in RECORDS)  # a record holds its producer's values
             ok = finite and (check is None or check(kwargs, result, fn))
         except ValueError as exc:  # accepted, then refused clearly where it is used
             return ("clean" if verdict == "either" else "nonsense",
                     f"accepted, then {type(exc).__name__}: {exc}"[:300])
     except ProbeTimeout:
         stopped = time.monotonic() - started - soft
-        long_ok = verdict == "either" or _large_work(value)  # bad input must be refused
+        # a long run is OK only where the call shows progress (a progress bar, like
+        # map_statistics) and stops promptly: anything else must size its work up front
+        long_ok = (verdict == "either" or _large_work(value)) and _shows_progress(fn)
         return ("interrupted" if long_ok and stopped < 2.0 else "hang",
-                f"ran past {soft:.0f} s, stopped {stopped:.2f} s after the alarm")
+                f"ran past {soft:.0f} s, stopped {stopped:.2f} s after the alarm"
+                + ("" if _shows_progress(fn) else "; the call shows no progress"))
     except (ValueError, TypeError) as exc:  # WorkTooLargeError (also a MemoryError) too
         msg = str(exc)
         if param is None:
+            if entry_id in ALWAYS_REFUSES and isinstance(exc, ValueError):
+                return "clean", f"refused by design: {msg}"[:300]
             return "crash", f"baseline raised {type(exc).__name__}: {msg}"[:300]
         named = any(p in msg for p in (param if isinstance(param, tuple) else (param,)))
         return ("clean" if named else "unclear"), f"{type(exc).__name__}: {msg}"[:300]
@@ -139,6 +146,16 @@ def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
     if verdict == "refuse":
         return "nonsense", f"accepted, returned {_short(result)}"
     return "sensible", ""
+
+
+def _shows_progress(fn) -> bool:
+    """True for a call with a ``progress`` keyword (the package's tqdm bar)."""
+    import inspect
+
+    try:
+        return "progress" in inspect.signature(fn).parameters
+    except (TypeError, ValueError):
+        return False
 
 
 def _large_work(value) -> bool:

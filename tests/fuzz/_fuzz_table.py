@@ -23,7 +23,9 @@ PUBLIC_MODULES = ("predinfo_theory", "predinfo_theory.arena", "predinfo_theory.i
                   "predinfo_theory.transfer", "predinfo_theory.simulate",
                   "predinfo_theory.learning", "predinfo_theory.dynamics",
                   "predinfo_theory.meanfield", "predinfo_theory.closed_form",
-                  "predinfo_theory.coupled_loop")
+                  "predinfo_theory.coupled_loop", "predinfo_theory.testing",
+                  "predinfo_theory.testing.strategies", "predinfo_theory.display",
+                  "predinfo_theory.exceptions")
 
 _rs = np.random.default_rng(20080)
 X = _rs.normal(size=300)
@@ -37,6 +39,9 @@ XD = _rs.integers(0, 3, size=300)                 # discrete samples for the plu
 YD = (XD + _rs.integers(0, 2, size=300)) % 3
 COV = np.array([[1.0, 0.5], [0.5, 1.0]])
 SMALL_GRID = {"c": [0.5], "sigma": [0.1], "n_steps": [50]}
+#: the coupled loop's cheap settings: sigma >= 0.2, a small gain, no refinement grid
+CL = np.diag([0.5, 0.5])
+CL_SIGMA = 0.3
 
 
 @dataclass(frozen=True)
@@ -70,6 +75,147 @@ def _streaming():
     s = P.StreamingBinnedMI()
     s.update(np.tanh(AR[:, None] / 3))
     return s
+
+
+def _loop_density():
+    from predinfo_theory.coupled_loop import loop_stationary_density
+
+    return loop_stationary_density(CL, CL_SIGMA, refine=False)
+
+
+def _report():
+    import predinfo_theory as P
+    from predinfo_theory.testing import check_estimator
+
+    return check_estimator(P.Gaussian(), "gaussian/ar1(0.8)/mi", lengths=(100, 200),
+                           n_repeats=2)
+
+
+def _exact_case():
+    from predinfo_theory.testing import get_exact_case
+
+    return get_exact_case("gaussian/ar1(0.8)/mi")
+
+
+def _tanh_map():
+    from predinfo_theory.testing import TanhMap
+
+    return TanhMap(0.5, 0.3)
+
+
+def _ar1():
+    from predinfo_theory.testing import ar_process
+
+    return ar_process([0.5])
+
+
+def _pi11():
+    import predinfo_theory as P
+
+    return P.PredictiveInformation(1, 1)
+
+
+#: record types (results a producer builds; the values they hold are the producer's) ->
+#: a producer of a valid instance: the constructor is called with that instance's fields
+#: and every field is probed with values a record must store as given ("record" kind)
+RECORDS = {
+    "ArenaLearningResult": ("predinfo_theory.learning", "learn_arena",
+                            dict(c0=0.9, sigma=0.06, n_steps=40, eps=0.01, rng=1)),
+    "ArenaRun": ("predinfo_theory.arena", "run", dict(c=0.9, sigma=0.06, n_steps=50, rng=1)),
+    "BinnedQuantities": ("predinfo_theory", "binned_quantities", dict(c=0.9, sigma=0.06)),
+    "Eq10Error": ("predinfo_theory.dynamics", "eq10_error", dict(c=1.1)),
+    "GradientAscentResult": ("predinfo_theory", "exact_gradient_ascent",
+                             dict(c0=0.9, sigma=0.06)),
+    "LearningResult": ("predinfo_theory", "learn_map",
+                       dict(c0=0.9, sigma=0.06, n_steps=50, eps=0.01, rng=1)),
+    "LoopLearningResult": ("predinfo_theory", "learn_loop",
+                           dict(C0=C2, sigma=0.06, n_steps=50, eps=0.01, rng=1)),
+    "MIMaximum": ("predinfo_theory", "mi_maximum", dict(sigma=0.06)),
+    "MapStatistics": ("predinfo_theory", "map_statistics",
+                      dict(c=0.9, sigma=0.06, n_steps=200, rng=1)),
+    "StationaryDensity": ("predinfo_theory", "stationary_density", dict(c=0.9, sigma=0.06)),
+    "PermutationResult": ("predinfo_theory", "permutation_test",
+                          dict(x=X, y=Y, n_permutations=5, rng=1)),
+    "LoopValue": ("predinfo_theory", "loop_mutual_information",
+                  dict(C=CL, sigma=CL_SIGMA, refine=False)),
+    "LoopDensity": ("predinfo_theory", "loop_stationary_density",
+                    dict(C=CL, sigma=CL_SIGMA, refine=False)),
+    "LoopMIMaximum": ("predinfo_theory", "loop_mi_maximum",
+                      dict(sigma=CL_SIGMA, c_range=(0.4, 0.6), d_range=(0.0, 0.2),
+                           n_scan=(3, 3), xatol=0.05)),
+    "LoopAscentResult": ("predinfo_theory", "loop_gradient_ascent",
+                         dict(C0=CL, sigma=CL_SIGMA, bound=0.6, max_iter=1, gtol=1e-2)),
+    "CaseResult": (None, "_report_row", {}),
+    "EstimatorReport": (None, "_report", {}),
+    "Derivation": ("predinfo_theory.derivations", "derive", dict(paper_id="eq9")),
+    "SweepResult": (None, "_sweep_result", {}),
+    "ConvergenceTrace": (None, "_trace", {}),
+}
+
+
+def _report_row():
+    return _report().rows[0]
+
+
+def _sweep_result():
+    import predinfo_theory as P
+
+    return P.sweep(_demo(), SMALL_GRID, executor="serial", progress=False)
+
+
+def _trace():
+    return _streaming().history
+
+
+_RECORD_CACHE: dict = {}
+
+
+def record_instance(name: str):
+    """A valid instance of the record type ``name`` (built once per process)."""
+    if name not in _RECORD_CACHE:
+        module, fn, kwargs = RECORDS[name]
+        if module is None:
+            _RECORD_CACHE[name] = globals()[fn]()
+        else:
+            _RECORD_CACHE[name] = getattr(importlib.import_module(module), fn)(**kwargs)
+    return _RECORD_CACHE[name]
+
+
+@dataclass(frozen=True)
+class FieldOf:
+    """A baseline value: field ``field`` of a valid instance of record ``record``."""
+
+    record: str
+    field: str
+
+    def build(self):
+        return getattr(record_instance(self.record), self.field)
+
+
+#: exception and warning types: called with a message (and their documented attributes)
+EXCEPTIONS = {
+    "WorkTooLargeError": {"args": ("n_steps too large",)},
+    "DegenerateCovarianceWarning": {"args": ("singular",)},
+    "SweepTaskWarning": {"args": ("task failed",)},
+    "ShortSeriesWarning": {"message": "short", "estimate": 0.1, "n_samples": 5,
+                           "min_samples": 10},
+    "LearningDiverged": {"message": "diverged", "t": np.arange(2), "trace": np.zeros(2),
+                         "step": 1, "chain": 0, "value": 2.0},
+}
+
+#: entries whose every call is refused by design (the inherited MI methods of an entropy
+#: estimator): their baseline must be a clean ValueError
+ALWAYS_REFUSES = {"KozachenkoLeonenko.estimate", "KozachenkoLeonenko.local"}
+
+def _record_fields(name: str) -> list[str]:
+    """The constructor parameters of a record type (its dataclass / namedtuple fields)."""
+    import dataclasses as dc
+
+    cls = next(getattr(m, name) for m in map(importlib.import_module, PUBLIC_MODULES)
+               if name in getattr(m, "__all__", ()))
+    if dc.is_dataclass(cls):
+        return [f.name for f in dc.fields(cls) if f.init]
+    return list(getattr(cls, "_fields", ()))
 
 
 #: entry id -> valid values of the required (and speed-relevant) arguments
@@ -170,6 +316,48 @@ BASELINES: dict[str, dict] = {
     "symmetry_group": {"C": C2}, "controller_distance": {"C": C2, "C_star": np.eye(2)},
     "loop_controller": {"family": "symmetric", "c": 1.0, "d": 0.1},
     "loop_gaussian_information": {"C": [[0.5, 0.1], [0.1, 0.5]], "sigma": 0.3},
+    "loop_stationary_density": {"C": CL, "sigma": CL_SIGMA, "refine": False},
+    "loop_grid_size": {"C": CL, "sigma": CL_SIGMA},
+    **{f: {"C": CL, "sigma": CL_SIGMA, "refine": False}
+       for f in ("loop_entropy", "loop_mutual_information", "loop_wheel_mutual_information",
+                 "loop_mixing_time")},
+    "loop_transfer_entropy": {"C": [[0.5, 0.2], [0.0, 0.5]], "sigma": CL_SIGMA,
+                              "refine": False},
+    "loop_mi_family": {"family": "symmetric", "c": [0.5], "d": [0.0], "sigma": CL_SIGMA},
+    "loop_mi_maximum": {"sigma": CL_SIGMA, "c_range": (0.4, 0.6), "d_range": (0.0, 0.2),
+                        "n_scan": (3, 3), "xatol": 0.05},
+    "loop_gradient_ascent": {"C0": CL, "sigma": CL_SIGMA, "bound": 0.6, "max_iter": 1,
+                             "gtol": 1e-2},
+    "loop_rule_endpoints": {"sigma": CL_SIGMA, "starts": [CL], "C_star": CL,
+                            "mi_star": 0.1, "rules": ["local"], "n_steps": 50, "rng": 1},
+    "loop_ground_truth": {"sigma": CL_SIGMA, "names": ["one_way"]},
+    "LoopDensity.marginal": {"wheel": 1},
+    # the estimator protocol on prepared blocks (the definitions build them)
+    **{f"{est}.{m}": {"kind": "mi", "blocks": [X[:, None], Y[:, None]]}
+       for est in ("Estimator", "Binned", "Gaussian", "KSG") for m in ("query", "local_query")},
+    **{f"Discrete.{m}": {"kind": "mi", "blocks": [XD[:, None], YD[:, None]]}
+       for m in ("query", "local_query")},
+    **{f"KozachenkoLeonenko.{m}": {"kind": "entropy", "blocks": [X[:, None]]}
+       for m in ("query", "local_query")},
+    "Estimator.estimate": {"x": X, "y": Y}, "Estimator.local": {"x": X, "y": Y},
+    "Estimator": {},
+    # the public test kit (predinfo_theory.testing) and the notebook display helper
+    "ExactCase": {"name": "fuzz/pi", "process": Lazy("_tanh_map"), "definition": Lazy("_pi11")},
+    "ExactCase.exact": {}, "ExactCase.sample": {"n": 50, "rng": 1},
+    "EstimatorReport.row": {"case": "gaussian/ar1(0.8)/mi"}, "EstimatorReport.table": {},
+    "LinearGaussian": {"A": [[0.5]], "Q": [[1.0]]},
+    "LinearGaussian.covariance": {"items": [("series", 0), ("series", 1)]},
+    "LinearGaussian.exact": {"definition": Lazy("_pi11")},
+    "LinearGaussian.simulate": {"n_steps": 50, "rng": 1},
+    "TanhMap": {"c": 0.5, "sigma": 0.3}, "TanhMap.burn_in": {},
+    "TanhMap.exact": {"definition": Lazy("_pi11")},
+    "TanhMap.simulate": {"n_steps": 50, "rng": 1},
+    "ar_process": {"coefficients": [0.5]},
+    "exact_cases": {}, "get_exact_case": {"name": "gaussian/ar1(0.8)/mi"},
+    "register_exact_case": {"case": Lazy("_exact_case"), "replace": True},
+    "noises": {}, "gains": {"regime": "bimodal", "sigma": 0.3}, "map_parameters": {},
+    "map_series": {"n_steps": 50}, "ar_coefficients": {}, "ar_series": {"n_steps": 50},
+    "show_derivation": {"paper_id": "eq9"},
     # methods
     "Binned.digits": {"a": X[:, None]}, "Binned.codes": {"digits": np.array([[0, 1], [2, 3]])},
     "Binned.shuffle_bias": {"x": X, "y": Y, "n_shuffles": 3, "rng": 1},
@@ -197,6 +385,8 @@ BASELINES: dict[str, dict] = {
     "ArenaRun.contact_fraction": {}, "ArenaRun.blocked_fraction": {},
     "ArenaRun.deadlock_fraction": {}, "ArenaRun.longest_blocked": {},
     "ArenaRun.max_penetration": {},
+    **{name: {k: FieldOf(name, k) for k in _record_fields(name)} for name in RECORDS},
+    **{name: dict(kw) for name, kw in EXCEPTIONS.items()},
     "SweepResult.params": {"index": 0}, "SweepResult.to_array": {},
     "SweepResult.stack": {}, "SweepResult.to_dict": {},
     "SweepResult.to_xarray": {}, "SweepResult.to_dataframe": {},
@@ -227,53 +417,49 @@ EXTRA_PROBES = [
     ("RobotParams", {"body_mass": 5e-324}, "either"),
 ]
 
-#: entry id -> why it is not an entry point for user-supplied values
-EXEMPT: dict[str, str] = {
-    "ShortSeriesWarning": "a warning class raised by the estimators, not called by users",
-    "SweepTaskWarning": "a warning class raised by sweep, not called by users",
-    "SweepResult": "a result record built by sweep (its methods are fuzzed)",
-    "ArenaRun": "a result record built by arena.run (its methods are fuzzed)",
-    "PermutationResult": "a result record built by permutation_test",
-    "ConvergenceTrace": "a result namedtuple of StreamingBinnedMI",
-    "Derivation": "a result record built by derive (its methods are fuzzed)",
-    "ArenaLearningResult": "a result record built by learn_arena",
-    "BinnedQuantities": "a result record built by binned_quantities",
-    "Eq10Error": "a result record built by eq10_error",
-    "GradientAscentResult": "a result record built by exact_gradient_ascent",
-    "LearningResult": "a result record built by learn_map",
-    "LoopLearningResult": "a result record built by learn_loop",
-    "MIMaximum": "a result namedtuple built by mi_maximum",
-    "MapStatistics": "a result record built by map_statistics",
-    "StationaryDensity": "a result record built by stationary_density",
-    "LearningDiverged": "an exception raised by the learning rules, not called by users",
-    **{name: "coupled loop (issue 14, landed at the end of this session): each call solves "
-       "a 2-D transfer operator (~1 s), too slow for the CI budget of the fuzz; to be "
-       "given cheap baselines (a coarse grid) by its owner"
-       for name in ("loop_stationary_density", "loop_grid_size", "loop_entropy",
-                    "loop_mutual_information", "loop_wheel_mutual_information",
-                    "loop_transfer_entropy", "loop_mixing_time", "loop_mi_family",
-                    "loop_mi_maximum", "loop_gradient_ascent", "loop_rule_endpoints",
-                    "loop_ground_truth")},
-    **{name: "a result record of the coupled loop"
-       for name in ("LoopDensity", "LoopValue", "LoopMIMaximum", "LoopAscentResult")},
-    "LoopDensity.marginal": "a method of the coupled-loop density (its builder is exempt)",
-    "Estimator": "the abstract estimator base (its methods are fuzzed on each estimator)",
-    "Estimator.estimate": "abstract; fuzzed on Binned, Gaussian and KSG",
-    "KozachenkoLeonenko.estimate": "an entropy estimator: the inherited MI methods always "
-                                   "refuse (does not estimate mutual information)",
-    "KozachenkoLeonenko.local": "an entropy estimator: the inherited MI methods always refuse",
-    **{f"{est}.{m}": "the estimator protocol on blocks prepared by the definitions "
-       "(TransferEntropy, ...), fuzzed through them"
-       for est in ("Estimator", "Binned", "Discrete", "Gaussian", "KSG", "KozachenkoLeonenko")
-       for m in ("query", "local_query")},
-    "Estimator.local": "abstract; fuzzed on Binned, Gaussian and KSG",
-}
+#: no exemptions: every public callable has a baseline (issue 22)
+EXEMPT: dict[str, str] = {}
 
 #: entry id -> findings left to the branch that owns the code (reported, not asserted)
 KNOWN_GAPS: dict[str, str] = {}
 
 #: (entry id, parameter) -> kind, where the docstring does not say enough
 KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
+    **{(name, f): Kind("record") for name in RECORDS for f in _record_fields(name)},
+    **{(name, f): Kind("record") for name, kw in EXCEPTIONS.items() for f in kw
+       if f != "args"},
+    **{(f"{est}.{m}", "kind"): Kind("choice", choices=("entropy", "cond_entropy", "mi", "cmi"))
+       for est in ("Estimator", "Binned", "Gaussian", "KSG", "Discrete", "KozachenkoLeonenko")
+       for m in ("query", "local_query")},
+    **{(f"{est}.{m}", "blocks"): Kind("object")
+       for est in ("Estimator", "Binned", "Gaussian", "KSG", "Discrete", "KozachenkoLeonenko")
+       for m in ("query", "local_query")},
+    **{(f"{est}.query", "what"): Kind("text", optional=True)
+       for est in ("Estimator", "Binned", "Gaussian", "KSG", "Discrete", "KozachenkoLeonenko")},
+    ("ExactCase", "name"): Kind("text"),
+    ("ExactCase", "process"): Kind("object"),
+    ("ExactCase", "definition"): Kind("object"),
+    ("ExactCase", "tags"): Kind("object", optional=True, accept=((),)),
+    ("LinearGaussian", "observe"): Kind("object", optional=True),
+    ("LinearGaussian", "A"): Kind("array"), ("LinearGaussian", "Q"): Kind("array"),
+    ("LinearGaussian.covariance", "items"): Kind("object"),
+    ("LinearGaussian.exact", "definition"): Kind("object"),
+    ("TanhMap.exact", "definition"): Kind("object"),
+    ("EstimatorReport.row", "case"): Kind("text"),
+    ("get_exact_case", "name"): Kind("text"),
+    ("register_exact_case", "case"): Kind("object"),
+    ("exact_cases", "kind"): Kind("text", optional=True),
+    ("exact_cases", "measure"): Kind("text", optional=True),
+    ("exact_cases", "tags"): Kind("object", optional=True, accept=((),)),
+    ("exact_cases", "max_dim"): Kind("int", low=1, optional=True),
+    ("ar_process", "coefficients"): Kind("array"),
+    ("show_derivation", "paper_id"): Kind("text"),
+    ("loop_rule_endpoints", "starts"): Kind("array"),
+    ("loop_rule_endpoints", "C_star"): Kind("array"),
+    ("loop_rule_endpoints", "rules"): Kind("object", accept=("local",)),
+    ("loop_ground_truth", "names"): Kind("object", optional=True, accept=("one_way",)),
+    ("loop_mi_maximum", "n_scan"): Kind("pair"),
+    ("loop_mi_family", "c"): Kind("array"), ("loop_mi_family", "d"): Kind("array"),
     ("sweep", "fn"): Kind("object"),
     ("sweep", "grid"): Kind("object"),
     ("sweep", "executor"): Kind("object", optional=True, accept=(1, "serial", "local"),
@@ -336,6 +522,9 @@ def _receivers():
         "SweepResult": lambda: P.sweep(_demo(), SMALL_GRID, executor="serial",
                                        progress=False),
         "Derivation": lambda: derive("eq9"),
+        "Estimator": P.Binned,
+        "LoopDensity": _loop_density, "EstimatorReport": _report, "ExactCase": _exact_case,
+        "TanhMap": _tanh_map, "LinearGaussian": _ar1,
     }
 
 

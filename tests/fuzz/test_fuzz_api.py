@@ -39,8 +39,9 @@ def _fuzzed():
 
 
 def test_table_is_complete():
-    """Every public callable has a baseline (or a stated exemption) and classified args."""
+    """Every public callable has a baseline (no exemptions) and classified args."""
     entries, table = _fuzzed()
+    assert not EXEMPT, f"exempted callables (issue 22: none allowed): {sorted(EXEMPT)}"
     missing = sorted(e for e in entries if e not in BASELINES and e not in EXEMPT)
     assert not missing, f"public callables without a fuzz-table entry: {missing}"
     stale = sorted((set(BASELINES) | set(KNOWN_GAPS)) - set(entries))

@@ -1,0 +1,89 @@
+"""Issue 22 finding 7 in the public test kit: every argument validated, by name."""
+
+import math
+
+import numpy as np
+import pytest
+
+import predinfo_theory as P
+from predinfo_theory.testing import (
+    EstimatorReport,
+    ExactCase,
+    LinearGaussian,
+    TanhMap,
+    check_estimator,
+    exact_cases,
+    get_exact_case,
+    register_exact_case,
+)
+
+
+@pytest.mark.parametrize("name", [[1], {"a": 1}, None, 3, "no/such/case"])
+def test_get_exact_case_refuses_unknown_or_unhashable_names(name):
+    with pytest.raises(ValueError, match="name"):
+        get_exact_case(name)
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    ({"max_dim": math.nan}, "max_dim"), ({"max_dim": 0}, "max_dim"),
+    ({"max_dim": 1.5}, "max_dim"), ({"kind": ["mi"]}, "kind"), ({"measure": 3}, "measure"),
+    ({"tags": 5}, "tags"), ({"tags": [1]}, "tags"),
+])
+def test_exact_cases_filters_are_validated(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        exact_cases(**kwargs)
+
+
+def test_exact_cases_filter_by_dimension():
+    cases = exact_cases(max_dim=1)
+    assert cases and all(max(c.dims) <= 1 for c in cases)
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    ({"name": ""}, "name"), ({"name": 3}, "name"), ({"process": 1.0}, "process"),
+    ({"definition": "pi"}, "definition"), ({"tags": (1,)}, "tags"),
+])
+def test_exact_case_is_validated_at_construction(kwargs, name):
+    args = {"name": "fuzz/pi", "process": TanhMap(0.5, 0.3),
+            "definition": P.PredictiveInformation(1, 1)}
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=name):
+        ExactCase(**args)
+
+
+def test_exact_case_exact_validates_base_and_converts():
+    case = get_exact_case("gaussian/ar1(0.8)/mi")
+    assert math.isclose(case.exact(math.e), case.exact_bits * math.log(2), rel_tol=1e-14)
+    with pytest.raises(ValueError, match="base"):
+        case.exact(1)
+    with pytest.raises(ValueError, match="replace"):
+        register_exact_case(case, replace="yes")
+
+
+@pytest.mark.parametrize("observe", [math.inf, "series", {}, {"a": [5]}, {"a": []},
+                                     {"a": [0.5]}, {1: [0]}])
+def test_linear_gaussian_observe_is_validated(observe):
+    with pytest.raises(ValueError, match="observe"):
+        LinearGaussian([[0.5]], [[1.0]], observe)
+
+
+@pytest.mark.parametrize("A, Q, name", [
+    ([0.5], [[1.0]], "A"), ([[0.5]], [[-1.0]], "Q"), ([[0.5]], [[0.0]], "Q"),
+    ([[0.5, 0.1], [0.0, 0.5]], [[1.0, 0.3], [0.0, 1.0]], "Q"), ([[1 - 1e-12]], [[1.0]], "A"),
+    ([[0.5]], [[1e300]], "Q"),
+])
+def test_linear_gaussian_matrices_are_validated(A, Q, name):
+    with pytest.raises(ValueError, match=name):
+        LinearGaussian(A, Q)
+
+
+def test_report_row_validates_case_and_n():
+    report = check_estimator(P.Gaussian(), "gaussian/ar1(0.8)/mi", lengths=(100, 200),
+                             n_repeats=2)
+    assert isinstance(report, EstimatorReport)
+    assert report.row("gaussian/ar1(0.8)/mi").n == 200
+    for case, n, name in [(["x"], None, "case"), ("gaussian/ar1(0.8)/mi", math.nan, "n"),
+                          ("gaussian/ar1(0.8)/mi", 150, "case"), ("nope", None, "case")]:
+        with pytest.raises(ValueError, match=name):
+            report.row(case, n)
+    assert np.isfinite(report.row("gaussian/ar1(0.8)/mi", 100).bias)
