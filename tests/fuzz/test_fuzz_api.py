@@ -51,7 +51,7 @@ def test_table_is_complete():
     assert not unclassified, f"parameters the fuzz table cannot classify: {unclassified}"
     for eid, base in BASELINES.items():
         if eid in table:
-            unknown = set(base) - set(table[eid])
+            unknown = set(base) - set(table[eid]) - {"args"}  # positional (exceptions)
             assert not unknown, f"{eid}: baseline names unknown parameters {unknown}"
 
 
