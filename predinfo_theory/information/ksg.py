@@ -129,7 +129,8 @@ class KSG(Estimator):
     def __init__(self, k=4, theiler=0, algorithm=1, metric="max"):
         self.k = check_int("k", k, minimum=1)
         self.theiler = check_int("theiler", theiler, minimum=0)
-        if isinstance(algorithm, bool) or algorithm not in (1, 2):
+        if (isinstance(algorithm, (bool, np.bool_))
+                or not isinstance(algorithm, (int, np.integer)) or algorithm not in (1, 2)):
             raise ValueError(f"algorithm must be 1 or 2, got {algorithm!r}")
         self.algorithm = int(algorithm)
         self.metric = check_metric(metric)
