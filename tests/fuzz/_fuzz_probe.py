@@ -42,7 +42,9 @@ MEMORY_HEADROOM = 3 * 2**30
 #: learn_arena's spatial entropy with entropy_steps < 2, stationary_density's refinement
 #: error when the refined grid would exceed MAX_NODES
 NAN_DOCUMENTED = {("ArenaLearningResult", "spatial_entropy"), ("StationaryDensity", "error"),
-                  ("StationaryDensity", "density_error")}
+                  ("StationaryDensity", "density_error"),
+                  # the coupled loop's refinement error without refinement (refine=False)
+                  ("LoopValue", "error"), ("LoopDensity", "error")}
 
 
 class ProbeTimeout(BaseException):

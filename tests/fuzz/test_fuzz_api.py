@@ -55,18 +55,31 @@ def test_table_is_complete():
             assert not unknown, f"{eid}: baseline names unknown parameters {unknown}"
 
 
-def _drawn(keys, kinds) -> list[list]:
-    """``N_DRAWN`` batches of hypothesis values, one per (entry, parameter) key."""
-    out: list[list] = []
+#: keys drawn per hypothesis example (one example holding every key overruns its buffer)
+CHUNK = 40
 
-    @settings(max_examples=N_DRAWN, phases=[Phase.explicit, Phase.generate], database=None,
-              deadline=None, suppress_health_check=list(HealthCheck))
+
+def _collect(chunk, kinds, out) -> None:
+    @settings(max_examples=N_DRAWN, phases=[Phase.explicit, Phase.generate],
+              database=None, deadline=None, suppress_health_check=list(HealthCheck))
     @given(st.data())
     def collect(data):
-        out.append([data.draw(kinds[k].strategy(), label=f"{k[0]}({k[1]})") for k in keys])
+        out.append([data.draw(kinds[k].strategy(), label=f"{k[0]}({k[1]})") for k in chunk])
 
     collect()
-    return out[:N_DRAWN]
+
+
+def _drawn(keys, kinds) -> list[list]:
+    """``N_DRAWN`` batches of hypothesis values, one per (entry, parameter) key."""
+    batches: list[list] = [[] for _ in range(N_DRAWN)]
+    for start in range(0, len(keys), CHUNK):
+        chunk = keys[start:start + CHUNK]
+        out: list[list] = []
+
+        _collect(chunk, kinds, out)
+        for i in range(N_DRAWN):  # hypothesis may stop early: reuse its last example
+            batches[i].extend(out[min(i, len(out) - 1)])
+    return batches
 
 
 def build_probes(table):

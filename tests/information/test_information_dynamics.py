@@ -13,6 +13,7 @@ import warnings
 import numpy as np
 import pytest
 
+from predinfo_theory.exceptions import DegenerateCovarianceWarning
 from predinfo_theory.information import (
     KSG,
     ActiveInformationStorage,
@@ -212,7 +213,8 @@ def test_gaussian_covariance_input_and_drop_redundant():
     with pytest.warns(UserWarning, match="dropped"):
         assert Gaussian.entropy_from_covariance(singular, drop_redundant=True) == \
             pytest.approx(0.5 * math.log2(2 * math.pi * math.e), rel=1e-13)
-    assert Gaussian.mi_from_covariance(singular, [0], [1]) == math.inf
+    with pytest.warns(DegenerateCovarianceWarning):
+        assert Gaussian.mi_from_covariance(singular, [0], [1]) == math.inf
     with pytest.raises(ValueError, match="cov must be symmetric"):
         Gaussian.mi_from_covariance([[1, 0.2], [0.1, 1]], [0], [1])
     with pytest.raises(ValueError, match="y must be a non-empty list of integer indices"):

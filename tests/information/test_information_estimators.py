@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 from scipy.special import digamma
 
+from predinfo_theory.exceptions import DegenerateCovarianceWarning
 from predinfo_theory.information import KSG, Binned, Gaussian, ShortSeriesWarning
 from predinfo_theory.information.ksg import count_strictly_closer_1d
 
@@ -216,7 +217,8 @@ def test_gaussian_multivariate_truth():
 
 def test_gaussian_degenerate_inputs():
     x, _ = _pair(100, 13)
-    assert Gaussian().estimate(x, 2 * x + 1) == math.inf
+    with pytest.warns(DegenerateCovarianceWarning):
+        assert Gaussian().estimate(x, 2 * x + 1) == math.inf
     with pytest.raises(ValueError, match="x must not be constant"):
         Gaussian().estimate(np.ones(100), x)
     with pytest.raises(ValueError, match="y must have a non-singular covariance"):
