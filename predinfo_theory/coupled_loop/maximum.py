@@ -16,7 +16,8 @@ re-evaluated with the default grids and refinement.  The gradient ascent uses on
 fixed for the whole call, so that the MI is a smooth function of the entries there.
 
 May import: numpy, scipy.optimize, :mod:`.operator`, :mod:`.solver`, :mod:`.information`,
-:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.exceptions`.
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.exceptions`,
+:mod:`predinfo_theory._progress`.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .._progress import progress_bar
 from .._validation import (
     as_finite_array,
     check_base,
@@ -58,6 +60,8 @@ FAMILIES = ("symmetric", "antisymmetric", "diagonal")
 MAX_GAIN = 100.0
 #: most controllers one family scan may solve (each a 2-D stationary density)
 MAX_FAMILY_POINTS = 10_000
+#: most quasi-Newton iterations of loop_gradient_ascent (each 9 exact 2-D solves)
+MAX_ITER = 1000
 _LN2 = math.log(2)
 
 
@@ -114,7 +118,7 @@ def _row_sum(C) -> float:
 
 
 def loop_mi_family(family: str, c: ArrayLike, d: ArrayLike, sigma: float, *,
-                   base: float = 2) -> dict:
+                   base: float = 2, progress: bool = True) -> dict:
     """Exact 2-D MI and per-wheel MI over a grid of a family of C.
 
     Parameters
@@ -125,6 +129,8 @@ def loop_mi_family(family: str, c: ArrayLike, d: ArrayLike, sigma: float, *,
         Parameter values (``d`` is the coupling, or the second gain for "diagonal").
     sigma : float, > 0
     base : float
+    progress : bool
+        Show a progress bar over the controllers once the scan has run for 3 s.
 
     Returns
     -------
@@ -156,9 +162,14 @@ def loop_mi_family(family: str, c: ArrayLike, d: ArrayLike, sigma: float, *,
                                 f"MAX_FAMILY_POINTS = {MAX_FAMILY_POINTS}")
     mi = np.empty((c.size, d.size))
     wheel = np.empty_like(mi)
-    for i, ci in enumerate(c):
-        for j, dj in enumerate(d):
-            mi[i, j], wheel[i, j] = _exact(loop_controller(family, ci, dj), sigma)
+    bar = progress_bar(progress, c.size * d.size, "loop_mi_family", unit="C")
+    try:
+        for i, ci in enumerate(c):
+            for j, dj in enumerate(d):
+                mi[i, j], wheel[i, j] = _exact(loop_controller(family, ci, dj), sigma)
+                bar.update()
+    finally:
+        bar.close()
     return {"c": c, "d": d, "mi": np.asarray(to_base(mi, base)),
             "wheel_mi": np.asarray(to_base(wheel, base))}
 
@@ -229,11 +240,14 @@ def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = 
         raise ValueError(f"n_scan must be a pair of integers (n_c, n_d), got {n_scan!r}")
     nc, nd = (check_int("n_scan[0]", n_scan[0], minimum=3, maximum=MAX_FAMILY_POINTS),
               check_int("n_scan[1]", n_scan[1], minimum=3, maximum=MAX_FAMILY_POINTS))
+    if nc * nd > MAX_FAMILY_POINTS:
+        raise WorkTooLargeError(f"n_scan = {n_scan!r} asks for {nc * nd} controllers, more "
+                                f"than MAX_FAMILY_POINTS = {MAX_FAMILY_POINTS}")
     check_base(base)
     xatol = check_tolerance("xatol", xatol)
     cs = np.linspace(*c_range, nc)
     ds = np.linspace(*d_range, nd)
-    scan = loop_mi_family(family, cs, ds, sigma)
+    scan = loop_mi_family(family, cs, ds, sigma, progress=False)
     vals = scan["mi" if quantity == "mi" else "wheel_mi"]
     i, j = np.unravel_index(int(np.argmax(vals)), vals.shape)
     k = 0 if quantity == "mi" else 1
@@ -332,7 +346,7 @@ def loop_gradient_ascent(C0: ArrayLike, sigma: float, *, bound: float = 1.5,
     if np.max(np.abs(C0)) > bound:
         raise ValueError(f"C0 must lie in the box |C_ij| <= bound={bound!r}, got {C0.tolist()}")
     h = min(1e-3, 0.02 * sigma) if h is None else check_positive("h", h, maximum=bound)
-    max_iter = check_int("max_iter", max_iter, minimum=1)
+    max_iter = check_int("max_iter", max_iter, minimum=1, maximum=MAX_ITER)
     X, n = _fixed_grid(sigma, 2.0 * bound)
 
     def f(v):

@@ -10,7 +10,7 @@ coupled loops: reference values for estimators of nonlinear, non-Gaussian proces
 
 May import: numpy, :mod:`.operator`, :mod:`.information`, :mod:`.maximum`,
 :func:`predinfo_theory.learn_loop`, :mod:`predinfo_theory._rng`,
-:mod:`predinfo_theory._validation`.
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.exceptions`.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike
 
 from .._rng import chain_seeds
 from .._validation import as_finite_array, check_base, check_finite, check_int, check_positive
+from ..exceptions import WorkTooLargeError
 from .information import (
     loop_mutual_information,
     loop_transfer_entropy,
@@ -34,6 +35,8 @@ from .operator import as_controller, check_sigma, loop_grid_size
 __all__ = ["loop_rule_endpoints", "loop_ground_truth", "GROUND_TRUTH_CONTROLLERS"]
 
 RULES = ("local", "diagonal", "lyapunov")
+#: most learning steps of one loop_rule_endpoints call (all rules and starts)
+MAX_RULE_STEPS = 10**7
 
 
 def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
@@ -86,6 +89,11 @@ def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
     n_steps = check_int("n_steps", n_steps, minimum=2)
     eps = check_positive("eps", eps)
     rules = _check_rules(rules)
+    total = n_steps * len(rules) * len(starts)
+    if total > MAX_RULE_STEPS:
+        raise WorkTooLargeError(f"n_steps={n_steps} for {len(rules)} rule(s) x {len(starts)} "
+                                f"start(s) is {total} learning steps, more than "
+                                f"MAX_RULE_STEPS = {MAX_RULE_STEPS}")
     streams = chain_seeds(rng, len(rules) * len(starts))
     rows = []
     for ir, rule in enumerate(rules):

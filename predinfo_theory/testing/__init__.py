@@ -15,7 +15,8 @@ exposes them for testing any estimator, ours or a third party's:
 Re-exports the public names only.  May import: numpy, scipy, hypothesis (strategies only),
 :mod:`predinfo_theory.information`, :mod:`predinfo_theory.transfer`,
 :mod:`predinfo_theory.simulate`, :mod:`predinfo_theory._rng`,
-:mod:`predinfo_theory._validation`.
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.exceptions`,
+:mod:`predinfo_theory.coupled_loop` (its exact transfer-entropy cases).
 
 Example: scikit-learn's ``mutual_info_regression`` (KSG algorithm 1, k = 3, nats) and
 our ``KSG(k=3)`` side by side on the one-dimensional MI cases (the documented example of

@@ -18,7 +18,7 @@ from functools import cached_property
 import numpy as np
 
 from .._rng import as_rng
-from .._validation import check_flag, check_int, to_base
+from .._validation import check_flag, check_int, check_memory, to_base
 from ..information.embedding import embed_trials
 from .processes import LinearGaussian, TanhMap, ar_process, embedding_of
 
@@ -107,6 +107,9 @@ class ExactCase:
         _, spec = embedding_of(self.definition)
         lo = min(min(o) for _, o in spec)
         hi = max(max(o) for _, o in spec)
+        width = sum(len(o) for _, o in spec)
+        check_memory(f"n={n} samples", 16.0 * (n + hi - lo) * (width + 1),
+                     alternative="a smaller n")
         series = self.process.simulate(n + hi - lo, rng=as_rng(rng))
         parts = {k: [np.asarray(v, dtype=float).reshape(len(v), -1)] for k, v in series.items()}
         return embed_trials(parts, spec)

@@ -23,11 +23,24 @@ import numpy as np
 import scipy.linalg
 
 from .._rng import as_rng
-from .._validation import as_finite_array, check_finite, check_int, check_positive
+from .._validation import (
+    as_finite_array,
+    check_finite,
+    check_int,
+    check_memory,
+    check_positive,
+)
+from ..exceptions import WorkTooLargeError
 
 __all__ = ["TanhMap", "LinearGaussian", "ar_process"]
 
 _MAP_MEASURES = ("mi", "pi", "ais", "entropy_rate", "entropy")
+
+
+#: longest LinearGaussian.simulate (a Python loop over the steps: ~1 s per 10^6)
+MAX_STEPS = 10**7
+#: most (variable, offset) items of one covariance / AR coefficients (p x p matrices)
+MAX_ITEMS = 2000
 
 
 @dataclass(frozen=True)
@@ -163,8 +176,15 @@ class LinearGaussian:
                 f"observe={self.observe})")
 
     def simulate(self, n_steps: int, *, rng=None) -> dict[str, np.ndarray]:
-        """{name: (n_steps, d)} started in the stationary law N(0, Σ)."""
+        """{name: (n_steps, d)} started in the stationary law N(0, Σ).
+
+        Raises WorkTooLargeError (naming n_steps) above MAX_STEPS or beyond the memory."""
         n_steps = check_int("n_steps", n_steps, minimum=1)
+        if n_steps > MAX_STEPS:
+            raise WorkTooLargeError(f"n_steps must be <= MAX_STEPS = {MAX_STEPS} (a Python "
+                                    f"loop over the steps), got {n_steps!r}")
+        check_memory(f"n_steps={n_steps}", 24.0 * n_steps * self.A.shape[0],
+                     alternative="a shorter n_steps")
         gen = as_rng(rng)
         m = self.A.shape[0]
         e = gen.standard_normal((n_steps, m)) @ self._chol_q.T
@@ -176,6 +196,19 @@ class LinearGaussian:
 
     def covariance(self, items: list[tuple[str, int]]) -> np.ndarray:
         """Covariance of the observed (variable, time offset) items, stacked in order."""
+        if isinstance(items, (str, bytes)) or not isinstance(items, (list, tuple)) or not items:
+            raise ValueError(f"items must be a non-empty list of (variable, offset) pairs, "
+                             f"got {items!r}")
+        for it in items:
+            if (not isinstance(it, (list, tuple)) or len(it) != 2
+                    or not isinstance(it[0], str) or it[0] not in self.observe
+                    or isinstance(it[1], (bool, np.bool_))
+                    or not isinstance(it[1], (int, np.integer))):
+                raise ValueError(f"items must hold (variable, integer offset) pairs with a "
+                                 f"variable in {sorted(self.observe)}, got {it!r}")
+        if len(items) > MAX_ITEMS:
+            raise WorkTooLargeError(f"items must hold at most MAX_ITEMS = {MAX_ITEMS} pairs, "
+                                    f"got {len(items)}")
         rows = [(c, off) for name, off in items for c in self.observe[name]]
         k = len(rows)
         cov = np.empty((k, k))
@@ -232,7 +265,10 @@ def ar_process(coefficients, noise=1.0) -> LinearGaussian:
     a = as_finite_array("coefficients", coefficients).ravel()
     if a.size == 0:
         raise ValueError("coefficients must hold at least one AR coefficient")
-    noise = check_positive("noise", noise)
+    noise = check_positive("noise", noise, minimum=1e-150, maximum=1e150)
+    if a.size > MAX_ITEMS:
+        raise WorkTooLargeError(f"coefficients must hold at most {MAX_ITEMS} values (the "
+                                f"companion matrix is p x p), got {a.size}")
     p = a.size
     A = np.zeros((p, p))
     A[0] = a
