@@ -58,8 +58,9 @@ def test_complex_series_are_refused_not_truncated():
 def test_gaussian_estimator_on_an_exact_linear_relation_is_infinite():
     # Y = 2X + 1 with X continuous: I(X; Y) = +inf exactly (H(Y | X) = -inf); the
     # estimator says so with inf (the information helpers' choice, issue 13), not a
-    # large finite number from a nearly singular determinant
-    assert pt.mutual_information(X, 2 * X + 1, estimator="gaussian") == math.inf
+    # large finite number from a nearly singular determinant; warned (issue 22)
+    with pytest.warns(pt.DegenerateCovarianceWarning):
+        assert pt.mutual_information(X, 2 * X + 1, estimator="gaussian") == math.inf
 
 
 def test_gaussian_estimator_has_no_overflow_near_the_float_limit():
