@@ -108,6 +108,12 @@ def _exact(C: np.ndarray, sigma: float, X: float | None = None,
         X = _half_width(C, sigma)
         n = max(21, 2 * int(math.ceil(X * SCAN_RESOLUTION * max(1.0, _gain(C))
                                       / min(sigma, 0.5))) + 1)
+    from .operator import MAX_BYTES
+
+    if 24.0 * n ** 3 > MAX_BYTES:
+        raise ValueError(f"C = {C.tolist()} (gain {_gain(C):.3g}) at sigma={sigma!r} needs "
+                         f"{n} nodes per axis ({24.0 * n ** 3 / 1e9:.3g} GB) > MAX_BYTES: "
+                         "c, d or sigma outside what the scan grid resolves")
     r = _solve(tuple(float(v) for v in C.ravel()), sigma, X, n)
     mi = (r["H"] - math.log(2 * math.pi * math.e * sigma * sigma)) / _LN2
     return mi, r["I1"] / _LN2

@@ -55,6 +55,7 @@ class Kind:
     empty_ok: bool = False       # an empty array is a valid value ("no obstacles")
     accept: tuple = ()           # object kinds: values that are valid (e.g. executor=1)
     labels: bool = False         # arrays of any hashable labels (strings too) are valid
+    cheap_low: float = -math.inf  # valid values in (low, cheap_low) are too slow to probe
 
     # ------------------------------------------------------------------ values
     def canonical(self) -> list:
@@ -179,6 +180,8 @@ class Kind:
         if not _is_real_scalar(v) or not math.isfinite(float(v)):
             return "refuse"
         x = float(v)
+        if self.low < x < self.cheap_low:
+            return "valid"  # a valid but expensive setting (the coupled loop's small sigma)
         lo_ok = x >= self.low if self.closed[0] else x > self.low
         hi_ok = x <= self.high if self.closed[1] else x < self.high
         return "either" if lo_ok and hi_ok else "refuse"

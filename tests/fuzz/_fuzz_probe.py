@@ -220,6 +220,14 @@ def run_probes(probes, env, *, workers=2) -> list[tuple[str, str]]:
     ``RETRY_FACTOR`` times longer: a loaded machine must not turn a slow call into a
     finding; one that still does not finish is a hang."""
     results = _run(probes, env, workers, SOFT_S, HARD_S)
+    if os.environ.get("FUZZ_REPORT"):  # the first pass, before the slow retries
+        import json
+
+        with open(os.environ["FUZZ_REPORT"] + ".pass1", "w") as fh:
+            json.dump([{"entry": p[0], "param": p[1], "value": repr(p[2])[:80],
+                        "outcome": r[0], "detail": r[1]} for p, r in zip(probes, results,
+                                                                           strict=True)],
+                      fh, indent=1)
     again = [i for i, r in enumerate(results) if r[0] == "hang"]
     if again:
         soft, hard = SOFT_S * RETRY_FACTOR, HARD_S * RETRY_FACTOR

@@ -460,6 +460,14 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     ("loop_ground_truth", "names"): Kind("object", optional=True, accept=("one_way",)),
     ("loop_mi_maximum", "n_scan"): Kind("pair"),
     ("loop_mi_family", "c"): Kind("array"), ("loop_mi_family", "d"): Kind("array"),
+    # the coupled loop's cheap settings (issue 22): a valid sigma below 0.2 is not probed
+    # (each 2-D solve costs ~sigma^-4; the grid-size limit MAX_BYTES refuses the extremes)
+    **{(eid, "sigma"): Kind("interval", low=0.0, closed=(False, True), cheap_low=0.2)
+       for eid in ("loop_stationary_density", "loop_grid_size", "loop_entropy",
+                   "loop_mutual_information", "loop_wheel_mutual_information",
+                   "loop_mixing_time", "loop_transfer_entropy", "loop_mi_family",
+                   "loop_mi_maximum", "loop_gradient_ascent", "loop_rule_endpoints",
+                   "loop_ground_truth", "loop_gaussian_information")},
     ("sweep", "fn"): Kind("object"),
     ("sweep", "grid"): Kind("object"),
     ("sweep", "executor"): Kind("object", optional=True, accept=(1, "serial", "local"),
