@@ -251,6 +251,8 @@ def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = 
                                 f"than MAX_FAMILY_POINTS = {MAX_FAMILY_POINTS}")
     check_base(base)
     xatol = check_tolerance("xatol", xatol)
+    if xatol < 1e-8:   # below, Nelder-Mead chases the scan grid's rounding
+        raise ValueError(f"xatol must be >= 1e-8, got {xatol!r}")
     cs = np.linspace(*c_range, nc)
     ds = np.linspace(*d_range, nd)
     scan = loop_mi_family(family, cs, ds, sigma, progress=False)
@@ -264,7 +266,7 @@ def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = 
         return -_exact(loop_controller(family, a, b), sigma)[k]
 
     res = minimize(neg, x0=[cs[i], ds[j]], method="Nelder-Mead",
-                   options={"xatol": xatol, "fatol": 1e-7,
+                   options={"xatol": xatol, "fatol": 1e-7, "maxiter": 200,
                             "initial_simplex": [[cs[i], ds[j]],
                                                 [cs[i] + 0.5 * (cs[1] - cs[0]), ds[j]],
                                                 [cs[i], ds[j] + 0.5 * (ds[1] - ds[0])]]})
@@ -344,14 +346,15 @@ def loop_gradient_ascent(C0: ArrayLike, sigma: float, *, bound: float = 1.5,
     """
     from scipy.optimize import minimize
 
-    C0 = as_controller(C0)
+    C0 = as_controller(C0, "C0")
     sigma = check_sigma(sigma)
     bound = check_positive("bound", bound, maximum=MAX_GAIN)
     gtol = check_tolerance("gtol", gtol)
     check_base(base)
     if np.max(np.abs(C0)) > bound:
         raise ValueError(f"C0 must lie in the box |C_ij| <= bound={bound!r}, got {C0.tolist()}")
-    h = min(1e-3, 0.02 * sigma) if h is None else check_positive("h", h, maximum=bound)
+    h = min(1e-3, 0.02 * sigma) if h is None else check_positive("h", h, minimum=1e-8,
+                                                                   maximum=bound)
     max_iter = check_int("max_iter", max_iter, minimum=1, maximum=MAX_ITER)
     X, n = _fixed_grid(sigma, 2.0 * bound)
 

@@ -10,7 +10,8 @@ coupled loops: reference values for estimators of nonlinear, non-Gaussian proces
 
 May import: numpy, :mod:`.operator`, :mod:`.information`, :mod:`.maximum`,
 :func:`predinfo_theory.learn_loop`, :mod:`predinfo_theory._rng`,
-:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.exceptions`.
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.exceptions`,
+:mod:`predinfo_theory._progress`.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ import warnings
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .._progress import progress_bar
 from .._rng import chain_seeds
 from .._validation import as_finite_array, check_base, check_finite, check_int, check_positive
 from ..exceptions import WorkTooLargeError
@@ -41,7 +43,7 @@ MAX_RULE_STEPS = 10**7
 
 def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
                         mi_star: float, rules=RULES, n_steps: int = 20000, eps: float = 3e-3,
-                        rng=None) -> list[dict]:
+                        rng=None, progress: bool = True) -> list[dict]:
     """Where each online rule ends from each start, against the exact maximum.
 
     Parameters
@@ -60,6 +62,8 @@ def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
         Learning rate.
     rng : seed or Generator
         One child stream per (rule, start), so a run does not depend on the others.
+    progress : bool
+        Show a progress bar over the runs once the call has run for 3 s.
 
     Returns
     -------
@@ -76,8 +80,6 @@ def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
         Any bad argument (named in the message), before any run starts: a bad argument
         is never turned into a failure row.
     """
-    from ..learning import LearningDiverged, learn_loop
-
     sigma = check_sigma(sigma)
     starts = as_finite_array("starts", starts, ndim=(2, 3))
     if starts.shape[-2:] != (2, 2) or starts.size == 0:
@@ -87,7 +89,7 @@ def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
     C_star = as_controller(C_star, "C_star")
     mi_star = check_finite("mi_star", mi_star)
     n_steps = check_int("n_steps", n_steps, minimum=2)
-    eps = check_positive("eps", eps)
+    eps = check_positive("eps", eps, maximum=1.0)
     rules = _check_rules(rules)
     total = n_steps * len(rules) * len(starts)
     if total > MAX_RULE_STEPS:
@@ -95,9 +97,21 @@ def loop_rule_endpoints(sigma: float, starts: ArrayLike, *, C_star: ArrayLike,
                                 f"start(s) is {total} learning steps, more than "
                                 f"MAX_RULE_STEPS = {MAX_RULE_STEPS}")
     streams = chain_seeds(rng, len(rules) * len(starts))
+    bar = progress_bar(progress, len(rules) * len(starts), "loop_rule_endpoints", unit="run")
+    try:
+        return _endpoint_rows(sigma, starts, C_star, mi_star, rules, n_steps, eps, streams,
+                              bar)
+    finally:
+        bar.close()
+
+
+def _endpoint_rows(sigma, starts, C_star, mi_star, rules, n_steps, eps, streams, bar):
+    from ..learning import LearningDiverged, learn_loop
+
     rows = []
     for ir, rule in enumerate(rules):
         for k, C0 in enumerate(starts):
+            bar.update()
             row = {"rule": rule, "start": k, "C0": C0.copy(), "C_end": np.full((2, 2), np.nan),
                    "mi_end": math.nan, "wheel_mi_end": math.nan, "gap_C": math.nan,
                    "mi_lost": math.nan, "failure": ""}

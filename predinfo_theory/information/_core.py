@@ -266,6 +266,9 @@ class Estimator:
         ShortSeriesWarning when the blocks are too short to trust.
         """
         check_base(base)
+        if what is not None and not isinstance(what, str):
+            raise ValueError(f"what must be a string (the measure's name) or None, got "
+                             f"{what!r}")
         blocks = self._check_blocks(kind, blocks)
         n = blocks[0].shape[0]
         self._check_n(n)

@@ -20,8 +20,9 @@ from ._core import unit_name
 
 __all__ = ["PermutationResult", "permutation_null", "MAX_PERMUTATIONS"]
 
-#: most permutations of one test (a p-value resolves 1e-7; more is refused up front)
-MAX_PERMUTATIONS = 10**7
+#: most permutations of one test (a p-value resolution of 1e-5; more is refused up front:
+#: each permutation is a full re-estimate, ~1 ms at n = 1000)
+MAX_PERMUTATIONS = 10**5
 
 
 @dataclass(frozen=True)
@@ -60,7 +61,7 @@ def permutation_null(est, kind, blocks, index, n_permutations, rng, base, tail, 
     n_permutations = check_int("n_permutations", n_permutations, minimum=1)
     if n_permutations > MAX_PERMUTATIONS:
         raise WorkTooLargeError(f"n_permutations must be <= MAX_PERMUTATIONS = "
-                                f"{MAX_PERMUTATIONS} (a p-value resolution of 1e-7), got "
+                                f"{MAX_PERMUTATIONS} (a p-value resolution of 1e-5), got "
                                 f"{n_permutations!r}")
     check_base(base)
     gen = as_rng(rng)

@@ -12,7 +12,9 @@ import numpy as np
 
 from .._rng import as_rng
 from .._validation import check_int, check_pair, to_base
+from ..exceptions import WorkTooLargeError
 from ._core import Estimator, _as_bool, as_samples
+from ._permutation import MAX_PERMUTATIONS
 from .counts import _mi_bits
 from .plugin import plugin_local, plugin_value
 from .streaming import bin_index
@@ -93,7 +95,11 @@ class Binned(Estimator):
                 raise ValueError(f"{name} must have a finite range max - min, got {width} "
                                  "(values too large to bin)")
             t = col - lo
-            t *= b / width if width > 0 else 0.0
+            if width > 0:  # divide first: b / width overflows for a denormal width
+                t /= width
+                t *= b
+            else:
+                t *= 0.0
             np.minimum(t, b - 1, out=t)  # t >= 0 here; the maximum goes to the last bin
             return t.astype(np.int64)[:, None]
         lo = a.min(axis=0)
@@ -102,9 +108,9 @@ class Binned(Estimator):
         if not np.all(np.isfinite(width)):
             raise ValueError(f"{name} must have a finite range max - min, got "
                              f"{width.tolist()} (values too large to bin)")
-        scale = np.where(width > 0, b / np.where(width > 0, width, 1.0), 0.0)
         t = a - lo
-        t *= scale
+        t /= np.where(width > 0, width, 1.0)  # divide first (denormal widths), then scale
+        t *= np.where(width > 0, float(b), 0.0)
         np.clip(t, 0, b - 1, out=t)  # the maximum goes to the last bin
         return t.astype(np.int64)
 
@@ -217,6 +223,9 @@ class Binned(Estimator):
         True
         """
         n_shuffles = check_int("n_shuffles", n_shuffles, minimum=1)
+        if n_shuffles > MAX_PERMUTATIONS:
+            raise WorkTooLargeError(f"n_shuffles must be <= MAX_PERMUTATIONS = "
+                                    f"{MAX_PERMUTATIONS}, got {n_shuffles!r}")
         gen = as_rng(rng)
         xa, ya = self._pair(x, y)
         perms = [gen.permutation(xa.shape[0]) for _ in range(n_shuffles)]

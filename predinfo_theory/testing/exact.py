@@ -73,7 +73,7 @@ class ExactCase:
                 raise ValueError(f"process must have a {method}() method, got "
                                  f"{self.process!r}")
         embedding_of(self.definition)   # ValueError naming definition
-        tags = (self.tags,) if isinstance(self.tags, str) else self.tags
+        tags = self.tags
         if not isinstance(tags, (tuple, list)) or not all(isinstance(t, str) for t in tags):
             raise ValueError(f"tags must be a tuple of strings, got {self.tags!r}")
         object.__setattr__(self, "tags", tuple(tags))
@@ -144,9 +144,11 @@ def exact_cases(*, kind=None, measure=None, tags=(), max_dim=None) -> tuple[Exac
     """Registered cases, optionally only those of a query kind / measure (class name) /
     with all the tags / whose blocks are at most ``max_dim`` wide."""
     _builtins()
-    for label, value in (("kind", kind), ("measure", measure)):
-        if value is not None and not isinstance(value, str):
-            raise ValueError(f"{label} must be a string or None, got {value!r}")
+    kinds = ("entropy", "cond_entropy", "mi", "cmi")
+    if kind is not None and (not isinstance(kind, str) or kind not in kinds):
+        raise ValueError(f"kind must be None or one of {kinds}, got {kind!r}")
+    if measure is not None and (not isinstance(measure, str) or not measure):
+        raise ValueError(f"measure must be None or a definition's class name, got {measure!r}")
     if isinstance(tags, str):
         tags = (tags,)
     elif not isinstance(tags, (tuple, list)) or not all(isinstance(t, str) for t in tags):

@@ -39,8 +39,10 @@ _MAP_MEASURES = ("mi", "pi", "ais", "entropy_rate", "entropy")
 
 #: longest LinearGaussian.simulate (a Python loop over the steps: ~1 s per 10^6)
 MAX_STEPS = 10**7
-#: most (variable, offset) items of one covariance / AR coefficients (p x p matrices)
+#: most (variable, offset) items of one covariance (a k x k matrix)
 MAX_ITEMS = 2000
+#: highest order of ar_process (its companion matrix and Lyapunov solve are p x p)
+MAX_AR_ORDER = 50
 
 
 @dataclass(frozen=True)
@@ -266,9 +268,13 @@ def ar_process(coefficients, noise=1.0) -> LinearGaussian:
     if a.size == 0:
         raise ValueError("coefficients must hold at least one AR coefficient")
     noise = check_positive("noise", noise, minimum=1e-150, maximum=1e150)
-    if a.size > MAX_ITEMS:
-        raise WorkTooLargeError(f"coefficients must hold at most {MAX_ITEMS} values (the "
-                                f"companion matrix is p x p), got {a.size}")
+    if a.size > MAX_AR_ORDER:
+        raise WorkTooLargeError(f"coefficients must hold at most MAX_AR_ORDER = "
+                                f"{MAX_AR_ORDER} values (the companion matrix is p x p), got "
+                                f"{a.size}")
+    if np.max(np.abs(a)) > 1e6 or np.max(np.abs(np.roots(np.r_[1.0, -a]))) >= 1 - 1e-8:
+        raise ValueError(f"coefficients must give a stationary AR process (all roots inside "
+                         f"the unit circle), got {a.tolist()}")
     p = a.size
     A = np.zeros((p, p))
     A[0] = a

@@ -27,6 +27,8 @@ from functools import lru_cache
 
 import numpy as np
 
+from .._validation import check_finite, check_int, check_pair, check_positive, check_range
+
 try:
     from hypothesis import strategies as st
 except ImportError as err:  # pragma: no cover - optional dependency
@@ -48,13 +50,16 @@ def _onset(sigma: float) -> float:
     return float(bimodal_onset(sigma))
 
 
-def _check_regime(regime) -> None:
-    if regime is not None and regime not in REGIMES:
+def _check_regime(regime, optional: bool = True) -> None:
+    if regime is None and not optional:
+        raise ValueError(f"regime must be one of {REGIMES}, got None")
+    if regime is not None and (not isinstance(regime, str) or regime not in REGIMES):
         raise ValueError(f"regime must be None or one of {REGIMES}, got {regime!r}")
 
 
 def noises(low: float = SIGMA_RANGE[0], high: float = SIGMA_RANGE[1]):
     """Noise σ on the grid 0.01 within [low, high] ⊂ [0.05, 0.5]."""
+    low, high = check_finite("low", low), check_finite("high", high)
     if not (SIGMA_RANGE[0] <= low <= high <= SIGMA_RANGE[1]):
         raise ValueError(f"low, high must satisfy 0.05 <= low <= high <= 0.5, got {low}, {high}")
     return st.integers(math.ceil(round(low * 100, 9)), math.floor(round(high * 100, 9))).map(
@@ -70,7 +75,8 @@ def _c_interval(regime: str, sigma: float) -> tuple[float, float]:
 def gains(regime: str, sigma: float):
     """Gains c of a regime at noise σ, rounded to 1e-6 (no subnormal gains: the spectral
     solver of :func:`predinfo_theory.mixing_time` fails for 0 < c < ~1e-300)."""
-    _check_regime(regime)
+    _check_regime(regime, optional=False)
+    sigma = check_range("sigma", sigma, *SIGMA_RANGE)
     lo, hi = _c_interval(regime, sigma)
     return st.floats(lo, hi, allow_nan=False, allow_infinity=False).map(
         lambda c: min(max(round(c, 6), lo), hi))
@@ -85,13 +91,19 @@ def map_parameters(regime: str | None = None, *, sigma_range=SIGMA_RANGE,
     thousand steps visits both modes (for estimator tests against the exact values).
     """
     _check_regime(regime)
+    if isinstance(sigma_range, (str, bytes)) or not hasattr(sigma_range, "__len__") \
+            or len(sigma_range) != 2:
+        raise ValueError(f"sigma_range must be a pair (low, high), got {sigma_range!r}")
+    lo, hi = check_pair("sigma_range", sigma_range, low=SIGMA_RANGE[0], high=SIGMA_RANGE[1])
+    if max_mixing_time is not None:
+        max_mixing_time = check_positive("max_mixing_time", max_mixing_time)
     regimes = st.sampled_from(REGIMES) if regime is None else st.just(regime)
 
     def draw(pair):
         reg, sigma = pair
         return gains(reg, sigma).map(lambda c: (float(c), sigma))
 
-    out = st.tuples(regimes, noises(*sigma_range)).flatmap(draw)
+    out = st.tuples(regimes, noises(lo, hi)).flatmap(draw)
     if max_mixing_time is not None:
         from ..transfer import mixing_time
 
@@ -103,6 +115,9 @@ def map_series(n_steps: int = 2000, regime: str | None = None, **kwargs):
     """(c, σ, series (n_steps,)) with the series drawn from the stationary map."""
     from .processes import TanhMap
 
+    n_steps = check_int("n_steps", n_steps, minimum=1, maximum=10**7)
+    _check_regime(regime)
+
     def draw(args):
         (c, sigma), seed = args
         return (c, sigma, TanhMap(c, sigma).simulate(n_steps, rng=seed)["series"])
@@ -112,6 +127,8 @@ def map_series(n_steps: int = 2000, regime: str | None = None, **kwargs):
 
 def ar_coefficients(order: int = 1, *, margin: float = 0.05):
     """Coefficients of a stationary AR(1) or AR(2) (roots at least ``margin`` inside)."""
+    order = check_int("order", order)
+    margin = check_range("margin", margin, 0.0, 0.5, closed=(True, False))
     if order == 1:
         return st.floats(-1 + margin, 1 - margin).map(lambda a: (a,))
     if order != 2:
@@ -127,6 +144,9 @@ def ar_coefficients(order: int = 1, *, margin: float = 0.05):
 def ar_series(n_steps: int = 2000, order: int = 1):
     """(coefficients, series (n_steps,)) of a unit-noise stationary AR process."""
     from .processes import ar_process
+
+    n_steps = check_int("n_steps", n_steps, minimum=1, maximum=10**7)
+    order = check_int("order", order)
 
     def draw(args):
         coef, seed = args

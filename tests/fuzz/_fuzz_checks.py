@@ -106,6 +106,17 @@ def probability(kwargs, result, fn) -> bool:
     return 0 < result.p_value <= 1 and mi_value(kwargs, result, fn)
 
 
+def rule_rows(kwargs, result, fn) -> bool:
+    """Every row of loop_rule_endpoints is finite, or says why not in ``failure``."""
+    import math as _m
+
+    return all(row["failure"] or (np.all(np.isfinite(row["C_end"]))
+                                  and _m.isfinite(row["mi_end"])) for row in result)
+
+
+#: entries whose check alone decides (their rows may hold documented NaN)
+CHECK_DECIDES = {"loop_rule_endpoints"}
+
 #: entries whose result may be +inf when their check says it is exact
 INF_EXACT = {"mutual_information", "MutualInformation.estimate", "Gaussian.estimate"}
 
@@ -123,4 +134,5 @@ CHECKS = {
     "Arena.cell_index": cell_index,
     "RobotParams": robot_params,
     "World.step": world_state,
+    "loop_rule_endpoints": rule_rows,
 }

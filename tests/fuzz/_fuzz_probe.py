@@ -93,8 +93,9 @@ def _first(result):
 def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
     """Run one probe in this process; return (outcome, detail)."""
     entries, receivers, baselines, checks = env
+    from _fuzz_checks import CHECK_DECIDES
     from _fuzz_checks import INF_EXACT as inf_exact
-    from _fuzz_table import ALWAYS_REFUSES, RECORDS, FieldOf, Lazy, resolve
+    from _fuzz_table import ALWAYS_REFUSES, EXCEPTIONS, RECORDS, FieldOf, Lazy, resolve
 
     kwargs = {k: (v.build() if isinstance(v, (Lazy, FieldOf)) else v)
               for k, v in baselines[entry_id].items()}
@@ -116,7 +117,8 @@ def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
         check = checks.get(entry_id)
         try:
             finite = (_finite(result) or (entry_id in inf_exact and check is not None)
-                      or entry_id in RECORDS)  # a record holds its producer's values
+                      or entry_id in RECORDS or entry_id in EXCEPTIONS  # stored as given
+                      or entry_id in CHECK_DECIDES)
             ok = finite and (check is None or check(kwargs, result, fn))
         except ValueError as exc:  # accepted, then refused clearly where it is used
             return ("clean" if verdict == "either" else "nonsense",
@@ -135,7 +137,8 @@ def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
             if entry_id in ALWAYS_REFUSES and isinstance(exc, ValueError):
                 return "clean", f"refused by design: {msg}"[:300]
             return "crash", f"baseline raised {type(exc).__name__}: {msg}"[:300]
-        named = any(p in msg for p in (param if isinstance(param, tuple) else (param,)))
+        named = (any(p in msg for p in (param if isinstance(param, tuple) else (param,)))
+                 or entry_id in ALWAYS_REFUSES)  # refused whatever the argument
         return ("clean" if named else "unclear"), f"{type(exc).__name__}: {msg}"[:300]
     except MemoryError as exc:
         return "blowup", f"MemoryError: {exc}"[:300]

@@ -311,7 +311,8 @@ BASELINES: dict[str, dict] = {
     "conditional_mutual_information": {"x": X, "y": Y, "z": Z},
     "entropy": {"x": XD}, "entropy_rate": {"series": AR},
     "transfer_entropy": {"source": X, "target": Y},
-    "check_estimator": {"estimator": Lazy("_binned"), "lengths": (100, 200), "n_repeats": 2},
+    "check_estimator": {"estimator": Lazy("_binned"), "cases": "gaussian/ar1(0.8)/mi",
+                        "lengths": (100, 200), "n_repeats": 2},
     # the coupled loop (issue 14): the cheap entry points (the density-based ones: EXEMPT)
     "symmetry_group": {"C": C2}, "controller_distance": {"C": C2, "C_star": np.eye(2)},
     "loop_controller": {"family": "symmetric", "c": 1.0, "d": 0.1},
@@ -334,7 +335,11 @@ BASELINES: dict[str, dict] = {
     "LoopDensity.marginal": {"wheel": 1},
     # the estimator protocol on prepared blocks (the definitions build them)
     **{f"{est}.{m}": {"kind": "mi", "blocks": [X[:, None], Y[:, None]]}
-       for est in ("Estimator", "Binned", "Gaussian", "KSG") for m in ("query", "local_query")},
+       for est in ("Gaussian", "KSG") for m in ("query", "local_query")},
+    # Binned (also the receiver of the abstract Estimator entries) works on bin numbers
+    **{f"{est}.{m}": {"kind": "mi", "blocks": [np.digitize(X, [-1, 0, 1])[:, None],
+                                               np.digitize(Y, [-1, 0, 1])[:, None]]}
+       for est in ("Estimator", "Binned") for m in ("query", "local_query")},
     **{f"Discrete.{m}": {"kind": "mi", "blocks": [XD[:, None], YD[:, None]]}
        for m in ("query", "local_query")},
     **{f"KozachenkoLeonenko.{m}": {"kind": "entropy", "blocks": [X[:, None]]}
@@ -460,6 +465,10 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     ("loop_ground_truth", "names"): Kind("object", optional=True, accept=("one_way",)),
     ("loop_mi_maximum", "n_scan"): Kind("pair"),
     ("loop_mi_family", "c"): Kind("array"), ("loop_mi_family", "d"): Kind("array"),
+    ("loop_wheel_mutual_information", "wheel"): Kind("object", accept=(1, 2), extra=(0, 3)),
+    ("loop_transfer_entropy", "source"): Kind("object", accept=(1, 2), extra=(0, 3)),
+    ("loop_transfer_entropy", "target"): Kind("object", accept=(1, 2), extra=(0, 3)),
+    ("LoopDensity.marginal", "wheel"): Kind("object", accept=(1, 2), extra=(0, 3)),
     # the coupled loop's cheap settings (issue 22): a valid sigma below 0.2 is not probed
     # (each 2-D solve costs ~sigma^-4; the grid-size limit MAX_BYTES refuses the extremes)
     **{(eid, "sigma"): Kind("interval", low=0.0, closed=(False, True), cheap_low=0.2)
