@@ -266,7 +266,7 @@ class Estimator:
         ShortSeriesWarning when the blocks are too short to trust.
         """
         check_base(base)
-        if what is not None and not isinstance(what, str):
+        if what is not None and (not isinstance(what, str) or not what):
             raise ValueError(f"what must be a string (the measure's name) or None, got "
                              f"{what!r}")
         blocks = self._check_blocks(kind, blocks)

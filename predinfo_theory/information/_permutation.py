@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._progress import progress_bar
 from .._rng import as_rng
 from .._validation import check_base, check_int, check_memory, to_base
 from ..exceptions import WorkTooLargeError
@@ -51,7 +52,8 @@ class PermutationResult:
         return int(self.null_distribution.size)
 
 
-def permutation_null(est, kind, blocks, index, n_permutations, rng, base, tail, what):
+def permutation_null(est, kind, blocks, index, n_permutations, rng, base, tail, what,
+                     progress=True):
     """Permutation test of a query: re-estimate with the rows of ``blocks[index]`` permuted.
 
     ``tail="upper"``: H0 is "no dependence", large values are significant (MI, CMI,
@@ -70,15 +72,20 @@ def permutation_null(est, kind, blocks, index, n_permutations, rng, base, tail, 
     check_memory(f"n_permutations={n_permutations} permutations of {n} rows",
                  8.0 * n * n_permutations, alternative="fewer permutations")
     value = est.query(kind, blocks, base=base, what=what)  # warns once if short
+    bar = progress_bar(progress, n_permutations, "permutation test", unit="perm")
     perms = [gen.permutation(n) for _ in range(n_permutations)]
-    if kind == "mi" and index == 1 and hasattr(est, "_null_nats"):
-        null_nats = est._null_nats(blocks[0], blocks[1], perms)
-    else:
-        null_nats = []
-        for p in perms:
-            shuffled = list(blocks)
-            shuffled[index] = blocks[index][p]
-            null_nats.append(est._value_query(kind, shuffled))
+    try:
+        if kind == "mi" and index == 1 and hasattr(est, "_null_nats"):
+            null_nats = est._null_nats(blocks[0], blocks[1], perms)
+        else:
+            null_nats = []
+            for p in perms:
+                shuffled = list(blocks)
+                shuffled[index] = blocks[index][p]
+                null_nats.append(est._value_query(kind, shuffled))
+                bar.update()
+    finally:
+        bar.close()
     null = np.asarray(to_base(np.asarray(null_nats, dtype=float) / math.log(2), base))
     extreme = null >= value if tail == "upper" else null <= value
     p_value = (1 + int(np.count_nonzero(extreme))) / (1 + n_permutations)

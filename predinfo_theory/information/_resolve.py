@@ -92,12 +92,14 @@ class Measure:
         blocks = self._blocks(est, *data, trials=trials)
         return est.local_query(self.kind, blocks, base=self.base)
 
-    def _significance(self, estimator, *data, n_permutations=200, rng=None, trials=False):
+    def _significance(self, estimator, *data, n_permutations=200, rng=None, trials=False,
+                      progress=True):
         est = resolve_estimator(estimator)
         est._check_kind(self.kind)
         blocks = self._blocks(est, *data, trials=trials)
         return permutation_null(est, self.kind, blocks, self.permuted, n_permutations, rng,
-                                self.base, self.tail, self.what)
+                                self.base, self.tail, self.what,
+                                progress=progress)
 
 
 class SeriesMeasure(Measure):
@@ -120,11 +122,12 @@ class SeriesMeasure(Measure):
         return self._local(estimator, series, trials=trials)
 
     def significance(self, series, estimator="binned", n_permutations=200, *, rng=None,
-                     trials=False):
+                     trials=False, progress=True):
         """Permutation test of the value against independence: a PermutationResult.
 
         The rows of one block are permuted against the others (the class docstring says
-        which block, and which tail is significant).
+        which block, and which tail is significant).  ``progress`` shows a bar over the
+        permutations once the test has run for 3 s.
         """
         return self._significance(estimator, series, n_permutations=n_permutations, rng=rng,
-                                  trials=trials)
+                                  trials=trials, progress=progress)

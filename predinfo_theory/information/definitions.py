@@ -59,9 +59,11 @@ class MutualInformation(Measure):
         """Local (pointwise) values i(x_t; y_t), shape (n,); their mean is the estimate."""
         return resolve_estimator(estimator).local(x, y, base=self.base)
 
-    def significance(self, x, y, estimator="binned", n_permutations=200, *, rng=None):
+    def significance(self, x, y, estimator="binned", n_permutations=200, *, rng=None,
+                     progress=True):
         """Permutation test of I(X; Y) = 0 (rows of y permuted): a PermutationResult."""
-        return self._significance(estimator, x, y, n_permutations=n_permutations, rng=rng)
+        return self._significance(estimator, x, y, n_permutations=n_permutations, rng=rng,
+                                  progress=progress)
 
 
 @dataclass(frozen=True)

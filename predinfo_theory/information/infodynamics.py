@@ -178,10 +178,11 @@ class TransferEntropy(Measure):
         return self._local(estimator, source, target, trials=trials)
 
     def significance(self, source, target, estimator="ksg", n_permutations=200, *, rng=None,
-                     trials=False):
-        """Permutation test of T = 0 (source-history rows permuted)."""
+                     trials=False, progress=True):
+        """Permutation test of T = 0 (source-history rows permuted); ``progress`` shows a
+        bar over the permutations once the test has run for 3 s."""
         return self._significance(estimator, source, target, n_permutations=n_permutations,
-                                  rng=rng, trials=trials)
+                                  rng=rng, trials=trials, progress=progress)
 
 
 def transfer_entropy(source, target, k=1, l=1, estimator="ksg", *, tau=1, lag=1, base=2,

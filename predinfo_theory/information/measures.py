@@ -95,9 +95,11 @@ class ConditionalEntropy(Measure):
         """Local values −log p(x_t | y_t), shape (n,)."""
         return self._local(estimator, x, y)
 
-    def significance(self, x, y, estimator="discrete", n_permutations=200, *, rng=None):
+    def significance(self, x, y, estimator="discrete", n_permutations=200, *, rng=None,
+                     progress=True):
         """Permutation test (rows of y permuted; small H(X | Y) is significant)."""
-        return self._significance(estimator, x, y, n_permutations=n_permutations, rng=rng)
+        return self._significance(estimator, x, y, n_permutations=n_permutations, rng=rng,
+                                  progress=progress)
 
 
 @dataclass(frozen=True)
@@ -131,9 +133,11 @@ class ConditionalMutualInformation(Measure):
         """Local values i(x_t; y_t | z_t), shape (n,)."""
         return self._local(estimator, x, y, z)
 
-    def significance(self, x, y, z, estimator="ksg", n_permutations=200, *, rng=None):
+    def significance(self, x, y, z, estimator="ksg", n_permutations=200, *, rng=None,
+                     progress=True):
         """Permutation test of I(X; Y | Z) = 0 (rows of x permuted)."""
-        return self._significance(estimator, x, y, z, n_permutations=n_permutations, rng=rng)
+        return self._significance(estimator, x, y, z, n_permutations=n_permutations, rng=rng,
+                                  progress=progress)
 
 
 def entropy(x, estimator="discrete", *, base=2) -> float:

@@ -15,7 +15,8 @@ from ._resolve import resolve_estimator
 __all__ = ["PermutationResult", "permutation_test", "permutation_null"]
 
 
-def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, base=2):
+def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, base=2,
+                     progress=True):
     """Test H0: X and Y independent, by re-estimating with the rows of y permuted.
 
     Parameters
@@ -28,6 +29,8 @@ def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, 
     rng : None, int, SeedSequence or Generator
         Source of the permutations; a seed gives identical results on every run.
     base : float, default 2
+    progress : bool, default True
+        Show a progress bar over the permutations once the test has run for 3 s.
 
     Returns
     -------
@@ -55,4 +58,4 @@ def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, 
     check_base(base)
     xa, ya = est._pair(x, y)
     return permutation_null(est, "mi", (xa, ya), 1, n_permutations, rng, base, "upper",
-                            "mutual information")
+                            progress=progress, what="mutual information")

@@ -426,7 +426,15 @@ EXTRA_PROBES = [
 EXEMPT: dict[str, str] = {}
 
 #: entry id -> findings left to the branch that owns the code (reported, not asserted)
-KNOWN_GAPS: dict[str, str] = {}
+KNOWN_GAPS: dict[str, str] = {
+    **{name: "simulate (not the reliab branch's): burn_in is not sized up front; "
+       "burn_in=10**12 runs with no progress bar until interrupted"
+       for name in ("simulate_map", "simulate_loop", "simulate_linear", "stream_map")},
+    "learn_loop": "learning: n_steps=10**12 (and ~5e4 under load) runs with no progress bar",
+    "exact_gradient_ascent": "learning: c0=5e-324 runs past the probe limit with no progress",
+    "loop_mi_gradient": "learning: a (n, 2, 2) C is accepted and returns NaN",
+    "mixing_time": "transfer spectral solver: |c| ~ 30 runs past the probe limit, no progress",
+}
 
 #: (entry id, parameter) -> kind, where the docstring does not say enough
 KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
@@ -455,7 +463,7 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     ("register_exact_case", "case"): Kind("object"),
     ("exact_cases", "kind"): Kind("text", optional=True),
     ("exact_cases", "measure"): Kind("text", optional=True),
-    ("exact_cases", "tags"): Kind("object", optional=True, accept=((),)),
+    ("exact_cases", "tags"): Kind("object", optional=True, accept=((), "x")),
     ("exact_cases", "max_dim"): Kind("int", low=1, optional=True),
     ("ar_process", "coefficients"): Kind("array"),
     ("show_derivation", "paper_id"): Kind("text"),
