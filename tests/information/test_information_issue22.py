@@ -85,3 +85,28 @@ def test_query_on_prepared_blocks_matches_estimate():
     y = X + RNG.normal(size=X.size)
     est = P.KSG()
     assert est.query("mi", [X[:, None], y[:, None]]) == est.estimate(X, y)
+
+
+def test_binned_digits_of_a_denormal_range_do_not_overflow():
+    # found by the widened fuzz: b / width overflowed for a denormal width
+    x = np.linspace(-1, 1, 300) * 5e-324 * 4
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        digits = P.Binned(bins=4).digits(x[:, None])
+    assert digits.min() == 0 and digits.max() == 3
+
+
+@pytest.mark.parametrize("what", [1, "", ["mi"]])
+def test_query_what_must_be_a_name(what):
+    with pytest.raises(ValueError, match="what"):
+        P.KSG().query("mi", [X[:, None], X[::-1, None]], what=what)
+
+
+def test_shuffles_and_permutations_are_capped_up_front():
+    with pytest.raises(P.WorkTooLargeError, match="n_shuffles"):
+        P.Binned().shuffle_bias(X, X, n_shuffles=10**12, rng=1)
+    with pytest.raises(ValueError, match="progress"):
+        P.permutation_test(X, X[::-1], "gaussian", 5, rng=1, progress=1)
+    res = P.TransferEntropy(1, 1).significance(X, X[::-1], "gaussian", 5, rng=1,
+                                               progress=False)
+    assert 0 < res.p_value <= 1

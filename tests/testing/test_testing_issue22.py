@@ -87,3 +87,25 @@ def test_report_row_validates_case_and_n():
         with pytest.raises(ValueError, match=name):
             report.row(case, n)
     assert np.isfinite(report.row("gaussian/ar1(0.8)/mi", 100).bias)
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda S: S.noises("x"), "low"), (lambda S: S.noises(np.ones(2)), "low"),
+    (lambda S: S.gains(None, 0.3), "regime"), (lambda S: S.gains("bimodal", []), "sigma"),
+    (lambda S: S.map_parameters(sigma_range=None), "sigma_range"),
+    (lambda S: S.map_parameters(sigma_range=(0.5, 0.5)), "sigma_range"),
+    (lambda S: S.map_series(math.nan), "n_steps"), (lambda S: S.ar_coefficients(True), "order"),
+    (lambda S: S.ar_coefficients(margin=math.nan), "margin"),
+    (lambda S: S.ar_series(order=np.ones(2)), "order"),
+])
+def test_strategies_validate_their_arguments(call, name):
+    from predinfo_theory.testing import strategies
+
+    with pytest.raises(ValueError, match=name):
+        call(strategies)
+
+
+@pytest.mark.parametrize("coefficients", [1.0, [0.5, 0.6], [1e300], np.ones(300)])
+def test_ar_process_refuses_nonstationary_or_huge_orders(coefficients):
+    with pytest.raises(ValueError, match="coefficients"):
+        P.testing.ar_process(coefficients)
