@@ -253,6 +253,8 @@ def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = 
     xatol = check_tolerance("xatol", xatol)
     if xatol < 1e-8:   # below, Nelder-Mead chases the scan grid's rounding
         raise ValueError(f"xatol must be >= 1e-8, got {xatol!r}")
+    # maxiter 400: scipy's Nelder-Mead default for two variables, stated so a tiny
+    # xatol cannot run on
     cs = np.linspace(*c_range, nc)
     ds = np.linspace(*d_range, nd)
     scan = loop_mi_family(family, cs, ds, sigma, progress=False)
@@ -266,7 +268,7 @@ def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = 
         return -_exact(loop_controller(family, a, b), sigma)[k]
 
     res = minimize(neg, x0=[cs[i], ds[j]], method="Nelder-Mead",
-                   options={"xatol": xatol, "fatol": 1e-7, "maxiter": 200,
+                   options={"xatol": xatol, "fatol": 1e-7, "maxiter": 400,
                             "initial_simplex": [[cs[i], ds[j]],
                                                 [cs[i] + 0.5 * (cs[1] - cs[0]), ds[j]],
                                                 [cs[i], ds[j] + 0.5 * (ds[1] - ds[0])]]})
