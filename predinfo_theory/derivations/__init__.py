@@ -120,7 +120,7 @@ def derive(paper_id: str, printed: dict | None = None) -> Derivation:
     paper's table, which depends on :mod:`predinfo_theory.symbols` only).
     """
     table = statements()
-    if paper_id not in table:
+    if not isinstance(paper_id, str) or paper_id not in table:
         raise ValueError(f"paper_id must be one of {sorted(table)}, got {paper_id!r}")
     if printed is None:
         printed = printed_for(paper_id)

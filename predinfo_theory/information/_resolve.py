@@ -13,6 +13,7 @@ import dataclasses
 import numpy as np
 
 from .._validation import check_base, check_int
+from ..exceptions import WorkTooLargeError
 from ._core import Estimator, unit_name
 from ._permutation import permutation_null
 from .binned import Binned
@@ -21,7 +22,12 @@ from .gaussian import Gaussian
 from .kl import KozachenkoLeonenko
 from .ksg import KSG
 
-__all__ = ["resolve_estimator", "Measure", "SeriesMeasure"]
+__all__ = ["resolve_estimator", "Measure", "SeriesMeasure", "MAX_HISTORY"]
+
+#: longest history / block length of a definition (past, future, k, l): an embedding of
+#: more values per row is refused up front (WorkTooLargeError naming the field)
+MAX_HISTORY = 10**5
+HISTORY_FIELDS = ("past", "future", "k", "l")
 
 _NAMES = {"binned": Binned, "gaussian": Gaussian, "ksg": KSG, "discrete": Discrete,
           "kl": KozachenkoLeonenko}
@@ -63,6 +69,11 @@ class Measure:
                 check_base(value)
             else:
                 check_int(field.name, value, minimum=1)
+                if field.name in HISTORY_FIELDS and value > MAX_HISTORY:
+                    raise WorkTooLargeError(
+                        f"{field.name} must be <= MAX_HISTORY = {MAX_HISTORY} (an embedding "
+                        f"of {value} values per row is refused before it is built), got "
+                        f"{value!r}")
 
     @property
     def unit(self) -> str:
@@ -81,12 +92,14 @@ class Measure:
         blocks = self._blocks(est, *data, trials=trials)
         return est.local_query(self.kind, blocks, base=self.base)
 
-    def _significance(self, estimator, *data, n_permutations=200, rng=None, trials=False):
+    def _significance(self, estimator, *data, n_permutations=200, rng=None, trials=False,
+                      progress=True):
         est = resolve_estimator(estimator)
         est._check_kind(self.kind)
         blocks = self._blocks(est, *data, trials=trials)
         return permutation_null(est, self.kind, blocks, self.permuted, n_permutations, rng,
-                                self.base, self.tail, self.what)
+                                self.base, self.tail, self.what,
+                                progress=progress)
 
 
 class SeriesMeasure(Measure):
@@ -109,11 +122,12 @@ class SeriesMeasure(Measure):
         return self._local(estimator, series, trials=trials)
 
     def significance(self, series, estimator="binned", n_permutations=200, *, rng=None,
-                     trials=False):
+                     trials=False, progress=True):
         """Permutation test of the value against independence: a PermutationResult.
 
         The rows of one block are permuted against the others (the class docstring says
-        which block, and which tail is significant).
+        which block, and which tail is significant).  ``progress`` shows a bar over the
+        permutations once the test has run for 3 s.
         """
         return self._significance(estimator, series, n_permutations=n_permutations, rng=rng,
-                                  trials=trials)
+                                  trials=trials, progress=progress)

@@ -23,11 +23,26 @@ import numpy as np
 import scipy.linalg
 
 from .._rng import as_rng
-from .._validation import as_finite_array, check_finite, check_int, check_positive
+from .._validation import (
+    as_finite_array,
+    check_finite,
+    check_int,
+    check_memory,
+    check_positive,
+)
+from ..exceptions import WorkTooLargeError
 
 __all__ = ["TanhMap", "LinearGaussian", "ar_process"]
 
 _MAP_MEASURES = ("mi", "pi", "ais", "entropy_rate", "entropy")
+
+
+#: longest LinearGaussian.simulate (a Python loop over the steps: ~1 s per 10^6)
+MAX_STEPS = 10**7
+#: most (variable, offset) items of one covariance (a k x k matrix)
+MAX_ITEMS = 2000
+#: highest order of ar_process (its companion matrix and Lyapunov solve are p x p)
+MAX_AR_ORDER = 50
 
 
 @dataclass(frozen=True)
@@ -102,6 +117,23 @@ def embedding_of(definition) -> tuple[str, list[tuple[str, list[int]]]]:
     return definition.embedding_spec()
 
 
+def _check_observe(observe, m: int) -> dict[str, list[int]]:
+    """name -> non-empty list of state indices in [0, m) (ValueError naming observe)."""
+    if not isinstance(observe, dict) or not observe:
+        raise ValueError(f"observe must be a non-empty dict name -> list of state indices, "
+                         f"got {observe!r}")
+    out = {}
+    for k, v in observe.items():
+        idx = list(v) if isinstance(v, (list, tuple, np.ndarray)) else None
+        if (not isinstance(k, str) or not idx
+                or not all(isinstance(i, (int, np.integer)) and not isinstance(i, bool)
+                           and 0 <= i < m for i in idx)):
+            raise ValueError(f"observe must map names to non-empty lists of state indices "
+                             f"in [0, {m}), got {k!r}: {v!r}")
+        out[k] = [int(i) for i in idx]
+    return out
+
+
 class LinearGaussian:
     """Stationary linear Gaussian VAR(1) s_{t+1} = A s_t + ε, ε ~ N(0, Q), observed.
 
@@ -113,17 +145,26 @@ class LinearGaussian:
     """
 
     def __init__(self, A, Q, observe=None):
-        self.A = as_finite_array("A", A)
-        self.Q = as_finite_array("Q", Q)
+        self.A = as_finite_array("A", A, ndim=2)
+        self.Q = as_finite_array("Q", Q, ndim=2)
         m = self.A.shape[0]
-        if self.A.shape != (m, m) or self.Q.shape != (m, m):
+        if m == 0 or self.A.shape != (m, m) or self.Q.shape != (m, m):
             raise ValueError(f"A and Q must be square of the same size, got {self.A.shape} "
                              f"and {self.Q.shape}")
+        if not np.allclose(self.Q, self.Q.T, rtol=1e-10, atol=0):
+            raise ValueError("Q must be symmetric (a noise covariance)")
+        scale = max(float(np.max(np.abs(self.Q))), 1e-300)
+        if np.min(np.linalg.eigvalsh(self.Q)) < -1e-12 * scale or np.all(self.Q == 0):
+            raise ValueError("Q must be positive semi-definite and not zero (a noise "
+                             "covariance)")
+        if np.max(np.abs(self.A)) > 1e150 or scale > 1e150 or scale < 1e-150:
+            raise ValueError("A and Q must have entries within 1e-150..1e150 in magnitude "
+                             "(the stationary covariance must stay finite)")
         rho = float(np.max(np.abs(np.linalg.eigvals(self.A))))
-        if rho >= 1:
-            raise ValueError(f"A must have spectral radius < 1 (stationary), got {rho:.4g}")
-        self.observe = {"series": [0]} if observe is None else {
-            k: list(v) for k, v in observe.items()}
+        if not rho < 1 - 1e-8:
+            raise ValueError(f"A must have spectral radius < 1 - 1e-8 (stationary), got "
+                             f"{rho:.4g}")
+        self.observe = {"series": [0]} if observe is None else _check_observe(observe, m)
         self.sigma = scipy.linalg.solve_discrete_lyapunov(self.A, self.Q)
         self._chol_q = _psd_factor(self.Q)
         self._chol_s = _psd_factor(self.sigma)
@@ -137,8 +178,15 @@ class LinearGaussian:
                 f"observe={self.observe})")
 
     def simulate(self, n_steps: int, *, rng=None) -> dict[str, np.ndarray]:
-        """{name: (n_steps, d)} started in the stationary law N(0, Σ)."""
+        """{name: (n_steps, d)} started in the stationary law N(0, Σ).
+
+        Raises WorkTooLargeError (naming n_steps) above MAX_STEPS or beyond the memory."""
         n_steps = check_int("n_steps", n_steps, minimum=1)
+        if n_steps > MAX_STEPS:
+            raise WorkTooLargeError(f"n_steps must be <= MAX_STEPS = {MAX_STEPS} (a Python "
+                                    f"loop over the steps), got {n_steps!r}")
+        check_memory(f"n_steps={n_steps}", 24.0 * n_steps * self.A.shape[0],
+                     alternative="a shorter n_steps")
         gen = as_rng(rng)
         m = self.A.shape[0]
         e = gen.standard_normal((n_steps, m)) @ self._chol_q.T
@@ -150,6 +198,19 @@ class LinearGaussian:
 
     def covariance(self, items: list[tuple[str, int]]) -> np.ndarray:
         """Covariance of the observed (variable, time offset) items, stacked in order."""
+        if isinstance(items, (str, bytes)) or not isinstance(items, (list, tuple)) or not items:
+            raise ValueError(f"items must be a non-empty list of (variable, offset) pairs, "
+                             f"got {items!r}")
+        for it in items:
+            if (not isinstance(it, (list, tuple)) or len(it) != 2
+                    or not isinstance(it[0], str) or it[0] not in self.observe
+                    or isinstance(it[1], (bool, np.bool_))
+                    or not isinstance(it[1], (int, np.integer))):
+                raise ValueError(f"items must hold (variable, integer offset) pairs with a "
+                                 f"variable in {sorted(self.observe)}, got {it!r}")
+        if len(items) > MAX_ITEMS:
+            raise WorkTooLargeError(f"items must hold at most MAX_ITEMS = {MAX_ITEMS} pairs, "
+                                    f"got {len(items)}")
         rows = [(c, off) for name, off in items for c in self.observe[name]]
         k = len(rows)
         cov = np.empty((k, k))
@@ -206,7 +267,14 @@ def ar_process(coefficients, noise=1.0) -> LinearGaussian:
     a = as_finite_array("coefficients", coefficients).ravel()
     if a.size == 0:
         raise ValueError("coefficients must hold at least one AR coefficient")
-    noise = check_positive("noise", noise)
+    noise = check_positive("noise", noise, minimum=1e-150, maximum=1e150)
+    if a.size > MAX_AR_ORDER:
+        raise WorkTooLargeError(f"coefficients must hold at most MAX_AR_ORDER = "
+                                f"{MAX_AR_ORDER} values (the companion matrix is p x p), got "
+                                f"{a.size}")
+    if np.max(np.abs(a)) > 1e6 or np.max(np.abs(np.roots(np.r_[1.0, -a]))) >= 1 - 1e-8:
+        raise ValueError(f"coefficients must give a stationary AR process (all roots inside "
+                         f"the unit circle), got {a.tolist()}")
     p = a.size
     A = np.zeros((p, p))
     A[0] = a

@@ -55,6 +55,7 @@ class Kind:
     empty_ok: bool = False       # an empty array is a valid value ("no obstacles")
     accept: tuple = ()           # object kinds: values that are valid (e.g. executor=1)
     labels: bool = False         # arrays of any hashable labels (strings too) are valid
+    cheap_low: float = -math.inf  # valid values in (low, cheap_low) are too slow to probe
 
     # ------------------------------------------------------------------ values
     def canonical(self) -> list:
@@ -83,7 +84,12 @@ class Kind:
             vals = [np.array([]), np.full(300, NAN), np.r_[np.ones(299), NAN],
                     np.ones(300) + 0j, np.array(["a"] * 300), None, 1.0, np.ones(300),
                     np.full(300, 1e308), np.ones((300, 2)), np.zeros((3, 0)), "x",
-                    np.arange(300) > 150]
+                    np.arange(300) > 150,
+                    # issue 22: integer, 1e300-scaled, denormal, length 1, length
+                    # mismatch (299 against the others' 300), 3-D
+                    np.arange(300), np.linspace(-1, 1, 300) * 1e300,
+                    np.linspace(-1, 1, 300) * DENORMAL * 4, np.ones(1), np.linspace(0, 1, 299),
+                    np.ones((300, 2, 2))]
         elif n == "counts":
             vals = [np.array([]), np.array([1e308, 1e308]), np.array([DENORMAL, DENORMAL]),
                     np.array([1.0, -1.0]), np.array([1.0, NAN]), np.array([1.0, INF]),
@@ -93,6 +99,8 @@ class Kind:
             vals = ["x", 1, NAN, None]
         elif n == "text":
             vals = [1, NAN, None, True, ""]
+        elif n == "record":  # a result record stores what its producer computed
+            vals = [NAN, None, "x"]
         else:  # pragma: no cover - a kind without values is a table error
             raise AssertionError(f"kind {n!r} has no canonical values")
         return vals + list(self.extra)
@@ -115,12 +123,16 @@ class Kind:
             return st.lists(floats, min_size=0, max_size=40).map(np.array)
         if self.name == "object":
             return st.sampled_from(["x", 1, 2.5])
+        if self.name == "record":
+            return st.sampled_from([None, -1.0])
         return floats | ints | st.complex_numbers(max_magnitude=1e3)
 
     # ----------------------------------------------------------------- verdicts
     def verdict(self, v) -> str:
         """``"valid"`` (skip), ``"refuse"`` (must be a clean error) or ``"either"``."""
         n = self.name
+        if n == "record":
+            return "either"
         if v is None:
             return "valid" if self.optional else "refuse"
         if isinstance(v, str) and n not in ("choice", "text", "object"):
@@ -168,6 +180,8 @@ class Kind:
         if not _is_real_scalar(v) or not math.isfinite(float(v)):
             return "refuse"
         x = float(v)
+        if self.low < x < self.cheap_low:
+            return "valid"  # a valid but expensive setting (the coupled loop's small sigma)
         lo_ok = x >= self.low if self.closed[0] else x > self.low
         hi_ok = x <= self.high if self.closed[1] else x < self.high
         return "either" if lo_ok and hi_ok else "refuse"

@@ -42,7 +42,9 @@ MEMORY_HEADROOM = 3 * 2**30
 #: learn_arena's spatial entropy with entropy_steps < 2, stationary_density's refinement
 #: error when the refined grid would exceed MAX_NODES
 NAN_DOCUMENTED = {("ArenaLearningResult", "spatial_entropy"), ("StationaryDensity", "error"),
-                  ("StationaryDensity", "density_error")}
+                  ("StationaryDensity", "density_error"),
+                  # the coupled loop's refinement error without refinement (refine=False)
+                  ("LoopValue", "error"), ("LoopDensity", "error")}
 
 
 class ProbeTimeout(BaseException):
@@ -91,11 +93,13 @@ def _first(result):
 def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
     """Run one probe in this process; return (outcome, detail)."""
     entries, receivers, baselines, checks = env
+    from _fuzz_checks import CHECK_DECIDES
     from _fuzz_checks import INF_EXACT as inf_exact
-    from _fuzz_table import Lazy, resolve
+    from _fuzz_table import ALWAYS_REFUSES, EXCEPTIONS, RECORDS, FieldOf, Lazy, resolve
 
-    kwargs = {k: (v.build() if isinstance(v, Lazy) else v)
+    kwargs = {k: (v.build() if isinstance(v, (Lazy, FieldOf)) else v)
               for k, v in baselines[entry_id].items()}
+    args = kwargs.pop("args", ())
     if isinstance(param, tuple):  # a multi-argument probe: param names, value a dict
         kwargs.update(value)
     elif param is not None:
@@ -108,25 +112,33 @@ def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
         signal.setitimer(signal.ITIMER_REAL, soft)
         with warnings.catch_warnings():
             warnings.simplefilter("error", RuntimeWarning)
-            result = _first(fn(**kwargs))
+            result = _first(fn(*args, **kwargs))
             signal.setitimer(signal.ITIMER_REAL, 0)
         check = checks.get(entry_id)
         try:
-            finite = _finite(result) or (entry_id in inf_exact and check is not None)
+            finite = (_finite(result) or (entry_id in inf_exact and check is not None)
+                      or entry_id in RECORDS or entry_id in EXCEPTIONS  # stored as given
+                      or entry_id in CHECK_DECIDES)
             ok = finite and (check is None or check(kwargs, result, fn))
         except ValueError as exc:  # accepted, then refused clearly where it is used
             return ("clean" if verdict == "either" else "nonsense",
                     f"accepted, then {type(exc).__name__}: {exc}"[:300])
     except ProbeTimeout:
         stopped = time.monotonic() - started - soft
-        long_ok = verdict == "either" or _large_work(value)  # bad input must be refused
+        # a long run is OK only where the call shows progress (a progress bar, like
+        # map_statistics) and stops promptly: anything else must size its work up front
+        long_ok = (verdict == "either" or _large_work(value)) and _shows_progress(fn)
         return ("interrupted" if long_ok and stopped < 2.0 else "hang",
-                f"ran past {soft:.0f} s, stopped {stopped:.2f} s after the alarm")
+                f"ran past {soft:.0f} s, stopped {stopped:.2f} s after the alarm"
+                + ("" if _shows_progress(fn) else "; the call shows no progress"))
     except (ValueError, TypeError) as exc:  # WorkTooLargeError (also a MemoryError) too
         msg = str(exc)
         if param is None:
+            if entry_id in ALWAYS_REFUSES and isinstance(exc, ValueError):
+                return "clean", f"refused by design: {msg}"[:300]
             return "crash", f"baseline raised {type(exc).__name__}: {msg}"[:300]
-        named = any(p in msg for p in (param if isinstance(param, tuple) else (param,)))
+        named = (any(p in msg for p in (param if isinstance(param, tuple) else (param,)))
+                 or entry_id in ALWAYS_REFUSES)  # refused whatever the argument
         return ("clean" if named else "unclear"), f"{type(exc).__name__}: {msg}"[:300]
     except MemoryError as exc:
         return "blowup", f"MemoryError: {exc}"[:300]
@@ -139,6 +151,16 @@ def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
     if verdict == "refuse":
         return "nonsense", f"accepted, returned {_short(result)}"
     return "sensible", ""
+
+
+def _shows_progress(fn) -> bool:
+    """True for a call with a ``progress`` keyword (the package's tqdm bar)."""
+    import inspect
+
+    try:
+        return "progress" in inspect.signature(fn).parameters
+    except (TypeError, ValueError):
+        return False
 
 
 def _large_work(value) -> bool:
@@ -201,6 +223,14 @@ def run_probes(probes, env, *, workers=2) -> list[tuple[str, str]]:
     ``RETRY_FACTOR`` times longer: a loaded machine must not turn a slow call into a
     finding; one that still does not finish is a hang."""
     results = _run(probes, env, workers, SOFT_S, HARD_S)
+    if os.environ.get("FUZZ_REPORT"):  # the first pass, before the slow retries
+        import json
+
+        with open(os.environ["FUZZ_REPORT"] + ".pass1", "w") as fh:
+            json.dump([{"entry": p[0], "param": p[1], "value": repr(p[2])[:80],
+                        "outcome": r[0], "detail": r[1]} for p, r in zip(probes, results,
+                                                                           strict=True)],
+                      fh, indent=1)
     again = [i for i, r in enumerate(results) if r[0] == "hang"]
     if again:
         soft, hard = SOFT_S * RETRY_FACTOR, HARD_S * RETRY_FACTOR

@@ -39,8 +39,9 @@ def _fuzzed():
 
 
 def test_table_is_complete():
-    """Every public callable has a baseline (or a stated exemption) and classified args."""
+    """Every public callable has a baseline (no exemptions) and classified args."""
     entries, table = _fuzzed()
+    assert not EXEMPT, f"exempted callables (issue 22: none allowed): {sorted(EXEMPT)}"
     missing = sorted(e for e in entries if e not in BASELINES and e not in EXEMPT)
     assert not missing, f"public callables without a fuzz-table entry: {missing}"
     stale = sorted((set(BASELINES) | set(KNOWN_GAPS)) - set(entries))
@@ -50,22 +51,35 @@ def test_table_is_complete():
     assert not unclassified, f"parameters the fuzz table cannot classify: {unclassified}"
     for eid, base in BASELINES.items():
         if eid in table:
-            unknown = set(base) - set(table[eid])
+            unknown = set(base) - set(table[eid]) - {"args"}  # positional (exceptions)
             assert not unknown, f"{eid}: baseline names unknown parameters {unknown}"
+
+
+#: keys drawn per hypothesis example (one example holding every key overruns its buffer)
+CHUNK = 40
+
+
+def _collect(chunk, kinds, out) -> None:
+    @settings(max_examples=N_DRAWN, phases=[Phase.explicit, Phase.generate],
+              database=None, deadline=None, suppress_health_check=list(HealthCheck))
+    @given(st.data())
+    def collect(data):
+        out.append([data.draw(kinds[k].strategy(), label=f"{k[0]}({k[1]})") for k in chunk])
+
+    collect()
 
 
 def _drawn(keys, kinds) -> list[list]:
     """``N_DRAWN`` batches of hypothesis values, one per (entry, parameter) key."""
-    out: list[list] = []
+    batches: list[list] = [[] for _ in range(N_DRAWN)]
+    for start in range(0, len(keys), CHUNK):
+        chunk = keys[start:start + CHUNK]
+        out: list[list] = []
 
-    @settings(max_examples=N_DRAWN, phases=[Phase.explicit, Phase.generate], database=None,
-              deadline=None, suppress_health_check=list(HealthCheck))
-    @given(st.data())
-    def collect(data):
-        out.append([data.draw(kinds[k].strategy(), label=f"{k[0]}({k[1]})") for k in keys])
-
-    collect()
-    return out[:N_DRAWN]
+        _collect(chunk, kinds, out)
+        for i in range(N_DRAWN):  # hypothesis may stop early: reuse its last example
+            batches[i].extend(out[min(i, len(out) - 1)])
+    return batches
 
 
 def build_probes(table):
