@@ -51,7 +51,8 @@ def test_no_global_numpy_random_state(path):
 
 
 def test_public_api_resolves():
-    modules = {"arena", "derivations", "information", "learning", "paper", "plotting",
+    modules = {"arena", "derivations", "exceptions", "information", "learning", "paper",
+               "plotting",
                "simulate", "sweeps", "testing", "transfer"}
     for name in set(predinfo_theory.__all__) - {"__version__", "__bibtex__"} - modules:
         assert callable(getattr(predinfo_theory, name)), name
