@@ -16,20 +16,22 @@ settings.load_profile("ci" if os.environ.get("CI") else os.environ.get("HYPOTHES
 
 
 def pytest_collection_modifyitems(config, items):
-    """Run the docs build right after the notebook executions it renders.
+    """Order the long tests: the paper-size check first, the docs after the notebooks.
 
-    tests/test_docs.py renders the executed copies that tests/test_notebooks.py leaves in
-    build/executed_notebooks/ (docs/_ext/nbcache.py): scheduled after them, the docs build
-    finds the notebooks executed (in parallel, one per worker) or waits for the one still
-    running, instead of executing all of them itself.
+    The paper-size check (tests/paper_checks/test_paper_size.py, ~5 min) starts first, so
+    that one worker runs it while the others share the rest.  tests/test_docs.py renders
+    the executed copies that tests/test_notebooks.py leaves in build/executed_notebooks/
+    (docs/_ext/nbcache.py): scheduled after them, the docs build finds the notebooks
+    executed (in parallel, one per worker) or waits for the one still running, instead of
+    executing all of them itself; the browser tests of the built site follow it.
     """
+    first = [i for i in items if i.name.startswith("test_every_paper_size_status")]
     docs = [i for i in items if i.name == "test_docs_build_with_warnings_as_errors"]
-    if not docs:
-        return
-    rest = [i for i in items if i not in docs]
+    docs += [i for i in items if i.nodeid.startswith("tests/test_docs_browser.py")]
+    rest = [i for i in items if i not in docs and i not in first]
     runs = [k for k, i in enumerate(rest) if i.name.startswith("test_notebook_executes")]
     at = runs[-1] + 1 if runs else len(rest)
-    items[:] = rest[:at] + docs + rest[at:]
+    items[:] = first + rest[:at] + docs + rest[at:]
 
 
 def pytest_terminal_summary(terminalreporter):

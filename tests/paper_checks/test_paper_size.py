@@ -3,8 +3,9 @@
 ``predinfo check`` judges every claim at the paper's size (600 000-step runs, every gain and
 robot); this test runs that whole check (all items, no cache) and asserts that every status
 equals the committed ``paper`` column of ``paper_checks/baseline.tsv``, so that every
-paper-size verdict is re-checked.  It is skipped unless ``PREDINFO_PAPER_SIZE_TEST=1``: the
-lead turns it on once the compiled kernels make the run fit the suite's budget.
+paper-size verdict is re-checked on every run of the suite (about 5 min on 2 cores, cold
+numba cache included; tests/conftest.py starts it first).  ``PREDINFO_SKIP_PAPER_SIZE=1``
+skips it for a quick local iteration.
 """
 
 from __future__ import annotations
@@ -17,10 +18,9 @@ from paper_checks import baseline, runner
 
 pytestmark = [
     pytest.mark.slow,
-    pytest.mark.skipif(os.environ.get("PREDINFO_PAPER_SIZE_TEST") != "1",
-                       reason="the paper-size check runs only with "
-                       "PREDINFO_PAPER_SIZE_TEST=1 (about 80 min before the kernels)"),
-    pytest.mark.timeout(3 * 3600),
+    pytest.mark.skipif(os.environ.get("PREDINFO_SKIP_PAPER_SIZE") == "1",
+                       reason="PREDINFO_SKIP_PAPER_SIZE=1 is set"),
+    pytest.mark.timeout(40 * 60),
 ]
 
 
