@@ -244,9 +244,14 @@ def mc_lyapunov(ctx):
 
     rng = ctx.rng("mc")
     errs = []
-    for _ in range(20):
+    n_unstable = 0
+    while len(errs) < 20:
         C = rng.uniform(-0.7, 0.7, (2, 2))
         x = rng.uniform(-0.6, 0.6, 2)
+        J = np.diag(1 - np.tanh(C @ x) ** 2) @ C
+        if max(abs(np.linalg.eigvals(J))) >= 0.99:  # no stationary state (or too close for
+            n_unstable += 1                          # the +-h differences): redrawn
+            continue
         _, g, _ = loop_mi_gradient(C, x)
         h, fd = 1e-6, np.zeros((2, 2))
         for i in range(2):
@@ -259,8 +264,9 @@ def mc_lyapunov(ctx):
     return _row("eq35.multichannel.lyapunov", "(generalisation, not printed) 2-D loop: "
                 "I = 1/2 log2 det(Sigma/sigma^2), Sigma = J Sigma J^T + sigma^2 1",
                 extra_ok=err < 1e-6,
-                extra=f"numpy loop_mi_gradient vs finite differences on 20 random (C, x): "
-                      f"max err {err:.1e}",
+                extra=f"numpy loop_mi_gradient vs finite differences on 20 random stable "
+                      f"(C, x) (spectral radius of J < 0.99; {n_unstable} draws outside "
+                      f"redrawn): max err {err:.1e}",
                 tolerance=EXACT + "; finite differences 1e-6", values={"fd_err": err})
 
 

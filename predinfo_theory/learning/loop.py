@@ -27,7 +27,8 @@ The robot (:func:`~predinfo_theory.learning.robot.learn_arena`) is in :mod:`.rob
 The ``"local"`` and ``"diagonal"`` rules run in the compiled kernel
 :func:`predinfo_theory.simulate._rule_kernel.learn_loop_block` (numba, disk-cached).
 
-May import: numpy, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory._rng`,
+May import: numpy, :mod:`predinfo_theory._progress`, :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory._rng`,
 :mod:`.common`, :mod:`predinfo_theory.simulate._rule_kernel` (inside :func:`learn_loop`).
 """
 
@@ -39,6 +40,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .._progress import progress_bar
 from .._rng import learning_streams
 from .._validation import as_finite_array, check_int, check_memory, check_positive
 from .common import (
@@ -80,9 +82,15 @@ def loop_mi_gradient(C: ArrayLike, x: ArrayLike):
     mi : ndarray, shape (...)
         ``1/2 log2 det S`` with ``S = J S J^T + 1``, ``J = diag(g'(Cx)) C``.
     grad : ndarray, shape (..., 2, 2)
-        ``dI/dC`` (module docstring); valid where the spectral radius of J is < 1.
+        ``dI/dC`` (module docstring).
     K : ndarray, shape (..., 2, 2)
         ``dI/dJ = M J S / ln 2``.
+
+    Raises
+    ------
+    ValueError
+        C or x non-finite or of the wrong shape, stacks that do not broadcast, or a J
+        whose spectral radius is >= 1 (no stationary state: the MI is undefined).
 
     Examples
     --------
@@ -97,6 +105,25 @@ def loop_mi_gradient(C: ArrayLike, x: ArrayLike):
     if C.shape[-2:] != (2, 2) or x.shape[-1:] != (2,):
         raise ValueError(f"C must have shape (..., 2, 2) and x (..., 2), got {C.shape} and "
                          f"{x.shape}")
+    try:
+        np.broadcast_shapes(C.shape[:-2], x.shape[:-1])
+    except ValueError:
+        raise ValueError(f"the stacks of C {C.shape} and x {x.shape} do not broadcast") from None
+    gp = 1.0 - np.tanh(np.einsum("...ij,...j->...i", C, x)) ** 2
+    rho = np.max(np.abs(np.linalg.eigvals(gp[..., :, None] * C)), axis=-1)
+    if np.any(rho >= 1):  # no stationary state: S = J S J^T + 1 has no covariance solution
+        i = np.unravel_index(int(np.argmax(rho >= 1)), np.shape(rho))
+        at = f" at stack index {tuple(int(k) for k in i)}" if np.ndim(rho) else ""
+        raise ValueError(
+            "C has no stationary linearised loop at x: the spectral radius of "
+            f"J = diag(g'(Cx)) C must be < 1, got {float(np.asarray(rho)[i]):.6g}{at} "
+            f"(C of shape {C.shape})")
+    return _mi_gradient(C, x)
+
+
+def _mi_gradient(C, x):
+    """:func:`loop_mi_gradient` without its checks, for the ``"lyapunov"`` rule's steps
+    (kept as it was: past the stability edge it returns what the linear solves give)."""
     z = np.einsum("...ij,...j->...i", C, x)
     y = np.tanh(z)
     gp = 1.0 - y * y
@@ -137,7 +164,8 @@ def _per_chain_matrix(C0: ArrayLike, n_chains):
 
 
 def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", n_chains=None,
-               x0=None, decimate=None, average_last=0.5, rng=None, c_bounds=(-10.0, 10.0)):
+               x0=None, decimate=None, average_last=0.5, rng=None, c_bounds=(-10.0, 10.0),
+               progress=True):
     """Learn the 2x2 matrix C online on the loop ``x_{t+1} = tanh(C x_t) + sigma xi``.
 
     Parameters
@@ -157,6 +185,9 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
         (the x_0 of :func:`predinfo_theory.simulate_loop` with the same ``rng``).
     decimate, average_last, rng, c_bounds
         As for :func:`predinfo_theory.learn_map` (bounds apply to every entry of C).
+    progress : bool, default True
+        tqdm progress bar over the steps, shown once the call has run a few seconds; the
+        run can be interrupted (Ctrl-C) between blocks.
 
     Returns
     -------
@@ -183,6 +214,8 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
     sigma = check_positive("sigma", sigma, allow_zero=True, maximum=MAX_RATE)
     eps = check_positive("eps", eps, maximum=MAX_RATE)
     n_steps = check_int("n_steps", n_steps, minimum=1)
+    if not isinstance(progress, bool):
+        raise ValueError(f"progress must be True or False, got {progress!r}")
     gens, state = learning_streams(rng, n_chains)
     if x0 is None:  # uniform on [-1, 1]^2, the same x_0 as simulate_loop for this rng
         x = np.stack([g.uniform(-1.0, 1.0, size=(1, 2))[0] for g in state])
@@ -196,9 +229,20 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
     settings = dict(C0=C.copy(), sigma=sigma, eps=eps, rule=rule, x0=x.copy(),
                     n_steps=n_steps, decimate=decimate, average_last=average_last,
                     c_bounds=(lo, hi))
-    if rule == "lyapunov":
-        return _learn_loop_lyapunov(C, x, sigma, eps, n_steps, gens, decimate, avg_from, lo,
-                                    hi, settings)
+    bar = progress_bar(progress, n_steps, "learn_loop")
+    try:
+        if rule == "lyapunov":
+            return _learn_loop_lyapunov(C, x, sigma, eps, n_steps, gens, decimate, avg_from,
+                                        lo, hi, settings, bar)
+        return _learn_loop_kernel(C, x, sigma, eps, rule, n_steps, n_chains, gens, decimate,
+                                  avg_from, lo, hi, settings, bar)
+    finally:
+        bar.close()
+
+
+def _learn_loop_kernel(C, x, sigma, eps, rule, n_steps, n_chains, gens, decimate, avg_from,
+                       lo, hi, settings, bar):
+    """The ``"local"`` and ``"diagonal"`` rules in the compiled kernel, block by block."""
     from ..simulate._rule_kernel import learn_loop_block  # numba loads on first use
 
     n_rec = n_steps // decimate + 1
@@ -226,6 +270,7 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
             raise _diverged(lo, hi, step, chain, float(bad_value[chain]), settings,
                             np.arange(keep) * decimate, rec[:keep].copy())
         done += nb
+        bar.update(nb)
     C_mean = ((sums + comp) / (n_steps - avg_from)).T.reshape(n_chains, 2, 2)
     return LoopLearningResult(np.arange(n_rec) * decimate, rec, C.copy(), C_mean, x.copy(),
                               settings)
@@ -240,7 +285,7 @@ def _diverged(lo, hi, step, chain, value, settings, t, trace):
 
 
 def _learn_loop_lyapunov(C, x, sigma, eps, n_steps, gens, decimate, avg_from, lo, hi,
-                         settings):
+                         settings, bar):
     """The ``"lyapunov"`` rule, step by step in numpy: its exact gradient (4x4 solves per
     step, :func:`loop_mi_gradient`) costs far more than the loop step it drives."""
     n_chains = C.shape[0]
@@ -258,7 +303,7 @@ def _learn_loop_lyapunov(C, x, sigma, eps, n_steps, gens, decimate, avg_from, lo
         with np.errstate(over="ignore", invalid="ignore"):
             for i in range(nb):
                 y = np.tanh(np.einsum("nij,nj->ni", C, x))
-                _, grad, K = loop_mi_gradient(C, x)
+                _, grad, K = _mi_gradient(C, x)
                 nu = 0.5 * np.einsum("ni,nii->n", 1.0 - y * y, K)
                 C = C + eps * (grad / nu[:, None, None])
                 x = y + noise[i]
@@ -279,5 +324,6 @@ def _learn_loop_lyapunov(C, x, sigma, eps, n_steps, gens, decimate, avg_from, lo
             if steps[k] > avg_from:
                 acc += buf[k]
         done += nb
+        bar.update(nb)
     return LoopLearningResult(np.concatenate(rec_t), np.concatenate(rec_C), C.copy(),
                               acc / (n_steps - avg_from), x.copy(), settings)

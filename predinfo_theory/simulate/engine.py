@@ -5,7 +5,8 @@ block, with the per-chain noise and state streams of the determinism rule in
 :mod:`.simulators`' docstring; the ``_map_engine`` / ``_collect`` / ``_chunks`` helpers
 build and drive it for the public simulators and for :mod:`.statistics`.
 
-May import: numpy, :mod:`predinfo_theory._rng`, :mod:`predinfo_theory._validation`,
+May import: numpy, :mod:`predinfo_theory._progress`, :mod:`predinfo_theory._rng`,
+:mod:`predinfo_theory._validation`,
 :mod:`._kernel` (inside :class:`_Engine`, so numba loads on first use).
 """
 
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._progress import progress_bar
 from .._rng import chain_streams
 from .._validation import as_finite_array, check_int, check_memory, check_positive
 
@@ -98,13 +100,15 @@ class _Engine:
         s = np.stack([self.draw_state(g, k) for g in self.states], axis=1)  # (k, N, dim)
         return s.reshape((k,) + self.bshape)
 
-    def skip(self, n):
-        """Advance ``n`` rows without keeping them (burn-in)."""
+    def skip(self, n, bar=None):
+        """Advance ``n`` rows without keeping them (burn-in), counting them on ``bar``."""
         buf = np.empty((min(n, self.block),) + self.shape)
         while n > 0:
             m = min(n, self.block)
             self.fill(buf[:m])
             n -= m
+            if bar is not None:
+                bar.update(m)
 
     def fill(self, out):
         """Write the next ``len(out)`` rows into ``out`` (C-contiguous, time first)."""
@@ -180,32 +184,46 @@ def _map_engine(c, sigma, n_steps, n_chains, x0, burn_in, restart_every, restart
     return eng, n_steps, burn_in, chunk_steps
 
 
-def _collect(eng, n_steps, burn_in):
-    """The whole run as one array (filled in place, block by block)."""
+def _collect(eng, n_steps, burn_in, progress=True, desc="simulate"):
+    """The whole run as one array (filled in place, block by block); the progress bar
+    counts the burn-in and the kept rows (it appears once the call has run a few
+    seconds, :mod:`predinfo_theory._progress`)."""
     check_memory("n_steps * n_chains (times the number of gains)",
                  8.0 * n_steps * float(np.prod(eng.shape, dtype=float)), alternative=STREAMING)
-    eng.skip(burn_in)
-    out = np.empty((n_steps,) + eng.shape)
-    for s in range(0, n_steps, 65536):
-        eng.fill(out[s: s + 65536])
+    bar = progress_bar(progress, burn_in + n_steps, desc)
+    try:
+        eng.skip(burn_in, bar)
+        out = np.empty((n_steps,) + eng.shape)
+        for s in range(0, n_steps, 65536):
+            eng.fill(out[s: s + 65536])
+            bar.update(min(65536, n_steps - s))
+    finally:
+        bar.close()
     return out
 
 
-def _chunks(eng, n_steps, burn_in, chunk_steps):
+def _chunks(eng, n_steps, burn_in, chunk_steps, progress=True):
     """The run as a generator of chunks (the chunk size is checked now, not lazily)."""
     check_memory("chunk_steps * n_chains (times the number of gains)",
                  8.0 * min(chunk_steps, n_steps) * float(np.prod(eng.shape, dtype=float)),
                  alternative="a smaller chunk_steps")
-    return _chunk_gen(eng, n_steps, burn_in, chunk_steps)
+    if not isinstance(progress, bool):  # checked now, like the other arguments
+        raise ValueError(f"progress must be True or False, got {progress!r}")
+    return _chunk_gen(eng, n_steps, burn_in, chunk_steps, progress)
 
 
-def _chunk_gen(eng, n_steps, burn_in, chunk_steps):
-    eng.skip(burn_in)
-    done = 0
-    while done < n_steps:
-        m = min(chunk_steps, n_steps - done)
-        out = np.empty((m,) + eng.shape)
-        eng.fill(out)
-        done += m
-        yield out
+def _chunk_gen(eng, n_steps, burn_in, chunk_steps, progress):
+    bar = progress_bar(progress, burn_in + n_steps, "stream_map")
+    try:
+        eng.skip(burn_in, bar)
+        done = 0
+        while done < n_steps:
+            m = min(chunk_steps, n_steps - done)
+            out = np.empty((m,) + eng.shape)
+            eng.fill(out)
+            done += m
+            bar.update(m)
+            yield out
+    finally:
+        bar.close()
 

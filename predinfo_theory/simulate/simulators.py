@@ -51,10 +51,12 @@ __all__ = ["simulate_map", "stream_map", "simulate_loop", "simulate_linear"]
 def stream_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None = None,
                x0: ArrayLike | None = None, burn_in: int = 0,
                restart_every: int | None = None, restart_scale: float | None = None,
-               rng: RngLike = None, chunk_steps: int = 65536) -> Iterator[np.ndarray]:
+               rng: RngLike = None, chunk_steps: int = 65536,
+               progress: bool = True) -> Iterator[np.ndarray]:
     """Simulate the noisy tanh map chunk by chunk (a generator), eqs (6)-(9).
 
-    Same arguments and result as :func:`simulate_map`, plus ``chunk_steps``: the run is
+    Same arguments and result as :func:`simulate_map` (the progress bar counts the rows
+    simulated, burn-in included, as the chunks are consumed), plus ``chunk_steps``: the run is
     yielded as consecutive arrays of shape ``(n, *np.shape(c), n_chains)`` with
     ``n <= chunk_steps``; their concatenation equals :func:`simulate_map` with the same
     ``rng``, bit for bit (see the determinism rule in the module docstring).  Memory is
@@ -73,13 +75,13 @@ def stream_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None
     eng, n_steps, burn_in, chunk_steps = _map_engine(
         c, sigma, n_steps, n_chains, x0, burn_in, restart_every, restart_scale, rng,
         chunk_steps)
-    return _chunks(eng, n_steps, burn_in, chunk_steps)
+    return _chunks(eng, n_steps, burn_in, chunk_steps, progress)
 
 
 def simulate_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None = None,
                  x0: ArrayLike | None = None, burn_in: int = 0,
                  restart_every: int | None = None, restart_scale: float | None = None,
-                 rng: RngLike = None) -> np.ndarray:
+                 rng: RngLike = None, progress: bool = True) -> np.ndarray:
     """Simulate x_{t+1} = tanh(c x_t) + sigma xi_{t+1}, the one-channel model, eqs (6)-(9).
 
     Parameters
@@ -113,6 +115,9 @@ def simulate_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | No
         default 1 (the range of tanh and of the paper's bins).
     rng : None, int, SeedSequence or Generator
         Randomness (module docstring: each chain has its own child streams).
+    progress : bool, default True
+        tqdm progress bar over the rows simulated (burn-in included), shown once the call
+        has run a few seconds; the run can be interrupted (Ctrl-C) between blocks.
 
     Returns
     -------
@@ -145,19 +150,19 @@ def simulate_map(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | No
     """
     eng, n_steps, burn_in, _ = _map_engine(
         c, sigma, n_steps, n_chains, x0, burn_in, restart_every, restart_scale, rng)
-    return _collect(eng, n_steps, burn_in)
+    return _collect(eng, n_steps, burn_in, progress, "simulate_map")
 
 
 def simulate_linear(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None = None,
                     x0: ArrayLike | None = None, burn_in: int = 0,
-                    rng: RngLike = None) -> np.ndarray:
+                    rng: RngLike = None, progress: bool = True) -> np.ndarray:
     """Simulate the linear Gaussian channel x_{t+1} = c x_t + sigma xi_{t+1}, eqs (11)-(14).
 
     Parameters
     ----------
     c : float or array_like
         Gain(s); with the default ``x0`` every ``|c| < 1``.
-    sigma, n_steps, n_chains, burn_in, rng
+    sigma, n_steps, n_chains, burn_in, rng, progress
         As in :func:`simulate_map` (here ``sigma > 0`` is not required either).
     x0 : float or array_like, optional
         Initial state; default drawn per chain from the stationary density of eq. (13),
@@ -190,19 +195,19 @@ def simulate_linear(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int |
     eng = _Engine(c.shape + (n_chains,), c.ndim, 1, sigma, "linear", _gain(c), x0,
                   lambda g, k: g.standard_normal(size=(k, 1)), rng,
                   x0_scale=None if x0 is not None else sigma / np.sqrt(1.0 - cb**2))
-    return _collect(eng, n_steps, burn_in)
+    return _collect(eng, n_steps, burn_in, progress, "simulate_linear")
 
 
 def simulate_loop(C: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | None = None,
                   x0: ArrayLike | None = None, burn_in: int = 0,
-                  rng: RngLike = None) -> np.ndarray:
+                  rng: RngLike = None, progress: bool = True) -> np.ndarray:
     """Simulate the two-channel loop x_{t+1} = tanh(C x_t) + sigma xi_{t+1}, eqs (2)-(8).
 
     Parameters
     ----------
     C : array_like of shape (2, 2)
         Controller matrix of eq. (2) (eq. 3: ``C = diag(c, c)``).
-    sigma, n_steps, n_chains, burn_in, rng
+    sigma, n_steps, n_chains, burn_in, rng, progress
         As in :func:`simulate_map`; each chain's noise stream draws xi_t = (xi_t1, xi_t2)
         as two consecutive normals per step.
     x0 : array_like, optional
@@ -231,5 +236,5 @@ def simulate_loop(C: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | N
     CT = np.ascontiguousarray(C.T)
     eng = _Engine((n_chains, 2), 0, 2, sigma, "matrix", CT, _x0(x0),
                   lambda g, k: g.uniform(-1.0, 1.0, size=(k, 2)), rng)
-    return _collect(eng, n_steps, burn_in)
+    return _collect(eng, n_steps, burn_in, progress, "simulate_loop")
 

@@ -177,7 +177,7 @@ def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | 
     hist_n, hist_v, hist_c = [], [], []
     bar = progress_bar(progress, n_steps, "map_statistics")
     rows = 0
-    for chunk in _chunks(eng, n_steps, burn_in, chunk_steps):
+    for chunk in _chunks(eng, n_steps, burn_in, chunk_steps, progress=False):  # own bar
         mom.update(chunk)
         cuts = [] if track_every is None else [
             r - rows for r in _ranges(rows, rows + len(chunk), track_every)]

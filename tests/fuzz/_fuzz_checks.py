@@ -134,5 +134,6 @@ CHECKS = {
     "Arena.cell_index": cell_index,
     "RobotParams": robot_params,
     "World.step": world_state,
+    "World.reference_step": world_state,
     "loop_rule_endpoints": rule_rows,
 }

@@ -383,6 +383,7 @@ BASELINES: dict[str, dict] = {
     "Arena.cell_index": {"x": 0.5, "y": 0.5},
     "RobotParams.points": {}, "RobotParams.describe": {},
     "World.sense": {}, "World.step": {"y": np.array([[0.1, 0.1]])}, "World.outline": {},
+    "World.reference_step": {"y": np.array([[0.1, 0.1]])},
     "ArenaRun.mutual_information": {}, "ArenaRun.entropy": {},
     "ArenaRun.conditional_entropy": {}, "ArenaRun.visit_counts": {},
     "ArenaRun.spatial_entropy": {}, "ArenaRun.cells_visited": {},
@@ -427,12 +428,7 @@ EXEMPT: dict[str, str] = {}
 
 #: entry id -> findings left to the branch that owns the code (reported, not asserted)
 KNOWN_GAPS: dict[str, str] = {
-    **{name: "simulate (not the reliab branch's): burn_in is not sized up front; "
-       "burn_in=10**12 runs with no progress bar until interrupted"
-       for name in ("simulate_map", "simulate_loop", "simulate_linear", "stream_map")},
-    "learn_loop": "learning: n_steps=10**12 (and ~5e4 under load) runs with no progress bar",
     "exact_gradient_ascent": "learning: c0=5e-324 runs past the probe limit with no progress",
-    "loop_mi_gradient": "learning: a (n, 2, 2) C is accepted and returns NaN",
     "mixing_time": "transfer spectral solver: |c| ~ 30 runs past the probe limit, no progress",
 }
 

@@ -225,3 +225,19 @@ def test_loop_lyapunov_divergence_raises_learning_diverged_at_its_step():
     before = learn_loop(0.5 * np.eye(2), 0.1, err.step - 1, **kwargs)
     assert np.all(np.abs(before.C_trace) <= 10)
     np.testing.assert_array_equal(before.C_trace, err.trace[:-1])
+
+
+def test_loop_gradient_refuses_unstable_linearisation():
+    """Issue 22: J = diag(g'(Cx)) C with spectral radius >= 1 has no stationary covariance.
+    Before, C = 2*1 at x = 0 gave a finite, wrong MI (-1.585 bit from the negative solution
+    S = -1/3) and diag(2, 1/2) a LinAlgError; a stack with one unstable C returned NaN."""
+    for C, x in [(2 * np.eye(2), np.zeros(2)), (np.diag([2.0, 0.5]), np.zeros(2)),
+                 (np.ones((3, 2, 2)), np.array([0.1, 0.2]))]:
+        with pytest.raises(ValueError, match="spectral radius of J"):
+            loop_mi_gradient(C, x)
+    with pytest.raises(ValueError, match="do not broadcast"):
+        loop_mi_gradient(np.stack([0.5 * np.eye(2)] * 3), np.zeros((2, 2)))
+    # a stable stack: each entry equals its own call (two channels of eq. 17 at x = 0)
+    cs = np.array([0.2, 0.5, 0.9])
+    mi, _, _ = loop_mi_gradient(cs[:, None, None] * np.eye(2), np.zeros(2))
+    np.testing.assert_allclose(mi, -np.log2(1 - cs**2), rtol=1e-13)
