@@ -82,7 +82,7 @@ from predinfo_theory.simulate import simulate_linear
 
 sp.init_printing(use_latex="mathjax")  # LaTeX rendered by the browser
 
-REPORT = {row: st["fast"] for row, st in baseline.load().items()}  # the report's statuses
+REPORT = {row: st["paper"] for row, st in baseline.load().items()}  # the report's statuses
 
 
 def show(paper_id):
