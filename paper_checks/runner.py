@@ -8,7 +8,8 @@ module_hash` of its module, i.e. of the code it imports, and the report files ar
 atomically), so an interrupted run loses nothing and a rerun resumes.  The report's header
 gives the run's wall time.
 
-May import: the standard library, tqdm, :mod:`predinfo_theory.sweeps.files` and
+May import: the standard library, tqdm, loky (the side process of :data:`ALONGSIDE`),
+:mod:`predinfo_theory.sweeps.files` and
 paper_checks' :mod:`.cache`, :mod:`.items`, :mod:`.paths`, :mod:`.registry`,
 :mod:`.report`, :mod:`.checks`.
 """
@@ -181,29 +182,113 @@ def run_checks(*, mode: str = "paper", only: Iterable[str] | None = None,
         from tqdm.auto import tqdm
 
         bar = tqdm(total=len(specs), unit="check", desc="paper checks", leave=False)
+
+    def done(row):
+        results.append(row)
+        if write:
+            _write(out_dir, results, pending, skipped, mode, partial=True,
+                   seconds=time.perf_counter() - t_start)
+        if bar is not None:
+            bar.update(1)
+
+    cached = {s.id: load_json(_row_cache(ctx, s), CheckResult.from_json) if use_cache
+              else None for s in specs}
+    side = _alongside(specs, cached, ctx)
+    worker = future = None
     try:
+        if side:
+            worker, future = _start_alongside(side, ctx)
         for spec in specs:
+            if spec in side:
+                continue
             if bar is not None:
                 bar.set_postfix_str(spec.id)
-            cache_file = _row_cache(ctx, spec)
-            row = load_json(cache_file, CheckResult.from_json) if use_cache else None
+            row = cached[spec.id]
             if row is None:
                 row = run_one(spec, ctx)
                 if row.status is not Status.FAILED:
-                    atomic_write_bytes(cache_file, json.dumps(row.to_json()).encode())
-            results.append(row)
-            if write:
-                _write(out_dir, results, pending, skipped, mode, partial=True,
-                       seconds=time.perf_counter() - t_start)
+                    atomic_write_bytes(_row_cache(ctx, spec), json.dumps(row.to_json()).encode())
+            done(row)
+        if side:
             if bar is not None:
-                bar.update(1)
+                bar.set_postfix_str(", ".join(s.id for s in side))
+            for row in _finish_alongside(future, side, ctx):
+                done(row)
+        if worker is not None:  # its work is done: let it exit cleanly
+            worker.shutdown(wait=True)
+            worker = None
     finally:
+        if worker is not None:  # interrupted: its finished rows are cached already
+            worker.shutdown(wait=False, kill_workers=True)
         if bar is not None:
             bar.close()
     if write:
         _write(out_dir, results, pending, skipped, mode, partial=False,
                seconds=time.perf_counter() - t_start)
     return sorted(results + pending, key=lambda r: sort_key(r.id))
+
+
+#: Rows that run on one core for over a minute at paper size and share nothing with the
+#: other rows (only each other's cached 2-D maxima): with the default executor they run in
+#: one worker process beside the rest, so the paper-size check keeps both cores busy
+#: (measured on 2 cores, serially: eq8.coupled.mi_maximum 74 s, eq8.coupled.rules 72 s of
+#: a 320 s run).  Their numbers do not depend on where they run (each row draws its own
+#: seeded streams).
+ALONGSIDE = ("eq8.coupled.mi_maximum", "eq8.coupled.rules")
+
+
+def _alongside(specs, cached, ctx) -> list[CheckSpec]:
+    """The selected, uncached :data:`ALONGSIDE` rows, when a side process pays off: at
+    paper size, with the default executor and other rows to run meanwhile."""
+    side = [s for s in specs if s.id in ALONGSIDE and cached[s.id] is None]
+    if ctx.mode != "paper" or ctx.executor is not None or len(side) == len(specs):
+        return []
+    return side
+
+
+def _start_alongside(side, ctx):
+    from loky import ProcessPoolExecutor
+
+    worker = ProcessPoolExecutor(max_workers=1)
+    kwargs = dict(out_dir=str(ctx.out_dir), mode=ctx.mode, seed=ctx.seed,
+                  use_cache=ctx.use_cache)
+    files = [str(_row_cache(ctx, s)) for s in side]
+    return worker, worker.submit(_run_alongside, [s.id for s in side], files, kwargs)
+
+
+def _run_alongside(ids, files, kwargs) -> list[dict]:
+    """In the side process: run the rows ``ids`` in order (in-process sweeps, no bars),
+    caching each finished row at once, as the main loop does."""
+    specs = {s.id: s for s in load_checks()}
+    ctx = CheckContext(out_dir=Path(kwargs.pop("out_dir")), progress=False,
+                       executor="serial", **kwargs)
+    out = []
+    for check_id, f in zip(ids, files, strict=True):
+        row = run_one(specs[check_id], ctx)
+        if row.status is not Status.FAILED:
+            atomic_write_bytes(Path(f), json.dumps(row.to_json()).encode())
+        out.append(row.to_json())
+    return out
+
+
+def _finish_alongside(future, side, ctx) -> list[CheckResult]:
+    """The side process's rows; if the process itself failed (not a check: a broken
+    pool), the rows are run here instead, with a warning."""
+    try:
+        return [CheckResult.from_json(r) for r in future.result()]
+    except (KeyboardInterrupt, NotARegularFileError):
+        raise
+    except Exception as exc:  # the worker died or could not start: no row is lost
+        warnings.warn(f"the side process of {[s.id for s in side]} failed "
+                      f"({type(exc).__name__}: {exc}); running them here", RuntimeWarning,
+                      stacklevel=3)
+        rows = []
+        for spec in side:
+            row = run_one(spec, ctx)
+            if row.status is not Status.FAILED:
+                atomic_write_bytes(_row_cache(ctx, spec), json.dumps(row.to_json()).encode())
+            rows.append(row)
+        return rows
 
 
 def _mutation_score(out_dir) -> dict | None:

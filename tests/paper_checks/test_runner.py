@@ -1,6 +1,7 @@
 """The runner, the registry and the results.json schema."""
 
 import json
+import warnings
 
 import pytest
 
@@ -262,3 +263,27 @@ def test_exit_code_follows_the_recorded_findings_only(tmp_path, capsys):
     table.write_text("eq9\terratum\t-\n" + stability)
     assert main(args) == 1                       # a recorded finding changed
     assert "eq9" in capsys.readouterr().out
+
+
+def test_alongside_rows_run_in_a_side_process_with_the_same_numbers(tmp_path, monkeypatch):
+    """At paper size the ALONGSIDE rows run in one worker process beside the others; a row
+    computed there equals the same row computed in-process (executor="serial" runs every
+    row here), and it is cached by the worker as it finishes."""
+    monkeypatch.setattr(runner, "ALONGSIDE", ("eq10.error",))
+    kw = dict(mode="paper", only=["eq10"], progress=False, write=False)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        side = {r.id: r for r in runner.run_checks(out_dir=tmp_path / "side", **kw)}
+    assert not [w for w in caught if "side process" in str(w.message)]  # it did run there
+    here = {r.id: r for r in runner.run_checks(out_dir=tmp_path / "here", executor="serial",
+                                               **kw)}
+    assert set(side) == set(here) and "eq10.error" in side
+    for k in side:
+        assert side[k].status == here[k].status
+        assert side[k].values == here[k].values, k
+        assert side[k].observed == here[k].observed, k
+    cached = list((tmp_path / "side" / "cache" / "rows").glob("eq10.error-paper-*.json"))
+    assert len(cached) == 1
+    # resumed: the cached row is read back, no side process is needed for it
+    again = {r.id: r for r in runner.run_checks(out_dir=tmp_path / "side", **kw)}
+    assert again["eq10.error"].values == side["eq10.error"].values
