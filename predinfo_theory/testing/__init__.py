@@ -36,9 +36,10 @@ The Gaussian estimator passes the Gaussian cases and fails the bimodal map (its 
 non-Gaussian cases are what catch it.
 """
 
-from .check import CaseResult, EstimatorReport, check_estimator
+from .check import check_estimator
 from .exact import ExactCase, exact_cases, get_exact_case, register_exact_case
 from .processes import LinearGaussian, TanhMap, ar_process
+from .report import CaseResult, EstimatorReport
 
 __all__ = ["CaseResult", "EstimatorReport", "ExactCase", "LinearGaussian", "TanhMap",
            "ar_process", "check_estimator", "exact_cases", "get_exact_case",

@@ -1,11 +1,17 @@
-"""check_estimator: bias, spread and convergence of an estimator against exact values.
+"""check_estimator: bias, its uncertainty and convergence of an estimator on exact cases.
 
 Runs any estimator — one of :mod:`predinfo_theory.information`, or a third party's
 callable — on samples of registered exact cases (:mod:`.exact`) at growing lengths and
-reports, per case and length, the mean, bias, standard deviation and RMSE of the estimates,
-the convergence exponent (slope of log RMSE against log n: −½ for an unbiased estimator
-with √n errors, near 0 once a bias dominates) and a verdict: a case passes when
-``|bias|`` ≤ ``tolerance`` at the largest length.
+reports, per case and length, the mean, bias, standard deviation, standard error,
+confidence interval and RMSE of the estimates, the convergence exponent (slope of log RMSE
+against log n: −½ for an unbiased estimator with √n errors, near 0 once a bias dominates)
+and a three-way verdict at the largest length (:mod:`.report`): ``"pass"`` (interval inside
+[−τ, τ]), ``"biased"`` (entirely outside) or ``"inconclusive"`` (too noisy to tell).  The
+repeats at the largest length are sized sequentially until the verdict is resolved or
+``max_repeats`` is reached.
+
+May import: numpy, scipy, :mod:`predinfo_theory._rng`, :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory.information`, :mod:`.exact`, :mod:`.report`.
 """
 
 from __future__ import annotations
@@ -13,97 +19,16 @@ from __future__ import annotations
 import math
 import warnings
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
 
 import numpy as np
 
 from .._rng import as_rng
-from .._validation import check_base, check_int, check_memory, check_positive
+from .._validation import check_base, check_int, check_memory, check_positive, check_range
 from ..information import Estimator, ShortSeriesWarning
 from .exact import ExactCase, exact_cases, get_exact_case
+from .report import CaseResult, EstimatorReport, bias_interval, verdict_of
 
-__all__ = ["CaseResult", "EstimatorReport", "check_estimator"]
-
-
-@dataclass(frozen=True)
-class CaseResult:
-    """Estimates of one case at one length (values in bits)."""
-
-    case: str
-    n: int
-    exact: float
-    mean: float
-    bias: float
-    sd: float
-    rmse: float
-    estimates: tuple[float, ...]
-
-
-@dataclass(frozen=True)
-class EstimatorReport:
-    """Result of :func:`check_estimator` (values in bits).
-
-    Attributes
-    ----------
-    estimator : str
-        Its repr (or the ``name`` given).
-    tolerance : float
-        Largest ``|bias|`` (bits) at the largest length for a case to pass.
-    rows : tuple of CaseResult
-        One per (case, length), cases in order, lengths increasing.
-    convergence : tuple of (case, exponent)
-        Least-squares slope of log RMSE against log n per case.
-    failures : tuple of str
-        Cases whose ``|bias|`` at the largest length exceeds the tolerance.
-    """
-
-    estimator: str
-    tolerance: float
-    lengths: tuple[int, ...]
-    n_repeats: int
-    rows: tuple[CaseResult, ...]
-    convergence: tuple[tuple[str, float], ...]
-    failures: tuple[str, ...]
-
-    @property
-    def passed(self) -> bool:
-        """True when every case's ``|bias|`` at the largest length is within the tolerance."""
-        return not self.failures
-
-    def row(self, case: str, n: int | None = None) -> CaseResult:
-        """The row of a case at length n (default: the largest length).
-
-        Raises
-        ------
-        ValueError
-            ``case`` not a case of the report or ``n`` not one of its lengths.
-        """
-        if not isinstance(case, str):
-            raise ValueError(f"case must be a case name (str), got {case!r}")
-        n = self.lengths[-1] if n is None else check_int("n", n, minimum=1)
-        for r in self.rows:
-            if r.case == case and r.n == n:
-                return r
-        raise ValueError(f"case must be one of the report's cases at n in {self.lengths}, "
-                         f"got {case!r}, n = {n}")
-
-    def table(self) -> str:
-        """A plain-text table: one line per case at the largest length."""
-        conv = dict(self.convergence)
-        lines = [f"{self.estimator}: tolerance {self.tolerance:g} bits on |bias| at "
-                 f"n = {self.lengths[-1]} ({self.n_repeats} repeats) -> "
-                 f"{'PASS' if self.passed else 'FAIL'}",
-                 f"{'case':44s} {'exact':>8s} {'bias':>8s} {'sd':>7s} {'rmse':>7s} "
-                 f"{'slope':>6s}"]
-        for r in self.rows:
-            if r.n == self.lengths[-1]:
-                flag = "" if r.case not in self.failures else "  FAIL"
-                lines.append(f"{r.case:44s} {r.exact:8.4f} {r.bias:+8.4f} {r.sd:7.4f} "
-                             f"{r.rmse:7.4f} {conv[r.case]:+6.2f}{flag}")
-        return "\n".join(lines)
-
-    def __str__(self) -> str:
-        return self.table()
+__all__ = ["check_estimator"]
 
 
 _ENTROPIES = ("entropy", "cond_entropy")
@@ -172,35 +97,83 @@ def _runner(estimator, estimator_base) -> tuple[Callable, tuple[str, ...], str]:
         scale = math.log(estimator_base) / math.log(2)
 
         def run(kind, blocks):
-            return float(estimator(*blocks)) * scale
+            value = np.asarray(estimator(*blocks))
+            if value.size != 1:
+                raise ValueError(
+                    f"estimator must return one number per call, got shape {value.shape} on "
+                    f"blocks of widths {[b.shape[1] for b in blocks]} (e.g. sklearn's "
+                    f"mutual_info_regression gives one MI per column of x: declare "
+                    f"max_dim=1 instead of wrapping it)")
+            return float(value.reshape(())) * scale
         return run, None, getattr(estimator, "__name__", repr(estimator))
     raise ValueError(f"estimator must be an Estimator or a callable, got {estimator!r}")
 
 
-def check_estimator(estimator, cases=None, *, lengths: Iterable[int] = (500, 1000, 2000),
-                    n_repeats: int = 5, tolerance: float = 0.05, rng=0,
+def _max_dim(max_dim, estimator) -> int | None:
+    if max_dim is None:
+        max_dim = getattr(estimator, "max_dim", None)
+        if max_dim is None:
+            return None
+        return check_int("max_dim (the estimator's attribute)", max_dim, minimum=1)
+    return check_int("max_dim", max_dim, minimum=1)
+
+
+def _looks(n_repeats: int, max_repeats: int) -> list[int]:
+    """Repeat counts at which the largest length is judged: R0, 2 R0, 4 R0, ..., max."""
+    out = [n_repeats]
+    while out[-1] < max_repeats:
+        out.append(min(2 * out[-1], max_repeats))
+    return out
+
+
+def _row(case, n, est, level, tolerance) -> CaseResult:
+    exact = case.exact_bits
+    bias, sd, se, half = bias_interval(est, exact, level)
+    ci = (bias - half, bias + half)
+    return CaseResult(case.name, n, exact, float(est.mean()), bias, sd,
+                      float(np.sqrt(np.mean((est - exact) ** 2))), tuple(map(float, est)),
+                      se, ci, level, verdict_of(*ci, tolerance))
+
+
+def check_estimator(estimator, cases=None, *, lengths: Iterable[int] = (1000, 4000),
+                    n_repeats: int = 10, max_repeats: int = 160, tolerance: float = 0.025,
+                    confidence: float = 0.95, max_dim: int | None = None, rng=0,
                     estimator_base: float = 2, kinds=("mi",),
                     name: str | None = None) -> EstimatorReport:
-    """Run an estimator on exact cases and report bias, spread and convergence.
+    """Run an estimator on exact cases; report its bias with standard error and verdict.
 
     Parameters
     ----------
     estimator : Estimator or callable
         One of ours (its supported kinds select the default cases), or a callable taking
         the sample blocks of a case, e.g. ``f(x, y)`` for MI with x (n, dx), y (n, dy)
-        (``f(x, y, z)`` for conditional MI, ``f(x)`` for entropy) and returning a float in
-        units of ``estimator_base``.
+        (``f(x, y, z)`` for conditional MI, ``f(x)`` for entropy) and returning one float in
+        units of ``estimator_base``.  It may declare the widest block it accepts in an
+        attribute ``max_dim``.
     cases : None, ExactCase, name or iterable of them
         Default: every registered case of a supported kind (for a callable: of ``kinds``).
-    lengths : iterable of int
+    lengths : iterable of int, default (1000, 4000)
         Sample sizes n (embedded samples), increasing, each >= 10.
-    n_repeats : int, default 5
-        Independent samples per length (>= 2).
-    tolerance : float, default 0.05
-        Largest ``|bias|`` in bits at the largest length for a case to pass.
+    n_repeats : int, default 10
+        Independent samples at the smaller lengths and at the first look at the largest
+        (>= 2).
+    max_repeats : int, default 160
+        Most samples at the largest length, ``>= 2`` and at least ``n_repeats``.  Repeats are doubled from
+        ``n_repeats`` (10, 20, 40, 80, 160) until the case's verdict is resolved.
+    tolerance : float, default 0.025
+        Half-width τ (bits) of the band [−τ, τ] the bias at the largest length is tested
+        against.
+    confidence : float, default 0.95
+        Overall two-sided confidence of each case's verdict, ``in (0, 1)``.  With L looks of
+        the sequential sizing each look uses ``1 − (1 − confidence) / L`` (Bonferroni),
+        so the chance of a wrong "pass" or "biased" stays below ``1 − confidence``.
+    max_dim : int, optional
+        Widest block the estimator accepts, ``>= 1``; cases with wider blocks are skipped with a
+        message in ``report.skipped``.  Default: the estimator's ``max_dim`` attribute, or
+        no limit.
     rng : seed, default 0
         Case i, length j, repeat r uses the child stream spawn order (i, j, r): the same
-        numbers whatever the cases' order of evaluation.
+        numbers whatever the cases' order of evaluation or the sizing's batches.
     estimator_base : float, default 2
         Unit of a callable's return value (``math.e`` for scikit-learn's nats).
     kinds : tuple of str, default ("mi",)
@@ -211,59 +184,93 @@ def check_estimator(estimator, cases=None, *, lengths: Iterable[int] = (500, 100
     Returns
     -------
     EstimatorReport
+        Per case and length a :class:`CaseResult` (bias, SE, interval, verdict); the
+        report's ``verdict`` is ``"biased"`` if any case is, else ``"inconclusive"`` if
+        any case is too noisy to tell at ``max_repeats``, else ``"pass"``.
+
+    Raises
+    ------
+    ValueError
+        A bad argument (named), or no case left once those wider than ``max_dim`` are
+        skipped.
+
+    Notes
+    -----
+    Bias b = mean − exact over R estimates, SE = sd / √R, interval b ± t_{R−1} SE.  The
+    verdict is "pass" when the interval lies inside [−τ, τ], "biased" when it lies entirely
+    outside and "inconclusive" otherwise (:mod:`predinfo_theory.testing.report`).  The
+    sizing stops at the first look that resolves the verdict; a case whose bias is close
+    to ±τ stays inconclusive at ``max_repeats``, and the table says how many repeats would
+    resolve it.
 
     Examples
     --------
     scikit-learn's KSG (``mutual_info_regression``, nats, k = 3, with its small added
-    noise) and ours side by side on the one-dimensional MI cases (the paper's map in three
-    regimes and Gaussian AR processes; ``max_dim=1`` keeps cases sklearn can take):
+    noise) declares that it takes one-dimensional x and y (it returns one MI per column of
+    x), so the cases with wider blocks are skipped, not truncated:
 
     >>> import math
     >>> from sklearn.feature_selection import mutual_info_regression
-    >>> from predinfo_theory.information import KSG
-    >>> from predinfo_theory.testing import check_estimator, exact_cases
-    >>> cases = exact_cases(kind="mi", max_dim=1)
+    >>> from predinfo_theory.testing import check_estimator
     >>> def sk(x, y):
-    ...     return mutual_info_regression(x, y[:, 0], n_neighbors=3, random_state=0)[0]
-    >>> a = check_estimator(sk, cases, lengths=(250, 1000), n_repeats=3,
-    ...                     estimator_base=math.e, name="sklearn")
-    >>> b = check_estimator(KSG(k=3), cases, lengths=(250, 1000), n_repeats=3)
-    >>> a.passed, b.passed
-    (True, True)
-    >>> print(b.table())  # doctest: +SKIP
+    ...     return mutual_info_regression(x, y.ravel(), n_neighbors=3, random_state=0)[0]
+    >>> sk.max_dim = 1
+    >>> rep = check_estimator(sk, estimator_base=math.e, name="sklearn")  # doctest: +SKIP
+    >>> rep.verdict, len(rep.skipped)  # doctest: +SKIP
+    ('pass', 8)
     """
     lengths = _check_lengths(lengths)
     n_repeats = check_int("n_repeats", n_repeats, minimum=2)
+    check_memory("n_repeats", float(n_repeats) * _REPEAT_BYTES,
+                 alternative="fewer repeats (the spread converges as 1/sqrt(n_repeats))")
+    max_repeats = check_int("max_repeats", max_repeats, minimum=n_repeats)
+    check_memory("max_repeats", float(max_repeats) * _REPEAT_BYTES,
+                 alternative="fewer repeats (the SE converges as 1/sqrt(max_repeats))")
     tolerance = check_positive("tolerance", tolerance)
+    confidence = check_range("confidence", confidence, 0.0, 1.0, closed=(False, False))
     check_base(estimator_base, "estimator_base")
     kinds = _check_kinds(kinds)
     if name is not None and (not isinstance(name, str) or not name.strip()):
         raise ValueError(f"name must be a non-empty string or None, got {name!r}")
     run, own_kinds, label = _runner(estimator, estimator_base)
+    widest = _max_dim(max_dim, estimator)
     chosen = _resolve_cases(cases, own_kinds or kinds)
-    check_memory("n_repeats", float(n_repeats) * _REPEAT_BYTES,
-                 alternative="fewer repeats (the spread converges as 1/sqrt(n_repeats))")
+    skipped = tuple((c.name, f"blocks of widths {c.dims}, the estimator takes at most "
+                             f"{widest}") for c in chosen
+                    if widest is not None and max(c.dims) > widest)
+    if skipped:
+        chosen = [c for c in chosen if max(c.dims) <= widest]
+        if not chosen:
+            raise ValueError(f"max_dim must leave at least one case, got {widest} (every "
+                             f"chosen case has wider blocks: {[s[0] for s in skipped]})")
     width = max(sum(case.dims) for case in chosen)
     check_memory("lengths", float(lengths[-1]) * width * _SAMPLE_BYTES,
                  alternative="shorter lengths")
-    root = as_rng(rng)
-    streams = root.spawn(len(chosen))
-    rows, conv, failures = [], [], []
+    looks = _looks(n_repeats, max_repeats)
+    level = 1.0 - (1.0 - confidence) / len(looks)
+    streams = as_rng(rng).spawn(len(chosen))
+    rows, conv, failures, unresolved = [], [], [], []
     for case, stream in zip(chosen, streams, strict=True):
-        exact = case.exact_bits
         per_len = stream.spawn(len(lengths))
         rmses = []
-        for n, s in zip(lengths, per_len, strict=True):
-            est = np.array([run(case.kind, case.sample(n, rng=g)) for g in s.spawn(n_repeats)])
-            mean = float(est.mean())
-            rmse = float(np.sqrt(np.mean((est - exact) ** 2)))
-            rows.append(CaseResult(case.name, n, exact, mean, mean - exact,
-                                   float(est.std(ddof=1)), rmse, tuple(map(float, est))))
-            rmses.append(max(rmse, 1e-300))
+        for j, (n, s) in enumerate(zip(lengths, per_len, strict=True)):
+            last = j == len(lengths) - 1
+            est = np.empty(0)
+            for size in (looks if last else [n_repeats]):
+                more = [run(case.kind, case.sample(n, rng=g)) for g in s.spawn(size - est.size)]
+                est = np.concatenate([est, more])
+                row = _row(case, n, est, level if last else confidence, tolerance)
+                if row.verdict != "inconclusive":
+                    break
+            rows.append(row)
+            rmses.append(max(row.rmse, 1e-300))
         slope = (float(np.polyfit(np.log(lengths), np.log(rmses), 1)[0])
                  if len(lengths) > 1 else math.nan)
         conv.append((case.name, slope))
-        if abs(rows[-1].bias) > tolerance:
+        if rows[-1].verdict == "biased":
             failures.append(case.name)
+        elif rows[-1].verdict == "inconclusive":
+            unresolved.append(case.name)
     return EstimatorReport(name or label, tolerance, lengths, n_repeats, tuple(rows),
-                           tuple(conv), tuple(failures))
+                           tuple(conv), tuple(failures), tuple(unresolved), skipped,
+                           confidence, max_repeats)
