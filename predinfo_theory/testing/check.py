@@ -136,7 +136,7 @@ def _row(case, n, est, level, tolerance) -> CaseResult:
 
 
 def check_estimator(estimator, cases=None, *, lengths: Iterable[int] = (1000, 4000),
-                    n_repeats: int = 10, max_repeats: int = 160, tolerance: float = 0.025,
+                    n_repeats: int = 10, max_repeats: int = 80, tolerance: float = 0.025,
                     confidence: float = 0.95, max_dim: int | None = None, rng=0,
                     estimator_base: float = 2, kinds=("mi",),
                     name: str | None = None) -> EstimatorReport:
@@ -157,9 +157,10 @@ def check_estimator(estimator, cases=None, *, lengths: Iterable[int] = (1000, 40
     n_repeats : int, default 10
         Independent samples at the smaller lengths and at the first look at the largest
         (>= 2).
-    max_repeats : int, default 160
-        Most samples at the largest length, ``>= 2`` and at least ``n_repeats``.  Repeats are doubled from
-        ``n_repeats`` (10, 20, 40, 80, 160) until the case's verdict is resolved.
+    max_repeats : int, default 80
+        Most samples at the largest length, ``>= 2`` and at least ``n_repeats``.  Repeats
+        are doubled from ``n_repeats`` (10, 20, 40, 80) until the case's verdict is
+        resolved.
     tolerance : float, default 0.025
         Half-width τ (bits) of the band [−τ, τ] the bias at the largest length is tested
         against.

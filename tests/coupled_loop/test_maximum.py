@@ -89,8 +89,9 @@ def test_ground_truth_cases():
 
 def test_conformance_kit_uses_the_exact_transfer_entropy():
     # the kit registers the coupled loop's exact TE cases; KSG (Frenzel-Pompe CMI) on
-    # simulated series must be within the kit's 0.05-bit tolerance at n = 4000 (measured
-    # |bias| <= 0.007 bit, sd 0.009) on the one-way drive, both directions
+    # simulated series must pass the kit's default 0.025-bit band at n = 4000 (measured
+    # |bias| <= 0.007 bit, sd 0.009; the repeats are sized from 3 until the interval is
+    # inside the band) on the one-way drive, both directions
     from predinfo_theory.information import KSG
     from predinfo_theory.testing import check_estimator, exact_cases
 

@@ -120,26 +120,33 @@ def test_check_estimator_on_three_of_ours_and_sklearn():
     def sklearn_ksg(x, y):
         return sk.mutual_info_regression(x, y[:, 0], n_neighbors=3, random_state=0)[0]
 
-    lengths = (250, 1000)
+    # short series and a 0.05-bit band (the defaults, 0.025 bit at n = 4000, are tested in
+    # test_testing_verdict.py); the repeats at n = 1000 are sized from 3 up to 40
+    lengths, kw = (250, 1000), dict(n_repeats=3, max_repeats=40, tolerance=0.05)
     reports = {
-        "ksg": check_estimator(KSG(k=3), MI_1D, lengths=lengths, n_repeats=3),
-        "sklearn": check_estimator(sklearn_ksg, MI_1D, lengths=lengths, n_repeats=3,
+        "ksg": check_estimator(KSG(k=3), MI_1D, lengths=lengths, **kw),
+        "sklearn": check_estimator(sklearn_ksg, MI_1D, lengths=lengths, **kw,
                                    estimator_base=math.e, name="sklearn"),
-        "gaussian": check_estimator(Gaussian(), MI_1D, lengths=lengths, n_repeats=3),
-        "binned": check_estimator(Binned(bins=8), MI_1D, lengths=lengths, n_repeats=3,
-                                  tolerance=0.02),
+        "gaussian": check_estimator(Gaussian(), MI_1D, lengths=lengths, **kw),
+        "binned": check_estimator(Binned(bins=8), MI_1D, lengths=lengths,
+                                  **(kw | dict(tolerance=0.02))),
     }
     for rep in reports.values():
         assert isinstance(rep, EstimatorReport)
         assert len(rep.rows) == len(MI_1D) * 2 and rep.lengths == lengths
-        assert "tolerance" in rep.table()
+        assert "bias within" in rep.table() and rep.verdict in ("pass", "biased",
+                                                                 "inconclusive")
     # sklearn's KSG is algorithm 1 too but scales each variable to unit variance (the
     # max-norm joint neighbours change) and adds 1e-10 noise: close, not equal (<= 0.01 bits
     # over these cases, measured 2e-3)
     for r_ours, r_sk in zip(reports["ksg"].rows, reports["sklearn"].rows, strict=True):
         assert r_ours.mean == pytest.approx(r_sk.mean, abs=0.01)
-    # KSG: |bias| < 0.05 bits at n = 1000 on every case, the non-Gaussian ones included
-    assert reports["ksg"].passed and reports["sklearn"].passed
+    # KSG: no case biased beyond 0.05 bits at n = 1000, the non-Gaussian ones included.
+    # Not all "pass": the bimodal MI (bias -0.025, sd 0.07 at n = 1000) needs ~50 repeats
+    # to clear -0.05 and stays "inconclusive" at 40 (the defaults pass it at n = 4000)
+    for rep in (reports["ksg"], reports["sklearn"]):
+        assert rep.failures == () and set(rep.inconclusive) <= {"tanh-map/bimodal/mi"}, \
+            rep.table()
     # the Gaussian estimator is right for the AR cases; on the bimodal map it is biased
     # upwards (+0.10 bits for the MI at n = 2e5, measured), and for the entropy of the
     # bimodal density by +0.27 bits: the kit catches it (what non-Gaussian truth is for)
@@ -147,11 +154,11 @@ def test_check_estimator_on_three_of_ours_and_sklearn():
     assert not {"gaussian/ar1(0.8)/mi", "gaussian/ar2(0.5,0.3)/pi(1,1)"} & set(g.failures)
     assert g.row("tanh-map/bimodal/mi").bias > 0.03
     h = check_estimator(Gaussian(), ["tanh-map/bimodal/entropy", "tanh-map/unimodal/entropy"],
-                        lengths=(500, 2000), n_repeats=3)
+                        lengths=(500, 2000), n_repeats=3, tolerance=0.05)
     assert h.failures == ("tanh-map/bimodal/entropy",)
     assert h.row("tanh-map/bimodal/entropy").bias == pytest.approx(0.27, abs=0.05)
     # 8 bins: the binned MI of the unimodal map is biased by ~ +0.03 bits (discretisation
-    # and (m-1)^2/2N), failing a 0.02-bit tolerance
+    # and (m-1)^2/2N), not passing a 0.02-bit tolerance (biased, or too noisy to tell)
     assert not reports["binned"].passed
 
 
