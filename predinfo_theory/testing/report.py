@@ -31,7 +31,23 @@ VERDICTS = ("pass", "inconclusive", "biased")
 
 def bias_interval(estimates: np.ndarray, exact: float, level: float
                   ) -> tuple[float, float, float, float]:
-    """(bias, sd, SE, half-width) of R >= 2 estimates at two-sided confidence ``level``."""
+    """Bias of R >= 2 estimates with its standard error and confidence half-width.
+
+    Parameters
+    ----------
+    estimates : ndarray of shape (R,)
+        The estimates (bits).
+    exact : float
+        The exact value (bits).
+    level : float
+        Two-sided confidence of the interval, in (0, 1).
+
+    Returns
+    -------
+    bias, sd, se, half : float
+        mean − exact, the sample standard deviation (ddof = 1), sd / √R and the Student-t
+        half-width t_{R−1}(½ + ½ level) · SE of the interval bias ± half.
+    """
     r = estimates.size
     bias = float(estimates.mean()) - exact
     sd = float(estimates.std(ddof=1))
@@ -41,7 +57,21 @@ def bias_interval(estimates: np.ndarray, exact: float, level: float
 
 
 def verdict_of(low: float, high: float, tolerance: float) -> str:
-    """"pass" if [low, high] ⊂ [−τ, τ], "biased" if disjoint from it, else "inconclusive"."""
+    """Verdict of a bias interval [low, high] against the band [−τ, τ].
+
+    Parameters
+    ----------
+    low, high : float
+        The interval's ends (bits).
+    tolerance : float
+        τ (bits), > 0.
+
+    Returns
+    -------
+    str
+        ``"pass"`` if [low, high] ⊂ [−τ, τ] (closed), ``"biased"`` if disjoint from it,
+        else ``"inconclusive"``.
+    """
     if -tolerance <= low and high <= tolerance:
         return "pass"
     if low > tolerance or high < -tolerance:
@@ -50,8 +80,24 @@ def verdict_of(low: float, high: float, tolerance: float) -> str:
 
 
 def repeats_to_resolve(bias: float, sd: float, tolerance: float, level: float) -> float:
-    """Repeats at which an interval around ``bias`` with spread ``sd`` would clear ±τ
-    (normal approximation; inf when the bias sits on the band's edge)."""
+    """Repeats at which an interval around ``bias`` would clear the nearer edge ±τ.
+
+    Parameters
+    ----------
+    bias, sd : float
+        The estimated bias and the spread of one estimate (bits).
+    tolerance : float
+        τ (bits).
+    level : float
+        Two-sided confidence of the interval, in (0, 1).
+
+    Returns
+    -------
+    float
+        ⌈(z sd / | |bias| − τ |)²⌉ with z the normal quantile of ``level`` (the normal
+        approximation, an estimate: the bias and sd are themselves estimated); ``inf``
+        when the bias sits on the band's edge.
+    """
     gap = abs(abs(bias) - tolerance)
     if gap == 0:
         return math.inf
@@ -158,6 +204,17 @@ class EstimatorReport:
 
     def row(self, case: str, n: int | None = None) -> CaseResult:
         """The row of a case at length n (default: the largest length).
+
+        Parameters
+        ----------
+        case : str
+            A case name of the report.
+        n : int, optional
+            One of the report's lengths; default the largest.
+
+        Returns
+        -------
+        CaseResult
 
         Raises
         ------
