@@ -31,6 +31,7 @@ from .dynamics import fixed_points as fixed_points
 from .dynamics import linear_gain as linear_gain
 from .dynamics import stable_fixed_point as stable_fixed_point
 from .exceptions import DegenerateCovarianceWarning as DegenerateCovarianceWarning
+from .exceptions import LearningDiverged as LearningDiverged
 from .exceptions import ShortSeriesWarning as ShortSeriesWarning
 from .exceptions import WorkTooLargeError as WorkTooLargeError
 from .information import KSG as KSG

@@ -14,18 +14,23 @@ want to catch by name:
   returned, with the estimate attached);
 * :class:`DegenerateCovarianceWarning` — a Gaussian estimate is infinite because the
   covariance is singular: an exact linear dependence (the Gaussian MI of ``x`` with
-  ``a x + b`` is ``+inf``).
+  ``a x + b`` is ``+inf``);
+* :class:`LearningDiverged` — an online learning run (``learn_map``, ``learn_loop``,
+  ``learn_arena``) whose gain left its bounds: not a bad argument but what the dynamics
+  did, so a ``RuntimeError`` carrying the record up to the divergence.
 
-``predinfo_theory._validation.WorkTooLargeError`` and
-``predinfo_theory.information.ShortSeriesWarning`` are the same classes (old import
-paths kept).
+``predinfo_theory._validation.WorkTooLargeError``,
+``predinfo_theory.information.ShortSeriesWarning`` and
+``predinfo_theory.learning.LearningDiverged`` are the same classes (old import paths
+kept).
 
 May import: nothing (a leaf: every module may import it).
 """
 
 from __future__ import annotations
 
-__all__ = ["WorkTooLargeError", "ShortSeriesWarning", "DegenerateCovarianceWarning"]
+__all__ = ["WorkTooLargeError", "ShortSeriesWarning", "DegenerateCovarianceWarning",
+           "LearningDiverged"]
 
 
 class WorkTooLargeError(ValueError, MemoryError):
@@ -69,3 +74,28 @@ class DegenerateCovarianceWarning(UserWarning):
     is singular, an exact linear dependence between the variables.  The infinite value is
     the exact answer for Gaussian variables and is returned; near-singular (but not exactly
     singular) covariances raise a ``ValueError`` instead of returning rounding noise."""
+
+
+class LearningDiverged(RuntimeError):
+    """A learned gain left ``c_bounds`` (the learning rate is likely too large).
+
+    A ``RuntimeError``, not a ``ValueError``: the arguments were valid, the run diverged.
+
+    Attributes
+    ----------
+    t : ndarray, shape (n_recorded,)
+        Recorded steps up to the divergence.
+    trace : ndarray, shape (n_recorded, ...)
+        The recorded gains up to the divergence (time first).
+    step : int
+        The first step out of bounds.
+    chain : int
+        Its chain.
+    value : float
+        Its gain (may be inf or nan).
+    """
+
+    def __init__(self, message, *, t, trace, step, chain, value):
+        super().__init__(message)
+        self.t, self.trace = t, trace
+        self.step, self.chain, self.value = step, chain, value

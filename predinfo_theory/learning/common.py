@@ -1,10 +1,11 @@
 """Pieces shared by the online learning rules: per-chain arguments, bounds, what a run records.
 
 :data:`BLOCK` fixes how many steps of noise a chain draws at a time (so the streams never
-depend on the number of chains); :class:`LearningDiverged` is raised when a learned gain
-leaves ``c_bounds``.
+depend on the number of chains); :class:`LearningDiverged` (defined in
+:mod:`predinfo_theory.exceptions`, re-exported here) is raised when a learned gain leaves
+``c_bounds``.
 
-May import: numpy, :mod:`predinfo_theory._validation`.
+May import: numpy, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory.exceptions`.
 """
 
 from __future__ import annotations
@@ -14,22 +15,12 @@ import math
 import numpy as np
 
 from .._validation import as_finite_array, check_finite, check_int, check_memory, check_range
+from ..exceptions import LearningDiverged
 
 __all__ = ["BLOCK", "LearningDiverged", "block_steps"]
 
 #: steps of noise drawn per chain at a time (fixed, so streams never depend on n_chains)
 BLOCK = 4096
-
-
-class LearningDiverged(ValueError):
-    """The learned gain left ``c_bounds``.  Attributes: ``t`` (n_recorded,) and ``trace``
-    (n_recorded, ...) the record up to the divergence (time first), ``step`` the first step
-    out of bounds, ``chain`` its chain, ``value`` its gain (may be inf or nan)."""
-
-    def __init__(self, message, *, t, trace, step, chain, value):
-        super().__init__(message)
-        self.t, self.trace = t, trace
-        self.step, self.chain, self.value = step, chain, value
 
 
 def _per_chain(name, value, n_chains):

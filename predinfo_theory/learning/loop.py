@@ -196,8 +196,10 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
     Raises
     ------
     ValueError
-        Bad arguments; :class:`~predinfo_theory.learning.LearningDiverged` if an entry of
-        C leaves ``c_bounds``.
+        Bad arguments.
+    LearningDiverged
+        (a RuntimeError, :mod:`predinfo_theory.exceptions`) if an entry of C leaves
+        ``c_bounds``; it carries the trace so far.
 
     Examples
     --------

@@ -109,8 +109,9 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     Raises
     ------
     ValueError
-        Bad arguments (``entropy_steps = 1`` among them); LearningDiverged if a gain leaves
-        ``c_bounds``.
+        Bad arguments (``entropy_steps = 1`` among them).
+    LearningDiverged
+        (a RuntimeError) if a gain leaves ``c_bounds``.
 
     Examples
     --------

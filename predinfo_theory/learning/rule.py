@@ -209,7 +209,7 @@ def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=No
     ValueError
         ``eps <= 0``, ``sigma < 0``, non-finite or out-of-bounds ``c0``, bad sizes.
     LearningDiverged
-        (a ValueError) if a gain leaves ``c_bounds``; it carries the trace so far.
+        (a RuntimeError) if a gain leaves ``c_bounds``; it carries the trace so far.
 
     Notes
     -----

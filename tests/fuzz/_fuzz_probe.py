@@ -32,6 +32,8 @@ from multiprocessing.connection import wait
 
 import numpy as np
 
+from predinfo_theory.exceptions import LearningDiverged
+
 OK = ("clean", "sensible", "interrupted")
 SOFT_S, HARD_S = 2.0, 6.0
 RETRY_FACTOR = 4
@@ -131,7 +133,9 @@ def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
         return ("interrupted" if long_ok and stopped < 2.0 else "hang",
                 f"ran past {soft:.0f} s, stopped {stopped:.2f} s after the alarm"
                 + ("" if _shows_progress(fn) else "; the call shows no progress"))
-    except (ValueError, TypeError) as exc:  # WorkTooLargeError (also a MemoryError) too
+    # WorkTooLargeError (also a MemoryError) too; a diverged learning run (a RuntimeError
+    # since issue 20) is judged as before: its message names eps, sigma, the bounds
+    except (ValueError, TypeError, LearningDiverged) as exc:
         msg = str(exc)
         if param is None:
             if entry_id in ALWAYS_REFUSES and isinstance(exc, ValueError):

@@ -73,7 +73,7 @@ def test_divergence_raises_with_trace():
     with pytest.raises(LearningDiverged) as info:
         learn_map(-2.0, 0.1, 1000, eps=0.5, rng=1)
     err = info.value
-    assert isinstance(err, ValueError)
+    assert isinstance(err, RuntimeError) and not isinstance(err, ValueError)  # issue 20
     assert err.step < 1000 and not (-10 <= err.value <= 10)
     assert err.trace.shape[0] == err.t.shape[0] and err.t[-1] <= err.step
 
@@ -241,3 +241,17 @@ def test_loop_gradient_refuses_unstable_linearisation():
     cs = np.array([0.2, 0.5, 0.9])
     mi, _, _ = loop_mi_gradient(cs[:, None, None] * np.eye(2), np.zeros(2))
     np.testing.assert_allclose(mi, -np.log2(1 - cs**2), rtol=1e-13)
+
+
+def test_learning_diverged_is_public_and_not_a_bad_argument():
+    """Issue 20 §3: a diverged run is not a bad argument (RuntimeError, not ValueError);
+    one class, exported from predinfo_theory and predinfo_theory.exceptions."""
+    import predinfo_theory as P
+    from predinfo_theory import exceptions
+
+    assert P.LearningDiverged is exceptions.LearningDiverged is LearningDiverged
+    assert issubclass(LearningDiverged, RuntimeError)
+    assert not issubclass(LearningDiverged, ValueError)
+    with pytest.raises(LearningDiverged) as info:
+        P.learn_map(1.0, 0.0, 1000, eps=50.0, c_bounds=(-5.0, 5.0), rng=0, progress=False)
+    assert info.value.step >= 0 and len(info.value.t) == len(info.value.trace)
