@@ -1,0 +1,207 @@
+"""Beyond the paper: the Fig. 3 curve on a second embodiment, the robot in MuJoCo (issue 23).
+
+The same closed loop y = tanh(c (x + sigma xi)) (sigma = 0.06) runs on the MuJoCo model of
+:mod:`predinfo_theory.arena.mujoco` (3-D rigid bodies, soft contacts, velocity servos with
+the same force cap) over a few gains; these rows (kind ``extension``) judge Fig. 3's
+claims there with the numpy arena's criteria (:mod:`.arena_figures`) and give the numpy
+arena's numbers beside them.  MuJoCo runs about 10^4 robot-steps/s (the compiled numpy
+arena about 10^6), so the sweep is far below the paper's 600 000 steps; each row names its
+size, and where the spread at that size is too wide for the criterion to decide, the row
+is ``not-reproduced`` saying so and what size would decide it.
+
+Without mujoco the rows say it is not installed (``pip install "predinfo_theory[mujoco]"``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from paper_checks import Outcome, Status, check
+from paper_checks.checks import _arena_sweep as S
+from paper_checks.checks._common import judged as _judged
+from predinfo_theory import paper
+
+SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
+C_MI = paper.value("c_mi_max")  # c_MI ~ 1.07, Sec. 4.3 and Fig. 3
+ROUNDING = 0.005  # as arena_figures: the paper prints two decimals
+AGREE_BIT = 0.05  # as arena_figures: "nice agreement" below the peak, plus 3 SE
+#: a row decides only if its allowance is below this (gain units): wider, the spread at
+#: the size run cannot tell a peak at 1.07 from one a grid step away
+DECIDE_GAIN = 0.1
+#: the agreement row decides only where 3 SE stays below this (bits)
+DECIDE_BIT = 0.1
+
+QUICK = dict(n_steps=3_000, n_robots=2, gains=(0.8, 1.0, 1.1, 1.2, 1.4))
+PAPER = dict(n_steps=30_000, n_robots=3, gains=(0.8, 0.9, 1.0, 1.05, 1.1, 1.15, 1.2, 1.3))
+
+_REF = "Fig. 3, Sec. 4.2-4.3 (beyond the paper: a second physics engine, MuJoCo)"
+
+
+def _size(ctx):
+    return PAPER if ctx.paper_size else QUICK
+
+
+def _size_text(ctx):
+    sz = _size(ctx)
+    return (f"MuJoCo {len(sz['gains'])} gains x {sz['n_robots']} robots x {sz['n_steps']} "
+            f"steps{'' if ctx.paper_size else ' (--quick)'}; paper: 600 000 steps")
+
+
+def _missing():
+    try:
+        import mujoco  # noqa: F401
+    except ImportError:
+        return True
+    return False
+
+
+def sweep(ctx) -> dict:
+    """The MuJoCo gain sweep (cached): per gain and robot the sensor MI (mean over the two
+    wheels), spatial entropy and contact fraction, and the tanh map's MI per chain."""
+    sz = _size(ctx)
+    gains = np.asarray(sz["gains"], float)
+    n_steps, n_robots = sz["n_steps"], sz["n_robots"]
+    seed = int(ctx.rng("fig3.mujoco").integers(2 ** 63))
+
+    def compute():
+        from predinfo_theory.arena.mujoco import run_mujoco
+        from predinfo_theory.simulate import map_statistics
+
+        r = run_mujoco(gains, SIGMA, n_steps, n_chains=n_robots, rng=seed, layout="shared",
+                       record_sensors=False, record_poses=False, progress=ctx.progress)
+        model = map_statistics(gains, SIGMA, n_steps, n_chains=n_robots, track_every=None,
+                               rng=seed + 1, progress=False)
+        return {"gains": gains, "mi": r.mutual_information().mean(axis=-1),
+                "spatial": r.spatial_entropy(10), "contact": r.contact_fraction(),
+                "model_mi": model.mi_chains}
+
+    g, n = len(gains), n_robots
+    return ctx.cached("mujoco.fig3_sweep", compute,
+                      expect={"gains": (g,), "mi": (g, n), "spatial": (g, n),
+                              "model_mi": (g, n)},
+                      gains=gains.tolist(), n_steps=n_steps, n_robots=n_robots, sigma=SIGMA,
+                      seed=seed)
+
+
+def _numpy_maxima(ctx):
+    """The numpy arena's MI and spatial-entropy argmaxes (its Fig. 3 sweep), for the text."""
+    d = S.sweep(ctx)
+    rng = ctx.rng("fig3.mujoco.numpy")
+    mi, _, _ = S.argmax_with_spread(d["gains"], d["mi"].mean(axis=-1), rng)
+    sp, _, _ = S.argmax_with_spread(d["gains"], d["spatial"], rng)
+    return mi, sp, S.size_text(ctx, d)
+
+
+def _not_installed(claim):
+    return Outcome(Status.NOT_REPRODUCED, claim=claim,
+                   observed='not run: mujoco is not installed (pip install '
+                            '"predinfo_theory[mujoco]")',
+                   message="The row needs the optional MuJoCo embodiment.")
+
+
+def _maxima(ctx, d):
+    rng = ctx.rng("fig3.mujoco.argmax")
+    return (S.argmax_with_spread(d["gains"], d["mi"], rng),
+            S.argmax_with_spread(d["gains"], d["spatial"], rng))
+
+
+_CLAIM_ARGMAX = f"the MI shows a clear maximum at c = {C_MI} (the robot in MuJoCo)"
+
+
+@check("fig3.mujoco.argmax", paper_ref=_REF, kind="extension", cost="fast",
+       title="Fig. 3 MI argmax on the MuJoCo robot, beside the numpy arena's")
+def mujoco_argmax(ctx):
+    if _missing():
+        return _not_installed(_CLAIM_ARGMAX)
+    d = sweep(ctx)
+    (c_mi, u_mi, each), _ = _maxima(ctx, d)
+    np_mi, _, np_size = _numpy_maxima(ctx)
+    off, tol = c_mi - C_MI, 2 * u_mi + ROUNDING
+    decided = tol <= DECIDE_GAIN
+    ok = abs(off) <= tol
+    verdict = (("within" if ok else "OUTSIDE") + f" +-{tol:.3f}") if decided else (
+        f"undecided: the allowance +-{tol:.3f} exceeds {DECIDE_GAIN} (spread over robots "
+        "too wide at this size)")
+    return Outcome(
+        _judged(ok and decided),
+        claim=_CLAIM_ARGMAX,
+        observed=(f"{_size_text(ctx)}: MI argmax c = {c_mi:.3f} +- {u_mi:.3f} (per robot "
+                  f"{np.round(each, 3).tolist()}; MI per gain "
+                  f"{np.round(d['mi'].mean(axis=1), 3).tolist()}); offset from {C_MI}: "
+                  f"{off:+.3f}, {verdict}. Numpy arena ({np_size}): argmax {np_mi:.3f}"),
+        tolerance=f"|c_MI - {C_MI}| <= 2u + {ROUNDING} (as fig3.argmax), decided only if "
+                  f"2u + {ROUNDING} <= {DECIDE_GAIN}",
+        message="Decided by more robots and steps (u shrinks as 1/sqrt(robots)); MuJoCo "
+                "runs ~10^4 robot-steps/s, so a paper-size sweep is hours.",
+        values={"c_mi": c_mi, "u_mi": u_mi, "offset": off, "decided": decided,
+                "numpy_c_mi": np_mi, "per_robot": each.tolist()})
+
+
+_CLAIM_COINC = ("the position of the MI maximum agrees nearly exactly with the maximum of "
+                "the spatial entropy (the robot in MuJoCo)")
+
+
+@check("fig3.mujoco.coincidence", paper_ref=_REF, kind="extension", cost="fast",
+       title="Fig. 3 MI and spatial-entropy maxima coincide on the MuJoCo robot")
+def mujoco_coincidence(ctx):
+    if _missing():
+        return _not_installed(_CLAIM_COINC)
+    d = sweep(ctx)
+    (c_mi, u_mi, _), (c_sp, u_sp, each) = _maxima(ctx, d)
+    np_mi, np_sp, np_size = _numpy_maxima(ctx)
+    diff, u = c_mi - c_sp, math.hypot(u_mi, u_sp)
+    decided = 2 * u <= DECIDE_GAIN
+    ok = abs(diff) <= 2 * u
+    return Outcome(
+        _judged(ok and decided),
+        claim=_CLAIM_COINC,
+        observed=(f"{_size_text(ctx)}: MI argmax {c_mi:.3f} +- {u_mi:.3f}, spatial-entropy "
+                  f"argmax {c_sp:.3f} +- {u_sp:.3f} (per robot {np.round(each, 3).tolist()}; "
+                  f"spatial entropy per gain {np.round(d['spatial'].mean(axis=1), 2).tolist()}"
+                  f" bit); difference {diff:+.3f} +- {u:.3f}"
+                  + ("" if decided else f", undecided: 2u = {2 * u:.3f} > {DECIDE_GAIN}")
+                  + f". Numpy arena ({np_size}): MI argmax {np_mi:.3f}, spatial {np_sp:.3f}"),
+        tolerance=f"|c_MI - c_S| <= 2 sqrt(u_MI^2 + u_S^2) (as fig3.coincidence), decided "
+                  f"only if that allowance <= {DECIDE_GAIN}",
+        message="The spatial entropy needs long runs to fill the 10 x 10 grid; at short runs "
+                "it is limited by the distance covered, not by the exploration pattern.",
+        values={"c_mi": c_mi, "c_spatial": c_sp, "difference": diff, "u_difference": u,
+                "decided": decided, "numpy_c_mi": np_mi, "numpy_c_spatial": np_sp})
+
+
+_CLAIM_AGREE = ("the robot's sensor MI agrees with the model dynamics (tanh map, white "
+                f"Gaussian noise sigma = {SIGMA}) below the peak (the robot in MuJoCo)")
+
+
+@check("fig3.mujoco.agreement", paper_ref=_REF, kind="extension", cost="fast",
+       title="Fig. 3 agreement of the MuJoCo robot's MI with the map below the peak")
+def mujoco_agreement(ctx):
+    if _missing():
+        return _not_installed(_CLAIM_AGREE)
+    d = sweep(ctx)
+    gains, exp, mod = d["gains"], d["mi"], d["model_mi"]
+    i = int(np.argmax(exp.mean(axis=1)))
+    sel = np.arange(len(gains)) <= i
+    dev = np.abs(exp.mean(1) - mod.mean(1))[sel]
+    se = np.sqrt(S.se(exp) ** 2 + S.se(mod) ** 2)[sel]
+    excess = dev - (AGREE_BIT + 3 * se)
+    k = int(np.argmax(excess))
+    decided = bool(np.all(3 * se <= DECIDE_BIT))
+    ok = bool(np.all(excess <= 0))
+    return Outcome(
+        _judged(ok and decided),
+        claim=_CLAIM_AGREE,
+        observed=(f"{_size_text(ctx)}: below the MuJoCo MI peak (c <= {gains[i]:g}) "
+                  f"|MI robot - MI map| = {np.round(dev, 3).tolist()} bit (worst at c = "
+                  f"{gains[sel][k]:g}: {dev[k]:.3f} vs allowance "
+                  f"{AGREE_BIT + 3 * se[k]:.3f})"
+                  + ("" if decided else f"; undecided: 3 SE up to {3 * se.max():.3f} > "
+                                        f"{DECIDE_BIT} bit")),
+        tolerance=f"|robot - model| <= {AGREE_BIT} bit + 3 SE at every gain up to the MI "
+                  f"maximum (as fig3.agreement), decided only if 3 SE <= {DECIDE_BIT} bit",
+        message="Below the peak the wheels follow the servo targets, so the sensor series is "
+                "the map's unless the 3-D body's servo lag or wheel slip changes it.",
+        values={"dev_below_peak": dev.tolist(), "se_below_peak": se.tolist(),
+                "decided": decided})
