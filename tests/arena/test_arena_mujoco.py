@@ -1,6 +1,7 @@
-"""The MuJoCo embodiment (issue 23): model, servo, determinism, independence, bad input."""
+"""The MuJoCo embodiment (issue 23): model, servo, determinism, independence, bad input.
 
-import sys
+(Without mujoco this module is skipped; test_arena_mujoco_missing.py runs there.)
+"""
 
 import numpy as np
 import pytest
@@ -11,8 +12,9 @@ from predinfo_theory.arena import run as numpy_run
 mujoco = pytest.importorskip(
     "mujoco", reason='the MuJoCo embodiment needs pip install "predinfo_theory[mujoco]"')
 
-from predinfo_theory.arena.mujoco import build_model, import_mujoco, mjcf, run_mujoco  # noqa: E402
+from predinfo_theory.arena.mujoco import build_model, mjcf, run_mujoco  # noqa: E402
 from predinfo_theory.arena.mujoco.engine import Scene  # noqa: E402
+from predinfo_theory.arena.mujoco.model import SERVO_GAIN  # noqa: E402
 
 
 def _scene(n=1, heading=0.0, layout="separate", arena=None):
@@ -64,6 +66,28 @@ def test_constant_command_reaches_the_commanded_wheel_rate(rate):
     assert not con.any()
 
 
+def test_free_motion_wheel_rates_match_the_numpy_arena():
+    # one free-motion run on both engines with the same command sequence (straight, gentle
+    # and opposite-wheel turns, reverse), each command held 3 s: at the end of every hold
+    # MuJoCo's wheel rates equal the numpy arena's to the servo's tolerance
+    # max_torque / kv = 0.128 rad/s.  (Within a hold's first second they differ: the 3-D
+    # body pitches on its soft contacts when the wheels accelerate, and the hinge rate is
+    # relative to the pitching body; the 2-D arena has no pitch.)
+    p = RobotParams()
+    arena = Arena.empty(100.0)
+    s = Scene(arena, p, np.zeros((1, 2)), np.zeros(1), 0.01, 5, "separate")
+    w = World(arena, 1, start=(0.0, 0.0), heading=[0.0], rng=0)
+    tol = p.max_torque / SERVO_GAIN
+    for cmd in ([0.3, 0.3], [0.6, 0.55], [-0.5, 0.2], [0.5, -0.5], [1.0, 1.0], [-0.8, -0.6]):
+        y = np.array([cmd])
+        for _ in range(300):
+            s.step(y * p.max_rate)
+            w.step(y)
+        np.testing.assert_allclose(s.spin(), w.sense() * p.max_rate, atol=tol, err_msg=cmd)
+        np.testing.assert_allclose(s.spin(), y * p.max_rate, atol=tol, err_msg=cmd)
+        assert not s.state()[2].any() and not w.in_contact.any()
+
+
 def test_turn_rate_matches_the_numpy_arena_at_moderate_commands():
     # wheels at +-4 rad/s: yaw rate = r (wl - wr) / (2 half_track) = -2.86 rad/s in both
     s = _scene()
@@ -93,9 +117,10 @@ def test_robot_i_does_not_depend_on_robots_per_call():
 
 def test_same_noise_as_the_numpy_arena():
     # the first sensor row is the start at rest plus robot 0's first noise draw, in both
+    # (MuJoCo's robot has settled for 0.5 s on its soft contacts: wheel rates ~1e-4)
     a = run_mujoco(0.5, 0.06, 50, n_chains=2, rng=2, progress=False)
     b = numpy_run(0.5, 0.06, 50, n_chains=2, rng=2, progress=False)
-    np.testing.assert_allclose(a.sensors[0], b.sensors[0], atol=1e-12)
+    np.testing.assert_allclose(a.sensors[0], b.sensors[0], atol=2e-3)
     assert a.mutual_information().shape == b.mutual_information().shape == (2, 2)
     assert a.spatial_entropy().shape == (2,)
 
@@ -135,9 +160,3 @@ def test_bad_input_names_the_argument(kwargs, name):
 def test_mjcf_bad_input(kwargs, name):
     with pytest.raises(ValueError, match=name):
         mjcf(**kwargs)
-
-
-def test_missing_mujoco_names_the_extra(monkeypatch):
-    monkeypatch.setitem(sys.modules, "mujoco", None)  # import mujoco -> ImportError
-    with pytest.raises(ImportError, match=r'pip install "predinfo_theory\[mujoco\]"'):
-        import_mujoco()

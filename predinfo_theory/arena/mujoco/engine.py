@@ -20,6 +20,10 @@ from .model import build_model, import_mujoco
 __all__ = ["LAYOUTS", "Scene"]
 
 LAYOUTS = ("separate", "shared")
+#: seconds of settling (servos at rate 0) before the first step: the model starts with its
+#: contacts just touching, and the drop onto their soft equilibrium would otherwise be
+#: felt by the wheel sensors (the hinge rate is relative to the pitching body)
+SETTLE = 0.5
 
 
 class Scene:
@@ -52,8 +56,9 @@ class Scene:
                                 dt=dt, substeps=substeps)
                 self.groups.append((m, mj.MjData(m), np.array([i])))
         self._index()
-        for m, d, _ in self.groups:
-            mj.mj_forward(m, d)
+        for m, d, _ in self.groups:  # settle on wheels and skid, servos holding rate 0
+            d.ctrl[:] = 0.0
+            mj.mj_step(m, d, nstep=max(1, round(SETTLE / m.opt.timestep)))
 
     def _index(self):
         mj = self.mj

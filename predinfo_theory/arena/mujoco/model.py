@@ -36,14 +36,19 @@ from ..._validation import check_int, check_positive
 from ..geometry import Arena
 from ..robot import RobotParams
 
-__all__ = ["MISSING_MESSAGE", "SERVO_GAIN", "WALL_HEIGHT", "build_model", "import_mujoco",
-           "mjcf"]
+__all__ = ["CONTACT_TIMECONST", "MISSING_MESSAGE", "SERVO_GAIN", "WALL_HEIGHT", "build_model",
+           "import_mujoco", "mjcf"]
 
 #: velocity-servo gain kv (N m s / rad): the torque cap 25.6 N m is reached at a rate error
 #: of 0.13 rad/s (1.3 % of max_rate); implicit in MuJoCo's ``implicitfast`` integrator
 SERVO_GAIN = 200.0
 #: height of walls and obstacles (m): above the robot's 0.8 m wheel tops
 WALL_HEIGHT = 1.0
+#: contact stiffness: solref time constant in MuJoCo timesteps (critically damped); 10
+#: steps of 2 ms is MuJoCo's default 0.02 s.  Stiffer (2-5 steps) was tried: the robot
+#: still rocks (braking traction lifts the skid: the traction moment about the centre of
+#: mass exceeds gravity's M g 0.18 m), and the sensor MI below the peak only drops further
+CONTACT_TIMECONST = 10.0
 #: radius of the frictionless rear skid sphere (m)
 SKID_RADIUS = 0.05
 
@@ -165,6 +170,7 @@ def mjcf(arena: Arena | None = None, params: RobotParams | None = None, *, n_rob
     return (f'<mujoco model="predinfo_arena">'
             f'<option timestep="{_f(dt / substeps)}" integrator="implicitfast" '
             f'gravity="{_f(0, 0, -params.gravity)}" cone="elliptic"/>'
+            f'<default><geom solref="{_f(CONTACT_TIMECONST * dt / substeps, 1)}"/></default>'
             f'<worldbody>{_scene(arena, params.mu)}{robots}</worldbody>'
             f'<actuator>{acts}</actuator><sensor>{sens}</sensor></mujoco>')
 
