@@ -49,6 +49,13 @@ class Difference:
         return f"{self.id}: expected {self.expected}, got {self.got}"
 
 
+def _unavailable_ids() -> set[str]:
+    """Ids of the registered checks whose optional dependencies do not import here."""
+    from .registry import unavailable
+
+    return set(unavailable())
+
+
 def load(path: Path | str = BASELINE) -> dict[str, dict[str, str]]:
     """``{id: {"quick": status or "-", "paper": status or "-"}}`` from the table at
     ``path`` (empty if the file does not exist).
@@ -89,7 +96,8 @@ def compare(rows: Iterable, mode: str, *, complete: bool,
             path: Path | str = BASELINE) -> list[Difference]:
     """The differences between the statuses of ``rows`` (CheckResults run in ``mode``) and
     the baseline.  With ``complete`` (every check of the mode ran, no ``--only``), an entry
-    expected in this mode but absent from ``rows`` is a difference too."""
+    expected in this mode but absent from ``rows`` is a difference too, unless its check
+    was skipped for a missing optional dependency (``requires``)."""
     mode = _mode(mode)
     base = load(path)
     diffs, seen = [], set()
@@ -102,8 +110,9 @@ def compare(rows: Iterable, mode: str, *, complete: bool,
         elif want != got:
             diffs.append(Difference(r.id, want, got))
     if complete:
+        absent = _unavailable_ids()  # not run for a missing optional dependency
         diffs += [Difference(i, e[mode], None) for i, e in base.items()
-                  if e[mode] != "-" and i not in seen]
+                  if e[mode] != "-" and i not in seen and i not in absent]
     return diffs
 
 
@@ -118,8 +127,9 @@ def update(rows: Iterable, mode: str, *, complete: bool, path: Path | str = BASE
     for i, st in ran.items():
         base.setdefault(i, {"quick": "-", "paper": "-"})[mode] = st
     if complete:
+        absent = _unavailable_ids()  # a missing optional dependency keeps its entry
         for i, e in base.items():
-            if i not in ran:
+            if i not in ran and i not in absent:
                 e[mode] = "-"
         base = {i: e for i, e in base.items() if any(v != "-" for v in e.values())}
     from .runner import sort_key

@@ -115,6 +115,12 @@ def _cmd_check(args) -> int:
         print(fs_error_line("predinfo check", exc), file=sys.stderr)
         return 2
     print(render_table(rows))
+    from .registry import REGISTRY, unavailable
+    from .runner import _matches
+
+    for cid, why in sorted(unavailable([s for s in REGISTRY if _matches(s.id, only)
+                                              and (mode == "paper" or s.cost == "quick")]).items()):
+        print(f"{cid}: {why}")
     print(f"\nreport: {Path(args.out) / 'report.md'}")
     complete = only is None
     failed = [r.id for r in rows if r.status.value == "failed"]

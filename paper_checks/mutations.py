@@ -55,6 +55,10 @@ class Fault:
         The exact snippet (must occur once) and what replaces it.
     items : tuple of str
         Check ids or items (as ``--only`` takes them) whose verdicts must change.
+    requires : tuple of str
+        Optional modules the fault's checks need (as :func:`paper_checks.check`'s
+        ``requires``); where one does not import, :func:`run_suite` leaves the fault out
+        and says so.
     """
 
     name: str
@@ -63,6 +67,7 @@ class Fault:
     original: str
     replacement: str
     items: tuple[str, ...]
+    requires: tuple[str, ...] = ()
 
 
 @dataclasses.dataclass(frozen=True)
@@ -84,6 +89,8 @@ class SuiteResult:
     results: tuple[FaultResult, ...]
     baseline: dict
     seconds: float
+    #: ``{fault name: reason}`` of the faults left out (an optional dependency is missing)
+    left_out: dict = dataclasses.field(default_factory=dict)
 
     @property
     def caught(self) -> int:
@@ -101,6 +108,8 @@ class SuiteResult:
                     or r.error or "no verdict changed")
             lines.append(f"  [{'caught' if r.caught else 'MISSED'}] {r.fault.name} "
                          f"({r.fault.route}): {what}")
+        for name, why in self.left_out.items():
+            lines.append(f"  [left out] {name}: {why}")
         return "\n".join(lines)
 
 
@@ -215,6 +224,11 @@ def run_suite(faults=None, *, workers: int = 2) -> SuiteResult:
     names = [f.name for f in faults]
     if len(set(names)) != len(names):
         raise ValueError(f"fault names must be unique, got {names}")
+    from .registry import CheckSpec, unmet
+
+    left_out = {f.name: why for f in faults
+                if (why := unmet(CheckSpec(f.name, "", "", "", None, "", "", f.requires)))}
+    faults = tuple(f for f in faults if f.name not in left_out)
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="mutations-") as tmp:
         tmp = Path(tmp)
@@ -230,7 +244,7 @@ def run_suite(faults=None, *, workers: int = 2) -> SuiteResult:
     if bad:
         raise RuntimeError(f"the unmutated checks fail: {bad}")
     results = tuple(_judge(f, baseline, *r) for f, r in zip(faults, raw, strict=True))
-    return SuiteResult(results, baseline, time.perf_counter() - t0)
+    return SuiteResult(results, baseline, time.perf_counter() - t0, left_out)
 
 
 def write_score(suite: SuiteResult, out_dir: Path | str) -> Path:
@@ -249,8 +263,8 @@ def write_score(suite: SuiteResult, out_dir: Path | str) -> Path:
     return out
 
 
-def _f(name, route, path, original, replacement, *items):
-    return Fault(name, route, path, original, replacement, tuple(items))
+def _f(name, route, path, original, replacement, *items, requires=()):
+    return Fault(name, route, path, original, replacement, tuple(items), tuple(requires))
 
 
 D = "predinfo_theory/derivations/"
@@ -339,6 +353,15 @@ FAULTS: tuple[Fault, ...] = (
        "paper_checks/checks/arena_mass.py",
        "RobotParams(body_mass=RobotParams().body_mass * mass_factor)",
        "RobotParams(body_mass=RobotParams().body_mass / mass_factor)", "sec4.3.mass_decay"),
+    # -- the MuJoCo embodiment (issue 23; left out where mujoco is not installed) ----------
+    # the servo's torque cap at a tenth: the wheels lag their targets, the MI peak moves
+    # (quick: fig3.mujoco.argmax reproduced -> not-reproduced).  Measured and not caught:
+    # the wheel-floor friction at a tenth (no verdict of the quick rows changes)
+    _f("mujoco: servo force cap / 10", "mujoco: physics",
+       "predinfo_theory/arena/mujoco/model.py",
+       'forcerange="{_f(-params.max_torque, params.max_torque)}"',
+       'forcerange="{_f(-params.max_torque / 10, params.max_torque / 10)}"',
+       "fig3.mujoco.argmax", requires=("mujoco",)),
     # -- the learning rule and the sweep's seeding ---------------------------------------------
     _f("learning rule: eps c x y", "learning rule", "predinfo_theory/simulate/_rule_kernel.py",
        "w = w * te", "w = w * e", "eq30"),

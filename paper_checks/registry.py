@@ -22,7 +22,7 @@ from pathlib import Path
 from .paths import ROOT
 
 __all__ = ["Status", "Outcome", "CheckResult", "CheckSpec", "CheckContext", "check", "REGISTRY",
-           "LEGEND", "KINDS", "COSTS", "MODES", "mode_of"]
+           "LEGEND", "KINDS", "COSTS", "MODES", "mode_of", "unmet", "unavailable"]
 
 
 class Status(str, enum.Enum):
@@ -144,6 +144,36 @@ class CheckSpec:
     fn: Callable | None
     source: str
     title: str = ""
+    #: optional modules the check needs (each installed by the extra of the same name)
+    requires: tuple[str, ...] = ()
+
+
+def unmet(spec: CheckSpec) -> str:
+    """Why ``spec`` cannot run here (``""`` if it can): the optional modules of its
+    ``requires`` that do not import, and the extra that installs them."""
+    import importlib
+
+    missing = []
+    for name in spec.requires:
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            missing.append(name)
+    if not missing:
+        return ""
+    extras = ",".join(missing)
+    return (f"skipped: optional dependency {', '.join(missing)} not installed "
+            f'(pip install "predinfo_theory[{extras}]")')
+
+
+def unavailable(specs=None) -> dict[str, str]:
+    """``{id: reason}`` of the registered checks (or ``specs``) that cannot run here."""
+    out = {}
+    for s in (REGISTRY if specs is None else specs):
+        why = unmet(s)
+        if why:
+            out[s.id] = why
+    return out
 
 
 @dataclasses.dataclass(frozen=True)
@@ -303,7 +333,7 @@ REGISTRY = Registry()
 
 
 def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = "quick",
-          title: str = "", source: str | Path | None = None):
+          title: str = "", source: str | Path | None = None, requires: tuple[str, ...] = ()):
     """Register ``fn(ctx) -> Outcome`` as the check ``check_id``.
 
     Parameters
@@ -323,6 +353,10 @@ def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = 
         The file the report names for the check (default: the file defining ``fn``); a
         module that registers rows of a table through a shared builder passes its own
         ``__file__``.
+    requires : tuple of str
+        Optional modules the check needs (``("mujoco",)``), each installed by the extra of
+        the same name.  Where one does not import, the runner does not run the check and
+        lists it as skipped with the reason; the baseline comparison leaves it out.
     """
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
@@ -334,7 +368,8 @@ def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = 
             rel = str(where.relative_to(ROOT))
         except ValueError:  # pragma: no cover - checks outside the tree (tests)
             rel = str(where)
-        REGISTRY.add(CheckSpec(check_id, paper_ref, kind, cost, fn, rel, title))
+        REGISTRY.add(CheckSpec(check_id, paper_ref, kind, cost, fn, rel, title,
+                               tuple(requires)))
         return fn
 
     return decorate

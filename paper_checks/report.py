@@ -85,13 +85,14 @@ def _duration(seconds: float) -> str:
 def render_markdown(rows: list[CheckResult], *, mode: str | None = None,
                     partial: bool = False, skipped: list[str] | None = None,
                     mutations: dict | None = None, seconds: float | None = None,
-                    full: bool | None = None) -> str:
+                    full: bool | None = None, unavailable: dict | None = None) -> str:
     """The report for people: summary, one table row per check, then details.
 
     ``mode`` is ``"paper"`` or ``"quick"`` (``full``: its old boolean form);
     ``seconds`` the run's wall time, shown in the header; ``mutations`` the score of the
     planted-fault suite (``{"caught", "planted", "missed"}``, from ``predinfo check
-    --mutations``), shown under the summary when given.
+    --mutations``), shown under the summary when given; ``unavailable`` ``{id: reason}``
+    the checks not run for a missing optional dependency.
     """
     from .registry import mode_of
 
@@ -117,6 +118,9 @@ def render_markdown(rows: list[CheckResult], *, mode: str | None = None,
     if skipped:
         out += ["", f"Checks run only at paper size (not with `--quick`): "
                 f"{', '.join(skipped)}."]
+    if unavailable:
+        out += ["", "Checks not run here (an optional dependency is missing): "
+                + "; ".join(f"`{k}` ({v})" for k, v in sorted(unavailable.items())) + "."]
     out += ["", "| id | paper | kind | status | claim (as printed) | derived / measured | "
             "tolerance | source |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:

@@ -30,7 +30,16 @@ from . import checks as _checks_pkg
 from .cache import atomic_write_bytes, load_json, module_hash, source_hash
 from .items import ITEMS, item_of
 from .paths import DEFAULT_OUT
-from .registry import REGISTRY, CheckContext, CheckResult, CheckSpec, Outcome, Status, mode_of
+from .registry import (
+    REGISTRY,
+    CheckContext,
+    CheckResult,
+    CheckSpec,
+    Outcome,
+    Status,
+    mode_of,
+    unavailable,
+)
 
 __all__ = ["run_checks", "run_one", "load_checks", "sort_key", "DEFAULT_OUT"]
 
@@ -140,7 +149,9 @@ def run_checks(*, mode: str = "paper", only: Iterable[str] | None = None,
 
     Returns
     -------
-    list of CheckResult, in paper order (a ``failed`` row for an uncovered item).
+    list of CheckResult, in paper order (a ``failed`` row for an uncovered item).  A check
+    whose ``requires`` do not import is not run and not returned: ``results.json``
+    (``skipped_unavailable``) and ``report.md`` name it with the reason.
 
     Raises
     ------
@@ -173,6 +184,8 @@ def run_checks(*, mode: str = "paper", only: Iterable[str] | None = None,
         if unknown:
             raise ValueError(f"only names no check or paper item: {unknown}")
     skipped = [s for s in every if _matches(s.id, only) and s.id not in runs]
+    missing = unavailable(specs)  # optional dependency not installed: skipped, with why
+    specs = [s for s in specs if s.id not in missing]
     pending = _uncovered_rows(only)
     results: list[CheckResult] = []
 
@@ -193,7 +206,7 @@ def run_checks(*, mode: str = "paper", only: Iterable[str] | None = None,
                     atomic_write_bytes(cache_file, json.dumps(row.to_json()).encode())
             results.append(row)
             if write:
-                _write(out_dir, results, pending, skipped, mode, partial=True,
+                _write(out_dir, results, pending, skipped, mode, partial=True, missing=missing,
                        seconds=time.perf_counter() - t_start)
             if bar is not None:
                 bar.update(1)
@@ -201,7 +214,7 @@ def run_checks(*, mode: str = "paper", only: Iterable[str] | None = None,
         if bar is not None:
             bar.close()
     if write:
-        _write(out_dir, results, pending, skipped, mode, partial=False,
+        _write(out_dir, results, pending, skipped, mode, partial=False, missing=missing,
                seconds=time.perf_counter() - t_start)
     return sorted(results + pending, key=lambda r: sort_key(r.id))
 
@@ -220,7 +233,7 @@ def _mutation_score(out_dir) -> dict | None:
         return None
 
 
-def _write(out_dir, results, pending, skipped, mode, *, partial, seconds):
+def _write(out_dir, results, pending, skipped, mode, *, partial, seconds, missing=None):
     from .report import render_markdown
 
     rows = sorted(results + pending, key=lambda r: sort_key(r.id))
@@ -230,9 +243,11 @@ def _write(out_dir, results, pending, skipped, mode, *, partial, seconds):
         "complete": not partial,
         "wall_seconds": round(seconds, 1),
         "skipped_paper_checks": [s.id for s in skipped],
+        "skipped_unavailable": dict(missing or {}),
         "checks": [r.to_json() for r in rows],
     }
     atomic_write_bytes(out_dir / "results.json", json.dumps(doc, indent=1).encode())
     md = render_markdown(rows, mode=mode, partial=partial, skipped=[s.id for s in skipped],
-                         mutations=_mutation_score(out_dir), seconds=seconds)
+                         mutations=_mutation_score(out_dir), seconds=seconds,
+                         unavailable=missing)
     atomic_write_bytes(out_dir / "report.md", md.encode())

@@ -9,7 +9,9 @@ arena about 10^6), so the sweep is far below the paper's 600 000 steps; each row
 size, and where the spread at that size is too wide for the criterion to decide, the row
 is ``not-reproduced`` saying so and what size would decide it.
 
-Without mujoco the rows say it is not installed (``pip install "predinfo_theory[mujoco]"``).
+The rows declare ``requires=("mujoco",)``: without mujoco the runner does not run them and
+lists them as skipped with the reason (``pip install "predinfo_theory[mujoco]"``); the
+baseline comparison leaves them out.
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ import math
 
 import numpy as np
 
-from paper_checks import Outcome, Status, check
+from paper_checks import Outcome, check
 from paper_checks.checks import _arena_sweep as S
 from paper_checks.checks._common import judged as _judged
 from predinfo_theory import paper
@@ -32,8 +34,10 @@ AGREE_BIT = 0.05  # as arena_figures: "nice agreement" below the peak, plus 3 SE
 DECIDE_GAIN = 0.1
 #: the agreement row decides only where 3 SE stays below this (bits)
 DECIDE_BIT = 0.1
+#: fewer robots than this and the bootstrap spread over robots means nothing: undecided
+MIN_ROBOTS = 3
 
-QUICK = dict(n_steps=3_000, n_robots=2, gains=(0.8, 1.0, 1.1, 1.2, 1.4))
+QUICK = dict(n_steps=3_000, n_robots=3, gains=(0.8, 1.0, 1.1, 1.2, 1.4))
 PAPER = dict(n_steps=30_000, n_robots=3, gains=(0.8, 0.9, 1.0, 1.05, 1.1, 1.15, 1.2, 1.3))
 
 _REF = "Fig. 3, Sec. 4.2-4.3 (beyond the paper: a second physics engine, MuJoCo)"
@@ -49,12 +53,9 @@ def _size_text(ctx):
             f"steps{'' if ctx.paper_size else ' (--quick)'}; paper: 600 000 steps")
 
 
-def _missing():
-    try:
-        import mujoco  # noqa: F401
-    except ImportError:
-        return True
-    return False
+#: the sweeps computed in this process: the three rows share one even with ``--no-cache``
+#: (as the planted faults run them), so a run costs one sweep, not three
+_SWEEPS: dict = {}
 
 
 def sweep(ctx) -> dict:
@@ -71,34 +72,39 @@ def sweep(ctx) -> dict:
 
         r = run_mujoco(gains, SIGMA, n_steps, n_chains=n_robots, rng=seed, layout="shared",
                        record_sensors=False, record_poses=False, progress=ctx.progress)
+        from predinfo_theory.arena import run
+
+        ref = run(gains, SIGMA, n_steps, n_chains=n_robots, rng=seed, record_sensors=False,
+                  record_poses=False, progress=False)  # same gains, robots, noise: numpy
         model = map_statistics(gains, SIGMA, n_steps, n_chains=n_robots, track_every=None,
                                rng=seed + 1, progress=False)
         return {"gains": gains, "mi": r.mutual_information().mean(axis=-1),
                 "spatial": r.spatial_entropy(10), "contact": r.contact_fraction(),
-                "model_mi": model.mi_chains}
+                "model_mi": model.mi_chains, "np_mi": ref.mutual_information().mean(axis=-1),
+                "np_spatial": ref.spatial_entropy(10), "np_contact": ref.contact_fraction()}
 
     g, n = len(gains), n_robots
+    key = (ctx.mode, seed, str(ctx.out_dir), ctx.use_cache)
+    if key not in _SWEEPS:
+        _SWEEPS[key] = _cached(ctx, compute, g, n, gains, n_steps, n_robots, seed)
+    return _SWEEPS[key]
+
+
+def _cached(ctx, compute, g, n, gains, n_steps, n_robots, seed):
     return ctx.cached("mujoco.fig3_sweep", compute,
                       expect={"gains": (g,), "mi": (g, n), "spatial": (g, n),
-                              "model_mi": (g, n)},
+                              "model_mi": (g, n), "np_mi": (g, n)},
                       gains=gains.tolist(), n_steps=n_steps, n_robots=n_robots, sigma=SIGMA,
                       seed=seed)
 
 
-def _numpy_maxima(ctx):
-    """The numpy arena's MI and spatial-entropy argmaxes (its Fig. 3 sweep), for the text."""
-    d = S.sweep(ctx)
+def _numpy_maxima(ctx, d):
+    """The numpy arena's MI and spatial-entropy argmaxes on the same gains, robots, noise
+    and steps (common random numbers), for the side-by-side text."""
     rng = ctx.rng("fig3.mujoco.numpy")
-    mi, _, _ = S.argmax_with_spread(d["gains"], d["mi"].mean(axis=-1), rng)
-    sp, _, _ = S.argmax_with_spread(d["gains"], d["spatial"], rng)
-    return mi, sp, S.size_text(ctx, d)
-
-
-def _not_installed(claim):
-    return Outcome(Status.NOT_REPRODUCED, claim=claim,
-                   observed='not run: mujoco is not installed (pip install '
-                            '"predinfo_theory[mujoco]")',
-                   message="The row needs the optional MuJoCo embodiment.")
+    mi, _, _ = S.argmax_with_spread(d["gains"], d["np_mi"], rng)
+    sp, _, _ = S.argmax_with_spread(d["gains"], d["np_spatial"], rng)
+    return mi, sp, "same gains, robots, noise and steps"
 
 
 def _maxima(ctx, d):
@@ -110,29 +116,31 @@ def _maxima(ctx, d):
 _CLAIM_ARGMAX = f"the MI shows a clear maximum at c = {C_MI} (the robot in MuJoCo)"
 
 
-@check("fig3.mujoco.argmax", paper_ref=_REF, kind="extension", cost="fast",
+@check("fig3.mujoco.argmax", paper_ref=_REF, kind="extension", cost="quick",
+       requires=("mujoco",),
        title="Fig. 3 MI argmax on the MuJoCo robot, beside the numpy arena's")
 def mujoco_argmax(ctx):
-    if _missing():
-        return _not_installed(_CLAIM_ARGMAX)
     d = sweep(ctx)
     (c_mi, u_mi, each), _ = _maxima(ctx, d)
-    np_mi, _, np_size = _numpy_maxima(ctx)
+    np_mi, _, np_size = _numpy_maxima(ctx, d)
     off, tol = c_mi - C_MI, 2 * u_mi + ROUNDING
-    decided = tol <= DECIDE_GAIN
     ok = abs(off) <= tol
+    # a peak outside the allowance is a finding at any size; inside a too-wide one, none
+    decided = not ok or (tol <= DECIDE_GAIN and d["mi"].shape[1] >= MIN_ROBOTS)
     verdict = (("within" if ok else "OUTSIDE") + f" +-{tol:.3f}") if decided else (
-        f"undecided: the allowance +-{tol:.3f} exceeds {DECIDE_GAIN} (spread over robots "
-        "too wide at this size)")
+        f"undecided: within +-{tol:.3f}, but that allowance exceeds {DECIDE_GAIN} or "
+        f"fewer than {MIN_ROBOTS} robots (spread too wide at this size)")
     return Outcome(
         _judged(ok and decided),
         claim=_CLAIM_ARGMAX,
         observed=(f"{_size_text(ctx)}: MI argmax c = {c_mi:.3f} +- {u_mi:.3f} (per robot "
                   f"{np.round(each, 3).tolist()}; MI per gain "
                   f"{np.round(d['mi'].mean(axis=1), 3).tolist()}); offset from {C_MI}: "
-                  f"{off:+.3f}, {verdict}. Numpy arena ({np_size}): argmax {np_mi:.3f}"),
+                  f"{off:+.3f}, {verdict}. Numpy arena ({np_size}): argmax {np_mi:.3f}, "
+                  "MI per gain "
+                  f"{np.round(d['np_mi'].mean(axis=1), 3).tolist()}"),
         tolerance=f"|c_MI - {C_MI}| <= 2u + {ROUNDING} (as fig3.argmax), decided only if "
-                  f"2u + {ROUNDING} <= {DECIDE_GAIN}",
+                  f"2u + {ROUNDING} <= {DECIDE_GAIN} and >= {MIN_ROBOTS} robots",
         message="Decided by more robots and steps (u shrinks as 1/sqrt(robots)); MuJoCo "
                 "runs ~10^4 robot-steps/s, so a paper-size sweep is hours.",
         values={"c_mi": c_mi, "u_mi": u_mi, "offset": off, "decided": decided,
@@ -143,17 +151,16 @@ _CLAIM_COINC = ("the position of the MI maximum agrees nearly exactly with the m
                 "the spatial entropy (the robot in MuJoCo)")
 
 
-@check("fig3.mujoco.coincidence", paper_ref=_REF, kind="extension", cost="fast",
+@check("fig3.mujoco.coincidence", paper_ref=_REF, kind="extension", cost="quick",
+       requires=("mujoco",),
        title="Fig. 3 MI and spatial-entropy maxima coincide on the MuJoCo robot")
 def mujoco_coincidence(ctx):
-    if _missing():
-        return _not_installed(_CLAIM_COINC)
     d = sweep(ctx)
     (c_mi, u_mi, _), (c_sp, u_sp, each) = _maxima(ctx, d)
-    np_mi, np_sp, np_size = _numpy_maxima(ctx)
+    np_mi, np_sp, np_size = _numpy_maxima(ctx, d)
     diff, u = c_mi - c_sp, math.hypot(u_mi, u_sp)
-    decided = 2 * u <= DECIDE_GAIN
     ok = abs(diff) <= 2 * u
+    decided = not ok or (2 * u <= DECIDE_GAIN and d["mi"].shape[1] >= MIN_ROBOTS)
     return Outcome(
         _judged(ok and decided),
         claim=_CLAIM_COINC,
@@ -164,7 +171,7 @@ def mujoco_coincidence(ctx):
                   + ("" if decided else f", undecided: 2u = {2 * u:.3f} > {DECIDE_GAIN}")
                   + f". Numpy arena ({np_size}): MI argmax {np_mi:.3f}, spatial {np_sp:.3f}"),
         tolerance=f"|c_MI - c_S| <= 2 sqrt(u_MI^2 + u_S^2) (as fig3.coincidence), decided "
-                  f"only if that allowance <= {DECIDE_GAIN}",
+                  f"only if that allowance <= {DECIDE_GAIN} and >= {MIN_ROBOTS} robots",
         message="The spatial entropy needs long runs to fill the 10 x 10 grid; at short runs "
                 "it is limited by the distance covered, not by the exploration pattern.",
         values={"c_mi": c_mi, "c_spatial": c_sp, "difference": diff, "u_difference": u,
@@ -175,11 +182,10 @@ _CLAIM_AGREE = ("the robot's sensor MI agrees with the model dynamics (tanh map,
                 f"Gaussian noise sigma = {SIGMA}) below the peak (the robot in MuJoCo)")
 
 
-@check("fig3.mujoco.agreement", paper_ref=_REF, kind="extension", cost="fast",
+@check("fig3.mujoco.agreement", paper_ref=_REF, kind="extension", cost="quick",
+       requires=("mujoco",),
        title="Fig. 3 agreement of the MuJoCo robot's MI with the map below the peak")
 def mujoco_agreement(ctx):
-    if _missing():
-        return _not_installed(_CLAIM_AGREE)
     d = sweep(ctx)
     gains, exp, mod = d["gains"], d["mi"], d["model_mi"]
     i = int(np.argmax(exp.mean(axis=1)))
@@ -188,19 +194,23 @@ def mujoco_agreement(ctx):
     se = np.sqrt(S.se(exp) ** 2 + S.se(mod) ** 2)[sel]
     excess = dev - (AGREE_BIT + 3 * se)
     k = int(np.argmax(excess))
-    decided = bool(np.all(3 * se <= DECIDE_BIT))
     ok = bool(np.all(excess <= 0))
+    # a deviation beyond 0.05 bit + 3 SE is significant at any size; agreement inside a
+    # 3 SE wider than DECIDE_BIT is not evidence of agreement
+    decided = not ok or bool(np.all(3 * se <= DECIDE_BIT))
     return Outcome(
         _judged(ok and decided),
         claim=_CLAIM_AGREE,
         observed=(f"{_size_text(ctx)}: below the MuJoCo MI peak (c <= {gains[i]:g}) "
                   f"|MI robot - MI map| = {np.round(dev, 3).tolist()} bit (worst at c = "
                   f"{gains[sel][k]:g}: {dev[k]:.3f} vs allowance "
-                  f"{AGREE_BIT + 3 * se[k]:.3f})"
+                  f"{AGREE_BIT + 3 * se[k]:.3f}); numpy arena on the same gains, robots and "
+                  f"noise: {np.round(np.abs(d['np_mi'].mean(1) - mod.mean(1))[sel], 3).tolist()}"
+                  " bit"
                   + ("" if decided else f"; undecided: 3 SE up to {3 * se.max():.3f} > "
                                         f"{DECIDE_BIT} bit")),
         tolerance=f"|robot - model| <= {AGREE_BIT} bit + 3 SE at every gain up to the MI "
-                  f"maximum (as fig3.agreement), decided only if 3 SE <= {DECIDE_BIT} bit",
+                  f"maximum (as fig3.agreement); agreement counts only if 3 SE <= {DECIDE_BIT} bit",
         message="Below the peak the wheels follow the servo targets, so the sensor series is "
                 "the map's unless the 3-D body's servo lag or wheel slip changes it.",
         values={"dev_below_peak": dev.tolist(), "se_below_peak": se.tolist(),

@@ -12,6 +12,7 @@ REQUIRED_ROUTES = (
     "closed form", "fixed points", "transfer operator", "mean field", "simulator",
     "estimator: binned", "estimator: Gaussian", "estimator: KSG", "arena: physics",
     "arena: sensors", "arena: mass scaling", "learning rule", "sweep: seeding",
+    "mujoco: physics",  # issue 23
 )
 
 
@@ -47,6 +48,16 @@ def test_apply_fault_is_strict(tmp_path):
         M.apply_fault(f, tmp_path)
 
 
+def test_a_fault_whose_dependency_is_missing_is_left_out(monkeypatch):
+    monkeypatch.setitem(__import__("sys").modules, "mujoco", None)
+    f = M.Fault("needs mujoco", "test", "a.py", "y = 1", "y = 2", ("fig3.mujoco",),
+                ("mujoco",))
+    suite = M.run_suite([M.FAULTS[0], f], workers=1)
+    assert [r.fault.name for r in suite.results] == [M.FAULTS[0].name]
+    assert "mujoco not installed" in suite.left_out["needs mujoco"]
+    assert "[left out] needs mujoco" in suite.summary()
+
+
 def test_judging():
     f = M.FAULTS[0]
     base = {"eq1": "definition", "eq8": "definition"}
@@ -66,4 +77,4 @@ def test_every_planted_fault_is_caught(tmp_path):
     missed = [f"{r.fault.name}: {r.error or 'no verdict changed'}" for r in suite.results
               if not r.caught]
     assert not missed, suite.summary()
-    assert suite.caught == suite.planted == len(M.FAULTS)
+    assert suite.caught == suite.planted == len(M.FAULTS) - len(suite.left_out)
