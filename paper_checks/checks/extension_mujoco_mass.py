@@ -1,4 +1,5 @@
-"""Beyond the paper: Sec. 4.3's mass explanation on the robot in MuJoCo (issue 23).
+"""Beyond the paper: Sec. 4.3's mass explanation and Fig. 4's four gains on the robot in
+MuJoCo (issue 23).
 
 In the numpy 2-D arena the body mass acts almost only through the servo torque cap
 (Coulomb friction makes accelerations mass-independent).  In MuJoCo the mass also acts
@@ -12,6 +13,10 @@ the numpy arena on the same masses, gains, robots, noise and steps beside them.
 MuJoCo runs ~10^4 robot-steps/s, so the runs are far shorter than the paper's 600 000
 steps; each row names its size.  Where the criterion is missed at that size, the row is
 ``not-reproduced`` and says what would decide it (longer runs, more robots).
+
+``fig4.mujoco.trajectories`` judges Fig. 4's four gains (on the spot, covering,
+deadlocked) with :func:`.arena_figures.fig4_trajectories`' criteria, the numpy arena on
+the same runs beside it.
 
 The rows declare ``requires=("mujoco",)``: without mujoco they are skipped with the reason.
 """
@@ -146,3 +151,72 @@ def mujoco_mass_decay(ctx):
         message="Runs far shorter than the paper's: a miss here is decided only by longer "
                 "runs and more robots.",
         values={"mi": mi.tolist(), "decay": decay.tolist(), "numpy_decay": ndecay.tolist()})
+
+
+# -- Fig. 4's four gains on the MuJoCo robot ---------------------------------------------
+
+FIG4 = dict(quick=dict(n_steps=3_000, n_robots=2), paper=dict(n_steps=10_000, n_robots=3))
+
+
+def _fig4_runs(ctx):
+    sz = FIG4[ctx.mode]
+    seed = int(ctx.rng("fig4.mujoco").integers(2 ** 63))
+
+    def compute():
+        from predinfo_theory.arena import run
+        from predinfo_theory.arena.mujoco import run_mujoco
+
+        gains = np.asarray(S.FIG4_GAINS, float)
+        kw = dict(n_chains=sz["n_robots"], rng=seed, record_sensors=False, progress=False)
+        out = {}
+        for engine, r in (("mujoco", run_mujoco(gains, S.SIGMA, sz["n_steps"],
+                                                layout="shared", **kw)),
+                          ("numpy", run(gains, S.SIGMA, sz["n_steps"], **kw))):
+            for k, v in dict(cells=r.cells_visited(10), gyration=r.radius_of_gyration(),
+                             distance=r.distance(), deadlock=r.deadlock_fraction()).items():
+                out[f"{engine}_{k}"] = np.asarray(v)
+        return out
+
+    key = (ctx.mode, seed, str(ctx.out_dir), ctx.use_cache)
+    if key not in _SWEEPS:
+        g, r = len(S.FIG4_GAINS), sz["n_robots"]
+        _SWEEPS[key] = ctx.cached("fig4.mujoco", compute,
+                                  expect={"mujoco_cells": (g, r), "numpy_cells": (g, r)},
+                                  gains=list(S.FIG4_GAINS), seed=seed, **sz)
+    return _SWEEPS[key], sz
+
+
+def _fig4_judge(d, engine):
+    cells, rg, dead = (d[f"{engine}_{k}"].mean(axis=1) for k in ("cells", "gyration",
+                                                                  "deadlock"))
+    on_spot = bool(rg[0] == rg.min() and rg[0] < S.CELL and cells[0] == cells.min())
+    covers = bool(int(np.argmax(cells)) == 2 and int(np.argmax(rg)) in (1, 2))
+    deadlocked = bool(dead[3] == dead.max() and dead[3] > 0.2)
+    text = "; ".join(f"c={c}: {cells[k]:.1f} cells, gyration {rg[k]:.2f} m, deadlocked "
+                     f"{dead[k]:.3f}" for k, c in enumerate(S.FIG4_GAINS))
+    verdicts = ", ".join(f"{n} {'yes' if v else 'NO'}" for n, v in (
+        ("c=0.8 on the spot", on_spot), ("c=1.075 covers", covers),
+        ("c=1.15 deadlocked", deadlocked)))
+    return on_spot and covers and deadlocked, f"{text}. Judged: {verdicts}"
+
+
+@check("fig4.mujoco.trajectories", paper_ref="Fig. 4, Sec. 4.3 (beyond the paper: MuJoCo)",
+       kind="extension", cost="quick", requires=("mujoco",),
+       title="Fig. 4's four gains on the MuJoCo robot, beside the numpy arena")
+def mujoco_fig4(ctx):
+    d, sz = _fig4_runs(ctx)
+    ok, text = _fig4_judge(d, "mujoco")
+    _, ntext = _fig4_judge(d, "numpy")
+    return Outcome(
+        _judged(ok),
+        claim="c = 0.8 fluctuates on the spot; c = 1.075 (near the MI maximum) covers the "
+              "arena; c = 1.15 is caught in deadlocks (Fig. 4; the robot in MuJoCo)",
+        observed=(f"MuJoCo {len(S.FIG4_GAINS)} gains x {sz['n_robots']} robots x "
+                  f"{sz['n_steps']} steps{'' if ctx.paper_size else ' (--quick)'} (paper: "
+                  f"600 000), means over robots: {text}. Numpy arena, same runs: {ntext}"),
+        tolerance="as fig4.trajectories: on the spot the fewest cells and smallest radius "
+                  f"of gyration, below {S.CELL} m; covering the most cells; deadlocks the "
+                  "largest fraction of time in blocked spells >= 3 s, above 0.2",
+        message="Runs far shorter than the paper's: a miss here is decided only by longer "
+                "runs (cells and deadlock spells accumulate with time).",
+        values={k: v.mean(axis=1).tolist() for k, v in d.items()})
