@@ -241,13 +241,16 @@ def run_checks(*, mode: str = "paper", only: Iterable[str] | None = None,
     return sorted(results + pending, key=lambda r: sort_key(r.id))
 
 
-#: Rows that run on one core for over a minute at paper size and share nothing with the
-#: other rows (only each other's cached 2-D maxima): with the default executor they run in
-#: one worker process beside the rest, so the paper-size check keeps both cores busy
-#: (measured on 2 cores, serially: eq8.coupled.mi_maximum 74 s, eq8.coupled.rules 72 s of
-#: a 320 s run).  Their numbers do not depend on where they run (each row draws its own
-#: seeded streams).
-ALONGSIDE = ("eq8.coupled.mi_maximum", "eq8.coupled.rules")
+#: Rows that run on one core for a minute or more at paper size and share nothing with the
+#: other rows (only each other's cached maxima and sweeps): with the default executor they
+#: run in one worker process beside the rest, so the paper-size check keeps both cores busy
+#: (measured on 2 cores, serially: eq8.coupled.mi_maximum 74 s and eq8.coupled.rules 72 s
+#: of a 320 s run; the six MuJoCo rows 92 s of CPU, where the extra is installed).  Their
+#: numbers do not depend on where they run (each row draws its own seeded streams).
+ALONGSIDE = ("eq8.coupled.mi_maximum", "eq8.coupled.rules",
+             "fig3.mujoco.argmax", "fig3.mujoco.coincidence", "fig3.mujoco.agreement",
+             "fig4.mujoco.trajectories", "sec4.3.mujoco.mass_residence",
+             "sec4.3.mujoco.mass_decay")
 
 
 def _alongside(specs, cached, ctx) -> list[CheckSpec]:

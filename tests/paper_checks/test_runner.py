@@ -287,3 +287,10 @@ def test_alongside_rows_run_in_a_side_process_with_the_same_numbers(tmp_path, mo
     # resumed: the cached row is read back, no side process is needed for it
     again = {r.id: r for r in runner.run_checks(out_dir=tmp_path / "side", **kw)}
     assert again["eq10.error"].values == side["eq10.error"].values
+
+
+def test_alongside_names_registered_rows():
+    """A renamed row would silently fall back to the main loop: every ALONGSIDE id is a
+    registered check."""
+    ids = {s.id for s in runner.load_checks()}
+    assert set(runner.ALONGSIDE) <= ids, sorted(set(runner.ALONGSIDE) - ids)
