@@ -33,6 +33,7 @@ class Status(str, enum.Enum):
     APPROXIMATION = "approximation"
     REPRODUCED = "reproduced"
     NOT_REPRODUCED = "not-reproduced"
+    INCONCLUSIVE = "inconclusive"
     FAILED = "failed"
 
     def __str__(self) -> str:  # pragma: no cover - trivial
@@ -55,6 +56,10 @@ LEGEND: dict[Status, str] = {
                        "criterion on our measurements",
     Status.NOT_REPRODUCED: "a claim of the paper judged against measurements and "
                            "contradicted by them (a finding, not a failure)",
+    Status.INCONCLUSIVE: "a claim of the paper judged with a stated criterion whose data do "
+                         "not decide it (too short a run, a confound the model cannot "
+                         "remove, regimes not comparable): the row gives the reason and "
+                         "what would decide it",
     Status.FAILED: "the library itself is inconsistent (two routes disagree, a check "
                    "raised, an item has no check)",
 }

@@ -53,13 +53,18 @@ def seeds(ctx, check_id: str, n: int):
     return np.random.SeedSequence(ctx.rng(check_id).integers(2**63, size=4)).spawn(n)
 
 
-def judged(ok: bool, *, consistent: bool = True, met: Status = Status.REPRODUCED) -> Status:
+def judged(ok: bool, *, consistent: bool = True, met: Status = Status.REPRODUCED,
+           decided: bool = True) -> Status:
     """The status of a claim of the paper judged against a stated criterion.
 
     ``met`` (``reproduced``, or ``approximation`` for a stated range of validity) where the
-    criterion holds, ``not-reproduced`` where it does not; ``failed`` whatever ``ok`` is if
-    the library is not ``consistent`` (its own routes to the measured numbers disagree).
+    criterion holds, ``not-reproduced`` where it does not, ``inconclusive`` where the data
+    do not decide it (``decided`` false: too short a run, regimes not comparable; the row
+    must say why and what would decide it); ``failed`` whatever ``ok`` is if the library
+    is not ``consistent`` (its own routes to the measured numbers disagree).
     """
     if not consistent:
         return Status.FAILED
+    if not decided:
+        return Status.INCONCLUSIVE
     return met if ok else Status.NOT_REPRODUCED

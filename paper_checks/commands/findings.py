@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 START, END = "<!-- findings:start -->", "<!-- findings:end -->"
-JUDGED = ("not-reproduced", "reproduced", "erratum", "approximation", "extraction",
+JUDGED = ("not-reproduced", "inconclusive", "reproduced", "erratum", "approximation", "extraction",
           "definition", "failed")
 
 

@@ -50,15 +50,19 @@ def test_statuses_are_the_committed_findings(quick_run):
 
 @pytest.mark.slow
 def test_judged_rows_state_their_criterion_and_numbers(quick_run):
-    """A row judging the paper (reproduced / not-reproduced / approximation) states a
-    tolerance and carries numbers in its observed text."""
+    """A row judging the paper (reproduced / not-reproduced / inconclusive /
+    approximation) states a tolerance and carries numbers in its observed text; an
+    inconclusive row also says what would decide it."""
     import re
 
     _, rows = quick_run
     for r in rows:
-        if r.status in (Status.REPRODUCED, Status.NOT_REPRODUCED, Status.APPROXIMATION):
+        if r.status in (Status.REPRODUCED, Status.NOT_REPRODUCED, Status.INCONCLUSIVE,
+                        Status.APPROXIMATION):
             assert r.tolerance, r.id
             assert re.search(r"\d\.\d", r.observed), r.id
+        if r.status is Status.INCONCLUSIVE:
+            assert "would decide" in (r.message + r.observed), r.id
 
 
 @pytest.mark.slow
