@@ -19,7 +19,8 @@ from paper_checks.checks import _arena_sweep as S
 from paper_checks.checks._common import judged as _judged
 
 MASSES = (0.25, 1.0, 4.0)  # factors on the body mass 6.4 (wheels unchanged)
-GAINS = (1.0, 1.05, 1.1, 1.15, 1.2, 1.3)
+GAINS = (1.0, 1.05, 1.1, 1.15, 1.2, 1.3, 1.4, 1.5)  # up to 1.5: the x4 MI still rises at 1.3
+OFFSET = 0.1  # matched regimes: compare masses at this gain offset above each mass's own peak
 QUICK = dict(n_steps=10_000, n_robots=2)  # --quick
 PAPER = dict(n_steps=S.PAPER["n_steps"], n_robots=2)  # the paper's run length (the default)
 DECIMATE = 5  # sensor samples every 0.05 s for the mode analysis
@@ -63,7 +64,8 @@ def mass_task(mass_factor, gains, n_steps, n_robots, noise_seed, rng=None) -> di
             params=params, decimate=DECIMATE, record_poses=False, progress=False)
     frac, mean_s, cens = rotation_spells(r.sensors, r.dt * r.decimate)
     return dict(mi=r.mutual_information().mean(axis=-1), rot_frac=frac, rot_s=mean_s,
-                censored=cens, deadlock=r.deadlock_fraction())
+                censored=cens, deadlock=r.deadlock_fraction(),
+                body_mass=np.array(params.body_mass))
 
 
 def _mass_runs(ctx) -> dict:
@@ -87,7 +89,7 @@ def _mass_runs(ctx) -> dict:
 
     m, g, r = len(MASSES), len(GAINS), sz["n_robots"]
     expect = {"mi": (m, g, r), "rot_frac": (m, g, r), "rot_s": (m, g, r),
-              "censored": (m, g, r)}
+              "censored": (m, g, r), "body_mass": (m,)}
     d = ctx.cached("sec4.3.mass", compute, expect=expect, masses=list(MASSES),
                    gains=list(GAINS), seed=seed, **sz)
     return d, sz
@@ -98,82 +100,183 @@ def _size(sz):
             f"{sz['n_steps']} steps (common random numbers)")
 
 
+def half_drop(gains, curve):
+    """The gain above the peak of ``curve`` where it first falls below half its peak
+    (linear interpolation between grid points); ``nan`` if it never does on the grid."""
+    i = int(np.argmax(curve))
+    half = curve[i] / 2
+    for j in range(i + 1, len(gains)):
+        if curve[j] < half:
+            f = (curve[j - 1] - half) / (curve[j - 1] - curve[j])
+            return float(gains[j - 1] + f * (gains[j] - gains[j - 1]))
+    return float("nan")
+
+
 @check("sec4.3.faster_decay", paper_ref="Sec. 4.3, Fig. 3", kind="claim")
 def sec43_faster_decay(ctx):
+    # Issue 19: judged where the drop happens (the gain at which the MI falls below half its
+    # peak, per robot and per model chain, bootstrap over both), not by the mean difference
+    # over gains, which the gains where both curves sit at the floor dilute.
     d = S.sweep(ctx)
     gains = d["gains"]
-    exp, mod = d["mi"].mean(axis=-1), d["model_mi"]
-    i = int(np.argmax(exp.mean(1)))
+    robot, model = d["mi"].mean(axis=-1), d["model_mi"]  # (gain, robot), (gain, chain)
+    c_rob = np.array([half_drop(gains, robot[:, j]) for j in range(robot.shape[1])])
+    c_mod = np.array([half_drop(gains, model[:, j]) for j in range(model.shape[1])])
+    censored = bool(np.isnan(c_rob).any() or np.isnan(c_mod).any())
+    rng = ctx.rng("sec4.3.faster_decay")
+    nb = 4000
+    if censored:
+        delta = u = spacing = float("nan")
+    else:
+        bm = c_mod[rng.integers(0, c_mod.size, (nb, c_mod.size))].mean(1)
+        br = c_rob[rng.integers(0, c_rob.size, (nb, c_rob.size))].mean(1)
+        delta = float(c_mod.mean() - c_rob.mean())  # > 0: the robot's MI drops earlier
+        # u: the bootstrap sd, floored at a quarter of the grid spacing at the drop (the
+        # grid limits the resolution too: the convention of S.argmax_with_spread)
+        k = int(np.clip(np.searchsorted(gains, np.r_[c_rob, c_mod].mean()), 1, len(gains) - 1))
+        spacing = float(gains[k] - gains[k - 1])
+        u = max(float((bm - br).std()), spacing / 4)
+    decided = not censored and abs(delta) > 2 * u
+    ok = decided and delta > 0
+    # the earlier criterion, kept as information: mean of (model - robot) above the peak
+    i = int(np.argmax(robot.mean(1)))
     above = (np.arange(len(gains)) > i) & (gains <= 1.3 + 1e-9)
-    diff = (mod.mean(1) - exp.mean(1))[above]  # > 0: the robot's MI lies below the model's
-    se = np.sqrt(S.se(exp) ** 2 + S.se(mod) ** 2)[above]
-    mean_diff = float(diff.mean())
-    mean_se = float(np.sqrt((se ** 2).sum()) / diff.size)
-    ok = mean_diff > 3 * mean_se
+    diff = (model.mean(1) - robot.mean(1))[above]
     rows = ", ".join(f"c={c:g}: {x:+.3f}" for c, x in zip(gains[above], diff, strict=True))
+    verdict = ("the robot's MI drops earlier" if ok else "the robot's MI does NOT drop "
+               "earlier" if decided else "undecided")
     return Outcome(
-        _judged(ok),
+        _judged(ok, decided=decided),
         claim="the empirical MI decays faster above its maximum than the MI of the model "
               "dynamics (Fig. 3)",
-        observed=(f"{S.size_text(ctx, d)}: model MI - robot MI above the robot's peak "
-                  f"(c = {gains[i]:g}): {rows}; mean {mean_diff:+.3f} +- {mean_se:.3f} bit "
-                  f"({'the robot decays faster' if ok else 'the robot does NOT decay faster'})"),
-        tolerance="mean over the gains above the robot's MI maximum (up to c = 1.3) of "
-                  "(model - robot) > 3 SE; model = the tanh map run as long",
-        values={"gains_above": gains[above].tolist(), "model_minus_robot": diff.tolist(),
-                "mean": mean_diff, "se": mean_se})
+        observed=(f"{S.size_text(ctx, d)}: gain where the MI falls below half its peak, per "
+                  f"robot: {', '.join(f'{c:.3f}' for c in c_rob)}; per model chain: "
+                  f"{', '.join(f'{c:.3f}' for c in c_mod)}; model - robot = {delta:+.3f} +- "
+                  f"{u:.3f} (2u = {2 * u:.3f}): {verdict}. Model MI - robot MI "
+                  f"above the robot's peak (c = {gains[i]:g}): {rows}"),
+        tolerance="delta = mean c_half(model) - mean c_half(robot): decided when |delta| > "
+                  "2u (u: bootstrap sd over robots and chains, floored at a quarter of the "
+                  "gain spacing at the drop), reproduced when delta > 2u; c_half = the gain "
+                  "above the peak where the MI first falls below half its peak "
+                  "(interpolated); model = the tanh map run as long",
+        message=("Inconclusive: |delta| <= 2u (or a curve never halves on the grid); "
+                 "what would decide it: more robots and chains, a finer gain grid "
+                 "around the drop. " if not decided else "")
+        + "The earlier criterion (mean of model - robot > 3 SE over the gains above the "
+          "peak) is diluted by the gains where both curves sit at the floor and, in the "
+          "quick mode, by one robot in runs 50 x shorter than the paper's.",
+        values={"c_half_robot": c_rob.tolist(), "c_half_model": c_mod.tolist(),
+                "delta": delta, "u": u, "spacing": spacing, "gains_above": gains[above].tolist(),
+                "model_minus_robot": diff.tolist()})
+
+
+def matched(mi):
+    """Per mass the gain of its own MI peak (robot mean), the gain ``OFFSET`` above it, and
+    whether that regime is on the grid (the peak interior and peak + OFFSET <= the last
+    gain): masses are compared at the same offset from their own peak."""
+    g = np.asarray(GAINS)
+    curve = mi.mean(axis=2)  # (mass, gain)
+    peak = g[curve.argmax(axis=1)]
+    target = peak + OFFSET
+    on_grid = (peak < g[-1] - 1e-9) & (target <= g[-1] + 1e-9)
+    return curve, peak, target, on_grid
+
+
+def _masses_ok(d) -> bool:
+    """The runs are the masses the rows name: body mass of each run = factor x nominal."""
+    from predinfo_theory.arena import RobotParams
+
+    want = np.asarray(MASSES) * RobotParams().body_mass
+    return bool(np.allclose(np.asarray(d["body_mass"]).reshape(-1), want, rtol=1e-12))
+
+
+def _at(values, target):
+    """``values`` (mass, gain) interpolated at each mass's own ``target`` gain."""
+    g = np.asarray(GAINS)
+    return np.array([np.interp(t, g, v) for t, v in zip(target, values, strict=True)])
+
+
+_UNDECIDED = ("Inconclusive: at least one mass has its MI peak on the grid's edge or no gain "
+              f"{OFFSET} above it, so the masses cannot be compared in matched regimes. In "
+              "this arena the body mass acts almost only through the servo torque cap "
+              "(Coulomb friction makes accelerations mass-independent), so a heavier robot "
+              "moves into another regime (its MI peak shifts to larger c) instead of "
+              "stabilising the existing modes. What would decide it: gains far enough above "
+              "the heavy robot's own peak, or a model in which the mass acts through inertia "
+              "(rolling friction instead of Coulomb friction). ")
 
 
 @check("sec4.3.mass_residence", paper_ref="Sec. 4.3", kind="claim")
 def sec43_mass_residence(ctx):
     d, sz = _mass_runs(ctx)
-    g = np.asarray(GAINS)
-    sel = g >= C_ROT - 1e-9
-    res = d["rot_s"][:, sel].mean(axis=(1, 2))  # (mass,) mean spell in s at c >= C_ROT
-    frac = d["rot_frac"][:, sel].mean(axis=(1, 2))
-    cens = d["censored"][:, sel].mean(axis=(1, 2))
+    curve, peak, target, on_grid = matched(d["mi"])
+    spell = d["rot_s"].mean(axis=2)  # (mass, gain) mean rotational spell in s
+    res = _at(spell, target)
+    frac = _at(d["rot_frac"].mean(axis=2), target)
+    cens = _at(d["censored"].mean(axis=2), target)
+    decided = bool(on_grid.all())
     monotone = bool(np.all(np.diff(res) > 0))
     ratio = float(res[-1] / res[0]) if res[0] > 0 else float("inf")
     ok = monotone and ratio >= RATIO
-    rows = "; ".join(f"mass x{m:g}: mean rotational spell {r:.2f} s, {100 * f:.0f} % of the "
-                     f"time rotating, {100 * c:.0f} % of it in spells cut by the run's end"
-                     for m, r, f, c in zip(MASSES, res, frac, cens, strict=True))
+    i115 = GAINS.index(1.15)
+    rows = "; ".join(f"mass x{m:g}: MI peak at c = {p:g}, at c = {t:g}: mean rotational "
+                     f"spell {r:.2f} s, {100 * f:.0f} % of the time rotating, {100 * c:.0f} % "
+                     f"of it cut by the run's end{'' if og else ' (off the grid)'}"
+                     for m, p, t, r, f, c, og in zip(MASSES, peak, target, res, frac, cens,
+                                                     on_grid, strict=True))
     return Outcome(
-        _judged(ok),
+        _judged(ok, decided=decided, consistent=_masses_ok(d)),
         claim="the robot's rather large mass stabilizes any rotational mode against being "
               "switched by the noise: a heavier robot stays longer in a rotational mode",
-        observed=(f"{_size(sz)}, gains c >= {C_ROT}: {rows}; residence x{MASSES[-1]:g} / "
-                  f"x{MASSES[0]:g} = {ratio:.2f}, "
-                  f"{'increasing' if monotone else 'NOT increasing'} with the mass"),
-        tolerance=f"mean spell length increasing with the mass and x{MASSES[-1]:g}/"
+        observed=(f"{_size(sz)}, each mass at its own MI peak + {OFFSET}: {rows}; residence "
+                  f"x{MASSES[-1]:g} / x{MASSES[0]:g} = {ratio:.2f}, "
+                  f"{'increasing' if monotone else 'NOT increasing'} with the mass; at the "
+                  f"common gain c = 1.15: spells "
+                  + ", ".join(f"x{m:g} {v:.1f} s" for m, v in zip(MASSES, spell[:, i115],
+                                                                  strict=True))),
+        tolerance=f"matched regimes (each mass at its own MI peak + {OFFSET}; decided only if "
+                  f"every mass has its peak inside the grid {GAINS[0]}..{GAINS[-1]} and that "
+                  f"gain on it): mean spell increasing with the mass and x{MASSES[-1]:g}/"
                   f"x{MASSES[0]:g} >= {RATIO}; rotational mode: both wheel rates (smoothed "
                   f"over {SMOOTH * DECIMATE} steps) beyond {ROT_LEVEL} with opposite signs",
-        message="Body mass scaled with the wheels unchanged; the wheel load (hence the "
-                "traction limit) scales with the weight, the servo torque cap does not.",
-        values={"masses": list(MASSES), "residence_s": res.tolist(),
-                "rotating_fraction": frac.tolist(), "censored_fraction": cens.tolist(),
-                "ratio": ratio})
+        message=(_UNDECIDED if not decided else "")
+        + "Body mass scaled with the wheels unchanged (common random numbers); the wheel "
+          "load (hence the traction limit) scales with the weight, the servo torque cap "
+          "does not.",
+        values={"masses": list(MASSES), "peak": peak.tolist(), "target": target.tolist(),
+                "residence_s": res.tolist(), "rotating_fraction": frac.tolist(),
+                "censored_fraction": cens.tolist(), "ratio": ratio, "decided": decided})
 
 
 @check("sec4.3.mass_decay", paper_ref="Sec. 4.3", kind="claim")
 def sec43_mass_decay(ctx):
     d, sz = _mass_runs(ctx)
-    g = np.asarray(GAINS)
-    mi = d["mi"].mean(axis=2)  # (mass, gain)
-    peak = mi.argmax(axis=1)
-    decay = mi.max(axis=1) - mi[:, -1]  # from the peak down to the largest gain
+    curve, peak, target, on_grid = matched(d["mi"])
+    top = curve.max(axis=1)
+    decay = top - _at(curve, target)  # from each mass's own peak to OFFSET above it
+    decided = bool(on_grid.all())
     monotone = bool(np.all(np.diff(decay) > 0))
     ok = monotone and decay[-1] - decay[0] > 0.1
-    rows = "; ".join(f"mass x{m:g}: MI peak {mi[k].max():.2f} bit at c = {g[peak[k]]:g}, "
-                     f"{mi[k, -1]:.2f} bit at c = {g[-1]:g} (decay {decay[k]:.2f} bit)"
-                     for k, m in enumerate(MASSES))
+    i115 = GAINS.index(1.15)
+    rows = "; ".join(f"mass x{m:g}: MI peak {t:.2f} bit at c = {p:g}, decay {dc:.2f} bit by "
+                     f"c = {tg:g}{'' if og else ' (off the grid)'}"
+                     for m, t, p, dc, tg, og in zip(MASSES, top, peak, decay, target, on_grid,
+                                                    strict=True))
     return Outcome(
-        _judged(ok),
+        _judged(ok, decided=decided, consistent=_masses_ok(d)),
         claim="because of its mass the robot's MI decays faster above the peak (a heavier "
               "robot: a faster decay)",
         observed=(f"{_size(sz)}: {rows}; decay "
-                  f"{'increasing' if monotone else 'NOT increasing'} with the mass"),
-        tolerance=f"decay (MI peak - MI at c = {g[-1]:g}) increasing with the mass and "
-                  f"x{MASSES[-1]:g} - x{MASSES[0]:g} > 0.1 bit",
-        values={"masses": list(MASSES), "gains": list(GAINS), "mi": mi.tolist(),
-                "decay": decay.tolist()})
+                  f"{'increasing' if monotone else 'NOT increasing'} with the mass; MI at "
+                  "the common gain c = 1.15: "
+                  + ", ".join(f"x{m:g} {v:.2f} bit" for m, v in zip(MASSES, curve[:, i115],
+                                                                   strict=True))),
+        tolerance=f"matched regimes (decay = MI peak - MI at each mass's own peak + {OFFSET}; "
+                  f"decided only if every mass has its peak inside the grid and that gain "
+                  f"on it): decay increasing with the mass and x{MASSES[-1]:g} - "
+                  f"x{MASSES[0]:g} > 0.1 bit",
+        message=(_UNDECIDED if not decided else "")
+        + "Body mass scaled with the wheels unchanged (common random numbers); failed if "
+          "the runs' body masses are not the named factors x 6.4.",
+        values={"masses": list(MASSES), "gains": list(GAINS), "mi": curve.tolist(),
+                "peak": peak.tolist(), "decay": decay.tolist(), "decided": decided})

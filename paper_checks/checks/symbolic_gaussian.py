@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from paper_checks import check
+from paper_checks import Outcome, Status, check
 from paper_checks.checks._derived import DerivationCheck, derivation_row, register
 from paper_checks.checks._derived import row as _row
 from predinfo_theory import paper
@@ -110,17 +110,28 @@ def eq16_binned(ctx):
     est = Binned(bins=N_BINS, value_range=BIN_RANGE).estimate(x[:-1], x[1:])
     errs = np.append(reps - exact, est - exact)
     ok = independent and bool(np.all(np.abs(errs) < 0.02))
-    return _row("eq16", f"the integral in eq. (16) replaced by the Riemann sum over {N_BINS} bins "
-                "(Sec. 4.2)", extra_ok=ok,
-                extra=f"the exact {N_BINS}-bin limit of x' = tanh(cx) + xi (transfer operator, c = "
-                      f"{c}, sigma = {sigma}) is {exact:.4f} bit; 4 sweep replicates of "
-                      f"{n} steps (streamed estimator) differ from it by "
-                      + ", ".join(f"{e:+.4f}" for e in errs[:-1])
-                      + f" bit (replicates independent: {independent}); the Binned estimator "
-                        f"on a run of {2 * n} steps by {errs[-1]:+.4f} bit",
-                tolerance="each |difference| < 0.02 bit; replicates pairwise different",
-                values={"exact_binned": exact, "replicate_errors": errs[:-1].tolist(),
-                        "binned_error": float(errs[-1]), "independent": independent})
+    # Issue 19: a definition row, not "verified": it checks that the 30-bin estimator of
+    # Sec. 4.2's procedure converges to the library's own 30-bin limit (an implementation
+    # check), not a derivation of a printed form.
+    d = derive("eq16")
+    return Outcome(
+        Status.DEFINITION if ok and d.agrees else Status.FAILED,
+        claim=f"the MI of Sec. 4.2 is estimated by the plug-in of eq. (16) over {N_BINS} bins "
+              f"on {list(BIN_RANGE)} (the integral replaced by a sum over bins)",
+        observed=f"the exact {N_BINS}-bin limit of x' = tanh(cx) + xi (transfer operator, c = "
+                 f"{c}, sigma = {sigma}) is {exact:.4f} bit; 4 sweep replicates of "
+                 f"{n} steps (streamed estimator) differ from it by "
+                 + ", ".join(f"{e:+.4f}" for e in errs[:-1])
+                 + f" bit (replicates independent: {independent}); the Binned estimator "
+                   f"on a run of {2 * n} steps by {errs[-1]:+.4f} bit",
+        tolerance="each |difference| < 0.02 bit (bias < 0.005 bit plus > 3.5 sd of a "
+                  "1e5-step run); replicates pairwise different",
+        message="Implementation check of the estimation procedure of Sec. 4.2 (a modelling "
+                "choice of the paper: 30 bins, the values outside clamped to the edge bins): "
+                "the streamed and the batch 30-bin estimators converge to the exact 30-bin "
+                "limit of the transfer operator. Eq. (16) itself is judged by eq16.",
+        values={"exact_binned": exact, "replicate_errors": errs[:-1].tolist(),
+                "binned_error": float(errs[-1]), "independent": independent})
 
 
 @check("eq17", paper_ref="Eq. (17), Sec. 3.2 (lost)")
@@ -143,7 +154,15 @@ def eq17(ctx):
                 values={"max_abs_diff_bits": worst})
 
 
-def _entropy_row(pid, claim, integrand):
+#: issue 19: for the lost entropies the row gives the correct (bits) form, not a "likely
+#: reading" of a text we do not have
+_CORRECT_FORM = ("The row states the correct form in bits; given App. A.2 and A.3 (which "
+                 "print these entropies with the nats constants '+1/2' and '+1' for "
+                 "log2(e)/2 and log2(e)), the lost printed forms probably carried the same "
+                 "constants.")
+
+
+def _entropy_row(pid, claim, integrand, message=""):
     from predinfo_theory.quadrature import linear_channel_expectation as E
     from predinfo_theory.quadrature import linear_channel_log_densities
 
@@ -156,14 +175,15 @@ def _entropy_row(pid, claim, integrand):
     worst = max(errs)
     return derivation_row(d, claim, extra_ok=worst < 1e-8,
                           extra=f"scipy dblquad agrees to {worst:.1e} bits",
-                          tolerance="exact (sympy); numeric 1e-8 bits",
+                          tolerance="exact (sympy); numeric 1e-8 bits", message=message,
                           values={"max_abs_diff_bits": worst})
 
 
 @check("eq18", paper_ref="Eq. (18), Sec. 3.2 / App. A (lost)")
 def eq18(ctx):
     return _entropy_row("eq18", "(lost) H(X) = 1/2 log2(2 pi e sigma^2/(1-c^2))",
-                        lambda l13, l14: lambda xn, xo: -l13(xo) / math.log(2))
+                        lambda l13, l14: lambda xn, xo: -l13(xo) / math.log(2),
+                        message=_CORRECT_FORM)
 
 
 @check("eq19", paper_ref="Eq. (19), Sec. 3.2 / App. A (lost)")
@@ -176,7 +196,8 @@ def eq19(ctx):
 def eq20(ctx):
     return _entropy_row(
         "eq20", "(lost) H(X_{t+1},X_t) = log2(2 pi e sigma^2) - 1/2 log2(1-c^2)",
-        lambda l13, l14: lambda xn, xo: -(l14(xn, xo) + l13(xo)) / math.log(2))
+        lambda l13, l14: lambda xn, xo: -(l14(xn, xo) + l13(xo)) / math.log(2),
+        message=_CORRECT_FORM)
 
 
 @check("eq32", paper_ref="Eq. (32), App. A.1-A.2 (lost)")

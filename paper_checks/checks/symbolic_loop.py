@@ -20,7 +20,6 @@ from paper_checks.checks._derived import (
     derivation_row,
     measured_row,
     observed_of,
-    status_of,
 )
 from paper_checks.checks._derived import row as _row
 from predinfo_theory import paper, simulate_loop, simulate_map
@@ -346,16 +345,32 @@ def eq10(ctx):
 
 @check("eq10.intermediate", paper_ref="Eq. (10), Sec. 2.3 (text before it)")
 def eq10_intermediate(ctx):
+    # Issue 19: the text is readable.  Under its own flattening rule (a superscript becomes
+    # a trailing digit, as in "z3/3" one line earlier) "x = cx- (cx/3)3" is x = cx - (cx/3)^3;
+    # flattening does not move "/3" into the parenthesis.  So the printed intermediate
+    # equation is wrong (an erratum), and (cx)^3/3, the truncated series, is the correction.
     d = derive("eq10.intermediate")
     root = d.steps["positive root of the literal reading"]
-    return Outcome(status_of(d), claim="x = cx - (cx/3)^3 (as extracted: 'x = cx− (cx/3)3')",
-                   observed=observed_of(d, f"the literal reading's root would be {root}"),
+    ratio = sp.simplify(root / d.printed["eq10"]) if root is not None else sp.nan
+    shown = (d.agrees and bool(ratio.is_number) and not d.steps["literal reading is the series"]
+             and not d.steps["literal reading gives eq. 10"])
+    size = f"{float(ratio) - 1:+.0%}" if shown else "?"
+    return Outcome(Status.ERRATUM if shown else Status.FAILED,
+                   claim="x = cx - (cx/3)^3 (printed 'x = cx− (cx/3)3', the superscript "
+                         "flattened as in 'z3/3' one line earlier)",
+                   observed=(f"printed form shown wrong: x = cx - (cx/3)^3 is not the cubic "
+                             f"truncation of x = tanh(cx) and its positive root is {root} = "
+                             f"{ratio} x eq. (10) ({size} at every c); corrected: "
+                             f"x = cx - (cx)^3/3, whose root is the printed eq. (10) "
+                             f"({d.steps['reading (cx)^3/3 gives eq. 10']}); "
+                             + observed_of(d)),
                    tolerance=EXACT,
-                   message="Extraction: the row shows which reading of the garbled text is "
-                           "consistent with the Taylor expansion and eq. (10); it claims "
-                           "nothing about the printed paper. " + d.note,
+                   message="Erratum in the intermediate line only: eq. (10) itself is right "
+                           "and nothing downstream uses the printed intermediate form. "
+                           + d.note,
                    values={"literal_gives_eq10": bool(d.steps["literal reading gives eq. 10"]),
-                           "alt_gives_eq10": bool(d.steps["reading (cx)^3/3 gives eq. 10"])})
+                           "alt_gives_eq10": bool(d.steps["reading (cx)^3/3 gives eq. 10"]),
+                           "literal_root_over_eq10": float(ratio) if shown else None})
 
 
 @check("eq10.error", paper_ref="Eq. (10), Sec. 2.3")
