@@ -187,21 +187,29 @@ def fig3_argmax(ctx):
         values={"c_mi": c_mi, "u_mi": u_mi, "offset": off, "per_robot_mi": each_mi.tolist()})
 
 
+COINCIDE_MARGIN = 0.025  # in c: one step of the paper-size gain grid near the maximum
+
+
 @check("fig3.coincidence", paper_ref="Fig. 3 caption", kind="claim", cost="fast")
 def fig3_coincidence(ctx):
     d = S.sweep(ctx)
     (c_mi, u_mi, _), (c_sp, u_sp, each_sp) = _maxima(ctx, d)
     diff, u = c_mi - c_sp, math.hypot(u_mi, u_sp)
-    ok = abs(diff) <= 2 * u
+    # issue 19: a fixed equivalence margin (|diff| + 2u <= MARGIN), so noisier data can only
+    # make the claim harder to meet, never easier (a tolerance of 2u widened with the noise)
+    ok = abs(diff) + 2 * u <= COINCIDE_MARGIN
     return Outcome(
         _judged(ok),
         claim="the position of the MI maximum agrees nearly exactly with the maximum of the "
               "spatial entropy",
         observed=(f"{S.size_text(ctx, d)}: MI argmax {c_mi:.3f} +- {u_mi:.3f}, spatial-entropy "
                   f"argmax {c_sp:.3f} +- {u_sp:.3f} (per robot {np.round(each_sp, 3).tolist()})"
-                  f"; difference {diff:+.3f} +- {u:.3f} ({abs(diff) / u:.1f} u)"),
-        tolerance="|c_MI - c_S| <= 2 sqrt(u_MI^2 + u_S^2) (bootstrap over robots, as "
-                  "fig3.argmax)",
+                  f"; difference {diff:+.3f} +- {u:.3f} ({abs(diff) / u:.1f} u): |diff| + 2u = "
+                  f"{abs(diff) + 2 * u:.3f} ({'within' if ok else 'OUTSIDE'} the margin "
+                  f"{COINCIDE_MARGIN})"),
+        tolerance=f"equivalence: |c_MI - c_S| + 2u <= {COINCIDE_MARGIN} in c, u = "
+                  "sqrt(u_MI^2 + u_S^2) (bootstrap over robots, as fig3.argmax); 'nearly "
+                  "exactly' read as one grid step of the paper-size sweep",
         values={"c_mi": c_mi, "u_mi": u_mi, "c_spatial": c_sp, "u_spatial": u_sp,
                 "difference": diff, "u_difference": u, "per_robot_spatial": each_sp.tolist()})
 
@@ -248,7 +256,7 @@ def fig3_agreement(ctx):
                 "se_below_peak": se.tolist()})
 
 
-@check("fig3.entropies", paper_ref="Fig. 3, Sec. 4.3", kind="claim", cost="fast")
+@check("fig3.entropies", paper_ref="Fig. 3, Sec. 4.3", kind="extension", cost="fast")
 def fig3_entropies(ctx):
     d = S.sweep(ctx)
     gains = d["gains"]
@@ -277,9 +285,9 @@ def fig3_entropies(ctx):
                    "the marginal of X_t)",
         tolerance=f"each curve within {AGREE_BIT} bit + 3 SE of the map simulation's at every "
                   "gain up to the experiment's MI maximum",
-        message="The paper shows these curves without a statement of its own; they are judged "
-                "by the claim of the text that the model accounts for most of the empirical "
-                "behaviour.",
+        message="Extension (issue 19): the paper shows these curves without a statement of its "
+                "own, so the row is not counted among the paper's claims; it compares them "
+                "with the model as fig3.agreement does the MI.",
         values=vals)
 
 

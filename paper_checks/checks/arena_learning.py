@@ -76,10 +76,12 @@ def sec5_arena(ctx):
                   + ", ".join(f"{k} {'yes' if v else 'NO'}" for k, v in checks.items())),
         tolerance=f"|c_learned - c_S| <= {GAP}, spatial entropy at c_learned >= {H_FRACTION} "
                   f"x its maximum and deadlock fraction < {DEADLOCK} (sweep interpolated)",
-        message=f"Whether the rule stops at {C_PRINTED} on the robot is judged in "
-                f"sec5.arena.stationary; whether {C_PRINTED} lies in the region of the "
-                "experiments' bifurcation point in sec5.bifurcation.",
-        values={"c_learned": c_end, "c_spatial_max": c_s, "h_fraction": frac,
+        message=f"Same finding as sec5.bifurcation (the rule stops near {C_PRINTED}, about "
+                "0.13 above the MI maximum), seen in the arena; not an independent "
+                f"contradiction. Whether the rule stops at {C_PRINTED} on the robot is judged "
+                "in sec5.arena.stationary.",
+        values={"same_finding_as": "sec5.bifurcation",
+                "c_learned": c_end, "c_spatial_max": c_s, "h_fraction": frac,
                 "deadlock_at_learned": dead_at, "deadlock_c1.15": float(dead_c[k115]),
                 "h_learned_measured": float(np.mean(d["h"]))})
 
@@ -127,5 +129,15 @@ def sec5_bifurcation(ctx):
                   f" bimodal onset {onset:.4f}"),
         tolerance=f"|{C_PRINTED} - c_MI(experiment)| <= {GAP} + 2u (the vicinity criterion of "
                   "sec5.vicinity, widened by the argmax uncertainty)",
+        message=(f"ONE FINDING, shared with sec5.vicinity and sec5.arena (which refer to it): "
+                 f"the rule's stationary point {c_star:.3f} lies about "
+                 f"{c_star - c_model:.2f} above the MI maximum ({c_model:.3f} in the model at "
+                 f"sigma = {SIGMA}). The 'effective bifurcation point' was defined in Sec. 2.4, "
+                 f"which is lost; the paper's own experimental maximum {C_MI} is already "
+                 f"{c_star - C_MI:.3f} from {c_star:.3f}; by sec5.small_noise sigma = {SIGMA} "
+                 "is itself 'small noise', where the paper says the rule 'is not correct'; and "
+                 "the paper never reports running the rule on the robot (the claim is implied), "
+                 "while its Fig. 4 shows the robot deadlocked at c = 1.15, which supports the "
+                 "finding."),
         values={"c_star": c_star, "c_mi_experiment": c_mi, "u": u_mi,
                 "c_mi_model": c_model, "bimodal_onset": onset})

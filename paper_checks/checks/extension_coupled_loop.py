@@ -192,11 +192,14 @@ def mi_maximum_families(ctx):
             wc, wd, wv, _, _, _ = d[f"{fam}_wheel_max"]
             ok &= err < 1e-6
             (_, c_hi), (_, d_hi) = _ranges(ctx, fam)
-            edge = " (at the range edge)" if (c >= c_hi - 1e-3 or dd >= d_hi - 1e-3) else ""
+            at_edge = c >= c_hi - 1e-3 or dd >= d_hi - 1e-3
+            edge = " (on the search box's edge: a LOWER BOUND of the family's maximum)" \
+                if at_edge else ""
             parts.append(f"{fam}: total max {tot:.4f} at (c, d) = ({c:.3f}, {dd:.3f}){edge} "
                          f"[{tot - 2 * diag.mi:+.4f} vs diagonal], wheel max {wv:.4f} at "
                          f"({wc:.3f}, {wd:.3f}) [{wv - diag.mi:+.4f}]")
             vals[str(s)][fam] = {"total_max": tot, "c": c, "d": dd, "grid_error": err,
+                                 "lower_bound": bool(at_edge),
                                  "wheel_max": wv, "wheel_c": wc, "wheel_d": wd}
         table.append("; ".join(parts))
     rel = _figure(ctx, data)
@@ -210,9 +213,10 @@ def mi_maximum_families(ctx):
                   " d in [0, 2]) and Nelder-Mead (xatol 1e-3, on the scan "
                   "grids, errors <= 2e-5 bit); refinement error of the total MI "
                   "at each maximiser < 1e-6 bit",
-        message="Total = I(X_{t+1}; X_t) of the 2-D process, wheel = I(X_{1,t+1}; X_{1,t}) "
-                "(both wheels alike in these families). Values at the maximisers come from "
-                "the default grids with refinement.",
+        message="A maximum on the search box's edge is reported as a lower bound, not as the "
+                "family's maximum. Total = I(X_{t+1}; X_t) of the 2-D process, wheel = "
+                "I(X_{1,t+1}; X_{1,t}) (both wheels alike in these families). Values at the "
+                "maximisers come from the default grids with refinement.",
         artefacts=(rel,),
         values=vals,
     )
@@ -265,6 +269,9 @@ def rules_vs_maximum(ctx):
         c, d, _, tot, _, _ = fam[f"{f}_mi_max"]
         cands.append((float(tot), loop_controller(f, c, d)))
     mi_star, C_star = max(cands, key=lambda t: t[0])
+    box = (np.abs(np.asarray(C_star)) >= 1.5 - 1e-3).any() or any(
+        (fam[f"{f}_mi_max"][0] >= _ranges(ctx, f)[0][1] - 1e-3
+         or fam[f"{f}_mi_max"][1] >= _ranges(ctx, f)[1][1] - 1e-3) for f in _FAMILIES)
     from predinfo_theory import mi_maximum
 
     diag = mi_maximum(sigma, c_range=(0.5, 2.5))
@@ -302,9 +309,13 @@ def rules_vs_maximum(ctx):
         tolerance="a rule climbs if every run from the starts ends (mean C over the last "
                   "half) with MI lost <= 0.05 bit and none diverges; gap in C is the "
                   "Frobenius distance modulo the symmetries of the MI",
-        message="not-reproduced here is a finding about the rules (their fixed points are "
-                "not the exact maximiser of the nonlinear loop), not a library failure.",
-        values={"sigma": sigma, "mi_star": mi_star, "C_star": C_star, "rules": vals},
+        message=("The reference maximum touches a search box's edge, so it is a LOWER BOUND of "
+                 "the maximum and 'MI lost' a lower bound of the loss. " if box else
+                 "The reference maximum is interior to every search box. ")
+        + "not-reproduced here is a finding about the rules (their fixed points are not the "
+          "exact maximiser of the nonlinear loop), not a library failure.",
+        values={"sigma": sigma, "mi_star": mi_star, "C_star": C_star, "rules": vals,
+                "reference_is_lower_bound": bool(box)},
     )
 
 

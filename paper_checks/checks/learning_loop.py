@@ -215,11 +215,15 @@ def sec5_vicinity(ctx):
                   " exact maximum to 1e-5 and rule vs eps -> 0 limit within 3e-3 + 4 SE (else "
                   "failed)",
         artefacts=(rel,),
-        message=(f"The learned c rises slowly with sigma ({d['c_rule'][0]:.3f} at sigma = "
+        message=("Same finding as sec5.bifurcation (the rule's stationary point lies about "
+                 "0.13 above the MI maximum), here in the model; not an independent "
+                 "contradiction. "
+                 f"The learned c rises slowly with sigma ({d['c_rule'][0]:.3f} at sigma = "
                  f"{sig[0]:g} -> {d['c_rule'][-1]:.3f} at {sig[-1]:g}) while the MI maximum "
                  f"moves from {d['c_max'][0]:.3f} to {d['c_max'][-1]:.3f}."),
         values={**{k2: np.asarray(v).tolist() for k2, v in d.items()},
                 "sigma_from_grid": s_from, "sigma_from": s_interp,
+                "same_finding_as": "sec5.bifurcation",
                 "near_at_paper_sigma": here})
 
 
@@ -232,15 +236,20 @@ def sec5_vicinity_moderate(ctx):
     where = sig[near & moderate]
     ok_num, num_text = _numerics_ok(d)
     status = _judged(bool(where.size), consistent=ok_num)
+    s_interp = sigma_from(d)
+    holds = (f"the vicinity holds for sigma >~ {s_interp:.2f} (interpolated); whether that "
+             "is 'moderate' is left to the reader"
+             if s_interp is not None else "the vicinity holds at no sigma of the grid")
     return Outcome(
         status, claim="this might be appropriate for some moderate noise",
-        observed=(f"vicinity (|gap| <= {GAP}, MI loss <= {MI_LOSS} bit) holds for sigma in "
-                  f"{where.tolist()} of the moderate range sigma <= {MODERATE} "
+        observed=(f"{holds}; vicinity (|gap| <= {GAP}, MI loss <= {MI_LOSS} bit) holds for "
+                  f"sigma in {where.tolist()} of the moderate range sigma <= {MODERATE} "
                   f"(grid {sig[moderate].tolist()}); " + "; ".join(
                       f"sigma={s:g}: gap {g:+.3f}, loss {q:.3f} bit"
                       for s, g, q in zip(sig, gap, loss, strict=True)) + f"; {num_text}"),
         tolerance=f"the vicinity criterion met at some sigma <= {MODERATE} of the grid",
-        values={"sigma_near": where.tolist(), "gap": gap.tolist(), "loss": loss.tolist()})
+        values={"sigma_near": where.tolist(), "gap": gap.tolist(), "loss": loss.tolist(),
+                "sigma_from": s_interp})
 
 
 @check("sec5.small_noise", paper_ref="Sec. 5", kind="claim")
@@ -344,6 +353,9 @@ def sec5_eps_speed(ctx):
         message=(f"The learned value {'does not depend' if spread <= tol else 'DEPENDS'} on "
                  f"eps (spread {spread:.4f} vs {tol:.4f}); the time to learn "
                  f"{'scales' if tau_ratio <= 1.5 else 'does NOT scale'} as 1/eps (eps t_reach "
-                 f"within a factor {tau_ratio:.2f})."),
+                 f"within a factor {tau_ratio:.2f}). Only constant eps is tested here; eps "
+                 "of eq. (34) taken at the current state moves the endpoint (row "
+                 "A.4.eps_direction gives both, from the exact stationary density): the "
+                 "claim holds exactly only with eps taken at the fixed point."),
         values={"eps": levels.tolist(), "c_mean": m_by.tolist(), "eps_t_reach": tau.tolist(),
                 "c_std": [float(d["std"][eps == e].mean()) for e in levels]})

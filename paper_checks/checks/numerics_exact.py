@@ -15,6 +15,7 @@ import numpy as np
 from paper_checks import Outcome, Status, check
 from paper_checks.checks._common import argmax_refined, largest_below, smallest_above
 from paper_checks.checks._common import judged as _judged
+from paper_checks.checks._routes import c_eff_quadrature as _c_eff_quadrature
 from paper_checks.plotting import pyplot, savefig
 from predinfo_theory import paper
 
@@ -145,26 +146,6 @@ def _figure(ctx, curves):
     return rel
 
 
-def _c_eff_quadrature(c: float, sigma: float) -> float:
-    """c_eff of eqs. (27)-(28) by a route independent of :mod:`predinfo_theory.meanfield`:
-    k = c E[tanh(c x)/(c x)], x ~ N(0, sigma^2/(1 - k^2)) (eq. 13 at k), by 80-point
-    Gauss-Hermite quadrature and a bracketing root on the largest root in (0, 1)."""
-    from scipy.optimize import brentq
-
-    t, w = np.polynomial.hermite_e.hermegauss(80)
-    w = w / w.sum()
-
-    def f(k):
-        z = c * math.sqrt(sigma * sigma / (1 - k * k)) * t
-        gam = np.where(np.abs(z) < 1e-12, 1.0, np.tanh(z) / np.where(z == 0, 1, z))
-        return c * float(np.dot(w, gam)) - k
-
-    ks = np.linspace(0.0, 1 - 1e-9, 400)
-    vals = np.array([f(k) for k in ks])
-    up = np.flatnonzero(np.sign(vals[:-1]) != np.sign(vals[1:]))
-    return float(brentq(f, ks[up[-1]], ks[up[-1] + 1], xtol=1e-14)) if up.size else 0.0
-
-
 MF_SIGMAS = (0.02, SIGMA, 0.1, 0.2)
 
 
@@ -240,10 +221,14 @@ def eq28_meanfield_error(ctx):
 @check("eq28.validity", paper_ref="Sec. 3.3, after Eq. (28)", kind="claim", cost="fast",
        title="the stated range of the mean field: 'valid approximately even for c >~ 1'")
 def eq28_validity(ctx):
-    stats, _, _, _ = _meanfield(ctx)
+    stats, curves, cs, _ = _meanfield(ctx)
     v = stats[SIGMA]
     errs = {1.0: v["err_at_c1"], 1.05: v["err_at_c1.05"]}
     ok = all(abs(e) <= MF_TOL for e in errs.values())
+    ex, mf = curves[SIGMA]["exact"], curves[SIGMA]["meanfield"]
+    at = {c: int(np.argmin(np.abs(cs - c))) for c in (1.0, 1.05, 1.1)}  # relative errors
+    rel = {c: float((mf - ex)[k] / ex[k]) for c, k in at.items()}
+    mf_monotone = bool(np.all(np.diff(mf) > 0))
     others = "; ".join(f"sigma={s}: err(c=1) = {w['err_at_c1']:+.3f}, err(1.05) = "
                        f"{w['err_at_c1.05']:+.3f}" for s, w in stats.items() if s != SIGMA)
     return Outcome(
@@ -251,11 +236,21 @@ def eq28_validity(ctx):
         claim="the mean-field MI (28) is valid approximately even for c >~ 1",
         observed=(f"sigma = {SIGMA} (the paper's): mean field - exact MI = {errs[1.0]:+.3f} "
                   f"bit at c = 1 and {errs[1.05]:+.3f} bit at c = 1.05 "
-                  f"({'within' if ok else 'OUTSIDE'} {MF_TOL} bit); it holds to {MF_TOL} bit "
-                  f"only up to c = {v['c_within_0.1bit']}. Other noise: {others}"),
+                  f"({'within' if ok else 'OUTSIDE'} {MF_TOL} bit); relative errors "
+                  + ", ".join(f"{100 * r:+.0f} % at c = {c:g}" for c, r in rel.items())
+                  + "; the mean-field MI "
+                  + ("rises monotonically on" if mf_monotone else "is not monotone on")
+                  + f" [{cs[0]:g}, {cs[-1]:g}]"
+                  + (" (no maximum)" if mf_monotone else "")
+                  + f"; it holds to {MF_TOL} bit only up to c = {v['c_within_0.1bit']}. "
+                  f"Other noise: {others}"),
         tolerance=f"|error| <= {MF_TOL} bit (the approximation row's tolerance) at c = 1 and "
                   f"1.05 for sigma = {SIGMA}",
-        values={"err_sigma0.06": {str(k): e for k, e in errs.items()},
+        message="0.1 bit absolute is stricter than the paper's 'crude approximation' (Sec. "
+                "3.3); under any reading the mean-field curve has no maximum where the exact "
+                "MI has one.",
+        values={"err_sigma0.06": {str(k): e for k, e in errs.items()}, "meanfield_monotone":
+                mf_monotone, "rel_err_sigma0.06": {str(k): e for k, e in rel.items()},
                 "c_within_0.1bit": {str(s): w["c_within_0.1bit"] for s, w in stats.items()}})
 
 

@@ -1,10 +1,9 @@
 """Simulation routes for the linear channel and the noisy tanh map, eqs (13)-(17), A.1, Sec. 4.2.
 
-Every number here comes from :mod:`predinfo_theory.simulate` (vectorised chains with their
-own random streams) measured by the estimators of :mod:`predinfo_theory.information` and
-compared with closed forms or with the exact transfer-operator numerics of
-:mod:`predinfo_theory.transfer`.  Tolerances are multiples of the sampling standard
-deviation, stated with each row.
+Every number comes from :mod:`predinfo_theory.simulate` (vectorised chains, own streams)
+measured by the estimators of :mod:`predinfo_theory.information` and compared with closed
+forms or the exact numerics of :mod:`predinfo_theory.transfer`; tolerances are multiples
+of the sampling sd, stated with each row.
 """
 
 from __future__ import annotations
@@ -367,6 +366,12 @@ def sec42_convergence(ctx):
     fast_mixing = np.array(taus) < n_steps / 100  # the run sees many mode switches
     judged = med_limit[fast_mixing]
     ok = bool(judged.size and np.all((judged >= lo) & (judged <= hi)))
+    meds = {t: np.median(_first_stay(n, est, limit[None, :, None], t), axis=1)[fast_mixing]
+            for t in (0.005, 0.01, 0.02)}
+    sens = {(t, w): bool(m.size and np.all((m >= 10**(5 - w)) & (m <= 10**(6 + w))))
+            for t, m in meds.items() for w in (0.0, 0.5, 1.0)}
+    sens_text = "; ".join(f"tol {t:g} bit, widening {w:g} decade: {'met' if v else 'NOT met'}"
+                          for (t, w), v in sens.items())
     rows = [f"c={c}: median steps to stay within {tol} bit of the exact binned limit "
             f"{ml:.3g} (runs: {np.min(tl):.3g}-{np.max(tl):.3g}; inf = not within 1e6), of "
             f"the run's own final value {mf:.3g}; mean final - limit {np.mean(f) - li:+.4f} "
@@ -387,7 +392,9 @@ def sec42_convergence(ctx):
                 "steps.  "
                 "Median steps to converge by c: "
                 + ", ".join(f"{c}: {m:.3g}" for c, m in zip(gains, med_limit, strict=True))
-                + "; mixing time from " + f"{min(taus):.3g} to {max(taus):.3g} steps.",
+                + "; mixing time from " + f"{min(taus):.3g} to {max(taus):.3g} steps. "
+                + f"Sensitivity of the verdict to its two free choices: {sens_text}.",
         values={"gains": list(gains), "judged": fast_mixing.tolist(),
                 "median_steps_to_final": med_final.tolist(),
-                "median_steps_to_limit": med_limit.tolist(), "mixing_time": taus})
+                "median_steps_to_limit": med_limit.tolist(), "mixing_time": taus,
+                "sensitivity": {str(k): v for k, v in sens.items()}})  # (tol, widening)

@@ -100,6 +100,9 @@ def a4_total(ctx):
                  f"vs finite differences of linear_gain: max err {fd_err:.1e}; "
                  f"ascent from c = 1.6 / 0.6 ends at {ends[0]:.4f} / {ends[1]:.4f}",
         tolerance="sign exact (sympy); finite differences 1e-6; ascent ends within 0.005 of 1",
+        message="A slip of the paper: App. A.4 writes 'gradient descent', but the rule (29) is "
+                "Delta c = +eps0 dI/dc, an ascent of I (eq29); the row runs the ascent, and a "
+                "descent would drive c away from the BP. " + d.note,
         values={"max_total_dLdc": float(vals.max()), "fd_err": fd_err, "ascent_ends": ends})
 
 

@@ -53,9 +53,16 @@ def render(doc: dict) -> str:
         sel = [r for r in rows if r.status.value == status]
         if not sel:
             continue
-        out += ["", f"**{status}** ({len(sel)}):", "", "| id | claim | measured |", "|---|---|---|"]
-        out += [f"| `{r.id}` | {_short(r.claim, 110)} | {_short(r.observed, 220)} |"
-                for r in sel]
+        # a row that restates another's finding (values["same_finding_as"]) is listed with a
+        # pointer and not counted as a finding of its own (issue 19)
+        same = {r.id: r.values.get("same_finding_as") for r in sel
+                if isinstance(r.values, dict) and r.values.get("same_finding_as")}
+        count = (f"{len(sel)}" if not same else
+                 f"{len(sel)} rows, {len(sel) - len(same)} distinct findings")
+        out += ["", f"**{status}** ({count}):", "", "| id | claim | measured |", "|---|---|---|"]
+        out += [f"| `{r.id}` | "
+                + (f"(same finding as `{same[r.id]}`) " if r.id in same else "")
+                + f"{_short(r.claim, 110)} | {_short(r.observed, 220)} |" for r in sel]
     return "\n".join(out)
 
 
