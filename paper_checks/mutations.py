@@ -332,13 +332,57 @@ FAULTS: tuple[Fault, ...] = (
     _f("arena: sensor noise tripled", "arena: sensors", "predinfo_theory/arena/_krun.py",
        "xn[ch] = x[ch] + sigma * noise[g, t, ch]",
        "xn[ch] = x[ch] + 3 * sigma * noise[g, t, ch]", "eq5.arena"),
-    # the mass rows are not reproduced with --quick (the x4 robot, torque-capped, hardly
-    # rotates); with the factor inverted the decay grows with the nominal mass (0, 1.81,
-    # 1.82 bit), so sec4.3.mass_decay turns "reproduced": the row sees the mass scaling
+    # the mass rows are inconclusive with --quick (the x4 robot, torque-capped, has its MI
+    # peak on the grid's edge: no matched regime); inverted or ignored, the factor no longer
+    # gives the runs the masses the rows name, and the rows turn failed (they check each
+    # run's body mass), out of inconclusive
     _f("arena: mass factor divides the body mass", "arena: mass scaling",
        "paper_checks/checks/arena_mass.py",
        "RobotParams(body_mass=RobotParams().body_mass * mass_factor)",
-       "RobotParams(body_mass=RobotParams().body_mass / mass_factor)", "sec4.3.mass_decay"),
+       "RobotParams(body_mass=RobotParams().body_mass / mass_factor)", "sec4.3.mass_decay",
+       "sec4.3.mass_residence"),
+    _f("arena: mass factor ignored", "arena: mass scaling, ignored",
+       "paper_checks/checks/arena_mass.py",
+       "RobotParams(body_mass=RobotParams().body_mass * mass_factor)",
+       "RobotParams(body_mass=RobotParams().body_mass * 1.0)", "sec4.3.mass_decay",
+       "sec4.3.mass_residence"),
+    # sec4.3.faster_decay is inconclusive with --quick (|delta| < 2u); with the model's noise
+    # doubled the model's MI halves far later than the robot's: the row is decided
+    # (inconclusive -> reproduced, measured)
+    _f("simulator: map noise doubled", "simulator: noise",
+       "predinfo_theory/simulate/_kernel.py",
+       "v = sigma * noise[i, off + t] + math.tanh(c * x[g, i])",
+       "v = 2 * sigma * noise[i, off + t] + math.tanh(c * x[g, i])", "sec4.3.faster_decay"),
+    # sec4.3.stays (rotational spells at the nominal mass): with 5x the sensor noise the
+    # noise switches the rotational modes, and the spells no longer last to the run's end
+    _f("arena: sensor noise x5 (rotational spells)", "arena: sensors, spells",
+       "predinfo_theory/arena/_krun.py",
+       "xn[ch] = x[ch] + sigma * noise[g, t, ch]",
+       "xn[ch] = x[ch] + 5 * sigma * noise[g, t, ch]", "sec4.3.stays"),
+    # fig2.explores, sec4.3.bouncing: with a tenth of the torque the robot crawls, collides
+    # rarely, and the collision rows must change (bouncing: too few collisions to judge)
+    _f("arena: torque cap / 10 (collisions)", "arena: physics, collisions",
+       "predinfo_theory/arena/robot.py", "max_torque: float = 25.6",
+       "max_torque: float = 2.56", "fig2.explores", "sec4.3.bouncing"),
+    # -- issue 19: the exact-numerics claims of Sec. 3.3 and App. A.4 ------------------------
+    _f("transfer: MI jumps 0.1 nat at the BP", "transfer operator: MI at the BP",
+       "predinfo_theory/transfer/operator.py",
+       "i_nats = h - 0.5 * math.log(2 * math.pi * math.e * sigma * sigma)",
+       "i_nats = h - 0.5 * math.log(2 * math.pi * math.e * sigma * sigma) + 0.1 * (c > 1)",
+       "eq25.beyond_bp"),
+    _f("landmarks: bimodal onset + 0.1", "transfer operator: landmarks",
+       "predinfo_theory/transfer/landmarks.py",
+       "return float(brentq(_curvature_at_zero, c_prev, c, args=(sigma, n), xtol=xtol))",
+       "return float(brentq(_curvature_at_zero, c_prev, c, args=(sigma, n), xtol=xtol)) + 0.1",
+       "eq26.onset"),
+    _f("mean field: sin(z)/z for gamma", "mean field: gamma", "predinfo_theory/meanfield.py",
+       "out[nz] = np.tanh(z[nz]) / z[nz]", "out[nz] = np.sin(z[nz]) / z[nz]",
+       "eq27.gamma_decreasing"),
+    _f("learning rule: mean drift with tanh(x)", "learning rule: mean drift",
+       "predinfo_theory/learning/rule.py",
+       "return 1.0 - 2.0 * c * float(np.sum(d.weights * d.values * x * np.tanh(c * x)))",
+       "return 1.0 - 2.0 * c * float(np.sum(d.weights * d.values * x * np.tanh(x)))",
+       "A.4.far_from_bp", "A.4.eps_direction"),
     # -- the learning rule and the sweep's seeding ---------------------------------------------
     _f("learning rule: eps c x y", "learning rule", "predinfo_theory/simulate/_rule_kernel.py",
        "w = w * te", "w = w * e", "eq30"),
