@@ -192,3 +192,79 @@ def a4_eps_direction(ctx):
                 "drift's root: the claim holds exactly only with eps taken at the fixed point.",
         values={"c_rule_const": c_rule, "c_rule_state": c_state, "shift": shift,
                 "c_max": c_max})
+
+
+#: odd sigmoids with range (-1, 1) and slope 1 at 0 (so the BP stays at c = 1); the
+#: logistic scaled this way, 2 / (1 + exp(-2z)) - 1, is tanh itself, so it is not listed
+SIGMOIDS = {
+    "tanh": np.tanh,
+    "arctan": lambda z: (2 / np.pi) * np.arctan(np.pi * z / 2),
+    "algebraic": lambda z: z / np.sqrt(1 + z * z),
+}
+
+
+@check("eq2.sigmoids", paper_ref="Sec. 2.1, Eq. (2)", kind="claim",
+       title="any other sigmoid gives qualitatively similar results")
+def sec21_sigmoids(ctx):
+    from predinfo_theory.transfer import auto_nodes, nystrom_entropy
+
+    cs = np.round(np.arange(0.8, 1.5001, 0.01), 4)
+    const = 0.5 * np.log2(2 * np.pi * np.e * SIGMA * SIGMA)
+    n = auto_nodes(2.0, SIGMA)
+    out, ok = {}, True
+    for name, g in SIGMOIDS.items():
+        mi = np.array([nystrom_entropy(lambda x, c=c, g=g: g(c * x), SIGMA,
+                                       half_width=1 + 10 * SIGMA, nodes=n) - const
+                       for c in cs])
+        i = int(np.argmax(mi))
+        c_at, top, drop = float(cs[i]), float(mi[i]), float(mi[i] - mi[-1])
+        good = 0 < i < len(cs) - 1 and 1.0 < c_at <= 1.15 and drop >= 0.5
+        ok &= good
+        out[name] = {"c_max": c_at, "mi_max": top, "drop_to_1.5": drop, "similar": good}
+    rows = "; ".join(f"{k}: MI maximum {v['mi_max']:.3f} bit at c = {v['c_max']:.2f}, "
+                     f"{v['drop_to_1.5']:.2f} bit lower at c = 1.5" for k, v in out.items())
+    return Outcome(
+        _judged(ok),
+        claim="instead of tanh any other sigmoid function may be used, giving qualitatively "
+              "similar results",
+        observed=f"sigma = {SIGMA}, exact stationary MI (Nystrom, {n} half-grid nodes, gains "
+                 f"0.8..1.5 step 0.01): {rows}",
+        tolerance="for every sigmoid an interior MI maximum at 1 < c <= 1.15 (just above the "
+                  "BP, as for tanh) and a drop of >= 0.5 bit from it to c = 1.5",
+        message="Sigmoids scaled to range (-1, 1) and slope 1 at 0; the logistic so scaled is "
+                "tanh. Judged on the MI curve only: the bimodal onset and the rule's "
+                "endpoint for other sigmoids are not computed here.",
+        values=out)
+
+
+@check("eq25.near_bp", paper_ref="Sec. 3.3, after Eq. (26)", kind="claim",
+       title="the stated range: 'approaching the BP too closely (depending on the noise) the "
+             "expressions fail'")
+def eq25_near_bp(ctx):
+    from predinfo_theory import exact_mutual_information
+    from predinfo_theory.closed_form import mi_gaussian
+
+    tol = 0.1  # bit, the tolerance of the approximation rows (eq28.validity)
+    cs = 1 - np.geomspace(0.3, 1e-3, 40)  # approaching the BP from below
+    sig = (0.02, SIGMA, 0.1)
+    fail = {}
+    for s in sig:
+        err = np.abs(np.asarray(mi_gaussian(cs)) - [exact_mutual_information(c, s) for c in cs])
+        bad = np.flatnonzero(err > tol)
+        fail[s] = float(cs[bad[0]]) if bad.size else None
+    found = all(v is not None for v in fail.values())
+    ordered = found and bool(np.all(np.diff([1 - fail[s] for s in sig]) > 0))
+    ok = found and ordered
+    return Outcome(
+        _judged(ok),
+        claim="when approaching the bifurcation point too closely (depending on the noise) "
+              "the expressions (25)-(26) fail",
+        observed="eq. (25) vs the exact MI, approaching c = 1 from below: it first misses by "
+                 f"more than {tol} bit at " + ", ".join(
+                     f"c = {v:.4f} (sigma = {s:g})" if v is not None else
+                     f"no c >= {cs[-1]:.3f} (sigma = {s:g})" for s, v in fail.items())
+                 + f"; the failing distance from the BP {'grows' if ordered else 'does NOT grow'}"
+                 " with the noise",
+        tolerance=f"for each sigma a gain below 1 where |eq. 25 - exact| > {tol} bit, and the "
+                  "distance 1 - c of the first such gain increasing with sigma (0.02, 0.06, 0.1)",
+        values={"sigma": list(sig), "c_fail": [fail[s] for s in sig]})
