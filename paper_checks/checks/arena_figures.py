@@ -198,18 +198,26 @@ def fig3_coincidence(ctx):
     # issue 19: a fixed equivalence margin (|diff| + 2u <= MARGIN), so noisier data can only
     # make the claim harder to meet, never easier (a tolerance of 2u widened with the noise)
     ok = abs(diff) + 2 * u <= COINCIDE_MARGIN
+    # shown apart only if even |diff| - 2u exceeds the margin; between the two the interval
+    # straddles the margin and the data do not decide (too short a run, too few robots)
+    apart = abs(diff) - 2 * u > COINCIDE_MARGIN
+    verdict = "within" if ok else ("OUTSIDE" if apart else "straddling")
     return Outcome(
-        _judged(ok),
+        _judged(ok, decided=ok or apart),
         claim="the position of the MI maximum agrees nearly exactly with the maximum of the "
               "spatial entropy",
         observed=(f"{S.size_text(ctx, d)}: MI argmax {c_mi:.3f} +- {u_mi:.3f}, spatial-entropy "
                   f"argmax {c_sp:.3f} +- {u_sp:.3f} (per robot {np.round(each_sp, 3).tolist()})"
                   f"; difference {diff:+.3f} +- {u:.3f} ({abs(diff) / u:.1f} u): |diff| + 2u = "
-                  f"{abs(diff) + 2 * u:.3f} ({'within' if ok else 'OUTSIDE'} the margin "
-                  f"{COINCIDE_MARGIN})"),
+                  f"{abs(diff) + 2 * u:.3f}, |diff| - 2u = {abs(diff) - 2 * u:+.3f} ({verdict} "
+                  f"the margin {COINCIDE_MARGIN})"),
         tolerance=f"equivalence: |c_MI - c_S| + 2u <= {COINCIDE_MARGIN} in c, u = "
                   "sqrt(u_MI^2 + u_S^2) (bootstrap over robots, as fig3.argmax); 'nearly "
-                  "exactly' read as one grid step of the paper-size sweep",
+                  "exactly' read as one grid step of the paper-size sweep; not-reproduced if "
+                  f"|c_MI - c_S| - 2u > {COINCIDE_MARGIN}, inconclusive in between",
+        message=("" if ok or apart else
+                 "Inconclusive: the difference's 2u interval straddles the margin; what would "
+                 "decide it: more robots or longer runs (a smaller u)."),
         values={"c_mi": c_mi, "u_mi": u_mi, "c_spatial": c_sp, "u_spatial": u_sp,
                 "difference": diff, "u_difference": u, "per_robot_spatial": each_sp.tolist()})
 

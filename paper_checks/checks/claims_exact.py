@@ -4,9 +4,11 @@ Rows added by issue 19 (section 4): the increase of I extends smoothly beyond c 
 (``eq25.beyond_bp``), the bimodality is felt only somewhat above the BP
 (``eq26.onset``), gamma(z) = tanh(z)/z is the smaller the larger z
 (``eq27.gamma_decreasing``), the rule is valid only far from the BP
-(``A.4.far_from_bp``) and eps influences only the magnitude, not the direction
-(``A.4.eps_direction``).  Every number comes from :mod:`predinfo_theory` (transfer
-operator, stationary density, mean field, learning rule); a row here only reduces it.
+(``A.4.far_from_bp``), eps influences only the magnitude, not the direction
+(``A.4.eps_direction``), and the stated ranges of App. A.3: "sufficiently far from the
+bifurcation point" (``A.3.far_from_bp``) and "0 < delta << 1" (``A.3.small_delta``).
+Every number comes from :mod:`predinfo_theory` (transfer operator, stationary density,
+mean field, learning rule, closed forms); a row here only reduces it.
 May import: numpy, scipy, sympy, :mod:`predinfo_theory`, :mod:`paper_checks` and
 :mod:`paper_checks.checks._common`.
 """
@@ -15,8 +17,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from paper_checks import Outcome, check
+from paper_checks import Outcome, Status, check
 from paper_checks.checks._common import judged as _judged
+from paper_checks.checks._common import largest_below, smallest_above
 from predinfo_theory import paper
 
 SIGMA = paper.value("sigma")  # the paper's noise, Sec. 4.3
@@ -268,3 +271,88 @@ def eq25_near_bp(ctx):
         tolerance=f"for each sigma a gain below 1 where |eq. 25 - exact| > {tol} bit, and the "
                   "distance 1 - c of the first such gain increasing with sigma (0.02, 0.06, 0.1)",
         values={"sigma": list(sig), "c_fail": [fail[s] for s in sig]})
+
+
+FAR_TV = 0.05  # total variation between the exact density and the two-Gaussian mixture
+
+
+def _mixture_tv(c, sigma):
+    """Total variation 1/2 int |p_c - (p+ + p-)/2| between the exact stationary density and
+    the mixture of A.3 (two Gaussians at +-x*, variance sigma^2 / (1 - L^2))."""
+    from predinfo_theory import linear_gain, stable_fixed_point
+    from predinfo_theory.transfer import stationary_density
+
+    d = stationary_density(c, sigma, refine=False)
+    x = d.nodes
+    xs, L = float(stable_fixed_point(c)), float(linear_gain(c))
+    sd = sigma / np.sqrt(1.0 - L * L)
+    mix = sum(np.exp(-(x - m) ** 2 / (2 * sd * sd)) for m in (xs, -xs)) / (
+        2 * np.sqrt(2 * np.pi) * sd)
+    return 0.5 * float(np.sum(d.weights * np.abs(d.values - mix)))
+
+
+@check("A.3.far_from_bp", paper_ref="App. A.3", kind="claim",
+       title="the stated range: 'sufficiently far from the bifurcation point' the density is "
+             "two Gaussians of negligible overlap")
+def a3_far_from_bp(ctx):
+    cs = np.round(np.r_[np.arange(1.02, 1.5, 0.02), np.arange(1.5, 3.01, 0.1)], 4)
+    sig = (0.02, SIGMA, 0.1)
+    tv = {s: np.array([_mixture_tv(c, s) for c in cs]) for s in sig}
+    c0 = {s: smallest_above(cs, tv[s], FAR_TV) for s in sig}
+    near = {s: float(tv[s][0]) for s in sig}
+    found = all(v is not None and v < cs[-1] for v in c0.values())
+    restricts = all(near[s] > FAR_TV for s in sig)  # near the BP it does not hold
+    ordered = found and bool(np.all(np.diff([c0[s] for s in sig]) >= 0))
+    ok = found and restricts and ordered
+    return Outcome(
+        _judged(ok, met=Status.APPROXIMATION),
+        claim="sufficiently far from the bifurcation point the stationary density is "
+              "approximately (p+ + p-)/2, two Gaussians at +-x* with variance sigma^2/(1-L^2) "
+              "and negligible overlap",
+        observed="total variation exact density vs mixture: " + "; ".join(
+            f"sigma = {s:g}: {near[s]:.3f} at c = {cs[0]:g}, {tv[s][-1]:.4f} at c = {cs[-1]:g}, "
+            + (f"<= {FAR_TV} for every c >= {c0[s]:g}" if c0[s] is not None else
+               f"above {FAR_TV} at c = {cs[-1]:g}") for s in sig)
+        + f"; the range {'starts the later the larger the noise' if ordered else 'does NOT'}"
+          " (so 'sufficiently far' depends on sigma)",
+        tolerance=f"for each sigma (0.02, 0.06, 0.1) a c0 < {cs[-1]:g} with total variation "
+                  f"<= {FAR_TV} for every gain >= c0 (grid to 3), above {FAR_TV} at c = "
+                  f"{cs[0]:g} (near the BP it fails), c0 non-decreasing in sigma",
+        values={"sigma": list(sig), "c0": [c0[s] for s in sig],
+                "tv_near_bp": [near[s] for s in sig]})
+
+
+SMALL_ERR = (0.1, 0.1)  # relative error of 1 - L, error of eq. (33) in bit
+
+
+@check("A.3.small_delta", paper_ref="App. A.3, Eq. (33)", kind="claim",
+       title="the stated range '0 < delta << 1' of L = 1 - 2 delta and eq. (33)")
+def a3_small_delta(ctx):
+    from predinfo_theory import linear_gain
+    from predinfo_theory.closed_form import numeric
+
+    deltas = np.geomspace(1e-4, 0.5, 60)
+    L = np.asarray(linear_gain(1 + deltas), float)
+    e_gain = np.abs(numeric("eq33_gain")(deltas) - L) / (1 - L)  # error of 1 - L, relative
+    e_mi = np.abs(numeric("eq33")(deltas) - numeric("eq26")(L))  # bit, against eq. 26
+    worst = np.maximum(e_gain / SMALL_ERR[0], e_mi / SMALL_ERR[1])
+    d_max = largest_below(deltas, worst, 1.0)
+    vanish = bool(e_gain[0] < 1e-3 and e_mi[0] < 1e-3)
+    ok = d_max is not None and d_max >= 0.01 and vanish and worst[-1] > 1.0
+    return Outcome(
+        _judged(ok, met=Status.APPROXIMATION),
+        claim="for c = 1 + delta with 0 < delta << 1: L = 1 - 2 delta + O(delta^2) and I = "
+              "-ln(delta)/(2 ln 2) + O(delta)",
+        observed=(f"relative error of 1 - L: {e_gain[0]:.1e} at delta = {deltas[0]:g}, "
+                  f"{np.interp(0.01, deltas, e_gain):.3f} at 0.01, {e_gain[-1]:.2f} at "
+                  f"{deltas[-1]:g}; |eq. 33 - eq. 26 (exact L)|: {e_mi[0]:.1e} bit, "
+                  f"{np.interp(0.01, deltas, e_mi):.3f}, {e_mi[-1]:.2f}; both within "
+                  f"({SMALL_ERR[0]:.0%}, {SMALL_ERR[1]} bit) for delta <= "
+                  + (f"{d_max:.3g}" if d_max is not None else "none")
+                  + " (noiseless: the lower end set by the noise is judged in eq33.exact)"),
+        tolerance=f"a range delta <= d_max with d_max >= 0.01 (two decades below 1) where the "
+                  f"relative error of 1 - L < {SMALL_ERR[0]:.0%} and eq. 33 within "
+                  f"{SMALL_ERR[1]} bit of eq. 26 at the exact L; both errors < 1e-3 at delta = "
+                  f"1e-4, and outside the tolerance at delta = {deltas[-1]:g}",
+        values={"delta_max": d_max, "err_gain_end": float(e_gain[-1]),
+                "err_mi_end": float(e_mi[-1])})

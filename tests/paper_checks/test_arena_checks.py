@@ -18,7 +18,10 @@ def test_registers_exactly_the_arena_ids(specs):
                           "fig3.agreement", "fig3.entropies", "fig4.trajectories"}
     figures = {"fig2.arena", "fig3.experiment", "fig4.trajectories"}
     assert {s.kind for i, s in specs.items() if i in figures} == {"figure"}
-    assert {s.kind for i, s in specs.items() if i not in figures} == {"claim"}
+    # fig3.entropies: the paper states nothing about these curves (issue 19): an extension
+    assert {s.kind for i, s in specs.items() if i not in figures | {"fig3.entropies"}} == {
+        "claim"}
+    assert specs["fig3.entropies"].kind == "extension"
     assert {s.cost for s in specs.values()} == {"quick"}
 
 
