@@ -145,17 +145,23 @@ FAULTS: tuple[Fault, ...] = (
        "predinfo_theory/simulate/_kernel.py",
        "v = sigma * noise[i, off + t] + math.tanh(c * x[g, i])",
        "v = 2 * sigma * noise[i, off + t] + math.tanh(c * x[g, i])", "sec4.3.faster_decay"),
-    # sec4.3.stays (rotational spells at the nominal mass): with 5x the sensor noise the
-    # noise switches the rotational modes, and the spells no longer last to the run's end
-    _f("arena: sensor noise x5 (rotational spells)", "arena: sensors, spells",
+    # sec4.3.stays (rotational spells at the nominal mass, not-reproduced with --quick):
+    # without sensor noise nothing but a collision switches a mode, and a rotation on the
+    # spot lasts to the run's end (5x the noise did not change the verdict: not caught)
+    _f("arena: no sensor noise (rotational spells)", "arena: sensors, spells",
        "predinfo_theory/arena/_krun.py",
        "xn[ch] = x[ch] + sigma * noise[g, t, ch]",
-       "xn[ch] = x[ch] + 5 * sigma * noise[g, t, ch]", "sec4.3.stays"),
-    # fig2.explores, sec4.3.bouncing: with a tenth of the torque the robot crawls, collides
-    # rarely, and the collision rows must change (bouncing: too few collisions to judge)
-    _f("arena: torque cap / 10 (collisions)", "arena: physics, collisions",
-       "predinfo_theory/arena/robot.py", "max_torque: float = 25.6",
-       "max_torque: float = 2.56", "fig2.explores", "sec4.3.bouncing"),
+       "xn[ch] = x[ch] + 0.0 * sigma * noise[g, t, ch]", "sec4.3.stays"),
+    # sec4.3.bouncing: with the recorded contact flags lost there are no collisions to
+    # judge the switching by (not-reproduced -> inconclusive); fig2.explores: with c_MI
+    # misread as 1.0 both measured peaks (distance 1.036, collisions 0.982 with --quick)
+    # fall within 0.05 of it (a tenth of the torque had changed neither row: not caught)
+    _f("arena: contact flags not recorded", "arena: sensors, contacts",
+       "predinfo_theory/arena/_krun.py", "rec_c[r, i] = inc[i]", "rec_c[r, i] = False",
+       "sec4.3.bouncing"),
+    _f("transcription: c_MI read as 1.0", "transcriptions: c_MI",
+       "predinfo_theory/paper/ay2008.json", '"key": "c_mi_max",\n   "value": 1.07,',
+       '"key": "c_mi_max",\n   "value": 1.0,', "fig2.explores"),
     # -- issue 19: the exact-numerics claims of Sec. 3.3 and App. A.4 ------------------------
     _f("transfer: MI jumps 0.1 nat at the BP", "transfer operator: MI at the BP",
        "predinfo_theory/transfer/operator.py",
