@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 import numbers
 import os
+import warnings
 
 import numpy as np
 
@@ -42,6 +43,8 @@ __all__ = [
     "check_range",
     "check_base",
     "to_base",
+    "unit_name",
+    "warn_sigma_swapped",
 ]
 
 
@@ -138,12 +141,28 @@ def check_range(name: str, value, low=-math.inf, high=math.inf, *, closed=(True,
     return x
 
 
+#: largest integral float accepted as a count: beyond 2**53 floats skip integers
+_EXACT_FLOAT_INT = 2.0**53
+
+
 def check_int(name: str, value, *, minimum: int | None = None,
               maximum: int | None = None) -> int:
-    """Validate an integer (not bool) in ``[minimum, maximum]``."""
+    """Validate an integer (not bool) in ``[minimum, maximum]``.
+
+    An integral float (``n_steps=1e5``, ``bins=30.0``, numpy floats too) is accepted as the
+    integer it equals, up to ``2**53`` (beyond it a float is no exact integer); ``2.5``,
+    ``nan`` and ``inf`` are refused with the argument's name."""
+    if (isinstance(value, (float, np.floating)) and not isinstance(value, (bool, np.bool_))
+            and math.isfinite(value) and float(value).is_integer()
+            and abs(value) <= _EXACT_FLOAT_INT):
+        value = int(value)
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Integral,
                                                                      np.integer)):
-        raise ValueError(f"{name} must be an integer, got {value!r}")
+        hint = ""
+        if isinstance(value, (float, np.floating)) and math.isfinite(value) and \
+                float(value).is_integer():
+            hint = " (an integral float is accepted only up to 2**53)"
+        raise ValueError(f"{name} must be an integer, got {value!r}{hint}")
     n = int(value)
     if minimum is not None and n < minimum:
         raise ValueError(f"{name} must be >= {minimum}, got {value!r}")
@@ -237,9 +256,20 @@ def check_memory(what: str, n_bytes: float, *, alternative: str,
             f"{_bytes(limit)} available; use {alternative} instead")
 
 
+#: unit names accepted for ``base=`` (besides a number)
+BASE_NAMES = {"bits": 2.0, "bit": 2.0, "nats": math.e, "nat": math.e, "bans": 10.0,
+              "ban": 10.0, "dits": 10.0, "hartleys": 10.0}
+
+
 def check_base(base, name: str = "base") -> float:
-    """Validate a logarithm base (``2`` for bits, ``math.e`` for nats, ...); errors name
-    ``name``."""
+    """Validate a logarithm base and return it as a float: a number (``2`` for bits,
+    ``math.e`` for nats, ...) or a unit name (``"bits"``, ``"nats"``, ``"bans"``; singular
+    forms too); errors name ``name``."""
+    if isinstance(base, str):
+        if base.lower() not in BASE_NAMES:
+            raise ValueError(f"{name} must be a number > 0 and != 1 or one of "
+                             f"{sorted(set(BASE_NAMES))}, got {base!r}")
+        return BASE_NAMES[base.lower()]
     b = check_finite(name, base)
     if b <= 0 or b == 1:
         raise ValueError(f"{name} must be > 0 and != 1, got {base!r}")
@@ -252,3 +282,31 @@ def to_base(value_bits, base=2):
     if b == 2:
         return value_bits
     return value_bits * (math.log(2) / math.log(b))
+
+
+def unit_name(base) -> str:
+    """The unit of a logarithm base: ``"bit"`` (2), ``"nat"`` (e), else ``"log_<base>"``."""
+    b = check_base(base)
+    return {2.0: "bit", math.e: "nat"}.get(b, f"log_{b:g}")
+
+
+def warn_sigma_swapped(sigma, c=None, *, stacklevel: int = 3) -> None:
+    """Warn (``UserWarning``) where a noise ``sigma`` exceeds 1, the range of tanh.
+
+    The map's signal ``tanh(c x)`` lies in (-1, 1); a noise larger than that is legal but
+    rare, and the likely cause is a call with c and sigma swapped (``f(0.06, 1.07)`` for
+    ``f(1.07, 0.06)``).  ``sigma`` may be an array (one warning for all)."""
+    try:
+        s = np.asarray(sigma, dtype=float)
+        s = s[np.isfinite(s)]
+        if not (s.size and np.max(s) > 1.0):
+            return
+        big = float(np.max(s))
+        cc = None if c is None else np.abs(np.asarray(c, dtype=float))
+        tail = (" and |c| < 1" if cc is not None and cc.size and np.all(np.isfinite(cc))
+                and np.max(cc) < 1.0 else "")
+    except (TypeError, ValueError, OverflowError):
+        return  # not numbers: the argument checks refuse them
+    warnings.warn(f"sigma = {big:g} exceeds 1, the range of tanh{tail}: were c and "
+                  f"sigma swapped? (the order is c, sigma)", UserWarning,
+                  stacklevel=stacklevel)

@@ -7,7 +7,7 @@ transfer-operator grid of :mod:`.operator` so that the curves are smooth in
 c.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
 
 May import: numpy, scipy.optimize, :mod:`predinfo_theory._validation`, :mod:`.operator`,
-:mod:`._kernel`.
+:mod:`.information`, :mod:`._kernel`.
 """
 
 from __future__ import annotations
@@ -19,7 +19,8 @@ import numpy as np
 
 from .._validation import check_pair, check_range, check_tolerance, to_base
 from ._kernel import _gauss
-from .operator import _check_n, _check_sigma, _full, _solve_tanh, exact_mutual_information
+from .information import _mutual_information
+from .operator import _check_n, _check_sigma, _full, _solve_tanh
 
 __all__ = ["mi_maximum", "bimodal_onset", "MIMaximum"]
 
@@ -74,7 +75,7 @@ def mi_maximum(sigma: float, *, c_range: tuple[float, float] = (0.5, 2.0), base:
                          f"{exc}") from None
 
     def mi(c):
-        return exact_mutual_information(c, sigma, nodes=n)
+        return float(_mutual_information(c, sigma, base=2, nodes=n))
 
     grid = np.linspace(lo, hi, 41)
     vals = np.array([mi(c) for c in grid])

@@ -22,7 +22,8 @@ infinite-sample limit of those plug-in estimates.
 
 The grid and solver helpers (``_half_grid``, ``_solve_tanh``, ...) are private to
 :mod:`predinfo_theory.transfer` and imported by its other modules; the trapezoid rule and
-the kernel are in :mod:`._kernel`.
+the kernel are in :mod:`._kernel`; the exact entropies and MI on this solver in
+:mod:`.information`.
 
 May import: numpy, scipy.linalg, threadpoolctl, :mod:`predinfo_theory._validation`,
 :mod:`._kernel`.
@@ -325,69 +326,3 @@ def stationary_density(c: float, sigma: float, *, nodes: int | None = None,
         derr = float(np.max(np.abs(p2[::2] - p)))
     xf, wf, pf = _full(x, w, p)
     return StationaryDensity(c, sigma, xf, wf, pf, h / math.log(2), err, derr)
-
-
-def exact_entropy(c: float, sigma: float, *, base: float = 2, nodes: int | None = None) -> float:
-    """Differential entropy ``H(X)`` of the stationary density (eq. 18 for the tanh map).
-
-    Examples
-    --------
-    >>> s = 0.1
-    >>> bool(abs(exact_entropy(0.0, s) - 0.5 * np.log2(2 * np.pi * np.e * s * s)) < 1e-10)
-    True
-    """
-    c = abs(check_finite("c", c))
-    sigma = _check_sigma(sigma)
-    n = _check_n(nodes, c, sigma)
-    return float(to_base(_solve_tanh(c, sigma, n)[3] / math.log(2), base))
-
-
-def exact_conditional_entropy(c: float, sigma: float, *, base: float = 2) -> float:
-    """``H(X_{t+1} | X_t) = 1/2 log2(2 pi e sigma^2)`` (eq. 19; independent of c).
-
-    Examples
-    --------
-    >>> round(exact_conditional_entropy(1.0, 1 / np.sqrt(2 * np.pi * np.e)), 12)
-    0.0
-    """
-    check_finite("c", c)
-    sigma = _check_sigma(sigma)
-    # log2(sigma) + 1/2 log2(2 pi e): finite for every sigma > 0 (sigma^2 over- or
-    # underflows near 1e308 and 5e-324)
-    return float(to_base(math.log2(sigma) + 0.5 * math.log2(2 * math.pi * math.e), base))
-
-
-def exact_mutual_information(c: float, sigma: float, *, base: float = 2,
-                             nodes: int | None = None) -> float:
-    """Exact ``I(X_{t+1}; X_t)`` of the stationary noisy tanh map (eqs. 16, 21).
-
-    ``I = H(X) - 1/2 log2(2 pi e sigma^2)``; compare eq. 25 (``-1/2 log2(1 - c^2)``, small
-    sigma, c < 1) and eq. 26 (``1 - 1/2 log2(1 - L^2)``, c well above 1).
-
-    Parameters
-    ----------
-    c : float
-    sigma : float, > 0
-    base : float
-        Logarithm base of the result (2: bits).
-    nodes : int, optional
-        Half-grid nodes (see :func:`stationary_density`).
-
-    Returns
-    -------
-    float
-        Mutual information in units of ``base``.
-
-    Examples
-    --------
-    >>> round(exact_mutual_information(0.5, 0.003), 5)   # eq. 25: -0.5 log2(0.75) = 0.20752
-    0.20752
-    >>> round(exact_mutual_information(0.0, 0.3), 12)
-    0.0
-    """
-    c = abs(check_finite("c", c))
-    sigma = _check_sigma(sigma)
-    n = _check_n(nodes, c, sigma)
-    h = _solve_tanh(c, sigma, n)[3]
-    i_nats = h - 0.5 * math.log(2 * math.pi * math.e * sigma * sigma)
-    return float(to_base(i_nats / math.log(2), base))

@@ -8,7 +8,7 @@ small for the eigenvalue to resolve, it comes from an exact flux identity evalua
 space.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
 
 May import: numpy, scipy (sparse eigensolver, special), :mod:`predinfo_theory._validation`,
-:mod:`.operator`, :mod:`._kernel`.
+:mod:`.operator`, :mod:`._kernel`, :mod:`.result`.
 """
 
 from __future__ import annotations
@@ -19,9 +19,10 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validation import check_finite
+from .._validation import check_finite, warn_sigma_swapped
 from ._kernel import _gauss
-from .operator import _check_n, _check_sigma, _half_grid, _one_thread
+from .operator import MAX_NODES, _check_n, _check_sigma, _half_grid, _one_thread
+from .result import ExactResult, ExactValue, broadcast
 
 __all__ = ["mixing_time", "log_mixing_time"]
 
@@ -121,7 +122,44 @@ def _log_gap(c: float, sigma: float, n: int) -> float:
     return _log_gap_flux(c, x, w, m, sigma, phi)
 
 
-def mixing_time(c: float, sigma: float, *, nodes: int | None = None) -> float:
+def _log_time(c: float, sigma: float, nodes):
+    """(ln tau on the grid, a callable giving its refinement error, nodes)."""
+    c = abs(check_finite("c", c))
+    sigma = _check_sigma(sigma)
+    n = _check_n(nodes, c, sigma)
+    if c == 0.0:
+        return 0.0, lambda: 0.0, n
+    lt = -_log_gap(c, sigma, n)
+
+    def error():
+        return abs(-_log_gap(c, sigma, 2 * n - 1) - lt) if 2 * n - 1 <= MAX_NODES else math.nan
+
+    return lt, error, n
+
+
+def _time(lt: float) -> float:
+    return math.exp(lt) if lt < 709.0 else math.inf
+
+
+def _mixing_time(c, sigma, *, nodes) -> ExactValue:
+    lt, error, n = _log_time(c, sigma, nodes)
+    t = _time(lt)
+
+    def t_error():
+        if not math.isfinite(t):
+            return math.nan
+        e = error()
+        return abs(_time(lt + e) - t) if math.isfinite(e) else math.nan
+
+    return ExactValue(t, t_error, n, "steps")
+
+
+def _log_mixing_time(c, sigma, *, nodes) -> ExactValue:
+    lt, error, n = _log_time(c, sigma, nodes)
+    return ExactValue(lt, error, n, "ln(steps)")
+
+
+def mixing_time(c: ArrayLike, sigma: ArrayLike, *, nodes: int | None = None) -> ExactResult:
     """Mode-switching (relaxation) time ``1 / (1 - lambda_2)`` in steps.
 
     ``lambda_2`` is the leading eigenvalue of the transfer operator on odd functions (the
@@ -130,17 +168,22 @@ def mixing_time(c: float, sigma: float, *, nodes: int | None = None) -> float:
 
     Parameters
     ----------
-    c : float
+    c : float or array_like
         Gain; the result depends on ``|c|`` (for ``c < 0`` lambda_2 is negative and the
         time returned is ``1 / (1 - |lambda_2|)``).
-    sigma : float, > 0
+    sigma : float or array_like, > 0
+        Noise standard deviation, broadcast against ``c`` like numpy (``UserWarning`` for
+        sigma > 1: were c and sigma swapped?).
     nodes : int, optional
         Half-grid nodes (see :func:`stationary_density`).
 
     Returns
     -------
-    float
-        Relaxation time in steps (``np.inf`` only if it overflows a double).
+    ExactValue or ExactArray
+        Relaxation time in steps (unit ``"steps"``; ``np.inf`` only if it overflows a
+        double), a float for scalar inputs and an array of the broadcast shape otherwise,
+        with ``error`` ``|tau_n - tau_{2n-1}|`` (computed when first read: a second
+        eigenvalue solve) and ``nodes``.
 
     Notes
     -----
@@ -156,19 +199,32 @@ def mixing_time(c: float, sigma: float, *, nodes: int | None = None) -> float:
     --------
     >>> round(mixing_time(0.5, 0.01), 3)   # linear limit: 1 / (1 - c)
     2.0
+    >>> [round(float(t), 3) for t in mixing_time([0.25, 0.5], 0.01)]
+    [1.333, 2.0]
     """
-    c = abs(check_finite("c", c))
-    sigma = _check_sigma(sigma)
-    n = _check_n(nodes, c, sigma)
-    if c == 0.0:
-        return 1.0
-    lg = _log_gap(c, sigma, n)
-    return math.exp(-lg) if -lg < 709.0 else math.inf
+    warn_sigma_swapped(sigma, c)
+    return broadcast(lambda c, sigma: _mixing_time(c, sigma, nodes=nodes),
+                     {"c": c, "sigma": sigma}, unit="steps")
 
 
-def log_mixing_time(c: float, sigma: float, *, nodes: int | None = None) -> float:
-    """Natural log of :func:`mixing_time` (finite even where the time overflows)."""
-    c = abs(check_finite("c", c))
-    sigma = _check_sigma(sigma)
-    n = _check_n(nodes, c, sigma)
-    return 0.0 if c == 0.0 else -_log_gap(c, sigma, n)
+def log_mixing_time(c: ArrayLike, sigma: ArrayLike, *,
+                    nodes: int | None = None) -> ExactResult:
+    """Natural log of :func:`mixing_time` (finite even where the time overflows).
+
+    Parameters
+    ----------
+    c : float or array_like
+        Gain (as for :func:`mixing_time`).
+    sigma : float or array_like, > 0
+        Noise standard deviation, broadcast against ``c``.
+    nodes : int, optional
+        Half-grid nodes.
+
+    Returns
+    -------
+    ExactValue or ExactArray
+        ``ln tau`` (unit ``"ln(steps)"``) with its refinement ``error``.
+    """
+    warn_sigma_swapped(sigma, c)
+    return broadcast(lambda c, sigma: _log_mixing_time(c, sigma, nodes=nodes),
+                     {"c": c, "sigma": sigma}, unit="ln(steps)")
