@@ -76,6 +76,9 @@ from .simulate import stream_map as stream_map
 from .sweeps import SweepResult as SweepResult
 from .sweeps import sweep as sweep
 from .testing import check_estimator as check_estimator
+from .transfer import ExactArray as ExactArray
+from .transfer import ExactResult as ExactResult
+from .transfer import ExactValue as ExactValue
 from .transfer import bimodal_onset as bimodal_onset
 from .transfer import binned_quantities as binned_quantities
 from .transfer import exact_conditional_entropy as exact_conditional_entropy

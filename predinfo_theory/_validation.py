@@ -146,13 +146,14 @@ _EXACT_FLOAT_INT = 2.0**53
 
 
 def check_int(name: str, value, *, minimum: int | None = None,
-              maximum: int | None = None) -> int:
+              maximum: int | None = None, integral_float: bool = True) -> int:
     """Validate an integer (not bool) in ``[minimum, maximum]``.
 
-    An integral float (``n_steps=1e5``, ``bins=30.0``, numpy floats too) is accepted as the
-    integer it equals, up to ``2**53`` (beyond it a float is no exact integer); ``2.5``,
-    ``nan`` and ``inf`` are refused with the argument's name."""
-    if (isinstance(value, (float, np.floating)) and not isinstance(value, (bool, np.bool_))
+    A count given as an integral float (``n_steps=1e5``, ``bins=30.0``, numpy floats too) is
+    accepted as the integer it equals, up to ``2**53`` (beyond it a float is no exact
+    integer); ``2.5``, ``nan`` and ``inf`` are refused with the argument's name.
+    ``integral_float=False`` refuses every float (labels such as a wheel number)."""
+    if (integral_float and isinstance(value, (float, np.floating))
             and math.isfinite(value) and float(value).is_integer()
             and abs(value) <= _EXACT_FLOAT_INT):
         value = int(value)

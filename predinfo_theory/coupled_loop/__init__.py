@@ -14,8 +14,10 @@ one-channel code of :mod:`predinfo_theory.transfer` covers).  By concept:
 * :mod:`.rules` — where the online rules of :func:`predinfo_theory.learn_loop` end
   relative to the exact maximum, and exact ground-truth cases for estimators.
 
-Every value comes as a :class:`LoopValue` (value, grid-refinement error, grid size, unit),
-in bits unless ``base=`` says otherwise.
+Every value comes as an :class:`~predinfo_theory.transfer.ExactValue` (a float with its
+grid-refinement error, grid size and unit; ``LoopValue`` is its old name), or an
+:class:`~predinfo_theory.transfer.ExactArray` over a stack of controllers, in bits unless
+``base=`` says otherwise.
 
 May import: its own modules.
 """

@@ -14,26 +14,31 @@ From the stationary density of :mod:`.operator` (eqs. 15-16 and 21 in two dimens
 * the relaxation time ``1 / (1 - |lambda_2|)`` from the second eigenvalue of the operator
   (:func:`loop_mixing_time`).
 
-Every function returns a :class:`LoopValue`: the value on the refinement grid, the
-difference to the coarse grid as its error estimate, the grid size and the unit.  For
+Every function returns an :class:`~predinfo_theory.transfer.ExactValue` (``LoopValue`` is
+its old name), the result type of the one-channel routes too: the value on the refinement
+grid, the difference to the coarse grid as its error estimate, the grid size and the unit;
+a stack of controllers C (..., 2, 2) and/or an array of sigma give an
+:class:`~predinfo_theory.transfer.ExactArray` of the broadcast shape.  Wheels are numbered
+1 and 2 (the paper's) in arguments; in arrays (C, states x of shape (..., 2)) wheel 1 is
+index 0 and wheel 2 index 1.  For
 diagonal C the loop is two independent one-channel maps, and every quantity reduces to
 the one-channel exact numerics (:func:`predinfo_theory.exact_mutual_information`, ...).
 :func:`loop_gaussian_information` gives the closed forms of the linearised loop
 (log-determinants), the small-gain limit of the same quantities.
 
 May import: numpy, scipy.sparse.linalg, :mod:`.operator`, :mod:`.solver`,
-:mod:`predinfo_theory._validation`.
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.transfer.result`.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validation import check_base, to_base
+from .._validation import check_flag, to_base, unit_name, warn_sigma_swapped
+from ..transfer.result import ExactResult, ExactValue, broadcast
 from .operator import _Operator, as_controller, check_sigma, check_wheel, loop_grid_size
 from .solver import _solutions, one_thread
 
@@ -44,49 +49,38 @@ __all__ = ["LoopValue", "loop_mutual_information", "loop_wheel_mutual_informatio
 _LN2 = math.log(2)
 
 
-@dataclasses.dataclass(frozen=True)
-class LoopValue:
-    """An exact value of the loop with its grid-refinement error.
-
-    Attributes
-    ----------
-    value : float
-        The quantity on the refinement grid (``unit``).
-    error : float
-        ``|value_refined - value_coarse|`` (same unit): an upper estimate of the
-        discretisation error of ``value`` (``nan`` without refinement, then ``value`` is
-        the coarse one).
-    nodes : int
-        Nodes per axis of the grid ``value`` comes from (``nodes**2`` points).
-    unit : str
-        ``"bit"``, ``"nat"``, ``"log_b"`` or ``"steps"``.
-    """
-
-    value: float
-    error: float
-    nodes: int
-    unit: str
-
-    def __float__(self) -> float:
-        return float(self.value)
+#: the result type of every exact route, one- and two-channel (:class:`ExactValue`, a
+#: float with ``error``, ``nodes`` and ``unit``); ``LoopValue`` is its name up to 0.3
+LoopValue = ExactValue
 
 
-def _unit(base: float) -> str:
-    b = check_base(base)
-    return {2.0: "bit", math.e: "nat"}.get(b, f"log_{b:g}")
+def _unit(base) -> str:
+    return unit_name(base)
 
 
-def _value(fn, C, sigma, base, refine) -> LoopValue:
+def _value(fn, C, sigma, base, refine) -> ExactValue:
     C = as_controller(C)
     sigma = check_sigma(sigma)
     unit = _unit(base)
     coarse, fine, info = _solutions(C, sigma, refine)
     v0 = fn(coarse, sigma) / _LN2
     if fine is None:
-        return LoopValue(float(to_base(v0, base)), math.nan, info["n"], unit)
+        return ExactValue(float(to_base(v0, base)), math.nan, info["n"], unit)
     v1 = fn(fine, sigma) / _LN2
-    return LoopValue(float(to_base(v1, base)), float(to_base(abs(v1 - v0), base)),
-                     info["n_refined"], unit)
+    return ExactValue(float(to_base(v1, base)), float(to_base(abs(v1 - v0), base)),
+                      info["n_refined"], unit)
+
+
+def _over(extract, C, sigma, base, refine, *, route=None) -> ExactResult:
+    """``_value(extract, ...)`` (or ``route(C, sigma)``) over broadcast controllers C of
+    shape (..., 2, 2) and noises sigma of shape (...)."""
+    warn_sigma_swapped(sigma, stacklevel=4)
+    unit = "steps" if route is not None else _unit(base)
+    check_flag("refine", refine)
+    if route is None:
+        def route(C, sigma):
+            return _value(extract, C, sigma, base, refine)
+    return broadcast(route, {"C": C, "sigma": sigma}, unit=unit, core={"C": 2})
 
 
 def _noise_nats(sigma: float) -> float:
@@ -94,8 +88,8 @@ def _noise_nats(sigma: float) -> float:
     return 0.5 * math.log(2 * math.pi * math.e * sigma * sigma)
 
 
-def loop_entropy(C: ArrayLike, sigma: float, *, base: float = 2,
-                 refine: bool = True) -> LoopValue:
+def loop_entropy(C: ArrayLike, sigma: ArrayLike, *, base: float | str = 2,
+                 refine: bool = True) -> ExactResult:
     """Differential entropy ``H(X_1, X_2)`` of the stationary loop (2-D eq. 18).
 
     Examples
@@ -105,28 +99,33 @@ def loop_entropy(C: ArrayLike, sigma: float, *, base: float = 2,
     >>> bool(abs(h.value - np.log2(2 * np.pi * np.e * s * s)) < 1e-10)
     True
     """
-    return _value(lambda r, s: r["H"], C, sigma, base, refine)
+    return _over(lambda r, s: r["H"], C, sigma, base, refine)
 
 
-def loop_mutual_information(C: ArrayLike, sigma: float, *, base: float = 2,
-                            refine: bool = True) -> LoopValue:
+def loop_mutual_information(C: ArrayLike, sigma: ArrayLike, *, base: float | str = 2,
+                            refine: bool = True) -> ExactResult:
     """Exact ``I(X_{t+1}; X_t)`` of the two-channel loop ``x' = tanh(C x) + sigma xi``.
 
     Parameters
     ----------
-    C : array_like, shape (2, 2)
-        Controller matrix (eq. 2), finite.
-    sigma : float
-        Noise standard deviation per channel, > 0.
-    base : float
-        Logarithm base of the result (2: bits).
+    C : array_like, shape (2, 2) or (..., 2, 2)
+        Controller matrix (eq. 2), finite; a stack of them (leading dimensions broadcast
+        against ``sigma``).  Row/column 0 of the array is wheel 1, row/column 1 wheel 2.
+    sigma : float or array_like, > 0
+        Noise standard deviation per channel (``UserWarning`` for sigma > 1: beyond the
+        range of tanh).
+    base : float or str
+        Logarithm base of the result (2: bits; ``"bits"``, ``"nats"`` accepted).
     refine : bool
         Compute the refinement grid and report the error estimate (default True).
 
     Returns
     -------
-    LoopValue
-        The MI (eqs. 16, 21 in 2-D): ``H(X) - log2(2 pi e sigma^2)``.
+    ExactValue or ExactArray
+        The MI (eqs. 16, 21 in 2-D): ``H(X) - log2(2 pi e sigma^2)``, on the refinement
+        grid, with ``error`` (``|refined - coarse|``), ``nodes`` and ``unit``; a float for
+        one controller and one sigma, an array of the broadcast batch shape otherwise
+        (the type of the one-channel :func:`~predinfo_theory.exact_mutual_information`).
 
     Raises
     ------
@@ -146,11 +145,11 @@ def loop_mutual_information(C: ArrayLike, sigma: float, *, base: float = 2,
     >>> bool(abs(i2.value - i1) < 1e-10), i2.unit
     (True, 'bit')
     """
-    return _value(lambda r, s: r["H"] - 2.0 * _noise_nats(s), C, sigma, base, refine)
+    return _over(lambda r, s: r["H"] - 2.0 * _noise_nats(s), C, sigma, base, refine)
 
 
-def loop_wheel_mutual_information(C: ArrayLike, sigma: float, wheel: int = 1, *,
-                                  base: float = 2, refine: bool = True) -> LoopValue:
+def loop_wheel_mutual_information(C: ArrayLike, sigma: ArrayLike, wheel: int = 1, *,
+                                  base: float | str = 2, refine: bool = True) -> ExactResult:
     """Exact per-wheel ``I(X_{i,t+1}; X_{i,t})`` of the loop (one sensor's MI, Sec. 4).
 
     Parameters
@@ -158,11 +157,11 @@ def loop_wheel_mutual_information(C: ArrayLike, sigma: float, wheel: int = 1, *,
     C, sigma, base, refine
         As for :func:`loop_mutual_information`.
     wheel : {1, 2}
-        Which wheel (row/column of C).
+        Which wheel, numbered 1 and 2 as in the paper (row/column 0 or 1 of the array C).
 
     Returns
     -------
-    LoopValue
+    ExactValue or ExactArray
 
     Notes
     -----
@@ -178,11 +177,11 @@ def loop_wheel_mutual_information(C: ArrayLike, sigma: float, wheel: int = 1, *,
     True
     """
     wheel = check_wheel(wheel)
-    return _value(lambda r, s: r[f"I{wheel}"], C, sigma, base, refine)
+    return _over(lambda r, s: r[f"I{wheel}"], C, sigma, base, refine)
 
 
-def loop_transfer_entropy(C: ArrayLike, sigma: float, source: int = 2, target: int = 1, *,
-                          base: float = 2, refine: bool = True) -> LoopValue:
+def loop_transfer_entropy(C: ArrayLike, sigma: ArrayLike, source: int = 2, target: int = 1,
+                          *, base: float | str = 2, refine: bool = True) -> ExactResult:
     """Exact transfer entropy ``T_{source -> target}`` between the wheels, one-step histories.
 
     Parameters
@@ -190,11 +189,12 @@ def loop_transfer_entropy(C: ArrayLike, sigma: float, source: int = 2, target: i
     C, sigma, base, refine
         As for :func:`loop_mutual_information`.
     source, target : {1, 2}
-        The two different wheels: ``T_{j->i} = I(X_{i,t+1}; X_{j,t} | X_{i,t})``.
+        The two different wheels, numbered 1 and 2 as in the paper (row/column 0 or 1 of
+        the array C): ``T_{j->i} = I(X_{i,t+1}; X_{j,t} | X_{i,t})``.
 
     Returns
     -------
-    LoopValue
+    ExactValue or ExactArray
 
     Notes
     -----
@@ -215,8 +215,8 @@ def loop_transfer_entropy(C: ArrayLike, sigma: float, source: int = 2, target: i
     if source == target:
         raise ValueError(f"source and target must differ, got {source!r} and {target!r}")
     i = target
-    return _value(lambda r, s: r[f"H{i}_joint"] - r[f"H{i}"] - _noise_nats(s), C, sigma,
-                  base, refine)
+    return _over(lambda r, s: r[f"H{i}_joint"] - r[f"H{i}"] - _noise_nats(s), C, sigma,
+                 base, refine)
 
 
 #: below this spectral gap 1 - |lambda_2| the eigenvalue has no reliable digits left
@@ -241,7 +241,7 @@ def _second_eigenvalue(C, sigma, X, n) -> complex:
     return complex(vals[np.argmax(np.abs(vals))])
 
 
-def loop_mixing_time(C: ArrayLike, sigma: float, *, refine: bool = True) -> LoopValue:
+def loop_mixing_time(C: ArrayLike, sigma: ArrayLike, *, refine: bool = True) -> ExactResult:
     """Relaxation time ``1 / (1 - |lambda_2|)`` of the loop, in steps.
 
     ``lambda_2`` is the second-largest eigenvalue (in modulus) of the transfer operator
@@ -255,7 +255,7 @@ def loop_mixing_time(C: ArrayLike, sigma: float, *, refine: bool = True) -> Loop
 
     Returns
     -------
-    LoopValue
+    ExactValue or ExactArray
         Unit ``"steps"``; ``value = inf`` (error ``nan``) where ``1 - |lambda_2| < 1e-10``,
         beyond what a double-precision eigenvalue resolves.
 
@@ -272,6 +272,11 @@ def loop_mixing_time(C: ArrayLike, sigma: float, *, refine: bool = True) -> Loop
     >>> bool(abs(t.value - mixing_time(0.8, 0.2)) < 1e-8), t.unit
     (True, 'steps')
     """
+    return _over(None, C, sigma, 2, refine,
+                 route=lambda C, sigma: _mixing_time(C, sigma, refine))
+
+
+def _mixing_time(C, sigma, refine) -> ExactValue:
     C = as_controller(C)
     sigma = check_sigma(sigma)
     info = loop_grid_size(C, sigma, refine=refine)
@@ -280,10 +285,10 @@ def loop_mixing_time(C: ArrayLike, sigma: float, *, refine: bool = True) -> Loop
     for n in grids:
         gap = 1.0 - abs(_second_eigenvalue(C, sigma, info["half_width"], n))
         if gap < _GAP_FLOOR:
-            return LoopValue(math.inf, math.nan, n, "steps")
+            return ExactValue(math.inf, math.nan, n, "steps")
         times.append(1.0 / gap)
     err = abs(times[-1] - times[0]) if refine else math.nan
-    return LoopValue(times[-1], err, grids[-1], "steps")
+    return ExactValue(times[-1], err, grids[-1], "steps")
 
 
 def _lyapunov(J: np.ndarray, Q: np.ndarray) -> np.ndarray:

@@ -86,8 +86,11 @@ def check_sigma(sigma) -> float:
 
 
 def check_wheel(wheel, name: str = "wheel") -> int:
-    """Validate a wheel number: the integer 1 or 2 (errors name ``name``)."""
-    wheel = check_int(name, wheel)
+    """Validate a wheel number: the integer 1 or 2 (errors name ``name``).
+
+    Wheels are numbered 1 and 2 (the paper's) in arguments; in arrays (C, states of shape
+    (..., 2)) wheel 1 is index 0 and wheel 2 index 1."""
+    wheel = check_int(name, wheel, integral_float=False)   # a label, not a count
     if wheel not in (1, 2):
         raise ValueError(f"{name} must be 1 or 2, got {wheel!r}")
     return wheel

@@ -15,12 +15,13 @@ One module per concept:
 - :mod:`.binned`: the exact infinite-sample limit of the paper's 30-bin plug-in estimates.
 
 This package re-exports the public names only; private helpers are imported from the
-module that defines them.  May import: numpy, scipy, :mod:`predinfo_theory._validation`, its own modules.
+module that defines them.  May import: numpy, scipy, :mod:`predinfo_theory._validation`,
+its own modules.
 """
 
 from .binned import BinnedQuantities, binned_quantities
-from .landmarks import MIMaximum, bimodal_onset, mi_maximum
 from .information import exact_conditional_entropy, exact_entropy, exact_mutual_information
+from .landmarks import MIMaximum, bimodal_onset, mi_maximum
 from .operator import (
     MAX_NODES,
     StationaryDensity,

@@ -8,7 +8,8 @@ takes c and sigma as scalars or arrays (broadcast like numpy) and returns an
 grid-refinement error ``|H_n - H_{2n-1}|`` per value (computed when first read) and the
 unit.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
 
-May import: :mod:`predinfo_theory._validation`, :mod:`.operator`, :mod:`.result`.
+May import: numpy (typing), :mod:`predinfo_theory._validation`, :mod:`.operator`,
+:mod:`.result`.
 """
 
 from __future__ import annotations
