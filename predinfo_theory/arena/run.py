@@ -36,6 +36,7 @@ from .._validation import (
     check_int,
     check_memory,
     check_positive,
+    warn_sigma_swapped,
 )
 from ..information import StreamingBinnedMI
 from . import measures
@@ -199,8 +200,10 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     c : float or array_like
         Gain(s) c of C = c I (eq. 3); pass ``c=None`` with a matrix ``C`` instead.
     sigma : float > 0
-        Sensor noise seen by the controller (paper: 0.06).
+        Sensor noise seen by the controller (paper: 0.06); a ``UserWarning`` for sigma > 1
+        (beyond the range of tanh: were c and sigma swapped?).
     n_steps : int >= 2
+        Steps per robot (an integral float such as ``1e5`` is accepted).
     n_chains : int >= 1, optional
         Robots per gain (independent experiments; one chain = one robot, as in
         :func:`predinfo_theory.learn_arena`); default 1.
@@ -245,6 +248,7 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     n_steps = check_int("n_steps", n_steps, minimum=2)
     n_robots = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
     sigma = check_positive("sigma", sigma, maximum=MAX_SIGMA)
+    warn_sigma_swapped(sigma, c_arr, stacklevel=3)
     bins = check_int("bins", bins, minimum=2)
     flags = [check_flag(name, v) for name, v in (("record_sensors", record_sensors),
                                                  ("record_poses", record_poses),

@@ -198,6 +198,10 @@ class LoopMIMaximum:
     unit: str
     quantity: str
 
+    def __repr__(self) -> str:
+        return (f"LoopMIMaximum({self.family}: c={self.c:.6g}, d={self.d:.6g}, "
+                f"{self.quantity}={self.mi:.6g} {self.unit}, error={self.error:.2g})")
+
 
 def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = "mi",
                     c_range: tuple = (0.8, 1.4), d_range: tuple = (0.0, 0.6),
@@ -311,6 +315,11 @@ class LoopAscentResult:
     converged: bool
     nodes: int
     settings: dict
+
+    def __repr__(self) -> str:
+        return (f"LoopAscentResult(C_final={np.round(self.C_final, 6).tolist()}, "
+                f"mi_final={self.mi_final:.6g}, {len(self.path) - 1} iterations, "
+                f"converged={self.converged})")
 
 
 def loop_gradient_ascent(C0: ArrayLike, sigma: float, *, bound: float = 1.5,

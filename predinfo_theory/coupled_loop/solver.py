@@ -177,6 +177,11 @@ class LoopDensity:
     symmetries: tuple
     eigenvalue: complex
 
+    def __repr__(self) -> str:
+        return (f"LoopDensity(C={np.asarray(self.C).tolist()}, sigma={self.sigma:g}, "
+                f"{self.nodes.size}x{self.nodes.size} nodes, H={self.entropy_bits:.6g} bit, "
+                f"error={self.error:.2g})")
+
     def marginal(self, wheel: int) -> np.ndarray:
         """Marginal density of wheel 1 or 2 at the nodes, shape (n,).
 

@@ -1,7 +1,10 @@
 """Binned (plug-in) MI estimator: equal bins per dimension, joint index, histogram counts.
 
 The paper's estimate (Sec. 3, Fig. 3): 30 bins on [−1, 1], out-of-range values clamped to
-the edge bins, plug-in entropies; :class:`Binned` with ``value_range=(-1, 1)`` reproduces it.
+the edge bins, plug-in entropies; :meth:`Binned.paper` (``Binned(30, value_range=(-1, 1))``,
+the numbers read from :mod:`predinfo_theory.paper`) reproduces it.  ``Binned()`` (what
+``estimator="binned"`` means) bins over the data range instead: finer bins for a narrow
+series, so a different (larger) value than the paper's at the same data.
 """
 
 from __future__ import annotations
@@ -36,13 +39,13 @@ class Binned(Estimator):
     Parameters
     ----------
     bins : int, default 30
-        Bins per dimension (>= 2).  A d-dimensional variable gets bins**d joint cells,
+        Bins per dimension (>= 2; an integral float such as ``30.0`` is accepted).  A d-dimensional variable gets bins**d joint cells,
         indexed by its digits (mixed radix), so multi-dimensional blocks (delay
         embeddings for predictive information) are supported.
     value_range : (float, float) or None, default None
         Binning interval for every dimension (finite, low < high); None takes each
         dimension's data range [min, max] (for a time series: the range of the whole
-        series).
+        series).  The paper bins on [-1, 1] (the range of tanh): :meth:`paper`.
     clamp : bool, default True
         With a fixed ``value_range``, put values outside it into the edge bins (the paper's
         convention); when False an out-of-range value raises ValueError.
@@ -69,6 +72,36 @@ class Binned(Estimator):
     """
 
     name = "binned"
+
+    @classmethod
+    def paper(cls, *, miller_madow: bool = False) -> Binned:
+        """The paper's binning: 30 bins on [-1, 1], outliers clamped to the edge bins.
+
+        The bin count and range are read from the paper's table
+        (``predinfo_theory.paper.value("n_bins")``, ``value("bin_range")``).  Its estimates
+        converge to :func:`~predinfo_theory.transfer.binned_quantities` (the exact
+        30-bin limit), not to the differential-entropy MI of
+        :func:`~predinfo_theory.exact_mutual_information`.
+
+        Parameters
+        ----------
+        miller_madow : bool, default False
+            Add the Miller-Madow bias correction (not in the paper).
+
+        Returns
+        -------
+        Binned
+
+        Examples
+        --------
+        >>> b = Binned.paper()
+        >>> b.bins, b.value_range, b.clamp
+        (30, (-1.0, 1.0), True)
+        """
+        from .. import paper
+
+        return cls(bins=paper.value("n_bins"), value_range=tuple(paper.value("bin_range")),
+                   clamp=True, miller_madow=miller_madow)
 
     def __init__(self, bins=30, value_range=None, clamp=True, miller_madow=False):
         self.bins = check_int("bins", bins, minimum=2)

@@ -44,6 +44,11 @@ class BinnedQuantities:
     conditional_entropy: float
     joint: np.ndarray
 
+    def __repr__(self) -> str:
+        return (f"BinnedQuantities(mi={self.mi:.6g}, entropy={self.entropy:.6g}, "
+                f"conditional_entropy={self.conditional_entropy:.6g}, "
+                f"joint {self.joint.shape[0]}x{self.joint.shape[1]} bins)")
+
 
 def _plogp(q: np.ndarray) -> float:
     q = q[q > 0]

@@ -211,6 +211,11 @@ class StationaryDensity:
     error: float = math.nan
     density_error: float = math.nan
 
+    def __repr__(self) -> str:
+        return (f"StationaryDensity(c={self.c:g}, sigma={self.sigma:g}, "
+                f"{self.nodes.size} nodes, H={self.entropy_bits:.6g} bit, "
+                f"error={self.error:.2g})")
+
     def __call__(self, x):
         """Nystrom interpolant ``p(x') = sum_j w_j K(x'|x_j) p_j`` (exact for the discrete
         operator) at the points ``x``."""
