@@ -36,3 +36,38 @@ def test_to_base_converts_bits():
 def test_as_finite_array():
     with pytest.raises(ValueError, match="x must be finite"):
         v.as_finite_array("x", [1.0, np.nan])
+
+
+def test_check_int_takes_integral_floats():
+    # issue 21 item 5: n_steps=1e5 is a count; 2.5, nan, inf and floats beyond 2**53 are not
+    import math
+
+    import numpy as np
+    import pytest
+
+    from predinfo_theory._validation import check_int
+
+    assert check_int("n_steps", 1e5) == 100000 and type(check_int("n", 3.0)) is int
+    assert check_int("n", np.float64(7.0)) == 7
+    for bad in (2.5, math.nan, math.inf, 1e300, True):
+        with pytest.raises(ValueError, match="n must be an integer"):
+            check_int("n", bad)
+    with pytest.raises(ValueError, match="wheel must be an integer, got 1.0"):
+        check_int("wheel", 1.0, integral_float=False)
+    with pytest.raises(ValueError, match="n must be >= 2, got 1"):
+        check_int("n", 1.0, minimum=2)
+
+
+def test_base_names_and_unit_name():
+    import math
+
+    import pytest
+
+    from predinfo_theory._validation import check_base, to_base, unit_name
+
+    assert check_base("bits") == 2.0 and check_base("nats") == math.e
+    assert check_base("Bit") == 2.0 and check_base("bans") == 10.0
+    assert to_base(1.0, "nats") == pytest.approx(math.log(2))
+    assert unit_name("nats") == "nat" and unit_name(2) == "bit" and unit_name(10) == "log_10"
+    with pytest.raises(ValueError, match="base must be .* got 'x'"):
+        check_base("x")
