@@ -33,17 +33,17 @@ def _noise_bits(sigma: float) -> float:
     return math.log2(sigma) + 0.5 * math.log2(2 * math.pi * math.e)
 
 
-def _entropy_bits(c: float, sigma: float, nodes):
-    """(H in bits on the grid, a callable giving its refinement error in bits, nodes)."""
+def _entropy_nats(c: float, sigma: float, nodes):
+    """(H in nats on the grid, a callable giving its refinement error in bits, nodes)."""
     c = abs(check_finite("c", c))
     sigma = _check_sigma(sigma)
     n = _check_n(nodes, c, sigma)
-    h = _solve_tanh(c, sigma, n)[3] / _LN2
+    h = _solve_tanh(c, sigma, n)[3]
 
     def error():
         if 2 * n - 1 > MAX_NODES:
             return math.nan
-        return abs(_solve_tanh(c, sigma, 2 * n - 1)[3] / _LN2 - h)
+        return abs(_solve_tanh(c, sigma, 2 * n - 1)[3] - h) / _LN2
 
     return h, error, n
 
@@ -54,12 +54,18 @@ def _value(bits: float, error, n: int, base) -> ExactValue:
 
 
 def _entropy(c, sigma, *, base, nodes) -> ExactValue:
-    return _value(*_entropy_bits(c, sigma, nodes), base)
+    h, error, n = _entropy_nats(c, sigma, nodes)
+    return _value(h / _LN2, error, n, base)
 
 
 def _mutual_information(c, sigma, *, base, nodes) -> ExactValue:
-    h, error, n = _entropy_bits(c, sigma, nodes)
-    return _value(h - _noise_bits(sigma), error, n, base)   # the noise term is exact
+    h, error, n = _entropy_nats(c, sigma, nodes)
+    sigma = float(sigma)
+    # I = H(X) - 1/2 ln(2 pi e sigma^2), in nats first: the 0.3 arithmetic, bit for bit
+    # (the grid has already refused a sigma whose square would underflow); the noise
+    # term is exact, so the error is that of H
+    i_nats = h - 0.5 * math.log(2 * math.pi * math.e * sigma * sigma)
+    return _value(i_nats / _LN2, error, n, base)
 
 
 def _conditional_entropy(c, sigma, *, base) -> ExactValue:
