@@ -182,14 +182,18 @@ class World:
 
     def step(self, y) -> None:
         """Apply motor values ``y`` (n_robots, 2) in [-1, 1] and advance one dt."""
+        y = self._check_motors(y)
+        self._advance(y * self.params.max_rate)
+        self._check_finite()
+
+    def _check_motors(self, y) -> np.ndarray:
         y = as_finite_array("y", y)
         if y.shape != (self.n_robots, 2):
             raise ValueError(f"y must have shape ({self.n_robots}, 2), got {y.shape}")
         if not (np.abs(y) <= 1.0).all():  # also catches NaN
             bad = y[~(np.abs(y) <= 1.0)][0]
             raise ValueError(f"y must hold motor values in [-1, 1], got {bad}")
-        self._advance(y * self.params.max_rate)
-        self._check_finite()
+        return y
 
     def _advance(self, target) -> None:
         """One compiled step (:func:`._kstep.step_all`) towards the wheel rates ``target``."""
@@ -212,7 +216,7 @@ class World:
 
     def reference_step(self, y) -> None:
         """:meth:`step` by the numpy reference (:func:`.physics.step`), for the tests."""
-        y = as_finite_array("y", y)
+        y = self._check_motors(y)
         step(self.state, y * self.params.max_rate, self._K, self.arena)
         self.time += 1
 

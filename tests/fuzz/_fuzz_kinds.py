@@ -140,6 +140,9 @@ class Kind:
         if n in ("real", "positive", "interval", "tol", "base"):
             return self._scalar_verdict(v)
         if n == "int":
+            if (isinstance(v, (float, np.floating)) and math.isfinite(v)
+                    and float(v).is_integer() and abs(v) <= 2.0**53):
+                v = int(v)   # a count given as an integral float (issue 21): 1e5 is 100000
             if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, np.integer)):
                 return "refuse"
             return "refuse" if v < self.low else "either"

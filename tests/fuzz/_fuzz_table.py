@@ -138,6 +138,9 @@ RECORDS = {
                           dict(x=X, y=Y, n_permutations=5, rng=1)),
     "LoopValue": ("predinfo_theory", "loop_mutual_information",
                   dict(C=CL, sigma=CL_SIGMA, refine=False)),
+    "ExactValue": ("predinfo_theory", "exact_mutual_information", dict(c=0.9, sigma=0.06)),
+    "ExactArray": ("predinfo_theory", "exact_mutual_information",
+                   dict(c=[0.5, 0.9], sigma=0.06)),
     "LoopDensity": ("predinfo_theory", "loop_stationary_density",
                     dict(C=CL, sigma=CL_SIGMA, refine=False)),
     "LoopMIMaximum": ("predinfo_theory", "loop_mi_maximum",
@@ -215,7 +218,7 @@ def _record_fields(name: str) -> list[str]:
                if name in getattr(m, "__all__", ()))
     if dc.is_dataclass(cls):
         return [f.name for f in dc.fields(cls) if f.init]
-    return list(getattr(cls, "_fields", ()))
+    return list(getattr(cls, "_fields", ()))   # namedtuples, the exact results
 
 
 #: entry id -> valid values of the required (and speed-relevant) arguments
@@ -377,12 +380,14 @@ BASELINES: dict[str, dict] = {
     "StreamingBinnedMI.merge": {"other": Lazy("_streaming")},
     "StreamingBinnedMI.value": {}, "StreamingBinnedMI.entropy": {},
     "StreamingBinnedMI.joint_entropy": {}, "StreamingBinnedMI.conditional_entropy": {},
+    "Binned.paper": {}, "ExactResult": {},
     "Arena.paper": {}, "Arena.empty": {}, "Arena.mirrored": {},
     "Arena.obstacle_distance": {"x": 0.5, "y": 0.5}, "Arena.clearance": {"x": 0.5, "y": 0.5},
     "Arena.obstacle_at": {"x": 0.5, "y": 0.5}, "Arena.free_fraction": {"resolution": 41},
     "Arena.cell_index": {"x": 0.5, "y": 0.5},
     "RobotParams.points": {}, "RobotParams.describe": {},
-    "World.sense": {}, "World.step": {"y": np.array([[0.1, 0.1]])}, "World.outline": {},
+    "World.sense": {}, "World.step": {"y": np.array([[0.1, 0.1]])},
+    "World.reference_step": {"y": np.array([[0.1, 0.1]])}, "World.outline": {},
     "ArenaRun.mutual_information": {}, "ArenaRun.entropy": {},
     "ArenaRun.conditional_entropy": {}, "ArenaRun.visit_counts": {},
     "ArenaRun.spatial_entropy": {}, "ArenaRun.cells_visited": {},
@@ -576,7 +581,10 @@ def public_entries() -> dict[str, Entry]:
                 for mname, member in inspect.getmembers(obj):
                     if mname.startswith("_") or not callable(member):
                         continue
-                    if not getattr(member, "__module__", "").startswith("predinfo_theory"):
+                    # inherited builtins (an ndarray subclass's methods have __module__
+                    # None) are not the package's callables
+                    if not (getattr(member, "__module__", None) or "").startswith(
+                            "predinfo_theory"):
                         continue
                     mid = f"{name}.{mname}"
                     out.setdefault(mid, Entry(mid, member, name))

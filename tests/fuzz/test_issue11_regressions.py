@@ -83,16 +83,14 @@ def test_denormal_masses_are_refused(name):
 
 
 def test_a_non_finite_robot_state_stops_the_world_naming_the_robot(monkeypatch):
-    from predinfo_theory.arena import world as world_module
-
     w = arena.World(n_robots=3, rng=1)
-    real_step = world_module.step
+    real_advance = arena.World._advance   # the compiled step World.step runs (issue 18)
 
-    def broken(state, target, K, a):  # the physics returning NaN for robot 2 (a fault)
-        real_step(state, target, K, a)
-        state.vx[2] = np.nan
+    def broken(self, target):  # the physics returning NaN for robot 2 (a fault)
+        real_advance(self, target)
+        self.state.vx[2] = np.nan
 
-    monkeypatch.setattr(world_module, "step", broken)
+    monkeypatch.setattr(arena.World, "_advance", broken)
     with pytest.raises(ValueError, match="robot 2: its state became non-finite by step 1"):
         w.step(np.zeros((3, 2)))
 
