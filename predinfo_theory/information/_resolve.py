@@ -36,7 +36,8 @@ _NAMES = {"binned": Binned, "gaussian": Gaussian, "ksg": KSG, "discrete": Discre
 def resolve_estimator(estimator) -> Estimator:
     """An Estimator from an instance or a name.
 
-    Names: "binned" (``Binned()``, 30 bins), "gaussian" (``Gaussian()``), "ksg"
+    Names: "binned" (``Binned()``, 30 bins over the data range; the paper's 30 bins on
+    [-1, 1] are ``Binned.paper()``), "gaussian" (``Gaussian()``), "ksg"
     (``KSG(k=4)``), "discrete" (``Discrete()``), "kl" (``KozachenkoLeonenko(k=4)``).
     """
     if isinstance(estimator, Estimator):

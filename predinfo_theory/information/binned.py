@@ -36,12 +36,19 @@ def _compact(labels: np.ndarray) -> tuple[np.ndarray, int]:
 class Binned(Estimator):
     """Plug-in estimate of I(X; Y) from a histogram with equal bins per dimension.
 
+    Which range is binned: by default (``Binned()``, what ``estimator="binned"`` means)
+    each dimension's own data range [min, max]; with ``value_range`` that fixed interval.
+    The paper's estimate, 30 bins on [-1, 1] with outliers clamped, is
+    :meth:`Binned.paper` (about 0.07 bit below ``Binned()`` at c = 0.9, sigma = 0.06,
+    where the series fills only part of [-1, 1]).
+
     Parameters
     ----------
     bins : int, default 30
-        Bins per dimension (>= 2; an integral float such as ``30.0`` is accepted).  A d-dimensional variable gets bins**d joint cells,
-        indexed by its digits (mixed radix), so multi-dimensional blocks (delay
-        embeddings for predictive information) are supported.
+        Bins per dimension (>= 2; an integral float such as ``30.0`` is accepted).  A
+        d-dimensional variable gets bins**d joint cells, indexed by its digits (mixed
+        radix), so multi-dimensional blocks (delay embeddings for predictive information)
+        are supported.
     value_range : (float, float) or None, default None
         Binning interval for every dimension (finite, low < high); None takes each
         dimension's data range [min, max] (for a time series: the range of the whole

@@ -134,9 +134,10 @@ def mutual_information(x, y, estimator="binned", *, base=2) -> float:
     x, y : array_like of shape (n,) or (n, d)
         Paired samples (row t of x goes with row t of y); finite, n >= 2.
     estimator : Estimator or {"binned", "gaussian", "ksg", "discrete"}, default "binned"
-        How to estimate: "binned" is ``Binned()`` (30 bins over the data range),
-        "gaussian" is ``Gaussian()``, "ksg" is ``KSG(k=4)``, "discrete" is
-        ``Discrete()`` (integer / categorical data).
+        How to estimate: "binned" is ``Binned()`` (30 bins over each dimension's data
+        range [min, max], not the paper's [-1, 1]: pass ``Binned.paper()`` for that),
+        "gaussian" is ``Gaussian()``, "ksg" is ``KSG(k=4)`` (nearest neighbours, no
+        bins), "discrete" is ``Discrete()`` (integer / categorical data, no bins).
     base : float, default 2
         Logarithm base (2: bits).
 

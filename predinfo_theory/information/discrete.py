@@ -55,6 +55,9 @@ def as_labels(name: str, value) -> np.ndarray:
 class Discrete(Estimator):
     """Plug-in estimator on integer or categorical samples, optionally Miller–Madow.
 
+    No binning: each distinct value is its own symbol (for continuous data use
+    :class:`Binned`, over the data range, or :meth:`Binned.paper`, the paper's [-1, 1]).
+
     Parameters
     ----------
     miller_madow : bool, default False

@@ -55,6 +55,8 @@ def _warn_degenerate(kind: str, value: float) -> None:
 class Gaussian(Estimator):
     """Estimates of the Gaussian with the samples' mean and covariance.
 
+    No bins and no range: the value depends on the samples' covariance only.
+
     Parameters
     ----------
     drop_redundant : bool, default False

@@ -31,6 +31,8 @@ def log_unit_ball_volume(d: int, metric: str = "max") -> float:
 class KozachenkoLeonenko(Estimator):
     """Kozachenko–Leonenko estimate of H(X), and of H(X | Y) = H(X, Y) − H(Y).
 
+    No bins and no range: nearest-neighbour distances in the data themselves.
+
     Parameters
     ----------
     k : int, default 4

@@ -53,6 +53,9 @@ def _tie_error(eps: np.ndarray, k: int, what: str) -> None:
 class KSG(Estimator):
     """KSG estimator of I(X; Y) (algorithm 1 or 2) and Frenzel–Pompe I(X; Y | Z).
 
+    No bins and no range: nearest-neighbour distances in the data themselves (compare
+    :class:`Binned`, which bins the data range, and :meth:`Binned.paper`, [-1, 1]).
+
     Parameters
     ----------
     k : int, default 4

@@ -54,7 +54,9 @@ class StreamingBinnedMI:
     bins : int, default 30
         Number of equal bins over ``value_range`` (>= 2).  The paper used 30.
     value_range : (float, float), default (-1.0, 1.0)
-        Binning interval (finite, low < high).
+        Binning interval (finite, low < high).  The default is the paper's [-1, 1] (the
+        range of tanh), as in :meth:`Binned.paper`; unlike ``Binned()``, the data range is
+        never used (a stream's range is not known in advance).
     lag : int, default 1
         Time lag (>= 1) between the two members of each pair.
     base : float, default 2
