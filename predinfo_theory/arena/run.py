@@ -101,6 +101,13 @@ class ArenaRun:
     longest_blocked_steps: np.ndarray
     max_penetration_depth: np.ndarray
 
+    def __repr__(self) -> str:
+        c = np.asarray(self.c)
+        gains = f"c={float(c):g}" if c.ndim == 0 else f"c {c.shape} {c.min():g}..{c.max():g}"
+        kept = [k for k in ("sensors", "poses", "contact") if getattr(self, k) is not None]
+        return (f"ArenaRun({gains}, sigma={self.sigma:g}, n_steps={self.n_steps}, "
+                f"n_chains={self.n_chains}, recorded={'+'.join(kept) or 'none'})")
+
     def _acc(self, source):
         if source == "noisy":
             return self.mi_counts

@@ -47,6 +47,10 @@ class PermutationResult:
     null_distribution: np.ndarray
     unit: str
 
+    def __repr__(self) -> str:
+        return (f"PermutationResult(estimate={self.estimate:.6g} {self.unit}, "
+                f"p_value={self.p_value:.4g}, {self.null_distribution.size} permutations)")
+
     @property
     def n_permutations(self) -> int:
         return int(self.null_distribution.size)

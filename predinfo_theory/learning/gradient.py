@@ -44,6 +44,11 @@ class GradientAscentResult:
     converged: bool
     settings: dict
 
+    def __repr__(self) -> str:
+        return (f"GradientAscentResult(c_final={self.c_final:.6g}, mi_final="
+                f"{self.mi_final:.6g}, {len(self.path) - 1} iterations, "
+                f"converged={self.converged})")
+
 
 def exact_gradient_ascent(c0: float, sigma: float, *, step=None, h=None, tol=1e-7, max_iter=200,
                           max_move=0.05, base=2, nodes=None) -> GradientAscentResult:

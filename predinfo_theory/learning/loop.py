@@ -126,6 +126,11 @@ class LoopLearningResult:
     x_final: np.ndarray
     settings: dict
 
+    def __repr__(self) -> str:
+        C = np.asarray(self.C_mean)
+        return (f"LoopLearningResult({np.asarray(self.t).size} records, {C.shape[0]} chains, "
+                f"C_mean (chain mean) {np.round(C.mean(axis=0), 4).tolist()})")
+
 
 def _per_chain_matrix(C0: ArrayLike, n_chains):
     C = as_finite_array("C0", C0)

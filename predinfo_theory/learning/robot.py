@@ -55,6 +55,12 @@ class ArenaLearningResult:
     evaluation: object
     settings: dict
 
+    def __repr__(self) -> str:
+        c = np.asarray(self.c_final)
+        return (f"ArenaLearningResult({np.asarray(self.t).size} records, c_final "
+                f"{np.round(c, 4).ravel().tolist()[:4]}{' ...' if c.size > 4 else ''}, "
+                f"evaluated={self.evaluation is not None})")
+
 
 def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None, rng=None,
                 channels="shared", decimate=None, average_last=0.5, c_bounds=(-10.0, 10.0),

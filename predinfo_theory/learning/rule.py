@@ -76,6 +76,12 @@ class LearningResult:
     x_final: np.ndarray
     settings: dict
 
+    def __repr__(self) -> str:
+        c = np.asarray(self.c_final)
+        return (f"LearningResult({np.asarray(self.t).size} records, {c.size} chains, "
+                f"c_final {c.min():.6g}..{c.max():.6g}, c_mean "
+                f"{np.mean(self.c_mean):.6g})")
+
 
 def learning_rule_fixed_point():
     """Stationary point of rule (30)/(35) with x at the fixed point (Sec. 5).

@@ -47,6 +47,12 @@ class SweepResult:
     n_loaded: int = 0
     store: Path | None = None
 
+    def __repr__(self) -> str:
+        axes = ", ".join(f"{a} ({len(self.coords[a])})" for a in self.axes)
+        return (f"SweepResult(shape {self.values.shape} over {axes or 'no axes'}, "
+                f"{self.n_computed} computed, {self.n_loaded} loaded, "
+                f"{len(self.errors)} errors)")
+
     @property
     def shape(self) -> tuple:
         return self.values.shape

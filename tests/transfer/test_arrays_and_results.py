@@ -203,3 +203,26 @@ def test_short_reprs():
             T.exact_mutual_information(np.linspace(0.5, 1, 50), 0.06)]
     for o in objs:
         assert "\n" not in repr(o) and len(repr(o)) < 120, repr(o)
+
+
+def test_short_reprs_of_the_run_and_learning_results():
+    from predinfo_theory import arena
+
+    x = P.simulate_map(0.9, 0.06, 5000, rng=1)[:, 0]
+    objs = [arena.run([1.0, 1.1], 0.06, 50, rng=1),
+            P.permutation_test(x[:-1], x[1:], n_permutations=5, rng=1),
+            P.exact_gradient_ascent(0.8, 0.06),
+            P.learn_map(0.5, 0.06, 200, eps=0.01, rng=1),
+            P.learn_loop(0.5 * np.eye(2), 0.1, 200, eps=0.01, rng=1),
+            T.mi_maximum(0.06)]
+    for o in objs:
+        r = repr(o)
+        assert "\n" not in r and len(r) < 120 and r.startswith(type(o).__name__), r
+    assert "c (2,) 1..1.1" in repr(objs[0]) and "n_steps=50" in repr(objs[0])
+    sw = P.sweep(_add, {"a": [1, 2, 3], "b": [0.5, 1.0]}, executor="serial", rng=1,
+                 progress=False)
+    assert repr(sw) == "SweepResult(shape (3, 2) over a (3), b (2), 6 computed, 0 loaded, 0 errors)"
+
+
+def _add(a, b, rng):
+    return a + b
