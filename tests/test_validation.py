@@ -40,11 +40,6 @@ def test_as_finite_array():
 
 def test_check_int_takes_integral_floats():
     # issue 21 item 5: n_steps=1e5 is a count; 2.5, nan, inf and floats beyond 2**53 are not
-    import math
-
-    import numpy as np
-    import pytest
-
     from predinfo_theory._validation import check_int
 
     assert check_int("n_steps", 1e5) == 100000 and type(check_int("n", 3.0)) is int
@@ -59,10 +54,6 @@ def test_check_int_takes_integral_floats():
 
 
 def test_base_names_and_unit_name():
-    import math
-
-    import pytest
-
     from predinfo_theory._validation import check_base, to_base, unit_name
 
     assert check_base("bits") == 2.0 and check_base("nats") == math.e

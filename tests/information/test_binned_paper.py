@@ -1,7 +1,5 @@
 """Issue 21 item 3: the paper's binning by name, ``Binned.paper()``."""
 
-import numpy as np
-
 import predinfo_theory as P
 from predinfo_theory import paper
 from predinfo_theory.transfer import binned_quantities
