@@ -297,17 +297,23 @@ def warn_sigma_swapped(sigma, c=None, *, stacklevel: int = 3) -> None:
     The map's signal ``tanh(c x)`` lies in (-1, 1); a noise larger than that is legal but
     rare, and the likely cause is a call with c and sigma swapped (``f(0.06, 1.07)`` for
     ``f(1.07, 0.06)``).  ``sigma`` may be an array (one warning for all)."""
+    def real(v):
+        a = np.asarray(v)
+        if a.dtype.kind not in "iuf":   # complex, text, objects, bools: refused elsewhere
+            raise TypeError
+        return a.astype(float)
+
     try:
-        s = np.asarray(sigma, dtype=float)
+        s = real(sigma)
         s = s[np.isfinite(s)]
         if not (s.size and np.max(s) > 1.0):
             return
         big = float(np.max(s))
-        cc = None if c is None else np.abs(np.asarray(c, dtype=float))
+        cc = None if c is None else np.abs(real(c))
         tail = (" and |c| < 1" if cc is not None and cc.size and np.all(np.isfinite(cc))
                 and np.max(cc) < 1.0 else "")
     except (TypeError, ValueError, OverflowError):
-        return  # not numbers: the argument checks refuse them
+        return  # not real numbers: the argument checks refuse them
     warnings.warn(f"sigma = {big:g} exceeds 1, the range of tanh{tail}: were c and "
                   f"sigma swapped? (the order is c, sigma)", UserWarning,
                   stacklevel=stacklevel)

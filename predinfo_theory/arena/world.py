@@ -182,11 +182,11 @@ class World:
 
     def step(self, y) -> None:
         """Apply motor values ``y`` (n_robots, 2) in [-1, 1] and advance one dt."""
-        y = self._check_motors(y)
-        self._advance(y * self.params.max_rate)
+        self._advance(self._motor(y) * self.params.max_rate)
         self._check_finite()
 
-    def _check_motors(self, y) -> np.ndarray:
+    def _motor(self, y) -> np.ndarray:
+        """``y`` checked: finite, shape (n_robots, 2), values in [-1, 1]."""
         y = as_finite_array("y", y)
         if y.shape != (self.n_robots, 2):
             raise ValueError(f"y must have shape ({self.n_robots}, 2), got {y.shape}")
@@ -215,10 +215,11 @@ class World:
         return self._work
 
     def reference_step(self, y) -> None:
-        """:meth:`step` by the numpy reference (:func:`.physics.step`), for the tests."""
-        y = self._check_motors(y)
-        step(self.state, y * self.params.max_rate, self._K, self.arena)
+        """:meth:`step` by the numpy reference (:func:`.physics.step`), for the tests: the
+        same physics written once more in numpy, stepped in the same state (same checks)."""
+        step(self.state, self._motor(y) * self.params.max_rate, self._K, self.arena)
         self.time += 1
+        self._check_finite()
 
     def _check_finite(self) -> None:
         """Raise ValueError naming the first robot whose state is no longer finite.

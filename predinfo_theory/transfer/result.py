@@ -158,7 +158,10 @@ class ExactArray(ExactResult, np.ndarray):
 
     def __new__(cls, value, error=math.nan, nodes=0, unit="bit"):
         try:
-            v = np.array(value, dtype=float)
+            v = np.array(value)
+            if v.dtype.kind not in "iuf":   # None, text, complex, bools
+                raise TypeError
+            v = v.astype(float)
         except (TypeError, ValueError):
             raise ValueError(f"value must be an array of real numbers, got {value!r}") from None
         self = v.view(cls)
@@ -183,7 +186,8 @@ class ExactArray(ExactResult, np.ndarray):
             self._error = np.broadcast_to(e, self.shape).copy()
         except (TypeError, ValueError):
             raise ValueError(f"error must be real numbers broadcastable to shape "
-                             f"{self.shape} or a callable, got {error!r}") from None
+                             f"{self.shape} (the shape of value) or a callable, got "
+                             f"{error!r}") from None
 
     def __array_finalize__(self, obj):
         # views of another shape (reshape, transpose) know no per-value errors
@@ -203,9 +207,15 @@ class ExactArray(ExactResult, np.ndarray):
 
     def __getitem__(self, key):
         v = np.asarray(self)[key]
-        e, n = self.error[key], self._nodes[key]
+        n = self._nodes[key]
+        if callable(self._error):   # still lazy: the element's error is read on demand
+
+            def e():
+                return self.error[key]
+        else:
+            e = self._error[key]
         if np.ndim(v) == 0:
-            return ExactValue(float(v), float(e), int(n), self._unit)
+            return ExactValue(float(v), e if callable(e) else float(e), int(n), self._unit)
         return ExactArray(v, e, n, self._unit)
 
     @property

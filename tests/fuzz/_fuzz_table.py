@@ -386,8 +386,8 @@ BASELINES: dict[str, dict] = {
     "Arena.obstacle_at": {"x": 0.5, "y": 0.5}, "Arena.free_fraction": {"resolution": 41},
     "Arena.cell_index": {"x": 0.5, "y": 0.5},
     "RobotParams.points": {}, "RobotParams.describe": {},
-    "World.sense": {}, "World.step": {"y": np.array([[0.1, 0.1]])},
-    "World.reference_step": {"y": np.array([[0.1, 0.1]])}, "World.outline": {},
+    "World.sense": {}, "World.step": {"y": np.array([[0.1, 0.1]])}, "World.outline": {},
+    "World.reference_step": {"y": np.array([[0.1, 0.1]])},
     "ArenaRun.mutual_information": {}, "ArenaRun.entropy": {},
     "ArenaRun.conditional_entropy": {}, "ArenaRun.visit_counts": {},
     "ArenaRun.spatial_entropy": {}, "ArenaRun.cells_visited": {},
@@ -485,11 +485,14 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     # the coupled loop's cheap settings (issue 22): a valid sigma below 0.2 is not probed
     # (each 2-D solve costs ~sigma^-4; the grid-size limit MAX_BYTES refuses the extremes)
     **{(eid, "sigma"): Kind("interval", low=0.0, closed=(False, True), cheap_low=0.2)
-       for eid in ("loop_stationary_density", "loop_grid_size", "loop_entropy",
-                   "loop_mutual_information", "loop_wheel_mutual_information",
-                   "loop_mixing_time", "loop_transfer_entropy", "loop_mi_family",
+       for eid in ("loop_stationary_density", "loop_grid_size", "loop_mi_family",
                    "loop_mi_maximum", "loop_gradient_ascent", "loop_rule_endpoints",
                    "loop_ground_truth", "loop_gaussian_information")},
+    # the exact loop routes broadcast over an array of sigma (issue 21 item 1)
+    **{(eid, "sigma"): Kind("interval", low=0.0, closed=(False, True), cheap_low=0.2,
+                            vector=True)
+       for eid in ("loop_entropy", "loop_mutual_information", "loop_wheel_mutual_information",
+                   "loop_mixing_time", "loop_transfer_entropy")},
     ("sweep", "fn"): Kind("object"),
     ("sweep", "grid"): Kind("object"),
     ("sweep", "executor"): Kind("object", optional=True, accept=(1, "serial", "local"),

@@ -119,6 +119,28 @@ def test_bad_array_elements_name_the_argument(bad, match):
         T.exact_mutual_information(bad, 0.1)
 
 
+def test_complex_sigma_is_refused_by_name_without_a_complex_warning():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")     # no ComplexWarning from the swapped-order check
+        with pytest.raises(ValueError, match="sigma must be real"):
+            T.exact_mutual_information(0.5, np.array([0.5 + 0j, 1 + 1j]))
+
+
+def test_exact_array_refuses_non_numbers_naming_value():
+    for bad in (None, "x", [1 + 1j]):
+        with pytest.raises(ValueError, match="value must be an array of real numbers"):
+            ExactArray(bad, [1e-15, 2e-15])
+    with pytest.raises(ValueError, match="the shape of value"):
+        ExactArray(0.5, [1e-15, 2e-15])
+
+
+def test_indexing_keeps_the_error_lazy():
+    r = T.exact_mutual_information([0.5, 1.0], 0.06)
+    e = r[0]
+    assert callable(r._error) and callable(e._error)     # no refinement solve yet
+    assert e.error == r.error[0] and not callable(r._error)
+
+
 def test_bad_sigma_element_names_sigma_and_value():
     with pytest.raises(ValueError, match=r"sigma must be > 0, got -0.1"):
         T.exact_mutual_information(0.5, [0.1, -0.1])
