@@ -367,7 +367,10 @@ def loop_gradient_ascent(C0: ArrayLike, sigma: float, *, bound: float = 1.5,
     h = min(1e-3, 0.02 * sigma) if h is None else check_positive("h", h, minimum=1e-8,
                                                                    maximum=bound)
     max_iter = check_int("max_iter", max_iter, minimum=1, maximum=MAX_ITER)
-    X, n = _fixed_grid(sigma, 2.0 * bound)
+    try:
+        X, n = _fixed_grid(sigma, 2.0 * bound)
+    except ValueError as exc:   # the grid for row sums up to 2 bound: name the argument
+        raise type(exc)(f"bound={bound!r} is too large at this sigma: {exc}") from None
 
     def f(v):
         return -_exact(np.asarray(v, dtype=float).reshape(2, 2), sigma, X, n)[0]

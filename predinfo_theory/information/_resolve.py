@@ -69,7 +69,8 @@ class Measure:
             if field.name == "base":
                 check_base(value)
             else:
-                check_int(field.name, value, minimum=1)
+                value = check_int(field.name, value, minimum=1)   # 100.0 -> 100
+                object.__setattr__(self, field.name, value)
                 if field.name in HISTORY_FIELDS and value > MAX_HISTORY:
                     raise WorkTooLargeError(
                         f"{field.name} must be <= MAX_HISTORY = {MAX_HISTORY} (an embedding "
