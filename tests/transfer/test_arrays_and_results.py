@@ -217,6 +217,13 @@ def test_integral_float_counts():
         P.simulate_map(0.9, 0.06, 1000.5, rng=1)
     with pytest.raises(ValueError, match=r"wheel must be an integer, got 1.0"):
         P.loop_wheel_mutual_information(np.diag([0.5, 0.5]), 0.3, wheel=1.0)
+    m = P.PredictiveInformation(past=3.0, future=1.0)     # a measure's block lengths too
+    assert (m.past, m.future) == (3, 1) and type(m.past) is int
+
+
+def test_loop_gradient_ascent_names_a_bound_too_large_for_its_grid():
+    with pytest.raises(ValueError, match=r"bound=83.0 is too large"):
+        P.loop_gradient_ascent(0.5 * np.eye(2), 0.3, bound=83)
 
 
 def test_short_reprs():
