@@ -36,6 +36,7 @@ from .._validation import (
     check_int,
     check_memory,
     check_positive,
+    warn_sigma_swapped,
 )
 from ..information import StreamingBinnedMI
 from . import measures
@@ -99,6 +100,13 @@ class ArenaRun:
     deadlock_steps: np.ndarray
     longest_blocked_steps: np.ndarray
     max_penetration_depth: np.ndarray
+
+    def __repr__(self) -> str:
+        c = np.asarray(self.c)
+        gains = f"c={float(c):g}" if c.ndim == 0 else f"c {c.shape} {c.min():g}..{c.max():g}"
+        kept = [k for k in ("sensors", "poses", "contact") if getattr(self, k) is not None]
+        return (f"ArenaRun({gains}, sigma={self.sigma:g}, n_steps={self.n_steps}, "
+                f"n_chains={self.n_chains}, recorded={'+'.join(kept) or 'none'})")
 
     def _acc(self, source):
         if source == "noisy":
@@ -199,8 +207,10 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     c : float or array_like
         Gain(s) c of C = c I (eq. 3); pass ``c=None`` with a matrix ``C`` instead.
     sigma : float > 0
-        Sensor noise seen by the controller (paper: 0.06).
+        Sensor noise seen by the controller (paper: 0.06); a ``UserWarning`` for sigma > 1
+        (beyond the range of tanh: were c and sigma swapped?).
     n_steps : int >= 2
+        Steps per robot (an integral float such as ``1e5`` is accepted).
     n_chains : int >= 1, optional
         Robots per gain (independent experiments; one chain = one robot, as in
         :func:`predinfo_theory.learn_arena`); default 1.
@@ -245,6 +255,7 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     n_steps = check_int("n_steps", n_steps, minimum=2)
     n_robots = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
     sigma = check_positive("sigma", sigma, maximum=MAX_SIGMA)
+    warn_sigma_swapped(sigma, c_arr, stacklevel=3)
     bins = check_int("bins", bins, minimum=2)
     flags = [check_flag(name, v) for name, v in (("record_sensors", record_sensors),
                                                  ("record_poses", record_poses),

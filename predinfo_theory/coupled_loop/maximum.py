@@ -198,6 +198,10 @@ class LoopMIMaximum:
     unit: str
     quantity: str
 
+    def __repr__(self) -> str:
+        return (f"LoopMIMaximum({self.family}: c={self.c:.6g}, d={self.d:.6g}, "
+                f"{self.quantity}={self.mi:.6g} {self.unit}, error={self.error:.2g})")
+
 
 def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = "mi",
                     c_range: tuple = (0.8, 1.4), d_range: tuple = (0.0, 0.6),
@@ -312,6 +316,11 @@ class LoopAscentResult:
     nodes: int
     settings: dict
 
+    def __repr__(self) -> str:
+        return (f"LoopAscentResult(C_final={np.round(self.C_final, 6).tolist()}, "
+                f"mi_final={self.mi_final:.6g}, {len(self.path) - 1} iterations, "
+                f"converged={self.converged})")
+
 
 def loop_gradient_ascent(C0: ArrayLike, sigma: float, *, bound: float = 1.5,
                          h: float | None = None, gtol: float = 1e-5, max_iter: int = 40,
@@ -358,7 +367,10 @@ def loop_gradient_ascent(C0: ArrayLike, sigma: float, *, bound: float = 1.5,
     h = min(1e-3, 0.02 * sigma) if h is None else check_positive("h", h, minimum=1e-8,
                                                                    maximum=bound)
     max_iter = check_int("max_iter", max_iter, minimum=1, maximum=MAX_ITER)
-    X, n = _fixed_grid(sigma, 2.0 * bound)
+    try:
+        X, n = _fixed_grid(sigma, 2.0 * bound)
+    except ValueError as exc:   # the grid for row sums up to 2 bound: name the argument
+        raise type(exc)(f"bound={bound!r} is too large at this sigma: {exc}") from None
 
     def f(v):
         return -_exact(np.asarray(v, dtype=float).reshape(2, 2), sigma, X, n)[0]

@@ -138,6 +138,9 @@ RECORDS = {
                           dict(x=X, y=Y, n_permutations=5, rng=1)),
     "LoopValue": ("predinfo_theory", "loop_mutual_information",
                   dict(C=CL, sigma=CL_SIGMA, refine=False)),
+    "ExactValue": ("predinfo_theory", "exact_mutual_information", dict(c=0.9, sigma=0.06)),
+    "ExactArray": ("predinfo_theory", "exact_mutual_information",
+                   dict(c=[0.5, 0.9], sigma=0.06)),
     "LoopDensity": ("predinfo_theory", "loop_stationary_density",
                     dict(C=CL, sigma=CL_SIGMA, refine=False)),
     "LoopMIMaximum": ("predinfo_theory", "loop_mi_maximum",
@@ -215,7 +218,7 @@ def _record_fields(name: str) -> list[str]:
                if name in getattr(m, "__all__", ()))
     if dc.is_dataclass(cls):
         return [f.name for f in dc.fields(cls) if f.init]
-    return list(getattr(cls, "_fields", ()))
+    return list(getattr(cls, "_fields", ()))   # namedtuples, the exact results
 
 
 #: entry id -> valid values of the required (and speed-relevant) arguments
@@ -377,6 +380,7 @@ BASELINES: dict[str, dict] = {
     "StreamingBinnedMI.merge": {"other": Lazy("_streaming")},
     "StreamingBinnedMI.value": {}, "StreamingBinnedMI.entropy": {},
     "StreamingBinnedMI.joint_entropy": {}, "StreamingBinnedMI.conditional_entropy": {},
+    "Binned.paper": {}, "ExactResult": {},
     "Arena.paper": {}, "Arena.empty": {}, "Arena.mirrored": {},
     "Arena.obstacle_distance": {"x": 0.5, "y": 0.5}, "Arena.clearance": {"x": 0.5, "y": 0.5},
     "Arena.obstacle_at": {"x": 0.5, "y": 0.5}, "Arena.free_fraction": {"resolution": 41},
@@ -476,11 +480,14 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     # the coupled loop's cheap settings (issue 22): a valid sigma below 0.2 is not probed
     # (each 2-D solve costs ~sigma^-4; the grid-size limit MAX_BYTES refuses the extremes)
     **{(eid, "sigma"): Kind("interval", low=0.0, closed=(False, True), cheap_low=0.2)
-       for eid in ("loop_stationary_density", "loop_grid_size", "loop_entropy",
-                   "loop_mutual_information", "loop_wheel_mutual_information",
-                   "loop_mixing_time", "loop_transfer_entropy", "loop_mi_family",
+       for eid in ("loop_stationary_density", "loop_grid_size", "loop_mi_family",
                    "loop_mi_maximum", "loop_gradient_ascent", "loop_rule_endpoints",
                    "loop_ground_truth", "loop_gaussian_information")},
+    # the exact loop routes broadcast over an array of sigma (issue 21 item 1)
+    **{(eid, "sigma"): Kind("interval", low=0.0, closed=(False, True), cheap_low=0.2,
+                            vector=True)
+       for eid in ("loop_entropy", "loop_mutual_information", "loop_wheel_mutual_information",
+                   "loop_mixing_time", "loop_transfer_entropy")},
     ("sweep", "fn"): Kind("object"),
     ("sweep", "grid"): Kind("object"),
     ("sweep", "executor"): Kind("object", optional=True, accept=(1, "serial", "local"),
@@ -572,7 +579,10 @@ def public_entries() -> dict[str, Entry]:
                 for mname, member in inspect.getmembers(obj):
                     if mname.startswith("_") or not callable(member):
                         continue
-                    if not getattr(member, "__module__", "").startswith("predinfo_theory"):
+                    # inherited builtins (an ndarray subclass's methods have __module__
+                    # None) are not the package's callables
+                    if not (getattr(member, "__module__", None) or "").startswith(
+                            "predinfo_theory"):
                         continue
                     mid = f"{name}.{mname}"
                     out.setdefault(mid, Entry(mid, member, name))
