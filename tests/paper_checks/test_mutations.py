@@ -69,6 +69,7 @@ def test_judging():
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1800)  # ~45 faults, each a cold subprocess (numba compiles per copy)
 def test_every_planted_fault_is_caught(tmp_path):
     # the suite runs each fault's checks in a subprocess on a copy of the tree, two at a
     # time; about 4 minutes of wall time on 2 free cores
