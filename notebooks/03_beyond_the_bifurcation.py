@@ -162,8 +162,9 @@ plt.tight_layout()
 # eq. (25) below the BP and eq. (26) well above it: **the extra bit is there**.  Near the
 # BP both closed forms diverge ($L \to 1$) while the exact MI stays finite and has a sharp
 # maximum just above $c = 1$ (`mi_maximum`; compare the paper's $c \approx 1.07$).
-# The mean field (eq. 28) follows the exact curve below and through the BP, but, being
-# unimodal by construction, misses the maximum and keeps growing above it.
+# The mean field (eq. 28) follows the exact curve only well below the BP: near it, it
+# overshoots (+0.33 bit, +18 %, at $c = 1$; the report's `eq28.validity`), and, being
+# unimodal by construction, it has no maximum and keeps growing above it.
 
 # %%
 exact = np.array([exact_mutual_information(c, SIGMA) for c in C_EXACT])
@@ -245,8 +246,8 @@ plt.tight_layout()
 # The paper measured the MI with 30 bins on $[-1, 1]$ from runs of fixed length.  A run
 # sees the extra bit only if it switches between the modes many times, i.e. if it is much
 # longer than the **mixing time**.  Above the BP the mixing time grows like the Kramers
-# escape time, exponentially in the barrier over $\sigma^2$: from tens of steps at
-# $c = 1.05$ to $10^6$ near $c = 1.2$ and astronomically beyond.
+# escape time, exponentially in the barrier over $\sigma^2$: from about 100 steps at
+# $c = 1.05$ (`mixing_time(1.05, 0.06)`) to $10^6$ near $c = 1.2$ and astronomically beyond.
 #
 # We compare three things per gain: the simulated 30-bin MI of one run of `N_STEPS`
 # steps, the same with random restarts every `RESTART_EVERY` steps, and the *exact*

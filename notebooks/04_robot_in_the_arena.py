@@ -364,7 +364,8 @@ six = map_statistics(np.array([0.8, 1.15]), SIGMA, N_STEPS, n_chains=6, rng=SEED
 print("MI per run:", six.round(3).tolist())
 # Answer: at 1.15 each run's MI depends on how many mode switches it happened to contain
 # (about one per mixing time, 1.6e4 steps), so runs differ by tenths of a bit; at 0.8 the
-# process mixes within tens of steps and every run gives the same MI.  A figure from one
+# process mixes within a few steps (`mixing_time(0.8, 0.06)` ~ 5) and every run gives
+# the same MI.  A figure from one
 # robot shows one draw of that spread.
 spread = six.max(axis=1) - six.min(axis=1)
 assert spread[1] > 3 * spread[0], spread
