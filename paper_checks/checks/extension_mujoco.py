@@ -131,7 +131,7 @@ def mujoco_argmax(ctx):
         f"undecided: within +-{tol:.3f}, but that allowance exceeds {DECIDE_GAIN} or "
         f"fewer than {MIN_ROBOTS} robots (spread too wide at this size)")
     return Outcome(
-        _judged(ok and decided),
+        _judged(ok, decided=decided),
         claim=_CLAIM_ARGMAX,
         observed=(f"{_size_text(ctx)}: MI argmax c = {c_mi:.3f} +- {u_mi:.3f} (per robot "
                   f"{np.round(each, 3).tolist()}; MI per gain "
@@ -162,7 +162,7 @@ def mujoco_coincidence(ctx):
     ok = abs(diff) <= 2 * u
     decided = not ok or (2 * u <= DECIDE_GAIN and d["mi"].shape[1] >= MIN_ROBOTS)
     return Outcome(
-        _judged(ok and decided),
+        _judged(ok, decided=decided),
         claim=_CLAIM_COINC,
         observed=(f"{_size_text(ctx)}: MI argmax {c_mi:.3f} +- {u_mi:.3f}, spatial-entropy "
                   f"argmax {c_sp:.3f} +- {u_sp:.3f} (per robot {np.round(each, 3).tolist()}; "
@@ -199,7 +199,7 @@ def mujoco_agreement(ctx):
     # 3 SE wider than DECIDE_BIT is not evidence of agreement
     decided = not ok or bool(np.all(3 * se <= DECIDE_BIT))
     return Outcome(
-        _judged(ok and decided),
+        _judged(ok, decided=decided),
         claim=_CLAIM_AGREE,
         observed=(f"{_size_text(ctx)}: below the MuJoCo MI peak (c <= {gains[i]:g}) "
                   f"|MI robot - MI map| = {np.round(dev, 3).tolist()} bit (worst at c = "
