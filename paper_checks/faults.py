@@ -169,7 +169,7 @@ FAULTS: tuple[Fault, ...] = (
        '"key": "c_mi_max",\n   "value": 1.0,', "fig2.explores"),
     # -- issue 19: the exact-numerics claims of Sec. 3.3 and App. A.4 ------------------------
     _f("transfer: MI jumps 0.1 nat at the BP", "transfer operator: MI at the BP",
-       "predinfo_theory/transfer/operator.py",
+       "predinfo_theory/transfer/information.py",
        "i_nats = h - 0.5 * math.log(2 * math.pi * math.e * sigma * sigma)",
        "i_nats = h - 0.5 * math.log(2 * math.pi * math.e * sigma * sigma) + 0.1 * (c > 1)",
        "eq25.beyond_bp"),

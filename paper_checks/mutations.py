@@ -85,13 +85,45 @@ class SuiteResult:
         return "\n".join(lines)
 
 
+#: numba's on-disk cache files (an index and the compiled code per kernel)
+_NUMBA_CACHE = ("*.nbi", "*.nbc")
+
+
+def _ignore_but_numba(directory, names):
+    """Leave out build output and bytecode; keep numba's cache files in ``__pycache__``."""
+    if Path(directory).name == "__pycache__":
+        return [n for n in names if not any(Path(n).match(p) for p in _NUMBA_CACHE)]
+    return [n for n in names if n == "build" or n.endswith(".pyc")]
+
+
 def copy_tree(dst: Path, root: Path = ROOT) -> Path:
-    """Copy the packages of ``root`` (no caches, no build output) into ``dst``."""
+    """Copy the packages of ``root`` (no bytecode, no build output) into ``dst``.
+
+    numba's cache files are copied with their sources (``copytree`` keeps the sources'
+    modification times, which numba's index checks), so a copy whose kernels are unchanged
+    loads them instead of compiling them again; :func:`apply_fault` drops them all when
+    the fault is in a kernel (a kernel's cache does not notice an edit of a kernel it
+    calls)."""
     dst = Path(dst)
     for name in TREES:
-        shutil.copytree(root / name, dst / name,
-                        ignore=shutil.ignore_patterns("__pycache__", "*.pyc", "build"))
+        shutil.copytree(root / name, dst / name, ignore=_ignore_but_numba)
     return dst
+
+
+def _warm_numba_cache() -> None:
+    """Compile every kernel once in this process, into the tree's numba cache, so that
+    the copies start warm (where the tree is read-only numba caches elsewhere and the
+    copies compile, as before)."""
+    import numpy as np
+
+    from predinfo_theory import learn_loop, simulate_linear, simulate_loop
+
+    from .registry import _warm_kernels
+
+    _warm_kernels()
+    simulate_loop(np.eye(2) * 0.5, 0.1, 4, rng=0, progress=False)
+    simulate_linear(0.5, 0.1, 4, rng=0, progress=False)
+    learn_loop(np.eye(2) * 0.5, 0.1, 8, eps=1e-3, rng=0, progress=False)
 
 
 def apply_fault(fault: Fault, root: Path) -> None:
@@ -105,6 +137,10 @@ def apply_fault(fault: Fault, root: Path) -> None:
         raise FaultError(f"{fault.name}: snippet found {n} times in {fault.path} "
                          f"(must be exactly once): {fault.original!r}")
     path.write_text(text.replace(fault.original, fault.replacement))
+    if "njit" in text:  # a kernel changed: every compiled kernel is rebuilt from source
+        for pattern in _NUMBA_CACHE:
+            for f in Path(root).rglob(pattern):
+                f.unlink()
 
 
 def run_checks_in(root: Path, items, *, timeout: float = 180.0) -> dict:
@@ -202,6 +238,7 @@ def run_suite(faults=None, *, workers: int = 2) -> SuiteResult:
                 if (why := unmet(CheckSpec(f.name, "", "", "", None, "", "", f.requires)))}
     faults = tuple(f for f in faults if f.name not in left_out)
     t0 = time.perf_counter()
+    _warm_numba_cache()
     with tempfile.TemporaryDirectory(prefix="mutations-") as tmp:
         tmp = Path(tmp)
         base_root = copy_tree(tmp / "baseline")
