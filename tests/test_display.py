@@ -15,7 +15,18 @@ def test_returns_the_derivation_it_displays(capsys):
     assert list(shown.steps) == list(plain.steps)
     plain.show()
     assert out == capsys.readouterr().out  # the same display as Derivation.show
-    assert out.startswith("[eq17]  agrees with the printed form: True")
+    # eq. (17) is lost from the text: its printed side is the library's reconstruction
+    assert out.startswith("[eq17]  agrees with the reconstruction of the lost printed form: "
+                          "True")
+    assert "reconstruction (the library's reading; the text is lost):" in out
+
+
+def test_a_printed_form_is_labelled_printed(capsys):
+    d = show_derivation("A.2.joint_entropy")          # transcribed from the text
+    out = capsys.readouterr().out
+    assert not d.reconstruction
+    assert out.startswith("[A.2.joint_entropy]  agrees with the printed form: False")
+    assert derive("eq17").reconstruction and not derive("eq10.intermediate").reconstruction
 
 
 def test_shows_a_wrong_printed_form_with_its_correction(capsys):

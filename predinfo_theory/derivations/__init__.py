@@ -77,6 +77,21 @@ class Derivation:
     def latex(self) -> str:
         return sp.latex(self.derived)
 
+    @property
+    def reconstruction(self) -> bool:
+        """True where the printed side is the library's reconstruction of a form lost from
+        the paper's text (kind ``reconstruction`` in :mod:`predinfo_theory.paper`), not a
+        transcription: the row's status is then ``extraction``, not ``verified``."""
+        from ..paper import printed, uses
+
+        try:
+            keys = uses(self.id)
+            # every form it compares with is restored (eq10.intermediate mixes readable and
+            # restored readings of a garbled line: it is not a lost equation)
+            return bool(keys) and all(printed(k).kind == "reconstruction" for k in keys)
+        except (KeyError, ValueError):  # an id without an entry in the paper's table
+            return False
+
     def show(self) -> None:
         """Display the printed form, the derived form, the verdict and the named steps
         (rendered by IPython in a notebook, printed as text elsewhere)."""
@@ -86,8 +101,13 @@ class Derivation:
             def display(obj):
                 print(sp.pretty(obj) if isinstance(obj, sp.Basic) else obj)
 
-        print(f"[{self.id}]  agrees with the printed form: {self.agrees}")
-        print("printed:")
+        if self.reconstruction:  # the printed form is lost from the text: say so
+            print(f"[{self.id}]  agrees with the reconstruction of the lost printed form: "
+                  f"{self.agrees}")
+            print("reconstruction (the library's reading; the text is lost):")
+        else:
+            print(f"[{self.id}]  agrees with the printed form: {self.agrees}")
+            print("printed:")
         display(self.printed)
         print("derived:")
         display(self.derived)
