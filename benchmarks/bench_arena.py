@@ -9,7 +9,10 @@
 * pymunk: :class:`predinfo_theory.arena.twin.PymunkTwin`, the same shapes, masses and
   wheel model, one pymunk space per robot, the same closed loop driven from Python
   (:meth:`World.step`-style sense / step), after a warm-up so that contacts occur as in a
-  long run.
+  long run;
+* mujoco: :func:`predinfo_theory.arena.mujoco.run_mujoco` (the ``[mujoco]`` extra, issue
+  23), the robot as a 3-D MuJoCo model, all robots in one model (up to 25 robots;
+  ``benchmarks/bench_mujoco.py`` compares its two layouts).
 
 Reported: robot-steps per CPU second (best of repeats) and the ratio; goals (issue 18):
 >= 1 M robot-steps/s per core from 5 robots up and >= 10x pymunk at 5 robots.  Also:
@@ -136,6 +139,25 @@ def fig3_sweep():
             len(gains) * n_robots * n_steps)
 
 
+def mujoco_rate(n, steps, repeats):
+    """Best robot-steps per CPU second of the MuJoCo robot (issue 23: one model holding
+    all robots, 5 substeps per controller step; NaN without the ``[mujoco]`` extra or
+    above 25 robots, where a benchmark run would take minutes)."""
+    try:
+        from predinfo_theory.arena.mujoco import run_mujoco
+    except ImportError:  # pragma: no cover - the extra is optional
+        return math.nan
+    if n > 25:
+        return math.nan
+    best = math.inf
+    for k in range(repeats):
+        t0 = time.process_time()
+        run_mujoco(1.07, 0.06, steps, n_chains=n, rng=k, layout="shared",
+                   record_sensors=False, record_poses=False, progress=False)
+        best = min(best, time.process_time() - t0)
+    return n * steps / best
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="fewer steps (CI smoke run)")
@@ -153,13 +175,15 @@ def main(argv=None):
               f"compiles), warm cache {warm:.1f} s wall ({warm_cpu:.1f} s CPU)")
     q = 4 if args.quick else 1
     print(f"{'robots':>7} {'ours [r-steps/s]':>17} {'pymunk [r-steps/s]':>19} "
-          f"{'ratio':>7} {'contact':>8}")
+          f"{'ratio':>7} {'contact':>8} {'mujoco [r-steps/s]':>19} {'ratio':>7}")
     for n in SIZES:
         steps = max(200, 400_000 // n // q)
         psteps = max(4, {1: 4000, 5: 1000, 25: 200, 100: 50, 1024: 8}[n] // q)
         r_ours, contact = ours(n, steps, 2 if args.quick else 3)
         r_pm = pymunk_rate(n, 50 if args.quick else 300, psteps, 1 if args.quick else 2)
-        print(f"{n:>7} {r_ours:>17,.0f} {r_pm:>19,.0f} {r_ours / r_pm:>7.1f} {contact:>8.2f}")
+        r_mj = mujoco_rate(n, max(20, 300 // q), 1 if args.quick else 2)
+        print(f"{n:>7} {r_ours:>17,.0f} {r_pm:>19,.0f} {r_ours / r_pm:>7.1f} {contact:>8.2f} "
+              f"{r_mj:>19,.0f} {r_ours / r_mj:>7.0f}")
     print(f"learn_arena, 1 robot: {learn_rate(200_000 // q):,.0f} steps/s")
     print("\ngoals: >= 1,000,000 robot-steps/s from 5 robots up, ratio >= 10 at 5 robots; "
           "'contact' is our robots' contact fraction")
