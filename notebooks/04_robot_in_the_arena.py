@@ -161,9 +161,13 @@ plt.tight_layout()
 # $8.3\times10^5$ at $c = 1.2$, longer than the run.  So the drop is mostly the run
 # being shorter than the mixing time, which the model run of the same length shows too.
 # The paper attributes the robot's faster drop to its mass and collisions stabilising the
-# modes; the report does not reproduce that explanation on this robot
-# [report `sec4.3.faster_decay`: not-reproduced], [report `sec4.3.mass_decay`: not-reproduced],
-# [report `sec4.3.mass_residence`: not-reproduced].  Exercise 1 asks you to test it.
+# modes; on this robot the report cannot decide that explanation: at the paper's size the
+# robot's MI drops at the same gain as the model run's (to within its uncertainty), and a
+# four times heavier body moves this robot into another regime (its MI still rises at
+# $c = 1.3$) instead of stabilising the modes it has, so the masses are not compared at
+# matched regimes [report `sec4.3.faster_decay`: inconclusive],
+# [report `sec4.3.mass_decay`: inconclusive], [report `sec4.3.mass_residence`: inconclusive].
+# Exercise 1 asks you to test it.
 
 # %%
 mi = r.mutual_information().mean(axis=(1, 2))  # (gains,) mean over robots and wheels
@@ -266,6 +270,38 @@ assert np.all(r.spatial_entropy() <= np.log2(100) + 1e-9)
 print("all checks passed")
 
 # %% [markdown]
+# ## A second engine: the same robot in MuJoCo (3-D)
+#
+# Everything above is one model of the robot: a 2-D rigid body with Coulomb friction.  The
+# paper's simulator (lpzrobots) is 3-D rigid-body physics, so the library builds the same
+# robot, arena, servo and controller in MuJoCo as well
+# (`predinfo_theory.arena.mujoco.run_mujoco`, same signature and the same `ArenaRun`
+# result; the optional `[mujoco]` extra).  Below the peak the wheels follow their targets
+# in both engines; at the MI peak MuJoCo's robot also peaks near the paper's gain
+# [report `fig3.mujoco.argmax`: reproduced], but its walls are soft and frictionless
+# enough that it slides off where the 2-D robot is pinned: at $c = 1.15$ it is almost
+# never deadlocked, so Fig. 4's third panel is not what MuJoCo shows
+# [report `fig4.mujoco.trajectories`: not-reproduced].  A physics claim that depends on
+# the engine is a claim about the model, not only about the robot.
+
+# %%
+try:
+    from predinfo_theory.arena.mujoco import run_mujoco
+except ImportError as exc:  # the extra is optional: pip install "predinfo_theory[mujoco]"
+    print("MuJoCo is not installed:", exc)
+else:
+    two = {"numpy 2-D": arena.run, "MuJoCo 3-D": run_mujoco}
+    gains3 = [0.8, 1.075, 1.15]
+    print(f"{'engine':>11} {'c':>6} {'MI [bit]':>9} {'spatial H':>10} {'contact':>8} "
+          f"{'deadlock':>9}")
+    for name, engine in two.items():
+        rr = engine(gains3, SIGMA, 3000, n_chains=1, rng=SEED, progress=False)
+        for k, c in enumerate(gains3):
+            print(f"{name:>11} {c:>6g} {rr.mutual_information()[k, 0].mean():>9.2f} "
+                  f"{rr.spatial_entropy(cells=10)[k, 0]:>10.2f} "
+                  f"{rr.contact_fraction()[k, 0]:>8.2f} {rr.deadlock_fraction()[k, 0]:>9.2f}")
+
+# %% [markdown]
 # ## Exercises
 #
 # ### Exercise 1 (the mass hypothesis)
@@ -319,8 +355,8 @@ print(f"c = {c_ex:g}: MI light robot {mi_light:.3f}, heavy robot {mi_heavy:.3f},
 # map's limit: a heavier body no longer follows the map (its wheels lag behind their
 # targets, so successive sensor values are more alike), which is not "mass stabilising
 # the modes".  One robot per mass proves little; on more robots and longer runs the
-# report finds no faster decay with mass (sec4.3.mass_decay, sec4.3.mass_residence not
-# reproduced).
+# report cannot decide it either (sec4.3.mass_decay, sec4.3.mass_residence inconclusive:
+# the heavy robot is in another regime, not the light robot's with more stable modes).
 assert model_run[at(1.15)] < limit_ex and mi_light < limit_ex
 assert mi_heavy > mi_light - 0.5  # the heavier robot does not lose the extra bit sooner here
 assert 0 <= mi_heavy <= np.log2(30)

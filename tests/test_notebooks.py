@@ -71,11 +71,12 @@ def _cells(script):
 
 
 def _baseline():
+    """The statuses of the default report (``predinfo check``: the paper's size)."""
     rows = {}
     for line in (ROOT / "paper_checks" / "baseline.tsv").read_text().splitlines():
         if line.strip() and not line.startswith("#"):
-            row_id, fast, _full = line.split("\t")
-            rows[row_id] = fast
+            row_id, _quick, paper = line.split("\t")
+            rows[row_id] = paper
     return rows
 
 
