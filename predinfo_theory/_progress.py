@@ -2,7 +2,7 @@
 ``learn_arena``, ``sweep``): a tqdm bar on stderr that appears only once a call has run for
 :data:`DELAY` seconds, so short calls stay silent; ``progress=False`` turns it off.
 
-May import: tqdm (imported on first use).
+May import: tqdm (imported on first use), ipywidgets (only to test whether it is installed).
 """
 
 from __future__ import annotations
@@ -29,6 +29,16 @@ def progress_bar(progress: bool, total: int, desc: str, *, unit: str = "step",
         raise ValueError(f"progress must be True or False, got {progress!r}")
     if not progress:
         return _NoBar()
-    from tqdm.auto import tqdm
+    return _tqdm()(total=total, desc=desc, unit=unit, leave=False, delay=delay)
 
-    return tqdm(total=total, desc=desc, unit=unit, leave=False, delay=delay)
+
+def _tqdm():
+    """tqdm's notebook bar where ipywidgets can draw it, else the text bar (tqdm.auto
+    without ipywidgets warns ``TqdmWarning: IProgress not found`` in every notebook)."""
+    try:
+        import ipywidgets  # noqa: F401
+    except ImportError:
+        from tqdm.std import tqdm
+    else:
+        from tqdm.auto import tqdm
+    return tqdm

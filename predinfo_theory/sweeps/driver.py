@@ -19,7 +19,8 @@ stored, and retried by a rerun.
 By concept: :mod:`.result` (:class:`~.result.SweepResult`, :class:`~.result.SweepTaskWarning`),
 :mod:`.store` (the store) and :mod:`.executors` (executors, per-task seeds, submission).
 
-May import: numpy, tqdm, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory._rng`,
+May import: numpy, :mod:`predinfo_theory._progress` (tqdm), :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory._rng`,
 :mod:`.executors`, :mod:`.result`, :mod:`.store`.
 """
 
@@ -258,9 +259,9 @@ def sweep(fn, grid, *, executor=None, rng=None, store=None, progress=True,
         warnings.warn(f"sweep task {idx} ({_show(params)}) failed: {head}",
                       SweepTaskWarning, stacklevel=3)
 
-    from tqdm.auto import tqdm
+    from .._progress import _tqdm
 
-    bar = tqdm(total=n_tasks, initial=len(done), disable=not progress, unit="task",
+    bar = _tqdm()(total=n_tasks, initial=len(done), disable=not progress, unit="task",
                desc=f"sweep {getattr(fn, '__name__', 'fn')}")
     ex, owned = (None, False) if not todo else _resolve_executor(executor, len(todo))
     try:
