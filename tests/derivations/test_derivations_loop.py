@@ -79,14 +79,17 @@ def test_stability_closed_form():
 
 def test_check_rows_statuses(tmp_path):
     from paper_checks.checks import symbolic_loop as rows
+    from paper_checks.checks import symbolic_loop_eq10 as rows10
     from paper_checks.registry import CheckContext, Status
 
     ctx = CheckContext(out_dir=tmp_path, progress=False, use_cache=False)
-    assert rows.eq10_intermediate(ctx).status is Status.EXTRACTION
+    # issue 19: the text "(cx/3)3" is readable (a superscript flattened to a trailing
+    # digit); read literally its root is 3 x eq. (10): an erratum, corrected by (cx)^3/3
+    assert rows10.eq10_intermediate(ctx).status is Status.ERRATUM
     assert rows.eq9(ctx).status is Status.VERIFIED
     for fn in (rows.eq1, rows.eq3, rows.eq5, rows.eq6, rows.eq8):
         assert fn(ctx).status is Status.DEFINITION, fn.__name__
-    out = rows.eq10_error_row(ctx)
+    out = rows10.eq10_error_row(ctx)
     assert out.status is Status.APPROXIMATION
     # rel. error 3 delta/5 reaches 1% near delta = 0.0167 (measured 1.0169)
     assert 1.015 < out.values["c_rel_1pct"] < 1.019

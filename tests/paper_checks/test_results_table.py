@@ -22,7 +22,7 @@ def test_load_results_one_row_per_check(report):
     df = load_results(out)                      # the directory ...
     pd.testing.assert_frame_equal(df, load_results(out / "results.json"))  # ... or the file
     assert list(df.index) == [r.id for r in rows]
-    assert df.loc["eq10.intermediate", "status"] == "extraction"
+    assert df.loc["eq10.intermediate", "status"] == "erratum"   # issue 19
     assert list(df.status.cat.categories) == [s.value for s in Status]
     assert {"paper_ref", "kind", "claim", "observed", "tolerance", "source",
             "values"} <= set(df.columns)
