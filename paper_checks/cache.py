@@ -303,6 +303,9 @@ def cached(ctx, key: str, compute, *, expect=None, **params) -> dict:
     module = _caller_module()
     code = module_hash(module) if module in _graph(ROOT) else _hash_all(ROOT)
     path = ctx.cache_dir / f"{safe}-{_key(key, params, getattr(ctx, 'seed', None), code)}.npz"
+    run = getattr(ctx, "run_arrays", None)  # computed earlier in this run (same key)
+    if run is not None and path in run:
+        return {k: v.copy() for k, v in run[path].items()}   # a row may edit its copy
     if ctx.use_cache:
         hit = _load_npz(path, expect)
         if hit is not None:
@@ -321,4 +324,6 @@ def cached(ctx, key: str, compute, *, expect=None, **params) -> dict:
     manifest = np.frombuffer(json.dumps(_describe(arrays)).encode(), dtype=np.uint8)
     np.savez(buf, **arrays, **{MANIFEST: manifest})
     atomic_write_bytes(path, buf.getvalue())
+    if run is not None:
+        run[path] = {k: v.copy() for k, v in arrays.items()}
     return arrays

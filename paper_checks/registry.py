@@ -244,6 +244,10 @@ class CheckContext:
     progress: bool = True
     use_cache: bool = True
     executor: object = None
+    #: the arrays :meth:`cached` computed in this run, by cache path: rows sharing a
+    #: measurement (the Fig. 3 sweep feeds eleven) compute it once per run even with
+    #: ``use_cache=False`` (``--no-cache`` ignores earlier runs, not this one)
+    run_arrays: dict = dataclasses.field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self):
         self.mode = mode_of(self.mode)
