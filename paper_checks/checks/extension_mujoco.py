@@ -7,7 +7,7 @@ claims there with the numpy arena's criteria (:mod:`.arena_figures`) and give th
 arena's numbers beside them.  MuJoCo runs about 10^4 robot-steps/s (the compiled numpy
 arena about 10^6), so the sweep is far below the paper's 600 000 steps; each row names its
 size, and where the spread at that size is too wide for the criterion to decide, the row
-is ``not-reproduced`` saying so and what size would decide it.
+is ``inconclusive`` saying so and what would decide it.
 
 The rows declare ``requires=("mujoco",)``: without mujoco the runner does not run them and
 lists them as skipped with the reason (``pip install "predinfo_theory[mujoco]"``); the
@@ -129,7 +129,8 @@ def mujoco_argmax(ctx):
     decided = not ok or (tol <= DECIDE_GAIN and d["mi"].shape[1] >= MIN_ROBOTS)
     verdict = (("within" if ok else "OUTSIDE") + f" +-{tol:.3f}") if decided else (
         f"undecided: within +-{tol:.3f}, but that allowance exceeds {DECIDE_GAIN} or "
-        f"fewer than {MIN_ROBOTS} robots (spread too wide at this size)")
+        f"fewer than {MIN_ROBOTS} robots (spread too wide at this size); what would decide "
+        f"it: more robots or longer runs, until the allowance is <= {DECIDE_GAIN}")
     return Outcome(
         _judged(ok, decided=decided),
         claim=_CLAIM_ARGMAX,
@@ -168,7 +169,8 @@ def mujoco_coincidence(ctx):
                   f"argmax {c_sp:.3f} +- {u_sp:.3f} (per robot {np.round(each, 3).tolist()}; "
                   f"spatial entropy per gain {np.round(d['spatial'].mean(axis=1), 2).tolist()}"
                   f" bit); difference {diff:+.3f} +- {u:.3f}"
-                  + ("" if decided else f", undecided: 2u = {2 * u:.3f} > {DECIDE_GAIN}")
+                  + ("" if decided else f", undecided: 2u = {2 * u:.3f} > {DECIDE_GAIN}; "
+                                        "what would decide it: more robots or longer runs")
                   + f". Numpy arena ({np_size}): MI argmax {np_mi:.3f}, spatial {np_sp:.3f}"),
         tolerance=f"|c_MI - c_S| <= 2 sqrt(u_MI^2 + u_S^2) (as fig3.coincidence), decided "
                   f"only if that allowance <= {DECIDE_GAIN} and >= {MIN_ROBOTS} robots",
@@ -208,7 +210,8 @@ def mujoco_agreement(ctx):
                   f"noise: {np.round(np.abs(d['np_mi'].mean(1) - mod.mean(1))[sel], 3).tolist()}"
                   " bit"
                   + ("" if decided else f"; undecided: 3 SE up to {3 * se.max():.3f} > "
-                                        f"{DECIDE_BIT} bit")),
+                                        f"{DECIDE_BIT} bit; what would decide it: more "
+                                        "robots or longer runs")),
         tolerance=f"|robot - model| <= {AGREE_BIT} bit + 3 SE at every gain up to the MI "
                   f"maximum (as fig3.agreement); agreement counts only if 3 SE <= {DECIDE_BIT} bit",
         message="Below the peak the wheels follow the servo targets, so the sensor series is "

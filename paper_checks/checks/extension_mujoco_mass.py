@@ -12,7 +12,7 @@ the numpy arena on the same masses, gains, robots, noise and steps beside them.
 
 MuJoCo runs ~10^4 robot-steps/s, so the runs are far shorter than the paper's 600 000
 steps; each row names its size.  Where the criterion is missed at that size, the row is
-``not-reproduced`` and says what would decide it (longer runs, more robots).
+``inconclusive`` and says what would decide it (longer runs, more robots).
 
 ``fig4.mujoco.trajectories`` judges Fig. 4's four gains (on the spot, covering,
 deadlocked) with :func:`.arena_figures.fig4_trajectories`' criteria, the numpy arena on
@@ -115,9 +115,9 @@ def mujoco_mass_residence(ctx):
                   f"{'increasing' if nmono else 'NOT increasing'}"),
         tolerance=f"as sec4.3.mass_residence: mean spell increasing with the mass and "
                   f"x4/x0.25 >= {A.RATIO}",
-        message="Runs far shorter than the paper's: a miss here is inconclusive, decided only "
-                "by longer runs and more robots (the spells at c >= 1.1 are few and often cut "
-                "by the run's end).",
+        message="Runs far shorter than the paper's: a miss here is inconclusive; what would "
+                "decide it: longer runs and more robots (the spells at c >= 1.1 are few and "
+                "often cut by the run's end).",
         values={"residence_s": res.tolist(), "ratio": ratio, "numpy_residence_s":
                 nres.tolist(), "numpy_ratio": nratio})
 
@@ -148,9 +148,9 @@ def mujoco_mass_decay(ctx):
                   f"{'increasing' if nmono else 'NOT increasing'}"),
         tolerance=f"as sec4.3.mass_decay: decay (MI peak - MI at c = {g[-1]:g}) increasing "
                   "with the mass and x4 - x0.25 > 0.1 bit",
-        message="Runs far shorter than the paper's: a miss here is inconclusive, decided only "
-                "by longer runs and more robots (and, as in the numpy arena, masses compared "
-                "at matched regimes: the x4 robot's MI still rises at the last gain).",
+        message="Runs far shorter than the paper's: a miss here is inconclusive; what would "
+                "decide it: longer runs and more robots, and, as in the numpy arena, masses "
+                "compared at matched regimes (the x4 robot's MI still rises at the last gain).",
         values={"mi": mi.tolist(), "decay": decay.tolist(), "numpy_decay": ndecay.tolist()})
 
 
