@@ -1,6 +1,7 @@
 """Gradient ascent of eq. (29) on the exact mutual information of the noisy tanh map.
 
-May import: numpy, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory.transfer`.
+May import: numpy, :mod:`predinfo_theory._progress`, :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory.transfer`.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ import math
 import numpy as np
 
 from .. import transfer
+from .._progress import progress_bar
 from .._validation import check_int, check_range, to_base
 from ..transfer.operator import resolvable_range
 
@@ -51,7 +53,8 @@ class GradientAscentResult:
 
 
 def exact_gradient_ascent(c0: float, sigma: float, *, step=None, h=None, tol=1e-7, max_iter=200,
-                          max_move=0.05, base=2, nodes=None) -> GradientAscentResult:
+                          max_move=0.05, base=2, nodes=None,
+                          progress=True) -> GradientAscentResult:
     """Gradient ascent of eq. (29) on the *exact* MI of the noisy tanh map.
 
     Each iteration evaluates ``I(c - h), I(c), I(c + h)`` with
@@ -79,6 +82,10 @@ def exact_gradient_ascent(c0: float, sigma: float, *, step=None, h=None, tol=1e-
     nodes : int, optional
         Transfer-operator half-grid nodes; default fine enough for c up to
         ``max(2, 2 c0)``.
+    progress : bool, default True
+        tqdm progress bar over the iterations, shown once the call has run a few seconds
+        (from a start near c = 0 the MI is flat and the ascent creeps: up to ``max_iter``
+        iterations of three transfer-operator solves each).
 
     Returns
     -------
@@ -113,6 +120,21 @@ def exact_gradient_ascent(c0: float, sigma: float, *, step=None, h=None, tol=1e-
     def mi(cc):
         return transfer.exact_mutual_information(cc, sigma, nodes=n)
 
+    bar = progress_bar(progress, max_iter, "exact_gradient_ascent", unit="iteration")
+    try:
+        c, mis, path, g, converged = _ascend(mi, c, c_cap, h, step, tol, max_iter, max_move,
+                                             bar)
+    finally:
+        bar.close()
+    settings = dict(c0=float(c0), sigma=sigma, step=step, h=h, tol=tol, max_iter=max_iter,
+                    max_move=max_move, nodes=n)
+    return GradientAscentResult(c, float(to_base(mis[-1], base)), float(to_base(g, base)),
+                                np.array(path), np.asarray(to_base(np.array(mis), base)),
+                                converged, settings)
+
+
+def _ascend(mi, c, c_cap, h, step, tol, max_iter, max_move, bar):
+    """The iterations of :func:`exact_gradient_ascent`: (c, MI path, c path, g, converged)."""
     path, mis = [c], [mi(c)]
     converged, g = False, math.nan
     for _ in range(max_iter):
@@ -132,11 +154,8 @@ def exact_gradient_ascent(c0: float, sigma: float, *, step=None, h=None, tol=1e-
         c = cn
         path.append(c)
         mis.append(fn)
+        bar.update()
         if abs(moved) < tol:
             converged = True
             break
-    settings = dict(c0=float(c0), sigma=sigma, step=step, h=h, tol=tol, max_iter=max_iter,
-                    max_move=max_move, nodes=n)
-    return GradientAscentResult(c, float(to_base(mis[-1], base)), float(to_base(g, base)),
-                                np.array(path), np.asarray(to_base(np.array(mis), base)),
-                                converged, settings)
+    return c, mis, path, g, converged

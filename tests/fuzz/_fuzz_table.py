@@ -432,7 +432,6 @@ EXEMPT: dict[str, str] = {}
 
 #: entry id -> findings left to the branch that owns the code (reported, not asserted)
 KNOWN_GAPS: dict[str, str] = {
-    "exact_gradient_ascent": "learning: c0=5e-324 runs past the probe limit with no progress",
     "mixing_time": "transfer spectral solver: |c| ~ 30 runs past the probe limit, no progress",
 }
 
