@@ -146,7 +146,8 @@ def _default_nodes(sigma: float) -> int:
     return n
 
 
-def rule_adiabatic_point(sigma: float, *, nodes: int | None = None) -> float:
+def rule_adiabatic_point(sigma: float, *, nodes: int | None = None,
+                         progress: bool = True) -> float:
     """Where rule (30) stops on the noisy map in the slow-learning limit eps -> 0.
 
     For eps -> 0 the state samples the stationary density p_c of the map at the current
@@ -155,7 +156,9 @@ def rule_adiabatic_point(sigma: float, *, nodes: int | None = None) -> float:
     method on [0.5, 3]).  ``sigma = 0`` gives :func:`learning_rule_fixed_point`.
 
     ``sigma >= 0``; ``nodes``: transfer-operator half-grid nodes (default: fine enough for
-    c up to 3).  Returns the gain (float).
+    c up to 3; each of Brent's ~10-40 evaluations is one solve on that grid);
+    ``progress``: a tqdm bar over the evaluations, shown once the call has run a few
+    seconds.  Returns the gain (float).
 
     Examples
     --------
@@ -168,8 +171,17 @@ def rule_adiabatic_point(sigma: float, *, nodes: int | None = None) -> float:
     if sigma == 0:
         return learning_rule_fixed_point()[0]
     n = _default_nodes(sigma) if nodes is None else nodes
-    return float(brentq(lambda c: -rule_mean_drift(c, sigma, nodes=n), 0.5, 3.0, xtol=1e-13,
-                        rtol=4 * np.finfo(float).eps))
+    bar = progress_bar(progress, None, "rule_adiabatic_point", unit="solve")
+
+    def drift(c):
+        out = -rule_mean_drift(c, sigma, nodes=n)
+        bar.update()
+        return out
+
+    try:
+        return float(brentq(drift, 0.5, 3.0, xtol=1e-13, rtol=4 * np.finfo(float).eps))
+    finally:
+        bar.close()
 
 
 def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=None, x0=None,

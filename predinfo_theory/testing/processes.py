@@ -267,7 +267,8 @@ def ar_process(coefficients, noise=1.0) -> LinearGaussian:
     a = as_finite_array("coefficients", coefficients).ravel()
     if a.size == 0:
         raise ValueError("coefficients must hold at least one AR coefficient")
-    noise = check_positive("noise", noise, minimum=1e-150, maximum=1e150)
+    # Q = noise^2 must stay within the 1e-150..1e150 the LinearGaussian accepts
+    noise = check_positive("noise", noise, minimum=1e-75, maximum=1e75)
     if a.size > MAX_AR_ORDER:
         raise WorkTooLargeError(f"coefficients must hold at most MAX_AR_ORDER = "
                                 f"{MAX_AR_ORDER} values (the companion matrix is p x p), got "
