@@ -30,6 +30,9 @@ from hypothesis import strategies as st
 
 #: hypothesis batches: each draws one more bad value for every fuzzed parameter
 N_DRAWN = int(os.environ.get("FUZZ_EXAMPLES", "2"))
+#: CI draws the same values on every run (a landing is not blocked by a new random draw);
+#: elsewhere, or with FUZZ_EXPLORE=1, every run draws new ones and may find new bugs
+DERANDOMIZE = bool(os.environ.get("CI")) and not os.environ.get("FUZZ_EXPLORE")
 
 
 def _fuzzed():
@@ -61,7 +64,8 @@ CHUNK = 40
 
 def _collect(chunk, kinds, out) -> None:
     @settings(max_examples=N_DRAWN, phases=[Phase.explicit, Phase.generate],
-              database=None, deadline=None, suppress_health_check=list(HealthCheck))
+              database=None, deadline=None, suppress_health_check=list(HealthCheck),
+              derandomize=DERANDOMIZE)
     @given(st.data())
     def collect(data):
         out.append([data.draw(kinds[k].strategy(), label=f"{k[0]}({k[1]})") for k in chunk])
