@@ -41,9 +41,6 @@ __all__ = [
     "check_int",
     "check_positive",
     "check_range",
-    "check_base",
-    "to_base",
-    "unit_name",
     "warn_sigma_swapped",
 ]
 
@@ -255,40 +252,6 @@ def check_memory(what: str, n_bytes: float, *, alternative: str,
         raise WorkTooLargeError(
             f"{what} would materialise about {_bytes(n_bytes)}, more than the "
             f"{_bytes(limit)} available; use {alternative} instead")
-
-
-#: unit names accepted for ``base=`` (besides a number)
-BASE_NAMES = {"bits": 2.0, "bit": 2.0, "nats": math.e, "nat": math.e, "bans": 10.0,
-              "ban": 10.0, "dits": 10.0, "hartleys": 10.0}
-
-
-def check_base(base, name: str = "base") -> float:
-    """Validate a logarithm base and return it as a float: a number (``2`` for bits,
-    ``math.e`` for nats, ...) or a unit name (``"bits"``, ``"nats"``, ``"bans"``; singular
-    forms too); errors name ``name``."""
-    if isinstance(base, str):
-        if base.lower() not in BASE_NAMES:
-            raise ValueError(f"{name} must be a number > 0 and != 1 or one of "
-                             f"{sorted(set(BASE_NAMES))}, got {base!r}")
-        return BASE_NAMES[base.lower()]
-    b = check_finite(name, base)
-    if b <= 0 or b == 1:
-        raise ValueError(f"{name} must be > 0 and != 1, got {base!r}")
-    return b
-
-
-def to_base(value_bits, base=2):
-    """Convert an information value in bits to logarithm base ``base``."""
-    b = check_base(base)
-    if b == 2:
-        return value_bits
-    return value_bits * (math.log(2) / math.log(b))
-
-
-def unit_name(base) -> str:
-    """The unit of a logarithm base: ``"bit"`` (2), ``"nat"`` (e), else ``"log_<base>"``."""
-    b = check_base(base)
-    return {2.0: "bit", math.e: "nat"}.get(b, f"log_{b:g}")
 
 
 def warn_sigma_swapped(sigma, c=None, *, stacklevel: int = 3) -> None:

@@ -16,7 +16,8 @@ from functools import cache
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._validation import as_finite_array, to_base
+from ._units import from_bits
+from ._validation import as_finite_array
 
 __all__ = ["SOURCES", "numeric", "mi_gaussian", "mi_unimodal", "mi_bimodal"]
 
@@ -85,7 +86,7 @@ def _gain(name: str, value) -> np.ndarray:
 def _mi(entry: str, name: str, gain, base: float):
     """``SOURCES[entry]`` (in bits) at the validated ``gain`` (|gain| < 1), in ``base``:
     a float for a scalar gain, else an array of the gain's shape."""
-    arr = to_base(np.asarray(numeric(entry)(_gain(name, gain)), dtype=float), base)
+    arr = from_bits(np.asarray(numeric(entry)(_gain(name, gain)), dtype=float), base)
     return arr.item() if arr.ndim == 0 else arr
 
 

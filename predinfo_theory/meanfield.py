@@ -26,7 +26,8 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._validation import as_finite_array, check_finite, check_positive, to_base
+from ._units import from_bits
+from ._validation import as_finite_array, check_finite, check_positive
 
 __all__ = ["gamma_mean", "effective_gain", "mi_meanfield", "meanfield_solutions"]
 
@@ -186,5 +187,5 @@ def mi_meanfield(c: ArrayLike, sigma: ArrayLike, *, base: float = 2) -> float | 
     """
     ce = np.asarray(effective_gain(c, sigma))
     val = -0.5 * np.log2(1.0 - ce * ce)
-    val = to_base(val, base)
+    val = from_bits(val, base)
     return float(val) if np.ndim(val) == 0 else val

@@ -27,12 +27,6 @@ def test_check_int():
         v.check_int("n_steps", 1, minimum=2)
 
 
-def test_to_base_converts_bits():
-    assert v.to_base(1.0, 2) == 1.0
-    assert v.to_base(1.0, math.e) == pytest.approx(math.log(2))
-    with pytest.raises(ValueError, match="base"):
-        v.to_base(1.0, 1)
-
 def test_as_finite_array():
     with pytest.raises(ValueError, match="x must be finite"):
         v.as_finite_array("x", [1.0, np.nan])
@@ -52,13 +46,3 @@ def test_check_int_takes_integral_floats():
     with pytest.raises(ValueError, match="n must be >= 2, got 1"):
         check_int("n", 1.0, minimum=2)
 
-
-def test_base_names_and_unit_name():
-    from predinfo_theory._validation import check_base, to_base, unit_name
-
-    assert check_base("bits") == 2.0 and check_base("nats") == math.e
-    assert check_base("Bit") == 2.0 and check_base("bans") == 10.0
-    assert to_base(1.0, "nats") == pytest.approx(math.log(2))
-    assert unit_name("nats") == "nat" and unit_name(2) == "bit" and unit_name(10) == "log_10"
-    with pytest.raises(ValueError, match="base must be .* got 'x'"):
-        check_base("x")

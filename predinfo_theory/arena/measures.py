@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import check_base, check_int
+from .._units import check_base
+from .._validation import check_int
 from ..information import entropy_from_counts
 
 __all__ = ["FINE_BINS", "coarsen_counts", "spatial_entropy", "cells_visited",

@@ -16,8 +16,9 @@ The loop over robots and steps, the physics and the streamed measures run compil
 the :class:`ArenaRun`.
 
 May import: numpy, :mod:`predinfo_theory._progress`, :mod:`predinfo_theory._rng`,
-:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.information`, :mod:`.measures`,
-:mod:`.geometry`, :mod:`.world`, :mod:`._krun`.
+:mod:`predinfo_theory._units`, :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory.information`, :mod:`.measures`, :mod:`.geometry`, :mod:`.world`,
+:mod:`._krun`.
 """
 
 from __future__ import annotations
@@ -177,9 +178,9 @@ class ArenaRun:
 
 
 def _rebase(base):
-    from .._validation import to_base
+    from .._units import from_bits
 
-    return to_base(1.0, base)
+    return from_bits(1.0, base)
 
 
 def _gains(c: ArrayLike, C: ArrayLike | None):

@@ -27,7 +27,8 @@ the one-channel exact numerics (:func:`predinfo_theory.exact_mutual_information`
 (log-determinants), the small-gain limit of the same quantities.
 
 May import: numpy, scipy.sparse.linalg, :mod:`.operator`, :mod:`.solver`,
-:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.transfer.result`.
+:mod:`predinfo_theory._units`, :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory.transfer.result`.
 """
 
 from __future__ import annotations
@@ -37,7 +38,8 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validation import check_flag, to_base, unit_name, warn_sigma_swapped
+from .._units import from_bits, unit_name
+from .._validation import check_flag, warn_sigma_swapped
 from ..transfer.result import ExactResult, ExactValue, broadcast
 from .operator import _Operator, as_controller, check_sigma, check_wheel, loop_grid_size
 from .solver import _solutions, one_thread
@@ -54,20 +56,16 @@ _LN2 = math.log(2)
 LoopValue = ExactValue
 
 
-def _unit(base) -> str:
-    return unit_name(base)
-
-
 def _value(fn, C, sigma, base, refine) -> ExactValue:
     C = as_controller(C)
     sigma = check_sigma(sigma)
-    unit = _unit(base)
+    unit = unit_name(base)
     coarse, fine, info = _solutions(C, sigma, refine)
     v0 = fn(coarse, sigma) / _LN2
     if fine is None:
-        return ExactValue(float(to_base(v0, base)), math.nan, info["n"], unit)
+        return ExactValue(float(from_bits(v0, base)), math.nan, info["n"], unit)
     v1 = fn(fine, sigma) / _LN2
-    return ExactValue(float(to_base(v1, base)), float(to_base(abs(v1 - v0), base)),
+    return ExactValue(float(from_bits(v1, base)), float(from_bits(abs(v1 - v0), base)),
                       info["n_refined"], unit)
 
 
@@ -75,7 +73,7 @@ def _over(extract, C, sigma, base, refine, *, route=None) -> ExactResult:
     """``_value(extract, ...)`` (or ``route(C, sigma)``) over broadcast controllers C of
     shape (..., 2, 2) and noises sigma of shape (...)."""
     warn_sigma_swapped(sigma, stacklevel=4)
-    unit = "steps" if route is not None else _unit(base)
+    unit = "steps" if route is not None else unit_name(base)
     check_flag("refine", refine)
     if route is None:
         def route(C, sigma):
@@ -329,7 +327,7 @@ def loop_gaussian_information(C: ArrayLike, sigma: float = 1.0, *, base: float =
     """
     C = as_controller(C)
     check_sigma(sigma)
-    _unit(base)
+    unit_name(base)
     rho = float(np.max(np.abs(np.linalg.eigvals(C))))
     if not rho < 1.0 - 1e-8:   # at 1 - 1e-8 the stationary variance is ~1e8 sigma^2
         raise ValueError(f"C must have spectral radius < 1 - 1e-8 for the linear loop "
@@ -343,6 +341,6 @@ def loop_gaussian_information(C: ArrayLike, sigma: float = 1.0, *, base: float =
         r2 = cov * cov / (S[i, i] * S[i, i])  # S'_ii = S_ii by stationarity
         wheel.append(-0.5 * math.log2(1.0 - r2))
         te[f"{2 - i}->{i + 1}"] = 0.5 * math.log2(S[i, i] - cov * cov / S[i, i])
-    return {"mi": float(to_base(out["mi"], base)),
-            "wheel_mi": np.asarray(to_base(np.array(wheel), base)),
-            "te": {k: float(to_base(v, base)) for k, v in te.items()}}
+    return {"mi": float(from_bits(out["mi"], base)),
+            "wheel_mi": np.asarray(from_bits(np.array(wheel), base)),
+            "te": {k: float(from_bits(v, base)) for k, v in te.items()}}

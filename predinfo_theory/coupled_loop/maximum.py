@@ -16,8 +16,8 @@ re-evaluated with the default grids and refinement.  The gradient ascent uses on
 fixed for the whole call, so that the MI is a smooth function of the entries there.
 
 May import: numpy, scipy.optimize, :mod:`.operator`, :mod:`.solver`, :mod:`.information`,
-:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.exceptions`,
-:mod:`predinfo_theory._progress`.
+:mod:`predinfo_theory._units`, :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory.exceptions`, :mod:`predinfo_theory._progress`.
 """
 
 from __future__ import annotations
@@ -29,16 +29,15 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._progress import progress_bar
+from .._units import check_base, from_bits, unit_name
 from .._validation import (
     as_finite_array,
-    check_base,
     check_choice,
     check_finite,
     check_int,
     check_pair,
     check_positive,
     check_tolerance,
-    to_base,
 )
 from ..exceptions import WorkTooLargeError
 from .operator import (
@@ -176,8 +175,8 @@ def loop_mi_family(family: str, c: ArrayLike, d: ArrayLike, sigma: float, *,
                 bar.update()
     finally:
         bar.close()
-    return {"c": c, "d": d, "mi": np.asarray(to_base(mi, base)),
-            "wheel_mi": np.asarray(to_base(wheel, base))}
+    return {"c": c, "d": d, "mi": np.asarray(from_bits(mi, base)),
+            "wheel_mi": np.asarray(from_bits(wheel, base))}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -239,7 +238,7 @@ def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = 
     """
     from scipy.optimize import minimize
 
-    from .information import _unit, loop_mutual_information, loop_wheel_mutual_information
+    from .information import loop_mutual_information, loop_wheel_mutual_information
 
     sigma = check_sigma(sigma)
     family = check_choice("family", family, FAMILIES)
@@ -282,9 +281,9 @@ def loop_mi_maximum(sigma: float, *, family: str = "symmetric", quantity: str = 
     ref = loop_mutual_information(C, sigma)
     wheel = loop_wheel_mutual_information(C, sigma, 1, refine=False).value
     value = ref.value if quantity == "mi" else wheel
-    return LoopMIMaximum(family, c_best, d_best, C, float(to_base(value, base)),
-                         float(to_base(ref.value, base)), float(to_base(wheel, base)),
-                         float(to_base(ref.error, base)), ref.nodes, _unit(base), quantity)
+    return LoopMIMaximum(family, c_best, d_best, C, float(from_bits(value, base)),
+                         float(from_bits(ref.value, base)), float(from_bits(wheel, base)),
+                         float(from_bits(ref.error, base)), ref.nodes, unit_name(base), quantity)
 
 
 def controller_distance(C: ArrayLike, C_star: ArrayLike) -> float:
@@ -305,7 +304,8 @@ def controller_distance(C: ArrayLike, C_star: ArrayLike) -> float:
 class LoopAscentResult:
     """Result of :func:`loop_gradient_ascent`: ``C_final`` (2, 2), ``mi_final`` (units of
     ``base``), ``gradient`` (2, 2) dI/dC there, ``path`` (n_iter + 1, 2, 2), ``mi_path``,
-    ``converged``, ``nodes`` (the fixed grid), ``settings``."""
+    ``converged``, ``nodes`` (the fixed grid), ``settings``, ``unit`` (``"bit"`` for
+    ``base=2``)."""
 
     C_final: np.ndarray
     mi_final: float
@@ -315,6 +315,7 @@ class LoopAscentResult:
     converged: bool
     nodes: int
     settings: dict
+    unit: str = "bit"
 
     def __repr__(self) -> str:
         return (f"LoopAscentResult(C_final={np.round(self.C_final, 6).tolist()}, "
@@ -394,6 +395,7 @@ def loop_gradient_ascent(C0: ArrayLike, sigma: float, *, bound: float = 1.5,
     at_bound = bool(np.any(np.abs(path[-1]) >= bound - 1e-12))
     settings = dict(C0=C0.copy(), sigma=sigma, bound=bound, h=h, gtol=gtol,
                     max_iter=max_iter, at_bound=at_bound, message=str(res.message))
-    return LoopAscentResult(path[-1].reshape(2, 2), float(to_base(mis[-1], base)),
-                            np.asarray(to_base(g_final, base)), path.reshape(-1, 2, 2),
-                            np.asarray(to_base(mis, base)), bool(res.success), n, settings)
+    return LoopAscentResult(path[-1].reshape(2, 2), float(from_bits(mis[-1], base)),
+                            np.asarray(from_bits(g_final, base)), path.reshape(-1, 2, 2),
+                            np.asarray(from_bits(mis, base)), bool(res.success), n, settings,
+                            unit_name(base))

@@ -10,8 +10,8 @@ coupled loops: reference values for estimators of nonlinear, non-Gaussian proces
 
 May import: numpy, :mod:`.operator`, :mod:`.information`, :mod:`.maximum`,
 :mod:`predinfo_theory.learning` (``learn_loop``), :mod:`predinfo_theory._rng`,
-:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.exceptions`,
-:mod:`predinfo_theory._progress`.
+:mod:`predinfo_theory._units`, :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory.exceptions`, :mod:`predinfo_theory._progress`.
 """
 
 from __future__ import annotations
@@ -24,7 +24,8 @@ from numpy.typing import ArrayLike
 
 from .._progress import progress_bar
 from .._rng import chain_seeds
-from .._validation import as_finite_array, check_base, check_finite, check_int, check_positive
+from .._units import check_base
+from .._validation import as_finite_array, check_finite, check_int, check_positive
 from ..exceptions import WorkTooLargeError
 from .information import (
     loop_mutual_information,

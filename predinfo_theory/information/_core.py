@@ -33,7 +33,8 @@ import warnings
 
 import numpy as np
 
-from .._validation import as_finite_array, check_base, check_int, to_base
+from .._units import check_base, from_nats, unit_name
+from .._validation import as_finite_array, check_int
 from ..exceptions import ShortSeriesWarning
 
 __all__ = ["Estimator", "ShortSeriesWarning", "as_samples", "as_pair", "unit_name",
@@ -50,18 +51,6 @@ TERMS: dict[str, list[tuple[int, tuple[int, ...]]]] = {
 }
 KINDS = tuple(TERMS)
 _N_BLOCKS = {"entropy": 1, "cond_entropy": 2, "mi": 2, "cmi": 3}
-
-
-def unit_name(base) -> str:
-    """'bits' for base 2, 'nats' for base e, 'dits' for base 10, else 'log base b units'."""
-    b = check_base(base)
-    if b == 2:
-        return "bits"
-    if math.isclose(b, math.e, rel_tol=0, abs_tol=1e-15):
-        return "nats"
-    if b == 10:
-        return "dits"
-    return f"log base {b:g} units"
 
 
 def _finite_check(name: str, arr: np.ndarray) -> None:
@@ -241,7 +230,7 @@ class Estimator:
         return self._local_query("mi", (x, y))
 
     def _convert(self, nats, base):
-        return to_base(nats / LN2, base)
+        return from_nats(nats, base)
 
     def _warn_if_short(self, value: float, n: int, need: int, what: str) -> None:
         if n < need:

@@ -8,14 +8,14 @@ dependence the measure is about and keeps the marginals.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from .._progress import progress_bar
 from .._rng import as_rng
-from .._validation import check_base, check_int, check_memory, to_base
+from .._units import check_base, from_nats
+from .._validation import check_int, check_memory
 from ..exceptions import WorkTooLargeError
 from ._core import unit_name
 
@@ -39,7 +39,7 @@ class PermutationResult:
     null_distribution : ndarray of shape (n_permutations,)
         Estimates with y permuted, in ``unit``.
     unit : str
-        "bits" unless another base was asked for.
+        "bit" unless another base was asked for (:func:`predinfo_theory._units.unit_name`).
     """
 
     estimate: float
@@ -90,7 +90,7 @@ def permutation_null(est, kind, blocks, index, n_permutations, rng, base, tail, 
                 bar.update()
     finally:
         bar.close()
-    null = np.asarray(to_base(np.asarray(null_nats, dtype=float) / math.log(2), base))
+    null = np.asarray(from_nats(np.asarray(null_nats, dtype=float), base))
     extreme = null >= value if tail == "upper" else null <= value
     p_value = (1 + int(np.count_nonzero(extreme))) / (1 + n_permutations)
     return PermutationResult(value, p_value, null, unit_name(base))

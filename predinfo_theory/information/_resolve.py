@@ -12,7 +12,8 @@ import dataclasses
 
 import numpy as np
 
-from .._validation import check_base, check_int
+from .._units import check_base
+from .._validation import check_int
 from ..exceptions import WorkTooLargeError
 from ._core import Estimator, unit_name
 from ._permutation import permutation_null
@@ -79,7 +80,7 @@ class Measure:
 
     @property
     def unit(self) -> str:
-        """Unit of the values ("bits" for base 2)."""
+        """Unit of the values ("bit" for base 2)."""
         return unit_name(self.base)
 
     def _estimate(self, estimator, *data, trials=False) -> float:

@@ -14,7 +14,8 @@ import math
 import numpy as np
 
 from .._rng import as_rng
-from .._validation import check_int, check_pair, to_base
+from .._units import from_nats
+from .._validation import check_int, check_pair
 from ..exceptions import WorkTooLargeError
 from ._core import Estimator, _as_bool, as_samples
 from ._permutation import MAX_PERMUTATIONS
@@ -269,4 +270,4 @@ class Binned(Estimator):
         gen = as_rng(rng)
         xa, ya = self._pair(x, y)
         perms = [gen.permutation(xa.shape[0]) for _ in range(n_shuffles)]
-        return float(to_base(np.mean(self._null_nats(xa, ya, perms)) / math.log(2), base))
+        return float(from_nats(np.mean(self._null_nats(xa, ya, perms)), base))

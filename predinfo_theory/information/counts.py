@@ -21,7 +21,8 @@ import numbers
 
 import numpy as np
 
-from .._validation import as_finite_array, check_base, check_flag, to_base
+from .._units import check_base, from_bits
+from .._validation import as_finite_array, check_flag
 
 __all__ = ["entropy_from_counts", "mi_from_counts"]
 
@@ -65,7 +66,7 @@ def _plogq_sum(p: np.ndarray, q: np.ndarray, axes) -> np.ndarray:
 
 
 def _finish(h_bits: np.ndarray, base):
-    h = to_base(h_bits, base)
+    h = from_bits(h_bits, base)
     if np.ndim(h) == 0:
         return float(h)
     return np.asarray(h)

@@ -43,7 +43,7 @@ class MutualInformation(Measure):
     >>> x = np.repeat([0.0, 1.0], 50)
     >>> mi = MutualInformation()
     >>> mi.unit, mi.estimate(x, x, Binned(bins=2))
-    ('bits', 1.0)
+    ('bit', 1.0)
     """
 
     base: float = 2

@@ -15,7 +15,8 @@ import warnings
 
 import numpy as np
 
-from .._validation import as_finite_array, check_base
+from .._units import check_base
+from .._validation import as_finite_array
 from ._core import TERMS, Estimator, _as_bool, _user_stacklevel
 
 __all__ = ["Gaussian"]

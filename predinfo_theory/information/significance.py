@@ -8,7 +8,7 @@ dependence the measure is about and keeps the marginals.
 
 from __future__ import annotations
 
-from .._validation import check_base
+from .._units import check_base
 from ._permutation import PermutationResult, permutation_null
 from ._resolve import resolve_estimator
 
@@ -51,7 +51,7 @@ def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, 
     >>> x = rng.standard_normal(500)
     >>> res = permutation_test(x, x + rng.standard_normal(500), "gaussian", 99, rng=1)
     >>> res.p_value, res.null_distribution.shape, res.unit
-    (0.01, (99,), 'bits')
+    (0.01, (99,), 'bit')
     """
     est = resolve_estimator(estimator)
     est._check_kind("mi")

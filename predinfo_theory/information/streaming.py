@@ -13,7 +13,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import as_finite_array, check_base, check_int, check_memory, check_pair
+from .._units import check_base
+from .._validation import as_finite_array, check_int, check_memory, check_pair
 from ._core import _as_bool, unit_name
 from .counts import entropy_from_counts, mi_from_counts
 
@@ -191,7 +192,7 @@ class StreamingBinnedMI:
 
     @property
     def unit(self) -> str:
-        """Unit of the estimates ("bits" for base 2)."""
+        """Unit of the estimates ("bit" for base 2)."""
         return unit_name(self.base)
 
     @property

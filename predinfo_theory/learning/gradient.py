@@ -1,7 +1,7 @@
 """Gradient ascent of eq. (29) on the exact mutual information of the noisy tanh map.
 
-May import: numpy, :mod:`predinfo_theory._progress`, :mod:`predinfo_theory._validation`,
-:mod:`predinfo_theory.transfer`.
+May import: numpy, :mod:`predinfo_theory._progress`, :mod:`predinfo_theory._units`,
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.transfer`.
 """
 
 from __future__ import annotations
@@ -13,7 +13,8 @@ import numpy as np
 
 from .. import transfer
 from .._progress import progress_bar
-from .._validation import check_int, check_range, to_base
+from .._units import from_bits, unit_name
+from .._validation import check_int, check_range
 from ..transfer.operator import resolvable_range
 
 __all__ = ["GradientAscentResult", "exact_gradient_ascent"]
@@ -36,6 +37,9 @@ class GradientAscentResult:
     converged : bool
     settings : dict
         The arguments.
+    unit : str
+        The unit of the information values (``"bit"`` for ``base=2``, see
+        :func:`predinfo_theory._units.unit_name`).
     """
 
     c_final: float
@@ -45,6 +49,7 @@ class GradientAscentResult:
     mi_path: np.ndarray
     converged: bool
     settings: dict
+    unit: str = "bit"
 
     def __repr__(self) -> str:
         return (f"GradientAscentResult(c_final={self.c_final:.6g}, mi_final="
@@ -128,9 +133,9 @@ def exact_gradient_ascent(c0: float, sigma: float, *, step=None, h=None, tol=1e-
         bar.close()
     settings = dict(c0=float(c0), sigma=sigma, step=step, h=h, tol=tol, max_iter=max_iter,
                     max_move=max_move, nodes=n)
-    return GradientAscentResult(c, float(to_base(mis[-1], base)), float(to_base(g, base)),
-                                np.array(path), np.asarray(to_base(np.array(mis), base)),
-                                converged, settings)
+    return GradientAscentResult(c, float(from_bits(mis[-1], base)), float(from_bits(g, base)),
+                                np.array(path), np.asarray(from_bits(np.array(mis), base)),
+                                converged, settings, unit_name(base))
 
 
 def _ascend(mi, c, c_cap, h, step, tol, max_iter, max_move, bar):

@@ -10,8 +10,9 @@ and a three-way verdict at the largest length (:mod:`.report`): ``"pass"`` (inte
 repeats at the largest length are sized sequentially until the verdict is resolved or
 ``max_repeats`` is reached.
 
-May import: numpy, scipy, :mod:`predinfo_theory._rng`, :mod:`predinfo_theory._validation`,
-:mod:`predinfo_theory.information`, :mod:`.exact`, :mod:`.report`.
+May import: numpy, scipy, :mod:`predinfo_theory._rng`, :mod:`predinfo_theory._units`,
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.information`, :mod:`.exact`,
+:mod:`.report`.
 """
 
 from __future__ import annotations
@@ -23,7 +24,8 @@ from collections.abc import Callable, Iterable
 import numpy as np
 
 from .._rng import as_rng
-from .._validation import check_base, check_int, check_memory, check_positive, check_range
+from .._units import check_base
+from .._validation import check_int, check_memory, check_positive, check_range
 from ..information import Estimator, ShortSeriesWarning
 from .exact import ExactCase, exact_cases, get_exact_case
 from .report import CaseResult, EstimatorReport, bias_interval, verdict_of

@@ -18,7 +18,8 @@ from functools import cached_property
 import numpy as np
 
 from .._rng import as_rng
-from .._validation import check_flag, check_int, check_memory, to_base
+from .._units import from_bits
+from .._validation import check_flag, check_int, check_memory
 from ..information.embedding import embed_trials
 from .processes import LinearGaussian, TanhMap, ar_process, embedding_of
 
@@ -99,7 +100,7 @@ class ExactCase:
 
     def exact(self, base=2) -> float:
         """The exact value in units of ``base``."""
-        return float(to_base(self.exact_bits, base))
+        return float(from_bits(self.exact_bits, base))
 
     def sample(self, n: int, *, rng=None) -> list[np.ndarray]:
         """Exactly ``n`` embedded samples: the blocks of the query (float arrays (n, d))."""

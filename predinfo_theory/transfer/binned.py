@@ -5,8 +5,8 @@ integrates the stationary density of :mod:`predinfo_theory.transfer` and the Gau
 kernel over the bins, giving the values those estimates converge to as the run grows.
 Public names are re-exported by :mod:`predinfo_theory.transfer`.
 
-May import: numpy, scipy.special, :mod:`predinfo_theory._validation`, :mod:`.operator`,
-:mod:`.density`.
+May import: numpy, scipy.special, :mod:`predinfo_theory._units`, :mod:`predinfo_theory._validation`,
+:mod:`.operator`, :mod:`.density`.
 """
 
 from __future__ import annotations
@@ -16,7 +16,8 @@ import math
 
 import numpy as np
 
-from .._validation import check_finite, check_int, check_memory, check_pair, to_base
+from .._units import from_bits, unit_name
+from .._validation import check_finite, check_int, check_memory, check_pair
 from .operator import _check_n, _check_sigma, stationary_density
 
 __all__ = ["binned_quantities", "BinnedQuantities"]
@@ -37,17 +38,21 @@ class BinnedQuantities:
         ``H(B | A) = H(A, B) - H(A)``.
     joint : ndarray (bins, bins)
         ``joint[i, j] = P(X_t in bin i, X_{t+1} in bin j)``.
+    unit : str
+        The unit of the information values (``"bit"`` for ``base=2``, see
+        :func:`predinfo_theory._units.unit_name`).
     """
 
     mi: float
     entropy: float
     conditional_entropy: float
     joint: np.ndarray
+    unit: str = "bit"
 
     def __repr__(self) -> str:
         return (f"BinnedQuantities(mi={self.mi:.6g}, entropy={self.entropy:.6g}, "
                 f"conditional_entropy={self.conditional_entropy:.6g}, "
-                f"joint {self.joint.shape[0]}x{self.joint.shape[1]} bins)")
+                f"joint {self.joint.shape[0]}x{self.joint.shape[1]} bins, {self.unit})")
 
 
 def _plogp(q: np.ndarray) -> float:
@@ -93,7 +98,7 @@ def binned_quantities(c: float, sigma: float, *, bins: int = 30,
     sigma = _check_sigma(sigma)
     bins = check_int("bins", bins, minimum=2)
     lo, hi = check_pair("value_range", value_range, low=-1e100, high=1e100)
-    to_base(1.0, base)  # validates base before any work
+    from_bits(1.0, base)  # validates base before any work
     # the quadrature holds (points, bins) arrays, points >= 12 per bin
     check_memory("bins**2", 8.0 * 3 * 12 * bins * bins, alternative="fewer bins")
     d = stationary_density(c, sigma, nodes=_check_n(nodes, c, sigma), refine=False)
@@ -124,5 +129,5 @@ def binned_quantities(c: float, sigma: float, *, bins: int = 30,
     h_a = _plogp(joint.sum(axis=1))
     h_b = _plogp(joint.sum(axis=0))
     h_ab = _plogp(joint.ravel())
-    return BinnedQuantities(float(to_base(h_a + h_b - h_ab, base)), float(to_base(h_a, base)),
-                            float(to_base(h_ab - h_a, base)), joint)
+    return BinnedQuantities(float(from_bits(h_a + h_b - h_ab, base)), float(from_bits(h_a, base)),
+                            float(from_bits(h_ab - h_a, base)), joint, unit_name(base))

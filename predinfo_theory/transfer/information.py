@@ -8,8 +8,8 @@ takes c and sigma as scalars or arrays (broadcast like numpy) and returns an
 grid-refinement error ``|H_n - H_{2n-1}|`` per value (computed when first read) and the
 unit.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
 
-May import: numpy (typing), :mod:`predinfo_theory._validation`, :mod:`.operator`,
-:mod:`.result`.
+May import: numpy (typing), :mod:`predinfo_theory._units`, :mod:`predinfo_theory._validation`,
+:mod:`.operator`, :mod:`.result`.
 """
 
 from __future__ import annotations
@@ -18,7 +18,8 @@ import math
 
 from numpy.typing import ArrayLike
 
-from .._validation import check_finite, to_base, unit_name, warn_sigma_swapped
+from .._units import from_bits, unit_name
+from .._validation import check_finite, warn_sigma_swapped
 from .operator import MAX_NODES, _check_n, _check_sigma, _solve_tanh
 from .result import ExactResult, ExactValue, broadcast
 
@@ -49,7 +50,7 @@ def _entropy_nats(c: float, sigma: float, nodes):
 
 
 def _value(bits: float, error, n: int, base) -> ExactValue:
-    return ExactValue(float(to_base(bits, base)), lambda: float(to_base(error(), base)), n,
+    return ExactValue(float(from_bits(bits, base)), lambda: float(from_bits(error(), base)), n,
                       unit_name(base))
 
 
@@ -71,7 +72,7 @@ def _mutual_information(c, sigma, *, base, nodes) -> ExactValue:
 def _conditional_entropy(c, sigma, *, base) -> ExactValue:
     check_finite("c", c)
     sigma = _check_sigma(sigma)
-    return ExactValue(float(to_base(_noise_bits(sigma), base)), 0.0, 0, unit_name(base))
+    return ExactValue(float(from_bits(_noise_bits(sigma), base)), 0.0, 0, unit_name(base))
 
 
 def exact_entropy(c: ArrayLike, sigma: ArrayLike, *, base: float | str = 2,

@@ -6,8 +6,8 @@ turns bimodal (the "effective bifurcation point" of Sec. 3.3).  Both work on one
 transfer-operator grid of :mod:`.operator` so that the curves are smooth in
 c.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
 
-May import: numpy, scipy.optimize, :mod:`predinfo_theory._validation`, :mod:`.operator`,
-:mod:`.information`, :mod:`._kernel`.
+May import: numpy, scipy.optimize, :mod:`predinfo_theory._units`,
+:mod:`predinfo_theory._validation`, :mod:`.operator`, :mod:`.information`, :mod:`._kernel`.
 """
 
 from __future__ import annotations
@@ -17,7 +17,8 @@ import math
 
 import numpy as np
 
-from .._validation import check_pair, check_range, check_tolerance, to_base
+from .._units import from_bits, unit_name
+from .._validation import check_pair, check_range, check_tolerance
 from ._kernel import _gauss
 from .information import _mutual_information
 from .operator import _check_n, _check_sigma, _full, _solve_tanh
@@ -36,10 +37,14 @@ class MIMaximum:
         maximum lies there).
     mi : float
         The exact ``I(X_{t+1}; X_t)`` at ``c``, eq. (5), in units of ``base``.
+    unit : str
+        The unit of the information values (``"bit"`` for ``base=2``, see
+        :func:`predinfo_theory._units.unit_name`).
     """
 
     c: float
     mi: float
+    unit: str = "bit"
 
 
 def mi_maximum(sigma: float, *, c_range: tuple[float, float] = (0.5, 2.0), base: float = 2,
@@ -67,7 +72,7 @@ def mi_maximum(sigma: float, *, c_range: tuple[float, float] = (0.5, 2.0), base:
     sigma = _check_sigma(sigma)
     lo, hi = check_pair("c_range", c_range)
     xatol = check_tolerance("xatol", xatol)
-    to_base(1.0, base)  # validates base before any work
+    from_bits(1.0, base)  # validates base before any work
     try:
         n = _check_n(None, max(abs(lo), abs(hi)), sigma)
     except ValueError as exc:
@@ -81,10 +86,10 @@ def mi_maximum(sigma: float, *, c_range: tuple[float, float] = (0.5, 2.0), base:
     vals = np.array([mi(c) for c in grid])
     k = int(np.argmax(vals))
     if k in (0, grid.size - 1):
-        return MIMaximum(float(grid[k]), float(to_base(vals[k], base)))
+        return MIMaximum(float(grid[k]), float(from_bits(vals[k], base)), unit_name(base))
     res = minimize_scalar(lambda c: -mi(c), bounds=(grid[k - 1], grid[k + 1]),
                           method="bounded", options={"xatol": xatol})
-    return MIMaximum(float(res.x), float(to_base(-res.fun, base)))
+    return MIMaximum(float(res.x), float(from_bits(-res.fun, base)), unit_name(base))
 
 
 def _curvature_at_zero(c: float, sigma: float, n: int) -> float:

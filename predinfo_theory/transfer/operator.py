@@ -25,8 +25,8 @@ The grid and solver helpers (``_half_grid``, ``_solve_tanh``, ...) are private t
 the kernel are in :mod:`._kernel`; the exact entropies and MI on this solver in
 :mod:`.information`.
 
-May import: numpy, scipy.linalg, threadpoolctl, :mod:`predinfo_theory._validation`,
-:mod:`._kernel`.
+May import: numpy, scipy.linalg, threadpoolctl, :mod:`predinfo_theory._units`,
+:mod:`predinfo_theory._validation`, :mod:`._kernel`.
 """
 
 from __future__ import annotations
@@ -41,14 +41,8 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike
 
-from .._validation import (
-    as_finite_array,
-    check_finite,
-    check_flag,
-    check_int,
-    check_positive,
-    to_base,
-)
+from .._units import from_nats
+from .._validation import as_finite_array, check_finite, check_flag, check_int, check_positive
 from ._kernel import _gauss, _trapezoid
 
 #: interval half-width is 1 + TAIL * sigma (mass outside ~ exp(-TAIL^2/2) ~ 2e-22)
@@ -275,7 +269,7 @@ def nystrom_entropy(drift: Callable[[np.ndarray], np.ndarray], sigma: float, *,
         raise ValueError(f"drift(x) must return an array of the shape of x {x.shape}, got "
                          f"shape {m.shape}")
     p, _ = _solve_even(x, w, m, sigma)
-    return float(to_base(_entropy_nats(p, w) / math.log(2), base))
+    return float(from_nats(_entropy_nats(p, w), base))
 
 
 def stationary_density(c: float, sigma: float, *, nodes: int | None = None,

@@ -87,9 +87,9 @@ def test_embed_layout():
 
 
 def test_definitions_units_and_objects():
-    assert MutualInformation().unit == "bits"
-    assert MutualInformation(base=math.e).unit == "nats"
-    assert PredictiveInformation(base=10).unit == "dits"
+    assert MutualInformation().unit == "bit"
+    assert MutualInformation(base=math.e).unit == "nat"
+    assert PredictiveInformation(base=10).unit == "ban"
     x, y = ar1(0.8, 4000, 6)[:-1], ar1(0.8, 4000, 6)[1:]
     bits = MutualInformation().estimate(x, y, "gaussian")
     nats = MutualInformation(base=math.e).estimate(x, y, Gaussian())
@@ -149,7 +149,7 @@ def test_short_series_warning_carries_estimate():
 def test_permutation_test():
     x = ar1(0.5, 600, 9)
     dep = permutation_test(x[:-1], x[1:], "gaussian", 99, rng=1)
-    assert dep.p_value == 0.01 and dep.n_permutations == 99 and dep.unit == "bits"
+    assert dep.p_value == 0.01 and dep.n_permutations == 99 and dep.unit == "bit"
     again = permutation_test(x[:-1], x[1:], "gaussian", 99, rng=1)
     np.testing.assert_array_equal(again.null_distribution, dep.null_distribution)
     rng = np.random.default_rng(10)

@@ -106,7 +106,7 @@ def test_measure_conformance(definition, data, est):
         res = definition.significance(*args, est, 9, rng=3)
         again = definition.significance(*args, est, 9, rng=3)
         np.testing.assert_array_equal(res.null_distribution, again.null_distribution)
-        assert res.estimate == value and res.unit == "bits"
+        assert res.estimate == value and res.unit == "bit"
         # every measure here is far from its null (x drives y, y has memory): p = 1/10
         assert res.p_value == pytest.approx(1 / 10)
 

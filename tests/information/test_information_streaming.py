@@ -71,7 +71,7 @@ def test_entropies_and_identity():
 def test_scalar_series_and_base():
     x = np.array([-0.5, 0.5] * 50 + [-0.5])
     acc = StreamingBinnedMI(bins=2, base=math.e).update(x)
-    assert acc.unit == "nats"
+    assert acc.unit == "nat"
     assert acc.value() == pytest.approx(math.log(2))
     assert acc.joint_counts.shape == (2, 2)
     assert acc.entropy() == pytest.approx(math.log(2))
