@@ -128,15 +128,15 @@ def fig3_sweep():
     )
 
     gains = np.asarray(FULL["gains"], float)
-    n_steps, n_robots = FULL["n_steps"], FULL["n_robots"]
+    n_steps, n_chains = FULL["n_steps"], FULL["n_chains"]
     decimate = max(1, n_steps // TRACK_POINTS)
     seeds = np.random.SeedSequence(0).spawn(N_BLOCKS_FULL)
     w0, c0 = time.perf_counter(), time.process_time()
     for b in range(N_BLOCKS_FULL):
-        gain_block_task(tuple(gains[b::N_BLOCKS_FULL].tolist()), n_steps, n_robots, SIGMA,
+        gain_block_task(tuple(gains[b::N_BLOCKS_FULL].tolist()), n_steps, n_chains, SIGMA,
                         decimate, rng=seeds[b])
     return (time.perf_counter() - w0, time.process_time() - c0,
-            len(gains) * n_robots * n_steps)
+            len(gains) * n_chains * n_steps)
 
 
 def mujoco_rate(n, steps, repeats):

@@ -71,7 +71,7 @@ def paper_sweep(scale: int = 10, *, executor: str = "local", n_steps: int | None
     n_steps = sz["n_steps"] if n_steps is None else int(n_steps)
     gains = np.asarray(sz["gains"], float)
     blocks = [tuple(gains[b::S.N_BLOCKS_PAPER].tolist()) for b in range(S.N_BLOCKS_PAPER)]
-    grid = {"gains": blocks, "n_steps": [n_steps], "n_robots": [sz["n_robots"]],
+    grid = {"gains": blocks, "n_steps": [n_steps], "n_chains": [sz["n_chains"]],
             "sigma": [S.SIGMA], "decimate": [max(1, n_steps // S.TRACK_POINTS)],
             "seed": list(range(scale))}
     with executor_from_spec(executor) as ex:
@@ -79,10 +79,10 @@ def paper_sweep(scale: int = 10, *, executor: str = "local", n_steps: int | None
                                            progress=progress))
     if res.errors:
         raise RuntimeError(next(iter(res.errors.values())))
-    robot_steps = len(gains) * sz["n_robots"] * scale * n_steps
+    robot_steps = len(gains) * sz["n_chains"] * scale * n_steps
     out = {"seconds": seconds, "robot_steps": robot_steps,
            "robot_steps_per_s": robot_steps / seconds, "tasks": res.values.size}
-    print(f"Fig. 3 arena sweep x{scale} ({len(gains)} gains x {sz['n_robots'] * scale} robots "
+    print(f"Fig. 3 arena sweep x{scale} ({len(gains)} gains x {sz['n_chains'] * scale} robots "
           f"x {n_steps} steps, {out['tasks']} tasks) on {executor}: {seconds:.1f} s, "
           f"{out['robot_steps_per_s']:.3g} robot-steps/s")
     return out

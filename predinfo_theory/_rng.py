@@ -99,10 +99,10 @@ def learning_streams(rng, n_chains: int) -> tuple[list[np.random.Generator],
     return noise, state
 
 
-def robot_streams(rng, n_robots: int) -> list[np.random.Generator]:
-    """Robot ``i``'s generator ``as_rng(rng).spawn(n_robots)[i]``: its heading, then its
+def robot_streams(rng, n_chains: int) -> list[np.random.Generator]:
+    """Robot ``i``'s generator ``as_rng(rng).spawn(n_chains)[i]``: its heading, then its
     sensor noise in consecutive blocks (the same in ``arena.run`` and ``learn_arena``)."""
-    return as_rng(rng).spawn(n_robots)
+    return as_rng(rng).spawn(n_chains)
 
 
 def root_seed(rng) -> np.random.SeedSequence:

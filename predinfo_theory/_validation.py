@@ -41,6 +41,7 @@ __all__ = [
     "check_int",
     "check_positive",
     "check_range",
+    "renamed_argument",
     "warn_sigma_swapped",
 ]
 
@@ -252,6 +253,22 @@ def check_memory(what: str, n_bytes: float, *, alternative: str,
         raise WorkTooLargeError(
             f"{what} would materialise about {_bytes(n_bytes)}, more than the "
             f"{_bytes(limit)} available; use {alternative} instead")
+
+
+def renamed_argument(new: str, value, old: str, old_value, default, *, since="0.4",
+                     stacklevel: int = 3):
+    """The value of an argument renamed from ``old`` to ``new`` (one name per concept).
+
+    ``old_value`` is what the caller passed under the old name (``None``: not passed).  It
+    is taken with a ``DeprecationWarning``; passing both names is a ``ValueError``."""
+    if old_value is None:
+        return value
+    if value is not default:
+        raise ValueError(f"{old} is the old name of {new}: pass {new} only, got both "
+                         f"({new}={value!r}, {old}={old_value!r})")
+    warnings.warn(f"{old} is renamed {new} (since {since}); pass {new}={old_value!r}",
+                  DeprecationWarning, stacklevel=stacklevel)
+    return old_value
 
 
 def warn_sigma_swapped(sigma, c=None, *, stacklevel: int = 3) -> None:

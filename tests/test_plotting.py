@@ -87,7 +87,7 @@ def test_grid_and_robot(ax):
     assert len(ax.lines) == 2 * 4
     xs = sorted({float(line.get_xdata()[0]) for line in ax.lines[::2]})
     assert np.allclose(xs, -a.half_width + np.arange(1, 5) * 2 * a.half_width / 5)
-    world = World(a, n_robots=2, rng=0)
+    world = World(a, n_chains=2, rng=0)
     plotting.draw_robot(ax, world, 1)
     body, wheels, r = world.outline(1)
     poly = [p for p in ax.patches if isinstance(p, Polygon)]

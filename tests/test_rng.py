@@ -47,17 +47,17 @@ def test_package_reads_no_private_numpy_attribute():
     assert not bad
 
 
-@pytest.mark.parametrize("n_robots", [1, 3])
-def test_same_rng_same_robot_headings_in_run_and_learn_arena(n_robots):
+@pytest.mark.parametrize("n_chains", [1, 3])
+def test_same_rng_same_robot_headings_in_run_and_learn_arena(n_chains):
     # learn_arena starts robot i with the heading drawn first from robot_streams(rng)[i] ...
-    le = learn_arena(1.0, 0.06, 5, eps=1e-12, n_chains=n_robots, rng=9, entropy_steps=0,
+    le = learn_arena(1.0, 0.06, 5, eps=1e-12, n_chains=n_chains, rng=9, entropy_steps=0,
                      decimate=1)
-    heads = [g.uniform(-np.pi, np.pi) for g in _rng.robot_streams(9, n_robots)]
+    heads = [g.uniform(-np.pi, np.pi) for g in _rng.robot_streams(9, n_chains)]
     assert np.array_equal(le.poses[0, :, 2], heads)
     # ... and arena.run draws the same heading and then the same noise: after 5 steps at
     # c = 1 the poses agree (the learned gain moves by <= 5e-12 in 5 steps, so the
     # difference is far below 1e-9)
-    r = run(1.0, 0.06, 5, n_chains=n_robots, rng=9, progress=False)
+    r = run(1.0, 0.06, 5, n_chains=n_chains, rng=9, progress=False)
     np.testing.assert_allclose(le.poses[1:], r.poses, rtol=0, atol=1e-9)
 
 

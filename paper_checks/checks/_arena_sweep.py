@@ -23,9 +23,9 @@ from predinfo_theory import paper
 SIGMA = paper.value("sigma")  # the paper's printed numbers (predinfo_theory.paper)
 C_PAPER = paper.value("c_mi_max")
 FIG4_GAINS = tuple(paper.value("fig4_gains"))
-QUICK = dict(n_steps=12_000, n_robots=3,
+QUICK = dict(n_steps=12_000, n_chains=3,
             gains=(0.7, 0.8, 0.9, 1.0, 1.05, 1.075, 1.1, 1.15, 1.2, 1.3, 1.4))
-PAPER = dict(n_steps=paper.value("n_steps"), n_robots=5,
+PAPER = dict(n_steps=paper.value("n_steps"), n_chains=5,
             gains=tuple(np.round(np.r_[np.arange(0.7, 0.951, 0.05),
                                        np.arange(0.975, 1.2001, 0.025),
                                        np.arange(1.25, 1.401, 0.05)], 4).tolist()))
@@ -46,17 +46,17 @@ def size(ctx) -> dict:
     return PAPER if ctx.paper_size else QUICK
 
 
-def gain_block_task(gains, n_steps, n_robots, sigma, decimate, rng=None) -> dict:
+def gain_block_task(gains, n_steps, n_chains, sigma, decimate, rng=None) -> dict:
     """One block of gains of the Fig. 3 sweep as a :func:`predinfo_theory.sweep` task.
 
-    Runs ``n_robots`` robots per gain (:func:`predinfo_theory.arena.run`) and returns the
+    Runs ``n_chains`` robots per gain (:func:`predinfo_theory.arena.run`) and returns the
     per-gain, per-robot measures (leading axis: the block's gains) and the decimated
     (x, y) track of robot 0 of every gain, as plain arrays (picklable for process pools
     and the sweep store).
     """
     from predinfo_theory.arena import run
 
-    r = run(np.asarray(gains, float), sigma, n_steps, n_chains=n_robots, rng=rng,
+    r = run(np.asarray(gains, float), sigma, n_steps, n_chains=n_chains, rng=rng,
             decimate=decimate, record_sensors=False, progress=False)
     values = dict(mi=r.mutual_information(), h=r.entropy(), hc=r.conditional_entropy(),
                   mi_clean=r.mutual_information(source="clean"),
@@ -83,7 +83,7 @@ def sweep(ctx) -> dict:
     """
     sz = size(ctx)
     gains = np.asarray(sz["gains"], float)
-    n_steps, n_robots = sz["n_steps"], sz["n_robots"]
+    n_steps, n_chains = sz["n_steps"], sz["n_chains"]
     seed = int(ctx.rng("fig3.experiment").integers(2 ** 63))
     n_blocks = N_BLOCKS_PAPER if ctx.paper_size else 1
 
@@ -94,7 +94,7 @@ def sweep(ctx) -> dict:
         decimate = max(1, n_steps // TRACK_POINTS)
         blocks = [tuple(gains[b::n_blocks].tolist()) for b in range(n_blocks)]
         res = run_sweep(gain_block_task, {"gains": blocks, "n_steps": [n_steps],
-                                          "n_robots": [n_robots], "sigma": [SIGMA],
+                                          "n_chains": [n_chains], "sigma": [SIGMA],
                                           "decimate": [decimate]},
                         executor=ctx.sweep_executor(), rng=seed,
                         store=ctx.sweep_store(__name__), progress=ctx.progress)
@@ -108,18 +108,18 @@ def sweep(ctx) -> dict:
         out.update(gains=gains, decimate=np.array(decimate))
         for k, c in enumerate(FIG4_GAINS):
             out[f"track{k}"] = track[int(np.argmin(np.abs(gains - c)))]
-        model = map_statistics(gains, SIGMA, n_steps, n_chains=n_robots, track_every=None,
+        model = map_statistics(gains, SIGMA, n_steps, n_chains=n_chains, track_every=None,
                                rng=seed + 1, progress=False)
         out["model_mi"] = model.mi_chains
         out["model_h"] = model.entropy_chains
         out["model_hc"] = model.conditional_entropy_chains
         return out
 
-    g, r = len(gains), n_robots  # what the rows index: a cache entry must have these
+    g, r = len(gains), n_chains  # what the rows index: a cache entry must have these
     expect = {"gains": (g,), "mi": (g, r, None), "spatial": (g, r), "model_mi": (g, r),
               **{f"track{k}": (None, 2) for k in range(len(FIG4_GAINS))}}
     return ctx.cached("arena.fig3_sweep", compute, expect=expect, gains=gains.tolist(),
-                      n_steps=n_steps, n_robots=n_robots, sigma=SIGMA, seed=seed,
+                      n_steps=n_steps, n_chains=n_chains, sigma=SIGMA, seed=seed,
                       n_blocks=n_blocks)
 
 

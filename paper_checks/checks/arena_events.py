@@ -24,8 +24,8 @@ from paper_checks.checks._common import argmax_refined
 from paper_checks.checks._common import judged as _judged
 
 GAINS = (0.9, 1.0, 1.05, 1.075, 1.1, 1.15, 1.2)
-QUICK = dict(n_steps=12_000, n_robots=2)
-PAPER = dict(n_steps=S.PAPER["n_steps"], n_robots=3)
+QUICK = dict(n_steps=12_000, n_chains=2)
+PAPER = dict(n_steps=S.PAPER["n_steps"], n_chains=3)
 DECIMATE = 5  # records every 0.05 s
 SMOOTH = 5  # moving average over 5 records (0.25 s), as the mode analysis of arena_mass
 LEVEL = 0.2  # |smoothed wheel rate| above this: the wheel is on a branch
@@ -51,7 +51,7 @@ def _events(ctx) -> tuple[dict, dict]:
     def compute():
         from predinfo_theory.arena import run
 
-        r = run(np.asarray(GAINS), S.SIGMA, sz["n_steps"], n_chains=sz["n_robots"],
+        r = run(np.asarray(GAINS), S.SIGMA, sz["n_steps"], n_chains=sz["n_chains"],
                 rng=seed, decimate=DECIMATE, progress=False)
         contact = r.contact  # (n, G, R) bool
         onset = contact[1:] & ~contact[:-1]
@@ -79,7 +79,7 @@ def _events(ctx) -> tuple[dict, dict]:
 
 
 def _size(sz):
-    return f"{len(GAINS)} gains x {sz['n_robots']} robots x {sz['n_steps']} steps"
+    return f"{len(GAINS)} gains x {sz['n_chains']} robots x {sz['n_steps']} steps"
 
 
 @check("fig2.explores", paper_ref="Fig. 2 caption, Sec. 1", kind="claim",

@@ -19,8 +19,8 @@ from paper_checks.checks import _arena_sweep as S
 from paper_checks.checks._common import judged as _judged
 
 GAINS = (1.0, 1.075, 1.15)  # around the MI maximum, where the paper's robot explores
-QUICK = dict(n_steps=6_000, n_robots=2)
-PAPER = dict(n_steps=20_000, n_robots=3)
+QUICK = dict(n_steps=6_000, n_chains=2)
+PAPER = dict(n_steps=20_000, n_chains=3)
 N_PERM = 19  # permutations per test: the smallest p-value is 1/20
 ALPHA = 0.05  # significant: p <= ALPHA (every robot at a gain)
 MAP_TOL = 0.03  # bit: |CMI| of the Markov map above this is an estimator fault (failed)
@@ -37,13 +37,13 @@ def _cmi(ctx) -> tuple[dict, dict]:
 
         cmi = ConditionalMutualInformation()
         g = np.asarray(GAINS)
-        r = run(g, S.SIGMA, sz["n_steps"], n_chains=sz["n_robots"], rng=seed, decimate=1,
+        r = run(g, S.SIGMA, sz["n_steps"], n_chains=sz["n_chains"], rng=seed, decimate=1,
                 record_poses=False, progress=False)
-        m = simulate_map(g, S.SIGMA, sz["n_steps"], n_chains=sz["n_robots"], rng=seed + 1)
-        shape = (len(g), sz["n_robots"])
+        m = simulate_map(g, S.SIGMA, sz["n_steps"], n_chains=sz["n_chains"], rng=seed + 1)
+        shape = (len(g), sz["n_chains"])
         robot, p_robot, model = np.zeros(shape), np.zeros(shape), np.zeros(shape)
         for i in range(len(g)):
-            for j in range(sz["n_robots"]):
+            for j in range(sz["n_chains"]):
                 x = r.sensors[:, i, j, 0]  # the left wheel's noisy sensor, every step
                 res = cmi.significance(x[2:], x[:-2], x[1:-1], "ksg", N_PERM,
                                        rng=seed + 2 + i * 100 + j, progress=False)
@@ -74,7 +74,7 @@ def sec43_non_markovian(ctx):
         claim="the physical system is non-Markovian (so a larger time horizon than one step "
               "is needed): I(X_{t+1}; X_{t-1} | X_t) > 0 for the robot's sensors, = 0 for "
               "the map",
-        observed=(f"{len(GAINS)} gains x {sz['n_robots']} robots x {sz['n_steps']} steps, "
+        observed=(f"{len(GAINS)} gains x {sz['n_chains']} robots x {sz['n_steps']} steps, "
                   f"left wheel sensor, KSG (k = 4) with {N_PERM} permutations: {rows}; map "
                   f"{'~ 0' if map_ok else 'NOT ~ 0'} (|CMI| <= {MAP_TOL} bit)"),
         tolerance=(f"non-Markovian at a gain: p <= {ALPHA} for every robot and the robot mean "

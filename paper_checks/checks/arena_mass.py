@@ -21,8 +21,8 @@ from paper_checks.checks._common import judged as _judged
 MASSES = (0.25, 1.0, 4.0)  # factors on the body mass 6.4 (wheels unchanged)
 GAINS = (1.0, 1.05, 1.1, 1.15, 1.2, 1.3, 1.4, 1.5)  # up to 1.5: the x4 MI still rises at 1.3
 OFFSET = 0.1  # matched regimes: compare masses at this gain offset above each mass's own peak
-QUICK = dict(n_steps=10_000, n_robots=2)  # --quick
-PAPER = dict(n_steps=S.PAPER["n_steps"], n_robots=2)  # the paper's run length (the default)
+QUICK = dict(n_steps=10_000, n_chains=2)  # --quick
+PAPER = dict(n_steps=S.PAPER["n_steps"], n_chains=2)  # the paper's run length (the default)
 DECIMATE = 5  # sensor samples every 0.05 s for the mode analysis
 SMOOTH = 5  # moving average over 5 samples (0.25 s): the noise sigma/sqrt(25) = 0.012
 ROT_LEVEL = 0.2  # |smoothed wheel rate| above this on both wheels, with opposite signs
@@ -54,13 +54,13 @@ def rotation_spells(sensors, dt_rec):
     return frac, mean_s, cens
 
 
-def mass_task(mass_factor, gains, n_steps, n_robots, noise_seed, rng=None) -> dict:
+def mass_task(mass_factor, gains, n_steps, n_chains, noise_seed, rng=None) -> dict:
     """One body mass: robots at every gain (noise and starts from ``noise_seed``, the same
     for every mass; the sweep's own ``rng`` is unused), MI and rotational-mode statistics."""
     from predinfo_theory.arena import RobotParams, run
 
     params = RobotParams(body_mass=RobotParams().body_mass * mass_factor)
-    r = run(np.asarray(gains, float), S.SIGMA, n_steps, n_chains=n_robots, rng=noise_seed,
+    r = run(np.asarray(gains, float), S.SIGMA, n_steps, n_chains=n_chains, rng=noise_seed,
             params=params, decimate=DECIMATE, record_poses=False, progress=False)
     frac, mean_s, cens = rotation_spells(r.sensors, r.dt * r.decimate)
     return dict(mi=r.mutual_information().mean(axis=-1), rot_frac=frac, rot_s=mean_s,
@@ -78,7 +78,7 @@ def _mass_runs(ctx) -> dict:
         # one task per mass on the run's executor (--executor; default in-process with
         # --quick, local processes at paper size): the same numbers on every executor
         res = sweep(mass_task, {"mass_factor": list(MASSES), "gains": [GAINS],
-                                "n_steps": [sz["n_steps"]], "n_robots": [sz["n_robots"]],
+                                "n_steps": [sz["n_steps"]], "n_chains": [sz["n_chains"]],
                                 "noise_seed": [seed]},
                     executor=ctx.sweep_executor(), rng=seed,
                     store=ctx.sweep_store(__name__), progress=ctx.progress)
@@ -87,7 +87,7 @@ def _mass_runs(ctx) -> dict:
         parts = list(res.values.reshape(-1))
         return {k: np.stack([p[k] for p in parts]) for k in parts[0]}
 
-    m, g, r = len(MASSES), len(GAINS), sz["n_robots"]
+    m, g, r = len(MASSES), len(GAINS), sz["n_chains"]
     expect = {"mi": (m, g, r), "rot_frac": (m, g, r), "rot_s": (m, g, r),
               "censored": (m, g, r), "body_mass": (m,)}
     d = ctx.cached("sec4.3.mass", compute, expect=expect, masses=list(MASSES),
@@ -96,7 +96,7 @@ def _mass_runs(ctx) -> dict:
 
 
 def _size(sz):
-    return (f"{len(MASSES)} masses x {len(GAINS)} gains x {sz['n_robots']} robots x "
+    return (f"{len(MASSES)} masses x {len(GAINS)} gains x {sz['n_chains']} robots x "
             f"{sz['n_steps']} steps (common random numbers)")
 
 

@@ -40,7 +40,7 @@ def sec43_stays(ctx):
         _judged(ok, decided=decided),
         claim="once the robot has entered a rotational mode (by a collision) it will stay in "
               "it for the rest of the sampling time",
-        observed=(f"nominal mass, {sz['n_robots']} robots x {sz['n_steps']} steps per gain "
+        observed=(f"nominal mass, {sz['n_chains']} robots x {sz['n_steps']} steps per gain "
                   f"(the runs of sec4.3.mass_*): {rows}"),
         tolerance=f"at every gain c >= {M.C_ROT} where the robot rotates >= {ROTATES:.0%} of "
                   f"the time, >= {STAY:.0%} of the rotating time (mean over robots) lies in "

@@ -37,8 +37,8 @@ DECIDE_BIT = 0.1
 #: fewer robots than this and the bootstrap spread over robots means nothing: undecided
 MIN_ROBOTS = 3
 
-QUICK = dict(n_steps=3_000, n_robots=3, gains=(0.8, 1.0, 1.1, 1.2, 1.4))
-PAPER = dict(n_steps=30_000, n_robots=3, gains=(0.8, 0.9, 1.0, 1.05, 1.1, 1.15, 1.2, 1.3))
+QUICK = dict(n_steps=3_000, n_chains=3, gains=(0.8, 1.0, 1.1, 1.2, 1.4))
+PAPER = dict(n_steps=30_000, n_chains=3, gains=(0.8, 0.9, 1.0, 1.05, 1.1, 1.15, 1.2, 1.3))
 
 _REF = "Fig. 3, Sec. 4.2-4.3 (beyond the paper: a second physics engine, MuJoCo)"
 
@@ -49,7 +49,7 @@ def _size(ctx):
 
 def _size_text(ctx):
     sz = _size(ctx)
-    return (f"MuJoCo {len(sz['gains'])} gains x {sz['n_robots']} robots x {sz['n_steps']} "
+    return (f"MuJoCo {len(sz['gains'])} gains x {sz['n_chains']} robots x {sz['n_steps']} "
             f"steps{'' if ctx.paper_size else ' (--quick)'}; paper: 600 000 steps")
 
 
@@ -63,38 +63,38 @@ def sweep(ctx) -> dict:
     wheels), spatial entropy and contact fraction, and the tanh map's MI per chain."""
     sz = _size(ctx)
     gains = np.asarray(sz["gains"], float)
-    n_steps, n_robots = sz["n_steps"], sz["n_robots"]
+    n_steps, n_chains = sz["n_steps"], sz["n_chains"]
     seed = int(ctx.rng("fig3.mujoco").integers(2 ** 63))
 
     def compute():
         from predinfo_theory.arena.mujoco import run_mujoco
         from predinfo_theory.simulate import map_statistics
 
-        r = run_mujoco(gains, SIGMA, n_steps, n_chains=n_robots, rng=seed, layout="shared",
+        r = run_mujoco(gains, SIGMA, n_steps, n_chains=n_chains, rng=seed, layout="shared",
                        record_sensors=False, record_poses=False, progress=ctx.progress)
         from predinfo_theory.arena import run
 
-        ref = run(gains, SIGMA, n_steps, n_chains=n_robots, rng=seed, record_sensors=False,
+        ref = run(gains, SIGMA, n_steps, n_chains=n_chains, rng=seed, record_sensors=False,
                   record_poses=False, progress=False)  # same gains, robots, noise: numpy
-        model = map_statistics(gains, SIGMA, n_steps, n_chains=n_robots, track_every=None,
+        model = map_statistics(gains, SIGMA, n_steps, n_chains=n_chains, track_every=None,
                                rng=seed + 1, progress=False)
         return {"gains": gains, "mi": r.mutual_information().mean(axis=-1),
                 "spatial": r.spatial_entropy(10), "contact": r.contact_fraction(),
                 "model_mi": model.mi_chains, "np_mi": ref.mutual_information().mean(axis=-1),
                 "np_spatial": ref.spatial_entropy(10), "np_contact": ref.contact_fraction()}
 
-    g, n = len(gains), n_robots
+    g, n = len(gains), n_chains
     key = (ctx.mode, seed, str(ctx.out_dir), ctx.use_cache)
     if key not in _SWEEPS:
-        _SWEEPS[key] = _cached(ctx, compute, g, n, gains, n_steps, n_robots, seed)
+        _SWEEPS[key] = _cached(ctx, compute, g, n, gains, n_steps, n_chains, seed)
     return _SWEEPS[key]
 
 
-def _cached(ctx, compute, g, n, gains, n_steps, n_robots, seed):
+def _cached(ctx, compute, g, n, gains, n_steps, n_chains, seed):
     return ctx.cached("mujoco.fig3_sweep", compute,
                       expect={"gains": (g,), "mi": (g, n), "spatial": (g, n),
                               "model_mi": (g, n), "np_mi": (g, n)},
-                      gains=gains.tolist(), n_steps=n_steps, n_robots=n_robots, sigma=SIGMA,
+                      gains=gains.tolist(), n_steps=n_steps, n_chains=n_chains, sigma=SIGMA,
                       seed=seed)
 
 

@@ -32,19 +32,19 @@ from paper_checks.checks._common import judged as _judged
 
 MASSES = A.MASSES  # 0.25, 1, 4 times the body mass 6.4
 GAINS = A.GAINS  # 1.0 ... 1.3
-QUICK = dict(n_steps=2_000, n_robots=2)
-PAPER = dict(n_steps=10_000, n_robots=2)
+QUICK = dict(n_steps=2_000, n_chains=2)
+PAPER = dict(n_steps=10_000, n_chains=2)
 
 _REF = "Sec. 4.3 (beyond the paper: a second physics engine, MuJoCo)"
 _SWEEPS: dict = {}
 
 
-def _task(engine, mass_factor, n_steps, n_robots, seed) -> dict:
+def _task(engine, mass_factor, n_steps, n_chains, seed) -> dict:
     from predinfo_theory.arena import RobotParams, run
     from predinfo_theory.arena.mujoco import run_mujoco
 
     params = RobotParams(body_mass=RobotParams().body_mass * mass_factor)
-    kw = dict(n_chains=n_robots, rng=seed, params=params, decimate=A.DECIMATE,
+    kw = dict(n_chains=n_chains, rng=seed, params=params, decimate=A.DECIMATE,
               record_poses=False, progress=False)
     if engine == "mujoco":
         r = run_mujoco(np.asarray(GAINS, float), S.SIGMA, n_steps, layout="shared", **kw)
@@ -62,14 +62,14 @@ def _runs(ctx):
     def compute():
         out = {}
         for engine in ("mujoco", "numpy"):
-            parts = [_task(engine, m, sz["n_steps"], sz["n_robots"], seed) for m in MASSES]
+            parts = [_task(engine, m, sz["n_steps"], sz["n_chains"], seed) for m in MASSES]
             for k in parts[0]:
                 out[f"{engine}_{k}"] = np.stack([p[k] for p in parts])
         return out
 
     key = (ctx.mode, seed, str(ctx.out_dir), ctx.use_cache)
     if key not in _SWEEPS:
-        m, g, r = len(MASSES), len(GAINS), sz["n_robots"]
+        m, g, r = len(MASSES), len(GAINS), sz["n_chains"]
         _SWEEPS[key] = ctx.cached("sec4.3.mujoco.mass", compute,
                                   expect={"mujoco_mi": (m, g, r), "numpy_mi": (m, g, r),
                                           "mujoco_rot_s": (m, g, r)},
@@ -78,7 +78,7 @@ def _runs(ctx):
 
 
 def _size(ctx, sz):
-    return (f"MuJoCo {len(MASSES)} masses x {len(GAINS)} gains x {sz['n_robots']} robots x "
+    return (f"MuJoCo {len(MASSES)} masses x {len(GAINS)} gains x {sz['n_chains']} robots x "
             f"{sz['n_steps']} steps{'' if ctx.paper_size else ' (--quick)'} (common random "
             "numbers; paper: 600 000 steps)")
 
@@ -156,7 +156,7 @@ def mujoco_mass_decay(ctx):
 
 # -- Fig. 4's four gains on the MuJoCo robot ---------------------------------------------
 
-FIG4 = dict(quick=dict(n_steps=3_000, n_robots=2), paper=dict(n_steps=10_000, n_robots=3))
+FIG4 = dict(quick=dict(n_steps=3_000, n_chains=2), paper=dict(n_steps=10_000, n_chains=3))
 
 
 def _fig4_runs(ctx):
@@ -168,7 +168,7 @@ def _fig4_runs(ctx):
         from predinfo_theory.arena.mujoco import run_mujoco
 
         gains = np.asarray(S.FIG4_GAINS, float)
-        kw = dict(n_chains=sz["n_robots"], rng=seed, record_sensors=False, progress=False)
+        kw = dict(n_chains=sz["n_chains"], rng=seed, record_sensors=False, progress=False)
         out = {}
         for engine, r in (("mujoco", run_mujoco(gains, S.SIGMA, sz["n_steps"],
                                                 layout="shared", **kw)),
@@ -180,7 +180,7 @@ def _fig4_runs(ctx):
 
     key = (ctx.mode, seed, str(ctx.out_dir), ctx.use_cache)
     if key not in _SWEEPS:
-        g, r = len(S.FIG4_GAINS), sz["n_robots"]
+        g, r = len(S.FIG4_GAINS), sz["n_chains"]
         _SWEEPS[key] = ctx.cached("fig4.mujoco", compute,
                                   expect={"mujoco_cells": (g, r), "numpy_cells": (g, r)},
                                   gains=list(S.FIG4_GAINS), seed=seed, **sz)
@@ -212,7 +212,7 @@ def mujoco_fig4(ctx):
         _judged(ok),
         claim="c = 0.8 fluctuates on the spot; c = 1.075 (near the MI maximum) covers the "
               "arena; c = 1.15 is caught in deadlocks (Fig. 4; the robot in MuJoCo)",
-        observed=(f"MuJoCo {len(S.FIG4_GAINS)} gains x {sz['n_robots']} robots x "
+        observed=(f"MuJoCo {len(S.FIG4_GAINS)} gains x {sz['n_chains']} robots x "
                   f"{sz['n_steps']} steps{'' if ctx.paper_size else ' (--quick)'} (paper: "
                   f"600 000), means over robots: {text}. Numpy arena, same runs: {ntext}"),
         tolerance="as fig4.trajectories: on the spot the fewest cells and smallest radius "

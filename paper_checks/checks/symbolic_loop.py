@@ -103,7 +103,7 @@ def _SEED(ctx):
 
 
 @functools.cache
-def _arena_trace(seed: int, c: float = C_MI, n_steps: int = 600, n_robots: int = 2):
+def _arena_trace(seed: int, c: float = C_MI, n_steps: int = 600, n_chains: int = 2):
     """One arena run and, beside it, the same closed loop stepped by hand with the
     controller as printed.
 
@@ -115,16 +115,16 @@ def _arena_trace(seed: int, c: float = C_MI, n_steps: int = 600, n_robots: int =
     series agree to rounding.
 
     Returns ``(y, x, contact, gap)``: the printed commands / max rate and the run's noisy
-    sensor values, each ``(n_steps, n_robots, 2)``, its contact flags ``(n_steps,
-    n_robots)``, and ``gap`` = max |hand-stepped sensors - run's sensors|.
+    sensor values, each ``(n_steps, n_chains, 2)``, its contact flags ``(n_steps,
+    n_chains)``, and ``gap`` = max |hand-stepped sensors - run's sensors|.
     """
     from predinfo_theory import arena
     from predinfo_theory.arena.world import World
 
-    r = arena.run(c, SIGMA, n_steps, n_chains=n_robots, rng=seed, decimate=1, progress=False)
-    x = r.sensors.reshape(n_steps, n_robots, 2)
-    contact = r.contact.reshape(n_steps, n_robots)
-    world = World(None, n_robots, rng=seed)  # heading drawn first from each robot's stream
+    r = arena.run(c, SIGMA, n_steps, n_chains=n_chains, rng=seed, decimate=1, progress=False)
+    x = r.sensors.reshape(n_steps, n_chains, 2)
+    contact = r.contact.reshape(n_steps, n_chains)
+    world = World(None, n_chains, rng=seed)  # heading drawn first from each robot's stream
     C = np.diag([c, c])
     y, xh = np.empty_like(x), np.empty_like(x)
     for t in range(n_steps):

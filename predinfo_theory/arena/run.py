@@ -254,7 +254,7 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     """
     c_arr, Cm = _gains(c, C)
     n_steps = check_int("n_steps", n_steps, minimum=2)
-    n_robots = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
+    n_chains = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
     sigma = check_positive("sigma", sigma, maximum=MAX_SIGMA)
     warn_sigma_swapped(sigma, c_arr, stacklevel=3)
     bins = check_int("bins", bins, minimum=2)
@@ -265,20 +265,20 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     if n_gain == 0:
         name = "c" if C is None else "C"
         raise ValueError(f"{name} must hold at least one gain, got shape {np.shape(c_arr)}")
-    N = n_gain * n_robots
+    N = n_gain * n_chains
     if decimate is None:
         decimate = max(1, math.ceil(n_steps / 100_000))
     decimate = check_int("decimate", decimate, minimum=1)
     if chunk_steps is None:
-        chunk_steps = int(np.clip((1 << 20) // (n_robots * 2), 64, 20_000))
+        chunk_steps = int(np.clip((1 << 20) // (n_chains * 2), 64, 20_000))
     chunk_steps = check_int("chunk_steps", chunk_steps, minimum=1)
-    _check_size(N, n_steps, decimate, bins, chunk_steps, n_robots, *flags[:2])
-    children = robot_streams(rng, n_robots)
+    _check_size(N, n_steps, decimate, bins, chunk_steps, n_chains, *flags[:2])
+    children = robot_streams(rng, n_chains)
     world = _world(arena, children, n_gain, params, start, heading, dt)
-    acc = _Streams(world, Cm.reshape(n_gain, 2, 2), n_robots, n_steps, decimate, bins,
+    acc = _Streams(world, Cm.reshape(n_gain, 2, 2), n_chains, n_steps, decimate, bins,
                    *flags[:2])
     m = min(chunk_steps, n_steps)
-    noise = np.empty((n_robots, m, 2))  # robot-major: each robot reads its block in order
+    noise = np.empty((n_chains, m, 2))  # robot-major: each robot reads its block in order
     bar = progress_bar(flags[2], n_steps, f"arena run ({N} robots)")
     t0 = 0
     while t0 < n_steps:
@@ -289,49 +289,49 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
         t0 += k
         bar.update(k)
     bar.close()
-    return acc.result(c_arr, Cm, sigma, (*c_arr.shape, n_robots))
+    return acc.result(c_arr, Cm, sigma, (*c_arr.shape, n_chains))
 
 
-def _check_size(N, n_steps, decimate, bins, chunk_steps, n_robots, rec_s, rec_p):
+def _check_size(N, n_steps, decimate, bins, chunk_steps, n_chains, rec_s, rec_p):
     n_rec = (n_steps + decimate - 1) // decimate
     per_robot = (8 * measures.FINE_BINS ** 2 + 8 * (2 * 2 * bins * bins)
                  + n_rec * 8 * (2 * rec_s + 3 * rec_p))
     check_memory("n_steps * n_chains * gains (recorded series, buffers) and bins**2",
                  4096.0 * N + float(N) * per_robot
-                 + 16.0 * min(chunk_steps, n_steps) * n_robots,
+                 + 16.0 * min(chunk_steps, n_steps) * n_chains,
                  alternative="record_sensors=False, record_poses=False, a larger decimate "
                              "or fewer chains per call")
 
 
 def _world(arena, children, n_gain, params, start, heading, dt) -> World:
     """The World of all (gain, robot) pairs: robot i's heading drawn first from its stream."""
-    n_robots = len(children)
+    n_chains = len(children)
     th0 = np.array([g.uniform(-np.pi, np.pi) for g in children])
     if heading is not None:
-        th0 = check_headings(heading, n_robots)
+        th0 = check_headings(heading, n_chains)
     if start is not None:
         s = as_finite_array("start", start)
         if s.ndim not in (1, 2):
-            raise ValueError(f"start must have shape (2,), (3,), ({n_robots}, 2) or "
-                             f"({n_robots}, 3), got {start!r}")
-        if s.ndim == 2 and s.shape[0] != n_robots:
-            raise ValueError(f"start must have shape (2,), (3,), ({n_robots}, 2) or "
-                             f"({n_robots}, 3), got shape {s.shape}")
-        s = np.broadcast_to(s, (n_robots, s.shape[-1]))
+            raise ValueError(f"start must have shape (2,), (3,), ({n_chains}, 2) or "
+                             f"({n_chains}, 3), got {start!r}")
+        if s.ndim == 2 and s.shape[0] != n_chains:
+            raise ValueError(f"start must have shape (2,), (3,), ({n_chains}, 2) or "
+                             f"({n_chains}, 3), got shape {s.shape}")
+        s = np.broadcast_to(s, (n_chains, s.shape[-1]))
         start = np.tile(s, (n_gain, 1))
-    return World(arena, n_gain * n_robots, params=params, start=start, dt=dt,
+    return World(arena, n_gain * n_chains, params=params, start=start, dt=dt,
                  heading=np.tile(th0, n_gain), rng=0)
 
 
 class _Streams:
     """The streamed measures and recorded series of a run, accumulated by the kernel."""
 
-    def __init__(self, world, Cg, n_robots, n_steps, decimate, bins, rec_s, rec_p):
-        N = world.n_robots
+    def __init__(self, world, Cg, n_chains, n_steps, decimate, bins, rec_s, rec_p):
+        N = world.n_chains
         p, a = world.params, world.arena
         self.world, self.n_steps, self.decimate, self.bins = world, n_steps, decimate, bins
-        self.robot_of = np.tile(np.arange(n_robots), len(Cg))  # world robot -> stream
-        self.C = np.ascontiguousarray(np.repeat(Cg, n_robots, axis=0))  # (N, 2, 2)
+        self.robot_of = np.tile(np.arange(n_chains), len(Cg))  # world robot -> stream
+        self.C = np.ascontiguousarray(np.repeat(Cg, n_chains, axis=0))  # (N, 2, 2)
         self.diag = bool(np.all(self.C[:, 0, 1] == 0) and np.all(self.C[:, 1, 0] == 0))
         nf = measures.FINE_BINS
         self.f = np.array([p.max_rate, p.com_offset, measures.BLOCK_SPEED * p.max_speed,

@@ -21,6 +21,7 @@ import math
 
 import numpy as np
 
+from .._validation import renamed_argument
 from .geometry import Arena
 from .robot import RobotParams
 
@@ -46,14 +47,14 @@ def _wheel(g0, spin0, target, K, Tm, Iw, R, Pm):
 
 
 class PymunkTwin:
-    """``n_robots`` robots in a pymunk space (same contract as :class:`World`, no rng).
+    """``n_chains`` robots in a pymunk space (same contract as :class:`World`, no rng).
 
     Parameters
     ----------
     arena : Arena, optional
-    n_robots : int
+    n_chains : int
     params : RobotParams, optional
-    start : array_like (n_robots, 3)
+    start : array_like (n_chains, 3)
         Body-centre poses.
     dt : float
     wheels : bool, default True
@@ -62,8 +63,9 @@ class PymunkTwin:
         Chipmunk's iteration count.
     """
 
-    def __init__(self, arena=None, n_robots=1, *, params=None, start=None, dt=0.01,
-                 wheels=True, solver_iterations=20):
+    def __init__(self, arena=None, n_chains=1, *, params=None, start=None, dt=0.01,
+                 wheels=True, solver_iterations=20, n_robots=None):
+        n_chains = renamed_argument("n_chains", n_chains, "n_robots", n_robots, 1)
         import pymunk
 
         self.pymunk = pymunk
@@ -73,9 +75,9 @@ class PymunkTwin:
         self.wheels = wheels
         a = self.arena
         start = np.broadcast_to(np.asarray(start if start is not None else
-                                           [*a.start, 0.0], float), (n_robots, 3))
+                                           [*a.start, 0.0], float), (n_chains, 3))
         pts, radii = p.points()
-        self.spaces, self.bodies, self.spins = [], [], np.zeros((n_robots, 2))
+        self.spaces, self.bodies, self.spins = [], [], np.zeros((n_chains, 2))
         for x, y, th in start:
             space = pymunk.Space()  # one space per robot: robots never interact
             space.iterations = solver_iterations
@@ -123,7 +125,7 @@ class PymunkTwin:
         return self.spins / self.params.max_rate
 
     def step(self, y) -> None:
-        """Motor values y (n_robots, 2): wheel impulses per robot (Python), then space.step."""
+        """Motor values y (n_chains, 2): wheel impulses per robot (Python), then space.step."""
         y = np.asarray(y, float)
         if self.wheels:
             K = self.K

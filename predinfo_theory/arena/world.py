@@ -2,16 +2,16 @@
 
 The stepping contract (used by :func:`predinfo_theory.learn_arena` and by :func:`run`)::
 
-    world = World(arena=None, n_robots=1, *, params=None, rng=None, start=None, dt=0.01)
-    x = world.sense()        # (n_robots, 2) noiseless wheel sensors: spin / max_rate
-    world.step(y)            # y (n_robots, 2) motor values in [-1, 1]; advances dt
-    world.pose               # (n_robots, 3) [x, y, heading] of the body-box centre
-    world.in_contact         # (n_robots,) bool: touched a wall or an obstacle this step
+    world = World(arena=None, n_chains=1, *, params=None, rng=None, start=None, dt=0.01)
+    x = world.sense()        # (n_chains, 2) noiseless wheel sensors: spin / max_rate
+    world.step(y)            # y (n_chains, 2) motor values in [-1, 1]; advances dt
+    world.pose               # (n_chains, 3) [x, y, heading] of the body-box centre
+    world.in_contact         # (n_chains,) bool: touched a wall or an obstacle this step
 
 Robots do not collide with each other (each is its own experiment).  Robot ``i`` draws its
 random initial heading from its own child stream
-(:func:`predinfo_theory._rng.robot_streams`, ``as_rng(rng).spawn(n_robots)[i]``), so it is
-the same whatever ``n_robots``.  A World draws no noise: :func:`~predinfo_theory.arena.run`
+(:func:`predinfo_theory._rng.robot_streams`, ``as_rng(rng).spawn(n_chains)[i]``), so it is
+the same whatever ``n_chains``.  A World draws no noise: :func:`~predinfo_theory.arena.run`
 and :func:`~predinfo_theory.learn_arena` take the same per-robot streams themselves (heading
 first, then the sensor noise) and pass the headings in with ``heading=``; the World's own
 streams are kept as :attr:`World.robot_rngs`.
@@ -33,6 +33,7 @@ from .._validation import (
     check_int,
     check_memory,
     check_positive,
+    renamed_argument,
 )
 from .contacts import Grid, detect
 from .geometry import Arena
@@ -58,13 +59,13 @@ def _as_params(params) -> RobotParams:
     raise ValueError(f"params must be a RobotParams, a dict or None, got {params!r}")
 
 
-def check_headings(heading, n_robots: int) -> np.ndarray:
-    """``heading`` (a scalar or ``(n_robots,)``) as a float array of shape ``(n_robots,)``."""
+def check_headings(heading, n_chains: int) -> np.ndarray:
+    """``heading`` (a scalar or ``(n_chains,)``) as a float array of shape ``(n_chains,)``."""
     h = as_finite_array("heading", heading)
-    if h.ndim > 1 or (h.ndim == 1 and len(h) != n_robots):
-        raise ValueError(f"heading must be a scalar or of shape ({n_robots},), got shape "
+    if h.ndim > 1 or (h.ndim == 1 and len(h) != n_chains):
+        raise ValueError(f"heading must be a scalar or of shape ({n_chains},), got shape "
                          f"{h.shape}")
-    return np.broadcast_to(h, (n_robots,)).astype(float)
+    return np.broadcast_to(h, (n_chains,)).astype(float)
 
 
 class World:
@@ -74,29 +75,31 @@ class World:
     ----------
     arena : Arena, optional
         Default :meth:`Arena.paper`.
-    n_robots : int >= 1
+    n_chains : int >= 1
+        Number of robots, one chain each (``n_robots`` up to 0.3, still accepted with a
+        ``DeprecationWarning``).
     params : RobotParams or dict, optional
         Robot parameters (defaults: :class:`RobotParams`, lpzrobots' Nimm2, paper Sec. 4
         and ref. [18]).
     rng : None, int, SeedSequence or Generator
         Source of the per-robot child streams (initial headings).
     start : array_like, optional
-        Start of the body centre: (2,) or (n_robots, 2) positions, or (3,) /
-        (n_robots, 3) poses with heading.  Default: ``arena.start``.
+        Start of the body centre: (2,) or (n_chains, 2) positions, or (3,) /
+        (n_chains, 3) poses with heading.  Default: ``arena.start``.
     dt : float > 0
         Time step, 0.01 s in the paper.
-    heading : float or array_like (n_robots,), optional
+    heading : float or array_like (n_chains,), optional
         Initial headings (override the random ones and a pose's third column).
 
     Raises
     ------
     ValueError
-        Bad n_robots, dt, params, start shape, or a start pose at which a robot's shape
+        Bad n_chains, dt, params, start shape, or a start pose at which a robot's shape
         overlaps a wall or an obstacle (the message names robot and obstacle).
 
     Examples
     --------
-    >>> w = World(n_robots=2, rng=1, heading=0.0)
+    >>> w = World(n_chains=2, rng=1, heading=0.0)
     >>> for _ in range(100):
     ...     w.step(np.ones((2, 2)))
     >>> w.sense().round(2)     # both wheels at the commanded rate after the servo transient
@@ -106,18 +109,19 @@ class World:
     array([-1.5, -1.5])
     """
 
-    def __init__(self, arena=None, n_robots=1, *, params=None, rng=None, start=None,
-                 dt=0.01, heading=None):
+    def __init__(self, arena=None, n_chains=1, *, params=None, rng=None, start=None,
+                 dt=0.01, heading=None, n_robots=None):
+        n_chains = renamed_argument("n_chains", n_chains, "n_robots", n_robots, 1)
         self.arena = Arena.paper() if arena is None else arena
         if not isinstance(self.arena, Arena):
             raise ValueError(f"arena must be an Arena or None, got {arena!r}")
-        self.n_robots = check_int("n_robots", n_robots, minimum=1)
-        check_memory("n_robots", _BYTES_PER_ROBOT * self.n_robots,
+        self.n_chains = check_int("n_chains", n_chains, minimum=1)
+        check_memory("n_chains", _BYTES_PER_ROBOT * self.n_chains,
                      alternative="fewer robots per World (several runs)")
         self.dt = check_positive("dt", dt, maximum=MAX_DT)
         self.params = _as_params(params)
-        self.robot_rngs = robot_streams(rng, self.n_robots)
-        n = self.n_robots
+        self.robot_rngs = robot_streams(rng, self.n_chains)
+        n = self.n_chains
         random_heading = np.array([g.uniform(-np.pi, np.pi) for g in self.robot_rngs])
         pos, th = self._start(start, random_heading)
         if heading is not None:
@@ -130,7 +134,7 @@ class World:
         self._work = None
 
     def _start(self, start, random_heading):
-        n = self.n_robots
+        n = self.n_chains
         if start is None:
             return np.tile(np.asarray(self.arena.start, float), (n, 1)), random_heading
         s = as_finite_array("start", start)
@@ -177,19 +181,19 @@ class World:
 
     # ------------------------------------------------------------------ contract
     def sense(self) -> np.ndarray:
-        """Noiseless wheel sensors (n_robots, 2): spin rate / max_rate (not clipped)."""
+        """Noiseless wheel sensors (n_chains, 2): spin rate / max_rate (not clipped)."""
         return self.state.spin / self.params.max_rate
 
     def step(self, y) -> None:
-        """Apply motor values ``y`` (n_robots, 2) in [-1, 1] and advance one dt."""
+        """Apply motor values ``y`` (n_chains, 2) in [-1, 1] and advance one dt."""
         self._advance(self._motor(y) * self.params.max_rate)
         self._check_finite()
 
     def _motor(self, y) -> np.ndarray:
-        """``y`` checked: finite, shape (n_robots, 2), values in [-1, 1]."""
+        """``y`` checked: finite, shape (n_chains, 2), values in [-1, 1]."""
         y = as_finite_array("y", y)
-        if y.shape != (self.n_robots, 2):
-            raise ValueError(f"y must have shape ({self.n_robots}, 2), got {y.shape}")
+        if y.shape != (self.n_chains, 2):
+            raise ValueError(f"y must have shape ({self.n_chains}, 2), got {y.shape}")
         if not (np.abs(y) <= 1.0).all():  # also catches NaN
             bad = y[~(np.abs(y) <= 1.0)][0]
             raise ValueError(f"y must hold motor values in [-1, 1], got {bad}")
@@ -232,7 +236,7 @@ class World:
         parts = (st.x, st.y, st.theta, st.vx, st.vy, st.omega, st.spin)
         if all(np.isfinite(a).all() for a in parts):
             return
-        bad = ~np.logical_and.reduce([np.isfinite(a).reshape(self.n_robots, -1).all(axis=1)
+        bad = ~np.logical_and.reduce([np.isfinite(a).reshape(self.n_chains, -1).all(axis=1)
                                       for a in parts])
         i = int(np.flatnonzero(bad)[0])
         raise ValueError(f"robot {i}: its state became non-finite by step {self.time} "
@@ -243,7 +247,7 @@ class World:
 
     @property
     def pose(self) -> np.ndarray:
-        """(n_robots, 3): body-box centre x, y and heading in (-pi, pi]."""
+        """(n_chains, 3): body-box centre x, y and heading in (-pi, pi]."""
         st = self.state
         off = self.params.com_offset
         th = np.angle(np.exp(1j * st.theta))
@@ -252,25 +256,25 @@ class World:
 
     @property
     def in_contact(self) -> np.ndarray:
-        """(n_robots,) bool: a wall or obstacle was touched in the last step."""
+        """(n_chains,) bool: a wall or obstacle was touched in the last step."""
         return self.state.in_contact.copy()
 
     # ------------------------------------------------------------------ extras
     @property
     def penetration(self) -> np.ndarray:
-        """(n_robots,) largest penetration depth seen at the start of the last step."""
+        """(n_chains,) largest penetration depth seen at the start of the last step."""
         return self.state.penetration.copy()
 
     @property
     def velocity(self) -> np.ndarray:
-        """(n_robots, 3): centre-of-mass vx, vy and yaw rate."""
+        """(n_chains, 3): centre-of-mass vx, vy and yaw rate."""
         st = self.state
         return np.stack([st.vx, st.vy, st.omega], axis=1)
 
     def outline(self, i: int = 0):
         """World outline of robot ``i`` for drawing: (body corners (4, 2), wheel centres
         (2, 2), wheel radius)."""
-        i = check_int("i", i, minimum=-self.n_robots, maximum=self.n_robots - 1)
+        i = check_int("i", i, minimum=-self.n_chains, maximum=self.n_chains - 1)
         p = self.params
         x, y, th = self.pose[i]
         c, s = np.cos(th), np.sin(th)

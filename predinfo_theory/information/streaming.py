@@ -73,7 +73,7 @@ class StreamingBinnedMI:
     Notes
     -----
     ``update(chunk)`` takes a time-first chunk of shape (n, ...): the trailing axes are
-    independent series (e.g. (n, n_gains, n_chains) or (n, n_robots, 2)).  The last ``lag``
+    independent series (e.g. (n, n_gains, n_chains) or (n, n_chains, 2)).  The last ``lag``
     values are kept, so pairs that span chunk boundaries are counted and any chunking of a
     series gives the same counts as one chunk.  ``joint_counts[..., i, j]`` counts pairs
     with X_t in bin i and X_{t+lag} in bin j.  The estimate is the plug-in

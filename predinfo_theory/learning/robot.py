@@ -130,8 +130,8 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
 
     if channels not in ("shared", "separate"):
         raise ValueError(f"channels must be 'shared' or 'separate', got {channels!r}")
-    n_robots = common._infer_chains(n_chains, c0)
-    c = common._per_chain("c0", c0, n_robots)
+    n_chains = common._infer_chains(n_chains, c0)
+    c = common._per_chain("c0", c0, n_chains)
     eps = check_positive("eps", eps, maximum=common.MAX_RATE)
     sigma = check_positive("sigma", sigma, maximum=1e6)
     n_steps = check_int("n_steps", n_steps, minimum=1)
@@ -147,13 +147,13 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     if FINE_BINS % cells:  # checked before the run, not after it
         raise ValueError(f"cells must divide {FINE_BINS}, got {cells}")
     lo, hi = common._check_bounds(c_bounds, c)
-    gens = robot_streams(rng, n_robots)
+    gens = robot_streams(rng, n_chains)
     heading = np.array([g.uniform(-np.pi, np.pi) for g in gens])
     g_eval = gens[0].spawn(1)[0]  # spawning does not consume robot 0's draws
-    world = World(arena, n_robots, rng=0, dt=dt, heading=heading)
+    world = World(arena, n_chains, rng=0, dt=dt, heading=heading)
     loop = _Loop(world, np.stack([c, c], axis=1), n_steps, decimate, channels == "shared",
                  eps, lo, hi, avg_from)
-    bar = progress_bar(progress, n_steps, f"learn_arena ({n_robots} robots)")
+    bar = progress_bar(progress, n_steps, f"learn_arena ({n_chains} robots)")
     done = 0
     while done < n_steps:
         nb = min(common.BLOCK, n_steps - done)
@@ -169,21 +169,21 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     contacts = loop.contacts
     mean, std = common._mean_std(s1, s2, n_steps - avg_from)
     trace = loop.rec_c
-    evaluation, h = None, np.full(n_robots, np.nan)
+    evaluation, h = None, np.full(n_chains, np.nan)
     if entropy_steps >= 2:
         if channels == "shared":
             evaluation = arena_run(cc[:, 0], sigma, entropy_steps, n_chains=1, arena=world.arena,
                                    rng=g_eval, dt=dt,
                                    record_sensors=False, progress=progress)
         else:
-            Cm = np.zeros((n_robots, 2, 2))
+            Cm = np.zeros((n_chains, 2, 2))
             Cm[:, 0, 0], Cm[:, 1, 1] = cc[:, 0], cc[:, 1]
             evaluation = arena_run(None, sigma, entropy_steps, C=Cm, n_chains=1,
                                    arena=world.arena, rng=g_eval, dt=dt,
                                    record_sensors=False, progress=progress)
         h = evaluation.spatial_entropy(cells)[:, 0]
     pick = (lambda a: a[..., 0]) if channels == "shared" else (lambda a: a)
-    settings = dict(c0=c.copy(), eps=eps, sigma=sigma, n_steps=n_steps, n_chains=n_robots,
+    settings = dict(c0=c.copy(), eps=eps, sigma=sigma, n_steps=n_steps, n_chains=n_chains,
                     channels=channels, decimate=decimate, average_last=average_last,
                     c_bounds=(lo, hi), entropy_steps=entropy_steps, cells=cells, dt=dt)
     return ArenaLearningResult(loop.rec_t, pick(trace), loop.rec_p, pick(cc),
@@ -195,7 +195,7 @@ class _Loop:
     """State of :func:`learn_arena`'s closed loop, advanced block by block by the kernel."""
 
     def __init__(self, world, cc, n_steps, decimate, shared, eps, lo, hi, avg_from):
-        n = world.n_robots
+        n = world.n_chains
         self.world, self.cc = world, np.ascontiguousarray(cc, dtype=float)
         self.shared, self.eps, self.lo, self.hi = shared, eps, lo, hi
         self.avg_from, self.decimate = avg_from, decimate

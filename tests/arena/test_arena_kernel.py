@@ -19,7 +19,7 @@ def _compare_steps(world, n_steps, c, rng, drive=0.0):
     reference; returns the largest state difference and the number of contact steps."""
     worst, touching = 0.0, 0
     for _ in range(n_steps):
-        x = world.sense() + 0.06 * rng.standard_normal((world.n_robots, 2))
+        x = world.sense() + 0.06 * rng.standard_normal((world.n_chains, 2))
         y = np.tanh(c * x + drive)
         ref = copy.copy(world)
         ref.state = world.state.copy()

@@ -110,15 +110,15 @@ def test_world_bad_input():
         World(dt=0)
     with pytest.raises(ValueError, match="dt must be > 0"):
         World(dt=-0.01)
-    with pytest.raises(ValueError, match="n_robots must be >= 1"):
-        World(n_robots=0)
+    with pytest.raises(ValueError, match="n_chains must be >= 1"):
+        World(n_chains=0)
     with pytest.raises(ValueError, match="params must be"):
         World(params=3)
     with pytest.raises(TypeError):
         World(params={"no_such": 1})
     with pytest.raises(ValueError, match="start must have shape"):
-        World(n_robots=2, start=np.zeros((3, 2)))
-    w = World(n_robots=2, rng=0)
+        World(n_chains=2, start=np.zeros((3, 2)))
+    w = World(n_chains=2, rng=0)
     with pytest.raises(ValueError, match="y must have shape \\(2, 2\\)"):
         w.step(np.zeros(2))
     with pytest.raises(ValueError, match="y must hold motor values in \\[-1, 1\\], got 1.5"):

@@ -24,7 +24,7 @@ def _scene(n=1, heading=0.0, layout="separate", arena=None):
 
 def test_model_builds_from_the_numpy_parameters():
     p = RobotParams()
-    m = build_model(Arena.paper(), p, n_robots=3)
+    m = build_model(Arena.paper(), p, n_chains=3)
     # 4 walls + 16 boxes + floor, and 4 geoms (box, skid, 2 wheels) per robot
     assert m.ngeom == 21 + 3 * 4
     assert m.nu == 6 and m.nsensor == 6
@@ -155,7 +155,7 @@ def test_bad_input_names_the_argument(kwargs, name):
         run_mujoco(c, sigma, n, progress=False, **args)
 
 
-@pytest.mark.parametrize("kwargs, name", [({"n_robots": 0}, "n_robots"), ({"dt": 0.0}, "dt"),
+@pytest.mark.parametrize("kwargs, name", [({"n_chains": 0}, "n_chains"), ({"dt": 0.0}, "dt"),
                                           ({"heading": [1.0, 2.0]}, "heading")])
 def test_mjcf_bad_input(kwargs, name):
     with pytest.raises(ValueError, match=name):

@@ -23,7 +23,7 @@ def no_mujoco(monkeypatch):
 
 def test_package_imports_and_running_names_the_extra(no_mujoco):
     mj = importlib.import_module("predinfo_theory.arena.mujoco")
-    assert "<mujoco" in mj.mjcf(n_robots=2)  # the model text needs no mujoco
+    assert "<mujoco" in mj.mjcf(n_chains=2)  # the model text needs no mujoco
     with pytest.raises(ImportError, match=r'pip install "predinfo_theory\[mujoco\]"'):
         mj.import_mujoco()
     with pytest.raises(ImportError, match=r'pip install "predinfo_theory\[mujoco\]"'):

@@ -8,10 +8,10 @@ from predinfo_theory.arena import Arena, run
 from predinfo_theory.information import StreamingBinnedMI
 
 
-def _noise(rng, n_robots, n_steps):
+def _noise(rng, n_chains, n_steps):
     """The noise robot i sees: its child stream after the heading draw (run's rule)."""
     out = []
-    for g in as_rng(rng).spawn(n_robots):
+    for g in as_rng(rng).spawn(n_chains):
         g.uniform(-np.pi, np.pi)
         out.append(g.standard_normal((n_steps, 2)))
     return np.stack(out, axis=1)

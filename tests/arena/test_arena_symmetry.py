@@ -16,12 +16,12 @@ def test_robot_i_is_the_same_whatever_n_robots_gains_and_chunks():
     assert np.array_equal(a.mutual_information()[1, 0], b.mutual_information()[0, 0])
     assert a.distance()[1, 0] == b.distance()[0, 0]  # summed per robot, step by step
     # World: robot i's random heading comes from child stream i
-    assert np.array_equal(World(n_robots=2, rng=7).pose[:, 2], World(n_robots=5, rng=7).pose[:2, 2])
+    assert np.array_equal(World(n_chains=2, rng=7).pose[:, 2], World(n_chains=5, rng=7).pose[:2, 2])
 
 
 def test_run_start_heading_matches_world():
     r = run(0.5, 0.06, 2, n_chains=3, rng=11, params={"mu": 1e-12})  # no traction: heading kept
-    w = World(n_robots=3, rng=11)
+    w = World(n_chains=3, rng=11)
     assert r.poses[0, :, 2] == pytest.approx(w.pose[:, 2], abs=1e-12)
 
 

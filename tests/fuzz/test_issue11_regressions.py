@@ -83,7 +83,7 @@ def test_denormal_masses_are_refused(name):
 
 
 def test_a_non_finite_robot_state_stops_the_world_naming_the_robot(monkeypatch):
-    w = arena.World(n_robots=3, rng=1)
+    w = arena.World(n_chains=3, rng=1)
     real_advance = arena.World._advance   # the compiled step World.step runs (issue 18)
 
     def broken(self, target):  # the physics returning NaN for robot 2 (a fault)

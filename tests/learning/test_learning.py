@@ -182,7 +182,7 @@ def test_learn_arena_bad_input():
 
 
 def test_learn_arena_accepts_one_gain_per_robot():
-    # regression: the documented (n_robots,) array of initial gains used to be rejected
+    # regression: the documented (n_chains,) array of initial gains used to be rejected
     r = learn_arena([0.9, 1.0, 1.1], 0.06, 20, eps=1e-3, rng=1, entropy_steps=0, decimate=1)
     assert r.c_trace.shape == (21, 3)
     np.testing.assert_array_equal(r.c_trace[0], [0.9, 1.0, 1.1])

@@ -46,13 +46,13 @@ class Scene:
         N = len(heading)
         self.N = N
         if layout == "shared":
-            m = build_model(arena, params, n_robots=N, start=start, heading=heading, dt=dt,
+            m = build_model(arena, params, n_chains=N, start=start, heading=heading, dt=dt,
                             substeps=substeps)
             self.groups = [(m, mj.MjData(m), np.arange(N))]
         else:
             self.groups = []
             for i in range(N):
-                m = build_model(arena, params, n_robots=1, start=start[i], heading=heading[i],
+                m = build_model(arena, params, n_chains=1, start=start[i], heading=heading[i],
                                 dt=dt, substeps=substeps)
                 self.groups.append((m, mj.MjData(m), np.array([i])))
         self._index()

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..._validation import check_int, check_positive
+from ..._validation import check_int, check_positive, renamed_argument
 from ..geometry import Arena
 from ..robot import RobotParams
 
@@ -111,9 +111,9 @@ def _scene(a: Arena, mu: float) -> str:
     return "".join(g)
 
 
-def mjcf(arena: Arena | None = None, params: RobotParams | None = None, *, n_robots=1,
-         start=None, heading=0.0, dt=0.01, substeps=5) -> str:
-    """The MJCF text of ``n_robots`` robots in ``arena``.
+def mjcf(arena: Arena | None = None, params: RobotParams | None = None, *, n_chains=1,
+         start=None, heading=0.0, dt=0.01, substeps=5, n_robots=None) -> str:
+    """The MJCF text of ``n_chains`` robots in ``arena``.
 
     Parameters
     ----------
@@ -121,11 +121,12 @@ def mjcf(arena: Arena | None = None, params: RobotParams | None = None, *, n_rob
         Default :meth:`Arena.paper`.
     params : RobotParams, optional
         Default ``RobotParams()`` (lpzrobots' Nimm2).
-    n_robots : int >= 1
-        Robots in the one model (they do not collide with each other).
-    start : array_like (2,) or (n_robots, 2), optional
+    n_chains : int >= 1
+        Robots in the one model (they do not collide with each other); ``n_robots``
+        up to 0.3 (still accepted with a ``DeprecationWarning``).
+    start : array_like (2,) or (n_chains, 2), optional
         Body-centre positions; default ``arena.start`` for every robot.
-    heading : float or array_like (n_robots,)
+    heading : float or array_like (n_chains,)
         Initial headings (rad).
     dt : float > 0
         Controller step (s); the MuJoCo timestep is ``dt / substeps``.
@@ -139,7 +140,7 @@ def mjcf(arena: Arena | None = None, params: RobotParams | None = None, *, n_rob
     Raises
     ------
     ValueError
-        Bad ``n_robots``, ``dt``, ``substeps``, ``start`` or ``heading`` shapes.
+        Bad ``n_chains``, ``dt``, ``substeps``, ``start`` or ``heading`` shapes.
     """
     arena = Arena.paper() if arena is None else arena
     params = RobotParams() if params is None else params
@@ -147,26 +148,27 @@ def mjcf(arena: Arena | None = None, params: RobotParams | None = None, *, n_rob
         raise ValueError(f"arena must be an Arena, got {arena!r}")
     if not isinstance(params, RobotParams):
         raise ValueError(f"params must be a RobotParams, got {params!r}")
-    n_robots = check_int("n_robots", n_robots, minimum=1)
+    n_chains = renamed_argument("n_chains", n_chains, "n_robots", n_robots, 1)
+    n_chains = check_int("n_chains", n_chains, minimum=1)
     dt = check_positive("dt", dt, maximum=1.0)
     substeps = check_int("substeps", substeps, minimum=1, maximum=1000)
     xy = np.broadcast_to(np.asarray(arena.start if start is None else start, float),
-                         (n_robots, 2)) if np.ndim(start) < 2 else np.asarray(start, float)
-    if xy.shape != (n_robots, 2) or not np.all(np.isfinite(xy)):
-        raise ValueError(f"start must be finite of shape (2,) or ({n_robots}, 2), "
+                         (n_chains, 2)) if np.ndim(start) < 2 else np.asarray(start, float)
+    if xy.shape != (n_chains, 2) or not np.all(np.isfinite(xy)):
+        raise ValueError(f"start must be finite of shape (2,) or ({n_chains}, 2), "
                          f"got {start!r}")
-    th = np.broadcast_to(np.asarray(heading, float), (n_robots,)) \
+    th = np.broadcast_to(np.asarray(heading, float), (n_chains,)) \
         if np.ndim(heading) == 0 else np.asarray(heading, float)
-    if th.shape != (n_robots,) or not np.all(np.isfinite(th)):
-        raise ValueError(f"heading must be finite of shape () or ({n_robots},), "
+    if th.shape != (n_chains,) or not np.all(np.isfinite(th)):
+        raise ValueError(f"heading must be finite of shape () or ({n_chains},), "
                          f"got {heading!r}")
-    robots = "".join(_robot(i, params, xy[i, 0], xy[i, 1], th[i]) for i in range(n_robots))
+    robots = "".join(_robot(i, params, xy[i, 0], xy[i, 1], th[i]) for i in range(n_chains))
     acts = "".join(
         f'<velocity name="r{i}_servo{k}" joint="r{i}_hinge{k}" kv="{_f(SERVO_GAIN)}" '
         f'forcelimited="true" forcerange="{_f(-params.max_torque, params.max_torque)}"/>'
-        for i in range(n_robots) for k in range(2))
+        for i in range(n_chains) for k in range(2))
     sens = "".join(f'<jointvel name="r{i}_rate{k}" joint="r{i}_hinge{k}"/>'
-                   for i in range(n_robots) for k in range(2))
+                   for i in range(n_chains) for k in range(2))
     return (f'<mujoco model="predinfo_arena">'
             f'<option timestep="{_f(dt / substeps)}" integrator="implicitfast" '
             f'gravity="{_f(0, 0, -params.gravity)}" cone="elliptic"/>'
@@ -176,7 +178,7 @@ def mjcf(arena: Arena | None = None, params: RobotParams | None = None, *, n_rob
 
 
 def build_model(arena: Arena | None = None, params: RobotParams | None = None, *,
-                n_robots=1, start=None, heading=0.0, dt=0.01, substeps=5):
+                n_chains=1, start=None, heading=0.0, dt=0.01, substeps=5):
     """The compiled ``mujoco.MjModel`` of :func:`mjcf` (same arguments).
 
     Raises
@@ -186,6 +188,6 @@ def build_model(arena: Arena | None = None, params: RobotParams | None = None, *
     ValueError
         As :func:`mjcf`.
     """
-    text = mjcf(arena, params, n_robots=n_robots, start=start, heading=heading, dt=dt,
+    text = mjcf(arena, params, n_chains=n_chains, start=start, heading=heading, dt=dt,
                 substeps=substeps)
     return import_mujoco().MjModel.from_xml_string(text)

@@ -47,15 +47,15 @@ def _bins(v, bins):
     return np.clip(np.floor(t), 0, bins - 1).astype(np.int64)
 
 
-def _start(arena, start, n_robots):
+def _start(arena, start, n_chains):
     if start is None:
-        return np.tile(np.asarray(arena.start, float), (n_robots, 1))
+        return np.tile(np.asarray(arena.start, float), (n_chains, 1))
     s = as_finite_array("start", start)
     if s.ndim == 1 and s.shape[0] in (2, 3):
-        return np.tile(s[:2], (n_robots, 1))
-    if s.ndim == 2 and s.shape[0] == n_robots and s.shape[1] in (2, 3):
+        return np.tile(s[:2], (n_chains, 1))
+    if s.ndim == 2 and s.shape[0] == n_chains and s.shape[1] in (2, 3):
         return s[:, :2].copy()
-    raise ValueError(f"start must have shape (2,), (3,), ({n_robots}, 2) or ({n_robots}, 3), "
+    raise ValueError(f"start must have shape (2,), (3,), ({n_chains}, 2) or ({n_chains}, 3), "
                      f"got shape {s.shape}")
 
 
@@ -97,7 +97,7 @@ def run_mujoco(c, sigma, n_steps, *, n_chains=None, arena=None, C=None, rng=None
     """
     c_arr, Cm = _gains(c, C)
     n_steps = check_int("n_steps", n_steps, minimum=2)
-    n_robots = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
+    n_chains = 1 if n_chains is None else check_int("n_chains", n_chains, minimum=1)
     sigma = check_positive("sigma", sigma, maximum=MAX_SIGMA)
     bins = check_int("bins", bins, minimum=2)
     substeps = check_int("substeps", substeps, minimum=1, maximum=1000)
@@ -121,19 +121,19 @@ def run_mujoco(c, sigma, n_steps, *, n_chains=None, arena=None, C=None, rng=None
     decimate = check_int("decimate", decimate, minimum=1)
     chunk_steps = check_int("chunk_steps", 2000 if chunk_steps is None else chunk_steps,
                             minimum=1)
-    N = n_gain * n_robots
+    N = n_gain * n_chains
     if N * (n_steps // decimate) * 5 > 2e8 and (rec_s or rec_p):
         raise ValueError(f"n_steps * n_chains * gains = {n_steps * N} recorded values are "
                          "too many: pass record_sensors=False, record_poses=False or a "
                          "larger decimate")
-    children = robot_streams(rng, n_robots)
+    children = robot_streams(rng, n_chains)
     th0 = np.array([g.uniform(-np.pi, np.pi) for g in children])
     if heading is not None:
         th0 = as_finite_array("heading", heading)
-        th0 = np.broadcast_to(th0, (n_robots,)) if th0.ndim == 0 else th0
-        if th0.shape != (n_robots,):
-            raise ValueError(f"heading must have shape () or ({n_robots},), got {heading!r}")
-    xy = _start(arena, start, n_robots)
+        th0 = np.broadcast_to(th0, (n_chains,)) if th0.ndim == 0 else th0
+        if th0.shape != (n_chains,):
+            raise ValueError(f"heading must have shape () or ({n_chains},), got {heading!r}")
+    xy = _start(arena, start, n_chains)
     for i, (sx, sy) in enumerate(xy):
         if arena.clearance(sx, sy) < params.bounding_radius:
             raise ValueError(f"start of robot {i} ({sx:g}, {sy:g}) is within the robot's "
@@ -141,8 +141,8 @@ def run_mujoco(c, sigma, n_steps, *, n_chains=None, arena=None, C=None, rng=None
     scene = Scene(arena, params, np.tile(xy, (n_gain, 1)), np.tile(th0, n_gain), dt,
                   substeps, layout)
     acc = _Acc(N, n_steps, decimate, bins, rec_s, rec_p, arena, params, scene)
-    Cg = np.repeat(Cm.reshape(n_gain, 2, 2), n_robots, axis=0)  # (N, 2, 2)
-    robot_of = np.tile(np.arange(n_robots), n_gain)
+    Cg = np.repeat(Cm.reshape(n_gain, 2, 2), n_chains, axis=0)  # (N, 2, 2)
+    robot_of = np.tile(np.arange(n_chains), n_gain)
     bar = progress_bar(prog, n_steps, f"mujoco run ({N} robots)")
     t0, m = 0, min(chunk_steps, n_steps)
     rate = params.max_rate
@@ -158,7 +158,7 @@ def run_mujoco(c, sigma, n_steps, *, n_chains=None, arena=None, C=None, rng=None
         t0 += k
         bar.update(k)
     bar.close()
-    return acc.result(c_arr, Cm, sigma, dt, (*c_arr.shape, n_robots))
+    return acc.result(c_arr, Cm, sigma, dt, (*c_arr.shape, n_chains))
 
 
 class _Acc:
