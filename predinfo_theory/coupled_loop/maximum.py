@@ -119,10 +119,6 @@ def _exact(C: np.ndarray, sigma: float, X: float | None = None,
     return mi, r["I1"] / _LN2
 
 
-def _row_sum(C) -> float:
-    return float(np.max(np.sum(np.abs(C), axis=1)))
-
-
 def loop_mi_family(family: str, c: ArrayLike, d: ArrayLike, sigma: float, *,
                    base: float = 2, progress: bool = True) -> dict:
     """Exact 2-D MI and per-wheel MI over a grid of a family of C.

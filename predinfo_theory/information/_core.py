@@ -233,13 +233,6 @@ class Estimator:
                              f"{', '.join(self.kinds)}); see the estimator table in "
                              "predinfo_theory.information")
 
-    def _mi_nats(self, x: np.ndarray, y: np.ndarray) -> float:
-        """I(X; Y) in nats of prepared blocks (kept for the two-argument API)."""
-        return self._value_query("mi", (x, y))
-
-    def _local_nats(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        return self._local_query("mi", (x, y))
-
     def _convert(self, nats, base):
         return to_base(nats / LN2, base)
 
