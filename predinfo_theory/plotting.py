@@ -90,7 +90,7 @@ def draw_grid(ax, arena, bins: int = 10):
     ax : matplotlib Axes
     arena : predinfo_theory.arena.Arena
     bins : int
-        Cells per side (:func:`predinfo_theory.arena.spatial_entropy`'s ``bins``).
+        Cells per side (:func:`predinfo_theory.arena.measures.spatial_entropy`'s ``bins``).
 
     Returns
     -------

@@ -24,7 +24,7 @@ __all__ = ["learn_chunk", "run_chunk"]
 
 @njit(error_model="numpy")
 def _bin(v, lo, scale, bins):
-    """:func:`predinfo_theory.information.bin_index` of one value (NaN-safe)."""
+    """:func:`predinfo_theory.information.streaming.bin_index` of one value (NaN-safe)."""
     t = (v - lo) * scale
     if not t > 0.0:
         return 0

@@ -28,7 +28,7 @@ __all__ = ["PymunkTwin"]
 
 
 def _wheel(g0, spin0, target, K, Tm, Iw, R, Pm):
-    """Scalar twin of :func:`physics._wheel_solve`."""
+    """Scalar twin of :func:`.solver._wheel_solve`."""
     base = Iw * (spin0 - target)
     P_lo = (base - Tm) / R
     P_hi = (base + Tm) / R

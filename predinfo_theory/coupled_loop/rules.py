@@ -2,7 +2,7 @@
 
 :func:`loop_rule_endpoints` runs :func:`predinfo_theory.learn_loop` with each rule
 (``"local"``, ``"diagonal"``, ``"lyapunov"``; App. A.4 and the multichannel rule of
-:mod:`predinfo_theory.learning_arena`) from several starts and evaluates the exact 2-D MI
+:mod:`predinfo_theory.learning.loop`) from several starts and evaluates the exact 2-D MI
 where each run ends (mean C over the last half of the run): the gap in C to an exact
 maximiser (modulo the symmetries of the MI, :func:`~.maximum.controller_distance`) and the
 MI lost.  :func:`loop_ground_truth` lists exact per-wheel MI and transfer-entropy values of

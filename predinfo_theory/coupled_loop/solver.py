@@ -216,7 +216,7 @@ def loop_stationary_density(C: ArrayLike, sigma: float, *,
     ------
     ValueError
         ``C`` not a finite 2x2 matrix, ``sigma <= 0``, or sigma so small that the grid
-        needs more than :data:`MAX_BYTES` of memory (the message gives nodes and bytes).
+        needs more than :data:`.operator.MAX_BYTES` of memory (the message gives nodes and bytes).
     RuntimeError
         If ARPACK does not converge or its eigenvalue is not 1 (never seen in tests).
 

@@ -92,7 +92,7 @@ def mixture_gap_integral(sep=a):
     """``Delta(a) = E_{Y~N(a,1)}[ln(1 + e^{-2aY})]`` (nats), unevaluated.
 
     The exact entropy of ``(N(u, v) + N(-u, v))/2`` is ``1 + H(N(0, v)) - Delta(a)/ln 2``
-    bits with ``a = u / sqrt(v)`` (see :func:`mixture_entropy`).
+    bits with ``a = u / sqrt(v)`` (see :func:`.bimodal.mixture_entropy`).
     """
     return sp.Integral(sp.log(1 + sp.exp(-2 * sep * _y)) * _normal(_y, sep, 1),
                        (_y, -sp.oo, sp.oo))

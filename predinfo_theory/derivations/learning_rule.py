@@ -7,9 +7,9 @@ formula as printed.  The ``*_expr`` functions return the expressions that
 ``A.4.total_dL_dc``).
 
 Conventions: ``z = c x`` with ``x`` the fixed point (held fixed, as the paper does, except
-in :func:`total_derivative`), ``g = tanh``, ``g' = 1 - g^2``, ``L = c g'(z)`` (eq. 24),
-``I = theta + I~`` with ``I~ = -1/2 log2(1 - L^2)`` (eqs 25-26; theta = 0 below, 1 above
-the bifurcation point).
+in :func:`total_dL_dc_expr`, statement ``A.4.total_derivative``), ``g = tanh``,
+``g' = 1 - g^2``, ``L = c g'(z)`` (eq. 24), ``I = theta + I~`` with
+``I~ = -1/2 log2(1 - L^2)`` (eqs 25-26; theta = 0 below, 1 above the bifurcation point).
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The learning rule on two channels: the loop ``x' = tanh(C x) + sigma xi`` and the robot.
 
-Multichannel rule (derived in :mod:`predinfo_theory.derivations.learning_rule`, ids
+Multichannel rule (derived in :mod:`predinfo_theory.derivations.multichannel`, ids
 ``eq35.multichannel.*``).  For the linearised loop ``dx' = J dx + xi``, ``J = diag(g'(Cx))
 C`` at the fixed point x (held fixed, as App. A.4 does) and ``xi ~ N(0, sigma^2 1)``, the
 stationary ``S = Sigma/sigma^2`` solves ``S = J S J^T + 1`` and ``I = 1/2 log2 det S``.

@@ -6,7 +6,7 @@ One call simulates many independent chains, and for the 1-D map many gains at on
 
 Determinism rule
 ----------------
-The ``rng`` keyword is normalised once (:func:`~predinfo_theory._validation.as_rng`); one
+The ``rng`` keyword is normalised once (:func:`~predinfo_theory._rng.as_rng`); one
 child :class:`numpy.random.SeedSequence` is spawned from it for the call, and from that
 one child per chain index ``i``, which spawns two streams: the *noise* stream (one normal
 per step, or two for the loop, drawn in consecutive blocks) and the *state* stream (the

@@ -40,8 +40,9 @@ class MapStatistics:
     c : ndarray
         The gains, shape ``np.shape(c)``.
     mi, entropy, conditional_entropy : ndarray (shape of ``c``)
-        Plug-in binned I(X_{t+1}; X_t), H(X_t), H(X_{t+1} | X_t) of each gain, eqs. (3)-(5),
-        with the joint counts summed over its chains.
+        Plug-in binned I(X_{t+1}; X_t), H(X_t), H(X_{t+1} | X_t) of each gain (eq. (16)
+        with its integral replaced by the sum over the bins, Sec. 4.2), with the joint counts
+        summed over its chains.
     mi_chains, entropy_chains, conditional_entropy_chains : ndarray ``(*np.shape(c), n_chains)``
         The same per chain.
     mean, var, autocorr : ndarray ``(*np.shape(c), n_chains)``
@@ -216,13 +217,14 @@ def binned_run_task(c: ArrayLike, sigma: float, n_steps: int, *,
                     burn_in: int = 0, bins: int = 30,
                     value_range: tuple[float, float] = (-1.0, 1.0), base: float = 2,
                     rng: RngLike = None, progress: bool = False) -> dict[str, np.ndarray]:
-    """One run per gain reduced to its binned statistics, as a task of :func:`~.sweep.sweep`.
+    """One run per gain reduced to its binned statistics, as a task of a sweep.
 
     :func:`map_statistics` with ``n_chains=1`` and ``track_every=None``, returned as a
-    small dict of plain arrays (picklable, for process pools and the sweep store).  Sweep
-    it over a replicate axis (``"seed": range(k)``, not passed on) to get ``k`` runs, each
-    with its own child stream of the sweep's root seed: the numbers do not depend on the
-    executor.  All gains of one task share the run's noise (common random numbers).
+    small dict of plain arrays (picklable, for process pools and the sweep store) for
+    :func:`~predinfo_theory.sweeps.sweep`.  Sweep it over a replicate axis
+    (``"seed": range(k)``, not passed on) to get ``k`` runs, each with its own child stream
+    of the sweep's root seed: the numbers do not depend on the executor.  All gains of one
+    task share the run's noise (common random numbers).
 
     Parameters
     ----------

@@ -5,8 +5,7 @@ integrates the stationary density of :mod:`predinfo_theory.transfer` and the Gau
 kernel over the bins, giving the values those estimates converge to as the run grows.
 Public names are re-exported by :mod:`predinfo_theory.transfer`.
 
-May import: numpy, scipy.special, :mod:`predinfo_theory._validation`, :mod:`.operator`,
-:mod:`.density`.
+May import: numpy, scipy.special, :mod:`predinfo_theory._validation`, :mod:`.operator`.
 """
 
 from __future__ import annotations

@@ -35,7 +35,7 @@ class MIMaximum:
         The maximising gain (to the optimiser's ``xatol``; an end of ``c_range`` if the
         maximum lies there).
     mi : float
-        The exact ``I(X_{t+1}; X_t)`` at ``c``, eq. (5), in units of ``base``.
+        The exact ``I(X_{t+1}; X_t)`` at ``c``, eq. (16), in units of ``base``.
     """
 
     c: float

@@ -42,7 +42,10 @@ __all__ = ["run_mujoco"]
 
 
 def _bins(v, bins):
-    """:func:`predinfo_theory.information.bin_index` on [-1, 1] (edge-clamped, NaN -> 0)."""
+    """Bins of ``v`` on [-1, 1] (:func:`predinfo_theory.information.streaming.bin_index`).
+
+    Edge-clamped; NaN goes to bin 0.
+    """
     t = np.nan_to_num((v + 1.0) * (bins / 2.0), nan=0.0)
     return np.clip(np.floor(t), 0, bins - 1).astype(np.int64)
 
