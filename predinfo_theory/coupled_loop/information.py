@@ -27,7 +27,9 @@ the one-channel exact numerics (:func:`predinfo_theory.exact_mutual_information`
 (log-determinants), the small-gain limit of the same quantities.
 
 May import: numpy, scipy.sparse.linalg, :mod:`.operator`, :mod:`.solver`,
-:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.transfer.result`.
+:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.transfer.result`,
+:mod:`predinfo_theory.learning.loop` (its Lyapunov solver, inside
+:func:`loop_gaussian_information`).
 """
 
 from __future__ import annotations
@@ -291,12 +293,6 @@ def _mixing_time(C, sigma, refine) -> ExactValue:
     return ExactValue(times[-1], err, grids[-1], "steps")
 
 
-def _lyapunov(J: np.ndarray, Q: np.ndarray) -> np.ndarray:
-    """Solve ``S = J S J^T + Q`` (2x2) by the 4x4 Kronecker system."""
-    S = np.linalg.solve(np.eye(4) - np.kron(J, J), Q.ravel())
-    return S.reshape(2, 2)
-
-
 def loop_gaussian_information(C: ArrayLike, sigma: float = 1.0, *, base: float = 2) -> dict:
     """Closed forms for the linear loop ``x' = C x + sigma xi`` (small-gain limit of tanh).
 
@@ -334,6 +330,8 @@ def loop_gaussian_information(C: ArrayLike, sigma: float = 1.0, *, base: float =
     if not rho < 1.0 - 1e-8:   # at 1 - 1e-8 the stationary variance is ~1e8 sigma^2
         raise ValueError(f"C must have spectral radius < 1 - 1e-8 for the linear loop "
                          f"(else no stationary state), got {rho!r}")
+    from ..learning.loop import _lyapunov  # S = C S C^T + 1 (the rule's solver)
+
     S = _lyapunov(C, np.eye(2))
     CS = C @ S
     out = {"mi": 0.5 * math.log2(np.linalg.det(S))}

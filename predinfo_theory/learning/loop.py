@@ -60,7 +60,11 @@ RULES = ("local", "diagonal", "lyapunov")
 
 
 def _lyapunov(J, Q):
-    """Solve ``S = J S J^T + Q`` for stacks of 2x2 matrices (vectorised 4x4 solves)."""
+    """Solve ``S = J S J^T + Q`` for stacks of 2x2 matrices (vectorised 4x4 solves).
+
+    The one Lyapunov solver of the package: the linear loop's closed forms
+    (:func:`predinfo_theory.coupled_loop.loop_gaussian_information`) use it too.
+    """
     lead = J.shape[:-2]
     kron = np.einsum("...ij,...kl->...ikjl", J, J).reshape(*lead, 4, 4)
     A = np.eye(4) - kron
