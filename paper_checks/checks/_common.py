@@ -1,7 +1,11 @@
 """Small numeric helpers shared by the check modules (one copy each).
 
 Only reductions of arrays a check has already computed: where a curve peaks, where an
-error stays below a tolerance, the seeds of a check.  No paper statement is computed here.
+error stays below a tolerance, the seeds of a check; and the one way a check evaluates a
+sympy expression (a transcription, a derivation's result) at numbers: :func:`evalf_at`,
+by sympy ``evalf``, never by ``lambdify`` (the numeric twins are ``closed_form``'s), with
+:func:`printed_with_g` for a transcription that uses the printed g.  No paper statement
+is computed here.
 """
 
 from __future__ import annotations
@@ -10,7 +14,8 @@ import numpy as np
 
 from paper_checks.registry import Status
 
-__all__ = ["argmax_refined", "largest_below", "smallest_above", "seeds", "judged"]
+__all__ = ["argmax_refined", "largest_below", "smallest_above", "seeds", "judged", "evalf_at",
+           "printed_with_g"]
 
 
 def argmax_refined(x, y) -> float:
@@ -68,3 +73,31 @@ def judged(ok: bool, *, consistent: bool = True, met: Status = Status.REPRODUCED
     if not decided:
         return Status.INCONCLUSIVE
     return met if ok else Status.NOT_REPRODUCED
+
+
+def evalf_at(expr, *, digits: int = 30, **values):
+    """A sympy expression (or matrix) at numbers, by sympy ``evalf`` at ``digits`` digits.
+
+    ``values`` are keyed by the names of :mod:`predinfo_theory.symbols` (``c=1.1``,
+    ``sigma=0.06``, ``C11=...``, ``x_1=...``).  Returns a float, or for a matrix a float
+    ndarray of its shape.  Not a numeric twin (those are lambdified once, in
+    ``predinfo_theory.closed_form``): an independent evaluation of the symbolic side.
+    """
+    import sympy as sp
+
+    from predinfo_theory import symbols
+
+    out = expr.subs({getattr(symbols, k): v for k, v in values.items()}).evalf(digits)
+    if isinstance(out, sp.MatrixBase):
+        return np.array(out, dtype=float)
+    return float(out)
+
+
+def printed_with_g(key: str):
+    """The transcription ``key`` with the printed g (``eq2.g``, line 156: tanh) for ``g``."""
+    import sympy as sp
+
+    from predinfo_theory import paper
+    from predinfo_theory import symbols as S
+
+    return paper.parse(key).replace(S.g_f, sp.Lambda(S.z, paper.parse("eq2.g"))).doit()

@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from paper_checks import Outcome, Status, check
+from paper_checks.checks._common import evalf_at
 from paper_checks.checks._derived import DerivationCheck, derivation_row, register
 from paper_checks.checks._derived import row as _row
 from predinfo_theory import paper
@@ -56,13 +57,6 @@ register((
                     "= 1/2 int ds (1/sqrt(2 sigma^2 pi)) sqrt(1-c^2) exp(-(1-c^2)s^2/(2 sigma^2))"
                     " (1 + (1-c^2) s^2/sigma^2) = 1"),
 ), source=__file__)
-
-
-def _evalf(expr, **vals):
-    """Evaluate a sympy expression in c (and sigma) at numbers (no lambdify: not a twin)."""
-    from predinfo_theory import symbols
-
-    return float(expr.subs({getattr(symbols, k): v for k, v in vals.items()}).evalf(30))
 
 
 @check("eq13", paper_ref="Eq. (13), Sec. 3.1 (lost)")
@@ -171,7 +165,7 @@ def _entropy_row(pid, claim, integrand, message=""):
     for c, sigma in CASES:
         l13, l14 = linear_channel_log_densities(c, sigma)
         num = E(integrand(l13, l14), c, sigma)
-        errs.append(abs(num - _evalf(d.derived, c=abs(c), sigma=sigma)))
+        errs.append(abs(num - evalf_at(d.derived, c=abs(c), sigma=sigma)))
     worst = max(errs)
     return derivation_row(d, claim, extra_ok=worst < 1e-8,
                           extra=f"scipy dblquad agrees to {worst:.1e} bits",
@@ -205,7 +199,7 @@ def eq32(ctx):
     from predinfo_theory.quadrature import gaussian_entropy_quad
 
     d = derive("eq32")
-    errs = [abs(gaussian_entropy_quad(m, v) - _evalf(d.derived, var=v))
+    errs = [abs(gaussian_entropy_quad(m, v) - evalf_at(d.derived, var=v))
             for m, v in ((0.0, 1.0), (1.5, 0.01), (-2.0, 7.0))]
     worst = max(errs)
     return derivation_row(d, "(lost) H = 1/2 log2(2 pi e v)", extra_ok=worst < 1e-9,
@@ -248,8 +242,8 @@ def a2_joint(ctx):
     c, sigma = 0.5, 1.0
     l13, l14 = linear_channel_log_densities(c, sigma)
     num = E(lambda xn, xo: -(l14(xn, xo) + l13(xo)) / math.log(2), c, sigma)
-    printed = _evalf(d.printed["A.2.joint_entropy"], c=c, sigma=sigma)
-    corrected = _evalf(d.corrected, c=c, sigma=sigma)
+    printed = evalf_at(d.printed["A.2.joint_entropy"], c=c, sigma=sigma)
+    corrected = evalf_at(d.corrected, c=c, sigma=sigma)
     size = printed - num
     ok = abs(num - corrected) < 1e-8 and abs(size) > 1e-3
     return derivation_row(

@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from paper_checks import Status, check
+from paper_checks.checks._common import evalf_at, printed_with_g
 from paper_checks.checks._derived import DerivationCheck, measured_row, register, row
 from predinfo_theory import paper
 from predinfo_theory.derivations import derive as _derive
@@ -32,14 +33,7 @@ def _row(pid, claim, tolerance=EXACT, **kw):
 
 def _printed_numeric(key, **vals):
     """A transcription at numbers (g = tanh, I~ given), by sympy evalf (not a twin)."""
-    import sympy as sp
-
-    from predinfo_theory import symbols as S
-
-    e = paper.parse(key).replace(S.g_f, sp.Lambda(S.z, paper.parse("eq2.g"))).doit()
-    names = {"c": S.c, "x": S.x, "y": S.y, "z": S.z, "Itilde": S.Itilde, "eps": S.eps,
-             "eps0": S.eps0, "L": S.L}
-    return float(e.subs({names[k]: v for k, v in vals.items()}).evalf(30))
+    return evalf_at(printed_with_g(key), **vals)
 
 
 _GEN = "Eq. (35), App. A.4 (generalised)"

@@ -15,6 +15,7 @@ import numpy as np
 import sympy as sp
 
 from paper_checks import Outcome, Status, check
+from paper_checks.checks._common import evalf_at, printed_with_g
 from paper_checks.checks._derived import (
     derivation_row,
 )
@@ -30,15 +31,13 @@ C_MI = paper.value("c_mi_max")  # c_MI ~ 1.07, Sec. 4.3 and Fig. 3
 
 def _at(expr, C, xv):
     """A sympy expression in C_ij and x_i at the numbers ``C``, ``xv``, by sympy evalf."""
-    subs = {S.C11: C[0, 0], S.C12: C[0, 1], S.C21: C[1, 0], S.C22: C[1, 1],
-            S.x_1: xv[0], S.x_2: xv[1]}
-    return np.array(expr.subs(subs).evalf(20), dtype=float)
+    return np.asarray(evalf_at(expr, digits=20, C11=C[0, 0], C12=C[0, 1], C21=C[1, 0],
+                               C22=C[1, 1], x_1=xv[0], x_2=xv[1]))
 
 
 def _printed_K_numeric(C, xv):
     """The printed controller (eq. 2 with g of line 156) at numbers, by sympy evalf."""
-    K = paper.parse("eq2").replace(S.g_f, sp.Lambda(S.z, paper.parse("eq2.g"))).doit()
-    return _at(K, C, xv).ravel()
+    return _at(printed_with_g("eq2"), C, xv).ravel()
 
 
 def _cases(ctx, pid, n=5):
