@@ -27,9 +27,9 @@ the one-channel exact numerics (:func:`predinfo_theory.exact_mutual_information`
 (log-determinants), the small-gain limit of the same quantities.
 
 May import: numpy, scipy.sparse.linalg, :mod:`.operator`, :mod:`.solver`,
-:mod:`predinfo_theory._validation`, :mod:`predinfo_theory.transfer.result`,
-:mod:`predinfo_theory.learning.loop` (its Lyapunov solver, inside
-:func:`loop_gaussian_information`).
+:mod:`predinfo_theory._threads`, :mod:`predinfo_theory._validation`,
+:mod:`predinfo_theory.transfer.result`, :mod:`predinfo_theory.learning.loop` (its Lyapunov
+solver, inside :func:`loop_gaussian_information`).
 """
 
 from __future__ import annotations
@@ -39,10 +39,11 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .._threads import one_thread
 from .._validation import check_flag, to_base, unit_name, warn_sigma_swapped
 from ..transfer.result import ExactResult, ExactValue, broadcast
 from .operator import _Operator, as_controller, check_sigma, check_wheel, loop_grid_size
-from .solver import _solutions, one_thread
+from .solver import _solutions
 
 __all__ = ["LoopValue", "loop_mutual_information", "loop_wheel_mutual_information",
            "loop_transfer_entropy", "loop_mixing_time", "loop_entropy",

@@ -26,7 +26,7 @@ of the source point).  The refinement grid has REFINE times as many nodes per ax
 difference of the two results is the error estimate reported with every value.  The
 Krylov solver and the stationary density are in :mod:`.solver`.
 
-May import: numpy, scipy (optimize, sparse.linalg), threadpoolctl,
+May import: numpy, scipy (optimize, sparse.linalg),
 :mod:`predinfo_theory._validation`, :mod:`predinfo_theory.transfer._kernel` (the trapezoid
 grid and the Gaussian kernel it shares with the one-channel operator).
 """

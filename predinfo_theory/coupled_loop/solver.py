@@ -6,13 +6,13 @@ projection onto the subspace invariant under the symmetries of C) is found by AR
 the joint densities of each wheel's ``(x_i', x_i)``, cached per (C, sigma, grid).  The
 refinement grid starts from the coarse solution interpolated by the Nystrom formula.
 
-May import: numpy, scipy.sparse.linalg, threadpoolctl, :mod:`.operator`,
+May import: numpy, scipy.sparse.linalg, :mod:`.operator`, :mod:`predinfo_theory._threads`
+(BLAS on one thread: the threaded GEMM of these small factors is up to 50x slower),
 :mod:`predinfo_theory._validation`, :mod:`predinfo_theory.transfer._kernel` (the kernel).
 """
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import math
 from functools import lru_cache
@@ -20,6 +20,7 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .._threads import one_thread
 from ..transfer._kernel import _gauss
 from .operator import (
     _NAMES,
@@ -33,16 +34,6 @@ from .operator import (
 )
 
 __all__ = ["LoopDensity", "loop_stationary_density"]
-
-
-def one_thread():
-    """BLAS limited to one thread (threadpoolctl): on the shared 2-core machines the
-    threaded GEMM of these small factors is up to 50x slower than the serial one."""
-    try:
-        from threadpoolctl import threadpool_limits
-    except ImportError:  # pragma: no cover - optional
-        return contextlib.nullcontext()
-    return threadpool_limits(limits=1, user_api="blas")
 
 
 def _krylov_stationary(op: _Operator, group, v0: np.ndarray):

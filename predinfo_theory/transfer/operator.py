@@ -25,13 +25,12 @@ The grid and solver helpers (``_half_grid``, ``_solve_tanh``, ...) are private t
 the kernel are in :mod:`._kernel`; the exact entropies and MI on this solver in
 :mod:`.information`.
 
-May import: numpy, scipy.linalg, threadpoolctl, :mod:`predinfo_theory._validation`,
-:mod:`._kernel`.
+May import: numpy, scipy.linalg, :mod:`predinfo_theory._threads`,
+:mod:`predinfo_theory._validation`, :mod:`._kernel`.
 """
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import math
 from collections.abc import Callable
@@ -41,6 +40,7 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike
 
+from .._threads import one_thread
 from .._validation import (
     as_finite_array,
     check_finite,
@@ -57,26 +57,6 @@ TAIL = 10.0
 RESOLUTION = 2.0
 #: largest half-grid size accepted (memory: a dense n x n float64 matrix)
 MAX_NODES = 4000
-
-
-def _one_thread(n: int):
-    """Limit BLAS to one thread for small dense problems (threadpoolctl, if installed):
-    multi-threaded BLAS on small matrices is 10-50x slower on a loaded machine."""
-    global _CONTROLLER
-    if n >= 2000:
-        return contextlib.nullcontext()
-    if _CONTROLLER is None:
-        try:
-            from threadpoolctl import ThreadpoolController
-
-            _CONTROLLER = ThreadpoolController()
-        except ImportError:  # pragma: no cover - optional
-            _CONTROLLER = False
-    return _CONTROLLER.limit(limits=1, user_api="blas") if _CONTROLLER else \
-        contextlib.nullcontext()
-
-
-_CONTROLLER = None
 
 
 def _check_sigma(sigma: float) -> float:
@@ -176,7 +156,7 @@ def _solve_even(x: ArrayLike, w, m, sigma: float):
     v = 2.0 * w  # full-line mass of an even function
     u = np.full(x.size, 1.0 / (2.0 * x[-1]))
     a = np.eye(x.size) - b + np.outer(u, v)
-    with _one_thread(x.size):
+    with one_thread(x.size):
         p = scipy.linalg.solve(a, u, overwrite_a=True, check_finite=False)
         p = b @ p  # Nystrom interpolant at the nodes (one polishing step)
     p = np.maximum(p, 0.0)

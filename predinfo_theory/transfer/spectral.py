@@ -7,8 +7,8 @@ c = 1.2 happens where it exceeds the run length).  Where the gap ``1 - lambda_2`
 small for the eigenvalue to resolve, it comes from an exact flux identity evaluated in log
 space.  Public names are re-exported by :mod:`predinfo_theory.transfer`.
 
-May import: numpy, scipy (sparse eigensolver, special), :mod:`predinfo_theory._validation`,
-:mod:`.operator`, :mod:`._kernel`, :mod:`.result`.
+May import: numpy, scipy (sparse eigensolver, special), :mod:`predinfo_theory._threads`,
+:mod:`predinfo_theory._validation`, :mod:`.operator`, :mod:`._kernel`, :mod:`.result`.
 """
 
 from __future__ import annotations
@@ -19,9 +19,10 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .._threads import one_thread
 from .._validation import check_finite, warn_sigma_swapped
 from ._kernel import _gauss
-from .operator import MAX_NODES, _check_n, _check_sigma, _half_grid, _one_thread
+from .operator import MAX_NODES, _check_n, _check_sigma, _half_grid
 from .result import ExactResult, ExactValue, broadcast
 
 __all__ = ["mixing_time", "log_mixing_time"]
@@ -92,7 +93,7 @@ def _leading_odd(o: np.ndarray, c: float, sigma: float) -> tuple[float, np.ndarr
     if ARPACK fails (e.g. a zero operator at c ~ 0: its start vector is annihilated)."""
     from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, eigs
 
-    with _one_thread(o.shape[0]):
+    with one_thread(o.shape[0]):
         try:
             vals, vecs = eigs(o, k=1, which="LR", v0=np.ones(o.shape[0]), tol=0.0)
             return float(vals[0].real), np.abs(vecs[:, 0].real)
