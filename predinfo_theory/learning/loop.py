@@ -1,6 +1,6 @@
 """The learning rule on two channels: the loop ``x' = tanh(C x) + sigma xi`` and the robot.
 
-Multichannel rule (derived in :mod:`predinfo_theory.derivations.learning_rule`, ids
+Multichannel rule (derived in :mod:`predinfo_theory.derivations.multichannel`, ids
 ``eq35.multichannel.*``).  For the linearised loop ``dx' = J dx + xi``, ``J = diag(g'(Cx))
 C`` at the fixed point x (held fixed, as App. A.4 does) and ``xi ~ N(0, sigma^2 1)``, the
 stationary ``S = Sigma/sigma^2`` solves ``S = J S J^T + 1`` and ``I = 1/2 log2 det S``.
@@ -60,7 +60,11 @@ RULES = ("local", "diagonal", "lyapunov")
 
 
 def _lyapunov(J, Q):
-    """Solve ``S = J S J^T + Q`` for stacks of 2x2 matrices (vectorised 4x4 solves)."""
+    """Solve ``S = J S J^T + Q`` for stacks of 2x2 matrices (vectorised 4x4 solves).
+
+    The one Lyapunov solver of the package: the linear loop's closed forms
+    (:func:`predinfo_theory.coupled_loop.loop_gaussian_information`) use it too.
+    """
     lead = J.shape[:-2]
     kron = np.einsum("...ij,...kl->...ikjl", J, J).reshape(*lead, 4, 4)
     A = np.eye(4) - kron

@@ -36,7 +36,7 @@ class MIMaximum:
         The maximising gain (to the optimiser's ``xatol``; an end of ``c_range`` if the
         maximum lies there).
     mi : float
-        The exact ``I(X_{t+1}; X_t)`` at ``c``, eq. (5), in units of ``base``.
+        The exact ``I(X_{t+1}; X_t)`` at ``c``, eq. (16), in units of ``base``.
     unit : str
         The unit of the information values (``"bit"`` for ``base=2``, see
         :func:`predinfo_theory._units.unit_name`).
