@@ -89,7 +89,7 @@ def bench_streaming(sizes, n_series=8):
         return (np.tanh(rng.standard_normal((n, n_series)).cumsum(axis=0) * 0.01),)
 
     def stream(x):
-        return StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(x).value()
+        return StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(x).estimate()
 
     def loop(x):
         xc = np.clip(x, -1, 1)

@@ -255,6 +255,13 @@ def check_memory(what: str, n_bytes: float, *, alternative: str,
             f"{_bytes(limit)} available; use {alternative} instead")
 
 
+def _same(a, b) -> bool:
+    try:
+        return a is b or bool(a == b)
+    except (TypeError, ValueError):   # arrays and the like: not the default
+        return False
+
+
 def renamed_argument(new: str, value, old: str, old_value, default, *, since="0.4",
                      stacklevel: int = 3):
     """The value of an argument renamed from ``old`` to ``new`` (one name per concept).
@@ -263,7 +270,7 @@ def renamed_argument(new: str, value, old: str, old_value, default, *, since="0.
     is taken with a ``DeprecationWarning``; passing both names is a ``ValueError``."""
     if old_value is None:
         return value
-    if value is not default:
+    if not _same(value, default):
         raise ValueError(f"{old} is the old name of {new}: pass {new} only, got both "
                          f"({new}={value!r}, {old}={old_value!r})")
     warnings.warn(f"{old} is renamed {new} (since {since}); pass {new}={old_value!r}",

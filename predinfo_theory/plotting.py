@@ -18,13 +18,15 @@ or from the arrays passed in; nothing here estimates.
 >>> len(ax.patches)  # walls, floor and the 16 boxes
 18
 
-May import: numpy; matplotlib, :mod:`predinfo_theory.transfer` and
-:mod:`predinfo_theory.coupled_loop` inside the functions.
+May import: numpy, :mod:`predinfo_theory._validation`; matplotlib,
+:mod:`predinfo_theory.transfer` and :mod:`predinfo_theory.coupled_loop` inside the functions.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from ._validation import check_int, renamed_argument
 
 __all__ = ["draw_arena", "draw_grid", "draw_robot", "draw_trajectory", "plot_information",
            "plot_stationary_density", "plot_loop_density", "plot_loop_map"]
@@ -82,26 +84,28 @@ def draw_arena(ax, arena, *, walls: bool = True, margin: float = 0.5):
     return ax
 
 
-def draw_grid(ax, arena, bins: int = 10):
-    """Draw the ``bins x bins`` floor cells of the spatial entropy as thin lines.
+def draw_grid(ax, arena, cells: int = 10, *, bins=None):
+    """Draw the ``cells x cells`` floor cells of the spatial entropy as thin lines.
 
     Parameters
     ----------
     ax : matplotlib Axes
     arena : predinfo_theory.arena.Arena
-    bins : int
-        Cells per side (:func:`predinfo_theory.arena.measures.spatial_entropy`'s ``bins``).
+    cells : int
+        Cells per side (:func:`predinfo_theory.arena.measures.spatial_entropy`'s ``cells``;
+        ``bins`` up to 0.3, accepted with a ``DeprecationWarning``).
 
     Returns
     -------
     matplotlib.axes.Axes
-        ``ax``, with ``2 (bins - 1)`` new lines (the inner cell borders).
+        ``ax``, with ``2 (cells - 1)`` new lines (the inner cell borders).
     """
+    cells = check_int("cells", renamed_argument("cells", cells, "bins", bins, 10), minimum=1)
     hw, hh = arena.half_width, arena.half_height
-    for k in range(1, bins):
-        v = -hw + k * 2 * hw / bins
+    for k in range(1, cells):
+        v = -hw + k * 2 * hw / cells
         ax.plot([v, v], [-hh, hh], color="0.8", lw=0.5, zorder=0.5)
-        w = -hh + k * 2 * hh / bins
+        w = -hh + k * 2 * hh / cells
         ax.plot([-hw, hw], [w, w], color="0.8", lw=0.5, zorder=0.5)
     return ax
 

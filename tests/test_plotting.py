@@ -83,7 +83,7 @@ def test_trajectory_line_is_the_track(ax):
 
 def test_grid_and_robot(ax):
     a = Arena.paper()
-    plotting.draw_grid(ax, a, bins=5)
+    plotting.draw_grid(ax, a, cells=5)
     assert len(ax.lines) == 2 * 4
     xs = sorted({float(line.get_xdata()[0]) for line in ax.lines[::2]})
     assert np.allclose(xs, -a.half_width + np.arange(1, 5) * 2 * a.half_width / 5)

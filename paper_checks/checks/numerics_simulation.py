@@ -259,7 +259,7 @@ def _bins_data(ctx, gains, n_steps, seed):
         for ch in chunks:
             for a in accs:
                 a.update(ch)
-        sim = np.stack([a.value()[:, 0] for a in accs])
+        sim = np.stack([a.estimate()[:, 0] for a in accs])
         limit = np.array([[binned_quantities(c, SIGMA, bins=b).mi for c in gains]
                           for b in BINS])
         return {"sim": sim, "limit": limit}

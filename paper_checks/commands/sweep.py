@@ -34,7 +34,7 @@ def task_map_mi(c, sigma=0.06, n_steps=100_000, bins=30, burn_in=1000, restart_e
     x = pt.simulate_map(c, sigma, n_steps, burn_in=burn_in, restart_every=restart_every,
                         rng=rng)
     est = pt.StreamingBinnedMI(bins=bins, value_range=(-1.0, 1.0)).update(x.reshape(n_steps, -1))
-    return float(est.value().ravel()[0])
+    return float(est.estimate().ravel()[0])
 
 
 def task_exact_mi(c, sigma=0.06, rng=None) -> float:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._units import check_base
-from .._validation import check_int
+from .._validation import check_int, renamed_argument
 from ..information import entropy_from_counts
 
 __all__ = ["FINE_BINS", "coarsen_counts", "spatial_entropy", "cells_visited",
@@ -27,28 +27,30 @@ BLOCK_WHEEL = 0.2
 DEADLOCK_STEPS = 300
 
 
-def coarsen_counts(fine, bins: int, *, name: str = "bins") -> np.ndarray:
-    """Visit counts (..., FINE_BINS**2) on the fine grid summed to (..., bins, bins).
+def coarsen_counts(fine, cells: int = 10, *, name: str = "cells", bins=None) -> np.ndarray:
+    """Visit counts (..., FINE_BINS**2) on the fine grid summed to (..., cells, cells).
 
-    ``bins`` must divide :data:`FINE_BINS` (1, 2, 3, 4, 5, 6, 10, 12, 15, 20, 30, 60).
+    ``cells`` must divide :data:`FINE_BINS` (1, 2, 3, 4, 5, 6, 10, 12, 15, 20, 30, 60).
     """
-    bins = check_int(name, bins, minimum=1)
-    if FINE_BINS % bins:
-        raise ValueError(f"{name} must divide {FINE_BINS}, got {bins}")
+    cells = renamed_argument("cells", cells, "bins", bins, 10)
+    cells = check_int(name, cells, minimum=1)
+    if FINE_BINS % cells:
+        raise ValueError(f"{name} must divide {FINE_BINS}, got {cells}")
     f = np.asarray(fine).reshape(*np.shape(fine)[:-1], FINE_BINS, FINE_BINS)
-    k = FINE_BINS // bins
-    return f.reshape(*f.shape[:-2], bins, k, bins, k).sum(axis=(-3, -1))
+    k = FINE_BINS // cells
+    return f.reshape(*f.shape[:-2], cells, k, cells, k).sum(axis=(-3, -1))
 
 
-def spatial_entropy(fine_counts, bins: int = 10, *, base=2, name: str = "bins"):
-    """Shannon entropy of the visited-cell distribution on a ``bins`` x ``bins`` floor grid.
+def spatial_entropy(fine_counts, cells: int = 10, *, base=2, name: str = "cells", bins=None):
+    """Shannon entropy of the visited-cell distribution on a ``cells`` x ``cells`` floor grid.
 
     Parameters
     ----------
     fine_counts : array_like (..., FINE_BINS**2)
         Visit counts (one per step) on the fine grid.
-    bins : int
-        Cells per side (the paper: 10, so at most log2(100) = 6.64 bits).
+    cells : int
+        Cells per side (the paper: 10, so at most log2(100) = 6.64 bits); ``bins`` up to
+        0.3 (accepted with a ``DeprecationWarning``).
     base : float
 
     Returns
@@ -56,13 +58,15 @@ def spatial_entropy(fine_counts, bins: int = 10, *, base=2, name: str = "bins"):
     float or ndarray (...)
     """
     check_base(base)
-    c = coarsen_counts(fine_counts, bins, name=name)
+    cells = renamed_argument("cells", cells, "bins", bins, 10)
+    c = coarsen_counts(fine_counts, cells, name=name)
     return entropy_from_counts(c.reshape(*c.shape[:-2], -1), base=base)
 
 
-def cells_visited(fine_counts, bins: int = 10, *, name: str = "bins"):
-    """Number of ``bins`` x ``bins`` cells with at least one visit (int array (...))."""
-    c = coarsen_counts(fine_counts, bins, name=name)
+def cells_visited(fine_counts, cells: int = 10, *, name: str = "cells", bins=None):
+    """Number of ``cells`` x ``cells`` cells with at least one visit (int array (...))."""
+    cells = renamed_argument("cells", cells, "bins", bins, 10)
+    c = coarsen_counts(fine_counts, cells, name=name)
     return (c > 0).sum(axis=(-2, -1))
 
 

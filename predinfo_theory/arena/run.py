@@ -31,12 +31,14 @@ from numpy.typing import ArrayLike
 
 from .._progress import progress_bar
 from .._rng import robot_streams
+from .._units import from_bits
 from .._validation import (
     as_finite_array,
     check_flag,
     check_int,
     check_memory,
     check_positive,
+    renamed_argument,
     warn_sigma_swapped,
 )
 from ..information import StreamingBinnedMI
@@ -119,7 +121,7 @@ class ArenaRun:
     def mutual_information(self, *, source="noisy", base=2):
         """One-step MI I(X_{t+1}; X_t) per robot and channel ``(*gain_shape, n_chains, 2)``:
         30 bins on [-1, 1], edge-clamped (Sec. 4.2), bits unless ``base``."""
-        return self._acc(source).value() * _rebase(base)
+        return self._acc(source).estimate() * _rebase(base)
 
     def entropy(self, *, source="noisy", base=2):
         """H(X_t) of each sensor channel ``(*gain_shape, n_chains, 2)``, same binning."""
@@ -129,9 +131,10 @@ class ArenaRun:
         """H(X_{t+1} | X_t) of each sensor channel ``(*gain_shape, n_chains, 2)``."""
         return self._acc(source).conditional_entropy() * _rebase(base)
 
-    def visit_counts(self, bins=10) -> np.ndarray:
-        """Steps spent in each floor cell ``(*gain_shape, n_chains, bins, bins)``."""
-        return measures.coarsen_counts(self.visits, bins)
+    def visit_counts(self, cells=10, *, bins=None) -> np.ndarray:
+        """Steps in each floor cell ``(*gain_shape, n_chains, cells, cells)`` (old: bins)."""
+        cells = renamed_argument("cells", cells, "bins", bins, 10)
+        return measures.coarsen_counts(self.visits, cells, name="cells")
 
     def spatial_entropy(self, cells=10, *, base=2):
         """Entropy of the visited cells on a cells x cells floor grid.
@@ -178,8 +181,6 @@ class ArenaRun:
 
 
 def _rebase(base):
-    from .._units import from_bits
-
     return from_bits(1.0, base)
 
 

@@ -180,6 +180,15 @@ class World:
                          f"(it must start in free space)")
 
     # ------------------------------------------------------------------ contract
+    @property
+    def n_robots(self) -> int:
+        """Old name of :attr:`n_chains` (up to 0.3); warns ``DeprecationWarning``."""
+        import warnings
+
+        warnings.warn("World.n_robots is renamed World.n_chains (since 0.4)",
+                      DeprecationWarning, stacklevel=2)
+        return self.n_chains
+
     def sense(self) -> np.ndarray:
         """Noiseless wheel sensors (n_chains, 2): spin rate / max_rate (not clipped)."""
         return self.state.spin / self.params.max_rate

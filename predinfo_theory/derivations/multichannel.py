@@ -16,7 +16,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from ..symbols import c, eps0, x
+from ..symbols import C11, C12, C21, C22, c, eps0, x, x_1, x_2
 from . import Derivation
 from ._exact import zero as _zero
 from .learning_rule import LN2, _g, _gp, _rsimp, dI_dc_expr, eps_expr
@@ -65,8 +65,9 @@ def channel_gradient_at_diagonal():
     """
     J, S, mi, jsyms = _symbolic_lyapunov()
     c1, c2 = sp.symbols("c1 c2", positive=True)
-    x1, x2 = sp.symbols("x1 x2", real=True)
-    C = sp.Matrix(2, 2, sp.symbols("C11 C12 C21 C22", real=True))
+    # the 2-D sensor components of symbols (not symbols.x1, which is x_{t+1})
+    x1, x2 = x_1, x_2
+    C = sp.Matrix(2, 2, [C11, C12, C21, C22])
     xv = sp.Matrix([x1, x2])
     zv = C * xv
     Jc = sp.diag(*[_gp(zv[i]) for i in range(2)]) * C

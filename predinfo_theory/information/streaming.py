@@ -9,6 +9,7 @@ held in memory.
 
 from __future__ import annotations
 
+import warnings
 from typing import NamedTuple
 
 import numpy as np
@@ -86,7 +87,7 @@ class StreamingBinnedMI:
     >>> acc = StreamingBinnedMI(bins=2, value_range=(-1, 1))
     >>> x = np.array([-0.5, 0.5] * 50 + [-0.5])  # alternating: X_{t+1} determined by X_t
     >>> _ = acc.update(x[:33]).update(x[33:])
-    >>> acc.n_pairs, acc.value()
+    >>> acc.n_pairs, acc.estimate()
     (100, 1.0)
     """
 
@@ -157,7 +158,7 @@ class StreamingBinnedMI:
             self._n_pairs += stop - start
             if self.track_every is not None and self._n_pairs % self.track_every == 0:
                 self._hist_n.append(self._n_pairs)
-                self._hist_v.append(np.asarray(self.value()))
+                self._hist_v.append(np.asarray(self.estimate()))
             start = stop
 
     def merge(self, other: StreamingBinnedMI):
@@ -222,12 +223,19 @@ class StreamingBinnedMI:
                 raise ValueError(f"axis must name series axes in [{-nd}, {nd - 1}], got {axis!r}")
         return c.sum(axis=tuple(a % nd for a in axes))
 
-    def value(self, *, axis=None, miller_madow=False):
+    def estimate(self, *, axis=None, miller_madow=False):
         """Plug-in I(X_{t+lag}; X_t) per series (float or array of series_shape), in base.
 
         ``axis`` (int or tuple): series axes to pool (counts summed) before estimating.
+        The verb of every estimator (``value`` up to 0.3).
         """
         return mi_from_counts(self._pooled(axis), base=self.base, miller_madow=miller_madow)
+
+    def value(self, *, axis=None, miller_madow=False):
+        """Old name of :meth:`estimate` (up to 0.3); warns ``DeprecationWarning``."""
+        warnings.warn("StreamingBinnedMI.value is renamed estimate (since 0.4)",
+                      DeprecationWarning, stacklevel=2)
+        return self.estimate(axis=axis, miller_madow=miller_madow)
 
     def entropy(self, *, axis=None, miller_madow=False):
         """Plug-in H(X_t) from the marginal of the pairs (per series), in base."""

@@ -186,8 +186,8 @@ def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | 
         for b in cuts:
             acc.update(chunk[a:b])
             hist_n.append(acc.n_pairs)
-            hist_c.append(np.asarray(acc.value()))
-            hist_v.append(np.asarray(acc.value(axis=-1)))
+            hist_c.append(np.asarray(acc.estimate()))
+            hist_v.append(np.asarray(acc.estimate(axis=-1)))
             a = b
         if a < len(chunk):
             acc.update(chunk[a:])
@@ -197,9 +197,9 @@ def map_statistics(c: ArrayLike, sigma: float, n_steps: int, *, n_chains: int | 
     mean, var, r1 = mom.result()
     shape = eng.shape[:-1]
     return MapStatistics(
-        eng.c, np.asarray(acc.value(axis=-1)),
+        eng.c, np.asarray(acc.estimate(axis=-1)),
         np.asarray(acc.entropy(axis=-1)), np.asarray(acc.conditional_entropy(axis=-1)),
-        np.asarray(acc.value()), np.asarray(acc.entropy()),
+        np.asarray(acc.estimate()), np.asarray(acc.entropy()),
         np.asarray(acc.conditional_entropy()), mean, var, r1, acc.n_pairs,
         np.asarray(hist_n, dtype=np.int64),
         np.asarray(hist_v).reshape((len(hist_v), *shape)),

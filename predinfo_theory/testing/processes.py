@@ -29,6 +29,7 @@ from .._validation import (
     check_int,
     check_memory,
     check_positive,
+    renamed_argument,
 )
 from ..exceptions import WorkTooLargeError
 
@@ -254,8 +255,11 @@ def _psd_factor(m: np.ndarray) -> np.ndarray:
     return v * np.sqrt(np.clip(w, 0, None))
 
 
-def ar_process(coefficients, noise=1.0) -> LinearGaussian:
-    """AR(p) x_{t+1} = Σ_i a_i x_{t+1−i} + noise·ξ as a LinearGaussian (companion form).
+def ar_process(coefficients, sigma=1.0, *, noise=None) -> LinearGaussian:
+    """AR(p) x_{t+1} = Σ_i a_i x_{t+1−i} + sigma·ξ as a LinearGaussian (companion form).
+
+    ``sigma`` is the innovation's standard deviation (``noise`` up to 0.3, accepted with a
+    ``DeprecationWarning``).
 
     Examples
     --------
@@ -267,8 +271,9 @@ def ar_process(coefficients, noise=1.0) -> LinearGaussian:
     a = as_finite_array("coefficients", coefficients).ravel()
     if a.size == 0:
         raise ValueError("coefficients must hold at least one AR coefficient")
-    # Q = noise^2 must stay within the 1e-150..1e150 the LinearGaussian accepts
-    noise = check_positive("noise", noise, minimum=1e-75, maximum=1e75)
+    # Q = sigma^2 must stay within the 1e-150..1e150 the LinearGaussian accepts
+    sigma = renamed_argument("sigma", sigma, "noise", noise, 1.0)
+    sigma = check_positive("sigma", sigma, minimum=1e-75, maximum=1e75)
     if a.size > MAX_AR_ORDER:
         raise WorkTooLargeError(f"coefficients must hold at most MAX_AR_ORDER = "
                                 f"{MAX_AR_ORDER} values (the companion matrix is p x p), got "
@@ -281,5 +286,5 @@ def ar_process(coefficients, noise=1.0) -> LinearGaussian:
     A[0] = a
     A[1:, :-1] = np.eye(p - 1)
     Q = np.zeros((p, p))
-    Q[0, 0] = noise * noise
+    Q[0, 0] = sigma * sigma
     return LinearGaussian(A, Q, {"series": [0]})

@@ -44,7 +44,7 @@ def test_free_loop_with_a_general_matrix():
 def test_measures_agree_with_the_recorded_series():
     r = run(np.array([0.8, 1.1]), 0.06, 1200, n_chains=2, rng=9)
     acc = StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(r.sensors)
-    assert np.array_equal(r.mutual_information(), acc.value())
+    assert np.array_equal(r.mutual_information(), acc.estimate())
     assert np.allclose(r.entropy(), acc.entropy())
     assert np.allclose(r.conditional_entropy(), acc.conditional_entropy())
     assert np.allclose(r.entropy(base=np.e), acc.entropy() * np.log(2))
@@ -54,7 +54,7 @@ def test_measures_agree_with_the_recorded_series():
     d = np.hypot(*np.moveaxis(np.diff(pos, axis=0), -1, 0)).sum(axis=0)
     assert r.distance() == pytest.approx(d + np.hypot(*np.moveaxis(pos[0] - np.array(
         [-5.0, 5.0]), -1, 0)), rel=1e-9)
-    counts = r.visit_counts(10)
+    counts = r.visit_counts(cells=10)
     assert counts.sum(axis=(-2, -1)).tolist() == [[1200, 1200]] * 2
     cell = r.arena.cell_index(pos[..., 0], pos[..., 1], 10)
     manual = np.stack([[np.bincount(cell[:, g, i], minlength=100) for i in range(2)]

@@ -62,7 +62,7 @@ def test_predictive_information_two_channels_adds():
 def test_binned_pi_equals_streaming_one_step_mi():
     # two routes to the paper's measurement (30 bins on [-1, 1], clamped): identical counts
     x = np.tanh(1.05 * ar1(0.5, 30000, 4) * 0.3)
-    stream = StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(x).value()
+    stream = StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(x).estimate()
     batch = predictive_information(x, 1, 1, Binned(bins=30, value_range=(-1, 1)))
     assert batch == pytest.approx(stream, abs=1e-12)
 

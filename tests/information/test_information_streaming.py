@@ -53,7 +53,7 @@ def test_counts_match_histogram2d_with_clamping():
         for j in range(2):
             h, _, _ = np.histogram2d(xc[:-1, i, j], xc[1:, i, j], bins=30, range=[[-1, 1]] * 2)
             np.testing.assert_array_equal(acc.joint_counts[i, j], h)
-            assert acc.value()[i, j] == pytest.approx(mi_from_counts(h), abs=1e-13)
+            assert acc.estimate()[i, j] == pytest.approx(mi_from_counts(h), abs=1e-13)
     assert np.any(np.abs(X) > 1)  # the clamping branch was exercised
 
 
@@ -63,16 +63,16 @@ def test_entropies_and_identity():
     np.testing.assert_allclose(acc.entropy(), entropy_from_counts(c.sum(-1)), atol=1e-13)
     # I = H(X_t) + H(X_{t+1}) - H(X_t, X_{t+1}); H(X_{t+1}|X_t) = H(joint) - H(X_t)
     h_next = entropy_from_counts(c.sum(-2))
-    np.testing.assert_allclose(acc.value(), acc.entropy() + h_next - acc.joint_entropy(),
+    np.testing.assert_allclose(acc.estimate(), acc.entropy() + h_next - acc.joint_entropy(),
                                atol=1e-12)
-    np.testing.assert_allclose(acc.conditional_entropy(), h_next - acc.value(), atol=1e-12)
+    np.testing.assert_allclose(acc.conditional_entropy(), h_next - acc.estimate(), atol=1e-12)
 
 
 def test_scalar_series_and_base():
     x = np.array([-0.5, 0.5] * 50 + [-0.5])
     acc = StreamingBinnedMI(bins=2, base=math.e).update(x)
     assert acc.unit == "nat"
-    assert acc.value() == pytest.approx(math.log(2))
+    assert acc.estimate() == pytest.approx(math.log(2))
     assert acc.joint_counts.shape == (2, 2)
     assert acc.entropy() == pytest.approx(math.log(2))
     assert acc.conditional_entropy() == pytest.approx(0.0, abs=1e-15)
@@ -93,8 +93,8 @@ def test_merge_pools_chains_and_axis_pooling():
     np.testing.assert_array_equal(both.joint_counts[:, 0] + both.joint_counts[:, 1],
                                   a.merge(b).joint_counts)
     assert a.n_pairs == 2 * (len(X) - 1)
-    np.testing.assert_allclose(a.value(), both.value(axis=1), atol=1e-13)
-    np.testing.assert_allclose(both.value(axis=(0, 1)), mi_from_counts(
+    np.testing.assert_allclose(a.estimate(), both.estimate(axis=1), atol=1e-13)
+    np.testing.assert_allclose(both.estimate(axis=(0, 1)), mi_from_counts(
         both.joint_counts.sum(axis=(0, 1))), atol=1e-13)
     with pytest.raises(ValueError, match="same"):
         a.merge(StreamingBinnedMI(bins=10))
@@ -107,7 +107,7 @@ def test_history_records_every_track_every():
     h = acc.history
     np.testing.assert_array_equal(h.n_pairs, [500, 1000, 1500])
     assert h.estimate.shape == (3, 3, 2)
-    ref = StreamingBinnedMI(bins=10).update(X[:1001]).value()
+    ref = StreamingBinnedMI(bins=10).update(X[:1001]).estimate()
     np.testing.assert_array_equal(h.estimate[1], ref)
     assert StreamingBinnedMI().history.n_pairs.shape == (0,)
 
@@ -134,8 +134,16 @@ def test_bad_input():
     with pytest.raises(ValueError, match="series shape"):
         acc.update(np.zeros((5, 3)))
     with pytest.raises(ValueError, match="no pairs"):
-        StreamingBinnedMI().update([0.3]).value()
+        StreamingBinnedMI().update([0.3]).estimate()
     with pytest.raises(ValueError, match="clamp=False"):
         StreamingBinnedMI(clamp=False).update([0.0, 1.5])
     with pytest.raises(ValueError, match="axis"):
-        acc.value(axis=2)
+        acc.estimate(axis=2)
+
+
+def test_value_is_the_old_name_of_estimate():
+    # issue 20 sec. 4: one verb for an estimate; value() still works, warned
+    acc = StreamingBinnedMI(bins=4).update(np.tile([0.1, 0.9], 50))
+    with pytest.warns(DeprecationWarning, match="renamed estimate"):
+        old = acc.value()
+    assert old == acc.estimate()

@@ -165,8 +165,8 @@ def test_map_statistics_equals_the_direct_route_and_ignores_chunking():
     t = map_statistics(gains, 0.06, 30_000, chunk_steps=4096, track_every=1000, **kw)
     x = simulate_map(gains, 0.06, 30_000, **kw)
     acc = StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(x)
-    np.testing.assert_array_equal(s.mi, acc.value(axis=-1))
-    np.testing.assert_array_equal(s.mi_chains, acc.value())
+    np.testing.assert_array_equal(s.mi, acc.estimate(axis=-1))
+    np.testing.assert_array_equal(s.mi_chains, acc.estimate())
     np.testing.assert_array_equal(s.conditional_entropy, acc.conditional_entropy(axis=-1))
     for name in ("mi", "entropy", "conditional_entropy", "mi_chains", "history_n",
                  "history_mi", "mean", "var", "autocorr"):  # moments: per-series sums
@@ -181,9 +181,9 @@ def test_map_statistics_equals_the_direct_route_and_ignores_chunking():
     np.testing.assert_array_equal(s.history_n, np.arange(1000, 30_000, 1000))
     assert s.history_mi.shape == (29, 3) and s.history_mi_chains.shape == (29, 3, 3)
     np.testing.assert_array_equal(
-        s.history_mi_chains[-1], StreamingBinnedMI().update(x[:29_001]).value())
+        s.history_mi_chains[-1], StreamingBinnedMI().update(x[:29_001]).estimate())
     np.testing.assert_allclose(s.history_mi[-1],
-                               StreamingBinnedMI().update(x[:29_001]).value(axis=-1))
+                               StreamingBinnedMI().update(x[:29_001]).estimate(axis=-1))
 
 
 def test_map_statistics_no_history_and_base():
