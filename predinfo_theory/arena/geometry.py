@@ -26,6 +26,7 @@ from .._validation import (
     check_int,
     check_memory,
     check_positive,
+    renamed_argument,
 )
 
 __all__ = ["Arena", "box_signed_distance"]
@@ -236,16 +237,18 @@ class Arena:
         X, Y = np.meshgrid(gx, gy, indexing="ij")
         return float(np.mean(self.obstacle_distance(X, Y) > clearance))
 
-    def cell_index(self, x, y, bins: int = 10):
-        """Flat index ``ix * bins + iy`` of the ``bins`` x ``bins`` floor cell of each point
-        (edge-clamped), as used by the spatial entropy of Fig. 3."""
+    def cell_index(self, x, y, cells: int = 10, *, bins=None):
+        """Flat index ``ix * cells + iy`` of the ``cells`` x ``cells`` floor cell of each
+        point (edge-clamped), as used by the spatial entropy of Fig. 3 (``bins`` is the old
+        name of ``cells``, up to 0.3)."""
         x, y = as_finite_array("x", x), as_finite_array("y", y)
-        bins = check_int("bins", bins, minimum=1, maximum=2**31)  # bins**2 fits in int64
-        ix = np.floor((np.asarray(x) + self.half_width) * (bins / (2 * self.half_width)))
-        iy = np.floor((np.asarray(y) + self.half_height) * (bins / (2 * self.half_height)))
-        ix = np.clip(ix, 0, bins - 1).astype(np.int64)
-        iy = np.clip(iy, 0, bins - 1).astype(np.int64)
-        return ix * bins + iy
+        cells = renamed_argument("cells", cells, "bins", bins, 10)
+        cells = check_int("cells", cells, minimum=1, maximum=2**31)  # cells**2 fits in int64
+        ix = np.floor((np.asarray(x) + self.half_width) * (cells / (2 * self.half_width)))
+        iy = np.floor((np.asarray(y) + self.half_height) * (cells / (2 * self.half_height)))
+        ix = np.clip(ix, 0, cells - 1).astype(np.int64)
+        iy = np.clip(iy, 0, cells - 1).astype(np.int64)
+        return ix * cells + iy
 
     def __repr__(self) -> str:
         return (f"Arena(half_width={self.half_width:g}, half_height={self.half_height:g}, "

@@ -80,8 +80,8 @@ def mi_counts(kwargs, result, fn) -> bool:
 
 
 def cell_index(kwargs, result, fn) -> bool:
-    """A cell index lies in [0, bins**2)."""
-    bins = kwargs.get("bins", 10)
+    """A cell index lies in [0, cells**2)."""
+    bins = kwargs.get("cells", 10)
     idx = np.asarray(result)
     return idx.dtype.kind in "iu" and bool(np.all((idx >= 0) & (idx < bins * bins)))
 

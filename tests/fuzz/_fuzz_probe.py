@@ -53,6 +53,11 @@ class ProbeTimeout(BaseException):
     """Raised inside a probe at the soft time limit (stands in for Ctrl-C)."""
 
 
+#: an old argument name (still accepted, with a DeprecationWarning: issue 20 sec. 4) is
+#: refused under its new name, which the warning has just given
+RENAMED = {"n_robots": ("n_chains",), "bins": ("cells",), "noise": ("sigma",)}
+
+
 def _finite(obj, depth=0) -> bool:
     """True when every number reachable in ``obj`` is finite."""
     if depth > 4 or obj is None or isinstance(obj, (str, bytes, bool, np.bool_)):
@@ -141,7 +146,8 @@ def run_one(entry_id, param, value, verdict, env, soft=None) -> tuple[str, str]:
             if entry_id in ALWAYS_REFUSES and isinstance(exc, ValueError):
                 return "clean", f"refused by design: {msg}"[:300]
             return "crash", f"baseline raised {type(exc).__name__}: {msg}"[:300]
-        named = (any(p in msg for p in (param if isinstance(param, tuple) else (param,)))
+        names = (param if isinstance(param, tuple) else (param,)) + RENAMED.get(param, ())
+        named = (any(p in msg for p in names)
                  or entry_id in ALWAYS_REFUSES)  # refused whatever the argument
         return ("clean" if named else "unclear"), f"{type(exc).__name__}: {msg}"[:300]
     except MemoryError as exc:
