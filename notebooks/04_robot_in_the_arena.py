@@ -18,7 +18,8 @@
 # simulator (ODE physics, Sec. 2 and ref. [18]); `predinfo_theory.arena` is a numpy
 # re-implementation with lpzrobots' public parameters: the arena of Fig. 2 and Sec. 4.1
 # (walls around a square floor, inner side 18, with 16 square obstacles) and a two-wheel
-# robot that starts at $(-5, 5)$.
+# robot.  Each robot starts at a random free position (Sec. 4.2: "at a random position"),
+# drawn from its own random stream; `start="fixed"` starts it at $(-5, 5)$ instead.
 #
 # **Prerequisites.** Notebooks 1 and 3 (modes, mixing time, the extra bit of eq. 26);
 # differential-drive kinematics (two wheels on one axle: equal rates drive straight,
@@ -230,8 +231,8 @@ plt.tight_layout()
 #
 # The arena is not analytically solvable, so the checks compare with what is known:
 #
-# - The layout is that of Fig. 2 (Sec. 4.1): inner side 18, 16 boxes of side 1.5, start
-#   $(-5, 5)$; the robot never leaves the floor and never sinks more than 5 cm into a wall
+# - The layout is that of Fig. 2 (Sec. 4.1): inner side 18, 16 boxes of side 1.5, the
+#   default start $(-5, 5)$; the robot never leaves the floor and never sinks more than 5 cm into a wall
 #   or obstacle.
 # - Below the bifurcation point ($c = 0.8$, linear regime) the wheels follow their targets
 #   and the robot's sensor MI matches the model's exact 30-bin limit to 0.1 bit (servo lag

@@ -256,15 +256,18 @@ print(f"robot: c over the second half = {robot.c_mean[0]:.4f} +- {robot.c_std[0]
 # %% [markdown]
 # **The embodied lesson.**  Where does the learned gain put the robot?  The paper's
 # claim is that the rule drives the robot into the working regime of the experiments,
-# where it explores best.  It does not [report `sec5.arena`: not-reproduced]: the report's
-# sweep (3 robots per gain) finds the spatial-entropy maximum at $c = 1.069$, while at the
-# learned $c \approx 1.20$ the spatial entropy is 2 % of that maximum and **the robot is
-# deadlocked 96 % of the time** (pushing against a wall or an obstacle with its wheels
-# turning; 47 % at $c = 1.15$).  The rule maximises the MI of a *model* that has no walls;
-# the body in its arena turns the same gain into a stuck robot.  Below: three robots at
-# the learned gain and at the MI maximum, run with fixed gains for as many steps (a short
-# run deadlocks less than the report's long sweep: the robot first has to drive into a
-# wall; the spatial entropy already tells the story).
+# where it explores best.  It does not [report `sec5.arena`: not-reproduced]: the quick
+# report's sweep (3 robots per gain, 12 000 steps, random starts) finds the spatial-entropy
+# maximum at $c = 1.074$, while at the learned $c \approx 1.20$ the spatial entropy is 7 %
+# of that maximum and **the robot is deadlocked 95 % of the time** (pushing against a wall
+# or an obstacle with its wheels turning; 45 % at $c = 1.15$).  At the paper's size (5
+# robots, 600 000 steps) the maximum is at $c = 1.072$ and the learned gain keeps 23 % of
+# it, deadlocked 23 % of the time (41 % at 1.15): the deadlock fraction depends strongly on
+# the run length, the verdict does not.  The rule maximises the MI of a *model* that has no
+# walls; the body in its arena turns the same gain into a stuck robot.  Below: three
+# robots at the learned gain and at the MI maximum, run with fixed gains for as many steps
+# (a short run deadlocks less than the quick report's sweep: the robot first has to drive
+# into a wall; the spatial entropy already tells the story).
 
 # %%
 c_learned = float(robot.c_mean[0])

@@ -214,14 +214,16 @@ FAULTS: tuple[Fault, ...] = (
        "        return digamma(k + 1) - table[nxz] - table[nyz] + table[nz]",
        "sec4.3.non_markovian"),
     # -- the MuJoCo embodiment (issue 23; left out where mujoco is not installed) ----------
-    # the servo's torque cap at a tenth: the wheels lag their targets, the MI peak moves
-    # (quick: fig3.mujoco.argmax reproduced -> not-reproduced).  Measured and not caught:
-    # the wheel-floor friction at a tenth (no verdict of the quick rows changes)
+    # the servo's torque cap at a tenth: the wheels lag their targets, the MI and the
+    # spatial-entropy peaks move (quick, random starts: fig3.mujoco.coincidence
+    # not-reproduced -> inconclusive; the argmax row is not-reproduced with and without it
+    # at 3 000 steps).  Measured and not caught: the wheel-floor friction at a tenth (no
+    # verdict of the quick rows changes)
     _f("mujoco: servo force cap / 10", "mujoco: physics",
        "predinfo_theory/arena/mujoco/model.py",
        'forcerange="{_f(-params.max_torque, params.max_torque)}"',
        'forcerange="{_f(-params.max_torque / 10, params.max_torque / 10)}"',
-       "fig3.mujoco.argmax", requires=("mujoco",)),
+       "fig3.mujoco.coincidence", requires=("mujoco",)),
     # -- the learning rule and the sweep's seeding ---------------------------------------------
     _f("learning rule: eps c x y", "learning rule", "predinfo_theory/simulate/_rule_kernel.py",
        "w = w * te", "w = w * e", "eq30"),

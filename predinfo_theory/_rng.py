@@ -11,6 +11,8 @@ Every random number in the package comes from a stream built here:
 - :func:`robot_streams` gives robot ``i`` of :func:`predinfo_theory.arena.run` and of
   :func:`predinfo_theory.learn_arena` the same child generator (first its heading, then its
   sensor noise), so robot ``i`` is the same whatever the number of robots;
+  :func:`start_stream` gives a robot's start position its own stream, a child of the
+  robot's seed that neither the robot's draws nor its spawned children touch;
 - :func:`root_seed` and :func:`task_seed` give task ``k`` of a sweep the ``k``-th child of the
   sweep's root seed, whatever the executor.
 
@@ -23,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["RngLike", "as_rng", "chain_seeds", "chain_streams", "generator", "learning_streams",
-           "robot_streams", "root_seed", "task_seed"]
+           "robot_streams", "root_seed", "start_stream", "task_seed"]
 
 
 #: What an ``rng`` keyword accepts (:func:`as_rng`): None, an int seed, a SeedSequence or a
@@ -97,6 +99,24 @@ def learning_streams(rng, n_chains: int) -> tuple[list[np.random.Generator],
         noise.append(generator(child))
         state.append(generator(child.spawn(2)[1]))
     return noise, state
+
+
+#: the last word of a start stream's spawn key: ``SeedSequence.spawn`` counts up from 0, so
+#: it never hands this child out
+START_KEY = 2**32 - 1
+
+
+def start_stream(gen: np.random.Generator) -> np.random.Generator:
+    """The stream of a robot's random start position (Sec. 4.2: "at a random position").
+
+    A child of ``gen``'s seed with the spawn key ``(*key, START_KEY)``: drawing from it
+    changes neither ``gen``'s own draws (heading, sensor noise) nor the children that
+    ``gen.spawn`` gives, so a random start leaves every other number of the run as it was.
+    """
+    ss = gen.bit_generator.seed_seq
+    child = np.random.SeedSequence(ss.entropy, spawn_key=(*ss.spawn_key, START_KEY),
+                                   pool_size=ss.pool_size)
+    return np.random.Generator(type(gen.bit_generator)(child))
 
 
 def robot_streams(rng, n_chains: int) -> list[np.random.Generator]:

@@ -108,7 +108,8 @@ def _arena_trace(seed: int, c: float = C_MI, n_steps: int = 600, n_chains: int =
 
     :func:`predinfo_theory.arena.run` steps the loop in compiled code, so its motor
     commands are not visible; instead a :class:`~predinfo_theory.arena.world.World` on the
-    same seed (the same per-robot streams: heading, then sensor noise) is stepped with
+    same seed (the same per-robot streams: heading, then sensor noise; the same random
+    start) is stepped with
     ``y_t = K(x_t)``, K the printed controller (eq. 2 with g = tanh, by sympy evalf) at the
     noisy sensor values ``x_t``.  If the run's controller is the printed one, the two sensor
     series agree to rounding.
@@ -123,7 +124,8 @@ def _arena_trace(seed: int, c: float = C_MI, n_steps: int = 600, n_chains: int =
     r = arena.run(c, SIGMA, n_steps, n_chains=n_chains, rng=seed, decimate=1, progress=False)
     x = r.sensors.reshape(n_steps, n_chains, 2)
     contact = r.contact.reshape(n_steps, n_chains)
-    world = World(None, n_chains, rng=seed)  # heading drawn first from each robot's stream
+    # the same per-robot streams: heading first, the random start from its own child
+    world = World(None, n_chains, rng=seed, start="random")
     C = np.diag([c, c])
     y, xh = np.empty_like(x), np.empty_like(x)
     for t in range(n_steps):

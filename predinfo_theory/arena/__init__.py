@@ -31,7 +31,9 @@ Model choices and departures from lpzrobots (the paper's Sec. 4 ran ODE in 3-D)
   constraints solved implicitly, stable at dt = 0.01 without substeps.
 * Contacts with walls and obstacles are frictionless for body and wheels, restitution
   0.2 (not given in the paper, whose Sec. 4 says only that collisions are soft).
-* Robots start at (-5, 5) with random headings (the paper: "at a random position").
+* Robots start at random free positions with random headings, each drawn from the
+  robot's own stream (Sec. 4.2: "at a random position"); ``start="fixed"`` starts them
+  at ``arena.start`` = (-5, 5).
 * The sensor is spin / 10 rad/s (not clipped); noise sigma is added to what the controller
   sees, and the MI is measured on that noisy value (as in the lpzrobots controller).
 """

@@ -6,10 +6,10 @@ the servos with target rate y * max rate, advance the physics by dt.  The measur
 series is the noisy one the controller sees (as the lpzrobots controller measured it);
 the noiseless one is accumulated too (``source="clean"``).
 
-Randomness: robot ``i`` owns the child stream ``as_rng(rng).spawn(n_chains)[i]`` (the same
-as :class:`World`'s): first its initial heading, then its noise in consecutive blocks.
-Robot ``i`` has the same start and noise at every gain of a call (common random numbers),
-and its run does not depend on ``n_chains``, the other gains or ``chunk_steps``.
+Randomness: robot ``i`` owns the child stream ``as_rng(rng).spawn(n_chains)[i]`` (as
+:class:`World`): its heading, then its noise in consecutive blocks; its random start comes
+from :func:`~predinfo_theory._rng.start_stream` of it.  Robot ``i`` has the same start and
+noise at every gain of a call (common random numbers), whatever ``n_chains`` or ``chunk_steps``.
 
 The loop over robots and steps, the physics and the streamed measures run compiled
 (:mod:`._krun`, issue 18); this module validates, draws the noise blocks and assembles
@@ -44,7 +44,7 @@ from .._validation import (
 from ..information import StreamingBinnedMI
 from . import measures
 from .geometry import Arena
-from .world import World, check_headings
+from .world import World, check_headings, resolve_starts
 
 #: largest sensor noise accepted: the sensors are O(1), tanh saturates beyond a few units
 #: and sigma * xi must stay far from overflow
@@ -201,7 +201,7 @@ def _gains(c: ArrayLike, C: ArrayLike | None):
 
 def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, C=None, rng=None,
         decimate=None, record_sensors=True, record_poses=True, progress=True, chunk_steps=None,
-        params=None, start=None, heading=None, dt=0.01, bins=30) -> ArenaRun:
+        params=None, start="random", heading=None, dt=0.01, bins=30) -> ArenaRun:
     """Run the closed loop y = tanh(C (x + sigma xi)) of ``n_chains`` robots per gain.
 
     Parameters
@@ -231,7 +231,11 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     chunk_steps : int, optional
         Steps per streamed chunk (default: about 2^20 noise values per block).  The results
         do not depend on it.
-    params, start, heading, dt
+    start : {"random", "fixed"} or array_like
+        ``"random"`` (default, Sec. 4.2): random free positions from the robots' streams
+        (:func:`~.world.random_starts`), the same at every gain; ``"fixed"`` (or None):
+        ``arena.start``; or positions / poses as for :class:`World`.
+    params, heading, dt
         As for :class:`World`.
     bins : int
         Sensor bins of the MI and entropies (paper: 30 on [-1, 1]).
@@ -275,9 +279,8 @@ def run(c: ArrayLike, sigma: float, n_steps: int, *, n_chains=None, arena=None, 
     chunk_steps = check_int("chunk_steps", chunk_steps, minimum=1)
     _check_size(N, n_steps, decimate, bins, chunk_steps, n_chains, *flags[:2])
     children = robot_streams(rng, n_chains)
-    world = _world(arena, children, n_gain, params, start, heading, dt)
-    acc = _Streams(world, Cm.reshape(n_gain, 2, 2), n_chains, n_steps, decimate, bins,
-                   *flags[:2])
+    acc = _Streams(_world(arena, children, n_gain, params, start, heading, dt),
+                   Cm.reshape(n_gain, 2, 2), n_chains, n_steps, decimate, bins, *flags[:2])
     m = min(chunk_steps, n_steps)
     noise = np.empty((n_chains, m, 2))  # robot-major: each robot reads its block in order
     bar = progress_bar(flags[2], n_steps, f"arena run ({N} robots)")
@@ -310,12 +313,10 @@ def _world(arena, children, n_gain, params, start, heading, dt) -> World:
     th0 = np.array([g.uniform(-np.pi, np.pi) for g in children])
     if heading is not None:
         th0 = check_headings(heading, n_chains)
+    start = resolve_starts(arena, params, start, children)
     if start is not None:
         s = as_finite_array("start", start)
-        if s.ndim not in (1, 2):
-            raise ValueError(f"start must have shape (2,), (3,), ({n_chains}, 2) or "
-                             f"({n_chains}, 3), got {start!r}")
-        if s.ndim == 2 and s.shape[0] != n_chains:
+        if s.ndim not in (1, 2) or (s.ndim == 2 and s.shape[0] != n_chains):
             raise ValueError(f"start must have shape (2,), (3,), ({n_chains}, 2) or "
                              f"({n_chains}, 3), got shape {s.shape}")
         s = np.broadcast_to(s, (n_chains, s.shape[-1]))

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._rng import robot_streams
+from .._rng import robot_streams, start_stream
 from .._validation import (
     as_finite_array,
     check_int,
@@ -40,13 +40,77 @@ from .geometry import Arena
 from .physics import Constants, State, step
 from .robot import RobotParams
 
-__all__ = ["World"]
+__all__ = ["World", "random_starts", "resolve_starts"]
 
 #: largest time step accepted (s); the paper's is 0.01 and the solver is tested there
 MAX_DT = 1.0
 #: memory per robot of the state, the contact buffers and the solver's work arrays (bytes,
 #: a generous bound) for the up-front size check
 _BYTES_PER_ROBOT = 4096
+
+
+def random_starts(arena: Arena, params, gens, *, max_tries: int = 100_000) -> np.ndarray:
+    """Random free start positions, one per robot stream (paper Sec. 4.2).
+
+    Robot ``i``'s position is drawn uniformly on the floor from :func:`start_stream` of
+    ``gens[i]`` and redrawn until its bounding circle (``params.bounding_radius``) is clear
+    of every wall and obstacle, so the robot is free at any heading.  Robot ``i``'s start
+    does not depend on the other robots, nor does drawing it change ``gens[i]``.
+
+    Parameters
+    ----------
+    arena : Arena
+    params : RobotParams, dict or None
+    gens : sequence of numpy.random.Generator
+        The robots' generators (:func:`predinfo_theory._rng.robot_streams`).
+    max_tries : int
+        Candidates per robot before giving up (an arena with no free room).
+
+    Returns
+    -------
+    ndarray (len(gens), 2)
+
+    Raises
+    ------
+    ValueError
+        No free position was found in ``max_tries`` candidates.
+    """
+    r = _as_params(params).bounding_radius
+    hw, hh = arena.half_width - r, arena.half_height - r
+    out = np.empty((len(gens), 2))
+    for i, g in enumerate(gens):
+        s, left = start_stream(g), max_tries
+        while left > 0:
+            k = min(256, left)
+            x, y = s.uniform(-hw, hw, k), s.uniform(-hh, hh, k)
+            free = np.flatnonzero(arena.obstacle_distance(x, y) >= r)
+            if free.size:
+                out[i] = x[free[0]], y[free[0]]
+                break
+            left -= k
+        else:
+            raise ValueError(f"no free start position for robot {i} in {max_tries} random "
+                             f"candidates: the arena leaves no room of radius {r:.3g}")
+    return out
+
+
+def resolve_starts(arena, params, start, gens):
+    """The ``start`` of a run (``run``, ``run_mujoco``, ``learn_arena``) as World takes it.
+
+    ``"random"``: :func:`random_starts` of ``gens`` (n, 2); ``"fixed"`` or None: None
+    (``arena.start``); positions or poses are returned as given (World checks them).
+    ``arena`` None is the paper's arena.
+    """
+    if not isinstance(start, str):
+        return start
+    if start == "fixed":
+        return None
+    if start != "random":
+        raise ValueError(f"start must be 'random', 'fixed', None or positions, got {start!r}")
+    arena = Arena.paper() if arena is None else arena
+    if not isinstance(arena, Arena):
+        raise ValueError(f"arena must be an Arena or None, got {arena!r}")
+    return random_starts(arena, params, gens)
 
 
 def _as_params(params) -> RobotParams:
@@ -83,9 +147,12 @@ class World:
         and ref. [18]).
     rng : None, int, SeedSequence or Generator
         Source of the per-robot child streams (initial headings).
-    start : array_like, optional
+    start : {None, "fixed", "random"} or array_like, optional
         Start of the body centre: (2,) or (n_chains, 2) positions, or (3,) /
-        (n_chains, 3) poses with heading.  Default: ``arena.start``.
+        (n_chains, 3) poses with heading; ``"random"``: random free positions
+        (:func:`random_starts`, from the robots' streams); None or ``"fixed"``:
+        ``arena.start`` (the default of a World; :func:`~predinfo_theory.arena.run` starts
+        at random positions by default).
     dt : float > 0
         Time step, 0.01 s in the paper.
     heading : float or array_like (n_chains,), optional
@@ -135,6 +202,7 @@ class World:
 
     def _start(self, start, random_heading):
         n = self.n_chains
+        start = resolve_starts(self.arena, self.params, start, self.robot_rngs)
         if start is None:
             return np.tile(np.asarray(self.arena.start, float), (n, 1)), random_heading
         s = as_finite_array("start", start)

@@ -64,7 +64,7 @@ class ArenaLearningResult:
 
 def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None, rng=None,
                 channels="shared", decimate=None, average_last=0.5, c_bounds=(-10.0, 10.0),
-                arena=None, entropy_steps=None, cells=10, dt=0.01,
+                arena=None, entropy_steps=None, cells=10, dt=0.01, start="random",
                 progress=True) -> ArenaLearningResult:
     """Run rule (30) online in the arena robot (Secs. 4-5).
 
@@ -98,6 +98,9 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
         As for :func:`predinfo_theory.learn_map`.
     arena : Arena, optional
         Default the paper's.
+    start : {"random", "fixed"} or array_like
+        As for :func:`predinfo_theory.arena.run`: random free positions from the robots'
+        own streams by default (Sec. 4.2), the same as robot ``i`` of ``arena.run``.
     entropy_steps : int, optional
         Length of the fixed-gain evaluation run at ``c_final``: 0 (skip it: the spatial
         entropy is then NaN) or >= 2 (the shortest run with a one-step pair); default
@@ -127,6 +130,7 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     """
     from ..arena import World
     from ..arena import run as arena_run
+    from ..arena.world import resolve_starts
 
     if channels not in ("shared", "separate"):
         raise ValueError(f"channels must be 'shared' or 'separate', got {channels!r}")
@@ -150,7 +154,8 @@ def learn_arena(c0: ArrayLike, sigma: float, n_steps: int, *, eps, n_chains=None
     gens = robot_streams(rng, n_chains)
     heading = np.array([g.uniform(-np.pi, np.pi) for g in gens])
     g_eval = gens[0].spawn(1)[0]  # spawning does not consume robot 0's draws
-    world = World(arena, n_chains, rng=0, dt=dt, heading=heading)
+    world = World(arena, n_chains, rng=0, dt=dt, heading=heading,
+                  start=resolve_starts(arena, None, start, gens))
     loop = _Loop(world, np.stack([c, c], axis=1), n_steps, decimate, channels == "shared",
                  eps, lo, hi, avg_from)
     bar = progress_bar(progress, n_steps, f"learn_arena ({n_chains} robots)")

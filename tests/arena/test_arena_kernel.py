@@ -134,7 +134,7 @@ def _python_learn_loop(c0, sigma, n_steps, eps, rng):
 
 def test_learn_arena_kernel_equals_the_loop_over_world_step():
     r = learn_arena(1.1, 0.06, 600, eps=1e-3, rng=6, entropy_steps=0, decimate=1,
-                    progress=False)
+                    progress=False, start="fixed")
     trace, poses = _python_learn_loop(1.1, 0.06, 600, 1e-3, 6)
     assert np.array_equal(r.c_trace[:, 0], trace)
     assert np.array_equal(r.poses[:, 0], poses)

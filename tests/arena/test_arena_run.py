@@ -42,7 +42,7 @@ def test_free_loop_with_a_general_matrix():
 
 
 def test_measures_agree_with_the_recorded_series():
-    r = run(np.array([0.8, 1.1]), 0.06, 1200, n_chains=2, rng=9)
+    r = run(np.array([0.8, 1.1]), 0.06, 1200, n_chains=2, rng=9, start="fixed")
     acc = StreamingBinnedMI(bins=30, value_range=(-1, 1)).update(r.sensors)
     assert np.array_equal(r.mutual_information(), acc.estimate())
     assert np.allclose(r.entropy(), acc.entropy())
@@ -119,3 +119,43 @@ def test_radius_of_gyration_of_visits():
     assert measures.radius_of_gyration(fine, 9.0, 9.0) == pytest.approx(1.5, abs=1e-12)
     r = run(0.3, 0.06, 500, rng=1)
     assert r.radius_of_gyration()[0] < 0.3  # a robot on the spot
+
+
+def test_random_starts_are_free_per_robot_and_the_same_at_every_gain():
+    # issue 19 sec. 5 (paper Sec. 4.2: each robot starts "at a random position")
+    from predinfo_theory._rng import robot_streams
+    from predinfo_theory.arena import Arena, RobotParams, World
+    from predinfo_theory.arena.world import random_starts
+
+    arena, params = Arena.paper(), RobotParams()
+    xy = random_starts(arena, params, robot_streams(4, 6))
+    assert xy.shape == (6, 2) and len({tuple(v) for v in xy}) == 6
+    assert np.all(arena.obstacle_distance(xy[:, 0], xy[:, 1]) >= params.bounding_radius)
+    # robot i's start does not depend on how many robots there are
+    assert np.array_equal(random_starts(arena, params, robot_streams(4, 2)), xy[:2])
+    # drawing it leaves the robot's own stream (heading, noise) untouched
+    g = robot_streams(4, 1)
+    before = g[0].bit_generator.state
+    random_starts(arena, params, g)
+    assert g[0].bit_generator.state == before
+    # World: the same headings with a random or a fixed start
+    w_fixed, w_rand = World(n_chains=6, rng=4), World(n_chains=6, rng=4, start="random")
+    np.testing.assert_array_equal(w_fixed.pose[:, 2], w_rand.pose[:, 2])
+    np.testing.assert_allclose(w_fixed.pose[:, :2], np.tile(arena.start, (6, 1)), atol=1e-12)
+    # a run: robot i starts at the same place at every gain (common random numbers)
+    r = run(np.array([0.8, 1.2]), 0.06, 50, n_chains=3, rng=4, progress=False)
+    first = r.poses[0, ..., :2]                     # (gains, robots, 2) after one step
+    assert np.allclose(first[0], first[1], atol=0.05)
+    assert np.allclose(first[0], xy[:3], atol=0.05)
+    with pytest.raises(ValueError, match="start must be 'random', 'fixed'"):
+        run(0.8, 0.06, 50, start="corner")
+
+
+def test_no_room_for_a_random_start_is_a_clear_error():
+    from predinfo_theory._rng import robot_streams
+    from predinfo_theory.arena import Arena, RobotParams
+    from predinfo_theory.arena.world import random_starts
+
+    full = Arena(2.0, 2.0, np.array([[0.0, 0.0, 1.9, 1.9]]), np.zeros((0, 3)), (1.95, 1.95))
+    with pytest.raises(ValueError, match="no free start position for robot 0"):
+        random_starts(full, RobotParams(), robot_streams(1, 1), max_tries=1000)

@@ -20,7 +20,7 @@ velocity (the numpy arena uses the centre of mass, 0.018 ahead).
 May import: numpy, :mod:`predinfo_theory._progress`, :mod:`predinfo_theory._rng`,
 :mod:`predinfo_theory._validation`, :mod:`predinfo_theory.arena.geometry`,
 :mod:`predinfo_theory.arena.robot`, :mod:`predinfo_theory.arena.measures`,
-:mod:`predinfo_theory.arena.run`, :mod:`.engine`.
+:mod:`predinfo_theory.arena.run`, :mod:`predinfo_theory.arena.world`, :mod:`.engine`.
 """
 
 from __future__ import annotations
@@ -36,6 +36,7 @@ from .. import measures
 from ..geometry import Arena
 from ..robot import RobotParams
 from ..run import MAX_SIGMA, ArenaRun, _counts_to_mi, _gains
+from ..world import resolve_starts
 from .engine import LAYOUTS, Scene
 
 __all__ = ["run_mujoco"]
@@ -64,7 +65,7 @@ def _start(arena, start, n_chains):
 
 def run_mujoco(c, sigma, n_steps, *, n_chains=None, arena=None, C=None, rng=None,
                decimate=None, record_sensors=True, record_poses=True, progress=True,
-               chunk_steps=None, params=None, start=None, heading=None, dt=0.01, bins=30,
+               chunk_steps=None, params=None, start="random", heading=None, dt=0.01, bins=30,
                substeps=5, layout="separate") -> ArenaRun:
     """Run y = tanh(C (x + sigma xi)) of ``n_chains`` MuJoCo robots per gain.
 
@@ -136,7 +137,7 @@ def run_mujoco(c, sigma, n_steps, *, n_chains=None, arena=None, C=None, rng=None
         th0 = np.broadcast_to(th0, (n_chains,)) if th0.ndim == 0 else th0
         if th0.shape != (n_chains,):
             raise ValueError(f"heading must have shape () or ({n_chains},), got {heading!r}")
-    xy = _start(arena, start, n_chains)
+    xy = _start(arena, resolve_starts(arena, params, start, children), n_chains)
     for i, (sx, sy) in enumerate(xy):
         if arena.clearance(sx, sy) < params.bounding_radius:
             raise ValueError(f"start of robot {i} ({sx:g}, {sy:g}) is within the robot's "
