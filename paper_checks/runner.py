@@ -250,7 +250,7 @@ def run_checks(*, mode: str = "paper", only: Iterable[str] | None = None,
 ALONGSIDE = ("eq8.coupled.mi_maximum", "eq8.coupled.rules",
              "fig3.mujoco.argmax", "fig3.mujoco.coincidence", "fig3.mujoco.agreement",
              "fig4.mujoco.trajectories", "sec4.3.mujoco.mass_residence",
-             "sec4.3.mujoco.mass_decay")
+             "sec4.3.mujoco.mass_decay", "sec4.3.mujoco.faster_decay")
 
 
 def _alongside(specs, cached, ctx) -> list[CheckSpec]:

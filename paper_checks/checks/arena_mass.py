@@ -112,6 +112,32 @@ def half_drop(gains, curve):
     return float("nan")
 
 
+def drop_comparison(gains, robot, model, rng, n_boot: int = 4000):
+    """Where the robot's and the model's MI drop: ``c_half`` per robot and per model chain
+    (:func:`half_drop` of each column of ``robot`` (gain, robot) and ``model`` (gain,
+    chain)), ``delta`` = mean c_half(model) - mean c_half(robot) (> 0: the robot's MI drops
+    earlier), its bootstrap sd ``u`` over robots and chains (floored at a quarter of the
+    gain spacing at the drop: the grid limits the resolution too, the convention of
+    ``S.argmax_with_spread``), that ``spacing``, and whether ``|delta| > 2u`` decides it
+    (never where a curve does not halve on the grid: censored).
+
+    Returns ``(c_rob, c_mod, delta, u, spacing, decided)``.
+    """
+    gains = np.asarray(gains, float)
+    c_rob = np.array([half_drop(gains, robot[:, j]) for j in range(robot.shape[1])])
+    c_mod = np.array([half_drop(gains, model[:, j]) for j in range(model.shape[1])])
+    if np.isnan(c_rob).any() or np.isnan(c_mod).any():
+        nan = float("nan")
+        return c_rob, c_mod, nan, nan, nan, False
+    bm = c_mod[rng.integers(0, c_mod.size, (n_boot, c_mod.size))].mean(1)
+    br = c_rob[rng.integers(0, c_rob.size, (n_boot, c_rob.size))].mean(1)
+    delta = float(c_mod.mean() - c_rob.mean())
+    k = int(np.clip(np.searchsorted(gains, np.r_[c_rob, c_mod].mean()), 1, len(gains) - 1))
+    spacing = float(gains[k] - gains[k - 1])
+    u = max(float((bm - br).std()), spacing / 4)
+    return c_rob, c_mod, delta, u, spacing, abs(delta) > 2 * u
+
+
 @check("sec4.3.faster_decay", paper_ref="Sec. 4.3, Fig. 3", kind="claim")
 def sec43_faster_decay(ctx):
     # Issue 19: judged where the drop happens (the gain at which the MI falls below half its
@@ -120,23 +146,8 @@ def sec43_faster_decay(ctx):
     d = S.sweep(ctx)
     gains = d["gains"]
     robot, model = d["mi"].mean(axis=-1), d["model_mi"]  # (gain, robot), (gain, chain)
-    c_rob = np.array([half_drop(gains, robot[:, j]) for j in range(robot.shape[1])])
-    c_mod = np.array([half_drop(gains, model[:, j]) for j in range(model.shape[1])])
-    censored = bool(np.isnan(c_rob).any() or np.isnan(c_mod).any())
-    rng = ctx.rng("sec4.3.faster_decay")
-    nb = 4000
-    if censored:
-        delta = u = spacing = float("nan")
-    else:
-        bm = c_mod[rng.integers(0, c_mod.size, (nb, c_mod.size))].mean(1)
-        br = c_rob[rng.integers(0, c_rob.size, (nb, c_rob.size))].mean(1)
-        delta = float(c_mod.mean() - c_rob.mean())  # > 0: the robot's MI drops earlier
-        # u: the bootstrap sd, floored at a quarter of the grid spacing at the drop (the
-        # grid limits the resolution too: the convention of S.argmax_with_spread)
-        k = int(np.clip(np.searchsorted(gains, np.r_[c_rob, c_mod].mean()), 1, len(gains) - 1))
-        spacing = float(gains[k] - gains[k - 1])
-        u = max(float((bm - br).std()), spacing / 4)
-    decided = not censored and abs(delta) > 2 * u
+    c_rob, c_mod, delta, u, spacing, decided = drop_comparison(
+        gains, robot, model, ctx.rng("sec4.3.faster_decay"))
     ok = decided and delta > 0
     # the earlier criterion, kept as information: mean of (model - robot) above the peak
     i = int(np.argmax(robot.mean(1)))

@@ -23,6 +23,7 @@ import numpy as np
 from paper_checks import Outcome, check
 from paper_checks.checks import _arena_sweep as S
 from paper_checks.checks._common import judged as _judged
+from paper_checks.checks.arena_mass import drop_comparison
 from predinfo_theory import paper
 
 SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
@@ -218,3 +219,48 @@ def mujoco_agreement(ctx):
                 "the map's unless the 3-D body's servo lag or wheel slip changes it.",
         values={"dev_below_peak": dev.tolist(), "se_below_peak": se.tolist(),
                 "decided": decided})
+
+
+@check("sec4.3.mujoco.faster_decay", paper_ref="Sec. 4.3, Fig. 3 (beyond the paper: MuJoCo)",
+       kind="extension", cost="quick", requires=("mujoco",),
+       title="Sec. 4.3 faster decay above the MI peak on the MuJoCo robot")
+def mujoco_faster_decay(ctx):
+    # the numpy arena's criterion (sec4.3.faster_decay): where the MI falls below half its
+    # peak, per robot and per model chain run as long, bootstrap over both
+    d = sweep(ctx)
+    gains = d["gains"]
+    c_rob, c_mod, delta, u, _, decided = drop_comparison(
+        gains, d["mi"], d["model_mi"], ctx.rng("sec4.3.mujoco.faster_decay"))
+    np_rob, _, np_delta, np_u, _, np_decided = drop_comparison(
+        gains, d["np_mi"], d["model_mi"], ctx.rng("sec4.3.mujoco.faster_decay.numpy"))
+    decided = decided and d["mi"].shape[1] >= MIN_ROBOTS
+    ok = decided and delta > 0
+
+    def halves(v):
+        return ", ".join("never" if math.isnan(c) else f"{c:.3f}" for c in v)
+
+    verdict = ("the robot's MI drops earlier" if ok else "the robot's MI does NOT drop "
+               "earlier" if decided else "undecided")
+    return Outcome(
+        _judged(ok, decided=decided),
+        claim="the empirical MI decays faster above its maximum than the MI of the model "
+              "dynamics (the robot in MuJoCo)",
+        observed=(f"{_size_text(ctx)}: gain where the MI falls below half its peak, per "
+                  f"MuJoCo robot: {halves(c_rob)}; per model chain (as long): "
+                  f"{halves(c_mod)}; model - robot = {delta:+.3f} +- {u:.3f}: {verdict}. "
+                  f"Numpy arena (same gains, robots, noise and steps): per robot "
+                  f"{halves(np_rob)}, model - robot = {np_delta:+.3f} +- {np_u:.3f} ("
+                  f"{'decided' if np_decided else 'undecided'})"),
+        tolerance="as sec4.3.faster_decay: delta = mean c_half(model) - mean c_half(robot), "
+                  "decided when |delta| > 2u (bootstrap over robots and chains, floored at a "
+                  "quarter of the gain spacing at the drop) and >= "
+                  f"{MIN_ROBOTS} robots; reproduced when delta > 2u",
+        message=("Inconclusive: |delta| <= 2u, or a curve never halves on the gain grid; "
+                 "what would decide it: longer MuJoCo runs (the MI above the peak keeps "
+                 "falling as the run grows past the mixing time), more robots, gains "
+                 "beyond the drop. " if not decided else "")
+        + "The model is the tanh map run as long as the robots, so the finite-run bias of "
+          "the 30-bin MI is the same on both sides.",
+        values={"c_half_robot": c_rob.tolist(), "c_half_model": c_mod.tolist(),
+                "delta": delta, "u": u, "decided": decided,
+                "numpy_c_half_robot": np_rob.tolist(), "numpy_delta": np_delta})
