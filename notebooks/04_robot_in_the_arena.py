@@ -232,8 +232,8 @@ plt.tight_layout()
 # The arena is not analytically solvable, so the checks compare with what is known:
 #
 # - The layout is that of Fig. 2 (Sec. 4.1): inner side 18, 16 boxes of side 1.5, the
-#   default start $(-5, 5)$; the robot never leaves the floor and never sinks more than 5 cm into a wall
-#   or obstacle.
+#   fixed start $(-5, 5)$ (`start="fixed"`); the robot never leaves the floor and never
+#   sinks more than 5 cm into a wall or obstacle.
 # - Below the bifurcation point ($c = 0.8$, linear regime) the wheels follow their targets
 #   and the robot's sensor MI matches the model's exact 30-bin limit to 0.1 bit (servo lag
 #   and wheel slip make the difference; the finite-sample bias of 25 000 pairs is
