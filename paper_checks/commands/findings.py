@@ -2,7 +2,8 @@
 
 Prints (or, with ``--write README.md``, puts between the README's
 ``<!-- findings:start -->`` and ``<!-- findings:end -->`` markers) the status legend, the
-summary counts and one line per judged row, all read from a report's ``results.json``:
+summary counts, a table row per finding to act on (not-reproduced, inconclusive, erratum,
+failed) and the ids of the other judged rows, all read from a report's ``results.json``:
 nothing is computed here, so the README says what the last report said.  An unreadable or
 malformed ``--results`` (a device, a FIFO, not JSON, no ``checks`` list) and an unwritable
 ``--write`` target are one-line errors with exit 2; the README is replaced atomically.
@@ -20,6 +21,9 @@ from pathlib import Path
 START, END = "<!-- findings:start -->", "<!-- findings:end -->"
 JUDGED = ("not-reproduced", "inconclusive", "reproduced", "erratum", "approximation", "extraction",
           "definition", "failed")
+#: statuses shown as a list of row ids (the findings a reader acts on, above, get a table):
+#: the block is a summary, the report holds every row in full (issue 21 item 7)
+LISTED = ("reproduced", "approximation", "extraction", "definition")
 
 
 def register(sub) -> None:
@@ -59,10 +63,16 @@ def render(doc: dict) -> str:
                 if isinstance(r.values, dict) and r.values.get("same_finding_as")}
         count = (f"{len(sel)}" if not same else
                  f"{len(sel)} rows, {len(sel) - len(same)} distinct findings")
+        if status in LISTED:
+            out += ["", f"**{status}** ({count}): " + ", ".join(f"`{r.id}`" for r in sel) + "."]
+            continue
         out += ["", f"**{status}** ({count}):", "", "| id | claim | measured |", "|---|---|---|"]
         out += [f"| `{r.id}` | "
                 + (f"(same finding as `{same[r.id]}`) " if r.id in same else "")
                 + f"{_short(r.claim, 110)} | {_short(r.observed, 220)} |" for r in sel]
+    out += ["", "Every row in full (claim, measurement, criterion, reason): the report, "
+                "`build/paper_checks/report.md` after `predinfo check`, and the documentation's "
+                "report page (`docs/report`)."]
     return "\n".join(out)
 
 

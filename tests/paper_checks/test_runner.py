@@ -208,7 +208,9 @@ def test_findings_block_is_written_between_the_markers(tmp_path):
                  "--write", str(readme)]) == 0
     text = readme.read_text()
     assert "old" not in text and text.endswith("<!-- findings:end -->\ntail\n")
-    assert "| `fig2.arena` |" in text and "| `definition` |" in text
+    # a definition is listed by id (the block is a summary), the legend keeps its row
+    assert "**definition** (2): `eq1`, `fig2.arena`." in text and "| `definition` |" in text
+    assert "Every row in full" in text
     readme.write_text("no markers")
     assert main(["findings", "--results", str(out / "results.json"),
                  "--write", str(readme)]) == 2
