@@ -147,9 +147,12 @@ plt.tight_layout()
 # ## Mutual information and spatial entropy against $c$ (Fig. 3)
 #
 # The sensor MI (mean of the two wheels) rises towards the bifurcation region and falls
-# beyond it; the spatial entropy peaks in the same region: **the robot explores most where
-# its sensor MI is largest** (the paper: both maxima at $c \approx 1.07$;
-# [report `fig3.argmax`: reproduced], [report `fig3.coincidence`: reproduced]).
+# beyond it; the spatial entropy peaks in the same region: **the robot explores most near
+# where its sensor MI is largest** (the paper: both maxima at $c \approx 1.07$;
+# [report `fig3.argmax`: reproduced]).  Whether the two maxima coincide "nearly exactly"
+# the paper-size runs cannot decide: from random starts the MI peaks at 1.059 ± 0.006 and
+# the spatial entropy at 1.072 ± 0.006, a difference that straddles the report's margin of
+# 0.025 [report `fig3.coincidence`: inconclusive].
 #
 # Two model curves: the exact *infinite-run* 30-bin MI of the map (transfer operator,
 # notebook 3), and a *model run of the same length* as the robot's (`map_statistics`,

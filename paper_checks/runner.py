@@ -252,12 +252,20 @@ ALONGSIDE = ("eq8.coupled.mi_maximum", "eq8.coupled.rules",
              "fig4.mujoco.trajectories", "sec4.3.mujoco.mass_residence",
              "sec4.3.mujoco.mass_decay", "sec4.3.mujoco.faster_decay")
 
+#: With ``--quick`` the side process takes these rows too, so that the two processes get
+#: about half the work each (measured on 2 cores, in-process: the ALONGSIDE rows 27 s and
+#: these 21 s of a 77 s run; each computes only what no other row reads)
+ALONGSIDE_QUICK = ALONGSIDE + ("sec4.3.non_markovian", "eq2", "A.1.simulation", "eq5.arena",
+                               "eq35.multichannel.lyapunov", "eq35.multichannel.gradient")
+
 
 def _alongside(specs, cached, ctx) -> list[CheckSpec]:
-    """The selected, uncached :data:`ALONGSIDE` rows, when a side process pays off: at
-    paper size, with the default executor and other rows to run meanwhile."""
-    side = [s for s in specs if s.id in ALONGSIDE and cached[s.id] is None]
-    if ctx.mode != "paper" or ctx.executor is not None or len(side) == len(specs):
+    """The selected, uncached side rows (:data:`ALONGSIDE`, with ``--quick``
+    :data:`ALONGSIDE_QUICK`), when a side process pays off: with the default executor and
+    other rows to run meanwhile."""
+    names = ALONGSIDE if ctx.mode == "paper" else ALONGSIDE_QUICK
+    side = [s for s in specs if s.id in names and cached[s.id] is None]
+    if ctx.executor is not None or len(side) == len(specs):
         return []
     return side
 

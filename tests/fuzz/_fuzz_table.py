@@ -466,6 +466,11 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     ("exact_cases", "tags"): Kind("object", optional=True, accept=((), "x")),
     ("exact_cases", "max_dim"): Kind("int", low=1, optional=True),
     ("ar_process", "coefficients"): Kind("array"),
+    # a run's start: "random" (the default, Sec. 4.2), "fixed" / None (arena.start) or
+    # positions (issue 19 sec. 5)
+    **{(eid, "start"): Kind("object", optional=True, accept=("random", "fixed"),
+                            extra=("corner", 1.5, np.array([np.nan, 0.0])))
+       for eid in ("run", "learn_arena", "run_mujoco")},
     # old names still accepted with a DeprecationWarning (issue 20 sec. 4)
     ("ar_process", "noise"): Kind("positive", low=0.0, closed=(False, True), optional=True),
     ("World", "n_robots"): Kind("int", low=1, optional=True),

@@ -267,12 +267,16 @@ def test_exit_code_follows_the_recorded_findings_only(tmp_path, capsys):
     assert "eq9" in capsys.readouterr().out
 
 
-def test_alongside_rows_run_in_a_side_process_with_the_same_numbers(tmp_path, monkeypatch):
-    """At paper size the ALONGSIDE rows run in one worker process beside the others; a row
-    computed there equals the same row computed in-process (executor="serial" runs every
-    row here), and it is cached by the worker as it finishes."""
+@pytest.mark.parametrize("mode", ["paper", "quick"])
+def test_alongside_rows_run_in_a_side_process_with_the_same_numbers(tmp_path, monkeypatch,
+                                                                     mode):
+    """The ALONGSIDE rows (ALONGSIDE_QUICK with --quick) run in one worker process beside
+    the others; a row computed there equals the same row computed in-process
+    (executor="serial" runs every row here), and it is cached by the worker as it
+    finishes."""
     monkeypatch.setattr(runner, "ALONGSIDE", ("eq10.error",))
-    kw = dict(mode="paper", only=["eq10"], progress=False, write=False)
+    monkeypatch.setattr(runner, "ALONGSIDE_QUICK", ("eq10.error",))
+    kw = dict(mode=mode, only=["eq10"], progress=False, write=False)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         side = {r.id: r for r in runner.run_checks(out_dir=tmp_path / "side", **kw)}
@@ -284,7 +288,7 @@ def test_alongside_rows_run_in_a_side_process_with_the_same_numbers(tmp_path, mo
         assert side[k].status == here[k].status
         assert side[k].values == here[k].values, k
         assert side[k].observed == here[k].observed, k
-    cached = list((tmp_path / "side" / "cache" / "rows").glob("eq10.error-paper-*.json"))
+    cached = list((tmp_path / "side" / "cache" / "rows").glob(f"eq10.error-{mode}-*.json"))
     assert len(cached) == 1
     # resumed: the cached row is read back, no side process is needed for it
     again = {r.id: r for r in runner.run_checks(out_dir=tmp_path / "side", **kw)}
@@ -295,4 +299,5 @@ def test_alongside_names_registered_rows():
     """A renamed row would silently fall back to the main loop: every ALONGSIDE id is a
     registered check."""
     ids = {s.id for s in runner.load_checks()}
-    assert set(runner.ALONGSIDE) <= ids, sorted(set(runner.ALONGSIDE) - ids)
+    assert set(runner.ALONGSIDE_QUICK) <= ids, sorted(set(runner.ALONGSIDE_QUICK) - ids)
+    assert set(runner.ALONGSIDE) <= set(runner.ALONGSIDE_QUICK)
