@@ -20,8 +20,10 @@ An estimator implements ``_local_query(kind, blocks)`` (local values in nats, sh
 and lists the kinds it supports in ``kinds``; ``_prepare(name, value)`` turns raw data of
 one variable into the arrays its kernels work on (floats by default, bin numbers for
 Binned, labels for Discrete) and is applied to a whole series before delay embedding.
-The public methods convert to the requested base and warn with :class:`ShortSeriesWarning`
-when there are too few samples to trust.
+The public protocol a definition (or a user's own measure) uses is small: :meth:`~Estimator.prepare`
+(or :meth:`~Estimator.pair`), :meth:`~Estimator.require` / :meth:`~Estimator.supports`, then
+:meth:`~Estimator.query` / :meth:`~Estimator.local_query`, which convert to the requested
+base and warn with :class:`ShortSeriesWarning` when there are too few samples to trust.
 """
 
 from __future__ import annotations
@@ -266,6 +268,32 @@ class Estimator:
         return np.asarray(self._convert(self._local_query(kind, blocks), base))
 
     # -- public -----------------------------------------------------------------------
+    def prepare(self, name: str, value) -> np.ndarray:
+        """One variable's raw samples as the (n, d) block this estimator's queries take
+        (finite floats; bin numbers for Binned, labels for Discrete), errors naming
+        ``name``.  The first verb of the protocol a definition uses: prepare the blocks,
+        check the kind, then :meth:`query`."""
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"name must be a non-empty string (the variable's name in "
+                             f"errors), got {name!r}")
+        return self._prepare(name, value)
+
+    def pair(self, x, y) -> tuple[np.ndarray, np.ndarray]:
+        """``(prepare("x", x), prepare("y", y))``, refused unless they have one length."""
+        return self._pair(x, y)
+
+    def supports(self, kind: str) -> bool:
+        """Whether this estimator answers queries of ``kind``; ValueError unless ``kind`` is
+        one of ``KINDS``."""
+        if not isinstance(kind, str) or kind not in KINDS:
+            raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
+        return kind in self.kinds
+
+    def require(self, kind: str) -> None:
+        """Raise ValueError, naming what this estimator does estimate, unless it answers
+        queries of ``kind``."""
+        self._check_kind(kind)
+
     def estimate(self, x, y, *, base=2) -> float:
         """Estimate I(X; Y) from paired samples x (n,) or (n, dx) and y (n,) or (n, dy).
 

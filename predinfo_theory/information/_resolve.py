@@ -85,20 +85,20 @@ class Measure:
 
     def _estimate(self, estimator, *data, trials=False) -> float:
         est = resolve_estimator(estimator)
-        est._check_kind(self.kind)
+        est.require(self.kind)
         blocks = self._blocks(est, *data, trials=trials)
         return est.query(self.kind, blocks, base=self.base, what=self.what)
 
     def _local(self, estimator, *data, trials=False) -> np.ndarray:
         est = resolve_estimator(estimator)
-        est._check_kind(self.kind)
+        est.require(self.kind)
         blocks = self._blocks(est, *data, trials=trials)
         return est.local_query(self.kind, blocks, base=self.base)
 
     def _significance(self, estimator, *data, n_permutations=200, rng=None, trials=False,
                       progress=True):
         est = resolve_estimator(estimator)
-        est._check_kind(self.kind)
+        est.require(self.kind)
         blocks = self._blocks(est, *data, trials=trials)
         return permutation_null(est, self.kind, blocks, self.permuted, n_permutations, rng,
                                 self.base, self.tail, self.what,

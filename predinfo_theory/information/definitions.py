@@ -49,7 +49,7 @@ class MutualInformation(Measure):
     base: float = 2
 
     def _blocks(self, est, x, y, trials=False):
-        return list(est._pair(x, y))
+        return list(est.pair(x, y))
 
     def estimate(self, x, y, estimator="binned") -> float:
         """Estimate I(X; Y) from x (n,) or (n, dx) and y (n,) or (n, dy)."""

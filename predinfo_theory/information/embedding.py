@@ -39,7 +39,7 @@ def history_offsets(length: int, tau: int, end: int = 0) -> list[int]:
 def as_trials(name: str, value, trials: bool, estimator) -> list[np.ndarray]:
     """Prepared (n_i, d) arrays, one per trial, of one variable (see the module docstring)."""
     if not _as_bool("trials", trials):
-        return [estimator._prepare(name, value)]
+        return [estimator.prepare(name, value)]
     if isinstance(value, (list, tuple)):
         parts = [np.asarray(v) for v in value]
         if not parts:
@@ -60,7 +60,7 @@ def as_trials(name: str, value, trials: bool, estimator) -> list[np.ndarray]:
         if not parts:
             raise ValueError(f"{name} must hold at least one trial, got shape {arr.shape}")
     lengths = [p.shape[0] for p in parts]
-    whole = estimator._prepare(name, np.concatenate(parts, axis=0))
+    whole = estimator.prepare(name, np.concatenate(parts, axis=0))
     return np.split(whole, np.cumsum(lengths)[:-1])
 
 

@@ -53,7 +53,7 @@ class Entropy(Measure):
     what = "entropy"
 
     def _blocks(self, est, x, trials=False):
-        return [est._prepare("x", x)]
+        return [est.prepare("x", x)]
 
     def estimate(self, x, estimator="discrete") -> float:
         """Estimate H(X) from samples x (n,) or (n, d)."""
@@ -85,7 +85,7 @@ class ConditionalEntropy(Measure):
     tail = "lower"
 
     def _blocks(self, est, x, y, trials=False):
-        return _same_n([est._prepare("x", x), est._prepare("y", y)], ("x", "y"))
+        return _same_n([est.prepare("x", x), est.prepare("y", y)], ("x", "y"))
 
     def estimate(self, x, y, estimator="discrete") -> float:
         """Estimate H(X | Y) from paired samples."""
@@ -122,7 +122,7 @@ class ConditionalMutualInformation(Measure):
     permuted = 0
 
     def _blocks(self, est, x, y, z, trials=False):
-        return _same_n([est._prepare("x", x), est._prepare("y", y), est._prepare("z", z)],
+        return _same_n([est.prepare("x", x), est.prepare("y", y), est.prepare("z", z)],
                        ("x", "y", "z"))
 
     def estimate(self, x, y, z, estimator="ksg") -> float:

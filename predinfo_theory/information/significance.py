@@ -54,8 +54,8 @@ def permutation_test(x, y, estimator="binned", n_permutations=200, *, rng=None, 
     (0.01, (99,), 'bit')
     """
     est = resolve_estimator(estimator)
-    est._check_kind("mi")
+    est.require("mi")
     check_base(base)
-    xa, ya = est._pair(x, y)
+    xa, ya = est.pair(x, y)
     return permutation_null(est, "mi", (xa, ya), 1, n_permutations, rng, base, "upper",
                             progress=progress, what="mutual information")

@@ -88,7 +88,7 @@ def _resolve_cases(cases, kinds) -> list[ExactCase]:
 def _runner(estimator, estimator_base) -> tuple[Callable, tuple[str, ...], str]:
     if isinstance(estimator, Estimator):
         def run(kind, blocks):
-            prepared = [estimator._prepare(f"block {i}", b) for i, b in enumerate(blocks)]
+            prepared = [estimator.prepare(f"block {i}", b) for i, b in enumerate(blocks)]
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", ShortSeriesWarning)
                 return estimator.query(kind, prepared, base=2)

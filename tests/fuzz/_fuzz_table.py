@@ -349,6 +349,15 @@ BASELINES: dict[str, dict] = {
        for m in ("query", "local_query")},
     "Estimator.estimate": {"x": X, "y": Y}, "Estimator.local": {"x": X, "y": Y},
     "Estimator": {},
+    # the public estimator protocol (issue 20 sec. 3): prepare / pair, require / supports
+    # (errors name the variable by the name given: here "value", the fuzzed parameter)
+    **{f"{est}.prepare": {"name": "value", "value": XD if est == "Discrete" else X}
+       for est in ("Estimator", "Binned", "KSG", "Gaussian", "KozachenkoLeonenko", "Discrete")},
+    **{f"{est}.pair": ({"x": XD, "y": YD} if est == "Discrete" else {"x": X, "y": Y})
+       for est in ("Estimator", "Binned", "KSG", "Gaussian", "KozachenkoLeonenko", "Discrete")},
+    **{f"{est}.{m}": {"kind": "entropy" if est == "KozachenkoLeonenko" else "mi"}
+       for est in ("Estimator", "Binned", "KSG", "Gaussian", "KozachenkoLeonenko", "Discrete")
+       for m in ("require", "supports")},
     # the public test kit (predinfo_theory.testing) and the notebook display helper
     "ExactCase": {"name": "fuzz/pi", "process": Lazy("_tanh_map"), "definition": Lazy("_pi11")},
     "ExactCase.exact": {}, "ExactCase.sample": {"n": 50, "rng": 1},
@@ -525,7 +534,7 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
        for eid in ("entropy", "conditional_entropy", "Entropy.estimate", "Entropy.local",
                    "ConditionalEntropy.estimate", "ConditionalEntropy.local",
                    "ConditionalEntropy.significance", "Discrete.entropy", "Discrete.estimate",
-                   "Discrete.local") for p in ("x", "y")},
+                   "Discrete.local", "Discrete.pair") for p in ("x", "y")},
     ("check_estimator", "estimator"): Kind("object"),
     ("check_estimator", "cases"): Kind("object", optional=True),
     ("check_estimator", "lengths"): Kind("object"),
@@ -536,6 +545,8 @@ KIND_OVERRIDES: dict[tuple[str, str], Kind] = {
     ("gamma_mean", "v"): Kind("interval", low=0.0),
     ("StreamingBinnedMI.merge", "other"): Kind("object"),
     ("Binned.digits", "name"): Kind("text"),
+    **{(f"{est}.prepare", "value"): Kind("array", labels=est == "Discrete")
+       for est in ("Estimator", "Binned", "KSG", "Gaussian", "KozachenkoLeonenko", "Discrete")},
     ("SweepResult.params", "index"): Kind("int", low=0),
     ("SweepResult.to_array", "key"): Kind("object", optional=True),
     ("SweepResult.to_xarray", "key"): Kind("object", optional=True),

@@ -174,3 +174,24 @@ def test_permutation_test_binned_null_is_shuffle_bias():
     # same permutations as shuffle_bias with the same seed -> the same mean
     assert np.mean(res.null_distribution) == pytest.approx(est.shuffle_bias(a, b, 40, rng=5),
                                                            rel=1e-12)
+
+
+def test_a_measure_built_on_the_public_protocol_equals_the_library_s():
+    # issue 20 sec. 3: prepare / pair, require / supports, query: no private hook needed
+    from predinfo_theory.information import KSG, Binned, MutualInformation
+
+    rng = np.random.default_rng(3)
+    x = rng.standard_normal(2000)
+    y = 0.6 * x + 0.8 * rng.standard_normal(2000)
+    for est in (Binned(bins=8), KSG(k=4)):
+        assert est.supports("mi") and est.supports("cmi") in (True, False)
+        est.require("mi")
+        blocks = est.pair(x, y)
+        assert blocks[0].shape == (2000, 1)
+        assert est.query("mi", blocks) == MutualInformation().estimate(x, y, est)
+        assert est.query("mi", [est.prepare("a", x), est.prepare("b", y)]) == \
+            est.estimate(x, y)
+    with pytest.raises(ValueError, match="kind must be one of"):
+        KSG().supports("mutual")
+    with pytest.raises(ValueError, match="name must be a non-empty string"):
+        KSG().prepare("", x)
