@@ -39,7 +39,7 @@ def test_paper_checks_rows_are_skipped_with_the_reason(no_mujoco, tmp_path):
     why = unavailable()
     rows = {"fig3.mujoco.argmax", "fig3.mujoco.coincidence", "fig3.mujoco.agreement",
             "sec4.3.mujoco.mass_residence", "sec4.3.mujoco.mass_decay",
-            "fig4.mujoco.trajectories"}
+            "sec4.3.mujoco.faster_decay", "fig4.mujoco.trajectories"}
     assert rows <= set(why)
     assert all("mujoco not installed" in why[r] and "[mujoco]" in why[r] for r in rows)
     got = run_checks(mode="quick", only="fig3.mujoco,sec4.3.mujoco,fig4.mujoco", out_dir=tmp_path,
