@@ -33,7 +33,8 @@ import numbers
 
 import numpy as np
 
-from .._validation import as_finite_array
+from .._progress import progress_bar
+from .._validation import as_finite_array, check_flag
 
 __all__ = ["ExactResult", "ExactValue", "ExactArray", "broadcast"]
 
@@ -263,7 +264,8 @@ def _ndim(v) -> int:
         return 0
 
 
-def broadcast(route, args: dict, *, unit: str, core: dict | None = None) -> ExactResult:
+def broadcast(route, args: dict, *, unit: str, core: dict | None = None,
+              progress: bool = False, desc: str = "exact route") -> ExactResult:
     """Evaluate ``route(**scalars) -> ExactValue`` over numpy-broadcast ``args``.
 
     ``args`` maps argument names to values; ``core`` gives the trailing dimensions that
@@ -272,7 +274,10 @@ def broadcast(route, args: dict, *, unit: str, core: dict | None = None) -> Exac
     finite: errors name the argument), the batch shapes are broadcast, and the route runs
     once per distinct element (equal elements share one solve); the result is an
     :class:`ExactArray` of the broadcast shape whose ``error`` is gathered lazily.
+    ``progress``: a bar over the elements (``desc``), shown once the call has run a few
+    seconds.
     """
+    check_flag("progress", progress)
     core = core or {}
     if all(_ndim(v) <= core.get(k, 0) for k, v in args.items()):
         return route(**args)
@@ -293,13 +298,18 @@ def broadcast(route, args: dict, *, unit: str, core: dict | None = None) -> Exac
     b = {k: np.broadcast_to(a, shape + a.shape[len(batch[k]):]) for k, a in arrays.items()}
     memo: dict = {}
     flat = []
-    for idx in np.ndindex(shape):
-        elem = {k: (float(a[idx]) if core.get(k, 0) == 0 else np.array(a[idx]))
-                for k, a in b.items()}
-        key = tuple(v if isinstance(v, float) else tuple(v.ravel()) for v in elem.values())
-        if key not in memo:
-            memo[key] = route(**elem)
-        flat.append(memo[key])
+    bar = progress_bar(progress, math.prod(shape), desc, unit="value")
+    try:
+        for idx in np.ndindex(shape):
+            elem = {k: (float(a[idx]) if core.get(k, 0) == 0 else np.array(a[idx]))
+                    for k, a in b.items()}
+            key = tuple(v if isinstance(v, float) else tuple(v.ravel()) for v in elem.values())
+            if key not in memo:
+                memo[key] = route(**elem)
+            flat.append(memo[key])
+            bar.update(1)
+    finally:
+        bar.close()
     if not flat:
         return ExactArray(np.zeros(shape), math.nan, 0, unit)
 

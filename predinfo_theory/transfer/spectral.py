@@ -160,7 +160,8 @@ def _log_mixing_time(c, sigma, *, nodes) -> ExactValue:
     return ExactValue(lt, error, n, "ln(steps)")
 
 
-def mixing_time(c: ArrayLike, sigma: ArrayLike, *, nodes: int | None = None) -> ExactResult:
+def mixing_time(c: ArrayLike, sigma: ArrayLike, *, nodes: int | None = None,
+                progress: bool = True) -> ExactResult:
     """Mode-switching (relaxation) time ``1 / (1 - lambda_2)`` in steps.
 
     ``lambda_2`` is the leading eigenvalue of the transfer operator on odd functions (the
@@ -177,6 +178,9 @@ def mixing_time(c: ArrayLike, sigma: ArrayLike, *, nodes: int | None = None) -> 
         sigma > 1: were c and sigma swapped?).
     nodes : int, optional
         Half-grid nodes (see :func:`stationary_density`).
+    progress : bool, default True
+        A progress bar over the values of an array input, shown once the call has run a
+        few seconds (each value is an eigenvalue solve).
 
     Returns
     -------
@@ -205,11 +209,12 @@ def mixing_time(c: ArrayLike, sigma: ArrayLike, *, nodes: int | None = None) -> 
     """
     warn_sigma_swapped(sigma, c)
     return broadcast(lambda c, sigma: _mixing_time(c, sigma, nodes=nodes),
-                     {"c": c, "sigma": sigma}, unit="steps")
+                     {"c": c, "sigma": sigma}, unit="steps", progress=progress,
+                     desc="mixing_time")
 
 
 def log_mixing_time(c: ArrayLike, sigma: ArrayLike, *,
-                    nodes: int | None = None) -> ExactResult:
+                    nodes: int | None = None, progress: bool = True) -> ExactResult:
     """Natural log of :func:`mixing_time` (finite even where the time overflows).
 
     Parameters
@@ -220,6 +225,9 @@ def log_mixing_time(c: ArrayLike, sigma: ArrayLike, *,
         Noise standard deviation, broadcast against ``c``.
     nodes : int, optional
         Half-grid nodes.
+    progress : bool, default True
+        A progress bar over the values of an array input, shown once the call has run a
+        few seconds (each value is an eigenvalue solve).
 
     Returns
     -------
@@ -228,4 +236,5 @@ def log_mixing_time(c: ArrayLike, sigma: ArrayLike, *,
     """
     warn_sigma_swapped(sigma, c)
     return broadcast(lambda c, sigma: _log_mixing_time(c, sigma, nodes=nodes),
-                     {"c": c, "sigma": sigma}, unit="ln(steps)")
+                     {"c": c, "sigma": sigma}, unit="ln(steps)",
+                     progress=progress, desc="log_mixing_time")

@@ -441,9 +441,7 @@ EXTRA_PROBES = [
 EXEMPT: dict[str, str] = {}
 
 #: entry id -> findings left to the branch that owns the code (reported, not asserted)
-KNOWN_GAPS: dict[str, str] = {
-    "mixing_time": "transfer spectral solver: |c| ~ 30 runs past the probe limit, no progress",
-}
+KNOWN_GAPS: dict[str, str] = {}
 
 #: (entry id, parameter) -> kind, where the docstring does not say enough
 KIND_OVERRIDES: dict[tuple[str, str], Kind] = {

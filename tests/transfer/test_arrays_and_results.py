@@ -255,3 +255,14 @@ def test_short_reprs_of_the_run_and_learning_results():
 
 def _add(a, b, rng):
     return a + b
+
+
+def test_mixing_time_over_an_array_shows_progress_and_keeps_its_numbers():
+    # issue 22: the last fuzz known gap (long array calls without a progress bar)
+    c = np.array([0.5, 0.9, 1.1])
+    with_bar = P.mixing_time(c, 0.3, progress=True)
+    quiet = P.mixing_time(c, 0.3, progress=False)
+    np.testing.assert_array_equal(with_bar, quiet)
+    assert float(P.mixing_time(0.9, 0.3, progress=False)) == float(quiet[1])
+    with pytest.raises(ValueError, match="progress must be True or False"):
+        P.mixing_time(c, 0.3, progress=1)
