@@ -4,8 +4,8 @@
 
 * ours: :func:`predinfo_theory.arena.run`, the paper's closed loop
   y = tanh(1.07 (x + 0.06 xi)) in the arena of Fig. 2 (robots started at (-5, 5) with
-  random headings), compiled (issue 18): one call per size, 1, 5, 25, 100 and 1024
-  robots per call, the streamed measures on, the recorded series off;
+  random headings, ``start="fixed"``, as in the pymunk scene), compiled (issue 18): one
+  call per size, 1, 5, 25, 100 and 1024 robots per call, the streamed measures on, the recorded series off;
 * pymunk: :class:`predinfo_theory.arena.twin.PymunkTwin`, the same shapes, masses and
   wheel model, one pymunk space per robot, the same closed loop driven from Python
   (:meth:`World.step`-style sense / step), after a warm-up so that contacts occur as in a
@@ -52,7 +52,7 @@ def ours(n, steps, repeats):
     for k in range(repeats):
         t0 = time.process_time()
         r = run(1.07, 0.06, steps, n_chains=n, rng=k, record_sensors=False,
-                record_poses=False, progress=False)
+                record_poses=False, progress=False, start="fixed")  # as the pymunk scene
         best = min(best, time.process_time() - t0)
         contact = float(np.mean(r.contact_fraction()))
     return n * steps / best, contact
