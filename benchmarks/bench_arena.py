@@ -5,7 +5,8 @@
 * ours: :func:`predinfo_theory.arena.run`, the paper's closed loop
   y = tanh(1.07 (x + 0.06 xi)) in the arena of Fig. 2 (robots started at (-5, 5) with
   random headings, ``start="fixed"``, as in the pymunk scene), compiled (issue 18): one
-  call per size, 1, 5, 25, 100 and 1024 robots per call, the streamed measures on, the recorded series off;
+  call per size, 1, 5, 25, 100 and 1024 robots per call, the streamed measures on, the
+  recorded series off;
 * pymunk: :class:`predinfo_theory.arena.twin.PymunkTwin`, the same shapes, masses and
   wheel model, one pymunk space per robot, the same closed loop driven from Python
   (:meth:`World.step`-style sense / step), after a warm-up so that contacts occur as in a
