@@ -159,3 +159,14 @@ def test_no_room_for_a_random_start_is_a_clear_error():
     full = Arena(2.0, 2.0, np.array([[0.0, 0.0, 1.9, 1.9]]), np.zeros((0, 3)), (1.95, 1.95))
     with pytest.raises(ValueError, match="no free start position for robot 0"):
         random_starts(full, RobotParams(), robot_streams(1, 1), max_tries=1000)
+
+
+def test_learn_arena_robot_i_starts_where_arena_run_robot_i_does():
+    from predinfo_theory import learn_arena
+
+    learned = learn_arena(1.07, 0.06, 50, eps=1e-4, n_chains=2, rng=5, entropy_steps=0,
+                          decimate=1, progress=False)
+    fixed = run(1.07, 0.06, 50, n_chains=2, rng=5, decimate=1, progress=False)
+    # learn_arena records the start pose, run the pose after one step (< 0.01 m apart)
+    np.testing.assert_allclose(learned.poses[0, :, :2], fixed.poses[0, :, :2], atol=0.01)
+    assert np.ptp(learned.poses[0, :, :2], axis=0).max() > 1.0   # two different starts
