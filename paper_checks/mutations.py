@@ -118,7 +118,7 @@ def _warm_numba_cache() -> None:
 
     from predinfo_theory import learn_loop, simulate_linear, simulate_loop
 
-    from .registry import _warm_kernels
+    from .context import _warm_kernels
 
     _warm_kernels()
     simulate_loop(np.eye(2) * 0.5, 0.1, 4, rng=0, progress=False)

@@ -254,9 +254,16 @@ ALONGSIDE = ("eq8.coupled.mi_maximum", "eq8.coupled.rules",
 
 #: With ``--quick`` the side process takes these rows too, so that the two processes get
 #: about half the work each (measured on 2 cores, in-process: the ALONGSIDE rows 27 s and
-#: these 21 s of a 77 s run; each computes only what no other row reads)
-ALONGSIDE_QUICK = ALONGSIDE + ("sec4.3.non_markovian", "eq2", "A.1.simulation", "eq5.arena",
-                               "eq35.multichannel.lyapunov", "eq35.multichannel.gradient")
+#: the others 21 s of a 77 s run; each computes only what no other row reads).  The side
+#: process runs them in this order: first the rows that do not run the arena (14 s), so
+#: that on a cold numba cache the arena's kernels (9 s to compile) are compiled once, by
+#: the main process's first arena row, and loaded from the disk cache here (cold run: 54 s
+#: with both processes compiling them)
+ALONGSIDE_QUICK = ("eq8.coupled.mi_maximum", "eq8.coupled.rules", "A.1.simulation",
+                   "eq35.multichannel.lyapunov", "eq35.multichannel.gradient",
+                   "eq35.multichannel.reduction",
+                   *(name for name in ALONGSIDE if ".mujoco." in name),
+                   "sec4.3.non_markovian", "eq2", "eq5.arena")
 
 
 def _alongside(specs, cached, ctx) -> list[CheckSpec]:
@@ -264,7 +271,8 @@ def _alongside(specs, cached, ctx) -> list[CheckSpec]:
     :data:`ALONGSIDE_QUICK`), when a side process pays off: with the default executor and
     other rows to run meanwhile."""
     names = ALONGSIDE if ctx.mode == "paper" else ALONGSIDE_QUICK
-    side = [s for s in specs if s.id in names and cached[s.id] is None]
+    side = sorted((s for s in specs if s.id in names and cached[s.id] is None),
+                  key=lambda s: names.index(s.id))
     if ctx.executor is not None or len(side) == len(specs):
         return []
     return side

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["RngLike", "as_rng", "chain_seeds", "chain_streams", "generator", "learning_streams",
+__all__ = ["RngLike", "as_rng", "chain_seeds", "chain_streams", "generator",
            "robot_streams", "root_seed", "start_stream", "task_seed"]
 
 
@@ -75,29 +75,16 @@ def chain_seeds(rng, n_chains: int) -> list[np.random.SeedSequence]:
 
 def chain_streams(rng, n_chains: int) -> tuple[list[np.random.Generator],
                                                 list[np.random.Generator]]:
-    """(noise, state) generators of the simulators: chain seed ``s_i`` spawns two children,
-    the noise stream and the state stream (initial and restart states)."""
+    """(noise, state) generators of the simulators and of the learning rules on the map
+    and the loop: chain seed ``s_i`` spawns two children, the noise stream and the state
+    stream (initial and restart states), so chain ``i`` of
+    :func:`~predinfo_theory.learn_map` and :func:`~predinfo_theory.simulate_map` given the
+    same ``rng`` start at the same random ``x0`` and see the same noise."""
     noise, state = [], []
     for child in chain_seeds(rng, n_chains):
         a, b = child.spawn(2)
         noise.append(generator(a))
         state.append(generator(b))
-    return noise, state
-
-
-def learning_streams(rng, n_chains: int) -> tuple[list[np.random.Generator],
-                                                   list[np.random.Generator]]:
-    """(noise, state) generators of the learning rules on the map and the loop.
-
-    The noise stream is the chain seed ``s_i`` itself (as it always was, so learning runs
-    keep their numbers); the state stream is the simulators' (second child of ``s_i``), so
-    a random ``x0`` of chain ``i`` is the same in :func:`~predinfo_theory.learn_map` and
-    :func:`~predinfo_theory.simulate_map` given the same ``rng``.
-    """
-    noise, state = [], []
-    for child in chain_seeds(rng, n_chains):
-        noise.append(generator(child))
-        state.append(generator(child.spawn(2)[1]))
     return noise, state
 
 

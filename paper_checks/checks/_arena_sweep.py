@@ -84,7 +84,7 @@ def sweep(ctx) -> dict:
     sz = size(ctx)
     gains = np.asarray(sz["gains"], float)
     n_steps, n_chains = sz["n_steps"], sz["n_chains"]
-    seed = int(ctx.rng("fig3.experiment").integers(2 ** 63))
+    seed = ctx.stream_seed("fig3.experiment")
     n_blocks = N_BLOCKS_PAPER if ctx.paper_size else 1
 
     def compute():
@@ -109,7 +109,8 @@ def sweep(ctx) -> dict:
         for k, c in enumerate(FIG4_GAINS):
             out[f"track{k}"] = track[int(np.argmin(np.abs(gains - c)))]
         model = map_statistics(gains, SIGMA, n_steps, n_chains=n_chains, track_every=None,
-                               rng=seed + 1, progress=False)
+                               rng=ctx.stream_seed("fig3.experiment.model"),
+                               progress=False)
         out["model_mi"] = model.mi_chains
         out["model_h"] = model.entropy_chains
         out["model_hc"] = model.conditional_entropy_chains

@@ -1,7 +1,7 @@
 """Small numeric helpers shared by the check modules (one copy each).
 
 Only reductions of arrays a check has already computed: where a curve peaks, where an
-error stays below a tolerance, the seeds of a check; and the one way a check evaluates a
+error stays below a tolerance; and the one way a check evaluates a
 sympy expression (a transcription, a derivation's result) at numbers: :func:`evalf_at`,
 by sympy ``evalf``, never by ``lambdify`` (the numeric twins are ``closed_form``'s), with
 :func:`printed_with_g` for a transcription that uses the printed g.  No paper statement
@@ -14,7 +14,7 @@ import numpy as np
 
 from paper_checks.registry import Status
 
-__all__ = ["argmax_refined", "largest_below", "smallest_above", "seeds", "judged", "evalf_at",
+__all__ = ["argmax_refined", "largest_below", "smallest_above", "judged", "evalf_at",
            "printed_with_g"]
 
 
@@ -51,11 +51,6 @@ def smallest_above(grid, err, tol) -> float | None:
         return None
     bad = np.flatnonzero(~ok)
     return float(grid[0] if bad.size == 0 else grid[bad[-1] + 1])
-
-
-def seeds(ctx, check_id: str, n: int):
-    """``n`` independent child SeedSequences of a check's stream (one per route / run)."""
-    return np.random.SeedSequence(ctx.rng(check_id).integers(2**63, size=4)).spawn(n)
 
 
 def judged(ok: bool, *, consistent: bool = True, met: Status = Status.REPRODUCED,

@@ -46,7 +46,7 @@ def _modes(sensors):
 
 def _events(ctx) -> tuple[dict, dict]:
     sz = PAPER if ctx.paper_size else QUICK
-    seed = int(ctx.rng("arena.events").integers(2 ** 63))
+    seed = ctx.stream_seed("arena.events")
 
     def compute():
         from predinfo_theory.arena import run

@@ -28,7 +28,7 @@ MAP_TOL = 0.03  # bit: |CMI| of the Markov map above this is an estimator fault 
 
 def _cmi(ctx) -> tuple[dict, dict]:
     sz = PAPER if ctx.paper_size else QUICK
-    seed = int(ctx.rng("sec4.3.non_markovian").integers(2 ** 63))
+    seed = ctx.stream_seed("sec4.3.non_markovian")
 
     def compute():
         from predinfo_theory.arena import run
@@ -39,14 +39,16 @@ def _cmi(ctx) -> tuple[dict, dict]:
         g = np.asarray(GAINS)
         r = run(g, S.SIGMA, sz["n_steps"], n_chains=sz["n_chains"], rng=seed, decimate=1,
                 record_poses=False, progress=False)
-        m = simulate_map(g, S.SIGMA, sz["n_steps"], n_chains=sz["n_chains"], rng=seed + 1)
+        m = simulate_map(g, S.SIGMA, sz["n_steps"], n_chains=sz["n_chains"],
+                         rng=ctx.stream_seed("sec4.3.non_markovian.model"))
         shape = (len(g), sz["n_chains"])
+        perm = ctx.seeds("sec4.3.non_markovian.permutations", len(g) * sz["n_chains"])
         robot, p_robot, model = np.zeros(shape), np.zeros(shape), np.zeros(shape)
         for i in range(len(g)):
             for j in range(sz["n_chains"]):
                 x = r.sensors[:, i, j, 0]  # the left wheel's noisy sensor, every step
                 res = cmi.significance(x[2:], x[:-2], x[1:-1], "ksg", N_PERM,
-                                       rng=seed + 2 + i * 100 + j, progress=False)
+                                       rng=perm[i * sz["n_chains"] + j], progress=False)
                 robot[i, j], p_robot[i, j] = res.estimate, res.p_value
                 y = m[:, i, j]
                 model[i, j] = cmi.estimate(y[2:], y[:-2], y[1:-1], "ksg")

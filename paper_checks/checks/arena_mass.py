@@ -70,7 +70,7 @@ def mass_task(mass_factor, gains, n_steps, n_chains, noise_seed, rng=None) -> di
 
 def _mass_runs(ctx) -> dict:
     sz = PAPER if ctx.paper_size else QUICK
-    seed = int(ctx.rng("sec4.3.mass").integers(2 ** 63))
+    seed = ctx.stream_seed("sec4.3.mass")
 
     def compute():
         from predinfo_theory.sweeps import sweep

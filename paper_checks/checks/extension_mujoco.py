@@ -65,7 +65,7 @@ def sweep(ctx) -> dict:
     sz = _size(ctx)
     gains = np.asarray(sz["gains"], float)
     n_steps, n_chains = sz["n_steps"], sz["n_chains"]
-    seed = int(ctx.rng("fig3.mujoco").integers(2 ** 63))
+    seed = ctx.stream_seed("fig3.mujoco")
 
     def compute():
         from predinfo_theory.arena.mujoco import run_mujoco
@@ -78,7 +78,8 @@ def sweep(ctx) -> dict:
         ref = run(gains, SIGMA, n_steps, n_chains=n_chains, rng=seed, record_sensors=False,
                   record_poses=False, progress=False)  # same gains, robots, noise: numpy
         model = map_statistics(gains, SIGMA, n_steps, n_chains=n_chains, track_every=None,
-                               rng=seed + 1, progress=False)
+                               rng=ctx.stream_seed("fig3.mujoco.model"),
+                               progress=False)
         return {"gains": gains, "mi": r.mutual_information().mean(axis=-1),
                 "spatial": r.spatial_entropy(10), "contact": r.contact_fraction(),
                 "model_mi": model.mi_chains, "np_mi": ref.mutual_information().mean(axis=-1),

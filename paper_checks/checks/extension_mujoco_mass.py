@@ -57,7 +57,7 @@ def _task(engine, mass_factor, n_steps, n_chains, seed) -> dict:
 
 def _runs(ctx):
     sz = PAPER if ctx.paper_size else QUICK
-    seed = int(ctx.rng("sec4.3.mujoco.mass").integers(2 ** 63))
+    seed = ctx.stream_seed("sec4.3.mujoco.mass")
 
     def compute():
         out = {}
@@ -161,7 +161,7 @@ FIG4 = dict(quick=dict(n_steps=3_000, n_chains=2), paper=dict(n_steps=10_000, n_
 
 def _fig4_runs(ctx):
     sz = FIG4[ctx.mode]
-    seed = int(ctx.rng("fig4.mujoco").integers(2 ** 63))
+    seed = ctx.stream_seed("fig4.mujoco")
 
     def compute():
         from predinfo_theory.arena import run

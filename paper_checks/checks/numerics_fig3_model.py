@@ -39,10 +39,6 @@ def loss99(n_eff):
     return 6.63 / (2 * math.log(2) * np.asarray(n_eff, dtype=float))
 
 
-def _seed(ctx, cid):
-    return np.random.SeedSequence(ctx.rng(cid).integers(2**63, size=4))
-
-
 _MEMO: dict = {}
 
 
@@ -53,7 +49,7 @@ def _fig3_runs(ctx):
     key = (ctx.mode, ctx.seed, str(ctx.out_dir), ctx.use_cache)
     if key not in _MEMO:
         _MEMO.clear()
-        _MEMO[key] = _runs(ctx, "fig3.model", gains, n_chains, _seed(ctx, "fig3.model"))
+        _MEMO[key] = _runs(ctx, "fig3.model", gains, n_chains, ctx.stream_seed("fig3.model"))
     return gains, n_chains, _MEMO[key]
 
 
@@ -90,7 +86,7 @@ def _runs(ctx, key, gains, n_chains, seed):
               for tag in ("plain", "restart")}
     return ctx.cached(key, compute, expect=expect, gains=[float(g) for g in gains],
                       n_chains=n_chains, run=RUN, restart=RESTART,
-                      seed=int(seed.generate_state(1)[0]))
+                      seed=seed)
 
 
 def _exact(gains):

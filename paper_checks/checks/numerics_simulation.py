@@ -15,7 +15,6 @@ import numpy as np
 from paper_checks import Outcome, Status, check
 from paper_checks.checks._common import argmax_refined
 from paper_checks.checks._common import judged as _judged
-from paper_checks.checks._common import seeds as _seeds
 from predinfo_theory import paper
 
 # the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
@@ -67,7 +66,7 @@ def eq13_simulation(ctx):
 
     cs = (0.3, 0.6, 0.9)
     sigma, n, k = 0.1, (500_000 if ctx.full else 50_000), 8
-    s = _seeds(ctx, "eq13.simulation", 3)
+    s = ctx.seeds("eq13.simulation", 3)
     x = simulate_linear(cs, sigma, n, n_chains=k, rng=s[0])  # (n, 3, k)
     rows, ok = [], True
     vals = {"c": list(cs), "n_samples": n * k}
@@ -144,7 +143,7 @@ def eq17_simulation(ctx):
 
     cs = (0.3, 0.6, 0.9)
     n = 1_000_000 if ctx.full else 200_000
-    s = _seeds(ctx, "eq17.simulation", len(cs))
+    s = ctx.seeds("eq17.simulation", len(cs))
     rows, ok, vals = [], True, {"c": list(cs), "n_steps": n}
     for j, c in enumerate(cs):
         x = simulate_linear(c, 1.0, n, rng=s[j])[:, 0]
@@ -186,7 +185,7 @@ def a1_simulation(ctx):
     cs = (0.5, 0.9)
     n = 1_000_000 if ctx.full else 200_000
     n_ksg = 20_000
-    s = _seeds(ctx, "A.1.simulation", len(cs) + 1)
+    s = ctx.seeds("A.1.simulation", len(cs) + 1)
     rows, ok, vals = [], True, {"c": list(cs), "n_steps": n, "n_ksg": n_ksg}
     worst_g = worst_k = 0.0
     for j, c in enumerate(cs):
@@ -274,7 +273,7 @@ def sec42_bins(ctx):
 
     gains = np.linspace(0.5, 1.5, 41 if ctx.full else 21)
     n_steps = N_STEPS
-    d = _bins_data(ctx, gains, n_steps, _seeds(ctx, "sec4.2.bins", 1)[0])
+    d = _bins_data(ctx, gains, n_steps, ctx.seeds("sec4.2.bins", 1)[0])
     sim, limit = d["sim"], d["limit"]
     exact = np.array([exact_mutual_information(c, SIGMA) for c in gains])
     step = float(gains[1] - gains[0])
@@ -346,7 +345,7 @@ def sec42_convergence(ctx):
     gains = (1.0, 1.04, C_MI, 1.1, 1.15) if ctx.full else (1.0, C_MI, 1.15)
     n_chains = 16 if ctx.full else 6
     n_steps, every, tol = 1_000_000, 1000, 0.01
-    seed = _seeds(ctx, "sec4.2.convergence", 1)[0]
+    seed = ctx.seeds("sec4.2.convergence", 1)[0]
 
     def compute():
         s = map_statistics(gains, SIGMA, n_steps, n_chains=n_chains, track_every=every,

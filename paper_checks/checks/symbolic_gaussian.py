@@ -97,7 +97,7 @@ def eq16_binned(ctx):
     # 0.02 bit is the bias plus more than 3.5 sd
     grid = {"c": [c], "sigma": [sigma], "n_steps": [n], "burn_in": [1000], "seed": range(4)}
     res = sweep(binned_run_task, grid, executor="serial", progress=False,
-                rng=int(ctx.rng("eq16.binned-sweep").integers(2**31)))
+                rng=ctx.stream_seed("eq16.binned-sweep"))
     reps = np.asarray(res.to_array("mi"), dtype=float).ravel()
     independent = len(set(reps.tolist())) == len(reps)
     x = simulate_map(c, sigma, 2 * n, burn_in=1000, rng=ctx.rng("eq16.binned"))[:, 0]

@@ -98,7 +98,7 @@ def eq1(ctx):
 
 
 def _SEED(ctx):
-    return int(ctx.rng("arena-trace").integers(2**31))
+    return ctx.stream_seed("arena-trace")
 
 
 @functools.cache

@@ -41,7 +41,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._progress import progress_bar
-from .._rng import learning_streams
+from .._rng import chain_streams
 from .._validation import as_finite_array, check_int, check_memory, check_positive
 from .common import (
     BLOCK,
@@ -227,7 +227,7 @@ def learn_loop(C0: ArrayLike, sigma: float, n_steps: int, *, eps, rule="local", 
     n_steps = check_int("n_steps", n_steps, minimum=1)
     if not isinstance(progress, bool):
         raise ValueError(f"progress must be True or False, got {progress!r}")
-    gens, state = learning_streams(rng, n_chains)
+    gens, state = chain_streams(rng, n_chains)
     if x0 is None:  # uniform on [-1, 1]^2, the same x_0 as simulate_loop for this rng
         x = np.stack([g.uniform(-1.0, 1.0, size=(1, 2))[0] for g in state])
     else:

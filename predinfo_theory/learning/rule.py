@@ -28,7 +28,7 @@ from numpy.typing import ArrayLike
 
 from .. import transfer
 from .._progress import progress_bar
-from .._rng import learning_streams
+from .._rng import chain_streams
 from .._validation import (
     check_finite,
     check_int,
@@ -259,7 +259,7 @@ def learn_map(c0: ArrayLike, sigma: ArrayLike, n_steps: int, *, eps, n_chains=No
     ee = _per_chain("eps", eps, n_chains)
     if np.any(ee <= 0) or np.any(ee > MAX_RATE):
         raise ValueError(f"eps must be > 0 and <= {MAX_RATE:g}, got {eps!r}")
-    gens, state = learning_streams(rng, n_chains)
+    gens, state = chain_streams(rng, n_chains)
     x = (np.array([g.uniform(-1.0, 1.0) for g in state]) if x0 is None
          else _per_chain("x0", x0, n_chains))
     n_steps = check_int("n_steps", n_steps, minimum=1)

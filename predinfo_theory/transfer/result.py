@@ -23,7 +23,7 @@ for.
 
 :func:`broadcast` is the one loop that takes a scalar route over broadcast array inputs.
 
-May import: numpy, :mod:`predinfo_theory._validation`.
+May import: numpy, :mod:`predinfo_theory._validation`, :mod:`predinfo_theory._progress`.
 """
 
 from __future__ import annotations

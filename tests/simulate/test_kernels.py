@@ -166,9 +166,11 @@ def test_learn_map_divergence_in_a_later_block_reports_the_first_step(monkeypatc
         learn_map([1.0, -2.0], 0.1, 1000, eps=[1e-3, 2.0], rng=1, decimate=1,
                   progress=False)
     err = info.value
-    # chain 1 leaves [-10, 10] at step 7, in the second block of 4 steps
-    assert err.chain == 1 and err.step == 7 and not (-10 <= err.value <= 10)
+    # chain 1 leaves [-10, 10] at step 6, in the second block of 4 steps (steps 4-7), and
+    # was inside one step before: the first step out is reported, not the block's end
+    assert err.chain == 1 and err.step == 6 and not (-10 <= err.value <= 10)
     assert err.t[-1] == err.step and err.trace[-1, 1] == err.value
+    assert -10 <= err.trace[-2, 1] <= 10
 
 
 def test_simulators_keep_their_shapes_for_many_gain_shapes():
