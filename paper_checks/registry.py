@@ -194,7 +194,8 @@ class Registry:
 REGISTRY = Registry()
 
 
-def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = "quick",
+def check(check_id: str, *, paper_ref: str | None = None, kind: str = "equation",
+          cost: str = "quick",
           title: str = "", source: str | Path | None = None, requires: tuple[str, ...] = ()):
     """Register ``fn(ctx) -> Outcome`` as the check ``check_id``.
 
@@ -204,8 +205,10 @@ def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = 
         Paper id, e.g. ``"eq10"`` or a sub-check ``"eq10.intermediate"``.  The part before
         the first dot that names an item of :data:`paper_checks.items.ITEMS` decides which
         paper item the check covers.
-    paper_ref : str
-        Where in the paper, e.g. ``"Eq. (10), Sec. 2.3"``.
+    paper_ref : str, optional
+        Where in the paper, e.g. ``"Eq. (10), Sec. 2.3"``; by default the reference of the
+        paper item the check covers (:data:`paper_checks.items.ITEMS`), so a row names its
+        place only where it is narrower or wider than its item's.
     kind : {"equation", "claim", "figure", "extension"}
         ``extension``: a row beyond the paper (counted apart from the paper's items).
     cost : {"quick", "paper"}
@@ -223,6 +226,13 @@ def check(check_id: str, *, paper_ref: str, kind: str = "equation", cost: str = 
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
     cost = mode_of(cost, what="cost")
+    if paper_ref is None:
+        from .items import ITEMS, item_of
+
+        item = item_of(check_id)
+        if item is None:
+            raise ValueError(f"check {check_id!r} covers no paper item: give paper_ref")
+        paper_ref = ITEMS[item].paper_ref
 
     def decorate(fn):
         where = Path(source or inspect.getsourcefile(fn)).resolve()

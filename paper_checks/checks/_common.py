@@ -14,7 +14,7 @@ import numpy as np
 
 from paper_checks.registry import Status
 
-__all__ = ["argmax_refined", "largest_below", "smallest_above", "judged", "evalf_at",
+__all__ = ["argmax_refined", "largest_below", "smallest_above", "corr", "judged", "evalf_at",
            "printed_with_g"]
 
 
@@ -51,6 +51,13 @@ def smallest_above(grid, err, tol) -> float | None:
         return None
     bad = np.flatnonzero(~ok)
     return float(grid[0] if bad.size == 0 else grid[bad[-1] + 1])
+
+
+def corr(a, b) -> float:
+    """Pearson correlation of two equal-length arrays."""
+    a = np.asarray(a, float) - np.mean(a)
+    b = np.asarray(b, float) - np.mean(b)
+    return float((a * b).sum() / np.sqrt((a * a).sum() * (b * b).sum()))
 
 
 def judged(ok: bool, *, consistent: bool = True, met: Status = Status.REPRODUCED,

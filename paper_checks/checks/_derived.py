@@ -84,9 +84,21 @@ def row(pid, claim, **kw) -> Outcome:
 
 
 def derivation_row(d, claim, *, extra_ok=True, extra="", tolerance=EXACT, message="",
-                   values=None, definition=False) -> Outcome:
+                   values=None, definition=False, records=()) -> Outcome:
     """The report row of one Derivation ``d``: status, the printed claim, the computed
-    observation (``extra`` appends measured evidence) and the derivation's note."""
+    observation (``extra`` appends measured evidence) and the derivation's note.
+
+    ``records`` (:class:`paper_checks.records.Record`) are the measured evidence as
+    records: they must all hold (with ``extra_ok``), they are listed after ``extra``, their
+    criteria follow ``tolerance`` and their values go into ``values``."""
+    from paper_checks.records import failing, observed_text, tolerance_text, values_of
+
+    records = list(records)
+    if records:
+        extra_ok = extra_ok and not failing(records)
+        extra = "; ".join(t for t in (extra, observed_text(records)) if t)
+        tolerance = "; ".join(t for t in (tolerance, tolerance_text(records)) if t)
+        values = {**values_of(records), **(values or {})}
     status = status_of(d, extra_ok, definition=definition)
     vals = dict(values or {})
     vals.setdefault("agrees", bool(d.agrees))

@@ -109,7 +109,7 @@ def fig2_explores(ctx):
                 "c_collisions": c_coll})
 
 
-@check("sec4.3.bouncing", paper_ref="Sec. 4.3", kind="claim",
+@check("sec4.3.bouncing", kind="claim",
        title="collisions lead to an immediate switching of the modes")
 def sec43_bouncing(ctx):
     d, sz = _events(ctx)

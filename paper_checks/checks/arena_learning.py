@@ -86,7 +86,7 @@ def sec5_arena(ctx):
                 "h_learned_measured": float(np.mean(d["h"]))})
 
 
-@check("sec5.arena.stationary", paper_ref="Sec. 5", kind="claim")
+@check("sec5.arena.stationary", kind="claim")
 def sec5_arena_stationary(ctx):
     from predinfo_theory import learning_rule_fixed_point
 
@@ -105,7 +105,7 @@ def sec5_arena_stationary(ctx):
                 "contact_fraction": np.asarray(d["contact"]).tolist()})
 
 
-@check("sec5.bifurcation", paper_ref="Sec. 5", kind="claim")
+@check("sec5.bifurcation", kind="claim")
 def sec5_bifurcation(ctx):
     from predinfo_theory import bimodal_onset, learning_rule_fixed_point, mi_maximum
 

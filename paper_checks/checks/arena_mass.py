@@ -217,7 +217,7 @@ _UNDECIDED = ("Inconclusive: at least one mass has its MI peak on the grid's edg
               "(rolling friction instead of Coulomb friction). ")
 
 
-@check("sec4.3.mass_residence", paper_ref="Sec. 4.3", kind="claim")
+@check("sec4.3.mass_residence", kind="claim")
 def sec43_mass_residence(ctx):
     d, sz = _mass_runs(ctx)
     curve, peak, target, on_grid = matched(d["mi"])
@@ -259,7 +259,7 @@ def sec43_mass_residence(ctx):
                 "censored_fraction": cens.tolist(), "ratio": ratio, "decided": decided})
 
 
-@check("sec4.3.mass_decay", paper_ref="Sec. 4.3", kind="claim")
+@check("sec4.3.mass_decay", kind="claim")
 def sec43_mass_decay(ctx):
     d, sz = _mass_runs(ctx)
     curve, peak, target, on_grid = matched(d["mi"])

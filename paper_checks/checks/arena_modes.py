@@ -20,7 +20,7 @@ STAY = 0.5  # "stays for the rest of the sampling time": most rotating time in t
 ROTATES = 0.05  # a gain counts only where the robot rotates at least this fraction of time
 
 
-@check("sec4.3.stays", paper_ref="Sec. 4.3", kind="claim",
+@check("sec4.3.stays", kind="claim",
        title="once in a rotational mode the robot stays in it for the rest of the run")
 def sec43_stays(ctx):
     d, sz = M._mass_runs(ctx)

@@ -291,7 +291,7 @@ def _mixture_tv(c, sigma):
     return 0.5 * float(np.sum(d.weights * np.abs(d.values - mix)))
 
 
-@check("A.3.far_from_bp", paper_ref="App. A.3", kind="claim",
+@check("A.3.far_from_bp", kind="claim",
        title="the stated range: 'sufficiently far from the bifurcation point' the density is "
              "two Gaussians of negligible overlap")
 def a3_far_from_bp(ctx):

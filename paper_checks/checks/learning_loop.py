@@ -50,7 +50,7 @@ def _running(ctx):
     return ctx.cached("eq30.running_rule", compute)
 
 
-@check("eq30.running_rule", paper_ref="Eq. (30), Sec. 5", kind="claim")
+@check("eq30.running_rule", kind="claim")
 def eq30_running_rule(ctx):
     from predinfo_theory import learning_rule_fixed_point
 
@@ -178,7 +178,7 @@ def sigma_from(d):
     return None if a is None or b is None else max(a, b)
 
 
-@check("sec5.vicinity", paper_ref="Sec. 5", kind="claim")
+@check("sec5.vicinity", kind="claim")
 def sec5_vicinity(ctx):
     d = _vicinity(ctx)
     gap, loss, near = _near(d)
@@ -227,7 +227,7 @@ def sec5_vicinity(ctx):
                 "near_at_paper_sigma": here})
 
 
-@check("sec5.vicinity.moderate", paper_ref="Sec. 5", kind="claim")
+@check("sec5.vicinity.moderate", kind="claim")
 def sec5_vicinity_moderate(ctx):
     d = _vicinity(ctx)
     gap, loss, near = _near(d)
@@ -252,7 +252,7 @@ def sec5_vicinity_moderate(ctx):
                 "sigma_from": s_interp})
 
 
-@check("sec5.small_noise", paper_ref="Sec. 5", kind="claim")
+@check("sec5.small_noise", kind="claim")
 def sec5_small_noise(ctx):
     from predinfo_theory import learning_rule_fixed_point
 

@@ -50,7 +50,7 @@ def _fmt(x, digits=3):
     return f"{x:.{digits}g}"
 
 
-@check("eq25.exact", paper_ref="Eq. (25), Sec. 3.3", kind="equation", cost="fast",
+@check("eq25.exact", kind="equation", cost="fast",
        title="unimodal MI -1/2 log2(1 - c^2) vs the exact MI of the tanh map")
 def eq25_exact(ctx):
     cs = np.linspace(0.05, 0.98, 32)
@@ -254,7 +254,7 @@ def eq28_validity(ctx):
                 "c_within_0.1bit": {str(s): w["c_within_0.1bit"] for s, w in stats.items()}})
 
 
-@check("eq33.exact", paper_ref="Eq. (33), App. A.3", kind="equation", cost="fast",
+@check("eq33.exact", kind="equation", cost="fast",
        title="near-BP law I = -ln(delta)/(2 ln 2) vs the exact MI")
 def eq33_exact(ctx):
     deltas = np.logspace(-3, -0.3, 28)
@@ -304,7 +304,7 @@ def eq33_exact(ctx):
     )
 
 
-@check("A.3.exact_large_c", paper_ref="App. A.3", kind="equation", cost="fast",
+@check("A.3.exact_large_c", kind="equation", cost="fast",
        title="large-c law I = 1 + 8 c^2 e^{-4c} / ln 2 vs the exact MI")
 def a3_exact_large_c(ctx):
     cs = np.linspace(1.5, 4.0, 11)

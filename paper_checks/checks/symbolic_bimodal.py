@@ -60,7 +60,7 @@ register((
 
 
 # ------------------------------------------------------------------ eq 24
-@check("eq24", paper_ref="Eq. (24), Sec. 3.3")
+@check("eq24")
 def eq24(ctx):
     from predinfo_theory.dynamics import linear_gain, stable_fixed_point
 
@@ -74,7 +74,7 @@ def eq24(ctx):
 
 
 # ------------------------------------------------------------------ App. A.3
-@check("A.3.density", paper_ref="App. A.3")
+@check("A.3.density")
 def a3_density(ctx):
     return _row(
         "A.3.density", "p(x) = (p+ + p-)/2, p+-(x) = sqrt((1-L^2)/(2 pi sigma^2)) "
@@ -83,7 +83,7 @@ def a3_density(ctx):
                         for k, m in _derive("A.3.density").steps.items()))
 
 
-@check("A.3.mixture_entropy", paper_ref="App. A.3")
+@check("A.3.mixture_entropy")
 def a3_mixture_entropy(ctx):
     d = _derive("A.3.mixture_entropy")
     seps = np.array([0.5, 1, 2, 3, 4, 5, 6, 8, 10, 12], dtype=float)   # 2a = separation / sd
@@ -111,7 +111,7 @@ def a3_mixture_entropy(ctx):
                 "bound_bits": bound, "sep_gap_below_0.01": r01, "sep_gap_below_0.001": r001})
 
 
-@check("A.3.line2", paper_ref="App. A.3")
+@check("A.3.line2")
 def a3_line2(ctx):
     d = _derive("A.3.line2")
     v, ip, lhs = _line_numbers()
@@ -127,7 +127,7 @@ def a3_line2(ctx):
         values={"lhs": lhs, "one_minus_int": 1 - ip, "printed": 1 + ip, "error_bits": size})
 
 
-@check("A.3.line3", paper_ref="App. A.3")
+@check("A.3.line3")
 def a3_line3(ctx):
     d = _derive("A.3.line3")
     gain, sigma = 0.5, SIGMA
@@ -157,7 +157,7 @@ def _zero_str(expr, target):
     return sp.simplify(expr - sp.sympify(target, locals={"L": L})) == 0
 
 
-@check("A.3.joint", paper_ref="App. A.3")
+@check("A.3.joint")
 def a3_joint(ctx):
     d = _derive("A.3.joint")
     gain = 0.5
@@ -256,7 +256,7 @@ def eq33_gain(ctx):
         values={"delta": ds, "second_coefficient_measured": c2, "remainder_scale": err})
 
 
-@check("eq33.error", paper_ref="Eq. (33), App. A.3")
+@check("eq33.error")
 def eq33_error(ctx):
     from predinfo_theory.closed_form import mi_bimodal
     from predinfo_theory.dynamics import linear_gain
@@ -316,7 +316,7 @@ def _large_c_row(d, rel, pred, *, claim, head, what, pred_text, of="", note=""):
                                        "rel_err_at_1.5": float(rel[0])})
 
 
-@check("A.3.large_c_gain", paper_ref="App. A.3")
+@check("A.3.large_c_gain")
 def a3_large_c_gain(ctx):
     d = _derive("A.3.large_c_gain")
     cs, _, rel, _ = _large_c_errors()
@@ -327,7 +327,7 @@ def a3_large_c_gain(ctx):
         what="4c e^{-2c} vs exact L", pred_text="-(4c-2)e^{-2c}")
 
 
-@check("A.3.large_c_mi", paper_ref="App. A.3")
+@check("A.3.large_c_mi")
 def a3_large_c_mi(ctx):
     d = _derive("A.3.large_c_mi")
     cs, _, _, rel = _large_c_errors()
@@ -342,7 +342,7 @@ def a3_large_c_mi(ctx):
 
 
 # ------------------------------------------------------------------ eqs 27-28
-@check("eq27", paper_ref="Eq. (27), Sec. 3.3")
+@check("eq27")
 def eq27(ctx):
     z = np.concatenate([-np.logspace(-6, 2, 200), np.logspace(-6, 2, 200)])
     gam = np.tanh(z) / z
@@ -353,7 +353,7 @@ def eq27(ctx):
         extra=f"grid check 0 < gamma < 1 on 1e-6 <= |z| <= 100: {ok}")
 
 
-@check("eq27.meanfield", paper_ref="Eq. (27), Sec. 3.3")
+@check("eq27.meanfield")
 def eq27_meanfield(ctx):
     from numpy.polynomial.hermite_e import hermegauss
 

@@ -70,7 +70,7 @@ def eq13(ctx):
                           tolerance="exact (sympy), 0 < c < 1 via w = 1 - c^2 > 0")
 
 
-@check("eq15", paper_ref="Eq. (15), Sec. 3.1")
+@check("eq15")
 def eq15(ctx):
     d = derive("eq15")
     return derivation_row(
@@ -208,7 +208,7 @@ def eq32(ctx):
                           values={"max_abs_diff_bits": worst})
 
 
-@check("A.1", paper_ref="App. A.1")
+@check("A.1")
 def a1(ctx):
     d = derive("A.1")
     return derivation_row(d, "full predictive information = one-step MI (Markov)",
@@ -216,7 +216,7 @@ def a1(ctx):
                                 "(Schur, n = 2..4)")
 
 
-@check("A.1.numeric", paper_ref="App. A.1")
+@check("A.1.numeric")
 def a1_numeric(ctx):
     from predinfo_theory.closed_form import mi_gaussian
     from predinfo_theory.quadrature import block_mi
@@ -233,7 +233,7 @@ def a1_numeric(ctx):
                           tolerance="1e-12 bits", values={"max_abs_diff_bits": worst})
 
 
-@check("A.2.joint_entropy", paper_ref="App. A.2")
+@check("A.2.joint_entropy")
 def a2_joint(ctx):
     from predinfo_theory.quadrature import linear_channel_expectation as E
     from predinfo_theory.quadrature import linear_channel_log_densities
@@ -258,7 +258,7 @@ def a2_joint(ctx):
                 "error_bits": size})
 
 
-@check("A.2.mi", paper_ref="App. A.2")
+@check("A.2.mi")
 def a2_mi(ctx):
     d = derive("A.2.mi")
     return derivation_row(d, "I = 2H(X) - H(X,S) = -1/2 log2(1-c^2)",

@@ -54,7 +54,7 @@ register((
 ), source=__file__, tolerance=EXACT)
 
 
-@check("A.4.total_derivative", paper_ref="App. A.4", kind="claim")
+@check("A.4.total_derivative", kind="claim")
 def a4_total(ctx):
     from predinfo_theory.closed_form import numeric
     from predinfo_theory.dynamics import linear_gain
@@ -100,7 +100,7 @@ def a4_total(ctx):
         values={"max_total_dLdc": float(vals.max()), "fd_err": fd_err, "ascent_ends": ends})
 
 
-@check("eq29", paper_ref="Eq. (29), Sec. 5", kind="equation")
+@check("eq29", kind="equation")
 def eq29(ctx):
     from predinfo_theory import exact_mutual_information
     from predinfo_theory.learning import exact_gradient_ascent
@@ -123,7 +123,7 @@ def eq29(ctx):
                 values={"code_rel_diff": worst})
 
 
-@check("eq34", paper_ref="Eq. (34), App. A.4", kind="equation")
+@check("eq34", kind="equation")
 def eq34(ctx):
     from predinfo_theory.quadrature import block_mi
 
@@ -155,7 +155,7 @@ def eq34(ctx):
                 values={"absorbed_constant": 1 / math.log(2), "numeric_err": worst})
 
 
-@check("eq30", paper_ref="Eq. (30), Sec. 5", kind="equation")
+@check("eq30", kind="equation")
 def eq30(ctx):
     from predinfo_theory import learn_map
 
@@ -170,7 +170,7 @@ def eq30(ctx):
                 tolerance=EXACT + "; code 1e-14", values={"code_diff": worst})
 
 
-@check("eq30.stationary", paper_ref="Eq. (30), Sec. 5", kind="equation")
+@check("eq30.stationary", kind="equation")
 def eq30_stationary(ctx):
     import mpmath as mp
     from scipy.optimize import fsolve
@@ -202,7 +202,7 @@ def eq30_stationary(ctx):
                 "package_diff": float(d_pkg)})
 
 
-@check("eq30.anti_hebbian", paper_ref="Eq. (30), Sec. 5", kind="claim")
+@check("eq30.anti_hebbian", kind="claim")
 def eq30_anti_hebbian(ctx):
     from predinfo_theory import learn_map, simulate_map
     from predinfo_theory.closed_form import numeric

@@ -74,7 +74,7 @@ def _same_xi(cases, step, reference, sigma=SIGMA):
     return worst_part, worst_xi
 
 
-@check("eq1", paper_ref="Eq. (1), Sec. 2.1")
+@check("eq1")
 def eq1(ctx):
     errs, odd = [], []
     for C, xv in _cases(ctx, "eq1"):
@@ -136,7 +136,7 @@ def _arena_trace(seed: int, c: float = C_MI, n_steps: int = 600, n_chains: int =
     return y, x, contact, float(np.max(np.abs(xh - x)))
 
 
-@check("eq2", paper_ref="Eq. (2), Sec. 2.1")
+@check("eq2")
 def eq2(ctx):
     cv = C_MI
     _, x, _, worst = _arena_trace(_SEED(ctx), cv)
@@ -149,7 +149,7 @@ def eq2(ctx):
                 values={"arena_vs_printed": worst})
 
 
-@check("eq5.arena", paper_ref="Eq. (5), Sec. 2.2")
+@check("eq5.arena")
 def eq5_arena(ctx):
     sigma, (y, x, contact, _) = SIGMA, _arena_trace(_SEED(ctx))  # the run's sensor noise
     res = x[1:] - y[:-1]                        # xi = x_{t+1} - a y_t with a = 1
@@ -170,7 +170,7 @@ def eq5_arena(ctx):
         values={"free_fraction": free_frac, "mean_over_sigma": m, "sd_over_sigma": sd})
 
 
-@check("eq3", paper_ref="Eq. (3), Sec. 2.1")
+@check("eq3")
 def eq3(ctx):
     from predinfo_theory import arena
 
@@ -204,7 +204,7 @@ def _map_error(ctx, pid, c=C_MI, sigma=SIGMA, n=40_000):
             len(e))
 
 
-@check("eq4", paper_ref="Eq. (4), Sec. 2.2")
+@check("eq4")
 def eq4(ctx):
     m, sd, r1, rx, n = _map_error(ctx, "eq4")
     tol = 5 / np.sqrt(n)  # 5 standard errors of a mean / correlation of n white values
@@ -217,7 +217,7 @@ def eq4(ctx):
                 values={"mean_over_sigma": m, "sd_over_sigma": sd, "lag1": r1, "corr_x": rx})
 
 
-@check("eq5", paper_ref="Eq. (5), Sec. 2.2")
+@check("eq5")
 def eq5(ctx):
     xs = simulate_map(1.3, 0.0, 200, x0=0.3)[:, 0]
     worst = float(np.max(np.abs(xs[1:] - np.tanh(1.3 * xs[:-1]))))
@@ -230,7 +230,7 @@ def eq5(ctx):
                           "implementations)")
 
 
-@check("eq6", paper_ref="Eq. (6), Sec. 2.2")
+@check("eq6")
 def eq6(ctx):
     worst_psi, worst_xi = _same_xi(((0.9, 0.4), (C_MI, -0.8), (2.0, 0.05)), _map_step,
                                    lambda cv, x0: float(np.tanh(cv * x0)))
@@ -243,7 +243,7 @@ def eq6(ctx):
                 values={"psi_err": worst_psi, "xi_linearity": worst_xi})
 
 
-@check("eq7", paper_ref="Eq. (7), Sec. 2.2")
+@check("eq7")
 def eq7(ctx):
     Gp = paper.parse("eq7")
     worst = _worst_case(ctx, "eq7", lambda C, xv: _loop_step(C, xv, 0.0, 0)
@@ -254,7 +254,7 @@ def eq7(ctx):
                       f"(C, x): max |diff| {worst:.1e}", values={"max_abs": worst})
 
 
-@check("eq8", paper_ref="Eq. (8), Sec. 2.2")
+@check("eq8")
 def eq8(ctx):
     worst_g, worst_xi = _same_xi(_cases(ctx, "eq8"), _loop_step, _printed_K_numeric)
     ok = worst_g < 1e-12 and worst_xi < 1e-12
@@ -292,7 +292,7 @@ def _grid():
     return np.concatenate([np.linspace(-3, 1, 41), 1 + np.geomspace(1e-9, 4, 60)])
 
 
-@check("eq9", paper_ref="Eq. (9), Sec. 2.3")
+@check("eq9")
 def eq9(ctx):
     from predinfo_theory.dynamics import fixed_points
 
@@ -310,7 +310,7 @@ def eq9(ctx):
                 values={"max_residual": worst, "n_c": len(cs)})
 
 
-@check("eq9.stability", paper_ref="Eq. (9), Sec. 2.3")
+@check("eq9.stability")
 def eq9_stability(ctx):
     from predinfo_theory.dynamics import fixed_points, is_stable, linear_gain
 
@@ -329,7 +329,7 @@ def eq9_stability(ctx):
                 values={"L_min": float(L.min()), "L_max": float(L.max())})
 
 
-@check("eq10", paper_ref="Eq. (10), Sec. 2.3")
+@check("eq10")
 def eq10(ctx):
     from predinfo_theory.dynamics import eq10_error
 

@@ -47,7 +47,7 @@ def eq10_intermediate(ctx):
                            "literal_root_over_eq10": float(ratio) if shown else None})
 
 
-@check("eq10.error", paper_ref="Eq. (10), Sec. 2.3")
+@check("eq10.error")
 def eq10_error_row(ctx):
     from scipy.optimize import brentq
 
