@@ -15,7 +15,7 @@ than one boolean.
     >>> r.holds, r.render()
     (True, 'var/theory - 1 = 0.0012 (|.| < 0.004)')
 
-May import: the standard library, :mod:`paper_checks.registry`.
+May import: the standard library, numpy, :mod:`paper_checks.registry`.
 """
 
 from __future__ import annotations
@@ -23,6 +23,8 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Iterable
+
+import numpy as np
 
 from .registry import Outcome, Status
 
@@ -32,6 +34,9 @@ __all__ = ["CRITERIA", "Record", "failing", "measured", "observed_text", "tolera
 #: the criteria a record can be judged by: text in the report, and the test
 CRITERIA = {
     "abs<": ("|.| <", lambda v, lim: abs(v) < lim),
+    "abs<=": ("|.| <=", lambda v, lim: abs(v) <= lim),
+    "abs>": ("|.| >", lambda v, lim: abs(v) > lim),
+    "==": ("==", lambda v, lim: v == lim),
     "<": ("<", lambda v, lim: v < lim),
     "<=": ("<=", lambda v, lim: v <= lim),
     ">": (">", lambda v, lim: v > lim),
@@ -49,9 +54,10 @@ class Record:
     ----------
     name : str
         What was measured, as the report shows it (``"var/theory - 1"``).
-    value : float, int or bool
-        The measured value.
-    criterion : {"abs<", "<", "<=", ">", ">=", "in", "true"} or None
+    value : float, int, bool or None
+        The measured value (``None``: not found, e.g. no crossing on a grid; a judged
+        ``None`` or NaN never holds).
+    criterion : {"abs<", "abs<=", "abs>", "<", "<=", ">", ">=", "==", "in", "true"} or None
         How it is judged against ``limit`` (``"in"``: ``limit = (lo, hi)``, inclusive;
         ``"true"``: the value itself, no limit); ``None``: reported, not judged.
     limit : float or (float, float), optional
@@ -65,6 +71,8 @@ class Record:
     fmt : str
         Format of the value and the limit (default ``".4g"``; a ``+`` sign flag is
         dropped for the limit).
+    limit_fmt : str, optional
+        Format of the limit where it differs from the value's.
     group : str
         Records of one group are listed together (``"c=0.3: a = ..., b = ..."``): the
         set-up they share, said once.
@@ -79,6 +87,7 @@ class Record:
     key: str | None = None
     fmt: str = ".4g"
     group: str = ""
+    limit_fmt: str | None = None
 
     def __post_init__(self):
         if self.criterion is not None and self.criterion not in CRITERIA:
@@ -106,15 +115,17 @@ class Record:
         if self.criterion is None:
             return None
         v = self.value
-        if isinstance(v, float) and math.isnan(v):
+        if v is None or (isinstance(v, float) and math.isnan(v)):
             return False
         return bool(CRITERIA[self.criterion][1](v, self.limit))
 
-    def _num(self, v, *, limit: bool = False) -> str:
-        if isinstance(v, bool | str):
-            return str(v)
-        fmt = self.fmt.replace("+", "") if limit else self.fmt
-        return f"{v:{fmt}}{self.unit}"
+    def _num(self, v, *, limit: bool = False, unit: bool = True) -> str:
+        if v is None:
+            return "none"
+        if isinstance(v, bool | str | np.bool_):
+            return str(bool(v)) if isinstance(v, np.bool_) else str(v)
+        fmt = (self.limit_fmt or self.fmt.replace("+", "")) if limit else self.fmt
+        return f"{v:{fmt}}{self.unit if unit else ''}"
 
     def bound_text(self) -> str:
         """The criterion as text, e.g. ``"|.| < 0.004"`` (``""`` if not judged)."""
@@ -125,18 +136,19 @@ class Record:
             return "must hold"
         if self.criterion == "in":
             lo, hi = self.limit
-            return f"in [{self._num(lo, limit=True)}, {self._num(hi, limit=True)}]"
+            return (f"in [{self._num(lo, limit=True, unit=False)}, "
+                    f"{self._num(hi, limit=True)}]")
         return f"{word} {self._num(self.limit, limit=True)}"
 
     def render(self) -> str:
-        """``name = value (criterion limit)``, ``FAILS`` appended where it does not hold
+        """``name = value (criterion limit)``, ``NOT MET`` appended where it does not hold
         (the basis of the limit is said once, in the row's tolerance)."""
         bound = self.bound_text()
         text = f"{self.name} = {self._num(self.value)}"
         if bound:
             text += f" ({bound})"
         if self.holds is False:
-            text += " FAILS"
+            text += " NOT MET"
         return text
 
 
@@ -181,7 +193,9 @@ def values_of(records: Iterable[Record]) -> dict:
         if k in out:
             raise ValueError(f"two records have the key {k!r}: give them distinct keys")
         v = r.value
-        out[k] = v if isinstance(v, bool | int | str) else float(v)
+        if isinstance(v, np.bool_):
+            v = bool(v)
+        out[k] = v if v is None or isinstance(v, bool | int | str) else float(v)
     return out
 
 

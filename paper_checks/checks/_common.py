@@ -12,9 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from paper_checks.registry import Status
-
-__all__ = ["argmax_refined", "largest_below", "smallest_above", "corr", "judged", "evalf_at",
+__all__ = ["argmax_refined", "largest_below", "smallest_above", "corr", "evalf_at",
            "printed_with_g"]
 
 
@@ -58,23 +56,6 @@ def corr(a, b) -> float:
     a = np.asarray(a, float) - np.mean(a)
     b = np.asarray(b, float) - np.mean(b)
     return float((a * b).sum() / np.sqrt((a * a).sum() * (b * b).sum()))
-
-
-def judged(ok: bool, *, consistent: bool = True, met: Status = Status.REPRODUCED,
-           decided: bool = True) -> Status:
-    """The status of a claim of the paper judged against a stated criterion.
-
-    ``met`` (``reproduced``, or ``approximation`` for a stated range of validity) where the
-    criterion holds, ``not-reproduced`` where it does not, ``inconclusive`` where the data
-    do not decide it (``decided`` false: too short a run, regimes not comparable; the row
-    must say why and what would decide it); ``failed`` whatever ``ok`` is if the library
-    is not ``consistent`` (its own routes to the measured numbers disagree).
-    """
-    if not consistent:
-        return Status.FAILED
-    if not decided:
-        return Status.INCONCLUSIVE
-    return met if ok else Status.NOT_REPRODUCED
 
 
 def evalf_at(expr, *, digits: int = 30, **values):

@@ -15,8 +15,8 @@ a derivation and nothing else is a :class:`DerivationCheck` of a module's table,
 by :func:`register`.  A derivation is run by the one
 :func:`predinfo_theory.derivations.derive`.
 
-May import: :mod:`paper_checks` (the registry's names), :mod:`predinfo_theory.paper`,
-:mod:`predinfo_theory.derivations`.
+May import: :mod:`paper_checks` (the registry's names and :mod:`paper_checks.records`),
+:mod:`predinfo_theory.paper`, :mod:`predinfo_theory.derivations`.
 """
 
 from __future__ import annotations
@@ -110,14 +110,26 @@ def derivation_row(d, claim, *, extra_ok=True, extra="", tolerance=EXACT, messag
                    values=vals)
 
 
-def measured_row(d, ok, status, *, claim, observed, tolerance, values, message=None) -> Outcome:
-    """The report row of Derivation ``d`` whose evidence is measured: ``observed`` states
-    the measurement (not the comparison with the printed form), the status is ``status`` if
-    the derivation agrees and the measured criterion ``ok`` holds, else ``failed``; the
-    message is the derivation's note unless ``message`` is given."""
-    return Outcome(status if d.agrees and ok else Status.FAILED, claim=claim,
-                   observed=observed, tolerance=tolerance,
-                   message=d.note if message is None else message, values=values)
+def agrees(d):
+    """Derivation ``d``'s agreement with its transcription, as a record that must hold."""
+    from paper_checks.records import Record
+
+    return Record("derivation agrees with the transcription", bool(d.agrees), "true",
+                  key="agrees")
+
+
+def measured_row(d, records, status: Status, *, claim: str, message: str | None = None,
+                 **kw) -> Outcome:
+    """The report row of Derivation ``d`` whose evidence is measured (the error of an
+    approximation, a claim checked on grids), built from ``records``
+    (:func:`paper_checks.records.measured`): ``status`` if every record holds and the
+    derivation agrees with its transcription (:func:`agrees`, listed last), else
+    ``failed``; the message is the derivation's note unless ``message`` is given; ``kw``
+    (``preface``, ``tolerance``, ``values``) go to ``measured``."""
+    from paper_checks.records import measured
+
+    return measured([*records, agrees(d)], claim=claim, met=status, unmet=Status.FAILED,
+                    message=d.note if message is None else message, **kw)
 
 
 @dataclasses.dataclass(frozen=True)

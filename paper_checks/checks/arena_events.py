@@ -16,12 +16,14 @@ May import: numpy, :mod:`predinfo_theory`, :mod:`paper_checks`,
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
-from paper_checks import Outcome, check
+from paper_checks import Status, check
 from paper_checks.checks import _arena_sweep as S
 from paper_checks.checks._common import argmax_refined
-from paper_checks.checks._common import judged as _judged
+from paper_checks.records import Record, measured, tolerance_text
 
 GAINS = (0.9, 1.0, 1.05, 1.075, 1.1, 1.15, 1.2)
 QUICK = dict(n_steps=12_000, n_chains=2)
@@ -91,22 +93,27 @@ def fig2_explores(ctx):
     dist, coll = d["distance"].mean(axis=1), d["collisions"].mean(axis=1)
     c_dist = argmax_refined(g, dist)
     c_coll = argmax_refined(g, coll)
-    ok = abs(c_dist - c0) <= NEAR and abs(c_coll - c0) <= NEAR
-    rows = "; ".join(f"c={c:g}: {v:.2f} m/s, {k:.3f} collisions/s, contact {100 * f:.0f} %"
-                     for c, v, k, f in zip(g, dist, coll, d["contact"].mean(axis=1),
-                                           strict=True))
-    return Outcome(
-        _judged(ok),
+    near = f"both argmaxes (parabola-refined) within {NEAR} of {c0}"
+    records = [Record("distance per time peaks at c", c_dist, "in", (c0 - NEAR, c0 + NEAR),
+                      fmt=".3f", basis=near, key="c_distance"),
+               Record("collisions per time peak at c", c_coll, "in", (c0 - NEAR, c0 + NEAR),
+                      fmt=".3f", basis=near, key="c_collisions")]
+    for c, v, k, f in zip(g, dist, coll, d["contact"].mean(axis=1), strict=True):
+        R = functools.partial(Record, group=f"c={c:g}")
+        records += [R("distance", float(v), unit=" m/s", fmt=".2f", key=f"distance_per_s_c{c:g}"),
+                    R("collisions", float(k), unit="/s", fmt=".3f",
+                      key=f"collisions_per_s_c{c:g}"),
+                    R("time in contact", float(f), fmt=".0%", key=f"contact_fraction_c{c:g}")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim=f"at c ~ {c0} the robot covers the largest distances while keeping maximum "
               "contact with the walls and obstacles",
-        observed=(f"{_size(sz)}: {rows}; distance per time peaks at c = {c_dist:.3f}, "
-                  f"collisions per time at c = {c_coll:.3f}"),
-        tolerance=f"both argmaxes (parabola-refined) within {NEAR} of {c0}; contact = "
-                  "collisions (contact onsets) per second, since the contact fraction peaks "
-                  "in deadlock",
+        preface=f"{_size(sz)}, means over robots",
+        tolerance=tolerance_text(records) + "; contact = collisions (contact onsets) per "
+                                            "second, since the contact fraction peaks in "
+                                            "deadlock",
         values={"gains": list(GAINS), "distance_per_s": dist.tolist(),
-                "collisions_per_s": coll.tolist(), "c_distance": c_dist,
-                "c_collisions": c_coll})
+                "collisions_per_s": coll.tolist()})
 
 
 @check("sec4.3.bouncing", kind="claim",
@@ -121,24 +128,38 @@ def sec43_bouncing(ctx):
     b = base[sel].mean(axis=1)
     ratio = a / np.where(b > 0, b, np.nan)
     decided = int(sel.sum()) >= 2
-    ok = decided and bool(np.all(np.nan_to_num(ratio, nan=0.0) >= RATIO))
-    rows = "; ".join(f"c={c:g}: P(switch within {K * DECIMATE * 0.01:g} s | collision) = "
-                     f"{x:.2f} vs {y:.2f} at any time (x{r:.1f})"
-                     for c, x, y, r in zip(g[sel], a, b, ratio, strict=True))
-    return Outcome(
-        _judged(ok, decided=decided),
+    window = f"{K * DECIMATE * 0.01:g} s"
+    bounce = (f"at every gain c >= 1 with >= {MIN_COLLISIONS} collisions per robot, "
+              f"P(mode switch within {K} records | contact onset) / P(mode switch within {K} "
+              "records) at any record")
+    records, judged = [], iter(zip(a, b, ratio, strict=True))
+    for c, n, s in zip(g, n_coll, sel, strict=True):
+        if c < 1.0 - 1e-9:
+            continue
+        R = functools.partial(Record, group=f"c={c:g}", fmt=".2f")
+        records.append(R("collisions per robot", float(n), fmt=".0f",
+                         key=f"collisions_per_robot_c{c:g}"))
+        if s:
+            x, y, r = next(judged)
+            # a NaN ratio (no switch at all) never holds, as 0 would not
+            records += [R(f"P(switch within {window} | collision)", float(x),
+                          key=f"p_after_c{c:g}"),
+                        R(f"P(switch within {window}) at any time", float(y),
+                          key=f"p_any_c{c:g}"),
+                        R("ratio", float(r), ">=", RATIO, fmt=".1f", basis=bounce,
+                          key=f"ratio_c{c:g}")]
+    records.append(Record(f"gains c >= 1 with >= {MIN_COLLISIONS} collisions per robot",
+                          int(sel.sum()), ">=", 2, key="n_judged_gains",
+                          basis="at least two such gains, else inconclusive"))
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, decided=decided,
         claim="collisions lead to an immediate switching of the modes ('controlled "
               "bouncing')",
-        observed=f"{_size(sz)}: {rows}; collisions per robot at c >= 1: "
-                 + ", ".join(f"c={c:g}: {n:.0f}" for c, n in zip(g, n_coll, strict=True)
-                             if c >= 1.0 - 1e-9),
+        preface=f"{_size(sz)}, gains c >= 1",
+        tolerance=tolerance_text(records) + f"; mode from the wheel rates smoothed over "
+                                            f"{SMOOTH * DECIMATE} steps, beyond {LEVEL}",
         message=("Inconclusive: fewer than two gains c >= 1 with at least "
                  f"{MIN_COLLISIONS} collisions per robot; what would decide it: longer runs. "
                  if not decided else ""),
-        tolerance=f"at every gain c >= 1 with >= {MIN_COLLISIONS} collisions per robot (at "
-                  f"least two such gains, else inconclusive): P(mode switch within {K} records "
-                  f"| contact onset) >= {RATIO} x P(mode switch within {K} records) at any "
-                  f"record; mode from the wheel rates smoothed over {SMOOTH * DECIMATE} steps, "
-                  f"beyond {LEVEL}",
         values={"gains": g[sel].tolist(), "p_after": a.tolist(), "p_any": b.tolist(),
                 "ratio": ratio.tolist()})

@@ -11,13 +11,14 @@ traction, frictionless impulse contacts), so a shifted optimum is a finding
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
 
-from paper_checks import Outcome, Status, check
+from paper_checks import Status, check
 from paper_checks.checks import _arena_sweep as S
-from paper_checks.checks._common import judged as _judged
+from paper_checks.checks._arena_plots import plot_fig3
 from paper_checks.plotting import (
     draw_arena,
     draw_grid,
@@ -26,6 +27,7 @@ from paper_checks.plotting import (
     pyplot,
     savefig,
 )
+from paper_checks.records import Record, failing, measured, tolerance_text
 from predinfo_theory import paper
 
 # the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
@@ -36,6 +38,8 @@ N_BINS = paper.value("n_bins")  # the MI's bins, Sec. 4.2
 ROUNDING = 0.005  # the paper prints c = 1.07: two decimals
 AGREE_BIT = 0.05  # "nice agreement": |experiment - model| below the peak, plus 3 SE
 SHARP_BIT = 0.5  # a "sharp" maximum rises this much above both ends of [0.7, 1.4]
+STUCK = 0.2  # Fig. 4's c = 1.15 "caught in deadlocks": blocked more than this of the time
+N_BOXES = 16  # the boxes of the lpzrobots layout (ode_robots/simulations/entropy/main.cpp)
 
 
 # ------------------------------------------------------------------------------ Fig. 2
@@ -59,102 +63,64 @@ def fig2_arena(ctx):
     savefig(fig, path)
     hw, hh, t = arena.half_width, arena.half_height, arena.wall_thickness
     th = float(world.pose[0][2])
-    n_box, fits = len(arena.boxes), clearance > extent
-    ok = n_box == 16 and fits
-    return Outcome(
-        Status.DEFINITION if ok else Status.FAILED,
+    records = [
+        Record("boxes", len(arena.boxes), "in", (N_BOXES, N_BOXES), fmt="d", key="n_boxes",
+               basis="the boxes of the lpzrobots layout, as read from its source "
+                     "ode_robots/simulations/entropy/main.cpp"),
+        Record("robot heading", th, unit=" rad", fmt=".2f", key="heading"),
+        Record("start clearance", clearance, ">", extent, fmt=".3f", key="clearance",
+               basis="the robot's extent (bounding radius + centre-of-mass offset): a start "
+                     "clear of every obstacle for any heading")]
+    return measured(
+        records, met=Status.DEFINITION, unmet=Status.FAILED,
         claim="a blind two-wheel robot in a rectangular walled arena with several obstacles, "
               "at its start (Fig. 2)",
-        observed=(f"arena {2 * hw:g} x {2 * hh:g} (walls {t:g}), {n_box} boxes "
-                  f"({'the 16 of' if n_box == 16 else 'NOT the 16 of'} the lpzrobots layout); "
-                  f"robot at ({arena.start[0]:g}, {arena.start[1]:g}), heading {th:.2f} rad; "
-                  f"start clearance {clearance:.3f} {'>' if fits else '<='} robot extent "
-                  f"{extent:.3f} ({'every heading fits' if fits else 'the start collides'}). "
-                  f"{p.describe()}"),
-        tolerance="16 boxes as read from the lpzrobots source (ode_robots/simulations/entropy/"
-                  "main.cpp) and a start clear of "
-                  "every obstacle for any heading; grid lines: the 10 x 10 cells of the "
-                  "spatial entropy",
+        preface=(f"arena {2 * hw:g} x {2 * hh:g} (walls {t:g}), robot at ({arena.start[0]:g}, "
+                 f"{arena.start[1]:g}); {p.describe()}"),
+        tolerance=tolerance_text(records) + "; grid lines: the 10 x 10 cells of the spatial "
+                                            "entropy",
         message="A modelling choice (the paper's arena is ODE's): the row checks that the code "
                 "builds the layout of that lpzrobots source.  Departures: 2-D (no tumbling), "
                 "body box as a "
                 "capsule (corner error 0.056), wheels carry 85.6 % of the weight (rear skid), "
                 "frictionless contacts.",
-        artefacts=(rel,), values={"clearance": clearance, "heading": th, "n_boxes": n_box})
+        artefacts=(rel,))
 
 
 # ------------------------------------------------------------------------------ Fig. 3
-def _plot_fig3(path, d, exact, size_text):
-    plt = pyplot()
-    gains = d["gains"]
-    fig, axes = plt.subplots(3, 1, figsize=(7, 10), sharex=True,
-                             gridspec_kw={"height_ratios": [3, 2, 2]})
-    ax = axes[0]
-    for ch, (lab, col) in enumerate((("left wheel", "C0"), ("right wheel", "C1"))):
-        m = d["mi"][..., ch]
-        ax.errorbar(gains + (ch - 0.5) * 0.004, m.mean(1), yerr=m.std(1), fmt="o-", ms=3,
-                    color=col, capsize=2, lw=1, label=f"MI - experiment, {lab}")
-    ax.plot(gains, d["model_mi"].mean(1), "s--", ms=3, color="C2", lw=1,
-            label="MI - theory (map simulation, same run length)")
-    ax.plot(exact["c"], exact["mi_bin"], "k--", lw=1, label=f"exact model, {N_BINS}-bin limit")
-    ax.plot(exact["c"], exact["mi"], "k:", lw=1, label="exact model, differential MI")
-    ax.axvline(S.C_PAPER, color="r", lw=0.8, ls=":")
-    ax.set_ylabel("I(X_{t+1}; X_t) [bit]")
-    ax.legend(fontsize=7)
-    ax.set_title(f"Fig. 3, arena experiment: sigma = {S.SIGMA}, {size_text.split(' (')[0]}",
-                 fontsize=9)
-    ax = axes[1]
-    for key, lab, col in (("h", "H(X)", "C3"), ("hc", "H(X_{t+1}|X_t)", "C4")):
-        m = d[key].mean(-1)
-        ax.errorbar(gains, m.mean(1), yerr=m.std(1), fmt="o-", ms=3, color=col, lw=1,
-                    capsize=2, label=f"{lab} - experiment")
-        ax.plot(gains, d[f"model_{key}"].mean(1), "s--", ms=3, color=col, lw=0.8,
-                label=f"{lab} - map simulation")
-    ax.set_ylabel("binned entropy [bit]")
-    ax.legend(fontsize=7)
-    ax = axes[2]
-    s = d["spatial"]
-    ax.errorbar(gains, s.mean(1), yerr=s.std(1), fmt="o-", ms=3, color="C5", lw=1,
-                capsize=2, label="spatial entropy (10 x 10 cells)")
-    ax.axvline(S.C_PAPER, color="r", lw=0.8, ls=":")
-    ax.set_ylabel("spatial entropy [bit]")
-    ax.set_xlabel("c")
-    ax.legend(fontsize=7, loc="upper left")
-    ax2 = ax.twinx()
-    ax2.plot(gains, d["deadlock"].mean(1), "x:", color="0.4", lw=1)
-    ax2.set_ylim(0, 1)
-    ax2.set_ylabel("fraction of time deadlocked (x)", color="0.4")
-    savefig(fig, path)
-
-
 @check("fig3.experiment", paper_ref="Fig. 3, Sec. 4.2-4.3", kind="figure", cost="fast")
 def fig3_experiment(ctx):
     d = S.sweep(ctx)
     gains = d["gains"]
     path, rel = ctx.figure_path("fig3_experiment.png")
     size_text = S.size_text(ctx, d)
-    _plot_fig3(path, d, S.exact_curves(gains), size_text)
+    plot_fig3(path, d, S.exact_curves(gains), size_text)
     mi = d["mi"].mean(axis=(1, 2))
     i_mi = int(np.argmax(mi))
-    rise = float(mi[i_mi] - max(mi[0], mi[-1]))
-    interior = 0 < i_mi < len(gains) - 1
-    ok = interior and rise > SHARP_BIT
-    return Outcome(
-        _judged(ok),
+    lo, hi = float(mi[0]), float(mi[-1])
+    records = [
+        Record("MI maximum", float(mi[i_mi]), unit=" bit", fmt=".3f", key="mi_max"),
+        Record("at grid c", float(gains[i_mi]), "in", (float(gains[1]), float(gains[-2])),
+               fmt="g", key="c_grid_max",
+               basis="an interior maximum of the robot-mean MI, not at an end of the grid"),
+        Record(f"MI at c = {gains[0]:g}", lo, unit=" bit", fmt=".3f", key="mi_first"),
+        Record(f"MI at c = {gains[-1]:g}", hi, unit=" bit", fmt=".3f", key="mi_last"),
+        Record("rise over the higher end", float(mi[i_mi] - max(lo, hi)), ">", SHARP_BIT,
+               unit=" bit", fmt=".2f", key="rise",
+               basis="a sharp maximum: it rises over both ends of the grid"),
+        Record("largest penetration", float(d["penetration"].max()), fmt=".4f",
+               key="max_penetration")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="the MI between successive sensor values as a function of c shows a clear "
               "(sharp) maximum",
-        observed=(f"{size_text}: MI maximum {mi[i_mi]:.3f} bit at grid c = {gains[i_mi]:g} "
-                  f"({'interior' if interior else 'at an END of the grid'}), {rise:.2f} bit "
-                  f"above the higher end of [{gains[0]:g}, {gains[-1]:g}] (MI "
-                  f"{mi[0]:.3f} and {mi[-1]:.3f} bit there); largest penetration "
-                  f"{d['penetration'].max():.4f}"),
-        tolerance=f"an interior maximum of the robot-mean MI that rises > {SHARP_BIT} bit "
-                  f"over both ends of the grid; its position: fig3.argmax",
+        preface=size_text,
+        tolerance=tolerance_text(records) + "; its position: fig3.argmax",
         message=f"The MI is measured on the noisy sensor values the controller sees ({N_BINS} bins "
                 "on [-1, 1]). Position, coincidence, model agreement and entropy curves are "
                 "judged in their own rows.",
         artefacts=(rel,),
-        values={"gains": gains.tolist(), "mi": mi.tolist(), "rise": rise,
+        values={"gains": gains.tolist(), "mi": mi.tolist(),
                 "spatial": d["spatial"].mean(axis=1).tolist(),
                 "h": d["h"].mean(axis=(1, 2)).tolist(), "hc": d["hc"].mean(axis=(1, 2)).tolist(),
                 "model_mi": d["model_mi"].mean(axis=1).tolist()})
@@ -171,20 +137,23 @@ def _maxima(ctx, d):
 def fig3_argmax(ctx):
     d = S.sweep(ctx)
     (c_mi, u_mi, each_mi), _ = _maxima(ctx, d)
-    off = c_mi - S.C_PAPER
     tol = 2 * u_mi + ROUNDING
-    return Outcome(
-        _judged(abs(off) <= tol),
+    records = [
+        Record("MI argmax c", c_mi, fmt=".3f", key="c_mi"),
+        Record("u", u_mi, fmt=".3f", key="u_mi"),
+        Record(f"offset from {C_MI}", c_mi - S.C_PAPER, "in", (-tol, tol), fmt="+.3f",
+               key="offset",
+               basis=f"|c_MI - {C_MI}| <= 2u + {ROUNDING}: u = bootstrap sd over robots of "
+                     "the parabola-refined argmax of the robot-mean curve, floored at a "
+                     f"quarter grid step; {ROUNDING} = the printed precision")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim=f"the MI shows a clear maximum at c = {C_MI}",
-        observed=(f"{S.size_text(ctx, d)}: MI argmax c = {c_mi:.3f} +- {u_mi:.3f} (per robot "
-                  f"{np.round(each_mi, 3).tolist()}); offset from {C_MI}: {off:+.3f} "
-                  f"({'within' if abs(off) <= tol else 'OUTSIDE'} +-{tol:.3f})"),
-        tolerance=f"|c_MI - {C_MI}| <= 2u + {ROUNDING} (u = bootstrap sd over robots of the "
-                  "parabola-refined argmax of the robot-mean curve, floored at a quarter grid "
-                  f"step; {ROUNDING}: the printed precision)",
+        preface=(f"{S.size_text(ctx, d)}, per-robot argmaxes "
+                 f"{np.round(each_mi, 3).tolist()}"),
         message="Our physics is a stand-in for ODE: where the maximum falls is a measured "
                 "property of this model.",
-        values={"c_mi": c_mi, "u_mi": u_mi, "offset": off, "per_robot_mi": each_mi.tolist()})
+        values={"per_robot_mi": each_mi.tolist()})
 
 
 COINCIDE_MARGIN = 0.025  # in c: one step of the paper-size gain grid near the maximum
@@ -196,30 +165,35 @@ def fig3_coincidence(ctx):
     (c_mi, u_mi, _), (c_sp, u_sp, each_sp) = _maxima(ctx, d)
     diff, u = c_mi - c_sp, math.hypot(u_mi, u_sp)
     # issue 19: a fixed equivalence margin (|diff| + 2u <= MARGIN), so noisier data can only
-    # make the claim harder to meet, never easier (a tolerance of 2u widened with the noise)
-    ok = abs(diff) + 2 * u <= COINCIDE_MARGIN
+    # make the claim harder to meet, never easier (a tolerance of 2u widened with the noise);
     # shown apart only if even |diff| - 2u exceeds the margin; between the two the interval
     # straddles the margin and the data do not decide (too short a run, too few robots)
-    apart = abs(diff) - 2 * u > COINCIDE_MARGIN
-    verdict = "within" if ok else ("OUTSIDE" if apart else "straddling")
-    return Outcome(
-        _judged(ok, decided=ok or apart),
+    records = [
+        Record("MI argmax", c_mi, fmt=".3f", key="c_mi"),
+        Record("u_MI", u_mi, fmt=".3f", key="u_mi"),
+        Record("spatial-entropy argmax", c_sp, fmt=".3f", key="c_spatial"),
+        Record("u_S", u_sp, fmt=".3f", key="u_spatial"),
+        Record("difference", diff, fmt="+.3f", key="difference"),
+        Record("u", u, fmt=".3f", key="u_difference"),
+        Record("|diff| + 2u", abs(diff) + 2 * u, "<=", COINCIDE_MARGIN, fmt=".3f",
+               key="upper"),
+        Record(f"|diff| - 2u (apart if > {COINCIDE_MARGIN})", abs(diff) - 2 * u, fmt="+.3f",
+               key="lower")]
+    ok, apart = records[-2].holds, records[-1].value > COINCIDE_MARGIN
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, decided=ok or apart,
         claim="the position of the MI maximum agrees nearly exactly with the maximum of the "
               "spatial entropy",
-        observed=(f"{S.size_text(ctx, d)}: MI argmax {c_mi:.3f} +- {u_mi:.3f}, spatial-entropy "
-                  f"argmax {c_sp:.3f} +- {u_sp:.3f} (per robot {np.round(each_sp, 3).tolist()})"
-                  f"; difference {diff:+.3f} +- {u:.3f} ({abs(diff) / u:.1f} u): |diff| + 2u = "
-                  f"{abs(diff) + 2 * u:.3f}, |diff| - 2u = {abs(diff) - 2 * u:+.3f} ({verdict} "
-                  f"the margin {COINCIDE_MARGIN})"),
-        tolerance=f"equivalence: |c_MI - c_S| + 2u <= {COINCIDE_MARGIN} in c, u = "
-                  "sqrt(u_MI^2 + u_S^2) (bootstrap over robots, as fig3.argmax); 'nearly "
-                  "exactly' read as one grid step of the paper-size sweep; not-reproduced if "
-                  f"|c_MI - c_S| - 2u > {COINCIDE_MARGIN}, inconclusive in between",
+        preface=(f"{S.size_text(ctx, d)}, per-robot spatial-entropy argmaxes "
+                 f"{np.round(each_sp, 3).tolist()}"),
+        tolerance=(f"equivalence: |c_MI - c_S| + 2u <= {COINCIDE_MARGIN} in c, u = "
+                   "sqrt(u_MI^2 + u_S^2) (bootstrap over robots, as fig3.argmax); 'nearly "
+                   "exactly' read as one grid step of the paper-size sweep; not-reproduced if "
+                   f"|c_MI - c_S| - 2u > {COINCIDE_MARGIN}, inconclusive in between"),
         message=("" if ok or apart else
                  "Inconclusive: the difference's 2u interval straddles the margin; what would "
                  "decide it: more robots or longer runs (a smaller u)."),
-        values={"c_mi": c_mi, "u_mi": u_mi, "c_spatial": c_sp, "u_spatial": u_sp,
-                "difference": diff, "u_difference": u, "per_robot_spatial": each_sp.tolist()})
+        values={"per_robot_spatial": each_sp.tolist()})
 
 
 def _below_peak(d):
@@ -230,12 +204,17 @@ def _below_peak(d):
 
 
 def _deviation(exp, mod, sel):
-    """max |robot mean - model mean| over ``sel`` and its allowance AGREE_BIT + 3 SE there."""
+    """|robot mean - model mean| over ``sel`` and the SE of that difference there."""
     dev = np.abs(exp.mean(1) - mod.mean(1))[sel]
     se = np.sqrt(S.se(exp) ** 2 + S.se(mod) ** 2)[sel]
-    excess = dev - (AGREE_BIT + 3 * se)
-    k = int(np.argmax(excess))
-    return dev, se, excess, k
+    return dev, se
+
+
+def _agree_records(gains, dev, se, basis, key, **kw):
+    """One record per gain below the peak: ``|robot - model| <= AGREE_BIT + 3 SE``."""
+    return [Record(f"c={c:g}", float(x), "<=", AGREE_BIT + 3 * float(e), unit=" bit",
+                   fmt=".3f", basis=basis, key=f"{key}_c{c:g}", **kw)
+            for c, x, e in zip(gains, dev, se, strict=True)]
 
 
 @check("fig3.agreement", paper_ref="Fig. 3, Sec. 4.3", kind="claim", cost="fast")
@@ -244,22 +223,24 @@ def fig3_agreement(ctx):
     gains = d["gains"]
     sel, i = _below_peak(d)
     exp = d["mi"].mean(axis=-1)
-    dev, se, excess, k = _deviation(exp, d["model_mi"], sel)
-    ok = bool(np.all(excess <= 0))
+    dev, se = _deviation(exp, d["model_mi"], sel)
     above = np.abs(exp.mean(1) - d["model_mi"].mean(1))[~sel]
-    return Outcome(
-        _judged(ok),
+    basis = (f"|robot - model| <= {AGREE_BIT} bit + 3 SE (robots and chains) at every gain up "
+             f"to the experiment's MI maximum; model = the tanh map at sigma = {SIGMA} run as "
+             "long, with as many chains")
+    records = _agree_records(gains[sel], dev, se, basis, "dev",
+                             group=f"|MI robot - MI map simulation| up to the peak "
+                                   f"(c <= {gains[i]:g})")
+    records.append(Record("above the peak, max |MI robot - MI map simulation| (judged in "
+                          "sec4.3.faster_decay)",
+                          float(above.max()) if above.size else float("nan"), unit=" bit",
+                          fmt=".3f", key="max_dev_above_peak"))
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="the nice agreement of the experiment (robot's sensor MI) with the model "
               f"dynamics (white Gaussian noise, sigma = {SIGMA}) accounts for most of the "
               "empirical behaviour",
-        observed=(f"{S.size_text(ctx, d)}: below the peak (c <= {gains[i]:g}) max |MI robot - "
-                  f"MI map simulation| = {dev.max():.3f} bit (worst at c = {gains[sel][k]:g}: "
-                  f"{dev[k]:.3f} vs allowance {AGREE_BIT + 3 * se[k]:.3f}); above the peak "
-                  f"max |diff| = {above.max() if above.size else float('nan'):.3f} bit "
-                  "(judged in sec4.3.faster_decay)"),
-        tolerance=f"|robot - model| <= {AGREE_BIT} bit + 3 SE (robots and chains) at every "
-                  "gain up to the experiment's MI maximum; model = the tanh map at sigma = "
-                  f"{SIGMA} run as long, with as many chains",
+        preface=S.size_text(ctx, d),
         values={"max_dev_below_peak": float(dev.max()), "dev_below_peak": dev.tolist(),
                 "se_below_peak": se.tolist()})
 
@@ -269,30 +250,31 @@ def fig3_entropies(ctx):
     d = S.sweep(ctx)
     gains = d["gains"]
     sel, i = _below_peak(d)
-    parts, ok, vals = [], True, {}
+    basis = (f"each curve within {AGREE_BIT} bit + 3 SE of the map simulation's at every gain "
+             "up to the experiment's MI maximum")
+    records, vals = [], {}
     for key, name in (("h", "H(X)"), ("hc", "H(X_{t+1}|X_t)")):
         exp = d[key].mean(axis=-1)
-        dev, se, excess, k = _deviation(exp, d[f"model_{key}"], sel)
-        good = bool(np.all(excess <= 0))
-        ok &= good
+        dev, se = _deviation(exp, d[f"model_{key}"], sel)
         m = exp.mean(1)
-        parts.append(f"{name}: robot from {m.min():.2f} to {m.max():.2f} bit (maximum at c = "
-                     f"{gains[int(np.argmax(m))]:g}), max |robot - model| below the peak "
-                     f"{dev.max():.3f} bit (worst c = {gains[sel][k]:g}, allowance "
-                     f"{AGREE_BIT + 3 * se[k]:.3f}): {'agrees' if good else 'DISAGREES'}")
+        R = functools.partial(Record, group=name, unit=" bit", fmt=".2f")
+        records += [R("robot minimum", float(m.min()), key=f"min_{key}"),
+                    R("robot maximum", float(m.max()), key=f"max_{key}"),
+                    R("at c", float(gains[int(np.argmax(m))]), unit="", fmt="g",
+                      key=f"argmax_{key}")]
+        records += _agree_records(gains[sel], dev, se, basis, f"dev_{key}",
+                                  group=f"{name}, |robot - model| up to the peak "
+                                        f"(c <= {gains[i]:g})")
         vals[f"max_dev_{key}"] = float(dev.max())
     mi = d["mi"].mean(axis=-1).mean(1)
     ident = float(np.max(np.abs(d["h"].mean(-1).mean(1) - d["hc"].mean(-1).mean(1) - mi)))
-    vals["identity_residual"] = ident
-    return Outcome(
-        _judged(ok),
+    records.append(Record("max |H(X) - H(X_{t+1}|X_t) - MI| (plug-in, H(X) of the marginal "
+                          "of X_t)", ident, unit=" bit", fmt=".3f", key="identity_residual"))
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="the entropy of the sensor values H(X) and the conditional entropy "
               "H(X_{t+1}|X_t) (Fig. 3), as the model accounts for them",
-        observed=f"{S.size_text(ctx, d)}: " + "; ".join(parts)
-                 + f"; |H(X) - H(X_{{t+1}}|X_t) - MI| <= {ident:.3f} bit (plug-in, H(X) of "
-                   "the marginal of X_t)",
-        tolerance=f"each curve within {AGREE_BIT} bit + 3 SE of the map simulation's at every "
-                  "gain up to the experiment's MI maximum",
+        preface=S.size_text(ctx, d),
         message="Extension (issue 19): the paper shows these curves without a statement of its "
                 "own, so the row is not counted among the paper's claims; it compares them "
                 "with the model as fig3.agreement does the MI.",
@@ -322,29 +304,54 @@ def fig4_trajectories(ctx):
                               f"{100 * dead[k]:.0f} %")
     fig.suptitle(f"Fig. 4: trajectories of robot 0 ({S.size_text(ctx, d)})", fontsize=8)
     savefig(fig, path)
-    on_spot = rg[0] == rg.min() and rg[0] < S.CELL and cells[0] == cells.min()
-    covers = int(np.argmax(cells)) == 2 and int(np.argmax(rg)) in (1, 2)
-    deadlocked = dead[3] == dead.max() and dead[3] > 0.2
-    ok = on_spot and covers and deadlocked
-    rows = "; ".join(f"c={c}: {cells[k]:.1f} cells, radius of gyration {rg[k]:.2f} m, "
-                     f"{dist[k]:.0f} m path, deadlocked {dead[k]:.3f} of the time, longest "
-                     f"blocked spell {longest[k]:.0f} s" for k, c in enumerate(S.FIG4_GAINS))
-    verdicts = ", ".join(f"{name} {'yes' if v else 'NO'}" for name, v in
-                         (("c=0.8 on the spot", on_spot), ("c=1.075 covers", covers),
-                          ("c=1.15 deadlocked", deadlocked)))
-    return Outcome(
-        _judged(ok),
+    g4 = S.FIG4_GAINS
+    records = []
+    for k, c in enumerate(g4):
+        R = functools.partial(Record, group=f"c={c}")
+        records += [R("cells", float(cells[k]), fmt=".1f", key=f"cells_c{c}"),
+                    R("radius of gyration", float(rg[k]), unit=" m", fmt=".2f",
+                      key=f"gyration_c{c}"),
+                    R("path", float(dist[k]), unit=" m", fmt=".0f", key=f"distance_c{c}"),
+                    R("deadlocked", float(dead[k]), fmt=".3f", key=f"deadlock_c{c}"),
+                    R("longest blocked spell", float(longest[k]), unit=" s", fmt=".0f",
+                      key=f"longest_s_c{c}")]
+    spot = functools.partial(
+        Record, group=f"c={g4[0]} on the spot",
+        basis=f"on the spot: the fewest cells and the smallest radius of gyration of the "
+              f"four, below one cell side ({S.CELL} m)")
+    cover = functools.partial(
+        Record, group=f"c={g4[2]} covers", fmt="g",
+        basis="covering: the most cells of the four (and the largest or second largest "
+              "radius of gyration)")
+    stuck = functools.partial(
+        Record, group=f"c={g4[3]} deadlocked", fmt=".3f",
+        basis="deadlocks: the largest fraction of time in blocked spells >= 3 s of the four, "
+              f"above {STUCK}")
+    judged = {
+        "on_spot": [spot("cells", float(cells[0]), "<=", float(cells[1:].min()), fmt=".1f",
+                         key="on_spot_cells"),
+                    spot("radius of gyration", float(rg[0]), "<=", float(rg[1:].min()),
+                         unit=" m", fmt=".2f", key="on_spot_gyration"),
+                    spot("radius of gyration", float(rg[0]), "<", S.CELL, unit=" m",
+                         fmt=".2f", key="on_spot_gyration_vs_cell")],
+        # np.argmax: the first of equal maxima (the gains are in increasing order)
+        "covers": [cover("gain with the most cells", g4[int(np.argmax(cells))], "in",
+                         (g4[2], g4[2]), key="covers_c_most_cells"),
+                   cover("gain with the largest radius of gyration", g4[int(np.argmax(rg))],
+                         "in", (g4[1], g4[2]), key="covers_c_largest_gyration")],
+        "deadlocked": [stuck("deadlocked", float(dead[3]), ">=", float(dead[:3].max()),
+                             key="deadlocked_vs_others"),
+                       stuck("deadlocked", float(dead[3]), ">", STUCK,
+                             key=f"deadlocked_vs_{STUCK}")]}
+    return measured(
+        [r for rs in judged.values() for r in rs] + records,
+        met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="c = 0.8 fluctuates on the spot; c = 1.075 (near the MI maximum) covers the "
               "arena; c = 1.15 is caught in deadlocks (Fig. 4)",
-        observed=f"{S.size_text(ctx, d)}, means over robots: {rows}. Judged: {verdicts}",
-        tolerance=f"on the spot: the fewest cells and the smallest radius of gyration of the "
-                  f"four, below one cell side ({S.CELL} m); covering: the most cells of the "
-                  f"four (and the largest or second largest radius of gyration); deadlocks: "
-                  f"the largest fraction of time in blocked spells >= 3 s, above 0.2",
+        preface=f"{S.size_text(ctx, d)}, means over robots",
         message="Blocked: touching a wall or box, body speed < 0.2 m/s and yaw rate "
                 "< 0.36 rad/s while a wheel turns (> 2 rad/s, slipping).",
         artefacts=(rel,),
         values={"cells": cells.tolist(), "gyration": rg.tolist(), "distance": dist.tolist(),
                 "deadlock": dead.tolist(), "longest_s": longest.tolist(),
-                "on_spot": bool(on_spot), "covers": bool(covers),
-                "deadlocked": bool(deadlocked)})
+                **{k: not failing(rs) for k, rs in judged.items()}})

@@ -8,12 +8,14 @@ entropy, deadlocks) and against the experiment's effective bifurcation point.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
-from paper_checks import Outcome, check
+from paper_checks import Status, check
 from paper_checks.checks import _arena_sweep as S
-from paper_checks.checks._common import judged as _judged
 from paper_checks.checks.learning_loop import GAP
+from paper_checks.records import Record, measured
 from predinfo_theory import paper
 
 # the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
@@ -55,35 +57,34 @@ def sec5_arena(ctx):
     c_s, u_s, _ = S.argmax_with_spread(gains, sw["spatial"], ctx.rng("fig3.argmax"))
     h_max = float(h_c.max())
     h_at = S.interp(c_end, gains, h_c)
-    dead_at = S.interp(c_end, gains, dead_c)
-    frac = h_at / h_max
     k115 = int(np.argmin(np.abs(gains - 1.15)))
-    checks = {"near the spatial-entropy maximum": abs(c_end - c_s) <= GAP,
-              f"spatial entropy >= {H_FRACTION} of its maximum": frac >= H_FRACTION,
-              f"deadlocked < {DEADLOCK} of the time": dead_at < DEADLOCK}
-    ok = all(checks.values())
-    return Outcome(
-        _judged(ok),
+    sweep = functools.partial(Record, group=f"fixed-gain sweep ({S.size_text(ctx, sw)})")
+    records = [
+        Record("long-run c", c_end, fmt=".3f", key="c_learned", group=size),
+        sweep("spatial-entropy maximum", h_max, unit=" bit", fmt=".2f", key="h_max"),
+        sweep("at c_S", c_s, fmt=".3f", key="c_spatial_max"),
+        sweep("u", u_s, fmt=".3f", key="u_spatial"),
+        sweep("learned c - c_S", c_end - c_s, "in", (-GAP, GAP), fmt="+.3f",
+              key="c_learned_minus_c_spatial",
+              basis="the learned c near the spatial-entropy maximum c_S"),
+        sweep("spatial entropy at the learned c", h_at, unit=" bit", fmt=".2f", key="h_at"),
+        sweep("its fraction of the maximum", h_at / h_max, ">=", H_FRACTION, fmt=".0%",
+              key="h_fraction", basis="spatial entropy near its best, sweep interpolated"),
+        sweep("deadlocked at the learned c", S.interp(c_end, gains, dead_c), "<", DEADLOCK,
+              fmt=".0%", key="deadlock_at_learned", basis="rarely deadlocked, sweep interpolated"),
+        sweep(f"at c = {gains[k115]:g}", float(dead_c[k115]), fmt=".0%",
+              key="deadlock_c1.15"),
+        Record(f"spatial entropy measured over {n_eval} steps at the learned c",
+               float(np.mean(d["h"])), unit=" bit", fmt=".2f", key="h_learned_measured")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="the rule (30), run on the robot, drives c into the working regime of the "
               "experiments, where the robot explores best (Sec. 5 with Fig. 3)",
-        observed=(f"{size}: long-run c = {c_end:.3f}; fixed-gain sweep ({S.size_text(ctx, sw)})"
-                  f": spatial-entropy maximum {h_max:.2f} bit at c = {c_s:.3f} +- {u_s:.3f} "
-                  f"({c_end - c_s:+.3f} from the learned c); at the learned c the sweep's "
-                  f"spatial entropy is {h_at:.2f} bit = {100 * frac:.0f} % of its maximum and "
-                  f"the robot is deadlocked {100 * dead_at:.0f} % of the time (at c = 1.15: "
-                  f"{100 * dead_c[k115]:.0f} %); spatial entropy measured over {n_eval} steps "
-                  f"at the learned c: {float(np.mean(d['h'])):.2f} bit. Judged: "
-                  + ", ".join(f"{k} {'yes' if v else 'NO'}" for k, v in checks.items())),
-        tolerance=f"|c_learned - c_S| <= {GAP}, spatial entropy at c_learned >= {H_FRACTION} "
-                  f"x its maximum and deadlock fraction < {DEADLOCK} (sweep interpolated)",
         message=f"Same finding as sec5.bifurcation (the rule stops near {C_PRINTED}, about "
                 "0.13 above the MI maximum), seen in the arena; not an independent "
                 f"contradiction. Whether the rule stops at {C_PRINTED} on the robot is judged "
                 "in sec5.arena.stationary.",
-        values={"same_finding_as": "sec5.bifurcation",
-                "c_learned": c_end, "c_spatial_max": c_s, "h_fraction": frac,
-                "deadlock_at_learned": dead_at, "deadlock_c1.15": float(dead_c[k115]),
-                "h_learned_measured": float(np.mean(d["h"]))})
+        values={"same_finding_as": "sec5.bifurcation"})
 
 
 @check("sec5.arena.stationary", kind="claim")
@@ -93,16 +94,16 @@ def sec5_arena_stationary(ctx):
     d, _, size, _ = _learned(ctx)
     c_star, _ = learning_rule_fixed_point()
     c_end = float(np.mean(d["c_mean"]))
-    ok = abs(c_end - c_star) <= GAP
-    return Outcome(
-        _judged(ok),
+    records = [Record("long-run mean c", c_end, fmt=".4f", key="c_learned"),
+               Record("stationary point", c_star, fmt=".4f", key="c_star"),
+               Record("long-run mean c - stationary point", c_end - c_star, "in", (-GAP, GAP),
+                      fmt="+.4f", key="c_learned_minus_c_star",
+                      basis="the rule stops at its stationary point")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim=f"learning stops at c = {C_PRINTED} (the rule's stationary point, here on the robot)",
-        observed=(f"{size}: long-run mean c = {c_end:.4f}, final "
-                  f"{np.round(d['c_final'], 4).tolist()}"
-                  f"; {c_end - c_star:+.4f} from the stationary point {c_star:.4f}"),
-        tolerance=f"|c_learned - {c_star:.4f}| <= {GAP}",
-        values={"c_learned": c_end, "c_star": c_star,
-                "contact_fraction": np.asarray(d["contact"]).tolist()})
+        preface=f"{size}, final c {np.round(d['c_final'], 4).tolist()}",
+        values={"contact_fraction": np.asarray(d["contact"]).tolist()})
 
 
 @check("sec5.bifurcation", kind="claim")
@@ -116,19 +117,27 @@ def sec5_bifurcation(ctx):
     c_model = mi_maximum(SIGMA).c
     onset = bimodal_onset(SIGMA)
     tol = GAP + 2 * u_mi
-    ok = abs(c_star - c_mi) <= tol
-    return Outcome(
-        _judged(ok),
+    exp = functools.partial(Record, fmt=".3f", group="effective bifurcation point of our arena "
+                            f"experiment (MI maximum, {S.size_text(ctx, sw)})")
+    model = functools.partial(Record, fmt=".4f", group=f"the model at sigma = {SIGMA}")
+    records = [
+        Record("stationary point", c_star, fmt=".4f", key="c_star"),
+        exp("c_MI", c_mi, key="c_mi_experiment"),
+        exp("u", u_mi, key="u"),
+        exp("stationary point - c_MI", c_star - c_mi, "in", (-tol, tol), fmt="+.3f",
+            key="c_star_minus_c_mi_experiment",
+            basis=f"|{C_PRINTED} - c_MI(experiment)| <= {GAP} + 2u: the vicinity criterion "
+                  "of sec5.vicinity, widened by the argmax uncertainty"),
+        Record(f"the paper's own experiment: stationary point - {C_MI}", c_star - C_MI,
+               fmt="+.3f", key="c_star_minus_c_mi_paper"),
+        model("MI maximum", c_model, key="c_mi_model"),
+        model("stationary point - MI maximum", c_star - c_model, fmt="+.3f",
+              key="c_star_minus_c_mi_model"),
+        model("bimodal onset", onset, key="bimodal_onset")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim=f"c = {C_PRINTED} is in the region of the effective bifurcation point (dependent on "
               "the noise) found in the experiments",
-        observed=(f"stationary point {c_star:.4f}; effective bifurcation point of our arena "
-                  f"experiment (MI maximum, {S.size_text(ctx, sw)}) {c_mi:.3f} +- {u_mi:.3f}: "
-                  f"distance {c_star - c_mi:+.3f} ({'within' if ok else 'OUTSIDE'} "
-                  f"{tol:.3f}); the paper's own experiment: {C_MI} ({c_star - C_MI:+.3f}); the "
-                  f"model at sigma = {SIGMA}: MI maximum {c_model:.4f} ({c_star - c_model:+.3f}),"
-                  f" bimodal onset {onset:.4f}"),
-        tolerance=f"|{C_PRINTED} - c_MI(experiment)| <= {GAP} + 2u (the vicinity criterion of "
-                  "sec5.vicinity, widened by the argmax uncertainty)",
         message=(f"ONE FINDING, shared with sec5.vicinity and sec5.arena (which refer to it): "
                  f"the rule's stationary point {c_star:.3f} lies about "
                  f"{c_star - c_model:.2f} above the MI maximum ({c_model:.3f} in the model at "
@@ -138,6 +147,4 @@ def sec5_bifurcation(ctx):
                  "is itself 'small noise', where the paper says the rule 'is not correct'; and "
                  "the paper never reports running the rule on the robot (the claim is implied), "
                  "while its Fig. 4 shows the robot deadlocked at c = 1.15, which supports the "
-                 "finding."),
-        values={"c_star": c_star, "c_mi_experiment": c_mi, "u": u_mi,
-                "c_mi_model": c_model, "bimodal_onset": onset})
+                 "finding."))

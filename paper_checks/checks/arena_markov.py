@@ -12,11 +12,13 @@ fails).  May import: numpy, :mod:`predinfo_theory`, :mod:`paper_checks`,
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
-from paper_checks import Outcome, check
+from paper_checks import Status, check
 from paper_checks.checks import _arena_sweep as S
-from paper_checks.checks._common import judged as _judged
+from paper_checks.records import Record, measured
 
 GAINS = (1.0, 1.075, 1.15)  # around the MI maximum, where the paper's robot explores
 QUICK = dict(n_steps=6_000, n_chains=2)
@@ -63,27 +65,35 @@ def _cmi(ctx) -> tuple[dict, dict]:
 def sec43_non_markovian(ctx):
     d, sz = _cmi(ctx)
     robot, p, model = d["robot"], d["p_robot"], d["model"]
-    map_ok = bool(np.all(np.abs(model) <= MAP_TOL))
     # non-Markovian at a gain: every robot's CMI significant and above the map's by MAP_TOL
     sig = np.all(p <= ALPHA, axis=1) & (robot.mean(axis=1) - model.mean(axis=1) > MAP_TOL)
     decided = bool(sig.any())
-    rows = "; ".join(
-        f"c={c:g}: robot {robot[i].mean():+.4f} bit (p = "
-        + ", ".join(f"{q:.2f}" for q in p[i]) + f"), map {model[i].mean():+.4f} bit"
-        for i, c in enumerate(GAINS))
-    return Outcome(
-        _judged(decided, consistent=map_ok, decided=decided),
+    records = []
+    for i, c in enumerate(GAINS):
+        R = functools.partial(Record, group=f"c={c:g}", unit=" bit", fmt="+.4f")
+        records += [R("robot", float(robot[i].mean()), key=f"cmi_robot_c{c:g}"),
+                    R("map", float(model[i].mean()), key=f"cmi_map_c{c:g}"),
+                    R("robot - map", float(robot[i].mean() - model[i].mean()),
+                      key=f"cmi_robot_minus_map_c{c:g}"),
+                    R("largest p over robots", float(p[i].max()), unit="", fmt=".2f",
+                      key=f"p_max_c{c:g}")]
+    records.append(Record(f"gains where every robot has p <= {ALPHA} and robot - map > "
+                          f"{MAP_TOL} bit", int(sig.sum()), ">=", 1, key="n_significant",
+                          basis="an existence claim (a non-detection cannot contradict "
+                                "it: inconclusive), reproduced if non-Markovian at some gain"))
+    routes = [Record("map's largest |CMI| over gains and chains", float(np.abs(model).max()),
+                     "<=", MAP_TOL, unit=" bit", fmt=".3g", key="cmi_map_abs_max",
+                     basis="the map (Markov by construction), else failed (an estimator "
+                           "fault): its |CMI| at every gain")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, consistency=routes,
+        decided=decided,
         claim="the physical system is non-Markovian (so a larger time horizon than one step "
               "is needed): I(X_{t+1}; X_{t-1} | X_t) > 0 for the robot's sensors, = 0 for "
               "the map",
-        observed=(f"{len(GAINS)} gains x {sz['n_chains']} robots x {sz['n_steps']} steps, "
-                  f"left wheel sensor, KSG (k = 4) with {N_PERM} permutations: {rows}; map "
-                  f"{'~ 0' if map_ok else 'NOT ~ 0'} (|CMI| <= {MAP_TOL} bit)"),
-        tolerance=(f"non-Markovian at a gain: p <= {ALPHA} for every robot and the robot mean "
-                   f"above the map's by > {MAP_TOL} bit; reproduced if so at some gain (an "
-                   "existence claim: a non-detection cannot contradict it, it is "
-                   f"inconclusive); the map's |CMI| <= {MAP_TOL} bit at every gain (else "
-                   "failed: the estimator is biased)"),
+        preface=(f"{len(GAINS)} gains x {sz['n_chains']} robots x {sz['n_steps']} steps, "
+                 f"left wheel sensor, KSG (k = 4) with {N_PERM} permutations, "
+                 "I(X_{t+1}; X_{t-1} | X_t) (means over robots / chains)"),
         message=("" if decided else
                  "Inconclusive: in this arena the wheel servo reaches its target rate within "
                  "one step unless its torque cap binds, so the sensor follows x_{t+1} = "

@@ -12,11 +12,13 @@ heavier robot stay longer in rotational modes, and does its MI decay faster abov
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
-from paper_checks import Outcome, check
+from paper_checks import Status, check
 from paper_checks.checks import _arena_sweep as S
-from paper_checks.checks._common import judged as _judged
+from paper_checks.records import Record, measured, tolerance_text
 
 MASSES = (0.25, 1.0, 4.0)  # factors on the body mass 6.4 (wheels unchanged)
 GAINS = (1.0, 1.05, 1.1, 1.15, 1.2, 1.3, 1.4, 1.5)  # up to 1.5: the x4 MI still rises at 1.3
@@ -28,6 +30,7 @@ SMOOTH = 5  # moving average over 5 samples (0.25 s): the noise sigma/sqrt(25) =
 ROT_LEVEL = 0.2  # |smoothed wheel rate| above this on both wheels, with opposite signs
 C_ROT = 1.1  # residence judged at gains >= this (collisions start rotations there)
 RATIO = 1.5  # "stays longer": residence ratio x4 / x0.25 at least this, and monotone
+DECAY_BIT = 0.1  # "a faster decay": decay x4 - x0.25 above this (bit), and monotone
 
 
 def rotation_spells(sensors, dt_rec):
@@ -148,23 +151,27 @@ def sec43_faster_decay(ctx):
     robot, model = d["mi"].mean(axis=-1), d["model_mi"]  # (gain, robot), (gain, chain)
     c_rob, c_mod, delta, u, spacing, decided = drop_comparison(
         gains, robot, model, ctx.rng("sec4.3.faster_decay"))
-    ok = decided and delta > 0
     # the earlier criterion, kept as information: mean of (model - robot) above the peak
     i = int(np.argmax(robot.mean(1)))
     above = (np.arange(len(gains)) > i) & (gains <= 1.3 + 1e-9)
     diff = (model.mean(1) - robot.mean(1))[above]
-    rows = ", ".join(f"c={c:g}: {x:+.3f}" for c, x in zip(gains[above], diff, strict=True))
-    verdict = ("the robot's MI drops earlier" if ok else "the robot's MI does NOT drop "
-               "earlier" if decided else "undecided")
-    return Outcome(
-        _judged(ok, decided=decided),
+    records = [
+        Record("delta = model - robot", delta, ">", 0, fmt="+.3f", key="delta"),
+        Record("u", u, fmt=".3f", key="u"),
+        # drop_comparison's decision, |delta| > 2u (never where a curve does not halve)
+        Record("|delta|", abs(delta), ">", 2 * u, fmt=".3f", key="abs_delta"),
+        Record("gain spacing at the drop", spacing, fmt=".3f", key="spacing")]
+    records += [Record(f"c={c:g}", float(x), fmt="+.3f", key=f"model_minus_robot_c{c:g}",
+                       group=f"model MI - robot MI above the robot's peak (c = {gains[i]:g}, "
+                             "not judged)")
+                for c, x in zip(gains[above], diff, strict=True)]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, decided=decided,
         claim="the empirical MI decays faster above its maximum than the MI of the model "
               "dynamics (Fig. 3)",
-        observed=(f"{S.size_text(ctx, d)}: gain where the MI falls below half its peak, per "
-                  f"robot: {', '.join(f'{c:.3f}' for c in c_rob)}; per model chain: "
-                  f"{', '.join(f'{c:.3f}' for c in c_mod)}; model - robot = {delta:+.3f} +- "
-                  f"{u:.3f} (2u = {2 * u:.3f}): {verdict}. Model MI - robot MI "
-                  f"above the robot's peak (c = {gains[i]:g}): {rows}"),
+        preface=(f"{S.size_text(ctx, d)}: gain where the MI falls below half its peak, per "
+                 f"robot: {', '.join(f'{c:.3f}' for c in c_rob)}; per model chain: "
+                 f"{', '.join(f'{c:.3f}' for c in c_mod)}"),
         tolerance="delta = mean c_half(model) - mean c_half(robot): decided when |delta| > "
                   "2u (u: bootstrap sd over robots and chains, floored at a quarter of the "
                   "gain spacing at the drop), reproduced when delta > 2u; c_half = the gain "
@@ -177,8 +184,7 @@ def sec43_faster_decay(ctx):
           "peak) is diluted by the gains where both curves sit at the floor and, in the "
           "quick mode, by one robot in runs 50 x shorter than the paper's.",
         values={"c_half_robot": c_rob.tolist(), "c_half_model": c_mod.tolist(),
-                "delta": delta, "u": u, "spacing": spacing, "gains_above": gains[above].tolist(),
-                "model_minus_robot": diff.tolist()})
+                "gains_above": gains[above].tolist(), "model_minus_robot": diff.tolist()})
 
 
 def matched(mi):
@@ -217,6 +223,20 @@ _UNDECIDED = ("Inconclusive: at least one mass has its MI peak on the grid's edg
               "(rolling friction instead of Coulomb friction). ")
 
 
+def _mass_check(d) -> Record:
+    """The consistency record of the mass rows: the runs have the masses the rows name."""
+    return Record(f"run body masses = {list(MASSES)} x nominal", _masses_ok(d), "true",
+                  key="masses_as_named")
+
+
+def _increasing(values, name, unit, key) -> list[Record]:
+    """``values`` (per mass) increasing with the mass: one record per step to the next."""
+    return [Record(f"{name} x{m1:g} - x{m0:g}", float(v1 - v0), ">", 0, unit=unit,
+                   fmt="+.2f", key=f"{key}_x{m1:g}_minus_x{m0:g}",
+                   basis=f"{name} increasing with the mass")
+            for m0, m1, v0, v1 in zip(MASSES, MASSES[1:], values, values[1:], strict=False)]
+
+
 @check("sec4.3.mass_residence", kind="claim")
 def sec43_mass_residence(ctx):
     d, sz = _mass_runs(ctx)
@@ -226,37 +246,44 @@ def sec43_mass_residence(ctx):
     frac = _at(d["rot_frac"].mean(axis=2), target)
     cens = _at(d["censored"].mean(axis=2), target)
     decided = bool(on_grid.all())
-    monotone = bool(np.all(np.diff(res) > 0))
     ratio = float(res[-1] / res[0]) if res[0] > 0 else float("inf")
-    ok = monotone and ratio >= RATIO
     i115 = GAINS.index(1.15)
-    rows = "; ".join(f"mass x{m:g}: MI peak at c = {p:g}, at c = {t:g}: mean rotational "
-                     f"spell {r:.2f} s, {100 * f:.0f} % of the time rotating, {100 * c:.0f} % "
-                     f"of it cut by the run's end{'' if og else ' (off the grid)'}"
-                     for m, p, t, r, f, c, og in zip(MASSES, peak, target, res, frac, cens,
-                                                     on_grid, strict=True))
-    return Outcome(
-        _judged(ok, decided=decided, consistent=_masses_ok(d)),
+    records = []
+    for m, p, t, r, f, c, og in zip(MASSES, peak, target, res, frac, cens, on_grid,
+                                    strict=True):
+        R = functools.partial(Record, group=f"mass x{m:g}{'' if og else ' (off the grid)'}")
+        records += [R("MI peak at c", float(p), fmt="g", key=f"peak_x{m:g}"),
+                    R(f"at c = peak + {OFFSET}", float(t), fmt="g", key=f"target_x{m:g}"),
+                    R("mean rotational spell", float(r), unit=" s", fmt=".2f",
+                      key=f"residence_s_x{m:g}"),
+                    R("time rotating", float(f), fmt=".0%", key=f"rotating_fraction_x{m:g}"),
+                    R("of it cut by the run's end", float(c), fmt=".0%",
+                      key=f"censored_fraction_x{m:g}")]
+    records += _increasing(res, "mean spell", " s", "residence")
+    records.append(Record(f"residence x{MASSES[-1]:g} / x{MASSES[0]:g}", ratio, ">=", RATIO,
+                          fmt=".2f", key="ratio",
+                          basis="the heavy robot stays markedly longer"))
+    records += [Record(f"x{m:g}", float(v), unit=" s", fmt=".1f", key=f"spell_c1.15_x{m:g}",
+                       group="spells at the common gain c = 1.15 (not judged)")
+                for m, v in zip(MASSES, spell[:, i115], strict=True)]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
+        consistency=[_mass_check(d)], decided=decided,
         claim="the robot's rather large mass stabilizes any rotational mode against being "
               "switched by the noise: a heavier robot stays longer in a rotational mode",
-        observed=(f"{_size(sz)}, each mass at its own MI peak + {OFFSET}: {rows}; residence "
-                  f"x{MASSES[-1]:g} / x{MASSES[0]:g} = {ratio:.2f}, "
-                  f"{'increasing' if monotone else 'NOT increasing'} with the mass; at the "
-                  f"common gain c = 1.15: spells "
-                  + ", ".join(f"x{m:g} {v:.1f} s" for m, v in zip(MASSES, spell[:, i115],
-                                                                  strict=True))),
+        preface=f"{_size(sz)}, each mass at its own MI peak + {OFFSET}",
         tolerance=f"matched regimes (each mass at its own MI peak + {OFFSET}; decided only if "
                   f"every mass has its peak inside the grid {GAINS[0]}..{GAINS[-1]} and that "
-                  f"gain on it): mean spell increasing with the mass and x{MASSES[-1]:g}/"
-                  f"x{MASSES[0]:g} >= {RATIO}; rotational mode: both wheel rates (smoothed "
-                  f"over {SMOOTH * DECIMATE} steps) beyond {ROT_LEVEL} with opposite signs",
+                  f"gain on it): {tolerance_text(records)}; rotational mode: both wheel rates "
+                  f"(smoothed over {SMOOTH * DECIMATE} steps) beyond {ROT_LEVEL} with opposite "
+                  "signs; failed if the runs' body masses are not the named factors x 6.4",
         message=(_UNDECIDED if not decided else "")
         + "Body mass scaled with the wheels unchanged (common random numbers); the wheel "
           "load (hence the traction limit) scales with the weight, the servo torque cap "
           "does not.",
         values={"masses": list(MASSES), "peak": peak.tolist(), "target": target.tolist(),
                 "residence_s": res.tolist(), "rotating_fraction": frac.tolist(),
-                "censored_fraction": cens.tolist(), "ratio": ratio, "decided": decided})
+                "censored_fraction": cens.tolist(), "decided": decided})
 
 
 @check("sec4.3.mass_decay", kind="claim")
@@ -266,26 +293,31 @@ def sec43_mass_decay(ctx):
     top = curve.max(axis=1)
     decay = top - _at(curve, target)  # from each mass's own peak to OFFSET above it
     decided = bool(on_grid.all())
-    monotone = bool(np.all(np.diff(decay) > 0))
-    ok = monotone and decay[-1] - decay[0] > 0.1
     i115 = GAINS.index(1.15)
-    rows = "; ".join(f"mass x{m:g}: MI peak {t:.2f} bit at c = {p:g}, decay {dc:.2f} bit by "
-                     f"c = {tg:g}{'' if og else ' (off the grid)'}"
-                     for m, t, p, dc, tg, og in zip(MASSES, top, peak, decay, target, on_grid,
-                                                    strict=True))
-    return Outcome(
-        _judged(ok, decided=decided, consistent=_masses_ok(d)),
+    records = []
+    for m, t, p, dc, tg, og in zip(MASSES, top, peak, decay, target, on_grid, strict=True):
+        R = functools.partial(Record, group=f"mass x{m:g}{'' if og else ' (off the grid)'}")
+        records += [R("MI peak", float(t), unit=" bit", fmt=".2f", key=f"mi_peak_x{m:g}"),
+                    R("at c", float(p), fmt="g", key=f"peak_x{m:g}"),
+                    R("decay", float(dc), unit=" bit", fmt=".2f", key=f"decay_x{m:g}"),
+                    R("by c", float(tg), fmt="g", key=f"target_x{m:g}")]
+    records += _increasing(decay, "decay", " bit", "decay")
+    records.append(Record(f"decay x{MASSES[-1]:g} - x{MASSES[0]:g}",
+                          float(decay[-1] - decay[0]), ">", DECAY_BIT, unit=" bit",
+                          fmt="+.2f", key="decay_span", basis="a markedly faster decay"))
+    records += [Record(f"x{m:g}", float(v), unit=" bit", fmt=".2f", key=f"mi_c1.15_x{m:g}",
+                       group="MI at the common gain c = 1.15 (not judged)")
+                for m, v in zip(MASSES, curve[:, i115], strict=True)]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
+        consistency=[_mass_check(d)], decided=decided,
         claim="because of its mass the robot's MI decays faster above the peak (a heavier "
               "robot: a faster decay)",
-        observed=(f"{_size(sz)}: {rows}; decay "
-                  f"{'increasing' if monotone else 'NOT increasing'} with the mass; MI at "
-                  "the common gain c = 1.15: "
-                  + ", ".join(f"x{m:g} {v:.2f} bit" for m, v in zip(MASSES, curve[:, i115],
-                                                                   strict=True))),
+        preface=_size(sz),
         tolerance=f"matched regimes (decay = MI peak - MI at each mass's own peak + {OFFSET}; "
                   f"decided only if every mass has its peak inside the grid and that gain "
-                  f"on it): decay increasing with the mass and x{MASSES[-1]:g} - "
-                  f"x{MASSES[0]:g} > 0.1 bit",
+                  f"on it): {tolerance_text(records)}; failed if the runs' body masses are "
+                  "not the named factors x 6.4",
         message=(_UNDECIDED if not decided else "")
         + "Body mass scaled with the wheels unchanged (common random numbers); failed if "
           "the runs' body masses are not the named factors x 6.4.",

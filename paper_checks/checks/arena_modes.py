@@ -10,11 +10,13 @@ spell cut by the end of the run (censored).  May import: numpy, :mod:`paper_chec
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
-from paper_checks import Outcome, check
+from paper_checks import Status, check
 from paper_checks.checks import arena_mass as M
-from paper_checks.checks._common import judged as _judged
+from paper_checks.records import Record, measured
 
 STAY = 0.5  # "stays for the rest of the sampling time": most rotating time in the last spell
 ROTATES = 0.05  # a gain counts only where the robot rotates at least this fraction of time
@@ -32,20 +34,25 @@ def sec43_stays(ctx):
     rot = frac.mean(axis=1) >= ROTATES
     decided = bool(rot.any())
     per_gain = cens.mean(axis=1)
-    ok = decided and bool(np.all(per_gain[rot] >= STAY))
-    rows = "; ".join(f"c={c:g}: rotating {100 * f:.0f} % of the time, "
-                     f"{100 * q:.0f} % of it in the spell cut by the run's end"
-                     for c, f, q in zip(g[sel], frac.mean(axis=1), per_gain, strict=True))
-    return Outcome(
-        _judged(ok, decided=decided),
+    stay = (f"at every gain c >= {M.C_ROT} where the robot rotates >= {ROTATES:.0%} of the "
+            "time, the share of the rotating time (mean over robots) in the spell that lasts "
+            "to the run's end")
+    records = []
+    for c, f, q, judged in zip(g[sel], frac.mean(axis=1), per_gain, rot, strict=True):
+        R = functools.partial(Record, group=f"c={c:g}", fmt=".0%")
+        records += [R("time rotating", float(f), key=f"rotating_fraction_c{c:g}"),
+                    R("of it in the spell cut by the run's end", float(q),
+                      *((">=", STAY) if judged else (None, None)), basis=stay,
+                      key=f"censored_fraction_c{c:g}")]
+    records.append(Record(f"gains rotating >= {ROTATES:.0%} of the time", int(rot.sum()), ">=",
+                          1, basis="inconclusive if the robot rotates at no such gain",
+                          key="n_rotating_gains"))
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, decided=decided,
         claim="once the robot has entered a rotational mode (by a collision) it will stay in "
               "it for the rest of the sampling time",
-        observed=(f"nominal mass, {sz['n_chains']} robots x {sz['n_steps']} steps per gain "
-                  f"(the runs of sec4.3.mass_*): {rows}"),
-        tolerance=f"at every gain c >= {M.C_ROT} where the robot rotates >= {ROTATES:.0%} of "
-                  f"the time, >= {STAY:.0%} of the rotating time (mean over robots) lies in "
-                  "the spell that lasts to the run's end; inconclusive if it rotates at no "
-                  "such gain",
+        preface=(f"nominal mass, {sz['n_chains']} robots x {sz['n_steps']} steps per gain "
+                 "(the runs of sec4.3.mass_*)"),
         message=("Inconclusive: the robot hardly rotates at these gains; what would decide it: "
                  "longer runs or more robots. " if not decided else "")
         + "Rotational mode: both smoothed wheel rates beyond "

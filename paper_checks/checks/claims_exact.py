@@ -15,11 +15,14 @@ May import: numpy, scipy, sympy, :mod:`predinfo_theory`, :mod:`paper_checks` and
 
 from __future__ import annotations
 
+import functools
+import math
+
 import numpy as np
 
-from paper_checks import Outcome, Status, check
-from paper_checks.checks._common import judged as _judged
+from paper_checks import Status, check
 from paper_checks.checks._common import largest_below, smallest_above
+from paper_checks.records import Record, failing, measured
 from predinfo_theory import paper
 
 SIGMA = paper.value("sigma")  # the paper's noise, Sec. 4.3
@@ -56,20 +59,25 @@ def eq25_beyond_bp(ctx):
     i1 = exact_mutual_information(1.0, SIGMA)
     slopes = [(exact_mutual_information(1 + h, SIGMA) - exact_mutual_information(1 - h, SIGMA))
               / (2 * h) for h in (2e-3, 1e-3)]
-    smooth = bool(np.isfinite(i1) and abs(slopes[0] - slopes[1]) <= 0.05 * abs(slopes[1]))
-    ok = rising and smooth
-    return Outcome(
-        _judged(ok),
+    R = functools.partial(Record, group=f"exact MI at sigma = {SIGMA}", unit=" bit", fmt=".3f")
+    records = [
+        R(f"at c = {cs[0]:g}", float(mi[0]), key="mi_c0.9"),
+        R("at c = 1 (where eq. 25 diverges)", i1, key="mi_c1"),
+        R(f"at c = {cs[-1]:.3f}", float(mi[-1]), key="mi_c_end"),
+        R(f"smallest increment on {len(cs)} gains from {cs[0]:g} to c* = {c_star:.4f}",
+          float(np.min(np.diff(mi))), ">", 0, fmt=".3g", key="min_increment"),
+        Record("I(c = 1) finite", bool(np.isfinite(i1)), "true", key="finite_c1"),
+        Record("dI/dc at c = 1, central difference h = 2e-3", slopes[0], fmt=".3f",
+               key="slope_h2e-3"),
+        Record("h = 1e-3", slopes[1], fmt=".3f", key="slope_h1e-3"),
+        Record("|difference of the two slopes|", abs(slopes[0] - slopes[1]), "<=",
+               0.05 * abs(slopes[1]), fmt=".2g", key="slope_difference")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="the increase of I given by eq. (25) (with c = L) extends smoothly beyond c = 1",
-        observed=(f"sigma = {SIGMA}: exact MI {mi[0]:.3f} bit at c = {cs[0]:g}, {i1:.3f} bit at "
-                  f"c = 1 (finite, where eq. 25 diverges), {mi[-1]:.3f} bit at c = {cs[-1]:.3f}; "
-                  f"{'strictly increasing' if rising else 'NOT increasing'} on [{cs[0]:g}, "
-                  f"c* = {c_star:.4f}); dI/dc at c = 1 by central differences {slopes[0]:.3f} "
-                  f"(h = 2e-3) and {slopes[1]:.3f} (h = 1e-3): "
-                  f"{'differentiable' if smooth else 'NOT smooth'} at the BP"),
         tolerance="exact MI strictly increasing on 41 gains from 0.9 to the maximum c*, finite "
                   "at c = 1, and its two central-difference slopes at c = 1 within 5 %",
-        values={"mi_c1": i1, "c_star": c_star, "slopes_c1": slopes, "rising": rising})
+        values={"c_star": c_star, "slopes_c1": slopes, "rising": rising})
 
 
 @check("eq26.onset", paper_ref="Sec. 3.3, after Eq. (28)", kind="claim")
@@ -80,21 +88,21 @@ def eq26_onset(ctx):
     onset = np.array([bimodal_onset(s) for s in sig])
     c_star = mi_maximum(SIGMA).c
     k = sig.index(SIGMA)
-    above = bool(1.0 < onset[k] < c_star)
-    grows = bool(np.all(np.diff(onset) > 0))
-    ok = above and grows
-    return Outcome(
-        _judged(ok),
+    R = functools.partial(Record, group="the exact stationary density turns bimodal "
+                          "(p''(0) = 0) at c", fmt=".5f")
+    # increasing with the noise: each onset above the one of the next smaller sigma
+    records = [R(f"sigma = {s:g}", float(o), *((">", float(onset[i - 1])) if i else (None, None)),
+                 key=f"onset_s{s:g}") for i, (s, o) in enumerate(zip(sig, onset, strict=True))]
+    R = functools.partial(Record, group=f"at sigma = {SIGMA}", fmt=".5f")
+    records += [R("onset", float(onset[k]), ">", 1.0, key="onset_above_bp"),
+                R("onset", float(onset[k]), "<", c_star, key="onset_below_c_star")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="with noise, the bimodality is felt only somewhat above the actual bifurcation "
               "point",
-        observed=("the exact stationary density turns bimodal (p''(0) = 0) at c = "
-                  + ", ".join(f"{o:.5f} (sigma = {s:g})" for s, o in zip(sig, onset, strict=True))
-                  + f"; at sigma = {SIGMA}: {onset[k] - 1:+.5f} above the BP, "
-                  f"{'below' if onset[k] < c_star else 'NOT below'} the exact MI maximum "
-                  f"c* = {c_star:.4f}; the onset {'grows' if grows else 'does NOT grow'} "
-                  "with the noise"),
         tolerance=f"1 < onset < c* at sigma = {SIGMA} ('somewhat above': above the BP, below "
-                  "where the MI peaks) and the onset increasing with sigma (0.02, 0.06, 0.1)",
+                  "where the MI peaks, the exact MI maximum c*) and the onset increasing with "
+                  "sigma (0.02, 0.06, 0.1)",
         values={"sigma": list(sig), "onset": onset.tolist(), "c_star": c_star})
 
 
@@ -112,21 +120,22 @@ def eq27_gamma_decreasing(ctx):
     # decreases with the variance v exactly when gamma decreases in |z|
     v = np.geomspace(1e-6, 25.0, 60)
     g = np.array([gamma_mean(x) for x in v])
-    num_ok = bool(np.all(np.diff(g) < 0) and 0 < g.min() and g.max() < 1)
-    ok = bool(sym_ok) and num_ok
-    return Outcome(
-        _judged(ok),
+    records = [
+        Record("sympy: d gamma/dz = (2z - sinh 2z)/(2 z^2 cosh^2 z), negative for z > 0 since "
+               "sinh 2z > 2z", bool(sym_ok), "true", key="symbolic"),
+        Record("the library's <gamma> over N(0, v), v = 1e-6", float(g[0]), fmt=".9g",
+               key="gamma_mean_first"),
+        Record("v = 25", float(g[-1]), fmt=".4f", key="gamma_mean_last"),
+        Record(f"largest step of <gamma> over {len(v)} variances", float(np.max(np.diff(g))),
+               "<", 0, fmt=".3g", key="max_step"),
+        Record("smallest <gamma>", float(g.min()), ">", 0, key="gamma_min"),
+        Record("largest <gamma>", float(g.max()), "<", 1, fmt=".9g", key="gamma_max")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="gamma(z) = tanh(z)/z < 1 acts as a reduction factor on c which is the smaller "
               "the larger x",
-        observed=(f"sympy: d gamma/dz = (2z - sinh 2z)/(2 z^2 cosh^2 z) "
-                  f"({'shown' if sym_ok else 'NOT shown'}), negative for z > 0 since sinh 2z "
-                  f"> 2z; the library's <gamma> over N(0, v) for v from 1e-6 to 25: from "
-                  f"{g[0]:.6f} to {g[-1]:.4f}, "
-                  f"{'strictly decreasing' if num_ok else 'NOT strictly decreasing in (0, 1)'}"),
         tolerance="the derivative identity exact (sympy) and <gamma> strictly decreasing in v "
-                  "inside (0, 1) on 60 variances (eq27 checks only 0 < gamma < 1)",
-        values={"symbolic": bool(sym_ok), "gamma_mean_first": float(g[0]),
-                "gamma_mean_last": float(g[-1])})
+                  "inside (0, 1) on 60 variances (eq27 checks only 0 < gamma < 1)")
 
 
 def _rule_rows(ctx):
@@ -140,61 +149,71 @@ def _rule_rows(ctx):
     grid = np.round(np.arange(0.8, 1.601, 0.02), 4)
     const = np.array([_drifts(c, SIGMA)[0] for c in grid])
     lib = np.array([rule_mean_drift(c, SIGMA) for c in grid])
-    consistent = bool(np.max(np.abs(const - lib)) < 1e-8)
-    return c_max, c_rule, c_state, grid, const, consistent
+    route = float(np.max(np.abs(const - lib)))
+    return c_max, c_rule, c_state, grid, const, route
+
+
+def _route(dev):
+    """The consistency record: own density route vs learning.rule_mean_drift."""
+    return Record("own density route vs learning.rule_mean_drift, max |drift difference|",
+                  dev, "<", 1e-8, fmt=".1e", key="route_max_drift_difference")
 
 
 @check("A.4.far_from_bp", paper_ref="App. A.4, Sec. 5", kind="claim",
        title="the stated range of rule (35): 'valid only far away from the BP'")
 def a4_far_from_bp(ctx):
-    c_max, c_rule, _, grid, drift, consistent = _rule_rows(ctx)
+    c_max, c_rule, _, grid, drift, route = _rule_rows(ctx)
     ascent = np.sign(c_max - grid)  # sign of the exact dI/dc (one maximum at c_max)
     wrong = np.sign(drift) != ascent
     bad = grid[wrong]
-    inside = bool(bad.size and np.all((bad > c_max) & (bad < c_rule)))
-    near = bool(c_rule - 1.0 <= 0.25)
-    ok = inside and near
-    return Outcome(
-        _judged(ok, consistent=consistent),
+    lo, hi = (float(bad.min()), float(bad.max())) if bad.size else (np.nan, np.nan)
+    records = [
+        Record("the MI maximum c_max", c_max, fmt=".4f", key="c_max"),
+        Record("the rule's stop c_rule", c_rule, fmt=".4f", key="c_rule"),
+        Record("width", c_rule - c_max, fmt=".3f", key="band_width"),
+        Record(f"gains of the grid {grid[0]:g}..{grid[-1]:g} (step 0.02) with the wrong sign",
+               int(bad.size), ">", 0, key="n_wrong"),
+        Record("lowest", lo, ">", c_max, fmt=".4g", key="wrong_lowest"),
+        Record("highest", hi, "<", c_rule, fmt=".4g", key="wrong_highest"),
+        Record("c_rule - 1", c_rule - 1.0, "<=", 0.25, fmt=".3f", key="c_rule_minus_1")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, consistency=[_route(route)],
         claim="the learning rule involves approximations valid only sufficiently far away from "
               "the bifurcation point",
-        observed=(f"sigma = {SIGMA}: the rule's mean drift E[1 - 2cxy] (exact stationary "
-                  f"density) has the wrong sign relative to the exact dI/dc exactly between the "
-                  f"MI maximum c = {c_max:.4f} and the rule's stop c = {c_rule:.4f} (width "
-                  f"{c_rule - c_max:.3f}); on the grid {grid[0]:g}..{grid[-1]:g} (step 0.02) "
-                  f"wrong at {bad.size} gains, {bad.min() if bad.size else float('nan'):g}.."
-                  f"{bad.max() if bad.size else float('nan'):g}, right at every other"),
+        preface=(f"sigma = {SIGMA}: the rule's mean drift E[1 - 2cxy] (exact stationary "
+                 "density) against the sign of the exact dI/dc"),
         tolerance="the wrong-sign set is one interval (c_max, c_rule) next to the BP (c_rule "
                   "- 1 <= 0.25) and the signs agree at every other gain of the grid; own "
                   "density route vs learning.rule_mean_drift within 1e-8 (else failed)",
         message="So the rule is valid (it climbs I) far from the BP and wrong on a band just "
                 "above it: the band is the gap of sec5.bifurcation.",
-        values={"c_max": c_max, "c_rule": c_rule, "wrong_gains": bad.tolist()})
+        values={"wrong_gains": bad.tolist()})
 
 
 @check("A.4.eps_direction", paper_ref="App. A.4, Sec. 5", kind="claim",
        title="eps influences only the magnitude, not the direction")
 def a4_eps_direction(ctx):
-    c_max, c_rule, c_state, _, _, consistent = _rule_rows(ctx)
+    c_max, c_rule, c_state, _, _, route = _rule_rows(ctx)
     shift = c_state - c_rule
-    ok = abs(shift) <= EPS_TOL
-    return Outcome(
-        _judged(ok, consistent=consistent),
+    R = functools.partial(Record, group="the mean drift of rule (35) vanishes at c", fmt=".4f")
+    records = [
+        R("with constant eps", c_rule, key="c_rule_const"),
+        R("with eps of eq. (34) taken at the current state through its factor (1 - y_t^2)^2",
+          c_state, key="c_rule_state"),
+        Record("shift", shift, "in", (-EPS_TOL, EPS_TOL), fmt="+.4f", key="shift"),
+        Record("the MI maximum", c_max, fmt=".4f", key="c_max")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, consistency=[_route(route)],
         claim="eps > 0 may be taken constant since it influences only the magnitude but not "
               "the direction of the gradient",
-        observed=(f"sigma = {SIGMA}: the mean drift of rule (35) vanishes at c = {c_rule:.4f} "
-                  f"with constant eps and at c = {c_state:.4f} with eps of eq. (34) taken at "
-                  f"the current state through its factor (1 - y_t^2)^2 (shift {shift:+.4f}): "
-                  f"on ({min(c_rule, c_state):.4f}, {max(c_rule, c_state):.4f}) the two "
-                  "drifts have opposite signs"),
+        preface=(f"sigma = {SIGMA}; on ({min(c_rule, c_state):.4f}, "
+                 f"{max(c_rule, c_state):.4f}) the two drifts have opposite signs"),
         tolerance=f"|endpoint(state eps) - endpoint(constant eps)| <= {EPS_TOL} (the floor of "
                   "sec5.eps_speed's tolerance); both endpoints are exact roots (Brent, 1e-10)",
         message="Step by step eps > 0 never changes the sign of an increment, and a constant "
                 "eps does not move the endpoint (sec5.eps_speed); but eps of eq. (34) varies "
                 "with the state, so it reweights the increments and moves the averaged "
-                "drift's root: the claim holds exactly only with eps taken at the fixed point.",
-        values={"c_rule_const": c_rule, "c_rule_state": c_state, "shift": shift,
-                "c_max": c_max})
+                "drift's root: the claim holds exactly only with eps taken at the fixed point.")
 
 
 #: odd sigmoids with range (-1, 1) and slope 1 at 0 (so the BP stays at c = 1); the
@@ -214,24 +233,28 @@ def sec21_sigmoids(ctx):
     cs = np.round(np.arange(0.8, 1.5001, 0.01), 4)
     const = 0.5 * np.log2(2 * np.pi * np.e * SIGMA * SIGMA)
     n = auto_nodes(2.0, SIGMA)
-    out, ok = {}, True
+    out, records = {}, []
     for name, g in SIGMOIDS.items():
         mi = np.array([nystrom_entropy(lambda x, c=c, g=g: g(c * x), SIGMA,
                                        half_width=1 + 10 * SIGMA, nodes=n) - const
                        for c in cs])
         i = int(np.argmax(mi))
         c_at, top, drop = float(cs[i]), float(mi[i]), float(mi[i] - mi[-1])
-        good = 0 < i < len(cs) - 1 and 1.0 < c_at <= 1.15 and drop >= 0.5
-        ok &= good
-        out[name] = {"c_max": c_at, "mi_max": top, "drop_to_1.5": drop, "similar": good}
-    rows = "; ".join(f"{k}: MI maximum {v['mi_max']:.3f} bit at c = {v['c_max']:.2f}, "
-                     f"{v['drop_to_1.5']:.2f} bit lower at c = 1.5" for k, v in out.items())
-    return Outcome(
-        _judged(ok),
+        R = functools.partial(Record, group=name, fmt=".2f")
+        rec = [R("MI maximum", top, unit=" bit", fmt=".3f", key=f"{name}_mi_max"),
+               R("interior", 0 < i < len(cs) - 1, "true", key=f"{name}_interior"),
+               R("at c", c_at, ">", 1.0, key=f"{name}_c_max"),
+               R("at c", c_at, "<=", 1.15, key=f"{name}_c_max_le"),
+               R("lower at c = 1.5 by", drop, ">=", 0.5, unit=" bit", key=f"{name}_drop")]
+        records += rec
+        out[name] = {"c_max": c_at, "mi_max": top, "drop_to_1.5": drop,
+                     "similar": not failing(rec)}
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="instead of tanh any other sigmoid function may be used, giving qualitatively "
               "similar results",
-        observed=f"sigma = {SIGMA}, exact stationary MI (Nystrom, {n} half-grid nodes, gains "
-                 f"0.8..1.5 step 0.01): {rows}",
+        preface=f"sigma = {SIGMA}, exact stationary MI (Nystrom, {n} half-grid nodes, gains "
+                f"0.8..1.5 step 0.01)",
         tolerance="for every sigmoid an interior MI maximum at 1 < c <= 1.15 (just above the "
                   "BP, as for tanh) and a drop of >= 0.5 bit from it to c = 1.5",
         message="Sigmoids scaled to range (-1, 1) and slope 1 at 0; the logistic so scaled is "
@@ -256,18 +279,20 @@ def eq25_near_bp(ctx):
         bad = np.flatnonzero(err > tol)
         fail[s] = float(cs[bad[0]]) if bad.size else None
     found = all(v is not None for v in fail.values())
-    ordered = found and bool(np.all(np.diff([1 - fail[s] for s in sig]) > 0))
-    ok = found and ordered
-    return Outcome(
-        _judged(ok),
+    records = [Record(f"for each sigma a gain where eq. (25) misses by more than {tol} bit",
+                      found, "true", key="found")]
+    for i, s in enumerate(sig):  # the distance 1 - c growing with the noise
+        prev = 1 - fail[sig[i - 1]] if i and fail[sig[i - 1]] is not None else math.nan
+        R = functools.partial(Record, group=f"sigma = {s:g}", fmt=".4f")
+        records += [
+            R("first such c", math.nan if fail[s] is None else fail[s], key=f"c_fail_s{s:g}"),
+            R("distance 1 - c", math.nan if fail[s] is None else 1 - fail[s],
+              *((">", prev) if i else (None, None)), key=f"distance_s{s:g}")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="when approaching the bifurcation point too closely (depending on the noise) "
               "the expressions (25)-(26) fail",
-        observed="eq. (25) vs the exact MI, approaching c = 1 from below: it first misses by "
-                 f"more than {tol} bit at " + ", ".join(
-                     f"c = {v:.4f} (sigma = {s:g})" if v is not None else
-                     f"no c >= {cs[-1]:.3f} (sigma = {s:g})" for s, v in fail.items())
-                 + f"; the failing distance from the BP {'grows' if ordered else 'does NOT grow'}"
-                 " with the noise",
+        preface=f"eq. (25) vs the exact MI, approaching c = 1 from below (to c = {cs[-1]:.3f})",
         tolerance=f"for each sigma a gain below 1 where |eq. 25 - exact| > {tol} bit, and the "
                   "distance 1 - c of the first such gain increasing with sigma (0.02, 0.06, 0.1)",
         values={"sigma": list(sig), "c_fail": [fail[s] for s in sig]})
@@ -300,24 +325,28 @@ def a3_far_from_bp(ctx):
     tv = {s: np.array([_mixture_tv(c, s) for c in cs]) for s in sig}
     c0 = {s: smallest_above(cs, tv[s], FAR_TV) for s in sig}
     near = {s: float(tv[s][0]) for s in sig}
-    found = all(v is not None and v < cs[-1] for v in c0.values())
-    restricts = all(near[s] > FAR_TV for s in sig)  # near the BP it does not hold
-    ordered = found and bool(np.all(np.diff([c0[s] for s in sig]) >= 0))
-    ok = found and restricts and ordered
-    return Outcome(
-        _judged(ok, met=Status.APPROXIMATION),
+    records = []
+    for i, s in enumerate(sig):  # c0 found, near the BP it fails, c0 non-decreasing in sigma
+        c = math.nan if c0[s] is None else c0[s]
+        prev = math.nan if i and c0[sig[i - 1]] is None else (c0[sig[i - 1]] if i else None)
+        R = functools.partial(Record, group=f"sigma = {s:g}", fmt=".3f")
+        records += [
+            R(f"TV at c = {cs[0]:g}", near[s], ">", FAR_TV, key=f"tv_near_bp_s{s:g}"),
+            R(f"TV at c = {cs[-1]:g}", float(tv[s][-1]), fmt=".4f", key=f"tv_far_s{s:g}"),
+            R(f"c0 (TV <= {FAR_TV} for every c >= c0)", c, "<", float(cs[-1]), fmt="g",
+              key=f"c0_s{s:g}"),
+            *([R(f"c0, not below sigma = {sig[i - 1]:g}'s", c, ">=", prev, fmt="g",
+                 key=f"c0_order_s{s:g}")] if i else [])]
+    return measured(
+        records, met=Status.APPROXIMATION, unmet=Status.NOT_REPRODUCED,
         claim="sufficiently far from the bifurcation point the stationary density is "
               "approximately (p+ + p-)/2, two Gaussians at +-x* with variance sigma^2/(1-L^2) "
               "and negligible overlap",
-        observed="total variation exact density vs mixture: " + "; ".join(
-            f"sigma = {s:g}: {near[s]:.3f} at c = {cs[0]:g}, {tv[s][-1]:.4f} at c = {cs[-1]:g}, "
-            + (f"<= {FAR_TV} for every c >= {c0[s]:g}" if c0[s] is not None else
-               f"above {FAR_TV} at c = {cs[-1]:g}") for s in sig)
-        + f"; the range {'starts the later the larger the noise' if ordered else 'does NOT'}"
-          " (so 'sufficiently far' depends on sigma)",
+        preface="total variation (TV) exact density vs mixture",
         tolerance=f"for each sigma (0.02, 0.06, 0.1) a c0 < {cs[-1]:g} with total variation "
                   f"<= {FAR_TV} for every gain >= c0 (grid to 3), above {FAR_TV} at c = "
-                  f"{cs[0]:g} (near the BP it fails), c0 non-decreasing in sigma",
+                  f"{cs[0]:g} (near the BP it fails), c0 non-decreasing in sigma (so "
+                  "'sufficiently far' depends on sigma)",
         values={"sigma": list(sig), "c0": [c0[s] for s in sig],
                 "tv_near_bp": [near[s] for s in sig]})
 
@@ -337,22 +366,30 @@ def a3_small_delta(ctx):
     e_mi = np.abs(numeric("eq33")(deltas) - numeric("eq26")(L))  # bit, against eq. 26
     worst = np.maximum(e_gain / SMALL_ERR[0], e_mi / SMALL_ERR[1])
     d_max = largest_below(deltas, worst, 1.0)
-    vanish = bool(e_gain[0] < 1e-3 and e_mi[0] < 1e-3)
-    ok = d_max is not None and d_max >= 0.01 and vanish and worst[-1] > 1.0
-    return Outcome(
-        _judged(ok, met=Status.APPROXIMATION),
+    R = functools.partial(Record, group="relative error of 1 - L", fmt=".3f")
+    records = [
+        R(f"at delta = {deltas[0]:g}", float(e_gain[0]), "<", 1e-3, fmt=".1e",
+          key="err_gain_start"),
+        R("at 0.01", float(np.interp(0.01, deltas, e_gain)), key="err_gain_0.01"),
+        R(f"at {deltas[-1]:g}", float(e_gain[-1]), fmt=".2f", key="err_gain_end")]
+    R = functools.partial(Record, group="|eq. 33 - eq. 26 (exact L)|", fmt=".3f", unit=" bit")
+    records += [
+        R(f"at delta = {deltas[0]:g}", float(e_mi[0]), "<", 1e-3, fmt=".1e",
+          key="err_mi_start"),
+        R("at 0.01", float(np.interp(0.01, deltas, e_mi)), key="err_mi_0.01"),
+        R(f"at {deltas[-1]:g}", float(e_mi[-1]), fmt=".2f", key="err_mi_end"),
+        Record(f"largest d_max with both within ({SMALL_ERR[0]:.0%}, {SMALL_ERR[1]} bit) for "
+               "every delta <= d_max", math.nan if d_max is None else d_max, ">=", 0.01,
+               fmt=".3g", key="delta_max"),
+        Record(f"the larger error / its tolerance at delta = {deltas[-1]:g}", float(worst[-1]),
+               ">", 1.0, fmt=".2f", key="worst_end")]
+    return measured(
+        records, met=Status.APPROXIMATION, unmet=Status.NOT_REPRODUCED,
         claim="for c = 1 + delta with 0 < delta << 1: L = 1 - 2 delta + O(delta^2) and I = "
               "-ln(delta)/(2 ln 2) + O(delta)",
-        observed=(f"relative error of 1 - L: {e_gain[0]:.1e} at delta = {deltas[0]:g}, "
-                  f"{np.interp(0.01, deltas, e_gain):.3f} at 0.01, {e_gain[-1]:.2f} at "
-                  f"{deltas[-1]:g}; |eq. 33 - eq. 26 (exact L)|: {e_mi[0]:.1e} bit, "
-                  f"{np.interp(0.01, deltas, e_mi):.3f}, {e_mi[-1]:.2f}; both within "
-                  f"({SMALL_ERR[0]:.0%}, {SMALL_ERR[1]} bit) for delta <= "
-                  + (f"{d_max:.3g}" if d_max is not None else "none")
-                  + " (noiseless: the lower end set by the noise is judged in eq33.exact)"),
+        preface="noiseless (the lower end set by the noise is judged in eq33.exact)",
         tolerance=f"a range delta <= d_max with d_max >= 0.01 (two decades below 1) where the "
                   f"relative error of 1 - L < {SMALL_ERR[0]:.0%} and eq. 33 within "
                   f"{SMALL_ERR[1]} bit of eq. 26 at the exact L; both errors < 1e-3 at delta = "
                   f"1e-4, and outside the tolerance at delta = {deltas[-1]:g}",
-        values={"delta_max": d_max, "err_gain_end": float(e_gain[-1]),
-                "err_mi_end": float(e_mi[-1])})
+        values={"delta_max": d_max})

@@ -14,12 +14,13 @@ an estimator ground truth (KSG transfer entropy on a simulated coupled loop).
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
 
-from paper_checks import Outcome, Status, check
-from paper_checks.checks._common import judged as _judged
+from paper_checks import Status, check
+from paper_checks.records import Record, failing, measured, tolerance_text
 from predinfo_theory import paper
 from predinfo_theory.coupled_loop import (
     loop_controller,
@@ -71,22 +72,28 @@ def diagonal_identity(ctx):
             ref = max(mixing_time(c1, sigma), mixing_time(c2, sigma))
             err["mixing_rel"] = max(err["mixing_rel"],
                                     abs(loop_mixing_time(C, sigma).value / ref - 1))
-    ok = max(err["mi"], err["wheel"], err["te"]) < 1e-8 and err["mixing_rel"] < 1e-6
-    return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+    R = functools.partial(Record, fmt=".1e")
+    values_basis = "identity to round-off (values)"
+    records = [
+        R("max |2-D MI - sum|", err["mi"], "<", 1e-8, unit=" bit", basis=values_basis,
+          key="mi"),
+        R("max |wheel - 1-D|", err["wheel"], "<", 1e-8, unit=" bit", basis=values_basis,
+          key="wheel"),
+        R("max |TE|", err["te"], "<", 1e-8, unit=" bit", basis=values_basis, key="te"),
+        R("max relative mixing-time error", err["mixing_rel"], "<", 1e-6,
+          basis="identity to the eigensolver's accuracy (mixing time, relative)",
+          key="mixing_rel"),
+        R("largest 2-D refinement error", err["grid"], unit=" bit", key="grid"),
+    ]
+    return measured(
+        records, met=Status.VERIFIED,
         claim="for C = diag(c1, c2) the loop is two independent one-channel maps: 2-D MI = "
               "I(c1) + I(c2), per-wheel MI = I(c_i), transfer entropy 0, mixing time = the "
               "slower channel's (library identity)",
-        observed=f"sigma = {sigma}, (c1, c2) in {cases}: max |2-D MI - sum| = "
-                 f"{err['mi']:.1e} bit, max |wheel - 1-D| = {err['wheel']:.1e}, max |TE| = "
-                 f"{err['te']:.1e}, max relative mixing-time error {err['mixing_rel']:.1e}; "
-                 f"largest 2-D refinement error {err['grid']:.1e} bit",
-        tolerance="1e-8 bit (values), 1e-6 relative (mixing time)",
+        preface=f"sigma = {sigma}, (c1, c2) in {cases}",
         message="Product structure: the 2-D grid, operator and Krylov solver reproduce the "
                 "1-D Nystrom numerics, including the bimodal (1.3) and four-modal (1.2, 1.2) "
-                "regimes through the symmetry projection.",
-        values=err,
-    )
+                "regimes through the symmetry projection.")
 
 
 @check("eq8.coupled.linear_limit", paper_ref=_REF, kind="extension",
@@ -104,20 +111,26 @@ def linear_limit(ctx):
 
     e1, e2 = errs(0.1), errs(0.05)
     ratio = e1 / e2
-    ok = bool(np.all(np.abs(e1) < 1e-3) and np.all((ratio > 3.5) & (ratio < 4.5)))
-    return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+    records = []
+    for q, key, e, r in zip(("MI", "wheel-1 MI", "T_2->1", "T_1->2"),
+                            ("mi", "wheel_mi_1", "te_2->1", "te_1->2"), e1, ratio, strict=True):
+        R = functools.partial(Record, group=q)
+        # |ratio - 4| < 0.5 is 3.5 < ratio < 4.5 (ratio - 4 is exact near 4)
+        records += [R("exact - Gaussian at sigma = 0.1", float(e), "abs<", 1e-3, unit=" bit",
+                      basis="small-gain error at sigma = 0.1", key=f"error_{key}",
+                      fmt="+.2e"),
+                    R("error ratio sigma 0.1 / 0.05 - 4", float(r - 4), "abs<", 0.5,
+                      basis="O(sigma^2): the error ratio sigma = 0.1 / 0.05 is 4, "
+                            "open interval (3.5, 4.5)",
+                      key=f"ratio_minus_4_{key}", fmt="+.3f")]
+    return measured(
+        records, met=Status.VERIFIED,
         claim="for small gains tanh(Cx) ~ Cx: MI = 1/2 log2 det(S), S = C S C^T + 1; per-wheel "
               "MI and transfer entropies from S (log-determinants)",
-        observed=f"C = {C.tolist()}: exact - Gaussian at sigma = 0.1: "
-                 + ", ".join(f"{v:+.2e}" for v in e1)
-                 + " bit (MI, wheel-1 MI, T_2->1, T_1->2); ratio to sigma = 0.05: "
-                 + ", ".join(f"{r:.3f}" for r in ratio),
-        tolerance="|error| < 1e-3 bit at sigma = 0.1 and O(sigma^2) (ratio in [3.5, 4.5])",
+        preface=f"C = {C.tolist()}, exact 2-D numerics - linear-Gaussian closed form",
         message="The nonlinearity -(Cx)^3/3 perturbs the drift by a relative O(sigma^2); the "
                 "exact values approach the closed forms at that rate.",
-        values={"errors_sigma_0.1": e1, "ratio": ratio, "gaussian": exact_g},
-    )
+        values={"errors_sigma_0.1": e1, "ratio": ratio, "gaussian": exact_g})
 
 
 def _maximum_data(ctx, sigma):
@@ -180,46 +193,53 @@ def mi_maximum_families(ctx):
     from predinfo_theory import mi_maximum
 
     data = {s: _maximum_data(ctx, s) for s in _sigmas(ctx)}
-    table, vals, ok = [], {}, True
+    records, vals = [], {}
     for s, d in data.items():
         diag = mi_maximum(s, c_range=(0.5, 2.5))
         vals[str(s)] = {"diagonal_c": diag.c, "diagonal_total": 2 * diag.mi,
                         "diagonal_wheel": diag.mi}
-        parts = [f"sigma={s}: diagonal optimum c*={diag.c:.4f}, total {2 * diag.mi:.4f}, "
-                 f"wheel {diag.mi:.4f}"]
+        R = functools.partial(Record, group=f"sigma={s}, diagonal optimum", fmt=".4f")
+        records += [R("c*", diag.c, key=f"{s}.diagonal_c"),
+                    R("total", 2 * diag.mi, unit=" bit", key=f"{s}.diagonal_total"),
+                    R("wheel", diag.mi, unit=" bit", key=f"{s}.diagonal_wheel")]
         for fam in _FAMILIES:
             c, dd, _, tot, _, err = d[f"{fam}_mi_max"]
             wc, wd, wv, _, _, _ = d[f"{fam}_wheel_max"]
-            ok &= err < 1e-6
             (_, c_hi), (_, d_hi) = _ranges(ctx, fam)
             at_edge = c >= c_hi - 1e-3 or dd >= d_hi - 1e-3
             edge = " (on the search box's edge: a LOWER BOUND of the family's maximum)" \
                 if at_edge else ""
-            parts.append(f"{fam}: total max {tot:.4f} at (c, d) = ({c:.3f}, {dd:.3f}){edge} "
-                         f"[{tot - 2 * diag.mi:+.4f} vs diagonal], wheel max {wv:.4f} at "
-                         f"({wc:.3f}, {wd:.3f}) [{wv - diag.mi:+.4f}]")
+            R = functools.partial(Record, group=f"sigma={s}, {fam}", fmt=".3f")
+            k = f"{s}.{fam}"
+            records += [
+                R(f"total max{edge}", tot, unit=" bit", fmt=".4f", key=f"{k}.total_max"),
+                R("at c", c, key=f"{k}.c"), R("d", dd, key=f"{k}.d"),
+                R("total max - diagonal", tot - 2 * diag.mi, unit=" bit", fmt="+.4f",
+                  key=f"{k}.total_vs_diagonal"),
+                R("wheel max", wv, unit=" bit", fmt=".4f", key=f"{k}.wheel_max"),
+                R("at c", wc, key=f"{k}.wheel_c"), R("d", wd, key=f"{k}.wheel_d"),
+                R("wheel max - diagonal", wv - diag.mi, unit=" bit", fmt="+.4f",
+                  key=f"{k}.wheel_vs_diagonal"),
+                R("refinement error of the total MI at the maximiser", err, "<", 1e-6,
+                  unit=" bit", fmt=".1e", basis="refinement error of the total MI at each "
+                                                "maximiser", key=f"{k}.grid_error")]
             vals[str(s)][fam] = {"total_max": tot, "c": c, "d": dd, "grid_error": err,
                                  "lower_bound": bool(at_edge),
                                  "wheel_max": wv, "wheel_c": wc, "wheel_d": wd}
-        table.append("; ".join(parts))
     rel = _figure(ctx, data)
-    return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+    return measured(
+        records, met=Status.VERIFIED,
         claim="(beyond the paper) does coupling the wheels raise the exact MI above the "
               "diagonal optimum C = c* 1?",
-        observed=" | ".join(table),
         tolerance=f"maximum located by a 7x7 (5x5 for sigma = {SIGMA} and in fast mode) scan of "
                   "c in [0.6, 1.8], d in [0, 1.2] (antisymmetric at paper size: c in [0.6, 2.2],"
                   " d in [0, 2]) and Nelder-Mead (xatol 1e-3, on the scan "
-                  "grids, errors <= 2e-5 bit); refinement error of the total MI "
-                  "at each maximiser < 1e-6 bit",
+                  "grids, errors <= 2e-5 bit); " + tolerance_text(records),
         message="A maximum on the search box's edge is reported as a lower bound, not as the "
                 "family's maximum. Total = I(X_{t+1}; X_t) of the 2-D process, wheel = "
                 "I(X_{1,t+1}; X_{1,t}) (both wheels alike in these families). Values at the "
                 "maximisers come from the default grids with refinement.",
-        artefacts=(rel,),
-        values=vals,
-    )
+        artefacts=(rel,), values=vals)
 
 
 def _rules_data(ctx, sigma, C_star, mi_star):
@@ -276,47 +296,49 @@ def rules_vs_maximum(ctx):
 
     diag = mi_maximum(sigma, c_range=(0.5, 2.5))
     data = _rules_data(ctx, sigma, C_star, mi_star)
-    parts, vals, all_ok = [], {}, True
+    records, vals = [], {}
     for rule in ("local", "diagonal", "lyapunov"):
         failed = data[f"{rule}_failed"]
         lost, gap = data[f"{rule}_lost"], data[f"{rule}_gap"]
         good = ~failed
         med_lost = float(np.median(lost[good])) if good.any() else math.nan
         med_gap = float(np.median(gap[good])) if good.any() else math.nan
-        ok = bool(good.all() and np.all(lost[good] <= 0.05))
-        all_ok &= ok
-        vals[rule] = {"mi_lost": lost, "gap_C": gap, "failed": failed, "climbs": ok,
-                      "C_end": data[f"{rule}_C_end"]}
-        vs_diag = (mi_star - med_lost) - 2 * diag.mi
         c_med = (np.round(np.median(data[f"{rule}_C_end"][good], axis=0), 3).tolist()
                  if good.any() else None)
-        parts.append(f"{rule}: {int(failed.sum())}/{failed.size} runs failed (C diverged or "
-                     "NaN, or beyond what the grid resolves); "
-                     f"median end C {c_med}, "
-                     f"{vs_diag:+.3f} bit vs the diagonal optimum; "
-                     f"MI lost median {med_lost:.3f} bit (max "
-                     f"{np.max(lost[good]) if good.any() else math.nan:.3f}), gap in C median "
-                     f"{med_gap:.3f} -> {'within' if ok else 'NOT within'} 0.05 bit")
-    return Outcome(
-        _judged(all_ok, met=Status.VERIFIED),
+        R = functools.partial(Record, group=f"{rule} (median end C {c_med})", fmt=".3f")
+        rec = [R(f"runs failed of {failed.size}", int(failed.sum()), "<=", 0, fmt="d",
+                 basis="no run fails (C diverged or NaN, or beyond what the grid resolves)",
+                 key=f"{rule}.n_failed"),
+               R("median end MI - diagonal optimum",
+                 (mi_star - med_lost) - 2 * diag.mi, unit=" bit", fmt="+.3f",
+                 key=f"{rule}.vs_diagonal"),
+               R("MI lost median", med_lost, unit=" bit", key=f"{rule}.median_mi_lost"),
+               R("MI lost max", float(np.max(lost[good])) if good.any() else math.nan, "<=",
+                 0.05, unit=" bit", key=f"{rule}.max_mi_lost",
+                 basis="a rule climbs if every run from the starts ends (mean C over the "
+                       "last half) with MI lost"),
+               R("gap in C median", med_gap, key=f"{rule}.median_gap_C")]
+        records += rec
+        vals[rule] = {"mi_lost": lost, "gap_C": gap, "failed": failed,
+                      "climbs": not failing(rec), "C_end": data[f"{rule}_C_end"]}
+    return measured(
+        records, met=Status.VERIFIED, unmet=Status.NOT_REPRODUCED,
         claim="(Sec. 5 carried to two channels) the online rules climb the exact MI of the "
               "loop: learn_loop with 'local', 'diagonal', 'lyapunov' ends near its maximum",
-        observed=f"sigma = {sigma}; exact maximum {mi_star:.4f} bit at C* = "
-                 f"{np.round(C_star, 3).tolist()} (best of exact gradient ascents "
-                 f"{np.round(asc['mi'], 4).tolist()} (at the |C_ij| <= 1.5 box: "
-                 f"{asc['at_bound'].tolist()}) and the family maxima); diagonal optimum "
-                 f"c* = {diag.c:.4f}, {2 * diag.mi:.4f} bit; " + "; ".join(parts),
-        tolerance="a rule climbs if every run from the starts ends (mean C over the last "
-                  "half) with MI lost <= 0.05 bit and none diverges; gap in C is the "
-                  "Frobenius distance modulo the symmetries of the MI",
+        preface=f"sigma = {sigma}; exact maximum {mi_star:.4f} bit at C* = "
+                f"{np.round(C_star, 3).tolist()} (best of exact gradient ascents "
+                f"{np.round(asc['mi'], 4).tolist()} (at the |C_ij| <= 1.5 box: "
+                f"{asc['at_bound'].tolist()}) and the family maxima); diagonal optimum "
+                f"c* = {diag.c:.4f}, {2 * diag.mi:.4f} bit",
+        tolerance=tolerance_text(records) + "; gap in C is the Frobenius distance modulo "
+                                            "the symmetries of the MI",
         message=("The reference maximum touches a search box's edge, so it is a LOWER BOUND of "
                  "the maximum and 'MI lost' a lower bound of the loss. " if box else
                  "The reference maximum is interior to every search box. ")
         + "not-reproduced here is a finding about the rules (their fixed points are not the "
           "exact maximiser of the nonlinear loop), not a library failure.",
         values={"sigma": sigma, "mi_star": mi_star, "C_star": C_star, "rules": vals,
-                "reference_is_lower_bound": bool(box)},
-    )
+                "reference_is_lower_bound": bool(box)})
 
 
 @check("eq8.coupled.estimator_ground_truth", paper_ref=_REF, kind="extension",
@@ -329,23 +351,24 @@ def estimator_ground_truth(ctx):
     C = np.array([[0.6, 0.5], [0.0, 0.6]])
     lengths = (2000, 10000, 50000) if ctx.full else (2000, 20000)
     k = KSG(k=4)
-    rows = []
+    rows, records = [], []
     for n in lengths:
         x = simulate_loop(C, sigma, n + 1, burn_in=500, rng=ctx.rng(f"gt{n}"))[:, 0, :]
         mi = k.estimate(x[1:, 0], x[:-1, 0])
         te = k.estimate(x[1:, :1], x[:-1]) - mi
         rows.append((n, mi - truth["wheel_mi_1"], te - truth["te_2->1"]))
-    last = rows[-1]
-    ok = abs(last[1]) < 0.02 and abs(last[2]) < 0.02
-    return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+        # judged at the longest run only; the shorter ones show the convergence
+        judged = dict(criterion="abs<", limit=0.02) if n == lengths[-1] else {}
+        R = functools.partial(Record, group=f"n={n}", unit=" bit", fmt="+.4f",
+                              basis="longest run (KSG sd ~0.005 bit there)", **judged)
+        records += [R("wheel MI error", float(rows[-1][1]), key=f"wheel_mi_error_n{n}"),
+                    R("T_2->1 error", float(rows[-1][2]), key=f"te_error_n{n}")]
+    return measured(
+        records, met=Status.VERIFIED,
         claim="exact per-wheel MI and transfer entropy are ground truth for estimators: KSG "
               "estimates from simulate_loop converge to them",
-        observed=f"C = {C.tolist()}, sigma = {sigma}: exact wheel MI "
-                 f"{truth['wheel_mi_1']:.4f}, T_2->1 {truth['te_2->1']:.4f} bit; KSG (k=4, "
-                 "chain rule for T) errors " + ", ".join(
-                     f"n={n}: {a:+.4f} / {b:+.4f}" for n, a, b in rows),
-        tolerance="|error| < 0.02 bit at the longest run (KSG sd ~0.005 bit there)",
+        preface=f"C = {C.tolist()}, sigma = {sigma}: exact wheel MI "
+                f"{truth['wheel_mi_1']:.4f}, T_2->1 {truth['te_2->1']:.4f} bit; KSG (k=4, "
+                "chain rule for T) errors",
         message="Cases from predinfo_theory.coupled_loop.loop_ground_truth.",
-        values={"truth": truth, "errors": rows},
-    )
+        values={"truth": truth, "errors": rows})

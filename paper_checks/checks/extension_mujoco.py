@@ -16,14 +16,15 @@ baseline comparison leaves them out.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
 
-from paper_checks import Outcome, check
+from paper_checks import Status, check
 from paper_checks.checks import _arena_sweep as S
-from paper_checks.checks._common import judged as _judged
 from paper_checks.checks.arena_mass import drop_comparison
+from paper_checks.records import Record, failing, measured, tolerance_text
 from predinfo_theory import paper
 
 SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
@@ -116,6 +117,7 @@ def _maxima(ctx, d):
 
 
 _CLAIM_ARGMAX = f"the MI shows a clear maximum at c = {C_MI} (the robot in MuJoCo)"
+_UNDECIDED = "what would decide it: more robots or longer runs"
 
 
 @check("fig3.mujoco.argmax", paper_ref=_REF, kind="extension", cost="quick",
@@ -125,29 +127,32 @@ def mujoco_argmax(ctx):
     d = sweep(ctx)
     (c_mi, u_mi, each), _ = _maxima(ctx, d)
     np_mi, _, np_size = _numpy_maxima(ctx, d)
-    off, tol = c_mi - C_MI, 2 * u_mi + ROUNDING
-    ok = abs(off) <= tol
+    tol = 2 * u_mi + ROUNDING
+    R = functools.partial(Record, fmt=".3f", group="MuJoCo")
+    N = functools.partial(Record, fmt=".3f", group=f"numpy arena ({np_size})")
+    # |off| <= tol as the interval [-tol, tol]
+    offset = R(f"offset c_MI - {C_MI}", c_mi - C_MI, "in", (-tol, tol), key="offset",
+               fmt="+.3f", basis=f"as fig3.argmax: |c_MI - {C_MI}| <= 2u + {ROUNDING}")
     # a peak outside the allowance is a finding at any size; inside a too-wide one, none
-    decided = not ok or (tol <= DECIDE_GAIN and d["mi"].shape[1] >= MIN_ROBOTS)
-    verdict = (("within" if ok else "OUTSIDE") + f" +-{tol:.3f}") if decided else (
-        f"undecided: within +-{tol:.3f}, but that allowance exceeds {DECIDE_GAIN} or "
-        f"fewer than {MIN_ROBOTS} robots (spread too wide at this size); what would decide "
-        f"it: more robots or longer runs, until the allowance is <= {DECIDE_GAIN}")
-    return Outcome(
-        _judged(ok, decided=decided),
+    decided = not offset.holds or (tol <= DECIDE_GAIN and d["mi"].shape[1] >= MIN_ROBOTS)
+    return measured(
+        [R("MI argmax c_MI", c_mi, key="c_mi"), R("u", u_mi, key="u_mi"), offset,
+         N("MI argmax", np_mi, key="numpy_c_mi")],
+        met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, decided=decided,
         claim=_CLAIM_ARGMAX,
-        observed=(f"{_size_text(ctx)}: MI argmax c = {c_mi:.3f} +- {u_mi:.3f} (per robot "
-                  f"{np.round(each, 3).tolist()}; MI per gain "
-                  f"{np.round(d['mi'].mean(axis=1), 3).tolist()}); offset from {C_MI}: "
-                  f"{off:+.3f}, {verdict}. Numpy arena ({np_size}): argmax {np_mi:.3f}, "
-                  "MI per gain "
-                  f"{np.round(d['np_mi'].mean(axis=1), 3).tolist()}"),
-        tolerance=f"|c_MI - {C_MI}| <= 2u + {ROUNDING} (as fig3.argmax), decided only if "
-                  f"2u + {ROUNDING} <= {DECIDE_GAIN} and >= {MIN_ROBOTS} robots",
-        message="Decided by more robots and steps (u shrinks as 1/sqrt(robots)); MuJoCo "
-                "runs ~10^4 robot-steps/s, so a paper-size sweep is hours.",
-        values={"c_mi": c_mi, "u_mi": u_mi, "offset": off, "decided": decided,
-                "numpy_c_mi": np_mi, "per_robot": each.tolist()})
+        preface=(f"{_size_text(ctx)}; MI per gain "
+                 f"{np.round(d['mi'].mean(axis=1), 3).tolist()} (numpy arena "
+                 f"{np.round(d['np_mi'].mean(axis=1), 3).tolist()}), MI argmax per robot "
+                 f"{np.round(each, 3).tolist()}"),
+        tolerance=f"{tolerance_text([offset])}; decided only if 2u + {ROUNDING} <= "
+                  f"{DECIDE_GAIN} and >= {MIN_ROBOTS} robots (u: bootstrap sd over robots)",
+        message=("" if decided else
+                 f"Undecided: within +-{tol:.3f}, but that allowance exceeds {DECIDE_GAIN} "
+                 f"or fewer than {MIN_ROBOTS} robots (spread too wide at this size); "
+                 f"{_UNDECIDED}, until the allowance is <= {DECIDE_GAIN}. ")
+        + "Decided by more robots and steps (u shrinks as 1/sqrt(robots)); MuJoCo "
+          "runs ~10^4 robot-steps/s, so a paper-size sweep is hours.",
+        values={"decided": decided, "per_robot": each.tolist()})
 
 
 _CLAIM_COINC = ("the position of the MI maximum agrees nearly exactly with the maximum of "
@@ -161,25 +166,32 @@ def mujoco_coincidence(ctx):
     d = sweep(ctx)
     (c_mi, u_mi, _), (c_sp, u_sp, each) = _maxima(ctx, d)
     np_mi, np_sp, np_size = _numpy_maxima(ctx, d)
-    diff, u = c_mi - c_sp, math.hypot(u_mi, u_sp)
-    ok = abs(diff) <= 2 * u
-    decided = not ok or (2 * u <= DECIDE_GAIN and d["mi"].shape[1] >= MIN_ROBOTS)
-    return Outcome(
-        _judged(ok, decided=decided),
+    u = math.hypot(u_mi, u_sp)
+    R = functools.partial(Record, fmt=".3f", group="MuJoCo")
+    N = functools.partial(Record, fmt=".3f", group=f"numpy arena ({np_size})")
+    # |diff| <= 2u as the interval [-2u, 2u]
+    diff = R("difference c_MI - c_S", c_mi - c_sp, "in", (-2 * u, 2 * u), key="difference",
+             fmt="+.3f", basis="as fig3.coincidence: |c_MI - c_S| <= 2 sqrt(u_MI^2 + u_S^2)")
+    decided = not diff.holds or (2 * u <= DECIDE_GAIN and d["mi"].shape[1] >= MIN_ROBOTS)
+    return measured(
+        [R("MI argmax c_MI", c_mi, key="c_mi"), R("u_MI", u_mi, key="u_mi"),
+         R("spatial-entropy argmax c_S", c_sp, key="c_spatial"),
+         R("u_S", u_sp, key="u_spatial"), diff, R("u", u, key="u_difference"),
+         N("MI argmax", np_mi, key="numpy_c_mi"),
+         N("spatial-entropy argmax", np_sp, key="numpy_c_spatial")],
+        met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, decided=decided,
         claim=_CLAIM_COINC,
-        observed=(f"{_size_text(ctx)}: MI argmax {c_mi:.3f} +- {u_mi:.3f}, spatial-entropy "
-                  f"argmax {c_sp:.3f} +- {u_sp:.3f} (per robot {np.round(each, 3).tolist()}; "
-                  f"spatial entropy per gain {np.round(d['spatial'].mean(axis=1), 2).tolist()}"
-                  f" bit); difference {diff:+.3f} +- {u:.3f}"
-                  + ("" if decided else f", undecided: 2u = {2 * u:.3f} > {DECIDE_GAIN}; "
-                                        "what would decide it: more robots or longer runs")
-                  + f". Numpy arena ({np_size}): MI argmax {np_mi:.3f}, spatial {np_sp:.3f}"),
-        tolerance=f"|c_MI - c_S| <= 2 sqrt(u_MI^2 + u_S^2) (as fig3.coincidence), decided "
-                  f"only if that allowance <= {DECIDE_GAIN} and >= {MIN_ROBOTS} robots",
-        message="The spatial entropy needs long runs to fill the 10 x 10 grid; at short runs "
-                "it is limited by the distance covered, not by the exploration pattern.",
-        values={"c_mi": c_mi, "c_spatial": c_sp, "difference": diff, "u_difference": u,
-                "decided": decided, "numpy_c_mi": np_mi, "numpy_c_spatial": np_sp})
+        preface=(f"{_size_text(ctx)}; spatial entropy per gain "
+                 f"{np.round(d['spatial'].mean(axis=1), 2).tolist()} bit, its argmax per "
+                 f"robot {np.round(each, 3).tolist()}"),
+        tolerance=f"{tolerance_text([diff])}; decided only if that allowance <= "
+                  f"{DECIDE_GAIN} and >= {MIN_ROBOTS} robots",
+        message=("" if decided else
+                 f"Undecided: 2u = {2 * u:.3f} > {DECIDE_GAIN} or fewer than {MIN_ROBOTS} "
+                 f"robots; {_UNDECIDED}. ")
+        + "The spatial entropy needs long runs to fill the 10 x 10 grid; at short runs "
+          "it is limited by the distance covered, not by the exploration pattern.",
+        values={"decided": decided})
 
 
 _CLAIM_AGREE = ("the robot's sensor MI agrees with the model dynamics (tanh map, white "
@@ -196,28 +208,32 @@ def mujoco_agreement(ctx):
     sel = np.arange(len(gains)) <= i
     dev = np.abs(exp.mean(1) - mod.mean(1))[sel]
     se = np.sqrt(S.se(exp) ** 2 + S.se(mod) ** 2)[sel]
-    excess = dev - (AGREE_BIT + 3 * se)
-    k = int(np.argmax(excess))
-    ok = bool(np.all(excess <= 0))
+    np_dev = np.abs(d["np_mi"].mean(1) - mod.mean(1))[sel]
+    records = []
+    for j, c in enumerate(gains[sel]):
+        R = functools.partial(Record, group=f"c={c:g}", unit=" bit", fmt=".3f")
+        records += [R("|MI robot - MI map|", float(dev[j]), "<=", float(AGREE_BIT + 3 * se[j]),
+                      basis=f"{AGREE_BIT} bit + 3 SE at every gain up to the MI maximum (as "
+                            "fig3.agreement)", key=f"dev_c{c:g}"),
+                    R("3 SE", float(3 * se[j]), key=f"3se_c{c:g}"),
+                    R("numpy arena", float(np_dev[j]), key=f"numpy_dev_c{c:g}")]
+    ok = not failing(records)
     # a deviation beyond 0.05 bit + 3 SE is significant at any size; agreement inside a
     # 3 SE wider than DECIDE_BIT is not evidence of agreement
     decided = not ok or bool(np.all(3 * se <= DECIDE_BIT))
-    return Outcome(
-        _judged(ok, decided=decided),
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, decided=decided,
         claim=_CLAIM_AGREE,
-        observed=(f"{_size_text(ctx)}: below the MuJoCo MI peak (c <= {gains[i]:g}) "
-                  f"|MI robot - MI map| = {np.round(dev, 3).tolist()} bit (worst at c = "
-                  f"{gains[sel][k]:g}: {dev[k]:.3f} vs allowance "
-                  f"{AGREE_BIT + 3 * se[k]:.3f}); numpy arena on the same gains, robots and "
-                  f"noise: {np.round(np.abs(d['np_mi'].mean(1) - mod.mean(1))[sel], 3).tolist()}"
-                  " bit"
-                  + ("" if decided else f"; undecided: 3 SE up to {3 * se.max():.3f} > "
-                                        f"{DECIDE_BIT} bit; what would decide it: more "
-                                        "robots or longer runs")),
-        tolerance=f"|robot - model| <= {AGREE_BIT} bit + 3 SE at every gain up to the MI "
-                  f"maximum (as fig3.agreement); agreement counts only if 3 SE <= {DECIDE_BIT} bit",
-        message="Below the peak the wheels follow the servo targets, so the sensor series is "
-                "the map's unless the 3-D body's servo lag or wheel slip changes it.",
+        preface=(f"{_size_text(ctx)}; below the MuJoCo MI peak (c <= {gains[i]:g}), robot "
+                 "against the map, the numpy arena on the same gains, robots and noise "
+                 "beside it"),
+        tolerance=f"{tolerance_text(records)}; agreement counts only if 3 SE <= {DECIDE_BIT} "
+                  "bit",
+        message=("" if decided else
+                 f"Undecided: 3 SE up to {3 * se.max():.3f} > {DECIDE_BIT} bit; "
+                 f"{_UNDECIDED}. ")
+        + "Below the peak the wheels follow the servo targets, so the sensor series is "
+          "the map's unless the 3-D body's servo lag or wheel slip changes it.",
         values={"dev_below_peak": dev.tolist(), "se_below_peak": se.tolist(),
                 "decided": decided})
 
@@ -235,27 +251,29 @@ def mujoco_faster_decay(ctx):
     np_rob, _, np_delta, np_u, _, np_decided = drop_comparison(
         gains, d["np_mi"], d["model_mi"], ctx.rng("sec4.3.mujoco.faster_decay.numpy"))
     decided = decided and d["mi"].shape[1] >= MIN_ROBOTS
-    ok = decided and delta > 0
 
     def halves(v):
         return ", ".join("never" if math.isnan(c) else f"{c:.3f}" for c in v)
 
-    verdict = ("the robot's MI drops earlier" if ok else "the robot's MI does NOT drop "
-               "earlier" if decided else "undecided")
-    return Outcome(
-        _judged(ok, decided=decided),
+    R = functools.partial(Record, fmt=".3f", group="MuJoCo")
+    N = functools.partial(Record, fmt=".3f", group="numpy arena")
+    return measured(
+        [R("model - robot delta", delta, ">", 0, fmt="+.3f", key="delta",
+           basis="as sec4.3.faster_decay: the robot's MI halves earlier, delta = mean "
+                 "c_half(model) - mean c_half(robot)"),
+         R("u", u, key="u"),
+         N("model - robot delta", np_delta, fmt="+.3f", key="numpy_delta"),
+         N("u", np_u, key="numpy_u")],
+        met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, decided=decided,
         claim="the empirical MI decays faster above its maximum than the MI of the model "
               "dynamics (the robot in MuJoCo)",
-        observed=(f"{_size_text(ctx)}: gain where the MI falls below half its peak, per "
-                  f"MuJoCo robot: {halves(c_rob)}; per model chain (as long): "
-                  f"{halves(c_mod)}; model - robot = {delta:+.3f} +- {u:.3f}: {verdict}. "
-                  f"Numpy arena (same gains, robots, noise and steps): per robot "
-                  f"{halves(np_rob)}, model - robot = {np_delta:+.3f} +- {np_u:.3f} ("
-                  f"{'decided' if np_decided else 'undecided'})"),
-        tolerance="as sec4.3.faster_decay: delta = mean c_half(model) - mean c_half(robot), "
-                  "decided when |delta| > 2u (bootstrap over robots and chains, floored at a "
-                  "quarter of the gain spacing at the drop) and >= "
-                  f"{MIN_ROBOTS} robots; reproduced when delta > 2u",
+        preface=(f"{_size_text(ctx)}; gain where the MI falls below half its peak, per "
+                 f"MuJoCo robot: {halves(c_rob)}; per model chain (as long): "
+                 f"{halves(c_mod)}; numpy arena (same gains, robots, noise and steps), per "
+                 f"robot: {halves(np_rob)} ({'decided' if np_decided else 'undecided'})"),
+        tolerance="as sec4.3.faster_decay: decided when |delta| > 2u (bootstrap over robots "
+                  "and chains, floored at a quarter of the gain spacing at the drop) and >= "
+                  f"{MIN_ROBOTS} robots; reproduced when then delta > 0 (so delta > 2u)",
         message=("Inconclusive: |delta| <= 2u, or a curve never halves on the gain grid; "
                  "what would decide it: longer MuJoCo runs (the MI above the peak keeps "
                  "falling as the run grows past the mixing time), more robots, gains "

@@ -9,12 +9,14 @@ is separate (Agg backend).
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
-from paper_checks import Outcome, Status, check
-from paper_checks.checks._common import judged as _judged
+from paper_checks import Status, check
 from paper_checks.checks._common import smallest_above
 from paper_checks.plotting import pyplot, savefig
+from paper_checks.records import Record, measured, tolerance_text
 from predinfo_theory import paper
 
 # the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
@@ -24,10 +26,6 @@ C_PRINTED = paper.value("c_learned")  # stationary c of rule (30), Sec. 5
 GAP = 0.05  # "vicinity" / "region": |c_learned - c_maxMI| below this (in c)
 MI_LOSS = 0.05  # ... and the MI lost by stopping there below this many bits
 MODERATE = 0.2  # "moderate noise": sigma up to a fifth of the sensor range's half-width
-
-
-def _plt():
-    return pyplot()
 
 
 # ------------------------------------------------------------------------- eq30 running
@@ -57,7 +55,7 @@ def eq30_running_rule(ctx):
     d = _running(ctx)
     c_star, _ = learning_rule_fixed_point()
     err = np.abs(d["finals"] - c_star)
-    plt = _plt()
+    plt = pyplot()
     path, rel = ctx.figure_path("eq30_running_rule.png")
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     for i, e in enumerate(d["eps"]):
@@ -71,14 +69,18 @@ def eq30_running_rule(ctx):
     ax.set_title("rule (30) on the map, sigma = 0, c0 = 0.8 and 1.6")
     ax.legend(fontsize=8)
     savefig(fig, path)
-    ok = bool(np.all(err < 1e-4)) and abs(round(c_star, 3) - C_PRINTED) < 1e-12
-    rows = ", ".join(f"eps={e:g}: {err[i].max():.1e}" for i, e in enumerate(d["eps"]))
-    return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+    R = functools.partial(Record, group=f"max |c_final - {c_star:.8f}|", fmt=".1e")
+    records = [R(f"eps={e:g}", float(err[i].max()), "<", 1e-4, basis="every eps",
+                 key=f"max_err_eps{e:g}") for i, e in enumerate(d["eps"])]
+    records.append(Record(f"c* to 3 decimals - printed {C_PRINTED}", round(c_star, 3) - C_PRINTED,
+                          "abs<", 1e-12, fmt=".1e", basis="the printed digits",
+                          key="rounded_minus_printed"))
+    ok = all(r.holds for r in records)
+    return measured(
+        records, met=Status.VERIFIED,
         claim=f"the stationary point c = {C_PRINTED} (1 = 2cx^2, x = tanh cx) of rule (30)",
-        observed=f"learn_map, sigma = 0, x0 = 0.5, 60/eps steps, c0 in {{0.8, 1.6}}: "
-                 f"max |c_final - {c_star:.8f}|: {rows}",
-        tolerance="1e-4 for every eps", artefacts=(rel,),
+        preface="learn_map, sigma = 0, x0 = 0.5, 60/eps steps, c0 in {0.8, 1.6}",
+        artefacts=(rel,),
         message=("Without noise the joint fixed point of (x, c) is the stationary point for "
                  "any eps: the running rule "
                  + ("reaches it within 1e-4 at every eps" if ok else "does NOT reach it")
@@ -133,11 +135,17 @@ def _vicinity(ctx):
 _MEMO: dict = {}
 
 
-def _table(d):
-    return "; ".join(f"sigma={s:g}: c_rule={a:.4f}, c_maxMI={b:.4f}, gap={a - b:+.3f}, "
-                     f"MI loss={m - q:.3f} bit"
-                     for s, a, b, m, q in zip(d["sigma"], d["c_rule"], d["c_max"],
-                                              d["mi_max"], d["mi_rule"], strict=True))
+def _table(d, *, full=True):
+    """The per-sigma table as records (reported): c_rule, c_maxMI (``full``), gap, MI loss."""
+    out = []
+    for s, a, b, m, q in zip(d["sigma"], d["c_rule"], d["c_max"], d["mi_max"], d["mi_rule"],
+                             strict=True):
+        R = functools.partial(Record, group=f"sigma={s:g}")
+        out += ([R("c_rule", float(a), fmt=".4f", key=f"sigma={s:g}.c_rule"),
+                 R("c_maxMI", float(b), fmt=".4f", key=f"sigma={s:g}.c_maxMI")] if full else [])
+        out += [R("gap", float(a - b), fmt="+.3f", key=f"sigma={s:g}.gap"),
+                R("MI loss", float(m - q), unit=" bit", fmt=".3f", key=f"sigma={s:g}.mi_loss")]
+    return out
 
 
 def _near(d):
@@ -146,16 +154,26 @@ def _near(d):
     return gap, loss, (np.abs(gap) <= GAP) & (loss <= MI_LOSS)
 
 
-def _numerics_ok(d):
-    """The library's own consistency: exact ascent = mi_maximum, rule = its eps -> 0 limit."""
-    cross = float(np.max(np.abs(d["c_max"] - d["c_ref"])))
+def _numerics(d):
+    """The library's own consistency as records: exact ascent = mi_maximum, rule = its
+    eps -> 0 limit (``adiab <= 3e-3 + 4 SE`` at every sigma as the largest excess <= 0)."""
     adiab = np.abs(d["c_rule"] - d["c_adiab"])
-    ok = bool(np.all(d["converged"])) and cross < 1e-5 and bool(
-        np.all(adiab <= 3e-3 + 4 * d["se"]))
-    text = (f"exact ascent vs mi_maximum: max |dc| = {cross:.1e}; running rule vs its eps -> 0 "
-            f"limit (2c E[x tanh cx] = 1 under the exact stationary density): max |dc| = "
-            f"{adiab.max():.1e} ({'consistent' if ok else 'INCONSISTENT'})")
-    return ok, text
+    return [Record("exact ascents converged", bool(np.all(d["converged"])), "true",
+                   key="ascents_converged"),
+            Record("exact ascent vs mi_maximum: max |dc|",
+                   float(np.max(np.abs(d["c_max"] - d["c_ref"]))), "<", 1e-5, fmt=".1e",
+                   basis="exact maximum: ascent vs mi_maximum", key="ascent_vs_mi_maximum"),
+            Record("running rule vs its eps -> 0 limit (2c E[x tanh cx] = 1 under the exact "
+                   "stationary density): max |dc|", float(adiab.max()), fmt=".1e",
+                   key="rule_vs_limit"),
+            Record("largest |dc| - (3e-3 + 4 SE)", float(np.max(adiab - (3e-3 + 4 * d["se"]))),
+                   "<=", 0, fmt="+.1e", basis="rule vs its eps -> 0 limit within 3e-3 + 4 SE",
+                   key="rule_vs_limit_excess")]
+
+
+def _tolerance(records, consistency):
+    return (f"{tolerance_text(records)}; library routes (else failed): "
+            f"{tolerance_text(consistency)}")
 
 
 def _crossing_from(sig, y, level):
@@ -183,7 +201,7 @@ def sec5_vicinity(ctx):
     d = _vicinity(ctx)
     gap, loss, near = _near(d)
     sig = d["sigma"]
-    plt = _plt()
+    plt = pyplot()
     path, rel = ctx.figure_path("sec5_vicinity.png")
     fig, ax = plt.subplots(figsize=(6.0, 4.0))
     ax.errorbar(sig, d["c_rule"], yerr=d["c_std"], fmt="o-",
@@ -195,27 +213,34 @@ def sec5_vicinity(ctx):
     ax.set_ylabel("c")
     ax.legend(fontsize=8)
     savefig(fig, path)
-    ok_num, num_text = _numerics_ok(d)
     k = int(np.argmin(np.abs(sig - SIGMA)))
     here = bool(near[k])
     s_from = smallest_above(sig, np.where(near, 0.0, 1.0), 0.5)
     s_interp = sigma_from(d)
-    status = _judged(here, consistent=ok_num)
-    return Outcome(
-        status, claim="the rule drives c into the vicinity of the maximum mutual information "
-                      f"(at the paper's noise sigma = {SIGMA})",
-        observed=(f"sigma = {sig[k]:g}: c_rule = {d['c_rule'][k]:.4f}, exact MI maximum at "
-                  f"c = {d['c_max'][k]:.4f}, gap {gap[k]:+.3f}, MI lost "
-                  f"{loss[k]:.3f} bit ({'near' if here else 'NOT near'}); vicinity holds "
-                  + (f"for every sigma >= {s_from:g} of the grid (interpolated: from sigma "
-                     f"= {s_interp:.3f})" if s_from is not None and s_interp is not None
-                     else "at no sigma from which it holds for all larger ones")
-                  + f"; {_table(d)}; {num_text}"),
-        tolerance=f"|gap| <= {GAP} in c and MI loss <= {MI_LOSS} bit at sigma = {SIGMA};"
-                  " exact maximum to 1e-5 and rule vs eps -> 0 limit within 3e-3 + 4 SE (else "
-                  "failed)",
+    R = functools.partial(Record, group=f"sigma = {sig[k]:g}", fmt=".4f")
+    records = [R("c_rule", float(d["c_rule"][k]), key="paper_sigma.c_rule"),
+               R("exact MI maximum at c", float(d["c_max"][k]), key="paper_sigma.c_maxMI"),
+               # |gap| <= GAP as the interval [-GAP, GAP] (the vicinity of _near)
+               R("gap", float(gap[k]), "in", (-GAP, GAP), fmt="+.3f", key="paper_sigma.gap",
+                 basis=f"vicinity at sigma = {SIGMA}: gap in c"),
+               R("MI lost", float(loss[k]), "<=", MI_LOSS, unit=" bit", fmt=".3f",
+                 key="paper_sigma.mi_lost", basis="MI lost by stopping there")]
+    both = s_from is not None and s_interp is not None
+    if both:
+        R = functools.partial(Record, group="vicinity holds for every larger sigma from")
+        records += [R("grid sigma", s_from, fmt="g", key="sigma_from_grid"),
+                    R("interpolated", s_interp, fmt=".3f", key="sigma_from")]
+    consistency = _numerics(d)
+    return measured(
+        records + _table(d), met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
+        consistency=consistency,
+        claim="the rule drives c into the vicinity of the maximum mutual information "
+              f"(at the paper's noise sigma = {SIGMA})",
+        tolerance=_tolerance(records, consistency),
         artefacts=(rel,),
-        message=("Same finding as sec5.bifurcation (the rule's stationary point lies about "
+        message=("" if both else "The vicinity holds at no sigma from which it holds for "
+                                 "all larger ones. ")
+        + ("Same finding as sec5.bifurcation (the rule's stationary point lies about "
                  "0.13 above the MI maximum), here in the model; not an independent "
                  "contradiction. "
                  f"The learned c rises slowly with sigma ({d['c_rule'][0]:.3f} at sigma = "
@@ -234,20 +259,23 @@ def sec5_vicinity_moderate(ctx):
     sig = d["sigma"]
     moderate = sig <= MODERATE + 1e-12
     where = sig[near & moderate]
-    ok_num, num_text = _numerics_ok(d)
-    status = _judged(bool(where.size), consistent=ok_num)
     s_interp = sigma_from(d)
     holds = (f"the vicinity holds for sigma >~ {s_interp:.2f} (interpolated); whether that "
              "is 'moderate' is left to the reader"
              if s_interp is not None else "the vicinity holds at no sigma of the grid")
-    return Outcome(
-        status, claim="this might be appropriate for some moderate noise",
-        observed=(f"{holds}; vicinity (|gap| <= {GAP}, MI loss <= {MI_LOSS} bit) holds for "
-                  f"sigma in {where.tolist()} of the moderate range sigma <= {MODERATE} "
-                  f"(grid {sig[moderate].tolist()}); " + "; ".join(
-                      f"sigma={s:g}: gap {g:+.3f}, loss {q:.3f} bit"
-                      for s, g, q in zip(sig, gap, loss, strict=True)) + f"; {num_text}"),
-        tolerance=f"the vicinity criterion met at some sigma <= {MODERATE} of the grid",
+    records = [Record(f"grid sigmas <= {MODERATE} where it holds", int(where.size), ">", 0,
+                      fmt="d", key="n_sigma_near",
+                      basis=f"the vicinity criterion met at some sigma <= {MODERATE} of the "
+                            "grid")]
+    consistency = _numerics(d)
+    return measured(
+        records + _table(d, full=False), met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
+        consistency=consistency,
+        claim="this might be appropriate for some moderate noise",
+        preface=(f"{holds}; vicinity (|gap| <= {GAP}, MI loss <= {MI_LOSS} bit) holds for "
+                 f"sigma in {where.tolist()} of the moderate range sigma <= {MODERATE} "
+                 f"(grid {sig[moderate].tolist()})"),
+        tolerance=_tolerance(records, consistency),
         values={"sigma_near": where.tolist(), "gap": gap.tolist(), "loss": loss.tolist(),
                 "sigma_from": s_interp})
 
@@ -267,18 +295,23 @@ def sec5_small_noise(ctx):
     else:
         s_cross = float("nan")
     c_star, _ = learning_rule_fixed_point()
-    limit_ok = abs(gap[0] - (c_star - 1.0)) < 0.02 + 2 * sig[0]
-    ok = bool(np.all(big[:k])) and k >= 2 and limit_ok
-    return Outcome(
-        _judged(ok),
+    # k >= 2 (below k the gap exceeds GAP by k's definition): the two smallest sigma
+    basis = f"gap > {GAP} in c for the two smallest sigma at least (and below the crossing)"
+    records = [
+        Record(f"sigma below which the gap c_rule - c_maxMI exceeds {GAP} (interpolated)",
+               s_cross, fmt=".3f", key="sigma_cross"),
+        Record(f"gap at sigma = {sig[0]:g}", float(gap[0]), ">", GAP, fmt="+.3f", basis=basis,
+               key="gap_smallest_sigma"),
+        Record(f"gap at sigma = {sig[1]:g}", float(gap[1]), ">", GAP, fmt="+.3f", basis=basis,
+               key="gap_second_sigma"),
+        Record(f"gap at sigma = {sig[0]:g} - (c* - 1 = {c_star - 1:.3f})",
+               float(gap[0] - (c_star - 1.0)), "abs<", float(0.02 + 2 * sig[0]), fmt="+.3f",
+               basis=f"small-sigma gap within 0.02 + 2 sigma of c* - 1 (the rule stops at "
+                     f"{C_PRINTED} while the MI maximum tends to the BP c = 1)",
+               key="gap_vs_limit")]
+    return measured(
+        records + _table(d), met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="(the rule) is not correct if the noise is small",
-        observed=f"gap c_rule - c_maxMI exceeds {GAP} for sigma < {s_cross:.3f} "
-                 f"(interpolated); at sigma = {sig[0]:g} the gap is {gap[0]:.3f} "
-                 f"(limit c* - 1 = {c_star - 1:.3f}: "
-                 f"{'within' if limit_ok else 'NOT within'} 0.02 + 2 sigma); {_table(d)}",
-        tolerance=f"gap > {GAP} in c for the two smallest sigma at least and below the "
-                  f"crossing; small-sigma gap within 0.02 + 2 sigma of c* - 1 (the rule stops "
-                  f"at {C_PRINTED} while the MI maximum tends to the BP c = 1)",
         values={"sigma_cross": s_cross, "gap": gap.tolist(), "sigma": sig.tolist()})
 
 
@@ -321,8 +354,17 @@ def sec5_eps_speed(ctx):
     spread = float(m_by.max() - m_by.min())
     tol = 0.002 + 3 * float(se_by.max())
     tau_ratio = float(tau.max() / tau.min())
-    ok = spread <= tol and tau_ratio <= 1.5
-    plt = _plt()
+    records = []
+    for e, m, se, t in zip(levels, m_by, se_by, tau, strict=True):
+        R = functools.partial(Record, group=f"eps={e:g}")
+        records += [R("<c>", float(m), fmt=".4f", key=f"eps={e:g}.c_mean"),
+                    R("SE", float(se), fmt=".1e", key=f"eps={e:g}.se"),
+                    R("eps*t_reach", float(t), fmt=".2f", key=f"eps={e:g}.eps_t_reach")]
+    same = Record("spread of <c> over eps", spread, "<=", tol, fmt=".4f", key="spread",
+                  basis="0.002 + 3 SE (the largest SE over eps)")
+    scales = Record("eps * t_reach max/min", tau_ratio, "<=", 1.5, fmt=".2f", key="tau_ratio",
+                    basis="eps t_reach constant within a factor")
+    plt = pyplot()
     path, rel = ctx.figure_path("sec5_learning_traces.png")
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for j in range(eps.size):
@@ -341,18 +383,14 @@ def sec5_eps_speed(ctx):
     axes[1].set_title("eps = 3e-3, c0 = 0.8 / 1.6")
     axes[1].legend(fontsize=8)
     savefig(fig, path)
-    rows = "; ".join(f"eps={e:g}: <c>={m:.4f} (SE {s:.1e}), eps*t_reach={t:.2f}"
-                     for e, m, s, t in zip(levels, m_by, se_by, tau, strict=True))
-    return Outcome(
-        _judged(ok),
+    return measured(
+        [*records, same, scales], met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="eps may be kept constant since it influences only the learning speed",
-        observed=f"sigma = {SIGMA}, c0 in {{0.8, 1.6}}: {rows}; spread of <c> over eps "
-                 f"{spread:.4f}; eps * t_reach constant within a factor {tau_ratio:.2f}",
-        tolerance=f"spread of <c> <= {tol:.4f} (0.002 + 3 SE); eps t_reach within a factor 1.5",
+        preface=f"sigma = {SIGMA}, c0 in {{0.8, 1.6}}",
         artefacts=(rel,),
-        message=(f"The learned value {'does not depend' if spread <= tol else 'DEPENDS'} on "
+        message=(f"The learned value {'does not depend' if same.holds else 'DEPENDS'} on "
                  f"eps (spread {spread:.4f} vs {tol:.4f}); the time to learn "
-                 f"{'scales' if tau_ratio <= 1.5 else 'does NOT scale'} as 1/eps (eps t_reach "
+                 f"{'scales' if scales.holds else 'does NOT scale'} as 1/eps (eps t_reach "
                  f"within a factor {tau_ratio:.2f}). Only constant eps is tested here; eps "
                  "of eq. (34) taken at the current state moves the endpoint (row "
                  "A.4.eps_direction gives both, from the exact stationary density): the "

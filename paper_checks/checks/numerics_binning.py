@@ -10,12 +10,14 @@ May import: numpy, tqdm, :mod:`predinfo_theory`, :mod:`paper_checks`.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
-from paper_checks import Outcome, check
+from paper_checks import Status, check
 from paper_checks.checks._common import argmax_refined
 from paper_checks.checks._common import corr as _corr
-from paper_checks.checks._common import judged as _judged
+from paper_checks.records import Record, measured
 from predinfo_theory import paper
 
 # the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
@@ -67,46 +69,53 @@ def sec42_bins(ctx):
     exact = np.array([exact_mutual_information(c, SIGMA) for c in gains])
     step = float(gains[1] - gains[0])
     ref = BINS.index(N_BINS)
-    rows, ok, vals = [], True, {"gains": gains.tolist(), "bins": list(BINS)}
+    records, vals = [], {"gains": gains.tolist(), "bins": list(BINS)}
     am_exact = argmax_refined(gains, exact)
     for name, curves in (("simulation", sim), ("exact binned limit", limit)):
+        key = "sim" if name == "simulation" else "limit"
         am = [argmax_refined(gains, y) for y in curves]
         r = [_corr(y, curves[ref]) for y in curves]
         dmax = [float(np.max(np.abs(y - curves[ref]))) for y in curves]
-        good = [abs(a - am[ref]) <= step and rr >= 0.95 for a, rr in zip(am, r, strict=True)]
-        ok &= all(good)
-        rows.append(f"{name}: argmax c " + ", ".join(
-            f"{b} bins {a:.3f}" for b, a in zip(BINS, am, strict=True))
-            + f"; corr with {N_BINS} bins " + ", ".join(f"{rr:.3f}" for rr in r)
-            + "; max |I_b - I_30| " + ", ".join(f"{x:.3f}" for x in dmax) + " bit")
-        key = "sim" if name == "simulation" else "limit"
+        records.append(Record("argmax c", am[ref], group=f"{name}, {N_BINS} bins", fmt=".3f",
+                              key=f"argmax_{key}_{N_BINS}bins"))
+        for i, b in enumerate(BINS):
+            if i == ref:  # the reference itself: argmax difference 0, correlation 1
+                continue
+            R = functools.partial(Record, group=f"{name}, {b} bins")
+            records += [
+                R(f"argmax c - {N_BINS}-bin argmax", am[i] - am[ref], "in", (-step, step),
+                  fmt="+.3f", basis=f"argmax within one grid step ({step:.3f}) of the "
+                                    f"{N_BINS}-bin argmax", key=f"argmax_{key}_{b}bins_shift"),
+                R(f"corr with {N_BINS} bins", r[i], ">=", 0.95, fmt=".3f",
+                  basis=f"Pearson correlation with the {N_BINS}-bin curve",
+                  key=f"corr_{key}_{b}bins"),
+                R(f"max |I_b - I_{N_BINS}|", dmax[i], unit=" bit", fmt=".3f",
+                  key=f"maxdiff_{key}_{b}bins")]
         vals[f"argmax_{key}"] = am
         vals[f"corr_{key}"] = r
         vals[f"maxdiff_{key}"] = dmax
     below = gains < 1.15  # where a 6e5-step run samples the stationary process
     dev = np.max(np.abs(sim[:, below] - exact[below]), axis=1)
+    records.append(Record("exact (differential) MI argmax c", am_exact, fmt=".3f",
+                          key="argmax_exact"))
+    records += [Record(f"{b} bins", float(x), unit=" bit", fmt=".3f", key=f"dev_exact_{b}bins",
+                       group="max |I_b - exact| for c < 1.15")
+                for b, x in zip(BINS, dev, strict=True)]
     vals["max_dev_from_exact_below_1.15"] = dev.tolist()
     # library consistency: each simulated binned curve against its exact binned limit
     dev_lim = np.max(np.abs(sim[:, below] - limit[:, below]), axis=1)
-    consistent = bool(np.all(dev_lim <= LIMIT_TOL))
+    routes = [Record(f"{b} bins", float(x), "<=", LIMIT_TOL, unit=" bit", fmt=".3f",
+                     key=f"dev_limit_{b}bins",
+                     group="max |simulation - its exact binned limit| for c < 1.15",
+                     basis="failed if a simulated curve is more than "
+                           f"{LIMIT_TOL} bit from its exact binned limit for c < 1.15")
+              for b, x in zip(BINS, dev_lim, strict=True)]
     vals["max_dev_sim_vs_limit_below_1.15"] = dev_lim.tolist()
-    vals["argmax_exact"] = am_exact
     size = "paper size" if ctx.full else f"reduced grid ({len(gains)} gains; paper size: 41)"
-    return Outcome(
-        _judged(ok, consistent=consistent),
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, consistency=routes,
         claim=f"{N_BINS} bins on [-1, 1] proved sufficiently accurate by comparison with "
               "10, 20 and 50 bins (the same MI-versus-c picture)",
-        observed="; ".join(rows) + f"; exact (differential) MI argmax {am_exact:.3f}; max "
-                 "|I_b - exact| for c < 1.15: " + ", ".join(
-                     f"{b} bins {x:.3f}" for b, x in zip(BINS, dev, strict=True)) + " bit"
-                 + "; simulation vs its exact binned limit for c < 1.15: " + ", ".join(
-                     f"{b} bins {x:.3f}" for b, x in zip(BINS, dev_lim, strict=True))
-                 + f" bit ({'consistent' if consistent else 'INCONSISTENT'}); same picture: "
-                 + ("yes" if ok else "NO"),
-        tolerance=f"argmax within one grid step ({step:.3f}) of the {N_BINS}-bin argmax and "
-                  f"Pearson correlation >= 0.95 with the {N_BINS}-bin curve, for simulation and "
-                  f"for the exact binned limit; failed if a simulated curve is more than "
-                  f"{LIMIT_TOL} bit from its exact binned limit for c < 1.15",
         message=f"Model tanh map, sigma = {SIGMA}, one {n_steps}-step run per c, {size}, clamped "
                 "edge bins.  The levels differ (coarse bins lose the information finer than "
                 f"a bin: the {BINS[int(np.argmin(sim.mean(axis=1)))]}-bin curve lies lowest).",
@@ -149,27 +158,36 @@ def sec42_convergence(ctx):
     to_limit = _first_stay(n, est, limit[None, :, None], tol)
     med_final = np.median(to_final, axis=1)
     med_limit = np.median(to_limit, axis=1)
-    lo, hi = 10**4.5, 10**6.5
+    rng_ = (10**4.5, 10**6.5)
     taus = [mixing_time(c, SIGMA) for c in gains]
     fast_mixing = np.array(taus) < n_steps / 100  # the run sees many mode switches
-    judged = med_limit[fast_mixing]
-    ok = bool(judged.size and np.all((judged >= lo) & (judged <= hi)))
     meds = {t: np.median(_first_stay(n, est, limit[None, :, None], t), axis=1)[fast_mixing]
             for t in (0.005, 0.01, 0.02)}
     sens = {(t, w): bool(m.size and np.all((m >= 10**(5 - w)) & (m <= 10**(6 + w))))
             for t, m in meds.items() for w in (0.0, 0.5, 1.0)}
     sens_text = "; ".join(f"tol {t:g} bit, widening {w:g} decade: {'met' if v else 'NOT met'}"
                           for (t, w), v in sens.items())
-    rows = [f"c={c}: median steps to stay within {tol} bit of the exact binned limit "
-            f"{ml:.3g} (runs: {np.min(tl):.3g}-{np.max(tl):.3g}; inf = not within 1e6), of "
-            f"the run's own final value {mf:.3g}; mean final - limit {np.mean(f) - li:+.4f} "
-            f"bit; mixing time {tau:.3g} steps"
-            for c, mf, tl, ml, f, li, tau in zip(gains, med_final, to_limit, med_limit,
-                                                 final, limit, taus, strict=True)]
-    return Outcome(
-        _judged(ok),
+    records = [Record("gains with mixing time < 1% of the run", int(fast_mixing.sum()), ">", 0,
+                      key="n_judged")]
+    for c, mf, tl, ml, f, li, tau, fm in zip(gains, med_final, to_limit, med_limit, final, limit,
+                                             taus, fast_mixing, strict=True):
+        R = functools.partial(Record, group=f"c={c}", fmt=".3g")
+        records += [
+            R("median to the limit" if fm else "median to the limit (not judged: slow mixing)",
+              float(ml), *(("in", rng_) if fm else (None, None)),
+              key=f"median_steps_to_limit_c{c}"),
+            R("fastest run", float(np.min(tl)), key=f"min_steps_to_limit_c{c}"),
+            R("slowest run", float(np.max(tl)), key=f"max_steps_to_limit_c{c}"),
+            R("median to the run's own final value", float(mf),
+              key=f"median_steps_to_final_c{c}"),
+            R("mean final - limit", float(np.mean(f) - li), unit=" bit", fmt="+.4f",
+              key=f"final_minus_limit_c{c}"),
+            R("mixing time", float(tau), unit=" steps", key=f"mixing_time_c{c}")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED,
         claim="convergence of the MI estimate after about 1e5 to 1e6 steps, depending on c",
-        observed="; ".join(rows),
+        preface=f"steps until the estimate stays within {tol} bit of the exact binned limit "
+                f"(of {n_chains} runs; inf = not within it by {n_steps} steps)",
         tolerance=f"'converged' = stays within {tol} bit of the exact binned limit "
                   "(transfer.binned_quantities); the median over runs must lie in "
                   "[10^4.5, 10^6.5] (the claimed 1e5-1e6 widened by half a decade) at every "

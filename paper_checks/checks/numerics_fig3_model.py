@@ -10,18 +10,20 @@ their exact 30-bin limits, and the mode-switching time that explains the drop ne
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
 
-from paper_checks import Outcome, check
+from paper_checks import Status, check
 from paper_checks.checks._common import argmax_refined
-from paper_checks.checks._common import judged as _judged
 from paper_checks.plotting import pyplot, savefig
+from paper_checks.records import Record, measured
 from predinfo_theory import paper
 
 SIGMA = paper.value("sigma")  # the paper's printed numbers (predinfo_theory.paper)
 RUN = paper.value("n_steps")  # steps per run (Fig. 3 caption)
+C_MI = paper.value("c_mi_max")  # the experiment's maximum, c_MI ~ 1.07 (Sec. 4.3)
 RESTART = 5_000  # steps between random restarts: 120 restarts per run
 
 
@@ -175,37 +177,49 @@ def fig3_model(ctx):
     tol_plain = BASE_TOL + loss99(RUN / (2 * ex["tau"][fast]))
     tol_rs = BASE_TOL + float(loss99(RUN / RESTART))
     d_plain = np.abs(mi_plain[fast] - ex["mi_bin"][fast])
-    dev_plain = float(np.max(d_plain))
     dev_rs = float(np.max(np.abs(mi_rs - ex["mi_bin"])))
-    dev_h = float(np.max(np.abs(sim["h_restart"].mean(-1) - ex["h_bin"])))
-    dev_hc = float(np.max(np.abs(sim["hc_restart"].mean(-1) - ex["hc_bin"])))
     path, rel = ctx.figure_path("fig3_model.png")
     _plot(path, gains, sim, ex, c_mix)
     tol_c = 0.05  # in c: a factor ~50 in the mixing time near c = 1.2
-    # library consistency: simulation against the exact numerics of the same quantity
-    consistent = (abs(am_sim - am_bin) <= step and bool(np.all(d_plain <= tol_plain))
-                  and dev_rs <= tol_rs)
+    R3 = functools.partial(Record, fmt=".3f")
     # the paper's explanation: the drop comes where a run stops switching modes
-    explained = math.isfinite(c_drop) and abs(c_drop - c_mix) <= tol_c
+    records = [
+        R3("simulation", am_sim, group="MI maximum at c", key="argmax_sim"),
+        R3("exact 30-bin limit", am_bin, group="MI maximum at c", key="argmax_exact_binned"),
+        R3("exact differential MI", am_exact, group="MI maximum at c", key="argmax_exact"),
+        R3("paper's experiment", C_MI, fmt="g", group="MI maximum at c", key="argmax_paper"),
+        R3("simulated", float(mi_plain.max()), unit=" bit", group="max MI",
+           key="mi_max_sim"),
+        R3("exact", float(ex["mi"].max()), unit=" bit", group="max MI", key="mi_max_exact"),
+        R3("drop (plain < restarts - 0.5 bit) first at c", c_drop, key="c_drop"),
+        R3("mixing time exceeds the run length at c", c_mix, key="c_mixing_eq_run"),
+        R3("drop - mixing-time crossing", c_drop - c_mix, "in", (-tol_c, tol_c), fmt="+.3f",
+           key="c_drop_minus_c_mixing"),
+        R3("mean residence time 2 tau exceeds it at c", c_res, key="c_residence_eq_run"),
+        R3("binned H(X) with restarts - exact limit, max", float(np.max(np.abs(
+            sim["h_restart"].mean(-1) - ex["h_bin"]))), unit=" bit", key="max_dev_h_restart"),
+        R3("binned H(X'|X) with restarts - exact limit, max", float(np.max(np.abs(
+            sim["hc_restart"].mean(-1) - ex["hc_bin"]))), unit=" bit",
+           key="max_dev_hc_restart")]
+    # library consistency: simulation against the exact numerics of the same quantity
+    routes = [
+        R3("argmax simulation - exact 30-bin", am_sim - am_bin, "in", (-step, step),
+           fmt="+.3f", key="argmax_sim_minus_exact_binned"),
+        R3("max |sim - exact 30-bin| without restarts where tau < run/100",
+           float(np.max(d_plain)), key="max_dev_plain", unit=" bit"),
+        R3("max over those gains of |sim - exact 30-bin| - local tol",
+           float(np.max(d_plain - tol_plain)), "<=", 0.0, fmt="+.3f", unit=" bit",
+           key="max_dev_plain_minus_tol"),
+        R3("max |sim - exact 30-bin| with restarts", dev_rs, "<=", tol_rs, unit=" bit",
+           key="max_dev_restart")]
     size = (f"{len(gains)} gains x {n_chains} run(s) of {RUN} steps"
             + ("" if ctx.paper_size else " (--quick: paper run length; paper size: 101 "
                                          "gains x 4 runs)"))
-    return Outcome(
-        _judged(explained, consistent=consistent),
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, consistency=routes,
         claim="model MI from 600 000-step runs (sigma = 0.06, 30 bins) has its maximum near "
               "the effective bifurcation point and drops off at c ~ 1.2 because a finite run "
               "no longer switches between the modes; random restarts restore the extra bit",
-        observed=(f"MI maximum at c = {am_sim:.3f} (simulation), {am_bin:.3f} (exact 30-bin "
-                  f"limit), {am_exact:.3f} (exact differential MI; paper's experiment: 1.07); "
-                  f"max MI {mi_plain.max():.3f} bit simulated, {ex['mi'].max():.3f} exact. "
-                  f"Drop (plain < restarts - 0.5 bit) first at c = {c_drop:.3f}; mixing time "
-                  f"exceeds the run length at c = {c_mix:.3f} (mean residence time 2 tau "
-                  f"exceeds it at c = {c_res:.3f}). |sim - exact 30-bin| <= {dev_plain:.3f} "
-                  f"bit without restarts where tau < run/100, <= {dev_rs:.3f} bit with "
-                  f"restarts everywhere; binned H(X), H(X'|X) with restarts within "
-                  f"{dev_h:.3f}, {dev_hc:.3f} bit of their exact limits. Simulation vs exact: "
-                  f"{'consistent' if consistent else 'INCONSISTENT'}; drop at the mixing-time "
-                  f"crossing: {'yes' if explained else 'NO'}"),
         tolerance=f"argmax within one grid step ({step:.3f}); curves within {BASE_TOL} bit "
                   "+ the 99th percentile of the mode-imbalance loss (6.63/(2 ln2 n_eff); "
                   f"n_eff = run/(2 tau) without restarts, judged where tau < run/100: tol <= "
@@ -218,10 +232,7 @@ def fig3_model(ctx):
                  + " the exact 30-bin limit (binning loses the information finer than a bin, "
                  "0.07 wide vs sigma = 0.06)."),
         artefacts=(rel,),
-        values={"argmax_sim": am_sim, "argmax_exact_binned": am_bin,
-                "argmax_exact": am_exact, "c_drop": c_drop, "c_mixing_eq_run": c_mix,
-                "c_residence_eq_run": c_res, "max_dev_plain": dev_plain,
-                "max_dev_restart": dev_rs, "gains": gains.tolist(),
+        values={"gains": gains.tolist(),
                 "mi_plain": mi_plain.tolist(), "mi_restart": mi_rs.tolist(),
                 "mi_exact": ex["mi"].tolist(), "mi_exact_binned": ex["mi_bin"].tolist()})
 
@@ -244,21 +255,29 @@ def eq26_restarts(ctx):
     tol_extra = tol_dev = BASE_TOL + float(loss99(RUN / RESTART))
     dev = float(np.max(np.abs(mi_rs - ex["mi_bin"])))
     err_extra = np.abs(extra[judged] - 1.0)
-    consistent = dev <= tol_dev  # the restart runs against the exact binned limit
-    ok = bool(judged.any() and np.all(err_extra <= tol_extra))
-    rows = [f"c={c:.3f}: plain {p:.3f}, restarts {r:.3f}, extra {e:+.3f} bit; exact 30-bin "
-            f"{b:.3f}; exact MI {m:.3f} vs eq. 26 {q:.3f} (eq. 25 {u:.3f}); tau {t:.2g}"
-            for c, p, r, e, b, m, q, u, t in zip(gains, mi_plain, mi_rs, extra, ex["mi_bin"],
-                                                  ex["mi"], eq26, eq25, ex["tau"],
-                                                  strict=True)]
-    return Outcome(
-        _judged(ok, consistent=consistent),
+    records = [Record("gains with mixing time > 10x the run", int(judged.sum()), ">", 0,
+                      key="n_judged")]
+    for c, p, r, e, b, m, q, u, t, j in zip(gains, mi_plain, mi_rs, extra, ex["mi_bin"],
+                                            ex["mi"], eq26, eq25, ex["tau"], judged,
+                                            strict=True):
+        R = functools.partial(Record, group=f"c={c:.3f}", fmt=".3f", unit=" bit")
+        records += [
+            R("plain", p, key=f"plain_c{c:.3f}"), R("restarts", r, key=f"restarts_c{c:.3f}"),
+            R("extra - 1" if j else "extra - 1 (not judged: tau <= 10 run)", e - 1.0,
+              *(("in", (-tol_extra, tol_extra)) if j else (None, None)), fmt="+.3f",
+              key=f"extra_minus_1_c{c:.3f}"),
+            R("exact 30-bin", b, key=f"exact_binned_c{c:.3f}"),
+            R("exact MI", m, key=f"exact_mi_c{c:.3f}"), R("eq. 26", q, key=f"eq26_c{c:.3f}"),
+            R("eq. 25", u, key=f"eq25_c{c:.3f}"),
+            R("tau", float(t), fmt=".2g", unit=" steps", key=f"tau_c{c:.3f}")]
+    # the restart runs against the exact binned limit
+    routes = [Record("restarts vs exact 30-bin limit, max", dev, "<=", tol_dev, unit=" bit",
+                     fmt=".3f", key="max_dev_restart_vs_binned_limit")]
+    return measured(
+        records, met=Status.REPRODUCED, unmet=Status.NOT_REPRODUCED, consistency=routes,
         claim="random restarts introduce the additional bit of eq. (26): I = 1 - 1/2 "
               "log2(1 - L^2) instead of the unimodal -1/2 log2(1 - L^2) seen by a run "
               "that stays in one mode",
-        observed="; ".join(rows) + (f"; max |extra - 1| = {err_extra.max():.3f} bit where "
-                                    f"judged" if err_extra.size else "; no c judged")
-                 + f"; restarts vs exact 30-bin limit: max {dev:.3f} bit",
         tolerance=f"(restarts - plain) within {tol_extra:.3f} bit of 1 bit at every c whose "
                   f"mixing time exceeds 10x the run, and the restart curve within "
                   f"{tol_dev:.3f} bit of the exact 30-bin limit (else failed): {BASE_TOL} bit "
@@ -272,5 +291,4 @@ def eq26_restarts(ctx):
                  "(eq. 26 neglects the mode overlap and the non-Gaussian mode shape)."),
         values={"gains": gains.tolist(), "extra_bit": extra.tolist(),
                 "max_abs_extra_minus_1": float(err_extra.max()) if err_extra.size else None,
-                "max_dev_restart_vs_binned_limit": dev,
                 "exact_minus_eq26": (ex["mi"] - eq26).tolist()})

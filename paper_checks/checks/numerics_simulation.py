@@ -14,9 +14,9 @@ import math
 
 import numpy as np
 
-from paper_checks import Outcome, Status, check
+from paper_checks import Status, check
 from paper_checks.checks._common import corr as _corr
-from paper_checks.records import Record, failing, measured
+from paper_checks.records import Record, failing, measured, tolerance_text
 from predinfo_theory import paper
 
 # the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
@@ -147,33 +147,33 @@ def eq17_simulation(ctx):
     cs = (0.3, 0.6, 0.9)
     n = 1_000_000 if ctx.full else 200_000
     s = ctx.seeds("eq17.simulation", len(cs))
-    rows, ok, vals = [], True, {"c": list(cs), "n_steps": n}
+    sd5 = "Gaussian estimator: 5 sd, sd = c/(ln2 sqrt((1-c^2) N))"
+    k4 = "KSG (k=4, 2e4 thinned pairs): 0.04 bit (about 4 sd)"
+    records = []
     for j, c in enumerate(cs):
         x = simulate_linear(c, 1.0, n, rng=s[j])[:, 0]
         exact = -0.5 * math.log2(1 - c * c)
         g = mutual_information(x[:-1], x[1:], "gaussian")
-        t_g = 5 * _gauss_mi_sd(c, n)
         # KSG on 2e4 pairs taken every 10th step (cost); sd ~0.01 bit at this size
         ksg = mutual_information(x[:-1:10][:20_000], x[1::10][:20_000], KSG(k=4))
-        t_k = 0.04
         b = mutual_information(x[:-1], x[1:], Binned(bins=N_BINS))
-        ok &= abs(g - exact) < t_g and abs(ksg - exact) < t_k
-        rows.append(f"c={c}: exact {exact:.4f}; Gaussian {g:.4f} (err {g - exact:+.4f}, tol "
-                    f"{t_g:.4f}); KSG {ksg:.4f} ({ksg - exact:+.4f}, tol {t_k}); {N_BINS}-bin "
-                    f"{b:.4f} ({b - exact:+.4f})")
-        vals[f"gaussian_err_c{c}"] = g - exact
-        vals[f"ksg_err_c{c}"] = ksg - exact
-        vals[f"binned_err_c{c}"] = b - exact
-    return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+        R = functools.partial(Record, group=f"c={c} (exact {exact:.4f} bit)", fmt="+.4f")
+        records += [
+            R("Gaussian - exact", g - exact, "abs<", 5 * _gauss_mi_sd(c, n), basis=sd5,
+              key=f"gaussian_err_c{c}"),
+            R("KSG - exact", ksg - exact, "abs<", 0.04, basis=k4, key=f"ksg_err_c{c}"),
+            R(f"{N_BINS}-bin - exact", b - exact, key=f"binned_err_c{c}"),
+        ]
+    ok = not failing(records)
+    return measured(
+        records, met=Status.VERIFIED,
         claim="I(X_{t+1}; X_t) = -1/2 log2(1 - c^2) for the linear Gaussian channel (17)",
-        observed="; ".join(rows),
-        tolerance="Gaussian estimator: 5 sd, sd = c/(ln2 sqrt((1-c^2) N)); KSG (k=4, 2e4 "
-                  "thinned pairs): 0.04 bit (about 4 sd); binned: reported only",
+        preface=f"linear channel, sigma = 1, {n} steps per c",
+        tolerance=f"{tolerance_text(records)}; {N_BINS}-bin: reported only",
         message=f"The Gaussian and KSG estimates of simulated runs {_agree(ok)} with eq. 17 "
                 f"within the tolerances; the {N_BINS}-bin plug-in over the data range is biased by "
                 "the binning (reported only).",
-        values=vals)
+        values={"c": list(cs), "n_steps": n})
 
 
 # ----------------------------------------------------------------------------- A.1
@@ -189,50 +189,54 @@ def a1_simulation(ctx):
     n = 1_000_000 if ctx.full else 200_000
     n_ksg = 20_000
     s = ctx.seeds("A.1.simulation", len(cs) + 1)
-    rows, ok, vals = [], True, {"c": list(cs), "n_steps": n, "n_ksg": n_ksg}
-    worst_g = worst_k = 0.0
+    gauss = "Gaussian: 5 sd of the one-step estimate + k l/(2 N ln 2) (chi^2 bias)"
+    k4 = "KSG (k=4, 2e4 steps): 0.04 bit (about 3-4 sd)"
+    records, gerr, kerr = [], [], []
     for j, c in enumerate(cs):
         x = simulate_linear(c, 1.0, n, rng=s[j])[:, 0]
         exact = -0.5 * math.log2(1 - c * c)
+        R = functools.partial(Record, group=f"AR(1) c={c} (I = {exact:.4f}), Gaussian",
+                              fmt="+.4f", basis=gauss)
         errs = {}
         for k in (1, 2, 3):
             for m in (1, 2, 3):
                 v = predictive_information(x, past=k, future=m, estimator="gaussian")
-                tol = 5 * _gauss_mi_sd(c, n) + k * m / (2 * n * LN2)  # + chi^2 bias
                 errs[(k, m)] = v - exact
-                ok &= abs(v - exact) < tol
-        kerr = {}
+                records.append(R(f"I({k},{m}) - I", v - exact, "abs<",
+                                 5 * _gauss_mi_sd(c, n) + k * m / (2 * n * LN2),  # + chi^2 bias
+                                 key=f"gauss_err_c{c}_k{k}_l{m}"))
+        flat = max(abs(e - errs[(1, 1)]) for e in errs.values())
+        records.append(R("max |I(k,l) - I(1,1)|", flat, None, basis="", fmt=".1e",
+                         key=f"gauss_flatness_c{c}"))
+        R = functools.partial(Record, group=f"AR(1) c={c}, KSG", fmt="+.4f", basis=k4)
         for k, m in ((1, 1), (1, 2), (2, 1), (2, 2)):
             v = predictive_information(x[:n_ksg], past=k, future=m, estimator=KSG(k=4))
-            kerr[(k, m)] = v - exact
-            ok &= abs(v - exact) < 0.04
-        flat = max(abs(e - errs[(1, 1)]) for e in errs.values())
-        worst_g = max(worst_g, max(abs(e) for e in errs.values()))
-        worst_k = max(worst_k, max(abs(e) for e in kerr.values()))
-        rows.append(f"AR(1) c={c} (I = {exact:.4f}): Gaussian I(k,l) - I, k,l <= 3, in "
-                    f"[{min(errs.values()):+.4f}, {max(errs.values()):+.4f}] (tol "
-                    f"{5 * _gauss_mi_sd(c, n):.4f}); max |I(k,l) - I(1,1)| = {flat:.1e}; KSG "
-                    f"k,l <= 2 errors in [{min(kerr.values()):+.4f}, {max(kerr.values()):+.4f}]")
-        vals[f"gauss_flatness_c{c}"] = flat
+            kerr.append(v - exact)
+            records.append(R(f"I({k},{m}) - I", v - exact, "abs<", 0.04,
+                             key=f"ksg_err_c{c}_k{k}_l{m}"))
+        gerr += errs.values()
     # the Markov property of the nonlinear model itself (non-Gaussian: KSG only)
     c, sg = 0.9, SIGMA
     y = simulate_map(c, sg, n_ksg, burn_in=300, rng=s[-1])[:, 0]
     ex = exact_mutual_information(c, sg)
-    terr = {km: predictive_information(y, past=km[0], future=km[1], estimator=KSG(k=4)) - ex
-            for km in ((1, 1), (1, 2), (2, 1), (2, 2))}
-    ok &= all(abs(e) < 0.04 for e in terr.values())
-    rows.append(f"tanh map c={c}, sigma={sg} (exact I = {ex:.4f}): KSG k,l <= 2 errors in "
-                f"[{min(terr.values()):+.4f}, {max(terr.values()):+.4f}]")
-    vals.update(gauss_max_err=worst_g, ksg_max_err=worst_k,
-                tanh_ksg_max_err=max(abs(e) for e in terr.values()))
-    return Outcome(
-        Status.VERIFIED if ok else Status.FAILED,
+    R = functools.partial(Record, group=f"tanh map c={c}, sigma={sg} (exact I = {ex:.4f}), KSG",
+                          fmt="+.4f", basis=k4)
+    terr = []
+    for k, m in ((1, 1), (1, 2), (2, 1), (2, 2)):
+        terr.append(predictive_information(y, past=k, future=m, estimator=KSG(k=4)) - ex)
+        records.append(R(f"I({k},{m}) - I", terr[-1], "abs<", 0.04,
+                         key=f"tanh_ksg_err_k{k}_l{m}"))
+    ok = not failing(records)
+    return measured(
+        records, met=Status.VERIFIED,
         claim="for a stationary Markov chain the predictive information I(past; future) "
               "equals the one-step MI I(X_{t+1}; X_t)",
-        observed="; ".join(rows),
-        tolerance="Gaussian: 5 sd of the one-step estimate + k l/(2 N ln 2) (chi^2 bias); "
-                  "KSG (k=4, 2e4 steps): 0.04 bit (about 3-4 sd)",
+        preface=f"I(k,l) = I(past_k; future_l) against the one-step MI I; linear channel: "
+                f"{n} steps (Gaussian), the first {n_ksg} (KSG)",
         message=f"Estimated I(past_k; future_l) and the one-step MI {_agree(ok)} within the "
                 "tolerances, for the linear channel (Gaussian, KSG) and for the tanh map (KSG "
                 "against the exact transfer-operator MI).",
-        values=vals)
+        values={"c": list(cs), "n_steps": n, "n_ksg": n_ksg,
+                "gauss_max_err": max(abs(e) for e in gerr),
+                "ksg_max_err": max(abs(e) for e in kerr),
+                "tanh_ksg_max_err": max(abs(e) for e in terr)})

@@ -4,7 +4,8 @@ Every row runs a derivation of :mod:`predinfo_theory.derivations.bimodal` (or it
 :mod:`.asymptotics`) and, where the paper states an approximation, measures its error:
 mixture entropies by the quadrature of :mod:`predinfo_theory.quadrature` (trapezoid grids,
 exponentially accurate for these smooth rapidly decaying integrands), the asymptotic
-lines against eq. 26 at the exact linear gain; eq27.meanfield checks the mean-field code.
+lines against eq. 26 at the exact linear gain (their numbers and row:
+:mod:`paper_checks.checks._bimodal_large_c`); eq27.meanfield checks the mean-field code.
 """
 
 from __future__ import annotations
@@ -14,18 +15,19 @@ import math
 
 import numpy as np
 
-from paper_checks import Outcome, Status, check
+from paper_checks import Status, check
+from paper_checks.checks._bimodal_large_c import large_c_errors, large_c_row
 from paper_checks.checks._common import largest_below as _largest_below
 from paper_checks.checks._common import smallest_above as _smallest_above
 from paper_checks.checks._derived import (
     EXACT,
     DerivationCheck,
+    derivation_row,
     measured_row,
-    observed_of,
     register,
-    status_of,
 )
 from paper_checks.checks._derived import row as _row
+from paper_checks.records import Record, tolerance_text
 from predinfo_theory import paper
 from predinfo_theory.derivations import derive as _derive
 from predinfo_theory.quadrature import joint_gap_direct
@@ -38,6 +40,7 @@ from predinfo_theory.quadrature import mode_entropy_lines as _line_numbers
 SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
 
 LN2 = math.log(2.0)
+QUAD = "quadrature accuracy"
 
 
 def _numeric(name):
@@ -67,10 +70,9 @@ def eq24(ctx):
     cs = np.linspace(0.05, 6.0, 120)
     xs = np.asarray(stable_fixed_point(cs))
     err = float(np.max(np.abs(np.asarray(linear_gain(cs)) - cs * (1 - xs**2))))
-    return _row(
-        "eq24", "(lost) L = c g'(c x*)", extra_ok=err < 1e-12,
-        extra=f"dynamics.linear_gain equals c(1 - x*^2) to {err:.1e} on c in [0.05, 6]",
-        values={"max_abs_diff_linear_gain": err})
+    return _row("eq24", "(lost) L = c g'(c x*)", records=[Record(
+        "max |dynamics.linear_gain - c(1 - x*^2)| on c in [0.05, 6]", err, "<", 1e-12,
+        basis="float64 rounding", key="max_abs_diff_linear_gain", fmt=".2g")])
 
 
 # ------------------------------------------------------------------ App. A.3
@@ -90,25 +92,34 @@ def a3_mixture_entropy(ctx):
     direct = np.array([gap_direct(r / 2) for r in seps]) / LN2
     lemma = np.array([gap_lemma(r / 2) for r in seps]) / LN2
     bound = np.array([gap_bound(r / 2) for r in seps]) / LN2
-    lemma_ok = float(np.max(np.abs(direct - lemma))) < 1e-9
-    bound_ok = bool(np.all(lemma <= bound + 1e-15)) and bool(np.all(lemma >= 0))
     fine = np.linspace(0.2, 12, 237)
     gfine = np.array([gap_lemma(r / 2) for r in fine]) / LN2
     r01, r001 = _smallest_above(fine, gfine, 0.01), _smallest_above(fine, gfine, 0.001)
-    decreasing = bool(np.all(np.diff(lemma) < 0))
-    ok = lemma_ok and bound_ok and decreasing and lemma[-1] < 1e-6
+    R = functools.partial(Record, unit=" bit", fmt=".2g")
+    records = [
+        R("max |direct quadrature - lemma|", float(np.max(np.abs(direct - lemma))), "<", 1e-9,
+          basis=QUAD, key="max_direct_minus_lemma_bits"),
+        R("min gap", float(lemma.min()), ">=", 0.0, basis="0 <= Delta <= B(a)",
+          key="min_gap_bits"),
+        R("max (gap - B(a))", float(np.max(lemma - bound)), "<=", 1e-15,
+          basis="0 <= Delta <= B(a)", key="max_gap_minus_bound_bits"),
+        Record("gap strictly decreasing in 2a", bool(np.all(np.diff(lemma) < 0)), "true",
+               key="gap_decreasing"),
+        R("gap at 2a = 12", float(lemma[-1]), "<", 1e-6, basis="negligible overlap",
+          key="gap_at_12_bits"),
+        Record("gap < 0.01 bit from 2a", r01, key="sep_gap_below_0.01", fmt=".2f"),
+        Record("gap < 0.001 bit from 2a", r001, key="sep_gap_below_0.001", fmt=".2f")]
     return measured_row(
-        d, ok, Status.APPROXIMATION,
+        d, records, Status.APPROXIMATION,
         claim="H(X) = -int p log2 p = -2 int (p+/2) log2(p+/2) (negligible overlap)",
-        observed=f"exact H(X) = 1 + H(p+) - Delta(a)/ln 2, a = |x*| sqrt(1-L^2)/sigma; "
-                 f"0 <= Delta <= B(a) -> 0 (sympy limit {d.steps['bound_limit']}). Gap in "
-                 f"bits at separation/sd = 2a = {seps.tolist()}: "
-                 + ", ".join(f"{g:.2e}" for g in lemma),
-        tolerance=f"gap < 0.01 bit for 2a >= {r01:.2f}, < 0.001 bit for 2a >= {r001:.2f}",
+        preface=f"exact H(X) = 1 + H(p+) - Delta(a)/ln 2, a = |x*| sqrt(1-L^2)/sigma; "
+                f"0 <= Delta <= B(a) -> 0 (sympy limit {d.steps['bound_limit']}). Gap in "
+                f"bits at separation/sd = 2a = {seps.tolist()}: "
+                + ", ".join(f"{g:.2e}" for g in lemma),
         message="Direct quadrature of the mixture entropy and the 1-D lemma integral agree "
                 f"(max diff {np.max(np.abs(direct - lemma)):.1e} bit). " + d.note,
         values={"separation_over_sd": seps, "gap_bits": lemma, "gap_direct_bits": direct,
-                "bound_bits": bound, "sep_gap_below_0.01": r01, "sep_gap_below_0.001": r001})
+                "bound_bits": bound})
 
 
 @check("A.3.line2")
@@ -116,14 +127,15 @@ def a3_line2(ctx):
     d = _derive("A.3.line2")
     v, ip, lhs = _line_numbers()
     size = (1 + ip) - lhs
-    num_ok = abs(lhs - (1 - ip)) < 1e-9 and abs(size) > 0.1
-    return Outcome(
-        status_of(d, num_ok), claim="-2 int (p+/2) log2(p+/2) = 1 + int p+ log2 p+",
-        observed=observed_of(d, f"the printed line is off by {size:+.4f} bit at L = 0.5, "
-                                f"sigma = {SIGMA} (2 int p+ log2 p+ = -2 H(p+): depends on sigma "
-                                f"and L); quadrature there: lhs = {lhs:.6f}, 1 - int = "
-                                f"{1 - ip:.6f}, printed 1 + int = {1 + ip:.6f}"),
-        tolerance=EXACT + "; quadrature 1e-9", message=d.note,
+    return derivation_row(
+        d, "-2 int (p+/2) log2(p+/2) = 1 + int p+ log2 p+",
+        extra=f"the printed line is off by {size:+.4f} bit at L = 0.5, sigma = {SIGMA} "
+              f"(2 int p+ log2 p+ = -2 H(p+): depends on sigma and L); quadrature there: "
+              f"lhs = {lhs:.6f}, 1 - int = {1 - ip:.6f}, printed 1 + int = {1 + ip:.6f}",
+        records=[Record("lhs - (1 - int)", lhs - (1 - ip), "abs<", 1e-9, unit=" bit",
+                        basis=QUAD, key="lhs_minus_one_minus_int", fmt=".2g"),
+                 Record("|printed - lhs|", abs(size), ">", 0.1, unit=" bit",
+                        basis="the printed line measurably wrong", key="abs_error_bits")],
         values={"lhs": lhs, "one_minus_int": 1 - ip, "printed": 1 + ip, "error_bits": size})
 
 
@@ -134,17 +146,19 @@ def a3_line3(ctx):
     v, ip, lhs = _line_numbers(gain, sigma)
     printed = float(1.5 + 0.5 * math.log2(2 * math.pi * v))
     corrected = float(1 + 0.5 * math.log2(2 * math.pi * math.e * v))
-    num_ok = abs(lhs - corrected) < 1e-9 and abs(lhs - printed) > 0.1
     i_ok = _zero_str(d.steps["I_with_printed_constants"], "1 - log(1 - L**2)/(2*log(2))")
-    return Outcome(
-        status_of(d, num_ok), claim="H(X) = 1 + 1/2 + 1/2 log2(2 pi sigma^2/(1 - L^2))",
-        observed=observed_of(
-            d, f"the printed form is off by {-d.steps['offset_bits']:+.4f} bit at every L, "
-               f"sigma (1/2 for log2(e)/2); quadrature at L = 0.5, sigma = {SIGMA}: {lhs:.6f} vs "
-               f"corrected {corrected:.6f}, printed {printed:.6f}. With the printed constants "
-               f"in A.2's H(X,S) as well, 2H(X) - H(X,S) = "
-               f"{d.steps['I_with_printed_constants']} (cancels: {i_ok})"),
-        tolerance=EXACT + "; quadrature 1e-9", message=d.note,
+    return derivation_row(
+        d, "H(X) = 1 + 1/2 + 1/2 log2(2 pi sigma^2/(1 - L^2))",
+        extra=f"the printed form is off by {-d.steps['offset_bits']:+.4f} bit at every L, "
+              f"sigma (1/2 for log2(e)/2); quadrature at L = 0.5, sigma = {SIGMA}: {lhs:.6f} vs "
+              f"corrected {corrected:.6f}, printed {printed:.6f}. With the printed constants "
+              f"in A.2's H(X,S) as well, 2H(X) - H(X,S) = "
+              f"{d.steps['I_with_printed_constants']} (cancels: {i_ok})",
+        records=[Record("quadrature - corrected", lhs - corrected, "abs<", 1e-9, unit=" bit",
+                        basis=QUAD, key="quadrature_minus_corrected", fmt=".2g"),
+                 Record("|quadrature - printed|", abs(lhs - printed), ">", 0.1, unit=" bit",
+                        basis="the printed form measurably wrong",
+                        key="abs_quadrature_minus_printed")],
         values={"quadrature": lhs, "corrected": corrected, "printed": printed,
                 "error_bits": -d.steps["offset_bits"]})
 
@@ -165,15 +179,19 @@ def a3_joint(ctx):
     direct = np.array([joint_gap_direct(u, gain) for u in us]) / LN2
     dd = np.sqrt(2 * us**2 * (1 - gain))
     lemma = np.array([gap_lemma(x) for x in dd]) / LN2
-    diff = float(np.max(np.abs(direct - lemma)))
-    ok = diff < 1e-7 and bool(np.all(np.diff(lemma) < 0)) and lemma[-1] < 1e-3
+    records = [
+        Record("max |2-D quadrature - lemma|", float(np.max(np.abs(direct - lemma))), "<",
+               1e-7, unit=" bit", basis=QUAD, key="max_direct_minus_lemma_bits", fmt=".2g"),
+        Record("gap strictly decreasing in |x*|/sigma", bool(np.all(np.diff(lemma) < 0)),
+               "true", key="gap_decreasing"),
+        Record("gap at |x*|/sigma = 4", float(lemma[-1]), "<", 1e-3, unit=" bit",
+               basis="negligible overlap", key="gap_at_4_bits", fmt=".2g")]
     return measured_row(
-        d, ok, Status.APPROXIMATION,
+        d, records, Status.APPROXIMATION,
         claim="(not printed; 'altogether') H(X_{t+1}, X_t) = 1 + H(q+) for persisting modes",
-        observed=f"H = 1 + H(q+) - Delta(d)/ln 2, H(q+) = {d.steps['H(q+)']}, d^2 = "
-                 f"{d.steps['d2']} (= 2a^2/(1+L) >= a^2). Gap at L = 0.5, |x*|/sigma = "
-                 f"{us.tolist()}: " + ", ".join(f"{g:.2e}" for g in lemma) + " bit",
-        tolerance=f"2-D quadrature vs lemma max diff {diff:.1e} bit (< 1e-7)",
+        preface=f"H = 1 + H(q+) - Delta(d)/ln 2, H(q+) = {d.steps['H(q+)']}, d^2 = "
+                f"{d.steps['d2']} (= 2a^2/(1+L) >= a^2). Gap at L = 0.5, |x*|/sigma = "
+                f"{us.tolist()}: " + ", ".join(f"{g:.2e}" for g in lemma) + " bit",
         values={"u_over_sigma": us, "gap_bits": lemma, "gap_direct_bits": direct})
 
 
@@ -216,7 +234,6 @@ def a3_monotone(ctx):
     dec_l = bool(np.all(np.diff(ls) < 0))
     # I - 1 of eq. 26 (log1p form): mi_bimodal itself rounds to 1.0 once I - 1 < 1e-16
     excess = _numeric("eq25_log1p")(ls)
-    dec_i = bool(np.all(np.diff(excess) < 0)) and bool(np.all(np.diff(mi_bimodal(ls)) <= 0))
     # symbolic dL/dc against central differences of dynamics.linear_gain
 
     cs = np.array([1.05, 1.2, 1.5, 2.0, 3.0])
@@ -225,17 +242,23 @@ def a3_monotone(ctx):
     u = np.asarray(stable_fixed_point(cs))
     sym = (1 - u**2) * (1 - cs - cs * u**2) / (1 - cs * (1 - u**2))
     rel = float(np.max(np.abs(fd / sym - 1)))
-    ok = inc and dec_l and dec_i and rel < 1e-5 and bool(np.all(ls < 1))
+    mono = "strict monotonicity on grids of 500 / 2000 points"
+    records = [
+        Record("I25 increasing on [0.01, 0.999]", inc, "true", basis=mono, key="I25_increasing"),
+        Record("L(c) decreasing on (1, 10]", dec_l, "true", basis=mono, key="L_decreasing"),
+        Record("eq. 26 at L(c): its excess I - 1 decreasing",
+               bool(np.all(np.diff(excess) < 0)), "true", basis=mono, key="I26_decreasing"),
+        Record("I itself non-increasing", bool(np.all(np.diff(mi_bimodal(ls)) <= 0)), "true",
+               key="I26_nonincreasing"),
+        Record("max L(c) on (1, 10]", float(ls.max()), "<", 1, key="L_max", fmt=".6g"),
+        Record("symbolic dL/dc vs finite differences: max rel. err", rel, "<", 1e-5,
+               basis="central differences, h = 1e-6", key="dLdc_fd_rel_err", fmt=".2g")]
     return measured_row(
-        d, ok, Status.VERIFIED,
+        d, records, Status.VERIFIED,
         claim="the MI increases when approaching the BP from below and from above",
-        observed=f"dI/dc = {d.steps['dI25/dc (L = c)']} > 0 on (0,1); dL/dc = "
-                 f"{d.steps['dL/dc']} < 0 on the branch; numerically I25 increasing on "
-                 f"[0.01, 0.999]: {inc}, L(c) decreasing on (1, 10]: {dec_l}, eq. 26 at L(c) "
-                 f"(its excess I - 1) decreasing: {dec_i}; symbolic dL/dc vs finite "
-                 f"differences rel. err {rel:.1e}",
-        tolerance=EXACT + "; strict monotonicity on grids of 500 / 2000 points",
-        values={"dLdc_fd_rel_err": rel})
+        preface=f"dI/dc = {d.steps['dI25/dc (L = c)']} > 0 on (0,1); dL/dc = "
+                f"{d.steps['dL/dc']} < 0 on the branch; numerically",
+        tolerance=EXACT + "; " + tolerance_text(records))
 
 
 # ------------------------------------------------------------------ eq 33
@@ -250,10 +273,12 @@ def eq33_gain(ctx):
     err = float(np.max(np.abs(c2 - pred) / ds**2))           # O(delta^2) remainder / delta^2
     return _row(
         "eq33.gain", "g'(z*) = 1 - 3 delta + O(delta^2), L = 1 - 2 delta + O(delta^2)",
-        extra_ok=bool(np.all(np.abs(c2 - pred) < 50 * ds**2)),
         extra=f"(L_exact - (1 - 2 delta))/delta^2 at delta = {ds.tolist()}: "
               + ", ".join(f"{v:.5f}" for v in c2) + " (series 12/5 - 432/175 delta)",
-        values={"delta": ds, "second_coefficient_measured": c2, "remainder_scale": err})
+        records=[Record("max |measured - series| / delta^2", err, "<", 50,
+                        basis="O(delta^2) remainder of the second coefficient",
+                        key="remainder_scale", fmt=".3g")],
+        values={"delta": ds, "second_coefficient_measured": c2})
 
 
 @check("eq33.error")
@@ -267,60 +292,35 @@ def eq33_error(ctx):
     err = exact - approx
     pred = 11 * ds / (10 * LN2)
     small = ds < 1e-3
-    slope_ok = bool(np.all(np.abs(err[small] / pred[small] - 1) < 0.01))
     d01, d001 = _largest_below(ds, err, 0.1), _largest_below(ds, err, 0.01)
+    R = functools.partial(Record, unit=" bit")
+    records = [
+        R("err(1e-6)", float(err[0]), "abs<", 0.01, basis="0.01 bit near the BP",
+          key="err_at_1e-6", fmt=".3g"),
+        R("err(0.01)", float(np.interp(0.01, ds, err)), key="err_at_0.01", fmt=".4f"),
+        R("err(0.1)", float(np.interp(0.1, ds, err)), key="err_at_0.1", fmt=".4f"),
+        R("err(0.5)", float(err[-1]), key="err_at_0.5", fmt=".4f"),
+        Record("max |err / (11 delta/(10 ln 2)) - 1| for delta < 1e-3",
+               float(np.max(np.abs(err[small] / pred[small] - 1))), "<", 0.01,
+               basis="the dropped O(delta) term within 1%", key="slope_rel_dev", fmt=".2g"),
+        Record("|error| < 0.01 bit up to delta", math.nan if d001 is None else d001,
+               key="delta_err_below_0.01", fmt=".3g"),
+        Record("< 0.1 bit up to delta", math.nan if d01 is None else d01,
+               key="delta_err_below_0.1", fmt=".3g")]
     return measured_row(
-        _derive("eq33"), slope_ok and d001 is not None, Status.APPROXIMATION,
+        _derive("eq33"), records, Status.APPROXIMATION,
         claim="I = -ln(delta)/(2 ln 2) + O(delta) (against eq. 26 at the exact L)",
-        observed=f"error eq26(L_exact) - eq33 = {err[0]:.2e} at delta = 1e-6, "
-                 f"{np.interp(0.01, ds, err):.4f} at 0.01, {np.interp(0.1, ds, err):.4f} at 0.1,"
-                 f" {err[-1]:.4f} at 0.5 bit; follows 11 delta/(10 ln 2) within 1% for "
-                 f"delta < 1e-3: {slope_ok}",
-        tolerance=f"|error| < 0.01 bit for delta <= {d001:.3g}; < 0.1 bit for delta <= "
-                  f"{d01:.3g}",
+        preface="error err(delta) = eq26(L_exact) - eq33",
         message="Eq. 33 drops the O(delta) term 11 delta/(10 ln 2) = 1.587 delta bit; the "
-                "comparison is within eq. 26 (the exact-dynamics comparison is eq33.exact).",
-        values={"delta_err_below_0.01": d001, "delta_err_below_0.1": d01,
-                "err_at_0.5": float(err[-1])})
+                "comparison is within eq. 26 (the exact-dynamics comparison is eq33.exact).")
 
 
 # ------------------------------------------------------------------ large c
-@functools.cache
-def _large_c_errors():
-    from predinfo_theory.dynamics import linear_gain
-
-    cs = np.linspace(1.5, 10.0, 341)
-    ls = np.asarray(linear_gain(cs))
-    rel_l = _numeric("large_c_gain")(cs) / ls - 1
-    excess = _numeric("eq25_log1p")(ls)                 # I - 1 of eq. 26, full precision
-    rel_i = _numeric("large_c_mi_excess")(cs) / excess - 1
-    return cs, ls, rel_l, rel_i
-
-
-def _large_c_row(d, rel, pred, *, claim, head, what, pred_text, of="", note=""):
-    """The row of a large-c asymptotic whose relative error ``rel`` (on the grid of
-    :func:`_large_c_errors`) should follow its leading correction ``pred``: approximation if
-    the derivation agrees, ``rel`` follows ``pred`` within 5 % for c >= 6 and stays below
-    1 % from some c on (the smallest such c, and that for 10 %, are the tolerance)."""
-    cs = _large_c_errors()[0]
-    tail = cs >= 6
-    follows = bool(np.all(np.abs(rel[tail] / pred[tail] - 1) < 0.05))
-    c1, c10 = _smallest_above(cs, rel, 0.01), _smallest_above(cs, rel, 0.1)
-    return measured_row(
-        d, follows and c1 is not None, Status.APPROXIMATION, claim=claim,
-        observed=f"{head} Relative error of {what}: {rel[0]:+.3f} at c = 1.5, "
-                 f"{np.interp(3.0, cs, rel):+.2e} at 3, {rel[-1]:+.1e} at 10; follows "
-                 f"{pred_text} within 5% for c >= 6: {follows}",
-        tolerance=f"|rel. error{of}| < 1% for c >= {c1:.3g}, < 10% for c >= {c10:.3g}",
-        message=d.note + note, values={"c_rel_below_0.01": c1, "c_rel_below_0.1": c10,
-                                       "rel_err_at_1.5": float(rel[0])})
-
-
 @check("A.3.large_c_gain")
 def a3_large_c_gain(ctx):
     d = _derive("A.3.large_c_gain")
-    cs, _, rel, _ = _large_c_errors()
-    return _large_c_row(
+    cs, _, rel, _ = large_c_errors()
+    return large_c_row(
         d, rel, -(4 * cs - 2) * np.exp(-2 * cs),            # printed/exact - 1
         claim="g'(z) = 4 e^{-2|z|}, z* ~ c, L = 4 c e^{-2c}",
         head=f"L = {d.derived.rhs} + O(c^3 e^{{-6c}}); x* = {d.steps['x*']} (q = e^{{-2c}}).",
@@ -330,8 +330,8 @@ def a3_large_c_gain(ctx):
 @check("A.3.large_c_mi")
 def a3_large_c_mi(ctx):
     d = _derive("A.3.large_c_mi")
-    cs, _, _, rel = _large_c_errors()
-    return _large_c_row(
+    cs, _, _, rel = large_c_errors()
+    return large_c_row(
         d, rel, -(8 * cs - 4) * np.exp(-2 * cs),
         claim="I = 1 - 1/2 log2(1 - L^2) ~ 1 + L^2/(2 ln 2) ~ 1 + 8 c^2 e^{-4c} / ln 2",
         head=f"I = {d.derived.rhs} + O(c^4 e^{{-8c}}); the algebra L^2/(2 ln 2) -> "
@@ -346,11 +346,13 @@ def a3_large_c_mi(ctx):
 def eq27(ctx):
     z = np.concatenate([-np.logspace(-6, 2, 200), np.logspace(-6, 2, 200)])
     gam = np.tanh(z) / z
-    ok = bool(np.all((gam > 0) & (gam < 1)))
+    R = functools.partial(Record, group="grid 1e-6 <= |z| <= 100", fmt=".2g")
     return _row(
         "eq27", "x_{t+1} = gamma(cx) c x + xi, gamma(z) = tanh(z)/z positive, even, < 1; "
-                "c_eff = <gamma> c < c", extra_ok=ok,
-        extra=f"grid check 0 < gamma < 1 on 1e-6 <= |z| <= 100: {ok}")
+                "c_eff = <gamma> c < c",
+        records=[R("min gamma", float(gam.min()), ">", 0, key="min_gamma"),
+                 R("min (1 - gamma)", float(np.min(1 - gam)), ">", 0,
+                   key="min_one_minus_gamma")])
 
 
 @check("eq27.meanfield")
@@ -372,7 +374,8 @@ def eq27_meanfield(ctx):
         rows.append(f"c = {c}, sigma = {s}: c_eff = {k:.6f}")
     return _row(
         "eq27", "c_eff from the self-consistent mean field: p(x) of eq. (13) with c replaced "
-                "by c_eff (lines 383-386)", extra_ok=worst < 1e-10, definition=True,
-        extra="code: meanfield.effective_gain " + "; ".join(rows)
-              + f"; |c <gamma(c x)> - c_eff| under N(0, sigma^2/(1 - c_eff^2)) <= {worst:.1e}",
-        tolerance="Gauss-Hermite quadrature 1e-10", values={"max_residual": worst})
+                "by c_eff (lines 383-386)", definition=True,
+        extra="code: meanfield.effective_gain " + "; ".join(rows), tolerance="",
+        records=[Record("max |c <gamma(c x)> - c_eff| under N(0, sigma^2/(1 - c_eff^2))",
+                        worst, "<", 1e-10, basis="Gauss-Hermite quadrature",
+                        key="max_residual", fmt=".2g")])

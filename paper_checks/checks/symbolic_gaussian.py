@@ -10,14 +10,16 @@ reconstruction; they claim nothing about the paper).
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
 
-from paper_checks import Outcome, Status, check
+from paper_checks import Status, check
 from paper_checks.checks._common import evalf_at
-from paper_checks.checks._derived import DerivationCheck, derivation_row, register
+from paper_checks.checks._derived import DerivationCheck, derivation_row, measured_row, register
 from paper_checks.checks._derived import row as _row
+from paper_checks.records import Record
 from predinfo_theory import paper
 from predinfo_theory.derivations import derive
 
@@ -28,6 +30,7 @@ BIN_RANGE = paper.value("bin_range")  # [-1, 1]: the simulation's sensor range
 
 LOG2E = math.log2(math.e)
 CASES = ((0.1, 0.7), (0.5, 0.3), (0.9, 1.3), (-0.6, SIGMA))
+QUAD = "numeric quadrature"
 
 
 #: the rows that are a derivation against the transcriptions and nothing else
@@ -103,29 +106,30 @@ def eq16_binned(ctx):
     x = simulate_map(c, sigma, 2 * n, burn_in=1000, rng=ctx.rng("eq16.binned"))[:, 0]
     est = Binned(bins=N_BINS, value_range=BIN_RANGE).estimate(x[:-1], x[1:])
     errs = np.append(reps - exact, est - exact)
-    ok = independent and bool(np.all(np.abs(errs) < 0.02))
     # Issue 19: a definition row, not "verified": it checks that the 30-bin estimator of
     # Sec. 4.2's procedure converges to the library's own 30-bin limit (an implementation
     # check), not a derivation of a printed form.
     d = derive("eq16")
-    return Outcome(
-        Status.DEFINITION if ok and d.agrees else Status.FAILED,
+    tol = "bias < 0.005 bit plus > 3.5 sd of a 1e5-step run"
+    R = functools.partial(Record, unit=" bit", fmt="+.4f", basis=tol)
+    records = [
+        *(R(f"replicate {k}", float(e), "abs<", 0.02, key=f"replicate_error_{k}",
+            group=f"4 sweep replicates of {n} steps (streamed estimator) minus it")
+          for k, e in enumerate(errs[:-1])),
+        Record("replicates pairwise different", independent, "true", key="independent"),
+        R(f"the Binned estimator on a run of {2 * n} steps minus it", float(errs[-1]), "abs<",
+          0.02, key="binned_error")]
+    return measured_row(
+        d, records, Status.DEFINITION,
         claim=f"the MI of Sec. 4.2 is estimated by the plug-in of eq. (16) over {N_BINS} bins "
               f"on {list(BIN_RANGE)} (the integral replaced by a sum over bins)",
-        observed=f"the exact {N_BINS}-bin limit of x' = tanh(cx) + xi (transfer operator, c = "
-                 f"{c}, sigma = {sigma}) is {exact:.4f} bit; 4 sweep replicates of "
-                 f"{n} steps (streamed estimator) differ from it by "
-                 + ", ".join(f"{e:+.4f}" for e in errs[:-1])
-                 + f" bit (replicates independent: {independent}); the Binned estimator "
-                   f"on a run of {2 * n} steps by {errs[-1]:+.4f} bit",
-        tolerance="each |difference| < 0.02 bit (bias < 0.005 bit plus > 3.5 sd of a "
-                  "1e5-step run); replicates pairwise different",
+        preface=f"the exact {N_BINS}-bin limit of x' = tanh(cx) + xi (transfer operator, c = "
+                f"{c}, sigma = {sigma}) is {exact:.4f} bit",
         message="Implementation check of the estimation procedure of Sec. 4.2 (a modelling "
                 "choice of the paper: 30 bins, the values outside clamped to the edge bins): "
                 "the streamed and the batch 30-bin estimators converge to the exact 30-bin "
                 "limit of the transfer operator. Eq. (16) itself is judged by eq16.",
-        values={"exact_binned": exact, "replicate_errors": errs[:-1].tolist(),
-                "binned_error": float(errs[-1]), "independent": independent})
+        values={"exact_binned": exact, "replicate_errors": errs[:-1].tolist()})
 
 
 @check("eq17", paper_ref="Eq. (17), Sec. 3.2 (lost)")
@@ -141,11 +145,10 @@ def eq17(ctx):
                 c, sigma)
         errs.append(abs(num - mi_gaussian(c)))
     worst = max(errs)
-    return _row("eq17", "(lost) I(X_{t+1};X_t) = -1/2 log2(1-c^2)", extra_ok=worst < 1e-8,
-                extra=f"scipy dblquad of eq. (16) vs closed_form.mi_gaussian: max |diff| "
-                      f"{worst:.1e} bits at (c, sigma) in {CASES}",
-                tolerance="exact (sympy); numeric 1e-8 bits",
-                values={"max_abs_diff_bits": worst})
+    return _row("eq17", "(lost) I(X_{t+1};X_t) = -1/2 log2(1-c^2)", records=[Record(
+        f"scipy dblquad of eq. (16) vs closed_form.mi_gaussian at (c, sigma) in {CASES}: "
+        "max |diff|", worst, "<", 1e-8, unit=" bit", basis=QUAD, key="max_abs_diff_bits",
+        fmt=".2g")])
 
 
 #: issue 19: for the lost entropies the row gives the correct (bits) form, not a "likely
@@ -167,10 +170,9 @@ def _entropy_row(pid, claim, integrand, message=""):
         num = E(integrand(l13, l14), c, sigma)
         errs.append(abs(num - evalf_at(d.derived, c=abs(c), sigma=sigma)))
     worst = max(errs)
-    return derivation_row(d, claim, extra_ok=worst < 1e-8,
-                          extra=f"scipy dblquad agrees to {worst:.1e} bits",
-                          tolerance="exact (sympy); numeric 1e-8 bits", message=message,
-                          values={"max_abs_diff_bits": worst})
+    return derivation_row(d, claim, message=message, records=[Record(
+        f"scipy dblquad vs the derived form at (c, sigma) in {CASES}: max |diff|", worst, "<",
+        1e-8, unit=" bit", basis=QUAD, key="max_abs_diff_bits", fmt=".2g")])
 
 
 @check("eq18", paper_ref="Eq. (18), Sec. 3.2 / App. A (lost)")
@@ -202,10 +204,10 @@ def eq32(ctx):
     errs = [abs(gaussian_entropy_quad(m, v) - evalf_at(d.derived, var=v))
             for m, v in ((0.0, 1.0), (1.5, 0.01), (-2.0, 7.0))]
     worst = max(errs)
-    return derivation_row(d, "(lost) H = 1/2 log2(2 pi e v)", extra_ok=worst < 1e-9,
-                          extra=f"scipy quad agrees to {worst:.1e} bits",
-                          tolerance="exact (sympy); numeric 1e-9 bits",
-                          values={"max_abs_diff_bits": worst})
+    return derivation_row(d, "(lost) H = 1/2 log2(2 pi e v)", records=[Record(
+        "scipy quad vs the derived form at (mean, var) = (0, 1), (1.5, 0.01), (-2, 7): max "
+        "|diff|", worst, "<", 1e-9, unit=" bit", basis=QUAD, key="max_abs_diff_bits",
+        fmt=".2g")])
 
 
 @check("A.1")
@@ -226,11 +228,11 @@ def a1_numeric(ctx):
     worst = max(abs(block_mi(cv, k, l) - mi_gaussian(cv))
                 for cv in cs for k in range(1, 21) for l in range(1, 21))
     return derivation_row(d, "I(past_k; future_l) = -1/2 log2(1-c^2) for all k, l",
-                          extra_ok=worst < 1e-12,
-                          extra=f"block-covariance log-determinants (numpy slogdet), k, l = "
-                                f"1..20, {len(cs)} values of c in [-0.95, 0.95]: max "
-                                f"|I_kl - I_11| = {worst:.1e} bits",
-                          tolerance="1e-12 bits", values={"max_abs_diff_bits": worst})
+                          tolerance="", records=[Record(
+                              "max |I_kl - I_11|", float(worst), "<", 1e-12, unit=" bit",
+                              basis="float64 log-determinants", key="max_abs_diff_bits",
+                              fmt=".2g", group=f"block-covariance log-determinants (numpy "
+                              f"slogdet), k, l = 1..20, {len(cs)} values of c in [-0.95, 0.95]")])
 
 
 @check("A.2.joint_entropy")
@@ -245,13 +247,15 @@ def a2_joint(ctx):
     printed = evalf_at(d.printed["A.2.joint_entropy"], c=c, sigma=sigma)
     corrected = evalf_at(d.corrected, c=c, sigma=sigma)
     size = printed - num
-    ok = abs(num - corrected) < 1e-8 and abs(size) > 1e-3
     return derivation_row(
-        d, "H(X,S) = log2(2 pi sigma^2) - 1/2 log2(1-c^2) + 1", extra_ok=ok,
+        d, "H(X,S) = log2(2 pi sigma^2) - 1/2 log2(1-c^2) + 1",
         extra=f"the printed form is off by {size:+.4f} bit (1 - log2 e = {1 - LOG2E:+.4f}, "
               f"at every c and sigma); at c = 0.5, sigma = 1: quadrature {num:.10f}, printed "
               f"{printed:.10f}, corrected {corrected:.10f} bits",
-        tolerance="exact (sympy); numeric 1e-8 bits",
+        records=[Record("quadrature - corrected", num - corrected, "abs<", 1e-8, unit=" bit",
+                        basis=QUAD, key="numeric_minus_corrected_bits", fmt=".2g"),
+                 Record("|printed - quadrature|", abs(size), ">", 1e-3, unit=" bit",
+                        basis="the printed form measurably wrong", key="abs_error_bits")],
         message="The quadratic-form term (= 1) enters as log2(e) * 1 in bits; the printed +1 "
                 "is right only in nats (with ln everywhere).",
         values={"numeric_bits": num, "printed_bits": printed, "corrected_bits": corrected,

@@ -10,6 +10,7 @@ differences of the numpy Lyapunov route and a run of :func:`predinfo_theory.lear
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -17,6 +18,7 @@ import numpy as np
 from paper_checks import Status, check
 from paper_checks.checks._common import evalf_at, printed_with_g
 from paper_checks.checks._derived import DerivationCheck, measured_row, register, row
+from paper_checks.records import Record
 from predinfo_theory import paper
 from predinfo_theory.derivations import derive as _derive
 
@@ -63,7 +65,6 @@ def a4_total(ctx):
     f = numeric("A.4.total_dL_dc")
     zz = np.linspace(1e-3, 12.0, 4000)
     vals = f(zz)
-    all_neg = bool(np.all(vals < 0))
     # independent route: central differences of L(c) = c g'(c x*(c)) from dynamics
     cs = np.array([1.02, 1.1, C_PRINTED, 1.5, 2.0, 3.0])
     h = 1e-6
@@ -83,21 +84,25 @@ def a4_total(ctx):
             dLdc = 1.0 if c < 1 else float(f(c * float(stable_fixed_point(c))))
             c += 0.002 * math.copysign(1.0, L / ((1 - L * L) * math.log(2)) * dLdc)
         ends.append(c)
-    ok = all_neg and fd_err < 1e-6 and abs(below - 1.0) < 1e-8 \
-        and abs(ends[0] - 1) < 0.005 and abs(ends[1] - 1) < 0.005
+    records = [
+        Record("max over z in (0, 12] (c > 1)", float(vals.max()), "<", 0,
+               basis="sign exact (sympy)", key="max_total_dLdc"),
+        Record("vs finite differences of linear_gain: max err", fd_err, "<", 1e-6,
+               basis="finite differences, h = 1e-6", key="fd_err", fmt=".2g"),
+        Record("finite-difference dL/dc - 1 at c = 0.9 (below the BP)", float(below - 1.0),
+               "abs<", 1e-8, basis="dL/dc = 1 below the BP", key="fd_below_minus_1", fmt=".2g"),
+        *(Record(f"ascent from c = {c0}: end - 1", e - 1, "abs<", 0.005,
+                 basis="ascent ends within 0.005 of 1", key=f"ascent_end_minus_1_from_{c0}",
+                 fmt="+.2g") for c0, e in zip((1.6, 0.6), ends, strict=True))]
     return measured_row(
-        d, ok, Status.VERIFIED,
+        d, records, Status.VERIFIED,
         claim="including the dependence of x on c the gradient ... drives c to the BP at c = 1"
               " (paper: 'gradient descent'; ascent of I is meant)",
-        observed=f"dL/dc (total) = g'(z)(t - z(1+t^2))/(t(1-L)), t = tanh z: max over "
-                 f"z in (0, 12] = {vals.max():.3e} < 0 (c > 1); dL/dc = 1 below the BP; "
-                 f"vs finite differences of linear_gain: max err {fd_err:.1e}; "
-                 f"ascent from c = 1.6 / 0.6 ends at {ends[0]:.4f} / {ends[1]:.4f}",
-        tolerance="sign exact (sympy); finite differences 1e-6; ascent ends within 0.005 of 1",
+        preface="dL/dc (total) = g'(z)(t - z(1+t^2))/(t(1-L)), t = tanh z",
         message="A slip of the paper: App. A.4 writes 'gradient descent', but the rule (29) is "
                 "Delta c = +eps0 dI/dc, an ascent of I (eq29); the row runs the ascent, and a "
                 "descent would drive c away from the BP. " + d.note,
-        values={"max_total_dLdc": float(vals.max()), "fd_err": fd_err, "ascent_ends": ends})
+        values={"ascent_ends": ends})
 
 
 @check("eq29", kind="equation")
@@ -115,12 +120,13 @@ def eq29(ctx):
         worst = max(worst, abs(step - eps0 * grad) / abs(eps0 * grad))
         rows.append(f"c0 = {c0}: step {step:+.6f} vs eps0 dI/dc {eps0 * grad:+.6f}")
     return _row("eq29", "Delta c = eps0 dI(X_{t+1}; X_t)/dc (gradient ascent)",
-                extra_ok=worst < 1e-6, definition=True,
+                definition=True,
                 extra="code: one step of exact_gradient_ascent(step=eps0) vs eps0 times a "
                       "central difference of exact_mutual_information (sigma = 0.1): "
-                      + "; ".join(rows) + f" (max rel. diff {worst:.1e})",
-                tolerance="first-order increase exact (sympy); code step 1e-6 relative",
-                values={"code_rel_diff": worst})
+                      + "; ".join(rows),
+                tolerance="first-order increase exact (sympy)",
+                records=[Record("max rel. diff", worst, "<", 1e-6, basis="code step",
+                                key="code_rel_diff", fmt=".2g")])
 
 
 @check("eq34", kind="equation")
@@ -146,13 +152,14 @@ def eq34(ctx):
         pred = eps * (1 - 2 * c * x * math.tanh(c * x)) / math.log(2)
         worst = max(worst, abs(grad - pred) / max(abs(grad), 1e-3))
     return _row("eq34", "eps = eps0 e^{(2 ln 2) I~} (1 - g^2(z))^2 c (absorbing constants "
-                "into eps0)", extra_ok=worst < 1e-6,
-                extra=f"absorbed constant 1/ln 2 (derived ratio {d.derived}); numeric: "
-                      f"finite differences of the block-covariance MI vs printed eps "
-                      f"(1 - 2cx tanh cx)/ln 2 on {len(pts)} random (c, x): max rel. diff "
-                      f"{worst:.1e}",
-                tolerance=EXACT + "; numeric 1e-6 relative",
-                values={"absorbed_constant": 1 / math.log(2), "numeric_err": worst})
+                "into eps0)",
+                extra=f"absorbed constant 1/ln 2 (derived ratio {d.derived})",
+                records=[Record(f"numeric: finite differences of the block-covariance MI vs "
+                                f"printed eps (1 - 2cx tanh cx)/ln 2 on {len(pts)} random "
+                                f"(c, x): max rel. diff", worst, "<", 1e-6,
+                                basis="central differences, h = 1e-5", key="numeric_err",
+                                fmt=".2g")],
+                values={"absorbed_constant": 1 / math.log(2)})
 
 
 @check("eq30", kind="equation")
@@ -164,10 +171,10 @@ def eq30(ctx):
         r = learn_map(c0, 0.0, 1, eps=eps, x0=x0, progress=False)
         want = c0 + _printed_numeric("eq30", eps=eps, c=c0, x=x0, y=math.tanh(c0 * x0))
         worst = max(worst, abs(float(r.c_final[0]) - want))
-    return _row("eq30", "Delta c = eps - 2 eps c x_t y_t", extra_ok=worst < 1e-14,
-                extra=f"code: one step of learn_map vs c + the printed rule at (c, x_t, "
-                      f"y_t = tanh(c x_t)): max |diff| {worst:.1e}",
-                tolerance=EXACT + "; code 1e-14", values={"code_diff": worst})
+    return _row("eq30", "Delta c = eps - 2 eps c x_t y_t", records=[Record(
+        "code: one step of learn_map vs c + the printed rule at (c, x_t, y_t = tanh(c x_t)): "
+        "max |diff|", worst, "<", 1e-14, basis="float64 rounding", key="code_diff",
+        fmt=".2g")])
 
 
 @check("eq30.stationary", kind="equation")
@@ -187,19 +194,20 @@ def eq30_stationary(ctx):
                  [1.2, 0.65], xtol=1e-15)
     c_pkg, _ = learning_rule_fixed_point()
     d_sc, d_pkg = abs(sol[0] - c_sym), abs(c_pkg - c_sym)
-    rounding_ok = abs(c_sym - C_PRINTED) <= 5e-4 and d.agrees
-    ok = rounding_ok and diff_mp < 1e-30 and d_sc < 1e-12 and d_pkg < 1e-14
+    R = functools.partial(Record, basis="the routes agree", fmt=".2g")
+    records = [
+        R("mpmath findroot", diff_mp, "<", 1e-30, key="mpmath_diff"),
+        R("scipy fsolve", float(d_sc), "<", 1e-12, key="scipy_diff"),
+        R("learning_rule_fixed_point", float(d_pkg), "<", 1e-14, key="package_diff"),
+        Record(f"|c - printed {C_PRINTED}| (line {paper.printed('eq30.value').line})",
+               abs(c_sym - C_PRINTED), "<=", 5e-4,
+               basis="printed value = correct 4-digit rounding", key="printed_diff", fmt=".2g")]
     return measured_row(
-        d, ok, Status.VERIFIED,
+        d, records, Status.VERIFIED,
         claim=f"1 = 2cxy = 2cx^2 and x = tanh(cx): numerical solution c = {C_PRINTED}",
-        observed=f"c = {mp.nstr(d.steps['c'], 20)}, x = {mp.nstr(d.steps['x'], 20)} "
-                 f"(sympy nsolve, 40 digits; mpmath findroot differs by {diff_mp:.0e}, scipy "
-                 f"fsolve by {d_sc:.1e}, learning_rule_fixed_point by {d_pkg:.1e}); printed "
-                 f"{C_PRINTED} (line {paper.printed('eq30.value').line}) is the correct rounding: "
-                 f"{rounding_ok} (|c - printed| = {abs(c_sym - C_PRINTED):.1e})",
-        tolerance="printed value = correct 4-digit rounding; routes agree to 1e-12",
-        values={"c": c_sym, "x": float(d.steps["x"]), "scipy_diff": float(d_sc),
-                "package_diff": float(d_pkg)})
+        preface=f"c = {mp.nstr(d.steps['c'], 20)}, x = {mp.nstr(d.steps['x'], 20)} "
+                f"(sympy nsolve, 40 digits); |difference| of the other routes",
+        values={"c": c_sym, "x": float(d.steps["x"])})
 
 
 @check("eq30.anti_hebbian", kind="claim")
@@ -210,7 +218,7 @@ def eq30_anti_hebbian(ctx):
     d = _derive("eq30.anti_hebbian")
     rule = numeric("eq30")
     eps = 1e-3
-    rows, ok_num = [], True
+    rows, records = [], []
     for c in (0.5, 1.0, 1.5, 3.0):
         xs = simulate_map(c, 0.1, 20001, x0=0.0, burn_in=500, rng=ctx.rng(f"ah{c}"))[:, 0]
         x, y = xs[:-1], np.tanh(c * xs[:-1])
@@ -218,20 +226,25 @@ def eq30_anti_hebbian(ctx):
         corr = float(np.corrcoef(x, y)[0, 1])
         term = float(np.mean(dc - eps))  # the correlation term -2 eps c <x y>
         slope = float(np.polyfit(x * y, dc, 1)[0])
-        ok_num &= corr > 0 and term < 0 and abs(slope + 2 * eps * c) < 1e-12 \
-            and bool(np.all(dc <= eps + 1e-18))
         rows.append((c, corr, term / eps, slope / eps))
+        R = functools.partial(Record, group=f"c={c}", fmt=".3g")
+        records += [
+            R("corr(x,y)", corr, ">", 0, key=f"corr_c{c}"),
+            R("<-2cxy>/eps", term / eps, "<", 0, key=f"term_over_eps_c{c}"),
+            R("slope/eps", slope / eps, key=f"slope_over_eps_c{c}"),
+            R("slope + 2 eps c", slope + 2 * eps * c, "abs<", 1e-12, basis="slope to 1e-12",
+              key=f"slope_residual_c{c}", fmt=".2g"),
+            R("max(Delta c) - eps", float(dc.max() - eps), "<=", 1e-18,
+              key=f"max_dc_minus_eps_c{c}", fmt=".2g")]
     # learning from a strongly correlated start lowers c
     r = learn_map(3.0, 0.1, 2000, eps=0.01, x0=0.5, rng=ctx.rng("ah-learn"), progress=False)
-    ok_num &= bool(r.c_final[0] < 3.0)
-    obs = "; ".join(f"c={c}: corr(x,y)={k:.3f}, <-2cxy>={t:.3f}, slope/eps={s:.3f}"
-                    for c, k, t, s in rows)
+    records.append(Record("learning from c0 = 3 for 2000 steps: c", float(r.c_final[0]), "<",
+                          3.0, key="c_learned", fmt=".3g"))
     return _row("eq30.anti_hebbian", "besides the constant driving term it has an "
-                "anti-Hebbian structure", extra_ok=ok_num,
+                "anti-Hebbian structure",
                 extra=f"c x_t y_t = z tanh z even and >= 0: "
                       f"{d.steps['even in z'] and d.steps['positive for z > 0']}; noisy map "
-                      f"(sigma = 0.1, 20000 steps): {obs}; learning from c0 = 3 lowers c to "
-                      f"{r.c_final[0]:.3f} in 2000 steps", tolerance=EXACT + "; slope to 1e-12",
+                      f"(sigma = 0.1, 20000 steps)", records=records,
                 values={"rows": [list(v) for v in rows]})
 
 
@@ -260,11 +273,10 @@ def mc_lyapunov(ctx):
     err = max(errs)
     return _row("eq35.multichannel.lyapunov", "(generalisation, not printed) 2-D loop: "
                 "I = 1/2 log2 det(Sigma/sigma^2), Sigma = J Sigma J^T + sigma^2 1",
-                extra_ok=err < 1e-6,
-                extra=f"numpy loop_mi_gradient vs finite differences on 20 random stable "
-                      f"(C, x) (spectral radius of J < 0.99; {n_unstable} draws outside "
-                      f"redrawn): max err {err:.1e}",
-                tolerance=EXACT + "; finite differences 1e-6", values={"fd_err": err})
+                records=[Record(f"numpy loop_mi_gradient vs finite differences on 20 random "
+                                f"stable (C, x) (spectral radius of J < 0.99; {n_unstable} "
+                                f"draws outside redrawn): max err", err, "<", 1e-6,
+                                basis="finite differences", key="fd_err", fmt=".2g")])
 
 
 @check("eq35.multichannel.reduction", paper_ref=_GEN, kind="extension")
@@ -278,11 +290,12 @@ def mc_reduction(ctx):
     rn = learn_loop(1.2 * np.eye(2), SIGMA, n, eps=1e-3, rule="local", n_chains=2,
                     x0=(0.5, 0.5), rng=ctx.rng("mc-red"))
     off = float(np.max(np.abs(rn.C_mean[:, [0, 1], [1, 0]])))
+    diag = float(np.diagonal(rn.C_mean, axis1=1, axis2=2).mean())
     return _row("eq35.multichannel.reduction", "C = diag(c, c): rule (35) per channel",
-                extra_ok=err_diag < 1e-8 and off < 0.05,
-                extra=f"learn_loop(rule='diagonal', sigma=0) reaches c* per channel to "
-                         f"{err_diag:.1e}; rule 'local' at sigma = {SIGMA} keeps the mean "
-                         f"off-diagonals at max {off:.3f} (decorrelation), diagonal "
-                         f"{np.diagonal(rn.C_mean, axis1=1, axis2=2).mean():.3f}",
-                tolerance=EXACT + "; running rule 1e-8; off-diagonals < 0.05",
-                values={"diag_err": err_diag, "max_offdiag_mean": off})
+                records=[
+                    Record("learn_loop(rule='diagonal', sigma=0): max |diagonal - c*|", err_diag,
+                           "<", 1e-8, basis="running rule", key="diag_err", fmt=".2g"),
+                    Record(f"rule 'local' at sigma = {SIGMA}: max |mean off-diagonal| "
+                           f"(decorrelation)", off, "<", 0.05, basis="off-diagonals",
+                           key="max_offdiag_mean", fmt=".2g"),
+                    Record("mean diagonal", diag, key="mean_diagonal", fmt=".3f")])

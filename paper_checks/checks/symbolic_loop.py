@@ -14,12 +14,11 @@ import functools
 import numpy as np
 import sympy as sp
 
-from paper_checks import Outcome, Status, check
+from paper_checks import Status, check
 from paper_checks.checks._common import evalf_at, printed_with_g
-from paper_checks.checks._derived import (
-    derivation_row,
-)
+from paper_checks.checks._derived import derivation_row
 from paper_checks.checks._derived import row as _row
+from paper_checks.records import Record, measured
 from predinfo_theory import paper, simulate_loop, simulate_map
 from predinfo_theory import symbols as S
 from predinfo_theory.derivations import derive
@@ -27,6 +26,7 @@ from predinfo_theory.derivations import derive
 # the paper's printed numbers, from its table (predinfo_theory.paper: value, line, quote)
 SIGMA = paper.value("sigma")  # sensor noise sigma = 0.06, Sec. 4.3
 C_MI = paper.value("c_mi_max")  # c_MI ~ 1.07, Sec. 4.3 and Fig. 3
+ROUND = "float64 rounding"
 
 
 def _at(expr, C, xv):
@@ -85,16 +85,16 @@ def eq1(ctx):
     grid = np.linspace(-2, 2, 401)
     ymap = simulate_map(1.3, 0.0, 2, n_chains=len(grid), x0=grid)[1]
     mono = bool(np.all(np.diff(ymap) > 0))
-    err, oddv = max(errs), max(odd)
-    ok = err < 1e-12 and oddv < 1e-15 and bool(np.all(big <= 1.0)) and mono
+    R = functools.partial(Record, basis=ROUND, fmt=".2g")
     return _row("eq1", "y = K(x), K: R^n -> R^m; outputs limited, invariant under inverting "
-                "input and output", extra_ok=ok, definition=True,
-                extra=f"code: one noiseless step of simulate_loop vs the printed K at 5 random "
-                      f"(C, x): max |diff| {err:.1e}; |K(-x) + K(x)| <= {oddv:.1e}; "
-                      f"|K| <= {big.max():.6f} at |Cx| = 2000; simulate_map's y increasing "
-                      f"in x on [-2, 2]: {mono}",
-                tolerance="exact (sympy); code vs printed 1e-12",
-                values={"code_vs_printed": err, "odd_residual": oddv, "monotone": mono})
+                "input and output", definition=True, records=[
+                    R("code: one noiseless step of simulate_loop vs the printed K at 5 random "
+                      "(C, x): max |diff|", max(errs), "<", 1e-12, key="code_vs_printed"),
+                    R("max |K(-x) + K(x)|", max(odd), "<", 1e-15, key="odd_residual"),
+                    Record("max |K| at |Cx| = 2000", float(big.max()), "<=", 1.0,
+                           key="max_abs_K", fmt=".6g"),
+                    Record("simulate_map's y increasing in x on [-2, 2]", mono, "true",
+                           key="monotone")])
 
 
 def _SEED(ctx):
@@ -141,12 +141,11 @@ def eq2(ctx):
     cv = C_MI
     _, x, _, worst = _arena_trace(_SEED(ctx), cv)
     return _row("eq2", "y_i = g(C_i1 x_1 + C_i2 x_2); g monotonic, antisymmetric; g = tanh",
-                extra_ok=worst < 1e-12, definition=True,
-                extra=f"code: the arena run (compiled loop) vs the same loop stepped by hand "
-                      f"with the printed K at the noisy sensor values (same seed; c = {cv}, "
-                      f"2 robots, {len(x)} steps): max |sensor diff| {worst:.1e}",
-                tolerance="exact (sympy); arena run vs printed-K loop 1e-12",
-                values={"arena_vs_printed": worst})
+                definition=True, records=[Record(
+                    f"code: the arena run (compiled loop) vs the same loop stepped by hand with "
+                    f"the printed K at the noisy sensor values (same seed; c = {cv}, 2 robots, "
+                    f"{len(x)} steps): max |sensor diff|", worst, "<", 1e-12,
+                    basis="arena run vs printed-K loop", key="arena_vs_printed", fmt=".2g")])
 
 
 @check("eq5.arena")
@@ -156,18 +155,20 @@ def eq5_arena(ctx):
     free = ~(contact[:-1] | contact[1:])
     free_frac = float(free.mean())
     m, sd = float(res[free].mean() / sigma), float(res[free].std() / sigma)
-    ok = bool(free_frac > 0.2 and abs(m) < 0.1 and abs(sd - 1) < 0.1)
-    return Outcome(
-        Status.DEFINITION if ok else Status.FAILED,
+    return measured(
+        [Record("contact-free steps", free_frac, ">", 0.2, key="free_fraction", fmt=".0%"),
+         Record("mean/sigma", m, "abs<", 0.1, basis="the sensor noise alone",
+                key="mean_over_sigma", fmt="+.2g"),
+         Record("sd/sigma - 1", sd - 1, "abs<", 0.1, basis="the sensor noise alone",
+                key="sd_over_sigma_minus_1", fmt="+.2g")],
+        met=Status.DEFINITION,
         claim="when in unperturbed motion the observed wheel velocities are those prescribed "
               "by the controller, x_{t+1} = A y_t, A = a 1, a = 1 (xi the rest)",
-        observed=f"arena, c = {C_MI}, 2 robots, {len(x)} steps: on the {free_frac:.0%} of "
-                 f"steps without contact, xi = x_{{t+1}} - y_t has mean {m:+.3f} sigma and sd "
-                 f"{sd:.3f} sigma (sigma = {sigma}: the sensor noise alone)",
-        tolerance="contact-free steps > 20 %; |mean| < 0.1 sigma; |sd/sigma - 1| < 0.1",
+        preface=f"arena, c = {C_MI}, 2 robots, {len(x)} steps: xi = x_{{t+1}} - y_t on the "
+                f"steps without contact (sigma = {sigma}: the sensor noise alone)",
         message="A modelling choice of the robot (eq. 5): the servo realises the command in "
                 "one step, so off the walls the model error is the sensor noise.",
-        values={"free_fraction": free_frac, "mean_over_sigma": m, "sd_over_sigma": sd})
+        values={"sd_over_sigma": sd})
 
 
 @check("eq3")
@@ -184,14 +185,14 @@ def eq3(ctx):
     Cp = np.array(paper.parse("eq3").subs(S.c, C_MI), dtype=float)
     C_arena = np.asarray(arena.run(C_MI, SIGMA, 2, rng=0, progress=False).C,
                          dtype=float).reshape(2, 2)
-    arena_ok = bool(np.array_equal(C_arena, Cp))
-    ok = worst < 1e-15 and arena_ok
-    return _row("eq3", "C = diag(c, c): no cross couplings, one parameter c", extra_ok=ok,
-                definition=True,
-                extra=f"code: simulate_loop with C = diag(c, c) equals two simulate_map "
-                      f"channels to {worst:.1e} (50 steps, c = 0.8, {C_MI}, 1.5); the arena "
-                      f"run with scalar c uses C = {C_arena.tolist()} (printed: equal "
-                      f"{arena_ok})", values={"loop_vs_map": worst, "arena_C_ok": arena_ok})
+    return _row("eq3", "C = diag(c, c): no cross couplings, one parameter c", definition=True,
+                records=[
+                    Record(f"code: simulate_loop with C = diag(c, c) vs two simulate_map "
+                           f"channels (50 steps, c = 0.8, {C_MI}, 1.5): max |diff|", worst,
+                           "<", 1e-15, basis=ROUND, key="loop_vs_map", fmt=".2g"),
+                    Record(f"the arena run with scalar c uses C = {C_arena.tolist()}, equal to "
+                           f"the printed", bool(np.array_equal(C_arena, Cp)), "true",
+                           basis="the printed C", key="arena_C_ok")])
 
 
 def _map_error(ctx, pid, c=C_MI, sigma=SIGMA, n=40_000):
@@ -207,14 +208,16 @@ def _map_error(ctx, pid, c=C_MI, sigma=SIGMA, n=40_000):
 @check("eq4")
 def eq4(ctx):
     m, sd, r1, rx, n = _map_error(ctx, "eq4")
-    tol = 5 / np.sqrt(n)  # 5 standard errors of a mean / correlation of n white values
-    ok = abs(m) < tol and abs(sd - 1) < tol and abs(r1) < tol and abs(rx) < tol
-    return _row("eq4", "x_{t+1} = F(x_t, y_t) + xi_{t+1}", extra_ok=ok, definition=True,
-                extra=f"code: the model's error x_{{t+1}} - F(x_t, y_t) (F = y) of simulate_map "
-                      f"(c = {C_MI}, sigma = {SIGMA}, {n} steps): mean/sigma {m:+.4f}, sd/sigma "
-                      f"{sd:.4f}, lag-1 corr {r1:+.4f}, corr with x_t {rx:+.4f}",
-                tolerance=f"5 standard errors ({tol:.3f}) of n = {n}",
-                values={"mean_over_sigma": m, "sd_over_sigma": sd, "lag1": r1, "corr_x": rx})
+    tol = float(5 / np.sqrt(n))  # 5 standard errors of a mean / correlation of n white values
+    R = functools.partial(Record, criterion="abs<", limit=tol, fmt="+.4f",
+                          basis=f"5 standard errors of n = {n}",
+                          group=f"code: the model's error x_{{t+1}} - F(x_t, y_t) (F = y) of "
+                                f"simulate_map (c = {C_MI}, sigma = {SIGMA}, {n} steps)")
+    return _row("eq4", "x_{t+1} = F(x_t, y_t) + xi_{t+1}", definition=True, tolerance="",
+                records=[R("mean/sigma", m, key="mean_over_sigma"),
+                         R("sd/sigma - 1", sd - 1, key="sd_over_sigma_minus_1"),
+                         R("lag-1 corr", r1, key="lag1"), R("corr with x_t", rx, key="corr_x")],
+                values={"sd_over_sigma": sd})
 
 
 @check("eq5")
@@ -222,25 +225,28 @@ def eq5(ctx):
     xs = simulate_map(1.3, 0.0, 200, x0=0.3)[:, 0]
     worst = float(np.max(np.abs(xs[1:] - np.tanh(1.3 * xs[:-1]))))
     # the kernel's tanh (the C library's) and numpy's differ by up to a few ulp
-    return _row("eq5", "x_{t+1} = y_t + xi_{t+1} (A = a 1, a = 1)", extra_ok=worst <= 1e-15,
-                definition=True,
-                extra=f"code: noiseless simulate_map has x_{{t+1}} = y_t = tanh(c x_t) to "
-                      f"{worst:.1e} over 200 steps (a = 1)", values={"max_abs": worst},
-                tolerance="exact (sympy); code vs numpy's tanh 1e-15 (a few ulp: two tanh "
-                          "implementations)")
+    return _row("eq5", "x_{t+1} = y_t + xi_{t+1} (A = a 1, a = 1)", definition=True,
+                records=[Record("code: noiseless simulate_map over 200 steps (a = 1): max "
+                                "|x_{t+1} - tanh(c x_t)|", worst, "<=", 1e-15,
+                                basis="code vs numpy's tanh (a few ulp: two tanh "
+                                      "implementations)", key="max_abs", fmt=".2g")])
+
+
+#: the set-up of eqs 6 and 8's one-step records (route, cases)
+_ONE_STEP = "code: one step of simulate_{} at sigma = 0, " + f"{SIGMA}" + ", 0.12 with one seed{}"
 
 
 @check("eq6")
 def eq6(ctx):
     worst_psi, worst_xi = _same_xi(((0.9, 0.4), (C_MI, -0.8), (2.0, 0.05)), _map_step,
                                    lambda cv, x0: float(np.tanh(cv * x0)))
-    ok = worst_psi < 1e-15 and worst_xi < 1e-12
-    return _row("eq6", "x_{t+1} = psi(x_t) + xi_{t+1}, psi(x) = F(x, K(x))", extra_ok=ok,
-                definition=True,
-                extra=f"code: one step of simulate_map at sigma = 0, {SIGMA}, 0.12 with one seed: "
-                      f"noiseless part - tanh(c x_t) {worst_psi:.1e}, noise additive as sigma "
-                      f"times the same xi to {worst_xi:.1e}",
-                values={"psi_err": worst_psi, "xi_linearity": worst_xi})
+    R = functools.partial(Record, basis=ROUND, fmt=".2g")
+    return _row("eq6", "x_{t+1} = psi(x_t) + xi_{t+1}, psi(x) = F(x, K(x))", definition=True,
+                records=[R("max |noiseless part - tanh(c x_t)|", worst_psi, "<", 1e-15,
+                           key="psi_err", group=_ONE_STEP.format("map", "")),
+                         R("max departure of the noise from sigma times the same xi",
+                           worst_xi, "<", 1e-12, key="xi_linearity",
+                           group=_ONE_STEP.format("map", ""))])
 
 
 @check("eq7")
@@ -248,21 +254,22 @@ def eq7(ctx):
     Gp = paper.parse("eq7")
     worst = _worst_case(ctx, "eq7", lambda C, xv: _loop_step(C, xv, 0.0, 0)
                         - _at(Gp, C, xv).ravel())
-    return _row("eq7", "psi(x) = G(Cx), G_i(z) = tanh(z_i)", extra_ok=worst < 1e-12,
-                definition=True,
-                extra=f"code: noiseless simulate_loop step vs the printed G(Cx) at 5 random "
-                      f"(C, x): max |diff| {worst:.1e}", values={"max_abs": worst})
+    return _row("eq7", "psi(x) = G(Cx), G_i(z) = tanh(z_i)", definition=True,
+                records=[Record("code: noiseless simulate_loop step vs the printed G(Cx) at 5 "
+                                "random (C, x): max |diff|", worst, "<", 1e-12, basis=ROUND,
+                                key="max_abs", fmt=".2g")])
 
 
 @check("eq8")
 def eq8(ctx):
     worst_g, worst_xi = _same_xi(_cases(ctx, "eq8"), _loop_step, _printed_K_numeric)
-    ok = worst_g < 1e-12 and worst_xi < 1e-12
-    return _row("eq8", "x_{t+1} = G(C x_t) + xi_{t+1}", extra_ok=ok, definition=True,
-                extra=f"code: one step of simulate_loop at sigma = 0, {SIGMA}, 0.12 with one seed "
-                      f"at 5 random (C, x): noiseless part - printed G(Cx) {worst_g:.1e}; "
-                      f"noise additive as sigma times the same xi to {worst_xi:.1e}",
-                values={"G_err": worst_g, "xi_linearity": worst_xi})
+    R = functools.partial(Record, basis=ROUND, fmt=".2g",
+                          group=_ONE_STEP.format("loop", " at 5 random (C, x)"))
+    return _row("eq8", "x_{t+1} = G(C x_t) + xi_{t+1}", definition=True,
+                records=[R("max |noiseless part - printed G(Cx)|", worst_g, "<", 1e-12,
+                           key="G_err"),
+                         R("max departure of the noise from sigma times the same xi",
+                           worst_xi, "<", 1e-12, key="xi_linearity")])
 
 
 @check("eq8.jacobian", paper_ref="Eqs. (7)-(8), Sec. 2.2")
@@ -272,10 +279,9 @@ def eq8_jacobian(ctx):
     d = derive("eq8.jacobian")
     Js = sp.Matrix(d.derived)
     worst = _worst_case(ctx, "eq8.jacobian", lambda C, xv: _at(Js, C, xv) - jacobian(C, xv))
-    return derivation_row(d, "D psi(x) = diag(g'(Cx)) C", extra_ok=worst < 1e-12,
-                          extra=f"dynamics.jacobian agrees to {worst:.1e} at 5 random (C, x)",
-                          tolerance="exact (sympy); numeric twin 1e-12",
-                          values={"max_abs_diff": worst})
+    return derivation_row(d, "D psi(x) = diag(g'(Cx)) C", records=[Record(
+        "dynamics.jacobian vs the derived form at 5 random (C, x): max |diff|", worst, "<",
+        1e-12, basis="numeric twin", key="max_abs_diff", fmt=".2g")])
 
 
 @check("eq8.symmetry", paper_ref="Eq. (8), Sec. 2.1-2.2")
@@ -283,9 +289,9 @@ def eq8_symmetry(ctx):
     worst = _worst_case(ctx, "eq8.symmetry", lambda C, xv: _loop_step(C, -xv, 0.0, 0)
                         + _loop_step(C, xv, 0.0, 0))
     return _row("eq8.symmetry", "controller invariant under inverting inputs and outputs",
-                extra_ok=worst < 1e-15,
-                extra=f"code: simulate_loop's noiseless step is odd to {worst:.1e}",
-                values={"odd_residual": worst})
+                records=[Record("code: simulate_loop's noiseless step at 5 random (C, x): max "
+                                "|K(-x) + K(x)|", worst, "<", 1e-15, basis=ROUND,
+                                key="odd_residual", fmt=".2g")])
 
 
 def _grid():
@@ -302,12 +308,11 @@ def eq9(ctx):
         fp = fixed_points(cv)
         counts_ok &= len(fp) == (3 if cv > 1 else 1)
         worst = max(worst, float(np.max(np.abs(np.tanh(cv * fp) - fp))))
-    ok = bool(counts_ok) and worst <= 1e-12
-    return _row("eq9", "x = tanh(cx)", extra_ok=ok,
-                extra=f"dynamics.fixed_points: 1 root for c <= 1, 3 for c > 1 on {len(cs)} "
-                      f"values of c in [-3, 5]: {bool(counts_ok)}; max residual {worst:.1e}",
-                tolerance="exact (sympy); residual <= 1e-12",
-                values={"max_residual": worst, "n_c": len(cs)})
+    R = functools.partial(Record, group=f"dynamics.fixed_points on {len(cs)} values of c in "
+                                        f"[-3, 5]")
+    return _row("eq9", "x = tanh(cx)", values={"n_c": len(cs)}, records=[
+        R("1 root for c <= 1, 3 for c > 1", bool(counts_ok), "true", key="counts_ok"),
+        R("max residual", worst, "<=", 1e-12, basis="residual", key="max_residual", fmt=".2g")])
 
 
 @check("eq9.stability")
@@ -316,17 +321,18 @@ def eq9_stability(ctx):
 
     below = np.linspace(0.01, 0.99, 50)
     above = 1 + np.geomspace(1e-6, 9, 50)
-    zero_ok = bool(np.all(is_stable(below, 0.0))) and not bool(np.any(is_stable(above, 0.0)))
     u_ok = all(bool(np.all(is_stable(cv, fixed_points(cv)[[0, 2]]))) for cv in above)
     L = np.asarray(linear_gain(above))
-    gain_ok = bool(np.all((L > 0) & (L < 1)))
+    R = functools.partial(Record, group="numerically")
+    cls = "classification on 100 values of c"
     return _row("eq9.stability", "x*=0 stable for 0<c<1; for c>1 unstable, +-u stable",
-                extra_ok=zero_ok and u_ok and gain_ok,
-                extra=f"numerically 0 stable on (0,1) and unstable above 1: {zero_ok}; +-u "
-                      f"stable for c in (1, 10]: {u_ok}; L(u) in [{L.min():.2e}, "
-                      f"{L.max():.6f}]",
-                tolerance="exact (sympy) + classification on 100 values of c",
-                values={"L_min": float(L.min()), "L_max": float(L.max())})
+                records=[R("0 stable on (0,1)", bool(np.all(is_stable(below, 0.0))), "true",
+                           basis=cls, key="zero_stable_below"),
+                         R("0 unstable above 1", not bool(np.any(is_stable(above, 0.0))), "true",
+                           basis=cls, key="zero_unstable_above"),
+                         R("+-u stable for c in (1, 10]", u_ok, "true", basis=cls, key="u_ok"),
+                         R("min L(u)", float(L.min()), ">", 0, key="L_min", fmt=".3g"),
+                         R("max L(u)", float(L.max()), "<", 1, key="L_max", fmt=".7g")])
 
 
 @check("eq10")
@@ -334,8 +340,9 @@ def eq10(ctx):
     from predinfo_theory.dynamics import eq10_error
 
     e = np.asarray(eq10_error(np.array([1 + 1e-8, 1 + 1e-6, 1 + 1e-4])).rel_error)
-    ok = bool(np.all(e < 1e-3))
-    return _row("eq10", "x* = +-sqrt(3 (c-1)/c^3) (leading order)", extra_ok=ok,
-                extra=f"relative error vs the exact root {e.max():.1e} at c = 1 + 1e-4",
+    return _row("eq10", "x* = +-sqrt(3 (c-1)/c^3) (leading order)",
                 message="Its accuracy away from c = 1 is row eq10.error.",
-                values={"rel_error_1e-4": float(e[-1])})
+                values={"rel_error_1e-4": float(e[-1])}, records=[Record(
+                    "relative error vs the exact root at c = 1 + 1e-8, 1 + 1e-6, 1 + 1e-4: max",
+                    float(e.max()), "<", 1e-3, basis="leading order near c = 1",
+                    key="max_rel_error", fmt=".2g")])

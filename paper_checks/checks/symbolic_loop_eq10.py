@@ -3,8 +3,8 @@
 ``eq10.intermediate`` (the line "x = cx− (cx/3)3" before eq. 10, an erratum since issue 19)
 and ``eq10.error`` (the relative error of the small-u fixed point against the exact root
 of x = tanh(cx)); split from :mod:`paper_checks.checks.symbolic_loop` to keep modules under
-400 lines.  May import: numpy, scipy, sympy, :mod:`predinfo_theory`, :mod:`paper_checks`
-and :mod:`paper_checks.checks._derived`.
+400 lines.  May import: numpy, scipy, sympy, :mod:`predinfo_theory`, :mod:`paper_checks`,
+:mod:`paper_checks.checks._derived`.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ import sympy as sp
 
 from paper_checks import Outcome, Status, check
 from paper_checks.checks._derived import EXACT, measured_row, observed_of
+from paper_checks.records import Record
 from predinfo_theory.derivations import derive
 
 
@@ -70,15 +71,21 @@ def eq10_error_row(ctx):
     band = (dl >= 1e-5) & (dl <= 1e-2)
     series = 0.6 * dl - 3 * dl**2 / 7
     slope = float(np.max(np.abs(rel[band] - series[band]) / dl[band]))
+    series_basis = "valid for c - 1 << 1: rel. error 3(c-1)/5 to leading order"
+    records = [
+        Record("max abs error", float(ab.max()), key="max_abs_error", fmt=".4f"),
+        Record("max rel. error", float(rel.max()), key="max_rel_error", fmt=".3f"),
+        Record("rel. error < 1% up to c", c1, key="c_rel_1pct", fmt=".4f"),
+        Record("< 5% up to c", c5, key="c_rel_5pct", fmt=".4f"),
+        Record("rel. error increasing in c (c - 1 >= 1e-5)", monotone, "true",
+               key="rel_error_increasing"),
+        Record("max |rel. error - series| / delta for delta in [1e-5, 1e-2]", slope, "<", 1e-3,
+               basis=series_basis, key="slope_dev", fmt=".2g")]
     return measured_row(
-        d, monotone and slope < 1e-3, Status.APPROXIMATION,
+        d, records, Status.APPROXIMATION,
         claim="x* ~ +-sqrt(3(c-1)/c^3) 'for small u'",
-        observed=f"relative error -3 delta/5 + 3 delta^2/7 + O(delta^3) (c = 1 + delta), "
-                 f"measured: max abs {ab.max():.4f}, max rel {rel.max():.3f} on (1, 1.5]; "
-                 f"rel < 1% for c < {c1:.4f}, < 5% for c < {c5:.4f}",
-        tolerance="valid for c - 1 << 1: rel. error 3(c-1)/5 to leading order",
+        preface="relative error -3 delta/5 + 3 delta^2/7 + O(delta^3) (c = 1 + delta), "
+                "measured on (1, 1.5]",
         message="Eq. (10) underestimates the exact root of x = tanh(cx); the measured relative "
                 f"error matches the derived series to {slope:.1e} delta for delta in "
-                "[1e-5, 1e-2].",
-        values={"max_abs_error": float(ab.max()), "max_rel_error": float(rel.max()),
-                "c_rel_1pct": c1, "c_rel_5pct": c5, "slope_dev": slope})
+                "[1e-5, 1e-2].")

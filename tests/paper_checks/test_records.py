@@ -48,8 +48,8 @@ def test_render_marks_failures_and_lists_groups_once():
     a = Record("var - 1", 0.012, "abs<", 0.01, fmt="+.3f", group="c=0.3")
     b = Record("lag-1", 0.3, "in", (0.29, 0.31), fmt=".2f", group="c=0.3")
     c = Record("nonlinearity", -0.098, fmt="+.3f", group="c=0.9")
-    assert a.render() == "var - 1 = +0.012 (|.| < 0.010) FAILS"
-    assert observed_text([a, b, c]) == ("c=0.3: var - 1 = +0.012 (|.| < 0.010) FAILS, "
+    assert a.render() == "var - 1 = +0.012 (|.| < 0.010) NOT MET"
+    assert observed_text([a, b, c]) == ("c=0.3: var - 1 = +0.012 (|.| < 0.010) NOT MET, "
                                         "lag-1 = 0.30 (in [0.29, 0.31]); "
                                         "c=0.9: nonlinearity = -0.098")
     assert failing([a, b, c]) == [a]
@@ -90,7 +90,7 @@ def test_consistency_records_fail_the_row_and_undecided_rows_are_inconclusive():
     assert measured(crit, consistency=routes_ok, **kw).status is Status.REPRODUCED
     row = measured(crit, consistency=routes_bad, **kw)
     assert row.status is Status.FAILED and row.observed.endswith(
-        "library routes: route gap = 0.001 (|.| < 1e-06) FAILS")
+        "library routes: route gap = 0.001 (|.| < 1e-06) NOT MET")
     # a library fault is a failure even where the data would not decide the claim
     assert measured(crit, consistency=routes_bad, decided=False, **kw).status is Status.FAILED
     assert measured(crit, consistency=routes_ok, decided=False,
@@ -109,3 +109,26 @@ def test_a_derivation_row_takes_its_measured_evidence_as_records():
     assert ok.values["err"] == 1e-15 and "code vs printed = 1e-15 (|.| < 1e-12)" in ok.observed
     assert "code vs printed" in ok.tolerance
     assert ok.status is not Status.FAILED and bad.status is Status.FAILED
+
+
+@pytest.mark.parametrize("criterion, limit, inside, outside", [
+    ("abs<=", 0.1, -0.1, 0.11),
+    ("abs>", 0.1, -0.2, 0.1),
+    ("==", 16, 16, 15),
+])
+def test_the_absolute_and_equality_criteria(criterion, limit, inside, outside):
+    assert Record("x", inside, criterion, limit).holds is True
+    assert Record("x", outside, criterion, limit).holds is False
+
+
+def test_none_values_numpy_bools_and_units_render_cleanly():
+    import numpy as np
+
+    missing = Record("crossing", None, "<", 1.2)
+    assert missing.holds is False and missing.render() == "crossing = none (< 1.2) NOT MET"
+    flag = Record("converged", np.bool_(True), "true", key="conv")
+    assert flag.holds is True and measured([flag], claim="c").values == {"conv": True}
+    band = Record("extra - 1", 0.002, "in", (-0.06, 0.06), unit=" bit", fmt="+.3f")
+    assert band.render() == "extra - 1 = +0.002 bit (in [-0.060, 0.060 bit])"
+    wide = Record("tol", 0.02, "<", 0.05, fmt=".4f", limit_fmt=".2g")
+    assert wide.render() == "tol = 0.0200 (< 0.05)"
