@@ -12,9 +12,9 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from paper_checks import Outcome, Status, check
-from paper_checks.checks._derived import EXACT, measured_row, observed_of
-from paper_checks.records import Record
+from paper_checks import Status, check
+from paper_checks.checks._derived import EXACT, agrees, measured_row, observed_of
+from paper_checks.records import Record, measured
 from predinfo_theory.derivations import derive
 
 
@@ -27,25 +27,30 @@ def eq10_intermediate(ctx):
     d = derive("eq10.intermediate")
     root = d.steps["positive root of the literal reading"]
     ratio = sp.simplify(root / d.printed["eq10"]) if root is not None else sp.nan
-    shown = (d.agrees and bool(ratio.is_number) and not d.steps["literal reading is the series"]
-             and not d.steps["literal reading gives eq. 10"])
-    size = f"{float(ratio) - 1:+.0%}" if shown else "?"
-    return Outcome(Status.ERRATUM if shown else Status.FAILED,
-                   claim="x = cx - (cx/3)^3 (printed 'x = cx− (cx/3)3', the superscript "
-                         "flattened as in 'z3/3' one line earlier)",
-                   observed=(f"printed form shown wrong: x = cx - (cx/3)^3 is not the cubic "
-                             f"truncation of x = tanh(cx) and its positive root is {root} = "
-                             f"{ratio} x eq. (10) ({size} at every c); corrected: "
-                             f"x = cx - (cx)^3/3, whose root is the printed eq. (10) "
-                             f"({d.steps['reading (cx)^3/3 gives eq. 10']}); "
-                             + observed_of(d)),
-                   tolerance=EXACT,
-                   message="Erratum in the intermediate line only: eq. (10) itself is right "
-                           "and nothing downstream uses the printed intermediate form. "
-                           + d.note,
-                   values={"literal_gives_eq10": bool(d.steps["literal reading gives eq. 10"]),
-                           "alt_gives_eq10": bool(d.steps["reading (cx)^3/3 gives eq. 10"]),
-                           "literal_root_over_eq10": float(ratio) if shown else None})
+    number = bool(ratio.is_number)
+    records = [
+        agrees(d),
+        Record("the literal reading is the cubic truncation of tanh(cx)",
+               bool(d.steps["literal reading is the series"]), "==", False,
+               key="literal_is_series"),
+        Record("its root is eq. (10)", bool(d.steps["literal reading gives eq. 10"]), "==",
+               False, key="literal_gives_eq10"),
+        Record("its root / eq. (10) is a number", number, "true", key="ratio_is_number"),
+        Record("its root / eq. (10)", float(ratio) if number else None,
+               key="literal_root_over_eq10"),
+        Record("the corrected (cx)^3/3 gives eq. (10)",
+               bool(d.steps["reading (cx)^3/3 gives eq. 10"]), key="alt_gives_eq10")]
+    size = f"{float(ratio) - 1:+.0%}" if number else "?"
+    return measured(
+        records, met=Status.ERRATUM, unmet=Status.FAILED,
+        claim="x = cx - (cx/3)^3 (printed 'x = cx− (cx/3)3', the superscript "
+              "flattened as in 'z3/3' one line earlier)",
+        preface=(f"printed form shown wrong: x = cx - (cx/3)^3 has the positive root {root} "
+                 f"= {ratio} x eq. (10) ({size} at every c); corrected: x = cx - (cx)^3/3, "
+                 f"whose root is the printed eq. (10); {observed_of(d)}"),
+        tolerance=EXACT,
+        message="Erratum in the intermediate line only: eq. (10) itself is right "
+                "and nothing downstream uses the printed intermediate form. " + d.note)
 
 
 @check("eq10.error")
