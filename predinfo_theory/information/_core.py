@@ -28,6 +28,7 @@ base and warn with :class:`ShortSeriesWarning` when there are too few samples to
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 import sys
@@ -168,12 +169,67 @@ class Estimator:
     ``_min_samples_blocks(kind, blocks)``; they may override ``_value_query`` (default:
     the mean of the local values), ``_prepare`` (default: finite floats (n, d)) and
     ``_check_n`` (raise ValueError when n samples cannot work at all).
+
+    An estimator holds its definition: its parameters (:meth:`params`, as its constructor
+    takes them) are fixed once it is made (setting one raises AttributeError; a variant is
+    :meth:`replace`), and two estimators are equal, and hash alike, when their types and
+    parameters are.
     """
 
     name = "estimator"
     kinds: tuple[str, ...] = ("mi",)
     #: entropies are differential (continuous estimators) or of discrete states (plug-in)
     differential = True
+
+    # -- an estimator holds its definition: its parameters are fixed once made -----------
+    def __init_subclass__(cls, **kwargs):
+        """Wrap a subclass's ``__init__`` so that the instance is frozen when it returns
+        (an estimator's parameters are its definition: a changed ``k`` is another
+        estimator, made by :meth:`replace`)."""
+        super().__init_subclass__(**kwargs)
+        init = cls.__dict__.get("__init__")
+        if init is None:
+            return
+
+        @functools.wraps(init)
+        def __init__(self, *args, **kw):
+            depth = self.__dict__.get("_init_depth", 0)
+            self.__dict__["_init_depth"] = depth + 1
+            try:
+                init(self, *args, **kw)
+            finally:
+                self.__dict__["_init_depth"] = depth
+            if depth == 0:
+                self.__dict__.pop("_init_depth", None)
+                self.__dict__["_frozen"] = True
+
+        cls.__init__ = __init__
+
+    def __setattr__(self, name: str, value) -> None:
+        if self.__dict__.get("_frozen") and not name.startswith("_"):
+            raise AttributeError(
+                f"{type(self).__name__}'s parameters are fixed once it is made (cannot set "
+                f"{name!r}); make another estimator: est.replace({name}=...)")
+        object.__setattr__(self, name, value)
+
+    def __delattr__(self, name: str) -> None:
+        if self.__dict__.get("_frozen") and not name.startswith("_"):
+            raise AttributeError(f"{type(self).__name__}'s parameters are fixed once it is "
+                                 f"made (cannot delete {name!r})")
+        object.__delattr__(self, name)
+
+    def params(self) -> dict:
+        """The estimator's parameters (its definition), as its constructor takes them."""
+        return {k: v for k, v in vars(self).items() if not k.startswith("_")}
+
+    def replace(self, **changes):
+        """A new estimator of this type with ``changes`` to :meth:`params` (validated by
+        the constructor, like any other)."""
+        unknown = sorted(set(changes) - set(self.params()))
+        if unknown:
+            raise ValueError(f"{type(self).__name__} has no parameter(s) {unknown}; its "
+                             f"parameters are {sorted(self.params())}")
+        return type(self)(**{**self.params(), **changes})
 
     # -- to implement ---------------------------------------------------------------
     def _local_query(self, kind: str, blocks) -> np.ndarray:  # pragma: no cover
@@ -313,11 +369,11 @@ class Estimator:
         return self.local_query("mi", (xa, ya), base=base)
 
     def __repr__(self) -> str:
-        params = ", ".join(f"{k}={v!r}" for k, v in vars(self).items() if not k.startswith("_"))
+        params = ", ".join(f"{k}={v!r}" for k, v in self.params().items())
         return f"{type(self).__name__}({params})"
 
     def __eq__(self, other) -> bool:
-        return type(self) is type(other) and vars(self) == vars(other)
+        return type(self) is type(other) and self.params() == other.params()
 
     def __hash__(self) -> int:
-        return hash((type(self).__name__, tuple(sorted(map(repr, vars(self).items())))))
+        return hash((type(self).__name__, tuple(sorted(map(repr, self.params().items())))))
