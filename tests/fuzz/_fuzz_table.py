@@ -358,6 +358,10 @@ BASELINES: dict[str, dict] = {
     **{f"{est}.{m}": {"kind": "entropy" if est == "KozachenkoLeonenko" else "mi"}
        for est in ("Estimator", "Binned", "KSG", "Gaussian", "KozachenkoLeonenko", "Discrete")
        for m in ("require", "supports")},
+    # an estimator holds its definition (issue 20 sec. 3): params(), replace(**changes)
+    **{f"{est}.{m}": {}
+       for est in ("Estimator", "Binned", "KSG", "Gaussian", "KozachenkoLeonenko", "Discrete")
+       for m in ("params", "replace")},
     # the public test kit (predinfo_theory.testing) and the notebook display helper
     "ExactCase": {"name": "fuzz/pi", "process": Lazy("_tanh_map"), "definition": Lazy("_pi11")},
     "ExactCase.exact": {}, "ExactCase.sample": {"n": 50, "rng": 1},
