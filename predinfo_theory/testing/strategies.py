@@ -62,8 +62,10 @@ def noises(low: float = SIGMA_RANGE[0], high: float = SIGMA_RANGE[1]):
     low, high = check_finite("low", low), check_finite("high", high)
     if not (SIGMA_RANGE[0] <= low <= high <= SIGMA_RANGE[1]):
         raise ValueError(f"low, high must satisfy 0.05 <= low <= high <= 0.5, got {low}, {high}")
-    return st.integers(math.ceil(round(low * 100, 9)), math.floor(round(high * 100, 9))).map(
-        lambda i: i / 100)
+    lo, hi = math.ceil(round(low * 100, 9)), math.floor(round(high * 100, 9))
+    if lo > hi:
+        raise ValueError(f"low, high must hold a point of the 0.01 grid, got {low}, {high}")
+    return st.integers(lo, hi).map(lambda i: i / 100)
 
 
 def _c_interval(regime: str, sigma: float) -> tuple[float, float]:
@@ -126,9 +128,10 @@ def map_series(n_steps: int = 2000, regime: str | None = None, **kwargs):
 
 
 def ar_coefficients(order: int = 1, *, margin: float = 0.05):
-    """Coefficients of a stationary AR(1) or AR(2) (roots at least ``margin`` inside)."""
+    """Coefficients of a stationary AR(1) or AR(2) (roots at least ``margin`` inside the
+    unit circle; ``margin`` in (0, 0.5): 0 would admit the non-stationary unit roots)."""
     order = check_int("order", order)
-    margin = check_range("margin", margin, 0.0, 0.5, closed=(True, False))
+    margin = check_range("margin", margin, 0.0, 0.5, closed=(False, False))
     if order == 1:
         return st.floats(-1 + margin, 1 - margin).map(lambda a: (a,))
     if order != 2:

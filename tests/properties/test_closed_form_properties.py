@@ -11,8 +11,11 @@ from hypothesis import strategies as st
 
 from predinfo_theory import closed_form as cf
 from predinfo_theory.closed_form import mi_gaussian
+from predinfo_theory.testing import strategies as pst
 
-gains = st.floats(-0.999, 0.999, allow_nan=False, allow_infinity=False)
+# the linear gain L (eqs. 17, 25, 26) is the coefficient of a stationary AR(1):
+# |L| <= 1 - margin = 0.999, the bound the tolerances below are derived for
+gains = pst.ar_coefficients(1, margin=0.001).map(lambda coef: coef[0])
 
 
 sigmas = st.floats(0.01, 10.0)

@@ -96,6 +96,11 @@ def test_report_row_validates_case_and_n():
     (lambda S: S.map_parameters(sigma_range=(0.5, 0.5)), "sigma_range"),
     (lambda S: S.map_series(math.nan), "n_steps"), (lambda S: S.ar_coefficients(True), "order"),
     (lambda S: S.ar_coefficients(margin=math.nan), "margin"),
+    # margin 0 would admit the unit roots (a non-stationary "stationary AR"); a range with
+    # no point of the 0.01 grid was a Hypothesis InvalidArgument deep in the draw
+    (lambda S: S.ar_coefficients(margin=0.0), "margin"),
+    (lambda S: S.ar_coefficients(2, margin=0.0), "margin"),
+    (lambda S: S.noises(0.051, 0.059), "low, high"),
     (lambda S: S.ar_series(order=np.ones(2)), "order"),
 ])
 def test_strategies_validate_their_arguments(call, name):
