@@ -82,3 +82,26 @@ def test_two_channel_results_carry_their_unit():
     res = P.loop_gradient_ascent(C, 0.3, max_iter=1, base=10)
     assert res.unit == "ban" and res.mi_final == pytest.approx(
         P.loop_mutual_information(res.C_final, 0.3, refine=False, base=10).value, rel=1e-3)
+
+
+def test_every_result_with_information_in_it_names_its_unit():
+    """Issue 20 sec. 3: the result types that hold an entropy or an MI say in what unit
+    (the ones that take ``base=`` say the unit of that base)."""
+    import predinfo_theory as P
+    from predinfo_theory import arena
+    from predinfo_theory.coupled_loop import loop_stationary_density
+    from predinfo_theory.transfer import stationary_density
+
+    stats = P.map_statistics([0.9], 0.1, 200, rng=0, progress=False)
+    assert stats.unit == "bit"
+    assert P.map_statistics([0.9], 0.1, 200, rng=0, progress=False, base=10).unit == "ban"
+    assert P.map_statistics([0.9], 0.1, 200, rng=0, progress=False,
+                            base=np.e).unit == "nat"
+    assert stationary_density(0.9, 0.1).unit == "bit"
+    assert loop_stationary_density(np.eye(2) * 0.5, 0.3).unit == "bit"
+    run = arena.run(1.0, 0.06, 20, rng=0, progress=False)
+    assert run.unit == "bit"
+    # the unit named is the one of the default base: bits = nats / ln 2
+    assert np.allclose(run.entropy(), run.entropy(base=np.e) / np.log(2))
+    learned = P.learn_arena(1.0, 0.06, 20, eps=1e-3, rng=0, progress=False)
+    assert learned.unit == "bit"

@@ -104,6 +104,14 @@ class ArenaRun:
     longest_blocked_steps: np.ndarray
     max_penetration_depth: np.ndarray
 
+    @property
+    def unit(self) -> str:
+        """The unit of the information measures (:meth:`mutual_information`,
+        :meth:`entropy`, :meth:`conditional_entropy`, :meth:`spatial_entropy`) at their
+        default ``base=2``: ``"bit"`` (``base=`` gives another; see
+        :func:`predinfo_theory._units.unit_name`)."""
+        return "bit"
+
     def __repr__(self) -> str:
         c = np.asarray(self.c)
         gains = f"c={float(c):g}" if c.ndim == 0 else f"c {c.shape} {c.min():g}..{c.max():g}"

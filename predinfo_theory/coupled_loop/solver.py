@@ -168,6 +168,11 @@ class LoopDensity:
     symmetries: tuple
     eigenvalue: complex
 
+    @property
+    def unit(self) -> str:
+        """The unit of ``entropy_bits``: ``"bit"``."""
+        return "bit"
+
     def __repr__(self) -> str:
         return (f"LoopDensity(C={np.asarray(self.C).tolist()}, sigma={self.sigma:g}, "
                 f"{self.nodes.size}x{self.nodes.size} nodes, H={self.entropy_bits:.6g} bit, "

@@ -55,6 +55,11 @@ class ArenaLearningResult:
     evaluation: object
     settings: dict
 
+    @property
+    def unit(self) -> str:
+        """The unit of ``spatial_entropy``: ``"bit"``."""
+        return "bit"
+
     def __repr__(self) -> str:
         c = np.asarray(self.c_final)
         return (f"ArenaLearningResult({np.asarray(self.t).size} records, c_final "

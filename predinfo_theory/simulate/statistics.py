@@ -76,6 +76,13 @@ class MapStatistics:
     history_mi_chains: np.ndarray
     base: float
 
+    @property
+    def unit(self) -> str:
+        """The unit of the information fields (``"bit"`` for ``base=2``)."""
+        from .._units import unit_name
+
+        return unit_name(self.base)
+
 
 class _Moments:
     """Running sums of x - k, (x - k)^2 and lag-1 products per series (k = first value).

@@ -185,6 +185,11 @@ class StationaryDensity:
     error: float = math.nan
     density_error: float = math.nan
 
+    @property
+    def unit(self) -> str:
+        """The unit of ``entropy_bits``: ``"bit"``."""
+        return "bit"
+
     def __repr__(self) -> str:
         return (f"StationaryDensity(c={self.c:g}, sigma={self.sigma:g}, "
                 f"{self.nodes.size} nodes, H={self.entropy_bits:.6g} bit, "
