@@ -9,7 +9,7 @@ picklable :func:`predinfo_theory.sweeps.sweep` task.  The public names are re-ex
 
 May import: numpy, tqdm, :mod:`predinfo_theory._rng` (types), :mod:`predinfo_theory._validation`,
 :mod:`predinfo_theory._progress`, :mod:`predinfo_theory.information`, :mod:`.engine`,
-:mod:`._kernel` (inside the functions).
+:mod:`._kernel` (inside the functions), :mod:`predinfo_theory._units` (the unit's name).
 """
 
 from __future__ import annotations
