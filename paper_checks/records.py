@@ -122,8 +122,10 @@ class Record:
     def _num(self, v, *, limit: bool = False, unit: bool = True) -> str:
         if v is None:
             return "none"
-        if isinstance(v, bool | str | np.bool_):
-            return str(bool(v)) if isinstance(v, np.bool_) else str(v)
+        if isinstance(v, np.bool_):
+            v = bool(v)
+        if isinstance(v, bool | str):
+            return str(v)
         fmt = (self.limit_fmt or self.fmt.replace("+", "")) if limit else self.fmt
         return f"{v:{fmt}}{self.unit if unit else ''}"
 

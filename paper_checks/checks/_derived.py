@@ -24,6 +24,14 @@ from __future__ import annotations
 import dataclasses
 
 from paper_checks import Outcome, Status, check
+from paper_checks.records import (
+    Record,
+    failing,
+    measured,
+    observed_text,
+    tolerance_text,
+    values_of,
+)
 from predinfo_theory import paper
 from predinfo_theory.derivations import derive
 
@@ -91,8 +99,6 @@ def derivation_row(d, claim, *, extra_ok=True, extra="", tolerance=EXACT, messag
     ``records`` (:class:`paper_checks.records.Record`) are the measured evidence as
     records: they must all hold (with ``extra_ok``), they are listed after ``extra``, their
     criteria follow ``tolerance`` and their values go into ``values``."""
-    from paper_checks.records import failing, observed_text, tolerance_text, values_of
-
     records = list(records)
     if records:
         extra_ok = extra_ok and not failing(records)
@@ -112,8 +118,6 @@ def derivation_row(d, claim, *, extra_ok=True, extra="", tolerance=EXACT, messag
 
 def agrees(d):
     """Derivation ``d``'s agreement with its transcription, as a record that must hold."""
-    from paper_checks.records import Record
-
     return Record("derivation agrees with the transcription", bool(d.agrees), "true",
                   key="agrees")
 
@@ -126,8 +130,6 @@ def measured_row(d, records, status: Status, *, claim: str, message: str | None 
     derivation agrees with its transcription (:func:`agrees`, listed last), else
     ``failed``; the message is the derivation's note unless ``message`` is given; ``kw``
     (``preface``, ``tolerance``, ``values``) go to ``measured``."""
-    from paper_checks.records import measured
-
     return measured([*records, agrees(d)], claim=claim, met=status, unmet=Status.FAILED,
                     message=d.note if message is None else message, **kw)
 
